@@ -1,0 +1,74 @@
+"""Command line: ``drillstring modal|...``.
+
+Every command reads the parameters from ``config/`` (or ``--config``), validates
+them, and prints either a short human summary or, with ``--json``, one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+import numpy as np
+
+from .config import ConfigError, load_model
+
+
+def _modal(args) -> int:
+    from .fem import DrillString
+    from .modal import modal_analysis
+
+    params = load_model(args.config)
+    t0 = time.perf_counter()
+    model = DrillString(params, args.mesh, args.wob * 1e3, stabilizers=not args.no_stabilizers)
+    res = modal_analysis(model)
+    n = args.modes
+    out = {
+        "mesh": model.mesh.name,
+        "wob_kN": args.wob,
+        "dof": int(model.n_dof),
+        "torsional_hz": res.torsional_hz[:n].tolist(),
+        "lateral_hz": res.lateral_hz[:n].tolist(),
+        "modes_below_threshold": res.modes_below(params.analysis["frequency_threshold"]),
+        "parameter_hash": params.hash,
+        "wall_time_s": time.perf_counter() - t0,
+    }
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"mesh {out['mesh']}, W_ob = {args.wob:g} kN, {out['dof']} DOF")
+        print("torsional (Hz):", np.array2string(res.torsional_hz[: min(n, 10)], precision=4))
+        print("lateral   (Hz):", np.array2string(res.lateral_hz[: min(n, 10)], precision=4))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="drillstring", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+
+    m = sub.add_parser("modal", help="natural frequencies of the linear model",
+                       description="Natural frequencies of the linear undamped model (Sec. 5.1).")
+    m.add_argument("--mesh", default="4n", help="Table 5.2 mesh: n, 2n, 3n, 4n, 5n (default 4n)")
+    m.add_argument("--wob", type=float, default=220.0, help="weight on bit W_ob in kN (default 220)")
+    m.add_argument("--modes", type=int, default=50, help="how many frequencies of each family to list (default 50)")
+    m.add_argument("--no-stabilizers", action="store_true", help="remove the stabilizer springs")
+    m.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    m.add_argument("--json", action="store_true",
+                   help="print one JSON object with dof, torsional_hz, lateral_hz (ascending; each lateral y/z pair once)")
+    m.set_defaults(func=_modal)
+    return p
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ConfigError as exc:
+        print(f"drillstring: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,351 @@
+"""Parameter files: loading, schema validation and the typed parameter objects.
+
+The physical model lives in ``config/model.yaml`` and the workflow sizes in
+``config/profiles/<name>.yaml``.  Every leaf is a quantity ``{value, unit, source}``;
+the loaders validate the files against the JSON schemas in ``config/schema/`` and
+then check what a schema cannot express (inner diameter below outer diameter,
+stabilizers inside the string).  Every problem is reported with the key, the value
+and what is allowed, e.g.::
+
+    config/model.yaml: sections[1].length.value = -5.0: must be > 0
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import jsonschema
+import yaml
+
+__all__ = [
+    "ConfigError",
+    "Section",
+    "ModelParameters",
+    "Profile",
+    "config_dir",
+    "load_model",
+    "load_profile",
+    "parameter_hash",
+]
+
+
+class ConfigError(ValueError):
+    """A parameter file (or a value derived from it) is invalid."""
+
+
+def config_dir() -> Path:
+    """Directory holding ``model.yaml``, ``profiles/`` and ``schema/``.
+
+    ``$DRILLSTRING_CONFIG`` overrides the default, which is the ``config/`` folder
+    of the repository this package is installed from.
+    """
+    env = os.environ.get("DRILLSTRING_CONFIG")
+    if env:
+        return Path(env)
+    return Path(__file__).resolve().parents[2] / "config"
+
+
+def _path(parts) -> str:
+    out = ""
+    for p in parts:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out or "<root>"
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    """Turn a jsonschema error into 'what is allowed', in words."""
+    v = error.validator
+    if v == "exclusiveMinimum":
+        return f"must be > {error.validator_value}"
+    if v == "minimum":
+        return f"must be >= {error.validator_value}"
+    if v == "exclusiveMaximum":
+        return f"must be < {error.validator_value}"
+    if v == "maximum":
+        return f"must be <= {error.validator_value}"
+    if v == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(allowed))
+        return f"unknown key(s) {extra}; allowed keys are {allowed}"
+    if v == "required":
+        return error.message.replace("is a required property", "is missing (required)")
+    if v == "type":
+        return f"must be of type {error.validator_value}"
+    if v == "pattern":
+        return f"must match the pattern {error.validator_value!r}"
+    if v == "minItems":
+        return f"must have at least {error.validator_value} item(s)"
+    return error.message
+
+
+def _validate(document: Any, schema_name: str, origin: str) -> None:
+    schema = json.loads((config_dir() / "schema" / schema_name).read_text())
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
+    if errors:
+        lines = []
+        for e in errors:
+            where = _path(e.absolute_path)
+            if e.validator in ("additionalProperties", "required"):
+                lines.append(f"{origin}: {where}: {_describe(e)}")
+            else:
+                lines.append(f"{origin}: {where} = {e.instance!r}: {_describe(e)}")
+        raise ConfigError("invalid parameters:\n  " + "\n  ".join(lines))
+
+
+def _read(source: str | Path | Mapping) -> tuple[dict, str]:
+    if isinstance(source, Mapping):
+        return copy.deepcopy(dict(source)), "<mapping>"
+    path = Path(source)
+    if not path.exists():
+        raise ConfigError(f"parameter file {path} does not exist")
+    with path.open() as fh:
+        data = yaml.safe_load(fh)
+    return data, str(path)
+
+
+def _value(node: Mapping) -> Any:
+    return node["value"]
+
+
+def parameter_hash(document: Mapping) -> str:
+    """Short SHA-256 of the canonical JSON of a parameter document (values only)."""
+
+    def strip(node):
+        if isinstance(node, Mapping):
+            if set(node) >= {"value", "unit", "source"}:
+                return node["value"]
+            return {k: strip(v) for k, v in sorted(node.items())}
+        if isinstance(node, list):
+            return [strip(v) for v in node]
+        return node
+
+    canonical = json.dumps(strip(document), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(canonical.encode()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class Section:
+    """One pipe or BHA section (Table 5.1).  Lengths and diameters in m."""
+
+    name: str
+    length: float
+    outer_diameter: float
+    inner_diameter: float
+    elements: int
+    eccentricity_ratio: float
+    eccentricity_phase: float
+
+    @property
+    def area(self) -> float:
+        """Cross-section area A (m^2)."""
+        import math
+
+        return math.pi / 4.0 * (self.outer_diameter**2 - self.inner_diameter**2)
+
+    @property
+    def second_moment(self) -> float:
+        """Area moment I_xx = int y^2 dA (m^4) of the tube (Eq. 3.12)."""
+        import math
+
+        return math.pi / 64.0 * (self.outer_diameter**4 - self.inner_diameter**4)
+
+    @property
+    def polar_moment(self) -> float:
+        """Polar moment I_p = 2 I_xx (m^4)."""
+        return 2.0 * self.second_moment
+
+    @property
+    def eccentricity(self) -> float:
+        """Mass eccentricity e = ratio * D_o (m)."""
+        return self.eccentricity_ratio * self.outer_diameter
+
+
+@dataclass(frozen=True)
+class ModelParameters:
+    """All physical parameters of ``config/model.yaml`` as plain SI numbers."""
+
+    youngs_modulus: float
+    poisson_ratio: float
+    density: float
+    gravity: float
+    sections: tuple[Section, ...]
+    borehole_diameter: float
+    stabilizer_positions: tuple[float, ...]
+    stabilizer_stiffness: float
+    contact_stiffness: float
+    friction_coefficient: float
+    friction_regularisation: float
+    bit_rock: dict
+    damping: dict
+    analysis: dict
+    document: dict = field(repr=False, compare=False)
+    origin: str = field(default="<mapping>", compare=False)
+
+    @property
+    def shear_modulus(self) -> float:
+        """G = E / (2 (1 + nu)) (MODEL_NOTES row 9)."""
+        return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
+
+    @property
+    def total_length(self) -> float:
+        return float(sum(s.length for s in self.sections))
+
+    @property
+    def total_weight(self) -> float:
+        """Weight of the whole string in air (N)."""
+        return float(sum(self.density * s.area * s.length for s in self.sections)) * self.gravity
+
+    @property
+    def hash(self) -> str:
+        return parameter_hash(self.document)
+
+    def replace_value(self, dotted_key: str, value) -> "ModelParameters":
+        """A copy with one quantity changed, e.g. ``replace_value('stabilizers.stiffness', 0)``.
+
+        The copy is validated exactly like a file.
+        """
+        doc = copy.deepcopy(self.document)
+        node = doc
+        parts = dotted_key.split(".")
+        for p in parts[:-1]:
+            node = node[int(p)] if isinstance(node, list) else node[p]
+        last = parts[-1]
+        target = node[int(last)] if isinstance(node, list) else node[last]
+        target["value"] = value
+        return load_model(doc)
+
+
+def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
+    """Load and validate the physical model (default ``config/model.yaml``)."""
+    if source is None:
+        source = config_dir() / "model.yaml"
+    doc, origin = _read(source)
+    if isinstance(source, (str, Path)):
+        origin = str(source)
+    _validate(doc, "model.schema.json", origin)
+
+    sections = []
+    problems = []
+    for i, s in enumerate(doc["sections"]):
+        sec = Section(
+            name=s["name"],
+            length=float(_value(s["length"])),
+            outer_diameter=float(_value(s["outer_diameter"])),
+            inner_diameter=float(_value(s["inner_diameter"])),
+            elements=int(_value(s["elements"])),
+            eccentricity_ratio=float(_value(s["eccentricity_ratio"])),
+            eccentricity_phase=float(_value(s["eccentricity_phase"])),
+        )
+        if sec.inner_diameter >= sec.outer_diameter:
+            problems.append(
+                f"{origin}: sections[{i}].inner_diameter.value = {sec.inner_diameter!r}: "
+                f"must be < outer_diameter ({sec.outer_diameter!r} m) of section {sec.name!r}"
+            )
+        sections.append(sec)
+    names = [s.name for s in sections]
+    if len(set(names)) != len(names):
+        problems.append(f"{origin}: sections: names must be unique (got {names})")
+
+    length = sum(s.length for s in sections)
+    positions = tuple(float(p) for p in _value(doc["stabilizers"]["positions"]))
+    for j, p in enumerate(positions):
+        if not (0.0 < p < length):
+            problems.append(
+                f"{origin}: stabilizers.positions.value[{j}] = {p!r}: must lie inside the string, "
+                f"0 < x < {length:.2f} m (the ends are pinned)"
+            )
+    hole = float(_value(doc["borehole"]["diameter"]))
+    for i, s in enumerate(sections):
+        if s.outer_diameter >= hole:
+            problems.append(
+                f"{origin}: borehole.diameter.value = {hole!r}: must exceed the outer diameter "
+                f"of section {s.name!r} ({s.outer_diameter!r} m)"
+            )
+    d = doc["damping"]
+    n_ref = len(_value(d["reference_damping_ratio"]))
+    if len(_value(d["reference_frequency"])) != n_ref:
+        problems.append(
+            f"{origin}: damping.reference_frequency: must have as many entries as "
+            f"reference_damping_ratio ({n_ref})"
+        )
+    for j in _value(d["polynomial_dropped_points"]):
+        if j > n_ref:
+            problems.append(
+                f"{origin}: damping.polynomial_dropped_points: {j} is not a point of Table 4.1 (1..{n_ref})"
+            )
+    if problems:
+        raise ConfigError("invalid parameters:\n  " + "\n  ".join(problems))
+
+    def values(node):
+        return {k: _value(v) for k, v in node.items()}
+
+    return ModelParameters(
+        youngs_modulus=float(_value(doc["material"]["youngs_modulus"])),
+        poisson_ratio=float(_value(doc["material"]["poisson_ratio"])),
+        density=float(_value(doc["material"]["density"])),
+        gravity=float(_value(doc["gravity"])),
+        sections=tuple(sections),
+        borehole_diameter=hole,
+        stabilizer_positions=positions,
+        stabilizer_stiffness=float(_value(doc["stabilizers"]["stiffness"])),
+        contact_stiffness=float(_value(doc["contact"]["stiffness"])),
+        friction_coefficient=float(_value(doc["contact"]["friction_coefficient"])),
+        friction_regularisation=float(_value(doc["contact"]["friction_regularisation"])),
+        bit_rock=values(doc["bit_rock"]),
+        damping=values(doc["damping"]),
+        analysis=values(doc["analysis"]),
+        document=doc,
+        origin=origin,
+    )
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Workflow sizes (meshes, grids, durations, samples) of one profile."""
+
+    name: str
+    values: dict
+    document: dict = field(repr=False, compare=False)
+
+    def __getitem__(self, dotted_key: str):
+        node: Any = self.values
+        for p in dotted_key.split("."):
+            node = node[p]
+        return node
+
+    @property
+    def hash(self) -> str:
+        return parameter_hash(self.document)
+
+
+def load_profile(name_or_path: str | Path | Mapping = "paper") -> Profile:
+    """Load and validate a workflow profile by name (``quick``, ``paper``) or path."""
+    if isinstance(name_or_path, Mapping):
+        doc, origin = _read(name_or_path)
+    else:
+        p = Path(name_or_path)
+        if p.suffix not in (".yaml", ".yml"):
+            p = config_dir() / "profiles" / f"{name_or_path}.yaml"
+            if not p.exists():
+                available = sorted(q.stem for q in (config_dir() / "profiles").glob("*.yaml"))
+                raise ConfigError(f"profile = {str(name_or_path)!r}: unknown; available profiles are {available}")
+        doc, origin = _read(p)
+        origin = str(p)
+    _validate(doc, "profile.schema.json", origin)
+
+    def strip(node):
+        if isinstance(node, Mapping):
+            if set(node) >= {"value", "unit", "source"}:
+                return node["value"]
+            return {k: strip(v) for k, v in node.items()}
+        return node
+
+    values = strip(doc)
+    return Profile(name=values["profile"], values=values, document=doc)

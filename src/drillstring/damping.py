@@ -1,0 +1,157 @@
+"""Deterministic damping models (chapter 4).
+
+``C = C_T + C_L`` (Eq. 4.1).  The torsional part is Rayleigh damping
+``C_T = b1 M_T + b2 K_T`` (Eq. 4.2, Table 5.1).  The lateral part follows one of
+three damping-ratio laws fitted to Table 4.1 in dimensionless frequency
+``w* = w / w_1`` (Eq. 4.3) by non-negative least squares:
+
+1. ``rayleigh``:   xi = (b1*/w* + b2* w*) / 2                 (Eq. 4.4)
+2. ``adapted``:    xi = (beta1*/w* + beta2* sqrt(w*)) / 2     (Eq. 4.8)
+3. ``polynomial``: xi = sum_{n=0}^{k} c_n* w*^(2n-1)          (Eq. 4.12), fitted without
+   the second and third points of Table 4.1 (Sec. 4.1).
+
+The laws are made dimensional with the first lateral natural frequency of this
+model (Eqs. 4.5, 4.9, 4.13) and turned into matrices spectrally (MODEL_NOTES
+row 5): with ``Phi^T M Phi = I``, ``C_L = M Phi diag(2 xi(w_i) w_i) Phi^T M``.
+This is exact for any xi(w); in the modal base the damping is ``diag(2 xi_i w_i)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from .config import ConfigError, ModelParameters
+
+__all__ = ["MODELS", "DampingFit", "fit_damping", "fit_all", "DampingModel", "damping_model", "lateral_damping_matrix",
+           "torsional_damping_matrix", "modal_damping"]
+
+MODELS = ("rayleigh", "adapted", "polynomial")
+
+
+def _design(model: str, wstar: np.ndarray, order: int) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """Columns of the linear least-squares problem xi = A c, the coefficient names and exponents."""
+    if model == "rayleigh":
+        exps = np.array([-1.0, 1.0])
+        A = 0.5 * wstar[:, None] ** exps
+        return A, ["b1*", "b2*"], exps
+    if model == "adapted":
+        exps = np.array([-1.0, 0.5])
+        A = 0.5 * wstar[:, None] ** exps
+        return A, ["beta1*", "beta2*"], exps
+    if model == "polynomial":
+        exps = 2.0 * np.arange(order + 1) - 1.0
+        A = wstar[:, None] ** exps
+        return A, [f"c{n}*" for n in range(order + 1)], exps
+    raise ConfigError(f"damping = {model!r}: unknown; allowed models are {list(MODELS)}")
+
+
+@dataclass(frozen=True)
+class DampingFit:
+    """A damping-ratio law fitted in dimensionless frequency.
+
+    ``coefficients`` multiply ``factor * w*^exponents`` (factor 1/2 for the two
+    Rayleigh-type laws, 1 for the polynomial).
+    """
+
+    model: str
+    names: tuple[str, ...]
+    coefficients: np.ndarray
+    exponents: np.ndarray
+    factor: float
+    used_points: np.ndarray  # 0-based indices of Table 4.1 used in the fit
+    residual_norm: float  # ||A c - xi|| over the used points (damping ratio, not %)
+
+    def ratio(self, wstar) -> np.ndarray:
+        """Damping ratio xi(w*) (dimensionless)."""
+        w = np.asarray(wstar, dtype=float)
+        return self.factor * np.sum(self.coefficients * w[..., None] ** self.exponents, axis=-1)
+
+    def max_abs_residual(self, wstar, xi) -> float:
+        return float(np.max(np.abs(self.ratio(wstar) - xi)))
+
+
+def reference_points(params: ModelParameters) -> tuple[np.ndarray, np.ndarray]:
+    """Table 4.1 as (w*, xi) with xi as a fraction."""
+    d = params.damping
+    f = np.asarray(d["reference_frequency"], dtype=float)
+    xi = np.asarray(d["reference_damping_ratio"], dtype=float) / 100.0
+    return f / f[0], xi
+
+
+def fit_damping(params: ModelParameters, model: str) -> DampingFit:
+    """Non-negative least-squares fit of one law to Table 4.1 (dimensionless)."""
+    wstar, xi = reference_points(params)
+    order = int(params.damping["polynomial_order"])
+    used = np.arange(wstar.size)
+    if model == "polynomial":
+        dropped = np.asarray(params.damping["polynomial_dropped_points"], dtype=int) - 1
+        used = np.setdiff1d(used, dropped)
+    A, names, exps = _design(model, wstar[used], order)
+    # Scale columns so the NNLS problem is well conditioned (w*^5 reaches 6e7).
+    scale = np.max(np.abs(A), axis=0)
+    c_scaled, rnorm = scipy.optimize.nnls(A / scale, xi[used])
+    c = c_scaled / scale
+    factor = 0.5 if model in ("rayleigh", "adapted") else 1.0
+    return DampingFit(model, tuple(names), c, exps, factor, used, float(np.linalg.norm(A @ c - xi[used])))
+
+
+def fit_all(params: ModelParameters) -> dict[str, DampingFit]:
+    return {m: fit_damping(params, m) for m in MODELS}
+
+
+@dataclass(frozen=True)
+class DampingModel:
+    """A lateral damping law made dimensional with the first lateral frequency ``omega_1``."""
+
+    fit: DampingFit
+    omega_1: float  # rad/s
+
+    @property
+    def name(self) -> str:
+        return self.fit.model
+
+    def ratio(self, omega) -> np.ndarray:
+        """xi(omega) with omega in rad/s."""
+        return self.fit.ratio(np.asarray(omega, dtype=float) / self.omega_1)
+
+    @property
+    def dimensional_coefficients(self) -> dict[str, float]:
+        """Eqs. 4.5, 4.9, 4.13: b_L1 (1/s), b_L2 (s); beta1 (1/s), beta2 (s^1/2); c_n (s^(2n-1))."""
+        c, e, w1 = self.fit.coefficients, self.fit.exponents, self.omega_1
+        # xi = factor * sum c* (w/w1)^e = factor * sum (c* w1^-e) w^e;  2 xi w = 2 factor sum c w^(e+1)
+        dim = c * w1 ** (-e)
+        if self.name == "rayleigh":
+            return {"b_L1": float(dim[0]), "b_L2": float(dim[1])}
+        if self.name == "adapted":
+            return {"beta_1": float(dim[0]), "beta_2": float(dim[1])}
+        return {f"c_{n}": float(v) for n, v in enumerate(dim)}
+
+
+def damping_model(params: ModelParameters, model: str, omega_1: float) -> DampingModel:
+    if model not in MODELS:
+        raise ConfigError(f"damping = {model!r}: unknown; allowed models are {list(MODELS)}")
+    if not omega_1 > 0:
+        raise ConfigError(f"omega_1 = {omega_1!r}: the first lateral frequency must be > 0 rad/s")
+    return DampingModel(fit_damping(params, model), float(omega_1))
+
+
+def modal_damping(omega: np.ndarray, ratio: np.ndarray) -> np.ndarray:
+    """Diagonal of the modal damping matrix, ``2 xi_i omega_i`` (1/s)."""
+    return 2.0 * np.asarray(ratio) * np.asarray(omega)
+
+
+def lateral_damping_matrix(M: np.ndarray, shapes: np.ndarray, omega: np.ndarray, model: DampingModel) -> np.ndarray:
+    """Spectral damping ``M Phi diag(2 xi w) Phi^T M`` of one lateral family (MODEL_NOTES row 5).
+
+    ``shapes`` must hold all modes of the family, mass normalised on ``M``.
+    """
+    MPhi = M @ shapes
+    return (MPhi * modal_damping(omega, model.ratio(omega))) @ MPhi.T
+
+
+def torsional_damping_matrix(M_T, K_T, params: ModelParameters):
+    """``C_T = b1 M_T + b2 K_T`` (Eq. 4.2)."""
+    return params.damping["torsional_b1"] * M_T + params.damping["torsional_b2"] * K_T

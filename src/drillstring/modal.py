@@ -1,0 +1,151 @@
+"""Modal analysis: mass-normalised modes by family, modal assurance criterion (Sec. 3.4, 5.1).
+
+The linear mass and stiffness matrices do not couple the lateral-y (v, theta_z),
+lateral-z (w, theta_y) and torsional (phi) DOF, so each family is an independent
+generalised symmetric eigenproblem ``K phi = omega^2 M phi``.  Solving them one
+by one classifies every mode exactly and keeps each y/z pair of equal
+frequencies apart (no arbitrary mixing of degenerate modes).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg
+
+from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString, hermite_displacement
+
+__all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "lateral_shapes_at"]
+
+FAMILIES = ("y", "z", "torsion")
+
+
+@dataclass
+class FamilyModes:
+    """Modes of one family: ``omega`` (rad/s, ascending) and ``shapes`` (family DOF x modes).
+
+    ``shapes`` is mass normalised: ``shapes.T @ M_family @ shapes = I``.
+    """
+
+    family: str
+    omega: np.ndarray
+    shapes: np.ndarray
+    dof: np.ndarray  # positions of the family's DOF in the free-DOF vector
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return self.omega / (2 * np.pi)
+
+
+@dataclass
+class ModalResult:
+    """Modes of a :class:`~drillstring.fem.DrillString`, family by family."""
+
+    model: DrillString
+    families: dict[str, FamilyModes] = field(default_factory=dict)
+
+    @property
+    def torsional_hz(self) -> np.ndarray:
+        return self.families["torsion"].frequency_hz
+
+    @property
+    def lateral_hz(self) -> np.ndarray:
+        """Lateral frequencies, each y/z pair listed once (the y family)."""
+        return self.families["y"].frequency_hz
+
+    def combined(self, n_modes: int | None = None):
+        """All modes sorted by frequency: ``(omega, family_label, Phi)``.
+
+        ``Phi`` has shape (n_free_dof, n_modes), mass normalised on the full M.
+        Ties between y and z partners keep the order y, z.
+        """
+        omegas, labels, cols = [], [], []
+        for fam in FAMILIES:
+            fm = self.families[fam]
+            omegas.append(fm.omega)
+            labels += [fam] * fm.omega.size
+            cols.append((fam, fm))
+        omega = np.concatenate(omegas)
+        labels = np.array(labels)
+        order = np.lexsort((np.array([FAMILIES.index(x) for x in labels]), np.round(omega, 9)))
+        if n_modes is not None:
+            order = order[:n_modes]
+        Phi = np.zeros((self.model.n_dof, order.size))
+        offsets = {}
+        start = 0
+        for fam, fm in cols:
+            offsets[fam] = start
+            start += fm.omega.size
+        for j, k in enumerate(order):
+            fam = labels[k]
+            fm = self.families[fam]
+            Phi[fm.dof, j] = fm.shapes[:, k - offsets[fam]]
+        return omega[order], labels[order], Phi
+
+    def modes_below(self, frequency_hz: float) -> dict[str, int]:
+        return {f: int(np.sum(m.frequency_hz < frequency_hz)) for f, m in self.families.items()}
+
+
+def modal_analysis(model: DrillString, families=FAMILIES) -> ModalResult:
+    """Solve the undamped eigenproblem of each family (dense LAPACK ``eigh``).
+
+    Returns mass-normalised modes (Eq. 3.65).
+    """
+    res = ModalResult(model=model)
+    for fam in families:
+        Kf = model.block(model.K, fam)
+        Mf = model.block(model.M, fam)
+        lam, vec = scipy.linalg.eigh(Kf, Mf)
+        omega = np.sqrt(np.clip(lam, 0.0, None))
+        # deterministic sign: largest translational component positive
+        idx = np.argmax(np.abs(vec), axis=0)
+        vec *= np.sign(vec[idx, np.arange(vec.shape[1])])
+        res.families[fam] = FamilyModes(fam, omega, vec, model.families[fam])
+    return res
+
+
+def mac(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:
+    """Modal assurance criterion matrix between the columns of two mode sets.
+
+    ``MAC_ij = |phi_a_i^T phi_b_j|^2 / ((phi_a_i^T phi_a_i)(phi_b_j^T phi_b_j))``.
+    Eq. 5.1 prints the numerator without the square; the squared form is the
+    standard MAC (bounded by 1 and independent of the mode scaling).
+    """
+    num = np.abs(phi_a.T @ phi_b) ** 2
+    den = np.outer(np.sum(phi_a * phi_a, axis=0), np.sum(phi_b * phi_b, axis=0))
+    return num / den
+
+
+def mac_diagonal(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:
+    """Diagonal ``MAC_ii`` of corresponding modes (same number of columns)."""
+    n = min(phi_a.shape[1], phi_b.shape[1])
+    a, b = phi_a[:, :n], phi_b[:, :n]
+    return np.sum(a * b, axis=0) ** 2 / (np.sum(a * a, axis=0) * np.sum(b * b, axis=0))
+
+
+def lateral_shapes_at(result: ModalResult, x: np.ndarray, n_modes: int, family: str = "y") -> np.ndarray:
+    """Lateral displacement of the first ``n_modes`` modes of ``family`` at points ``x``.
+
+    The Hermite interpolation of App. B makes mode shapes of different meshes
+    comparable point by point (for the MAC between meshes).  Shape (len(x), n_modes).
+    """
+    model = result.model
+    fm = result.families[family]
+    n_all = DOF_PER_NODE * model.mesh.n_nodes
+    full = np.zeros((n_all, min(n_modes, fm.omega.size)))
+    full[model.free[fm.dof]] = fm.shapes[:, : full.shape[1]]
+    comp, slope, sign = (V, THETA_Z, 1.0) if family == "y" else (W, THETA_Y, -1.0)
+    u = full[comp::DOF_PER_NODE]
+    du = sign * full[slope::DOF_PER_NODE]
+    return hermite_displacement(model.mesh, u, du, x)
+
+
+def torsional_shapes(result: ModalResult) -> np.ndarray:
+    """Torsion angle of every torsional mode at every node (top node = 0)."""
+    model = result.model
+    fm = result.families["torsion"]
+    n_all = DOF_PER_NODE * model.mesh.n_nodes
+    full = np.zeros((n_all, fm.omega.size))
+    full[model.free[fm.dof]] = fm.shapes
+    return full[PHI::DOF_PER_NODE]

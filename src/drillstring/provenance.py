@@ -1,0 +1,123 @@
+"""Provenance stamps and atomic output files.
+
+Every result file carries the parameters' hash, the profile, the code version
+(git commit, with ``+dirty`` when the work tree has uncommitted changes) and the
+date.  Files are written to a temporary name in the same folder and renamed, so
+an interrupted run never leaves a half-written output behind.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from . import __version__
+
+__all__ = ["code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure"]
+
+
+def code_version() -> str:
+    """Git commit of the repository the package runs from (``+dirty`` if modified)."""
+    env = os.environ.get("DRILLSTRING_CODE_VERSION")
+    if env:
+        return env
+    root = Path(__file__).resolve().parents[2]
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                                text=True, timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no", "--", "src"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+        return commit + ("+dirty" if dirty else "")
+    except Exception:
+        return f"drillstring-{__version__}"
+
+
+def stamp(params=None, profile=None, **extra) -> dict:
+    """Metadata for a result file: code version, parameter hash, profile and date."""
+    out: dict[str, Any] = {
+        "code_version": code_version(),
+        "package_version": __version__,
+        "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+    }
+    if params is not None:
+        out["parameter_hash"] = params.hash
+        out["parameter_file"] = params.origin
+    if profile is not None:
+        out["profile"] = profile.name
+        out["profile_hash"] = profile.hash
+    out.update(extra)
+    return out
+
+
+class atomic_path:
+    """Context manager yielding a temporary path that replaces ``path`` on success."""
+
+    def __init__(self, path: str | Path, suffix: str | None = None):
+        self.path = Path(path)
+        self.suffix = suffix if suffix is not None else self.path.suffix
+
+    def __enter__(self) -> Path:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=self.suffix, dir=self.path.parent)
+        os.close(fd)
+        self.tmp = Path(tmp)
+        return self.tmp
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            os.replace(self.tmp, self.path)
+        else:
+            self.tmp.unlink(missing_ok=True)
+        return False
+
+
+def _jsonable(obj):
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, (np.floating, np.integer, np.bool_)):
+        return obj.item()
+    if isinstance(obj, Mapping):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    return obj
+
+
+def write_json(path: str | Path, data: Mapping, metadata: Mapping | None = None) -> Path:
+    """Write ``{"metadata": ..., **data}`` atomically as indented JSON."""
+    doc = {"metadata": dict(metadata or {})}
+    doc.update(_jsonable(data))
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(doc, indent=1, allow_nan=True) + "\n")
+    return Path(path)
+
+
+def write_npz(path: str | Path, metadata: Mapping | None = None, **arrays) -> Path:
+    """Write arrays to ``.npz`` atomically; metadata goes into the ``metadata`` entry as JSON."""
+    with atomic_path(path, suffix=".npz") as tmp:
+        np.savez_compressed(tmp, metadata=np.array(json.dumps(_jsonable(metadata or {}))), **arrays)
+    return Path(path)
+
+
+def read_npz(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
+    with np.load(path, allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files if k != "metadata"}
+        meta = json.loads(str(z["metadata"])) if "metadata" in z.files else {}
+    return arrays, meta
+
+
+def save_figure(fig, path: str | Path, metadata: Mapping | None = None, dpi: int = 150) -> Path:
+    """Save a matplotlib figure atomically with provenance in the PNG text chunks."""
+    meta = {"Software": f"drillstring {__version__}"}
+    for k, v in (metadata or {}).items():
+        meta[str(k)] = v if isinstance(v, str) else json.dumps(_jsonable(v))
+    with atomic_path(path, suffix=Path(path).suffix) as tmp:
+        fig.savefig(tmp, dpi=dpi, metadata=meta, format=Path(path).suffix.lstrip("."))
+    return Path(path)
