@@ -1,0 +1,132 @@
+# Drill-string reproduction workflow.
+#
+#   snakemake --cores 2                         # default profile (paper)
+#   snakemake --cores 2 --config profile=quick  # small sizes, for CI
+#
+# Simulation rules write stamped result files under results/<profile>/; plotting
+# rules run one notebook each (notebooks/<figure>.py) and write the figure and the
+# numbers behind it to figures/<profile>/.  Restyling a figure reruns only its
+# plotting rule.  A simulation rule reruns when the parameters it depends on change
+# (their hashes are rule params).
+
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(workflow.basedir)
+sys.path.insert(0, str(ROOT / "src"))
+from drillstring.config import load_model, load_profile  # noqa: E402  (validates the files)
+
+PROFILE_NAME = config.get("profile", "paper")
+MODEL = load_model(config.get("model", str(ROOT / "config" / "model.yaml")))
+PROFILE = load_profile(PROFILE_NAME)
+RES = f"results/{PROFILE_NAME}"
+FIG = f"figures/{PROFILE_NAME}"
+PY = sys.executable
+
+# figure notebook -> result files it reads
+FIGURES = {
+    "fig_3_4_bit_torque": [],
+    "fig_3_5_friction": [],
+    "fig_5_1_eccentricity": [],
+    "fig_a_2_axial_force": [],
+    "fig_4_1_damping_fits": [f"{RES}/linear_model.json"],
+    "fig_5_10_damping_ratios": [f"{RES}/linear_model.json"],
+    "fig_5_2_natural_frequencies": [f"{RES}/modal_convergence.npz"],
+    "fig_5_4_mac": [f"{RES}/modal_convergence.npz"],
+}
+TABLES = ["table_4_1", "table_5_1", "table_5_2"]
+NOTEBOOKS = list(FIGURES) + ["tables"]
+
+# Environment a notebook reads its paths from (drillstring.figures.context).
+NB_ENV = f"DRILLSTRING_PROFILE={PROFILE_NAME} DRILLSTRING_RESULTS={ROOT}/{RES} MPLBACKEND=Agg"
+
+
+rule all:
+    input:
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
+        expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        expand(f"rendered/{PROFILE_NAME}/{{nb}}.ipynb", nb=NOTEBOOKS),
+
+
+rule figures:
+    input:
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        expand(f"{FIG}/{{table}}.csv", table=TABLES),
+
+
+# ---------------------------------------------------------------- simulations
+rule modal_convergence:
+    output:
+        f"{RES}/modal_convergence.npz",
+    params:
+        model_hash=MODEL.hash,
+        profile_mesh=PROFILE.values["mesh"],
+        wob=PROFILE.values["wob_reference"],
+    log:
+        f"logs/{PROFILE_NAME}/modal_convergence.log",
+    shell:
+        "{PY} -m drillstring.workflow modal_convergence --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+rule linear_model:
+    output:
+        f"{RES}/linear_model.json",
+    params:
+        model_hash=MODEL.hash,
+        mesh=PROFILE.values["mesh"]["simulation"],
+        wob=PROFILE.values["wob_reference"],
+    log:
+        f"logs/{PROFILE_NAME}/linear_model.log",
+    shell:
+        "{PY} -m drillstring.workflow linear_model --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+# ---------------------------------------------------------------- figures
+rule figure:
+    input:
+        notebook="notebooks/{fig}.py",
+        data=lambda wc: FIGURES[wc.fig],
+    output:
+        png=f"{FIG}/{{fig}}.png",
+        data=f"{FIG}/{{fig}}.json",
+    params:
+        model_hash=MODEL.hash,
+    wildcard_constraints:
+        fig="fig_[a-z0-9_]+",
+    log:
+        f"logs/{PROFILE_NAME}/{{fig}}.log",
+    shell:
+        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+
+
+rule tables:
+    input:
+        notebook="notebooks/tables.py",
+    output:
+        expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        f"{FIG}/tables.json",
+    params:
+        model_hash=MODEL.hash,
+    log:
+        f"logs/{PROFILE_NAME}/tables.log",
+    shell:
+        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+
+
+# Executed notebooks for reading (figures go to a scratch folder: the plotting
+# rules above own figures/).
+rule render_notebook:
+    input:
+        notebook="notebooks/{nb}.py",
+        data=lambda wc: FIGURES.get(wc.nb, []),
+    output:
+        f"rendered/{PROFILE_NAME}/{{nb}}.ipynb",
+    log:
+        f"logs/{PROFILE_NAME}/render_{{nb}}.log",
+    shell:
+        "mkdir -p rendered/{PROFILE_NAME}/scratch && "
+        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/rendered/{PROFILE_NAME}/scratch "
+        "{PY} -m jupytext --to ipynb --execute --output {output}.tmp.ipynb {input.notebook} > {log} 2>&1 && "
+        "mv {output}.tmp.ipynb {output}"
