@@ -1,0 +1,639 @@
+"""Nonlinear time-domain model: full and reduced systems, central-difference integration (Secs. 3.3, 3.4, 5).
+
+Coordinates
+-----------
+The torsion angle is integrated *relative to the rigid rotation* of the top drive:
+``phi_abs(x, t) = Omega t + phi(x, t)`` with ``phi(0, t) = 0``.  Because a rigid
+rotation stores no strain energy (``K 1_phi = 0``), the top-drive forcing of
+Eqs. 3.48-3.49 reduces to the constant generalised force ``-C (Omega 1_phi)``:
+only the mass-proportional part ``b1 M_T`` of the torsional damping survives.
+This avoids the growing ``Omega t`` terms; ``tests/test_timedomain.py`` checks
+that both forms give the same response.
+
+Systems
+-------
+The linear DOF split into three uncoupled families (lateral y, lateral z, torsion;
+see :mod:`drillstring.modal`).  Each family has generalised coordinates ``x_f``
+and a map ``u_f = P_f x_f`` to its physical DOF:
+
+* ``kind='full'``: ``P_f = I``, the consistent M, K and the damping matrices of
+  chapter 4 (every DOF of the mesh);
+* ``kind='reduced'``: ``P_f`` holds the family's share of the first ``n_modes``
+  mass-normalised modes (Sec. 3.4, App. D), ``M_f = I``, ``K_f = diag(omega^2)``,
+  ``C_f = diag(2 xi omega)`` (or a full modal damping matrix per batch member).
+
+Nonlinear forces (bit torque, wall contact, unbalance and, for the complete
+model, the geometric terms) are evaluated in physical coordinates on the full
+DOF vector and projected back with ``P_f^T`` (App. D).
+
+Integrator
+----------
+Central differences, with the damping centred in time,
+``(M + dt/2 C) x_{n+1} = dt^2 (F_n - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}``.
+The centred damping does not shorten the stability limit ``dt < 2/omega_max``;
+the limit is computed with the contact stiffness of every node added (the
+stiffest the system can become).  The bit torque is applied implicitly at the
+centred bit speed (a scalar Newton solve per batch member, a rank-one update of
+the step), so its steep slope near zero speed does not limit ``dt`` either.
+Contact, friction and unbalance use the backward velocity ``(x_n - x_{n-1})/dt``
+and, for the eccentric inertia coupling, the previous step's acceleration.
+
+Every array carries a leading batch axis: one call integrates many top speeds
+and damping matrices for the same mesh and weight on bit.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg
+
+from .config import ConfigError, ModelParameters
+from .damping import MODELS, damping_model, lateral_damping_matrix, torsional_damping_matrix
+from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString
+from .forces import bit_torque, wall_contact
+from .modal import ModalResult, modal_analysis
+
+__all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "simulate", "rpm_to_rad_s"]
+
+FAMILIES = ("y", "z", "torsion")
+
+
+class StabilityError(ValueError):
+    """The time step exceeds the central-difference stability limit."""
+
+
+class DivergenceError(RuntimeError):
+    """The state became non-finite during integration."""
+
+
+def rpm_to_rad_s(rpm):
+    return np.asarray(rpm, dtype=float) * 2.0 * np.pi / 60.0
+
+
+# ------------------------------------------------------------------ linear operators over a batch
+class _Op:
+    """A linear map applied to a batch of vectors X of shape (B, n)."""
+
+    def __init__(self, kind: str, data):
+        self.kind, self.data = kind, data
+
+    def __call__(self, X):
+        k, A = self.kind, self.data
+        if k == "zero":
+            return np.zeros_like(X)
+        if k == "identity":
+            return X
+        if k == "diag":
+            return X * A
+        if k == "dense":
+            return X @ A.T
+        if k == "dense_batch":
+            return np.einsum("bij,bj->bi", A, X, optimize=False)
+        if k == "sparse":
+            return np.asarray((A @ X.T).T)
+        raise AssertionError(k)
+
+
+def _op_from_matrix(A, batch: bool = False) -> _Op:
+    import scipy.sparse as sps
+
+    if sps.issparse(A):
+        return _Op("sparse", A.tocsr())
+    A = np.asarray(A)
+    if A.ndim == 1 or (batch and A.ndim == 2):
+        return _Op("diag", A)
+    return _Op("dense_batch" if batch else "dense", A)
+
+
+@dataclass
+class _Family:
+    name: str
+    dof: np.ndarray  # positions in the free-DOF vector
+    P: np.ndarray | None  # physical <- generalised (None: identity)
+    omega: np.ndarray  # natural frequencies of the kept coordinates (reduced) or of the family (full)
+    M: _Op = None
+    K: _Op = None
+    C: _Op = None
+    Ainv: _Op = None
+    Bm: _Op = None  # M - dt/2 C
+    M_dense: np.ndarray | None = None
+
+    @property
+    def n(self) -> int:
+        return self.P.shape[1] if self.P is not None else self.dof.size
+
+    def to_physical(self, X):
+        return X if self.P is None else X @ self.P.T
+
+    def to_generalised(self, G):
+        return G if self.P is None else G @ self.P
+
+
+@dataclass
+class SimulationResult:
+    """Recorded signals and regime indicators of a batch of simulations.
+
+    Time series have shape (B, n_out).  Speeds in rad/s, displacements in m.
+    """
+
+    t: np.ndarray
+    bit_speed: np.ndarray
+    v_obs: np.ndarray
+    w_obs: np.ndarray
+    radial_ratio_max: np.ndarray  # max over nodes of r / r_c at each output time
+    rpm: np.ndarray
+    wob: float
+    damping: list
+    kind: str
+    geometric: bool
+    dt: float
+    steady_bit_speed_max: np.ndarray
+    steady_bit_speed_min: np.ndarray
+    steady_radial_ratio_max: np.ndarray
+    contact_any: np.ndarray
+    contact_steady: np.ndarray
+    diverged: np.ndarray
+    diverged_time: np.ndarray
+    wall_time_s: float
+    steady_start: float
+    observation_clearance: float
+    metadata: dict = field(default_factory=dict)
+
+    @property
+    def omega(self):
+        return rpm_to_rad_s(self.rpm)
+
+
+class TimeDomainModel:
+    """The drill string for one mesh and one weight on bit, ready to integrate.
+
+    Parameters
+    ----------
+    params : ModelParameters
+    mesh : str
+        Table 5.2 mesh (default ``'4n'``).
+    wob : float
+        Weight on bit (N).
+    kind : {'reduced', 'full'}
+        Modal reduction with the first ``n_modes`` modes, or every DOF.
+    n_modes : int, optional
+        Modes kept by the reduced model (default ``analysis.reduced_modes``, 500).
+    geometric : bool
+        Add the geometric nonlinear forces f_K, f_G, f_M ("complete model", Sec. 5.2).
+        Without them this is the "simplified model"; unbalance is always kept.
+    """
+
+    def __init__(self, params: ModelParameters, mesh: str = "4n", wob: float = 220e3, kind: str = "reduced",
+                 n_modes: int | None = None, geometric: bool = False, modal: ModalResult | None = None):
+        if kind not in ("reduced", "full"):
+            raise ConfigError(f"model kind = {kind!r}: allowed are 'reduced' and 'full'")
+        self.params = params
+        self.kind = kind
+        self.geometric_enabled = bool(geometric)
+        self.string = DrillString(params, mesh, wob)
+        self.wob = float(wob)
+        self.modal = modal if modal is not None else modal_analysis(self.string)
+        self.omega_1 = float(self.modal.families["y"].omega[0])
+        ds = self.string
+        n_total = ds.n_dof
+        if n_modes is None:
+            n_modes = int(params.analysis["reduced_modes"])
+        if kind == "reduced" and not (1 <= n_modes <= n_total):
+            raise ConfigError(f"n_modes = {n_modes!r}: must be between 1 and the model's {n_total} DOF")
+        self.n_modes = n_modes if kind == "reduced" else n_total
+        _, labels, _ = self.modal.combined(self.n_modes)
+        self.families: dict[str, _Family] = {}
+        for fam in FAMILIES:
+            fm = self.modal.families[fam]
+            if kind == "reduced":
+                k = int(np.sum(labels == fam))
+                self.families[fam] = _Family(fam, fm.dof, fm.shapes[:, :k], fm.omega[:k])
+            else:
+                self.families[fam] = _Family(fam, fm.dof, None, fm.omega)
+        self._index_maps()
+        self._geometric = None
+        if self.geometric_enabled:
+            from .geometric import GeometricNonlinearity
+
+            self._geometric = GeometricNonlinearity(ds)
+
+    # ------------------------------------------------------------------ index bookkeeping
+    def _index_maps(self):
+        ds = self.string
+        n_all = DOF_PER_NODE * ds.mesh.n_nodes
+        self.n_all = n_all
+        self.free_all = ds.free  # free position -> all-DOF index
+        self.family_all = {f: ds.free[fam.dof] for f, fam in self.families.items()}
+        self.bit_node = ds.mesh.n_nodes - 1
+        self.obs_node = ds.observation_node()
+        # bit torsion DOF inside the torsion family's physical vector
+        tors_all = self.family_all["torsion"]
+        self.bit_row = int(np.flatnonzero(tors_all == DOF_PER_NODE * self.bit_node + PHI)[0])
+        self.r_c = ds.clearance
+        self.R_o = ds.node_outer_diameter / 2.0
+        ep = ds.element_properties
+        # eccentricity at a node: that of the element below it (the bit node: the last element)
+        el_of_node = np.minimum(np.arange(ds.mesh.n_nodes), ds.mesh.n_elements - 1)
+        self.node_e = ep["e"][el_of_node]
+        self.node_phase = ep["phase"][el_of_node]
+        # unbalance: elements with eccentricity, Gauss-Legendre quadrature (exact for the
+        # cubic x linear products when phi is constant; 4 points resolve the trigonometric
+        # variation of phi across a BHA element, which is tiny)
+        self.ecc_elements = np.flatnonzero(ep["e"] > 0)
+        gp, gw = np.polynomial.legendre.leggauss(4)
+        t = 0.5 * (gp + 1.0)
+        self._gw = 0.5 * gw
+        h = ds.mesh.length[self.ecc_elements][:, None]
+        n1, n3 = 1 - 3 * t**2 + 2 * t**3, 3 * t**2 - 2 * t**3
+        n2, n4 = h * (t - 2 * t**2 + t**3), h * (-(t**2) + t**3)
+        z = np.zeros_like(n2)
+        one = np.ones_like(n2)
+        # (n_el, n_g, 10) rows of N_v, N_w, N_phi (App. B)
+        self._Nv = np.stack([n1 * one, z, z, n2, z, n3 * one, z, z, n4, z], axis=-1)
+        self._Nw = np.stack([z, n1 * one, z, z, -n2, z, n3 * one, z, z, -n4], axis=-1)
+        self._Nphi = np.stack([z, z, (1 - t) * one, z, z, z, z, t * one, z, z], axis=-1)
+        self._ecc_dofs = DOF_PER_NODE * self.ecc_elements[:, None] + np.arange(10)[None, :]
+        rho = self.params.density
+        self._rhoAe = (rho * ep["A"] * ep["e"])[self.ecc_elements]
+        self._ecc_phase = ep["phase"][self.ecc_elements]
+        self._ecc_len = ds.mesh.length[self.ecc_elements]
+
+    # ------------------------------------------------------------------ damping
+    def lateral_modal_damping(self, name: str) -> np.ndarray:
+        """Diagonal modal damping 2 xi omega of the kept lateral modes (reduced model)."""
+        dm = damping_model(self.params, name, self.omega_1)
+        om = self.families["y"].omega
+        return 2.0 * dm.ratio(om) * om
+
+    def _damping_ops(self, damping, B: int, lateral_modal=None):
+        """Per-family damping operators for the batch."""
+        p = self.params
+        names = [damping] * B if isinstance(damping, str) else list(damping)
+        if len(names) != B:
+            raise ConfigError(f"damping: got {len(names)} entries for a batch of {B}")
+        for nm in names:
+            if nm not in MODELS and nm != "custom":
+                raise ConfigError(f"damping = {nm!r}: unknown; allowed models are {list(MODELS)}")
+        ops = {}
+        if self.kind == "reduced":
+            om_t = self.families["torsion"].omega
+            ops["torsion"] = _Op("diag", p.damping["torsional_b1"] + p.damping["torsional_b2"] * om_t**2)
+            if lateral_modal is not None:
+                lm = np.asarray(lateral_modal, dtype=float)
+                n_l = self.families["y"].n
+                if lm.shape != (B, n_l, n_l):
+                    raise ConfigError(f"lateral_modal_damping: shape {lm.shape}, expected {(B, n_l, n_l)}")
+                for f in ("y", "z"):
+                    ops[f] = _Op("dense_batch", lm)
+            else:
+                uniq = {nm: self.lateral_modal_damping(nm) for nm in set(names)}
+                if len(uniq) == 1:
+                    d = next(iter(uniq.values()))
+                    for f in ("y", "z"):
+                        ops[f] = _Op("diag", d)
+                else:
+                    d = np.stack([uniq[nm] for nm in names])
+                    for f in ("y", "z"):
+                        ops[f] = _Op("diag", d)
+        else:
+            ds = self.string
+            Mt, Kt = ds.block(ds.M, "torsion"), ds.block(ds.K, "torsion")
+            ops["torsion"] = _Op("dense", torsional_damping_matrix(Mt, Kt, p))
+            for f in ("y", "z"):
+                Mf = ds.block(ds.M, f)
+                fm = self.modal.families[f]
+                mats = {nm: lateral_damping_matrix(Mf, fm.shapes, fm.omega, damping_model(p, nm, self.omega_1))
+                        for nm in set(names)}
+                if len(mats) == 1:
+                    ops[f] = _Op("dense", next(iter(mats.values())))
+                else:
+                    ops[f] = _Op("dense_batch", np.stack([mats[nm] for nm in names]))
+        return names, ops
+
+    # ------------------------------------------------------------------ stability
+    def stability_limit(self) -> float:
+        """Largest stable central-difference step (s): ``2 / omega_eff``.
+
+        ``omega_eff`` is the highest natural frequency of the kept coordinates with
+        the wall stiffness k_s added at every node (every node in contact at once is
+        the stiffest configuration the system can reach).  Centred viscous damping
+        and the implicit bit torque do not shorten the limit.
+        """
+        ks = self.params.contact_stiffness
+        ds = self.string
+        om2 = 0.0
+        for f in ("y", "z"):
+            fam = self.families[f]
+            comp = V if f == "y" else W
+            rows = np.flatnonzero(self.family_all[f] % DOF_PER_NODE == comp)
+            if self.kind == "reduced":
+                P = fam.P[rows]
+                Kc = np.diag(fam.omega**2) + ks * (P.T @ P)
+                lam = scipy.linalg.eigvalsh(Kc, subset_by_index=[fam.n - 1, fam.n - 1])[0]
+            else:
+                Kf = ds.block(ds.K, f)
+                Kf[rows, rows] += ks
+                lam = scipy.linalg.eigvalsh(Kf, ds.block(ds.M, f), subset_by_index=[fam.n - 1, fam.n - 1])[0]
+            om2 = max(om2, lam)
+        om2 = max(om2, float(self.families["torsion"].omega.max()) ** 2)
+        return 2.0 / np.sqrt(om2)
+
+    # ------------------------------------------------------------------ nonlinear forces
+    def _unbalance(self, q_all, qd_all, qdd_all, theta, out):
+        """Unbalance forces of the eccentric BHA elements (Eqs. 3.40-3.41, 3.44; MODEL_NOTES row 3).
+
+        From the kinetic energy with the mass centre at ``(v, w) + e (cos psi, sin psi)``,
+        ``psi = phi_abs + alpha_0``: per unit length
+        ``f_v = rho A e (phi_t^2 cos psi + phi_tt sin psi)``,
+        ``f_w = rho A e (phi_t^2 sin psi - phi_tt cos psi)``,
+        ``f_phi = -rho A e (w_tt cos psi - v_tt sin psi)``.
+        """
+        if self.ecc_elements.size == 0:
+            return
+        d = self._ecc_dofs
+        qe, qde, qdde = q_all[:, d], qd_all[:, d], qdd_all[:, d]  # (B, n_el, 10)
+        phi = np.einsum("egk,bek->beg", self._Nphi, qe) + theta[:, None, None]
+        phid = np.einsum("egk,bek->beg", self._Nphi, qde)
+        phidd = np.einsum("egk,bek->beg", self._Nphi, qdde)
+        vdd = np.einsum("egk,bek->beg", self._Nv, qdde)
+        wdd = np.einsum("egk,bek->beg", self._Nw, qdde)
+        psi = phi + self._ecc_phase[None, :, None]
+        c, s = np.cos(psi), np.sin(psi)
+        scale = (self._rhoAe * self._ecc_len)[None, :, None] * self._gw[None, None, :]
+        fv = scale * (phid**2 * c + phidd * s)
+        fw = scale * (phid**2 * s - phidd * c)
+        fp = -scale * (wdd * c - vdd * s)
+        fe = (np.einsum("egk,beg->bek", self._Nv, fv) + np.einsum("egk,beg->bek", self._Nw, fw)
+              + np.einsum("egk,beg->bek", self._Nphi, fp))
+        B = q_all.shape[0]
+        np.add.at(out, (np.arange(B)[:, None, None], d[None, :, :]), fe)
+
+    def nonlinear_forces(self, q_all, qd_all, qdd_all, theta, Omega, include_bit=False):
+        """All nonlinear generalised forces on every DOF, shape (B, n_all).
+
+        ``q_all`` holds the relative torsion angle; ``theta = Omega t`` is added for
+        the absolute angle, ``Omega`` for the absolute speed.  The bit torque is
+        applied implicitly by the integrator unless ``include_bit``.
+        """
+        p = self.params
+        f = np.zeros_like(q_all)
+        v, w = q_all[:, V::DOF_PER_NODE], q_all[:, W::DOF_PER_NODE]
+        vd, wd = qd_all[:, V::DOF_PER_NODE], qd_all[:, W::DOF_PER_NODE]
+        phi_abs = q_all[:, PHI::DOF_PER_NODE] + theta[:, None]
+        phid_abs = qd_all[:, PHI::DOF_PER_NODE] + Omega[:, None]
+        psi = phi_abs + self.node_phase[None, :]
+        ey, ez = self.node_e * np.cos(psi), self.node_e * np.sin(psi)
+        fy, fz, tq = wall_contact(v, w, vd, wd, phid_abs, self.r_c, self.R_o, p.contact_stiffness,
+                                  p.friction_coefficient, p.friction_regularisation, ey, ez)
+        f[:, V::DOF_PER_NODE] += fy
+        f[:, W::DOF_PER_NODE] += fz
+        f[:, PHI::DOF_PER_NODE] += tq
+        self._unbalance(q_all, qd_all, qdd_all, theta, f)
+        if include_bit:
+            br = p.bit_rock
+            f[:, DOF_PER_NODE * self.bit_node + PHI] -= bit_torque(self.wob, phid_abs[:, -1], br["a0"], br["a1"],
+                                                                    br["a2"], br["a3"])
+        if self._geometric is not None:
+            qa = q_all.copy()
+            qa[:, PHI::DOF_PER_NODE] = phi_abs
+            qda = qd_all.copy()
+            qda[:, PHI::DOF_PER_NODE] = phid_abs
+            f += self._geometric.total(qa, qda, qdd_all)
+        return f
+
+    def topdrive_force(self, Omega) -> np.ndarray:
+        """Constant generalised force of the top drive in relative coordinates, (B, n_torsion_phys).
+
+        ``-(C_T 1) Omega`` restricted to the free torsional DOF (Eq. 3.49 with the rigid
+        rotation removed; only ``b1 M_T`` contributes because ``K_T 1 = 0``).
+        """
+        ds = self.string
+        p = self.params
+        tors = DOF_PER_NODE * np.arange(ds.mesh.n_nodes) + PHI
+        Mt = ds.mass_all[tors][:, tors]
+        Kt = ds.stiffness_all[tors][:, tors]
+        Ct1 = np.asarray(p.damping["torsional_b1"] * (Mt @ np.ones(tors.size)) + p.damping["torsional_b2"] * (Kt @ np.ones(tors.size))).ravel()
+        # free torsional DOF are nodes 1..N in order
+        return -np.outer(Omega, Ct1[1:])
+
+
+def simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
+             output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
+             on_divergence: str = "raise", progress=None, check_every: int = 100) -> SimulationResult:
+    """Integrate a batch of drilling conditions with central differences.
+
+    Parameters
+    ----------
+    model : TimeDomainModel
+        Mesh, weight on bit and reduction.
+    rpm : array_like (B,)
+        Top-drive speeds Omega in rpm.
+    damping : str or list of str
+        Lateral damping model per member (``'rayleigh'``, ``'adapted'``, ``'polynomial'``).
+    duration : float
+        Simulated time (s).
+    dt : float, optional
+        Time step (s); default ``analysis.time_step_reduced`` or ``time_step_full``.
+    output_dt : float
+        Interval of the recorded signals (s); rounded to a multiple of ``dt``.
+    steady_fraction : float, optional
+        Last fraction of the run used for the indices (default 0.2).
+    lateral_modal_damping : array (B, m, m), optional
+        Full modal damping matrices of the kept lateral modes (reduced model), the
+        same for y and z (Sec. 4.2); overrides ``damping``.
+    on_divergence : {'raise', 'flag'}
+        Raise :class:`DivergenceError`, or freeze the diverged member, mark it and go on.
+    """
+    p = model.params
+    t_wall = time.perf_counter()
+    rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
+    if np.any(~np.isfinite(rpm)) or np.any(rpm <= 0):
+        raise ConfigError(f"rpm = {rpm.tolist()}: top speeds must be finite and > 0 rpm")
+    if not duration > 0:
+        raise ConfigError(f"duration = {duration!r}: must be > 0 s")
+    B = rpm.size
+    Omega = rpm_to_rad_s(rpm)
+    if dt is None:
+        dt = p.analysis["time_step_reduced" if model.kind == "reduced" else "time_step_full"]
+    limit = model.stability_limit()
+    if not dt < limit:
+        raise StabilityError(
+            f"dt = {dt:g} s is unstable for the {model.kind} model (mesh {model.string.mesh.name}, "
+            f"{model.n_modes} coordinates): central differences need dt < 2/omega_max = {limit:.4g} s "
+            f"(omega_max = {2 / limit:.4g} rad/s with the wall stiffness at every node)"
+        )
+    steady_fraction = p.analysis["steady_state_fraction"] if steady_fraction is None else steady_fraction
+    n_steps = int(round(duration / dt))
+    every = max(1, int(round(output_dt / dt)))
+    steady_start_step = int(np.floor((1.0 - steady_fraction) * n_steps))
+    names, Cops = model._damping_ops(damping, B, lateral_modal_damping)
+
+    fams = model.families
+    if model.kind == "reduced":
+        for f, fam in fams.items():
+            fam.M = _Op("identity", None)
+            fam.K = _Op("diag", fam.omega**2)
+    else:
+        ds = model.string
+        for f, fam in fams.items():
+            fam.M = _Op("sparse", ds.M[fam.dof][:, fam.dof])
+            fam.K = _Op("sparse", ds.K[fam.dof][:, fam.dof])
+            fam.M_dense = ds.block(ds.M, f)
+    # A = M + dt/2 C, its inverse, and Bm = M - dt/2 C
+    for f, fam in fams.items():
+        C = Cops[f]
+        if model.kind == "reduced" and C.kind == "diag":
+            A = 1.0 + 0.5 * dt * C.data
+            fam.Ainv = _Op("diag", 1.0 / A)
+            fam.Bm = _Op("diag", 1.0 - 0.5 * dt * C.data)
+        else:
+            Mmat = np.eye(fam.n) if model.kind == "reduced" else fam.M_dense
+            if C.kind in ("dense_batch",):
+                A = Mmat[None] + 0.5 * dt * C.data
+                fam.Ainv = _Op("dense_batch", np.linalg.inv(A))
+                fam.Bm = _Op("dense_batch", Mmat[None] - 0.5 * dt * C.data)
+            else:
+                Cm = np.diag(C.data) if C.kind == "diag" else C.data
+                A = Mmat + 0.5 * dt * Cm
+                fam.Ainv = _Op("dense", np.linalg.inv(A))
+                fam.Bm = _Op("dense", Mmat - 0.5 * dt * Cm)
+        fam.C = C
+
+    # rank-one data for the implicit bit torque: e = P_t[bit_row]; g = A^-1 e; gamma = e.g
+    tors = fams["torsion"]
+    e_bit = tors.P[model.bit_row].copy() if tors.P is not None else np.eye(tors.n)[model.bit_row]
+    g_bit = tors.Ainv(np.broadcast_to(e_bit, (B, tors.n)).copy())
+    gamma = g_bit @ e_bit
+    br = p.bit_rock
+    f_top = tors.to_generalised(model.topdrive_force(Omega))
+
+    # state
+    x = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
+    x_prev = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
+    a_prev_all = np.zeros((B, model.n_all))
+    # start from rest in relative coordinates: x_{-1} = x_0 + dt^2/2 a_0 with a_0 = M^-1 F_0
+    q_all0 = np.zeros((B, model.n_all))
+    F0 = model.nonlinear_forces(q_all0, q_all0, q_all0, np.zeros(B), Omega, include_bit=True)
+    for f, fam in fams.items():
+        G = fam.to_generalised(F0[:, model.family_all[f]])
+        if f == "torsion":
+            G = G + f_top
+        a0 = G if model.kind == "reduced" else np.linalg.solve(fam.M_dense, G.T).T
+        x_prev[f] = 0.5 * dt**2 * a0
+
+    n_out = n_steps // every + 1
+    rec_t = np.arange(n_out) * every * dt
+    rec_bit = np.full((B, n_out), np.nan)
+    rec_v = np.full((B, n_out), np.nan)
+    rec_w = np.full((B, n_out), np.nan)
+    rec_r = np.full((B, n_out), np.nan)
+    s_max = np.full(B, -np.inf)
+    s_min = np.full(B, np.inf)
+    r_steady = np.zeros(B)
+    contact_any = np.zeros(B, bool)
+    contact_steady = np.zeros(B, bool)
+    diverged = np.zeros(B, bool)
+    diverged_t = np.full(B, np.nan)
+    rc = model.r_c
+    obs = model.obs_node
+    bit_phi_all = DOF_PER_NODE * model.bit_node + PHI
+    ir = 0
+
+    def physical(xs):
+        q = np.zeros((B, model.n_all))
+        for f, fam in fams.items():
+            q[:, model.family_all[f]] = fam.to_physical(xs[f])
+        return q
+
+    q_all = physical(x)
+    q_prev_all = physical(x_prev)
+    for n in range(n_steps + 1):
+        tn = n * dt
+        theta = Omega * tn
+        qd_all = (q_all - q_prev_all) / dt
+        F = model.nonlinear_forces(q_all, qd_all, a_prev_all, theta, Omega)
+        x_new = {}
+        for f, fam in fams.items():
+            G = fam.to_generalised(F[:, model.family_all[f]])
+            if f == "torsion":
+                G = G + f_top
+            rhs = dt**2 * (G - fam.K(x[f])) + 2.0 * fam.M(x[f]) - fam.Bm(x_prev[f])
+            x_new[f] = fam.Ainv(rhs)
+        # implicit bit torque at the centred bit speed: s = s* - dt^2 gamma T((s - s_prev)/(2 dt) + Omega)
+        xt = x_new["torsion"]
+        s_star = xt @ e_bit
+        s_prev = x_prev["torsion"] @ e_bit
+        s = s_star.copy()
+        for _ in range(6):
+            wbit = (s - s_prev) / (2 * dt) + Omega
+            T = bit_torque(model.wob, wbit, br["a0"], br["a1"], br["a2"], br["a3"])
+            h = 1e-6 * np.maximum(1.0, np.abs(wbit))
+            dT = (bit_torque(model.wob, wbit + h, br["a0"], br["a1"], br["a2"], br["a3"]) - T) / h
+            res = s - s_star + dt**2 * gamma * T
+            s = s - res / (1.0 + dt**2 * gamma * dT / (2 * dt))
+        wbit = (s - s_prev) / (2 * dt) + Omega
+        T = bit_torque(model.wob, wbit, br["a0"], br["a1"], br["a2"], br["a3"])
+        x_new["torsion"] = xt - (dt**2 * T)[:, None] * g_bit
+
+        # record (centred bit speed is known now)
+        r_nodes = np.hypot(q_all[:, V::DOF_PER_NODE], q_all[:, W::DOF_PER_NODE])
+        ratio = np.max(r_nodes / rc, axis=1)
+        touching = np.any(r_nodes > rc, axis=1)
+        contact_any |= touching
+        if n >= steady_start_step:
+            s_max = np.maximum(s_max, wbit)
+            s_min = np.minimum(s_min, wbit)
+            r_steady = np.maximum(r_steady, ratio)
+            contact_steady |= touching
+        if n % every == 0 and ir < n_out:
+            rec_bit[:, ir] = wbit
+            rec_v[:, ir] = q_all[:, DOF_PER_NODE * obs + V]
+            rec_w[:, ir] = q_all[:, DOF_PER_NODE * obs + W]
+            rec_r[:, ir] = ratio
+            ir += 1
+        if n == n_steps:
+            break
+        # advance
+        q_new_all = physical(x_new)
+        a_prev_all = (q_new_all - 2 * q_all + q_prev_all) / dt**2
+        x_prev, x = x, x_new
+        q_prev_all, q_all = q_all, q_new_all
+        if n % check_every == 0:
+            bad = ~np.isfinite(q_all).all(axis=1) | (np.abs(q_all).max(axis=1) > 1e3)
+            new_bad = bad & ~diverged
+            if new_bad.any():
+                if on_divergence == "raise":
+                    i = int(np.flatnonzero(new_bad)[0])
+                    raise DivergenceError(
+                        f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, "
+                        f"damping {names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km "
+                        f"at t = {tn:.4g} s (dt = {dt:g} s)"
+                    )
+                diverged |= new_bad
+                diverged_t[new_bad] = tn
+            if diverged.any():
+                # freeze diverged members at zero so they cannot poison the batch
+                for f in fams:
+                    x[f][diverged] = 0.0
+                    x_prev[f][diverged] = 0.0
+                q_all[diverged] = 0.0
+                q_prev_all[diverged] = 0.0
+                a_prev_all[diverged] = 0.0
+        if progress is not None and n % 1000 == 0:
+            progress(n, n_steps)
+
+    for arr in (rec_bit, rec_v, rec_w, rec_r):
+        arr[diverged] = np.nan
+    s_max[diverged] = np.nan
+    s_min[diverged] = np.nan
+    return SimulationResult(
+        t=rec_t, bit_speed=rec_bit, v_obs=rec_v, w_obs=rec_w, radial_ratio_max=rec_r, rpm=rpm, wob=model.wob,
+        damping=names, kind=model.kind, geometric=model.geometric_enabled, dt=dt,
+        steady_bit_speed_max=s_max, steady_bit_speed_min=s_min, steady_radial_ratio_max=r_steady,
+        contact_any=contact_any, contact_steady=contact_steady, diverged=diverged, diverged_time=diverged_t,
+        wall_time_s=time.perf_counter() - t_wall, steady_start=steady_start_step * dt,
+        observation_clearance=float(rc[obs]),
+    )

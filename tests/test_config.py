@@ -1,0 +1,288 @@
+"""Parameter files: values against Table 5.1, and every validation error.
+
+Every error message must name the key, the offending value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import (
+    E_TABLE,
+    ECC_RATIO_TABLE,
+    G_ACC_TABLE,
+    HOLE_TABLE,
+    NU_TABLE,
+    RHO_TABLE,
+    SECTIONS_TABLE,
+    tube_area,
+)
+from drillstring import BucklingError, ConfigError, DrillString, load_model, load_profile
+from drillstring.config import parameter_hash
+from drillstring.fem import mesh_multiplier
+
+
+# ------------------------------------------------------------------ values
+def test_default_parameters_are_table_5_1(params):
+    assert params.youngs_modulus == pytest.approx(E_TABLE, rel=1e-12)
+    assert params.poisson_ratio == pytest.approx(NU_TABLE, rel=1e-12)
+    assert params.density == pytest.approx(RHO_TABLE, rel=1e-12)
+    assert params.gravity == pytest.approx(G_ACC_TABLE, rel=1e-12)
+    assert params.borehole_diameter == pytest.approx(HOLE_TABLE, rel=1e-12)
+    assert [s.name for s in params.sections] == [s[0] for s in SECTIONS_TABLE]
+    for sec, (name, length, do, di), ecc in zip(params.sections, SECTIONS_TABLE, ECC_RATIO_TABLE):
+        assert sec.length == pytest.approx(length, rel=1e-12), name
+        assert sec.outer_diameter == pytest.approx(do, rel=1e-12), name
+        assert sec.inner_diameter == pytest.approx(di, rel=1e-12), name
+        assert sec.eccentricity_ratio == pytest.approx(ecc, abs=1e-15), name
+    # Table 5.1: b1 = 0.35 1/s, b2 = 0.06 s, k_s = 1e6 N/m, mu = 0.30, a0..a3
+    assert params.damping["torsional_b1"] == pytest.approx(0.35)
+    assert params.damping["torsional_b2"] == pytest.approx(0.06)
+    assert params.contact_stiffness == pytest.approx(1e6)
+    assert params.friction_coefficient == pytest.approx(0.30)
+    assert [params.bit_rock[k] for k in ("a0", "a1", "a2", "a3")] == pytest.approx([0.024, 1.910, 8.500, 5.470])
+
+
+def test_shear_modulus_from_poisson_ratio(params):
+    # MODEL_NOTES row 9: G = E / (2 (1 + nu)) = 80.77 GPa
+    assert params.shear_modulus == pytest.approx(210e9 / 2.6, rel=1e-12)
+
+
+def test_section_properties_of_a_tube(params):
+    for sec, (_, _, do, di) in zip(params.sections, SECTIONS_TABLE):
+        # independent: area as the difference of two discs, I from int y^2 dA of a disc (pi r^4/4)
+        ro, ri = do / 2, di / 2
+        assert sec.area == pytest.approx(math.pi * (ro**2 - ri**2), rel=1e-13)
+        assert sec.second_moment == pytest.approx(math.pi * (ro**4 - ri**4) / 4, rel=1e-13)
+        assert sec.polar_moment == pytest.approx(math.pi * (ro**4 - ri**4) / 2, rel=1e-13)
+
+
+def test_total_length_and_weight(params):
+    assert params.total_length == pytest.approx(2581.59, abs=1e-9)
+    weight = sum(RHO_TABLE * G_ACC_TABLE * tube_area(do, di) * length for _, length, do, di in SECTIONS_TABLE)
+    assert params.total_weight == pytest.approx(weight, rel=1e-12)
+    # about 1.85 MN hook load before W_ob: a sanity bound from the pipe alone (~1.0 MN)
+    assert 1.5e6 < weight < 2.2e6
+
+
+def test_parameter_hash_depends_on_values_only(document):
+    h0 = parameter_hash(document)
+    doc = copy.deepcopy(document)
+    doc["material"]["density"]["source"] = "a different note"
+    doc["material"]["density"]["unit"] = "kg m^-3"
+    assert parameter_hash(doc) == h0
+    doc["material"]["density"]["value"] = 7801.0
+    assert parameter_hash(doc) != h0
+
+
+def test_replace_value_changes_one_quantity(params):
+    p2 = params.replace_value("sections.1.length", 300.0)
+    assert p2.sections[1].length == 300.0
+    assert p2.total_length == pytest.approx(params.total_length + 300.0 - 273.11)
+    assert params.sections[1].length == 273.11  # original untouched
+
+
+def test_profiles_load():
+    for name in ("quick", "paper"):
+        prof = load_profile(name)
+        assert prof.name == name
+        assert prof["wob_reference"] == pytest.approx(220.0)
+
+
+# ------------------------------------------------------------------ validation errors
+def _set(doc, dotted, value):
+    node = doc
+    parts = dotted.split(".")
+    for p in parts[:-1]:
+        node = node[int(p)] if isinstance(node, list) else node[p]
+    last = parts[-1]
+    if isinstance(node, list):
+        node[int(last)] = value
+    else:
+        node[last] = value
+
+
+def _error(doc) -> str:
+    with pytest.raises(ConfigError) as info:
+        load_model(doc)
+    return str(info.value)
+
+
+def test_unknown_key(document):
+    document["material"]["shear_modulus"] = {"value": 80e9, "unit": "Pa", "source": "typo"}
+    msg = _error(document)
+    assert "material" in msg
+    assert "unknown key(s) ['shear_modulus']" in msg
+    assert "allowed keys are ['density', 'poisson_ratio', 'youngs_modulus']" in msg
+
+
+def test_unknown_top_level_key(document):
+    document["gravityy"] = {"value": 9.81, "unit": "m/s^2", "source": "typo"}
+    msg = _error(document)
+    assert "'gravityy'" in msg and "allowed keys are" in msg and "'gravity'" in msg
+
+
+def test_missing_key(document):
+    del document["material"]["density"]
+    msg = _error(document)
+    assert "material" in msg
+    assert "'density' is missing (required)" in msg
+
+
+def test_missing_unit_of_a_quantity(document):
+    del document["sections"][2]["length"]["unit"]
+    msg = _error(document)
+    assert "sections[2].length" in msg and "'unit' is missing (required)" in msg
+
+
+def test_negative_length(document):
+    document["sections"][1]["length"]["value"] = -5.0
+    msg = _error(document)
+    assert "sections[1].length.value = -5.0: must be > 0" in msg
+
+
+def test_zero_length_is_rejected(document):
+    document["sections"][0]["length"]["value"] = 0.0
+    assert "sections[0].length.value = 0.0: must be > 0" in _error(document)
+
+
+def test_negative_stabilizer_stiffness(document):
+    document["stabilizers"]["stiffness"]["value"] = -1.0e6
+    assert "stabilizers.stiffness.value = -1000000.0: must be > 0" in _error(document)
+
+
+def test_negative_contact_stiffness(document):
+    document["contact"]["stiffness"]["value"] = -1.0
+    assert "contact.stiffness.value = -1.0: must be >= 0" in _error(document)
+
+
+def test_negative_youngs_modulus(document):
+    document["material"]["youngs_modulus"]["value"] = -210e9
+    assert "material.youngs_modulus.value = -210000000000.0: must be > 0" in _error(document)
+
+
+def test_poisson_ratio_above_one_half(document):
+    document["material"]["poisson_ratio"]["value"] = 0.5
+    assert "material.poisson_ratio.value = 0.5: must be < 0.5" in _error(document)
+
+
+def test_wrong_type(document):
+    document["sections"][0]["elements"]["value"] = 4.5
+    assert "sections[0].elements.value = 4.5: must be of type integer" in _error(document)
+
+
+@pytest.mark.parametrize("inner", [0.2023, 0.25])
+def test_inner_diameter_not_below_outer(document, inner):
+    document["sections"][2]["inner_diameter"]["value"] = inner
+    msg = _error(document)
+    assert f"sections[2].inner_diameter.value = {inner!r}: must be < outer_diameter (0.2023 m)" in msg
+    assert "'bha_2'" in msg
+
+
+@pytest.mark.parametrize("x", [3000.0, 2581.59, 0.0, -10.0])
+def test_stabilizer_outside_the_string(document, x):
+    document["stabilizers"]["positions"]["value"] = [2000.0, x]
+    msg = _error(document)
+    assert f"stabilizers.positions.value[1] = {x!r}: must lie inside the string" in msg
+    assert "0 < x < 2581.59 m" in msg
+    assert "positions.value[0]" not in msg  # the valid one is not reported
+
+
+def test_outer_diameter_not_below_hole(document):
+    document["sections"][3]["outer_diameter"]["value"] = 0.5
+    msg = _error(document)
+    assert "borehole.diameter.value = 0.416: must exceed the outer diameter" in msg
+    assert "'bha_3' (0.5 m)" in msg
+
+
+def test_duplicate_section_names(document):
+    document["sections"][1]["name"] = "drill_pipe"
+    assert "names must be unique" in _error(document)
+
+
+def test_damping_table_lengths_must_agree(document):
+    document["damping"]["reference_frequency"]["value"] = [6.78, 26.93]
+    msg = _error(document)
+    assert "damping.reference_frequency" in msg and "reference_damping_ratio (6)" in msg
+
+
+def test_dropped_point_not_in_table(document):
+    document["damping"]["polynomial_dropped_points"]["value"] = [2, 7]
+    assert "polynomial_dropped_points: 7 is not a point of Table 4.1 (1..6)" in _error(document)
+
+
+def test_all_problems_are_reported_together(document):
+    document["sections"][1]["length"]["value"] = -5.0
+    document["stabilizers"]["stiffness"]["value"] = -3.0
+    msg = _error(document)
+    assert "sections[1].length.value = -5.0" in msg
+    assert "stabilizers.stiffness.value = -3.0" in msg
+
+
+def test_error_names_the_file(tmp_path, document):
+    document["sections"][1]["length"]["value"] = -5.0
+    path = tmp_path / "model.yaml"
+    path.write_text(yaml.safe_dump(document))
+    with pytest.raises(ConfigError) as info:
+        load_model(path)
+    assert f"{path}: sections[1].length.value = -5.0: must be > 0" in str(info.value)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_model(tmp_path / "nope.yaml")
+
+
+def test_replace_value_is_validated(params):
+    with pytest.raises(ConfigError, match=r"sections\[1\]\.length\.value = -5\.0: must be > 0"):
+        params.replace_value("sections.1.length", -5.0)
+
+
+def test_unknown_profile():
+    with pytest.raises(ConfigError) as info:
+        load_profile("nonexistent")
+    msg = str(info.value)
+    assert "profile = 'nonexistent': unknown" in msg
+    assert "'paper'" in msg and "'quick'" in msg
+
+
+@pytest.mark.parametrize("mesh", ["7x", "n2", "", "0n", "4 n"])
+def test_bad_mesh_name(mesh):
+    with pytest.raises(ConfigError) as info:
+        mesh_multiplier(mesh)
+    msg = str(info.value)
+    assert f"mesh = {mesh!r}" in msg and "must be 'n', '2n', '3n'" in msg
+
+
+def test_bad_mesh_name_in_model(params):
+    with pytest.raises(ConfigError, match=r"mesh = '7x': must be 'n', '2n'"):
+        DrillString(params, "7x", 220e3)
+
+
+def test_mesh_multiplier_must_be_positive():
+    with pytest.raises(ConfigError, match="multiplier must be >= 1"):
+        mesh_multiplier(0)
+    assert [mesh_multiplier(m) for m in ("n", "2n", "5n", " 3n ", 4)] == [1, 2, 5, 3, 4]
+
+
+@pytest.mark.parametrize("wob", [np.nan, np.inf])
+def test_wob_must_be_finite(params, wob):
+    with pytest.raises(ConfigError, match=f"wob = {wob!r}: must be a finite force in N"):
+        DrillString(params, "n", wob)
+
+
+def test_buckling_wob_is_a_validation_error(params):
+    # Without stabilizers the BHA buckles at 220 kN (MODEL_NOTES §2).
+    with pytest.raises(BucklingError) as info:
+        DrillString(params, "n", 220e3, stabilizers=False)
+    msg = str(info.value)
+    assert isinstance(info.value, ConfigError)
+    assert "wob = 220 kN" in msg
+    assert "not positive definite" in msg
+    assert "lowest eigenvalue -" in msg
+    assert "allowed: a weight on bit below the first buckling load" in msg
