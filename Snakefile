@@ -35,6 +35,21 @@ FIGURES = {
     "fig_5_2_natural_frequencies": [f"{RES}/modal_convergence.npz"],
     "fig_5_4_mac": [f"{RES}/modal_convergence.npz"],
 }
+FULL_CASES = ["c220_40", "c100_80", "c220_60"]  # Figs. 5.5-5.7 and D.1-D.3
+FULL_RUNS = [f"{RES}/full/{case}_{model}.npz" for case in FULL_CASES for model in ("simplified", "complete")]
+FIGURES.update({
+    "fig_5_5_complete_vs_simplified_220kN_40rpm": FULL_RUNS,
+    "fig_5_6_complete_vs_simplified_100kN_80rpm": FULL_RUNS,
+    "fig_5_7_complete_vs_simplified_220kN_60rpm": FULL_RUNS,
+    "fig_5_8_bit_speed_cases": [f"{RES}/time_histories_reduced.npz"],
+    "fig_5_9_whirl_cases": [f"{RES}/time_histories_reduced.npz"],
+    "fig_5_11_damping_models_100kN_80rpm": [f"{RES}/time_histories_reduced.npz"],
+    "fig_5_12_damping_models_220kN_40rpm": [f"{RES}/time_histories_reduced.npz"],
+    "fig_5_13_damping_models_220kN_60rpm": [f"{RES}/time_histories_reduced.npz"],
+    "fig_d_1_full_vs_reduced_100kN_80rpm": FULL_RUNS + [f"{RES}/time_histories_reduced.npz"],
+    "fig_d_2_full_vs_reduced_220kN_40rpm": FULL_RUNS + [f"{RES}/time_histories_reduced.npz"],
+    "fig_d_3_full_vs_reduced_220kN_60rpm": FULL_RUNS + [f"{RES}/time_histories_reduced.npz"],
+})
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 NOTEBOOKS = list(FIGURES) + ["tables"]
 
@@ -81,6 +96,36 @@ rule linear_model:
         f"logs/{PROFILE_NAME}/linear_model.log",
     shell:
         "{PY} -m drillstring.workflow linear_model --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+rule time_histories_reduced:
+    output:
+        f"{RES}/time_histories_reduced.npz",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["time_histories"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    log:
+        f"logs/{PROFILE_NAME}/time_histories_reduced.log",
+    shell:
+        "{PY} -m drillstring.workflow time_histories_reduced --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+rule time_history_full:
+    output:
+        f"{RES}/full/{{case}}_{{model}}.npz",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["time_histories"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        case="c[0-9]+_[0-9]+",
+        model="simplified|complete",
+    log:
+        f"logs/{PROFILE_NAME}/full_{{case}}_{{model}}.log",
+    shell:
+        "{PY} -m drillstring.workflow time_history_full --profile {PROFILE_NAME} --case {wildcards.case} "
+        "--model {wildcards.model} --out {output} --log {log}"
 
 
 # ---------------------------------------------------------------- figures

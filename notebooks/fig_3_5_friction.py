@@ -45,7 +45,7 @@ smooth = {vr: regularised_sign(slip, vr) for vr in regularisations}
 fig, ax = plt.subplots(figsize=figures.SINGLE)
 ax.plot(slip * 1e3, np.sign(slip), color="k", lw=1.0, ls="--", label=r"sign$(u)$")
 for vr, style in zip(regularisations, ("-", "-.")):
-    ax.plot(slip * 1e3, smooth[vr], ls=style, label=rf"$\tanh(V_r u)$, $V_r$ = {vr:.0e} s/m")
+    ax.plot(slip * 1e3, smooth[vr], ls=style, label=rf"$\tanh(V_r u)$, $V_r = 10^{{{np.log10(vr):.0f}}}$ s/m")
 ax.set_xlabel(r"slip velocity $u$ (mm/s)")
 ax.set_ylabel("friction direction (-)")
 ax.set_title("Regularised Coulomb friction")

@@ -6,3 +6,7 @@ mesh:
   mac_reference: {value: 5n, unit: "-", source: "Sec. 5.1 / Fig. 5.4"}
   mac_modes: {value: 200, unit: "-", source: "Fig. 5.4: first 200 lateral modes"}
 wob_reference: {value: 220.0, unit: kN, source: "Sec. 5.1: convergence shown for W_ob = 220 kN"}
+time_histories:
+  reduced_duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2: 100 s, indices over the last 20 %"}
+  full_duration: {value: 20.0, unit: s, source: "project default: a full-DOF run costs ~9 s (simplified) per simulated second on 2 cores; 100 s runs belong to the full profile"}
+  output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}

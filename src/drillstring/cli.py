@@ -44,6 +44,38 @@ def _modal(args) -> int:
     return 0
 
 
+MODEL_KINDS = {"reduced": ("reduced", False), "simplified": ("full", False), "complete": ("full", True)}
+
+
+def _simulate(args) -> int:
+    from .regimes import identify
+    from .timedomain import TimeDomainModel, simulate
+
+    params = load_model(args.config)
+    kind, geometric = MODEL_KINDS[args.model]
+    t0 = time.perf_counter()
+    model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
+    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt)
+    reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+    out = {
+        "wob_kN": args.wob,
+        "rpm": args.rpm,
+        "damping": args.damping,
+        "model": args.model,
+        "dt": res.dt,
+        "duration": args.duration,
+        **reg.member(0),
+        "wall_time_s": time.perf_counter() - t0,
+        "parameter_hash": params.hash,
+    }
+    if args.json:
+        print(json.dumps(out))
+    else:
+        for k, v in out.items():
+            print(f"{k:>28}: {v}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="drillstring", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -58,6 +90,26 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--json", action="store_true",
                    help="print one JSON object with dof, torsional_hz, lateral_hz (ascending; each lateral y/z pair once)")
     m.set_defaults(func=_modal)
+
+    s = sub.add_parser("simulate", help="time history of one drilling condition",
+                       description="Integrate one drilling condition and identify its regime (Sec. 5.3).")
+    s.add_argument("--wob", type=float, default=220.0, help="weight on bit W_ob in kN (default 220)")
+    s.add_argument("--rpm", type=float, default=40.0, help="top-drive speed in rpm (default 40)")
+    s.add_argument("--damping", choices=["rayleigh", "adapted", "polynomial"], default="rayleigh",
+                   help="lateral damping model of chapter 4 (default rayleigh)")
+    s.add_argument("--model", choices=list(MODEL_KINDS), default="reduced",
+                   help="reduced: modal reduction of the simplified model; simplified: every DOF, without the "
+                        "geometric nonlinear forces; complete: every DOF with them (default reduced)")
+    s.add_argument("--duration", type=float, default=100.0, help="simulated time in s (default 100)")
+    s.add_argument("--dt", type=float, default=None,
+                   help="time step in s (default: analysis.time_step_reduced or time_step_full of config/model.yaml)")
+    s.add_argument("--modes", type=int, default=None, help="modes of the reduced model (default analysis.reduced_modes)")
+    s.add_argument("--mesh", default="4n", help="Table 5.2 mesh (default 4n)")
+    s.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    s.add_argument("--json", action="store_true",
+                   help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
+                        "max_radial_over_clearance, wall_time_s")
+    s.set_defaults(func=_simulate)
     return p
 
 
@@ -68,6 +120,9 @@ def main(argv=None) -> int:
     except ConfigError as exc:
         print(f"drillstring: error: {exc}", file=sys.stderr)
         return 2
+    except (ValueError, RuntimeError) as exc:  # StabilityError, DivergenceError
+        print(f"drillstring: error: {exc}", file=sys.stderr)
+        return 3
 
 
 if __name__ == "__main__":  # pragma: no cover

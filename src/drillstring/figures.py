@@ -159,5 +159,5 @@ def style() -> None:
 def label_panels(axes, letters: str = "abcdefgh") -> None:
     """Write (a), (b), ... in the top-left corner of each panel, as in the dissertation's subfigures."""
     for ax, letter in zip(list(axes), letters):
-        ax.text(-0.02, 1.02, f"({letter})", transform=ax.transAxes, ha="right", va="bottom",
+        ax.text(-0.02, 1.04, f"({letter})", transform=ax.transAxes, ha="right", va="bottom",
                 fontsize=11, fontweight="bold")

@@ -104,6 +104,90 @@ def linear_model(params, profile, out: Path) -> None:
     write_json(out, data, stamp(params, profile))
 
 
+# Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm)
+CASES = {
+    "c220_40": (220.0, 40.0),  # severe stick-slip (Figs. 5.5, 5.8, 5.12, D.2)
+    "c100_80": (100.0, 80.0),  # no stick-slip, forward whirl in the text (Figs. 5.6, 5.8, 5.9, 5.11, D.1)
+    "c220_60": (220.0, 60.0),  # stick-slip then impact (Figs. 5.7, 5.13, D.3)
+    "c160_105": (160.0, 105.0),  # impact, backward whirl (Figs. 5.8, 5.9)
+}
+DAMPED_CASES = ("c100_80", "c220_40", "c220_60")  # Figs. 5.11-5.13
+
+
+def _signals(result, regime, member: int, prefix: str) -> dict:
+    return {
+        f"{prefix}/t": result.t,
+        f"{prefix}/bit_speed": result.bit_speed[member],
+        f"{prefix}/v_obs": result.v_obs[member],
+        f"{prefix}/w_obs": result.w_obs[member],
+        f"{prefix}/radial_ratio_max": result.radial_ratio_max[member],
+        **{f"{prefix}/{k}": np.array(v) for k, v in regime.member(member).items()},
+    }
+
+
+def _progress_logger(label):
+    def report(n, total):
+        if n % 10000 == 0:
+            log.info("%s: step %d of %d (%.0f %%)", label, n, total, 100.0 * n / max(total, 1))
+    return report
+
+
+@step
+def time_histories_reduced(params, profile, out: Path) -> None:
+    """Reduced-model runs of every case: Rayleigh for all cases, the three damping models for Figs. 5.11-5.13.
+
+    Members with the same W_ob share a modal basis and run as one batch.
+    """
+    from .regimes import identify
+    from .timedomain import TimeDomainModel, simulate
+
+    duration = profile["time_histories.reduced_duration"]
+    out_dt = profile["time_histories.output_interval"]
+    jobs: dict[float, list[tuple[str, float, str]]] = {}
+    for name, (wob, rpm) in CASES.items():
+        models = MODELS if name in DAMPED_CASES else ("rayleigh",)
+        for dm in models:
+            jobs.setdefault(wob, []).append((name, rpm, dm))
+    arrays, cases_meta = {}, {}
+    for wob, members in jobs.items():
+        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+        rpm = [m[1] for m in members]
+        damping = [m[2] for m in members]
+        t0 = time.perf_counter()
+        res = simulate(model, rpm, damping, duration=duration, output_dt=out_dt,
+                       progress=_progress_logger(f"W_ob {wob:g} kN"))
+        log.info("W_ob %g kN: %d members, %.1f s wall for %g s simulated", wob, len(members), time.perf_counter() - t0, duration)
+        reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+        for i, (name, r, dm) in enumerate(members):
+            arrays.update(_signals(res, reg, i, f"{name}/{dm}"))
+            cases_meta[f"{name}/{dm}"] = {"wob_kN": wob, "rpm": r, "damping": dm, **reg.member(i)}
+        arrays[f"modes/{wob:g}"] = np.array([model.families[f].n for f in ("y", "z", "torsion")])
+    meta = stamp(params, profile, kind="reduced", n_modes=int(params.analysis["reduced_modes"]),
+                 dt=params.analysis["time_step_reduced"], duration=duration, cases=cases_meta)
+    write_npz(out, metadata=meta, **arrays)
+
+
+@step
+def time_history_full(params, profile, out: Path, case: str = "c220_40", model_kind: str = "simplified") -> None:
+    """One full-DOF run (simplified or complete model, Rayleigh damping) of a case (Figs. 5.5-5.7, D.1-D.3)."""
+    from .regimes import identify
+    from .timedomain import TimeDomainModel, simulate
+
+    wob, rpm = CASES[case]
+    duration = profile["time_histories.full_duration"]
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="full",
+                            geometric=(model_kind == "complete"))
+    t0 = time.perf_counter()
+    res = simulate(model, [rpm], "rayleigh", duration=duration, output_dt=profile["time_histories.output_interval"],
+                   progress=_progress_logger(f"{case} {model_kind}"))
+    wall = time.perf_counter() - t0
+    reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+    arrays = _signals(res, reg, 0, f"{case}/{model_kind}")
+    meta = stamp(params, profile, kind="full", model=model_kind, case=case, wob_kN=wob, rpm=rpm, dt=res.dt,
+                 duration=duration, wall_time_s=wall, dof=model.string.n_dof, regime=reg.member(0))
+    write_npz(out, metadata=meta, **arrays)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
@@ -111,6 +195,8 @@ def main(argv=None) -> int:
     ap.add_argument("--config", default=None)
     ap.add_argument("--out", required=True)
     ap.add_argument("--log", default=None)
+    ap.add_argument("--case", default=None, help="drilling case of time_history_full: " + ", ".join(CASES))
+    ap.add_argument("--model", default=None, help="simplified or complete (time_history_full)")
     args = ap.parse_args(argv)
     handlers = [logging.StreamHandler(sys.stderr)]
     if args.log:
@@ -120,7 +206,12 @@ def main(argv=None) -> int:
     params = load_model(args.config)
     profile = load_profile(args.profile)
     t0 = time.perf_counter()
-    STEPS[args.step](params, profile, Path(args.out))
+    kwargs = {}
+    if args.case is not None:
+        kwargs["case"] = args.case
+    if args.model is not None:
+        kwargs["model_kind"] = args.model
+    STEPS[args.step](params, profile, Path(args.out), **kwargs)
     log.info("%s done in %.1f s -> %s", args.step, time.perf_counter() - t0, args.out)
     return 0
 

@@ -1,0 +1,143 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Fig. 5.10 — lateral damping ratios of the three models inside the 5 Hz threshold
+#
+# The laws of Fig. 4.1 live in dimensionless frequency. To damp the drill string they
+# are scaled with its own first lateral natural frequency $\omega_1$ (Eqs. 4.5, 4.9,
+# 4.13), and each lateral mode $i$ then receives the ratio $\xi(\omega_i)$; the damping
+# matrix is built from these ratios spectrally (MODEL_NOTES row 5). Fig. 5.10 of the
+# dissertation shows the ratios the three models give to the modes below the frequency
+# threshold of 5 Hz.
+#
+# Input: `linear_model.json` of the workflow (simulation mesh, $W_{ob}$ = 220 kN), which
+# holds the lateral frequencies below the threshold and each model's ratio at them. The
+# continuous curves are recomputed with the library from the same $\omega_1$.
+
+# %%
+import json
+
+import numpy as np
+import matplotlib.pyplot as plt
+
+from drillstring import figures
+from drillstring.damping import MODELS, damping_model, reference_points
+
+figures.style()
+ctx = figures.context("fig_5_10_damping_ratios")
+linear_model = json.loads(ctx.result("linear_model.json").read_text())
+threshold_hz = ctx.params.analysis["frequency_threshold"]
+omega_1 = linear_model["omega_1_rad_s"]
+mode_hz = np.array(linear_model["lateral_hz_inside_threshold"])
+ratio_at_modes = {m: np.array(linear_model["damping"][m]["ratio_at_modes"]) for m in MODELS}
+print(f"mesh {linear_model['mesh']} ({linear_model['dof']} DOF), W_ob = {linear_model['wob_N'] / 1e3:g} kN")
+print(f"first lateral frequency: omega_1 = {omega_1:.4f} rad/s = {omega_1 / (2 * np.pi):.4f} Hz")
+print(f"{mode_hz.size} lateral modes (one direction) at or below {threshold_hz:g} Hz")
+
+# %% [markdown]
+# ## The same ratios from the library
+#
+# Rebuild each model with `damping_model` and the stored $\omega_1$, and check that it
+# reproduces the stored ratios.
+
+# %%
+models = {m: damping_model(ctx.params, m, omega_1) for m in MODELS}
+for m in MODELS:
+    recomputed = models[m].ratio(2 * np.pi * mode_hz)
+    print(f"{m:10s} max |recomputed - stored| = {np.max(np.abs(recomputed - ratio_at_modes[m])):.1e}; "
+          "dimensional coefficients " + ", ".join(f"{k} = {v:.3e}" for k, v in models[m].dimensional_coefficients.items()))
+
+# %% [markdown]
+# Table 4.1 only reaches $\omega^* \approx 36$. Scaled with this string's $\omega_1$ that
+# is a small part of the band below the threshold; above it the laws are extrapolated.
+
+# %%
+wstar, _ = reference_points(ctx.params)
+data_limit_hz = wstar[-1] * omega_1 / (2 * np.pi)
+threshold_wstar = 2 * np.pi * threshold_hz / omega_1
+print(f"Table 4.1 covers frequencies up to {data_limit_hz:.2f} Hz; the threshold is w* = {threshold_wstar:.0f}")
+print(f"{np.sum(mode_hz > data_limit_hz)} of the {mode_hz.size} modes lie beyond the data")
+
+# %%
+curve_hz = np.linspace(0.5 * mode_hz[0], threshold_hz, 600)
+curves = {m: models[m].ratio(2 * np.pi * curve_hz) for m in MODELS}
+labels = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
+          "polynomial": r"$C_{L_3}$ polynomial"}
+styles = {"rayleigh": "-", "adapted": "--", "polynomial": "-."}
+markers = {"rayleigh": "o", "adapted": "s", "polynomial": "^"}
+
+fig, ax = plt.subplots(figsize=figures.SINGLE)
+ax.axvspan(0.0, data_limit_hz, color="0.92", zorder=0, label="range of Table 4.1")
+for i, m in enumerate(MODELS):
+    ax.plot(curve_hz, 100 * curves[m], ls=styles[m], color=f"C{i}", lw=1.0)
+    ax.plot(mode_hz, 100 * ratio_at_modes[m], markers[m], color=f"C{i}", ms=3, mfc="none", label=labels[m])
+ax.axvline(threshold_hz, color="k", ls="--", lw=0.9, label=f"threshold {threshold_hz:g} Hz")
+ax.set_xlim(0.0, threshold_hz * 1.03)
+ax.set_ylim(0.0, None)
+ax.set_xlabel("lateral natural frequency (Hz)")
+ax.set_ylabel(r"damping ratio $\xi$ (%)")
+ax.set_title(f"Lateral damping ratios, mesh {linear_model['mesh']}, $W_{{ob}}$ = {linear_model['wob_N'] / 1e3:g} kN")
+ax.legend(loc="lower right", bbox_to_anchor=(0.94, 0.0))
+fig.tight_layout()
+
+# %% [markdown]
+# ## Numbers at the ends of the band
+
+# %%
+for m in MODELS:
+    r = 100 * ratio_at_modes[m]
+    print(f"{m:10s} xi at mode 1 = {r[0]:.3f} %, minimum {r.min():.3f} % at {mode_hz[np.argmin(r)]:.2f} Hz, "
+          f"at the last mode ({mode_hz[-1]:.2f} Hz) = {r[-1]:.3f} %")
+ratio_polynomial_to_rayleigh = ratio_at_modes["polynomial"] / ratio_at_modes["rayleigh"]
+print(f"polynomial / Rayleigh over the band: {ratio_polynomial_to_rayleigh.min():.3f} .. {ratio_polynomial_to_rayleigh.max():.3f}")
+
+# %% [markdown]
+# For the discussion below: the signed, exact interpolant of the polynomial law (see the
+# Fig. 4.1 notebook) evaluated at the last mode below the threshold.
+
+# %%
+polynomial = models["polynomial"].fit
+kept = polynomial.used_points
+wstar_all, xi_all = reference_points(ctx.params)
+interpolant = np.linalg.solve(wstar_all[kept, None] ** polynomial.exponents, xi_all[kept])
+last_wstar = 2 * np.pi * mode_hz[-1] / omega_1
+print(f"signed interpolant at the last mode (w* = {last_wstar:.0f}): "
+      f"xi = {100 * np.sum(interpolant * last_wstar ** polynomial.exponents):.0f} %")
+
+# %%
+ctx.save(fig, {
+    "omega_1_rad_s": omega_1,
+    "mode_hz": mode_hz,
+    **{f"xi_at_modes_{m}": ratio_at_modes[m] for m in MODELS},
+    "curve_hz": curve_hz[::5],
+    **{f"xi_curve_{m}": curves[m][::5] for m in MODELS},
+    "table_4_1_limit_hz": data_limit_hz,
+})
+
+# %% [markdown]
+# ## Comparison with the dissertation
+#
+# The text shows Fig. 5.10 without commenting on values, but the rest of chapter 5 relies
+# on two properties of it: the adapted law (2) damps the high modes less than the Rayleigh
+# law (1), and the polynomial law (3) over-damps the high frequencies, which the text uses
+# to explain why model 3 confines the response to low frequencies (Sec. 5.3.3, Figs. 5.13
+# and 5.16).
+#
+# The first property holds here: at the last mode the adapted ratio is clearly the
+# smallest of the three (values printed above). The second does not: with non-negative
+# coefficients the polynomial law has lost its higher terms (Fig. 4.1 notebook) and stays
+# within the printed band of ratios to the Rayleigh law, i.e. slightly *below* it, over
+# the whole band. The signed interpolant would instead give the enormous ratio printed
+# above at the last mode, a strongly over-damped high band, as the text describes.
+# Whichever form is chosen, every law is an extrapolation here: Table 4.1 covers only the
+# shaded band, below the printed limit, and the remaining modes printed above lie beyond
+# it. Keep this in mind when the later maps (Figs. 5.14–5.16) are compared with the
+# dissertation.

@@ -1,0 +1,97 @@
+"""Regime identification (Sec. 5.3): severity index, whirl direction, contact.
+
+All indicators use the steady state, the last 20 % of a run (MODEL_NOTES §2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .timedomain import SimulationResult
+
+__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "rolling_whirl_frequency", "Regime", "identify"]
+
+
+def severity_index(bit_speed_max, bit_speed_min, omega):
+    """Torsional severity index S = (max - min) / (2 Omega) of the bit speed (Eq. 5.2)."""
+    return (np.asarray(bit_speed_max) - np.asarray(bit_speed_min)) / (2.0 * np.asarray(omega))
+
+
+def whirl_spectrum(v, w, dt: float):
+    """Two-sided amplitude spectrum of ``z = v + j w`` (Eq. 5.3), mean removed.
+
+    Returns ``(frequency_hz, amplitude)`` sorted by frequency; ``v`` and ``w`` may
+    carry a leading batch axis.  A positive frequency is a forward whirl (the
+    centre turns with the string), a negative one a backward whirl.
+    """
+    z = np.asarray(v) + 1j * np.asarray(w)
+    z = z - z.mean(axis=-1, keepdims=True)
+    n = z.shape[-1]
+    amp = np.abs(np.fft.fft(z, axis=-1)) / n
+    f = np.fft.fftfreq(n, dt)
+    order = np.argsort(f)
+    return f[order], amp[..., order]
+
+
+def dominant_whirl(v, w, dt: float):
+    """Signed frequency (Hz) of the largest peak of the whirl spectrum (Sec. 5.3)."""
+    f, amp = whirl_spectrum(v, w, dt)
+    return f[np.argmax(amp, axis=-1)]
+
+
+def rolling_whirl_frequency(omega, outer_radius, clearance):
+    """Backward whirl of pure rolling, theta_dot = -Omega R_o / r_c (Eq. 5.4), same units as omega."""
+    return -np.asarray(omega) * outer_radius / clearance
+
+
+@dataclass
+class Regime:
+    """Regime indicators of each member of a batch."""
+
+    severity_index: np.ndarray
+    severe: np.ndarray
+    whirl_frequency_hz: np.ndarray
+    backward_whirl: np.ndarray
+    contact: np.ndarray
+    max_radial_over_clearance: np.ndarray
+    diverged: np.ndarray
+    rolling_whirl_hz: np.ndarray
+
+    def member(self, i: int) -> dict:
+        return {
+            "severity_index": float(self.severity_index[i]),
+            "severe": bool(self.severe[i]),
+            "whirl_frequency_hz": float(self.whirl_frequency_hz[i]),
+            "backward_whirl": bool(self.backward_whirl[i]),
+            "contact": bool(self.contact[i]),
+            "max_radial_over_clearance": float(self.max_radial_over_clearance[i]),
+            "diverged": bool(self.diverged[i]),
+            "rolling_whirl_hz": float(self.rolling_whirl_hz[i]),
+        }
+
+
+def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_radius: float | None = None) -> Regime:
+    """Severity, whirl and contact of every member of a simulated batch.
+
+    The whirl is read at the observation node on the recorded signal of the steady
+    window; contact and the radial maximum cover every node in that window.
+    """
+    S = severity_index(result.steady_bit_speed_max, result.steady_bit_speed_min, result.omega)
+    steady = result.t >= result.steady_start - 1e-12
+    dt_out = float(result.t[1] - result.t[0]) if result.t.size > 1 else result.dt
+    v, w = result.v_obs[:, steady], result.w_obs[:, steady]
+    whirl = np.where(result.diverged, np.nan, dominant_whirl(np.nan_to_num(v), np.nan_to_num(w), dt_out))
+    r_o = outer_radius if outer_radius is not None else np.nan
+    rolling = rolling_whirl_frequency(result.omega, r_o, result.observation_clearance) / (2 * np.pi)
+    return Regime(
+        severity_index=S,
+        severe=np.asarray(S > severity_threshold),
+        whirl_frequency_hz=whirl,
+        backward_whirl=np.asarray(whirl < 0),
+        contact=result.contact_steady.copy(),
+        max_radial_over_clearance=result.steady_radial_ratio_max.copy(),
+        diverged=result.diverged.copy(),
+        rolling_whirl_hz=rolling,
+    )
