@@ -55,7 +55,8 @@ torque = bit_torque(wob, bit_speed, **coefficients)  # N m
 # %%
 a0, a1, a2, a3 = (coefficients[k] for k in ("a0", "a1", "a2", "a3"))
 positive = bit_speed >= 0.0
-torque_as_printed = wob * a0 * (np.tanh(a1 * bit_speed[positive]) + a2 * bit_speed[positive] / (1.0 + a3 * bit_speed[positive]))
+w = bit_speed[positive]
+torque_as_printed = wob * a0 * (np.tanh(a1 * w) + a2 * w / (1.0 + a3 * w))
 print(f"printed form is singular at bit speed -1/a3 = {-1.0 / a3:.3f} rad/s")
 
 # %%

@@ -52,8 +52,9 @@ print(f"{mode_hz.size} lateral modes (one direction) at or below {threshold_hz:g
 models = {m: damping_model(ctx.params, m, omega_1) for m in MODELS}
 for m in MODELS:
     recomputed = models[m].ratio(2 * np.pi * mode_hz)
+    coefficients = ", ".join(f"{k} = {v:.3e}" for k, v in models[m].dimensional_coefficients.items())
     print(f"{m:10s} max |recomputed - stored| = {np.max(np.abs(recomputed - ratio_at_modes[m])):.1e}; "
-          "dimensional coefficients " + ", ".join(f"{k} = {v:.3e}" for k, v in models[m].dimensional_coefficients.items()))
+          f"dimensional coefficients {coefficients}")
 
 # %% [markdown]
 # Table 4.1 only reaches $\omega^* \approx 36$. Scaled with this string's $\omega_1$ that
@@ -96,8 +97,8 @@ for m in MODELS:
     r = 100 * ratio_at_modes[m]
     print(f"{m:10s} xi at mode 1 = {r[0]:.3f} %, minimum {r.min():.3f} % at {mode_hz[np.argmin(r)]:.2f} Hz, "
           f"at the last mode ({mode_hz[-1]:.2f} Hz) = {r[-1]:.3f} %")
-ratio_polynomial_to_rayleigh = ratio_at_modes["polynomial"] / ratio_at_modes["rayleigh"]
-print(f"polynomial / Rayleigh over the band: {ratio_polynomial_to_rayleigh.min():.3f} .. {ratio_polynomial_to_rayleigh.max():.3f}")
+polynomial_to_rayleigh = ratio_at_modes["polynomial"] / ratio_at_modes["rayleigh"]
+print(f"polynomial / Rayleigh over the band: {polynomial_to_rayleigh.min():.3f} .. {polynomial_to_rayleigh.max():.3f}")
 
 # %% [markdown]
 # For the discussion below: the signed, exact interpolant of the polynomial law (see the

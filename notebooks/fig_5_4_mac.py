@@ -120,7 +120,8 @@ for m in meshes:
     diverged = [d["mode"] for d in drops[m] if d["kind"] == "diverged"]
     first_diverged[m] = diverged[0] if diverged else None
     print(f"mesh {m:>2s}: {kinds.count('swap')} swaps, {kinds.count('mixed pair')} mixed-pair drops, "
-          f"{kinds.count('diverged')} other drops; first mode not explained by a close pair: {first_diverged[m]}")
+          f"{kinds.count('diverged')} other drops; first mode not explained by a close pair: "
+          f"{first_diverged[m] or f'none in the first {n_modes}'}")
 
 # %% [markdown]
 # The drops before the first unexplained one, mode by mode:
@@ -135,14 +136,21 @@ for m in meshes:
               f"in the plane of the pair {d['in_plane']:.4f} -> {d['kind']}")
 
 # %%
+# %% [markdown]
+# Panel (a) shows every mesh on the full scale; panel (b) zooms on the two finest meshes
+# (besides the reference) and circles the drops that come from mixed close pairs.
+
+# %%
 mode_number = np.arange(1, n_modes + 1)
+zoomed = sorted(meshes, key=mesh_multiplier)[-2:]
 fig, (ax_full, ax_zoom) = plt.subplots(1, 2, figsize=figures.DOUBLE)
 for i, m in enumerate(meshes):
-    for ax in (ax_full, ax_zoom):
-        ax.plot(mode_number, diagonal[m], color=f"C{i}", lw=1.0, label=f"{m} vs {reference}")
-    mixed = [d["mode"] for d in drops[m] if d["kind"] == "mixed pair"]
-    ax_zoom.plot(mixed, diagonal[m][np.array(mixed, dtype=int) - 1], "o", color=f"C{i}", mfc="none", ms=4)
-ax_zoom.plot([], [], "o", color="0.3", mfc="none", ms=4, label="drop from a mixed close pair")
+    ax_full.plot(mode_number, diagonal[m], color=f"C{i}", lw=1.0, label=f"{m} vs {reference}")
+    if m in zoomed:
+        ax_zoom.plot(mode_number, diagonal[m], color=f"C{i}", lw=1.0, label=f"{m} vs {reference}")
+        mixed = np.array([d["mode"] for d in drops[m] if d["kind"] == "mixed pair"], dtype=int)
+        ax_zoom.plot(mixed, diagonal[m][mixed - 1], "o", color=f"C{i}", mfc="none", ms=5)
+ax_zoom.plot([], [], "o", color="0.3", mfc="none", ms=5, label="drop from a mixed close pair")
 for ax in (ax_full, ax_zoom):
     ax.axhline(converged, color="k", ls="--", lw=0.9, label=f"MAC = {converged}")
     ax.axvline(modes_below_threshold + 0.5, color="0.4", ls=":", lw=1.0,
@@ -153,7 +161,7 @@ for ax in (ax_full, ax_zoom):
 ax_full.set_ylim(0.0, 1.02)
 ax_zoom.set_ylim(0.95, 1.003)
 ax_full.set_title(f"all values, reference mesh {reference}")
-ax_zoom.set_title("zoom near 1")
+ax_zoom.set_title(f"zoom near 1, meshes {' and '.join(zoomed)}")
 ax_full.legend(loc="lower left")
 ax_zoom.legend(loc="lower left", fontsize=8)
 figures.label_panels([ax_full, ax_zoom])
@@ -182,21 +190,30 @@ ctx.save(fig, {
 dissertation = {"3n": 140, "4n": 200}
 if reference == "5n":
     for m, mode in dissertation.items():
-        if m in meshes:
-            print(f"mesh {m}: dissertation ~{mode}; ours: first MAC < {converged} at mode {first_below[m]}, "
-                  f"first drop not explained by a close pair at mode {first_diverged[m]}")
+        if m not in meshes:
+            continue
+        print(f"mesh {m}: dissertation ~{mode}; ours: first MAC < {converged} at mode {first_below[m]}, "
+              f"first drop not explained by a close pair: {first_diverged[m] or f'none in the first {n_modes}'}")
+        if first_diverged[m]:
+            side = "above" if first_diverged[m] > modes_below_threshold else "below"
+            print(f"   that drop lies {side} the threshold (mode {modes_below_threshold})")
+        nearest = min(drops[m], key=lambda d: abs(d["mode"] - mode))
+        print(f"   drop nearest to mode {mode}: mode {nearest['mode']}, MAC {nearest['mac']:.3f}, {nearest['kind']}")
 else:
     print(f"reference mesh {reference} differs from the dissertation's 5n: no direct comparison")
 
 # %% [markdown]
 # Read with the printed numbers: the coarse meshes `n` and `2n` leave the 0.99 band early
-# and for good, as in the dissertation. For the finer meshes, the raw first index below
+# and for good, as in the dissertation. For the finer meshes the raw first index below
 # 0.99 comes earlier than the dissertation's "near 140" and "near 200". Every one of
-# these early drops, however, turns out to be a mixed pair and not a swap: the mesh mode
-# still matches its own reference mode best, the two reference modes are a fraction of a
-# per cent apart, and the mesh mode lies almost entirely in their plane. Such drops say
-# nothing about the quality of the mesh (any mesh that does not reproduce a near
-# degeneracy exactly will mix the pair), and the dissertation's 200-mode plot may well
-# not resolve them. Set aside, the first unexplained drop of `3n` comes where the cell
-# above says, i.e. just above the threshold rather than at mode 140, and `4n` has none in
-# the first 200 modes, consistent with the text's choice of `4n` as the safe mesh.
+# these early drops, however, is a mixed pair and not a swap: the mesh mode still
+# matches its own reference mode best, the two reference modes are a fraction of a per
+# cent apart, and the mesh mode lies almost entirely in their plane. Such a drop says
+# little about the mesh: a mesh that does not reproduce a near degeneracy exactly mixes
+# the pair, however fine it is.
+#
+# The drops nearest to the dissertation's modes 140 and 200 (printed above) are of this
+# kind too, so the "first signs of divergence" the dissertation reads off its figure are
+# most likely the same mixed pairs. Setting them aside, the first unexplained drop of
+# `3n` lies on the side of the threshold printed above, and `4n` has none in the modes
+# compared, consistent with the text's choice of `4n` as the safe mesh.

@@ -57,7 +57,6 @@ def scales(model, lateral, slope, angle):
 
 def central_gradient(fun, x0, step):
     """Central differences of a batched scalar function, all directions in one batch."""
-    n = x0.size
     plus = x0[None, :] + np.diag(step)
     minus = x0[None, :] - np.diag(step)
     return (fun(plus) - fun(minus)) / (2.0 * step)

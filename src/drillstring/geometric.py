@@ -56,7 +56,7 @@ __all__ = ["GeometricNonlinearity", "N_GAUSS", "force_densities", "generated_sou
 GENERATED = Path(__file__).with_name("_generated_geometric.py")
 
 #: Gauss-Legendre points per element.  The polynomial parts of the integrands
-#: have degree <= 5 in eta (e.g. N_phi (deg 1) * v_x'' (deg 2) * w_x (deg 2) in f_M,
+#: have degree <= 5 in eta (e.g. N_phi (deg 1) * v_xtt (deg 2) * w_x (deg 2) in f_M,
 #: or phi_t (1) * v_xt (2) * w_x (2) in T_NL), and n points integrate degree 2n - 1
 #: exactly, so 3 points would do for them.  The strain energy also carries
 #: cos(phi(x)), sin(phi(x)) with phi linear in the element; 5 points (exact to degree

@@ -125,8 +125,14 @@ class _Family:
     def n(self) -> int:
         return self.P.shape[1] if self.P is not None else self.dof.size
 
+    def __post_init__(self):
+        if self.P is not None:
+            # contiguous copies: matmul on a strided view of the mode matrix misses BLAS
+            self.P = np.ascontiguousarray(self.P)
+            self.PT = np.ascontiguousarray(self.P.T)
+
     def to_physical(self, X):
-        return X if self.P is None else X @ self.P.T
+        return X if self.P is None else X @ self.PT
 
     def to_generalised(self, G):
         return G if self.P is None else G @ self.P
@@ -420,7 +426,23 @@ class TimeDomainModel:
         return -np.outer(Omega, Ct1[1:])
 
 
-def simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
+def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_threads: int | None = 1, **kwargs) -> SimulationResult:
+    """Integrate a batch of drilling conditions with central differences (see :func:`_simulate`).
+
+    ``blas_threads`` caps the BLAS threads during the run (default 1): the step's
+    matrix products are small, and threads only contend with the other jobs of a
+    workflow (measured: a (32 x 800) x (800 x 243) product takes 0.3 ms on one
+    thread and 8-30 ms on two busy cores).  ``None`` leaves BLAS alone.
+    """
+    if blas_threads is None:
+        return _simulate(model, rpm, damping, *args, **kwargs)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=blas_threads, user_api="blas"):
+        return _simulate(model, rpm, damping, *args, **kwargs)
+
+
+def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
              output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
              on_divergence: str = "raise", progress=None, check_every: int = 100) -> SimulationResult:
     """Integrate a batch of drilling conditions with central differences.
