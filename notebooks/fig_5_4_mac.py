@@ -45,8 +45,9 @@ meshes = [m for m in meta["meshes"] if m != reference]
 diagonal = {m: arrays[f"mac/{m}"] for m in meshes}
 reference_hz = arrays.get(f"lateral_hz/{reference}")
 modes_below_threshold = int(np.sum(reference_hz < threshold_hz))
-print(f"profile {ctx.profile_name}: reference mesh {reference}, first {n_modes} lateral modes, "
-      f"{modes_below_threshold} of them below {threshold_hz:g} Hz; converged when MAC > {converged}")
+print(f"profile {ctx.profile_name}: reference mesh {reference}, MAC of the first {n_modes} lateral modes; "
+      f"the reference mesh has {modes_below_threshold} lateral modes below {threshold_hz:g} Hz; "
+      f"converged when MAC > {converged}")
 
 # %% [markdown]
 # ## First mode below 0.99
@@ -153,8 +154,9 @@ for i, m in enumerate(meshes):
 ax_zoom.plot([], [], "o", color="0.3", mfc="none", ms=5, label="drop from a mixed close pair")
 for ax in (ax_full, ax_zoom):
     ax.axhline(converged, color="k", ls="--", lw=0.9, label=f"MAC = {converged}")
-    ax.axvline(modes_below_threshold + 0.5, color="0.4", ls=":", lw=1.0,
-               label=f"last mode below {threshold_hz:g} Hz")
+    if modes_below_threshold < n_modes:
+        ax.axvline(modes_below_threshold + 0.5, color="0.4", ls=":", lw=1.0,
+                   label=f"last mode below {threshold_hz:g} Hz")
     ax.set_xlabel("lateral mode number (-)")
     ax.set_ylabel(r"MAC$_{ii}$ (-)")
     ax.set_xlim(0, n_modes + 1)
@@ -163,7 +165,7 @@ ax_zoom.set_ylim(0.95, 1.003)
 ax_full.set_title(f"all values, reference mesh {reference}")
 ax_zoom.set_title(f"zoom near 1, meshes {' and '.join(zoomed)}")
 ax_full.legend(loc="lower left")
-ax_zoom.legend(loc="lower left", fontsize=8)
+ax_zoom.legend(loc="lower left", fontsize=8, frameon=True, framealpha=0.9, edgecolor="none")
 figures.label_panels([ax_full, ax_zoom])
 fig.tight_layout()
 
@@ -203,7 +205,8 @@ else:
     print(f"reference mesh {reference} differs from the dissertation's 5n: no direct comparison")
 
 # %% [markdown]
-# Read with the printed numbers: the coarse meshes `n` and `2n` leave the 0.99 band early
+# Read with the printed numbers of the `paper` profile (with `quick` the reference is `3n`
+# and only `n` and `2n` are compared): the coarse meshes `n` and `2n` leave the 0.99 band early
 # and for good, as in the dissertation. For the finer meshes the raw first index below
 # 0.99 comes earlier than the dissertation's "near 140" and "near 200". Every one of
 # these early drops, however, is a mixed pair and not a swap: the mesh mode still

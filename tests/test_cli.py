@@ -49,7 +49,7 @@ def test_modal_help_lists_every_option():
     for opt in ("--mesh", "--wob", "--modes", "--no-stabilizers", "--config", "--json", "--help"):
         assert opt in proc.stdout, opt
     top = run("--help")
-    assert top.returncode == 0 and "modal" in top.stdout
+    assert top.returncode == 0 and "modal" in top.stdout and "simulate" in top.stdout
 
 
 def test_console_script_is_installed():

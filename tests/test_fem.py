@@ -16,7 +16,6 @@ from conftest import (
     ECC_RATIO_TABLE,
     ELEMENTS_MESH_N,
     G_ACC_TABLE,
-    NU_TABLE,
     RHO_TABLE,
     SECTIONS_TABLE,
     TOTAL_DOF_TABLE,
@@ -381,3 +380,19 @@ def test_boundary_conditions(model_4n):
     # the bit rotates freely and keeps its slopes; the top keeps its slopes
     for dof in (last + PHI, last + THETA_Z, last + THETA_Y, THETA_Z, THETA_Y):
         assert dof in model_4n.free
+
+
+def test_hermite_interpolation_is_exact_for_cubics(model_n):
+    """App. B: cubic Hermite interpolation reproduces any cubic u(x) between the nodes."""
+    from drillstring.fem import hermite_displacement
+
+    x_nodes = model_n.mesh.nodes
+    c = np.array([0.3, -1.2e-3, 4.0e-7, -1.1e-10])  # u = c0 + c1 x + c2 x^2 + c3 x^3
+    u = np.polynomial.polynomial.polyval(x_nodes, c)
+    du = np.polynomial.polynomial.polyval(x_nodes, np.polynomial.polynomial.polyder(c))
+    x = np.random.default_rng(0).uniform(0.0, x_nodes[-1], 500)
+    exact = np.polynomial.polynomial.polyval(x, c)
+    np.testing.assert_allclose(hermite_displacement(model_n.mesh, u, du, x), exact, rtol=1e-10, atol=1e-12)
+    # several fields at once (trailing axes)
+    both = hermite_displacement(model_n.mesh, np.stack([u, 2 * u], -1), np.stack([du, 2 * du], -1), x)
+    np.testing.assert_allclose(both[:, 1], 2 * exact, rtol=1e-10, atol=1e-12)

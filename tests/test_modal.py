@@ -18,6 +18,7 @@ from conftest import (
     tube_polar_moment,
 )
 from drillstring import DrillString
+from drillstring.fem import W
 from drillstring.modal import lateral_shapes_at, mac, mac_diagonal, modal_analysis
 
 # ------------------------------------------------------------------ MAC
@@ -89,9 +90,9 @@ def test_combined_modes_are_sorted_and_mass_normalised(model_4n, modes_4n):
     assert list(labels[first_lateral]) == ["y", "z"]
 
 
-def test_frequencies_decrease_under_nested_refinement(params):
+def test_frequencies_decrease_under_nested_refinement(params, modes_n, modes_4n):
     """Meshes n, 2n, 4n are nested Ritz spaces: each frequency can only go down (minimax)."""
-    res = [modal_analysis(DrillString(params, m, WOB_REFERENCE)) for m in ("n", "2n", "4n")]
+    res = [modes_n, modal_analysis(DrillString(params, "2n", WOB_REFERENCE)), modes_4n]
     for fam in ("y", "torsion"):
         for coarse, fine in zip(res[:-1], res[1:]):
             wc = coarse.families[fam].omega
@@ -113,8 +114,6 @@ def test_interpolated_shapes_match_nodal_values(model_4n, modes_4n):
     # pinned ends
     np.testing.assert_allclose(shapes[[0, -1]], 0.0, atol=1e-14)
     # nodal w of mode 1 from the free-DOF vector
-    from drillstring.fem import W
-
     pos = model_4n.dof_index(np.arange(1, model_4n.mesh.n_nodes - 1), W)
     col = np.searchsorted(modes_4n.families["z"].dof, pos)
     np.testing.assert_allclose(shapes[1:-1, 0], modes_4n.families["z"].shapes[col, 0], rtol=1e-12, atol=1e-15)

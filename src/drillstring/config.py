@@ -15,6 +15,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -253,10 +254,11 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     if len(set(names)) != len(names):
         problems.append(f"{origin}: sections: names must be unique (got {names})")
 
-    length = sum(s.length for s in sections)
+    length = math.fsum(s.length for s in sections)
+    tol = 1e-9 * length  # a stabilizer "at" the bit must not slip through by round-off
     positions = tuple(float(p) for p in _value(doc["stabilizers"]["positions"]))
     for j, p in enumerate(positions):
-        if not (0.0 < p < length):
+        if not (tol < p < length - tol):
             problems.append(
                 f"{origin}: stabilizers.positions.value[{j}] = {p!r}: must lie inside the string, "
                 f"0 < x < {length:.2f} m (the ends are pinned)"

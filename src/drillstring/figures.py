@@ -25,15 +25,17 @@ Environment variables (all optional):
 from __future__ import annotations
 
 import csv
+import json
 import os
 import sys
+import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from .config import ModelParameters, Profile, load_model, load_profile
-from .provenance import atomic_path, save_figure, stamp, write_json
+from .provenance import atomic_path, read_npz, save_figure, stamp, write_json
 
 __all__ = ["REPOSITORY", "SINGLE", "DOUBLE", "TALL", "DPI", "FigureContext", "context", "style", "label_panels"]
 
@@ -44,6 +46,9 @@ SINGLE = (6.0, 4.0)
 DOUBLE = (11.0, 4.2)
 TALL = (5.0, 6.0)
 DPI = 150
+
+# Provenance of an input result file copied into the figure's stamp.
+_TRACED = ("code_version", "created", "parameter_hash", "profile_hash")
 
 # Which workflow step writes each result file, for the error message of FigureContext.result.
 _PRODUCERS = {
@@ -81,7 +86,12 @@ class FigureContext:
                 f"{path} does not exist; make it with\n"
                 f"  python -m drillstring.workflow {step} --profile {self.profile_name} --out {rel}"
             )
-        self._inputs[filename] = str(path)
+        meta = _result_metadata(path)
+        self._inputs[filename] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
+        for key, current in (("parameter_hash", self.params.hash), ("profile_hash", self.profile.hash)):
+            if meta.get(key) not in (None, current):
+                warnings.warn(f"{path} was made with {key} {meta[key]}, the current one is {current}; "
+                              f"the figure may not match the parameters (rerun the workflow step)", stacklevel=2)
         return path
 
     def stamp(self, **extra) -> dict:
@@ -107,6 +117,15 @@ class FigureContext:
                 writer.writerow(header)
                 writer.writerows(rows)
         print(f"wrote {path}")
+
+
+def _result_metadata(path: Path) -> dict:
+    """The provenance stamp stored in a result file (``.json`` or ``.npz``), or {} if it has none."""
+    if path.suffix == ".json":
+        return dict(json.loads(path.read_text()).get("metadata", {}))
+    if path.suffix == ".npz":
+        return read_npz(path)[1]
+    return {}
 
 
 def context(name: str) -> FigureContext:
@@ -136,7 +155,7 @@ def style() -> None:
         "figure.figsize": SINGLE,
         "figure.dpi": 100,
         "savefig.dpi": DPI,
-        "savefig.bbox": "tight",
+        "savefig.bbox": "standard",  # fixed pixel size, figsize x dpi; layout by tight_layout
         "font.size": 10,
         "axes.titlesize": 10,
         "axes.labelsize": 10,

@@ -1,0 +1,619 @@
+"""Physics of the nonlinear time-domain model (Secs. 3.3, 3.4, 5; App. D).
+
+Each test compares the integrator against something it does not compute itself:
+the closed-form response of a linear system, a static closed form from the section
+data, a conservation law, a limiting case, or a second, independent integration.
+Meshes are the smallest of Table 5.2 (``n``, 500 DOF) or a coarser custom mesh, and
+durations are seconds, so the module runs in well under a minute.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from threadpoolctl import threadpool_limits
+
+from drillstring import load_model
+from drillstring.config import ConfigError
+from drillstring.fem import DOF_PER_NODE, PHI, V, W
+from drillstring.regimes import identify, severity_index
+from drillstring.timedomain import (
+    DivergenceError,
+    SimulationResult,
+    StabilityError,
+    TimeDomainModel,
+    simulate,
+)
+
+WOB = 220.0e3  # N, Sec. 5.1
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _one_blas_thread():
+    """Dense eigh of the model set-up is 50x slower with BLAS threads on busy cores."""
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
+
+
+# ------------------------------------------------------------------ parameter helpers
+def with_values(params, **changes):
+    """Validated copy with several quantities changed (keys use '__' for '.')."""
+    for key, value in changes.items():
+        params = params.replace_value(key.replace("__", "."), value)
+    return params
+
+
+def no_eccentricity(params):
+    for k in range(len(params.sections)):
+        params = params.replace_value(f"sections.{k}.eccentricity_ratio", 0.0)
+    return params
+
+
+def no_contact(params, hole=100.0):
+    """A borehole so wide that no node ever reaches the wall."""
+    return params.replace_value("borehole.diameter", hole)
+
+
+def constant_bit_torque(params, torque):
+    """T_bit = W_ob a0 (tanh(a1 w) + 0) with tanh saturated: a constant torque while w > 0.02 rad/s."""
+    return with_values(params, bit_rock__a0=torque / WOB, bit_rock__a1=1.0e3, bit_rock__a2=0.0)
+
+
+def polar_moment(s):
+    return math.pi / 32.0 * (s.outer_diameter**4 - s.inner_diameter**4)
+
+
+def bit_phi_position(ds, family_dof):
+    """Position of the bit's torsion DOF inside a family's DOF list, from the mesh numbering."""
+    glob = ds.free[family_dof]
+    return int(np.flatnonzero(glob == DOF_PER_NODE * (ds.mesh.n_nodes - 1) + PHI)[0])
+
+
+def relative_twist_from_speed(result, omega, s_start):
+    """Bit angle relative to the rigid rotation, from the recorded centred bit speed (output_dt = dt).
+
+    sum_n dt (s_{n+1} - s_{n-1}) / (2 dt) telescopes to (s_{N+1} + s_N - s_0 - s_{-1}) / 2 with s_0 = 0,
+    so the start-up value ``s_start`` = s_{-1} is added back.
+    """
+    dw = result.bit_speed[0] - omega
+    return result.dt * np.cumsum(dw) + 0.5 * s_start
+
+
+def start_value_at_bit(ds, params, torque, omega, dt):
+    """s_{-1} = dt^2/2 (M_ff^-1 F_0)_bit of a start from rigid rotation (the model's documented start).
+
+    F_0 = -T e_bit - (C 1)_f Omega with C 1 = b1 M 1 (K 1 = 0), from the string's all-DOF mass matrix.
+    """
+    tors = DOF_PER_NODE * np.arange(ds.mesh.n_nodes) + PHI
+    M = ds.mass_all[tors][:, tors].toarray()
+    Mff = M[1:, 1:]
+    F0 = -params.damping["torsional_b1"] * omega * (M @ np.ones(tors.size))[1:]
+    F0[-1] -= torque
+    return 0.5 * dt**2 * np.linalg.solve(Mff, F0)[-1]
+
+
+@pytest.fixture(scope="module")
+def params():
+    return load_model()
+
+
+@pytest.fixture(scope="module")
+def quiet_params(params):
+    """No eccentricity, no wall contact: torsion decouples from the lateral families."""
+    return no_contact(no_eccentricity(params))
+
+
+@pytest.fixture(scope="module")
+def quiet_modal(quiet_params):
+    """Modes of mesh n without eccentricity (damping, bit and hole do not change M or K)."""
+    return TimeDomainModel(quiet_params, "n", WOB, kind="reduced", n_modes=10).modal
+
+
+@pytest.fixture(scope="module")
+def default_modal(params):
+    return TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=10).modal
+
+
+# ------------------------------------------------------------------ 1. undamped step response
+def test_undamped_step_torque_is_modal_free_vibration(quiet_params, quiet_modal):
+    """b1 = b2 = 0, lateral modal damping 0, no contact, no eccentricity, constant bit torque T.
+
+    Each kept torsional mode obeys y'' + w^2 y = f, f = -T phi_bit, from rest: y = f/w^2 (1 - cos w t)
+    (the central-difference recurrence has the same solution with w -> (2/dt) asin(w dt/2)), so the
+    bit speed is Omega + sum_i phi_bi f_i / w_i sin(w_i t).  The modal energies
+    (kinetic + strain about the static twist) are conserved and equal (f_i / w_i)^2 / 2.
+    """
+    T = 2000.0  # N m
+    p = constant_bit_torque(with_values(quiet_params, damping__torsional_b1=0.0, damping__torsional_b2=0.0), T)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=400, modal=quiet_modal)
+    n_lat = model.families["y"].n
+    assert model.families["z"].n == n_lat
+    rpm, dt, duration = 120.0, 0.01, 20.0
+    Omega = rpm * 2 * np.pi / 60
+    res = simulate(model, [rpm], duration=duration, dt=dt, output_dt=dt,
+                   lateral_modal_damping=np.zeros((1, n_lat, n_lat)))
+    t, w = res.t, res.bit_speed[0]
+
+    fam = quiet_modal.families["torsion"]
+    k = int(np.sum(model.modal.combined(400)[1] == "torsion"))
+    assert k >= 20
+    om = fam.omega[:k]
+    phib = fam.shapes[bit_phi_position(model.string, fam.dof), :k]
+    f = -T * phib
+    om_d = (2 / dt) * np.arcsin(om * dt / 2)
+    exact_discrete = Omega + np.sin(np.outer(t, om_d)) @ (phib * f / om**2 * np.sin(om_d * dt) / dt)
+    exact = Omega + np.sin(np.outer(t, om)) @ (phib * f / om)
+
+    amp = np.ptp(exact)
+    assert amp > 0.2 * Omega and w.min() > 0.1  # a real vibration; the bit never stops (T stays constant)
+    np.testing.assert_allclose(w, exact_discrete, rtol=0, atol=1e-9 * amp)
+    # against the continuous solution: only the (known) dispersion of central differences separates them,
+    # |a sin(x) - b sin(y)| <= |a - b| + |b| |x - y| mode by mode
+    a_d, b_c = phib * f / om**2 * np.sin(om_d * dt) / dt, phib * f / om
+    bound = np.abs(a_d - b_c).sum() + np.outer(t, np.abs(om_d - om)) @ np.abs(b_c)
+    print('T1 bound/amp', bound.max()/amp, 'err/amp', np.abs(w-exact).max()/amp, 'disc err/amp', np.abs(w-exact_discrete).max()/amp)
+    assert np.all(np.abs(w - exact) <= bound + 1e-9 * amp)
+    # steady-window extremes are taken at every step: they match the closed form there too
+    late = t >= res.steady_start
+    assert res.steady_bit_speed_max[0] == pytest.approx(exact_discrete[late].max(), abs=1e-9 * amp)
+    assert res.steady_bit_speed_min[0] == pytest.approx(exact_discrete[late].min(), abs=1e-9 * amp)
+    # nothing excites the lateral families
+    assert np.all(res.v_obs == 0) and np.all(res.w_obs == 0) and not res.contact_any[0]
+
+    # energy: fit the modal velocity amplitudes on the first and the last quarter of the run
+    def modal_energy(sel):
+        basis = np.hstack([np.sin(np.outer(t[sel], om_d)), np.cos(np.outer(t[sel], om_d)), np.ones((sel.sum(), 1))])
+        coef, *_ = np.linalg.lstsq(basis, w[sel], rcond=None)
+        a = np.hypot(coef[:k], coef[k:2 * k])  # bit-speed amplitude of each mode
+        y_amp = a * dt / np.sin(om_d * dt) / np.abs(phib)  # displacement amplitude about the static twist
+        return 0.5 * om**2 * y_amp**2, coef[-1]
+
+    quarter = t.size // 4
+    e_early, mean_early = modal_energy(np.arange(t.size) < quarter)
+    e_late, mean_late = modal_energy(np.arange(t.size) >= t.size - quarter)
+    e_exact = 0.5 * (f / om) ** 2
+    np.testing.assert_allclose(e_late, e_early, rtol=1e-6, atol=1e-9 * e_exact.sum())
+    np.testing.assert_allclose(e_early, e_exact, rtol=1e-6, atol=1e-9 * e_exact.sum())
+    assert mean_early == pytest.approx(Omega, rel=1e-9) and mean_late == pytest.approx(Omega, rel=1e-9)
+    # the total energy is T^2/2 times the (truncated) static flexibility at the bit, ~ sum L/(G J)
+    flex = sum(s.length / (p.shear_modulus * polar_moment(s)) for s in p.sections)
+    assert e_early.sum() == pytest.approx(0.5 * T**2 * flex, rel=2e-3)
+
+
+# ------------------------------------------------------------------ 2. static twist
+@pytest.fixture(scope="module")
+def coarse_params(quiet_params):
+    """Mesh n with fewer elements (8, 4, 2, 2, 1): linear torsion elements are exact for static loads."""
+    p = quiet_params
+    for k, n in enumerate((8, 4, 2, 2, 1)):
+        p = p.replace_value(f"sections.{k}.elements", n)
+    return p
+
+
+@pytest.mark.parametrize("b1,b2", [(0.0, 2.0), (1.5, 0.5)])
+def test_static_twist_under_constant_bit_torque(coarse_params, b1, b2):
+    """After the transient the bit lags the top by T sum L_k/(G J_k) (springs in series, top driven).
+
+    With mass-proportional damping b1 the rotating string also carries the drag b1 Omega (rho J) per
+    unit length (Eq. 3.49 with C = b1 M + b2 K acting on the absolute speed), adding
+    b1 Omega sum_k [rho J_k L_k^2 / 2 + I_below,k L_k] / (G J_k).
+    """
+    T = 2000.0
+    p = constant_bit_torque(with_values(coarse_params, damping__torsional_b1=b1, damping__torsional_b2=b2), T)
+    full_dof = 5 * (8 + 4 + 2 + 2 + 1 + 1) - 5
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=full_dof)  # every mode kept: exact statics
+    assert model.string.n_dof == full_dof
+    rpm = 60.0
+    Omega = rpm * 2 * np.pi / 60
+    dt = min(0.01, 0.8 * model.stability_limit())
+    res = simulate(model, [rpm], duration=30.0, dt=dt, output_dt=dt)
+    assert res.bit_speed[0].min() > 0.1  # the torque stayed constant
+
+    G, rho = p.shear_modulus, p.density
+    secs = p.sections
+    J = [polar_moment(s) for s in secs]
+    twist = 0.0
+    for i, s in enumerate(secs):
+        inertia_below = sum(rho * J[j] * secs[j].length for j in range(i + 1, len(secs)))
+        twist += (T * s.length + b1 * Omega * (rho * J[i] * s.length**2 / 2 + inertia_below * s.length)) / (G * J[i])
+    phi_bit = relative_twist_from_speed(res, Omega, start_value_at_bit(model.string, p, T, Omega, dt))
+    assert -phi_bit[-1] == pytest.approx(twist, rel=1e-7)
+    assert np.abs(res.bit_speed[0, -200:] - Omega).max() < 1e-4 * Omega  # settled
+    if b1 == 0:
+        assert twist == pytest.approx(T * sum(s.length / (G * j) for s, j in zip(secs, J)), rel=1e-14)
+
+
+# ------------------------------------------------------------------ 4. unbalance
+def _rigid_rotation_unbalance(model, Omega, theta, absolute_speed):
+    """Generalised unbalance forces for a string in rigid rotation (phi_dot = Omega, phi_ddot = 0)."""
+    B = 1
+    q = np.zeros((B, model.n_all))
+    qd = np.zeros((B, model.n_all))
+    if absolute_speed:  # _unbalance works on the absolute torsion state
+        q[:, PHI::DOF_PER_NODE] = 0.0
+        qd[:, PHI::DOF_PER_NODE] = Omega
+        out = np.zeros((B, model.n_all))
+        model._unbalance(q, qd, np.zeros_like(q), np.array([theta]), out)
+        return out[0]
+    # nonlinear_forces takes the state relative to the rigid rotation: zero, with theta, Omega
+    return model.nonlinear_forces(q, qd, np.zeros_like(q), np.array([theta]), np.array([Omega]))[0]
+
+
+def _expected_unbalance(params, model, theta, Omega):
+    """Sum over the BHA sections of rho A L e Omega^2 (cos, sin)(theta + alpha_0) (centrifugal force)."""
+    rho = params.density
+    fy = fz = 0.0
+    per_section = []
+    for s in params.sections:
+        area = math.pi / 4 * (s.outer_diameter**2 - s.inner_diameter**2)
+        e = s.eccentricity_ratio * s.outer_diameter
+        m_e = rho * area * s.length * e * Omega**2
+        per_section.append((m_e * math.cos(theta + s.eccentricity_phase), m_e * math.sin(theta + s.eccentricity_phase)))
+        fy += per_section[-1][0]
+        fz += per_section[-1][1]
+    return np.array(per_section), fy, fz
+
+
+@pytest.fixture(scope="module")
+def unbalance_model(params, default_modal):
+    # contact far away so only the unbalance acts
+    return TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=10, modal=default_modal)
+
+
+@pytest.mark.parametrize("theta", [0.0, 0.7])
+def test_unbalance_of_rigid_rotation_element_formula(params, unbalance_model, theta):
+    """_unbalance with phi_dot = Omega uniform: each BHA section feels m e Omega^2 along its mass offset.
+
+    The Hermite functions sum to one on the translations, so summing the generalised forces on the
+    v (w) DOF of a section's nodes gives the resultant force on that section.
+    """
+    model = unbalance_model
+    Omega = 100 * 2 * np.pi / 60
+    f = _rigid_rotation_unbalance(model, Omega, theta, absolute_speed=True)
+    per_section, fy, fz = _expected_unbalance(params, model, theta, Omega)
+    mesh = model.string.mesh
+    scale = np.abs(per_section).max()
+    for k, s in enumerate(params.sections):
+        els = np.flatnonzero(mesh.section_of_element == k)
+        # forces of this section's elements only: re-run with the other sections' eccentricity removed
+        p_k = params
+        for j in range(len(params.sections)):
+            if j != k:
+                p_k = p_k.replace_value(f"sections.{j}.eccentricity_ratio", 0.0)
+        m_k = TimeDomainModel(no_contact(p_k), "n", WOB, kind="reduced", n_modes=10,
+                              modal=model.modal) if s.eccentricity_ratio > 0 else None
+        if m_k is None:
+            assert els.size and per_section[k].tolist() == [0.0, 0.0]
+            continue
+        f_k = _rigid_rotation_unbalance(m_k, Omega, theta, absolute_speed=True)
+        assert f_k[V::DOF_PER_NODE].sum() == pytest.approx(per_section[k][0], abs=1e-9 * scale)
+        assert f_k[W::DOF_PER_NODE].sum() == pytest.approx(per_section[k][1], abs=1e-9 * scale)
+        # no torque in steady rigid rotation (no lateral acceleration)
+        assert np.abs(f_k[PHI::DOF_PER_NODE]).max() == 0.0
+    assert f[V::DOF_PER_NODE].sum() == pytest.approx(fy, abs=1e-9 * scale)
+    assert f[W::DOF_PER_NODE].sum() == pytest.approx(fz, abs=1e-9 * scale)
+
+
+def test_unbalance_in_relative_coordinates(params, unbalance_model):
+    """nonlinear_forces(q_rel = 0, qd_rel = 0, theta, Omega) is a rigid rotation at Omega: it must carry
+    the same m e Omega^2 unbalance as the absolute state (the integrator only ever calls this path)."""
+    model = unbalance_model
+    Omega, theta = 100 * 2 * np.pi / 60, 0.7
+    _, fy, fz = _expected_unbalance(params, model, theta, Omega)
+    f = _rigid_rotation_unbalance(model, Omega, theta, absolute_speed=False)
+    assert f[V::DOF_PER_NODE].sum() == pytest.approx(fy, rel=1e-9), (
+        "nonlinear_forces passes the relative torsion speed to _unbalance: the centrifugal force "
+        "rho A e phi_dot^2 is computed with phi_dot - Omega instead of phi_dot")
+    assert f[W::DOF_PER_NODE].sum() == pytest.approx(fz, rel=1e-9)
+
+
+# ------------------------------------------------------------------ 5. reduced (all modes) == full
+def test_reduced_with_every_mode_equals_full_model(params, default_modal):
+    """Same equations in modal and in nodal coordinates: contact, friction, bit torque and unbalance.
+
+    The run stops at 1 s, after the first frictional contacts: the regularised friction
+    (V_r = 1e4 s/m, explicit) amplifies round-off strongly once the string slides along the wall.
+    """
+    n = 500
+    red = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=n, modal=default_modal)
+    full = TimeDomainModel(params, "n", WOB, kind="full", modal=default_modal)
+    kw = dict(duration=1.0, dt=1.0e-3, output_dt=1.0e-3)
+    a = simulate(red, [60.0], "rayleigh", **kw)
+    b = simulate(full, [60.0], "rayleigh", **kw)
+    assert a.contact_any[0] and b.contact_any[0]  # the comparison covers wall contact
+    assert np.abs(b.v_obs).max() > 1e-3  # and a real lateral motion
+    Omega = 2 * np.pi
+    print('T5', np.abs(a.bit_speed-b.bit_speed).max(), np.abs(a.v_obs-b.v_obs).max()/np.abs(b.v_obs).max())
+    np.testing.assert_allclose(a.bit_speed, b.bit_speed, rtol=0, atol=1e-6 * Omega)
+    for x, y in ((a.v_obs, b.v_obs), (a.w_obs, b.w_obs), (a.radial_ratio_max, b.radial_ratio_max)):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-6 * np.abs(y).max())
+    assert np.ptp(b.bit_speed) > 0.5 * Omega  # the bit torque really decelerates the bit
+
+
+# ------------------------------------------------------------------ 6. no bit torque, no contact
+def test_no_bit_torque_no_contact_settles_without_torsional_vibration(params, default_modal):
+    p = with_values(no_contact(params), bit_rock__a0=0.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
+    res = simulate(model, [60.0], "rayleigh", duration=60.0, dt=0.02)
+    reg = identify(res, 0.8, model.R_o[model.obs_node])
+    assert not res.contact_any[0]
+    print('T6 S', reg.severity_index[0])
+    assert 0 <= reg.severity_index[0] < 1e-3
+    # the mean bit speed is the top speed (no torque at the bit, a rigid rotation plus drag twist)
+    late = res.t >= res.steady_start
+    assert res.bit_speed[0, late].mean() == pytest.approx(2 * np.pi, rel=1e-4)
+    # control: the same string with the bit-rock law of Table 5.1 at 40 rpm vibrates
+    res_bit = simulate(TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100,
+                                       modal=default_modal), [40.0], "rayleigh", duration=60.0, dt=0.02)
+    print('T6 control S', identify(res_bit, 0.8).severity_index[0])
+    assert identify(res_bit, 0.8).severity_index[0] > 0.05
+
+
+# ------------------------------------------------------------------ 7. stability and divergence
+@pytest.fixture(scope="module")
+def red100(params, default_modal):
+    return TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
+
+
+def _independent_limit(model):
+    """2/omega_max with the wall stiffness on every translational DOF, from the nodal K and M."""
+    ds = model.string
+    ks = model.params.contact_stiffness
+    lam = []
+    for fam_name, comp in (("y", V), ("z", W)):
+        idx = ds.families[fam_name]
+        Kf, Mf = ds.block(ds.K, fam_name), ds.block(ds.M, fam_name)
+        Kf[np.diag_indices_from(Kf)] += ks * (ds.free[idx] % DOF_PER_NODE == comp)
+        if model.kind == "reduced":
+            P = model.modal.families[fam_name].shapes[:, : model.families[fam_name].n]
+            Kf, Mf = P.T @ Kf @ P, P.T @ Mf @ P
+        lam.append(np.max(np.linalg.eigvals(np.linalg.solve(Mf, Kf)).real))
+    idx = ds.families["torsion"]
+    Kt, Mt = ds.block(ds.K, "torsion"), ds.block(ds.M, "torsion")
+    if model.kind == "reduced":
+        P = model.modal.families["torsion"].shapes[:, : model.families["torsion"].n]
+        Kt, Mt = P.T @ Kt @ P, P.T @ Mt @ P
+    lam.append(np.max(np.linalg.eigvals(np.linalg.solve(Mt, Kt)).real))
+    return 2.0 / math.sqrt(max(lam))
+
+
+def test_unstable_time_step_raises_with_the_limit(red100):
+    limit = _independent_limit(red100)
+    assert red100.stability_limit() == pytest.approx(limit, rel=1e-8)
+    with pytest.raises(StabilityError) as exc:
+        simulate(red100, [60.0], "rayleigh", duration=0.5, dt=1.01 * limit)
+    msg = str(exc.value)
+    assert "unstable" in msg and f"{limit:.4g}" in msg and "reduced" in msg
+    # just below the limit the integration goes on and stays bounded
+    res = simulate(red100, [60.0], "rayleigh", duration=2.0, dt=0.99 * limit)
+    assert np.all(np.isfinite(res.bit_speed)) and not res.diverged[0]
+
+
+def test_full_model_stability_limit(params, default_modal):
+    full = TimeDomainModel(params, "n", WOB, kind="full", modal=default_modal)
+    limit = _independent_limit(full)
+    assert full.stability_limit() == pytest.approx(limit, rel=1e-8)
+    with pytest.raises(StabilityError, match="unstable"):
+        simulate(full, [60.0], duration=0.01, dt=1.001 * limit)
+
+
+def test_divergence_raise_and_flag(red100):
+    """A negative-definite lateral modal damping makes one member grow without bound."""
+    m = red100.families["y"].n
+    good = np.diag(red100.lateral_modal_damping("rayleigh"))
+    bad = -50.0 * np.eye(m)
+    rpm = [60.0, 60.0, 90.0]
+    kw = dict(duration=4.0, dt=0.01)
+    with pytest.raises(DivergenceError) as exc:
+        simulate(red100, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]), **kw)
+    msg = str(exc.value)
+    assert "case 1" in msg and "60 rpm" in msg and "t = " in msg
+    t_div = float(msg.split("t = ")[1].split()[0])
+    assert 0 < t_div < kw["duration"]
+
+    flagged = simulate(red100, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]),
+                       on_divergence="flag", **kw)
+    assert flagged.diverged.tolist() == [False, True, False]
+    assert flagged.diverged_time[1] == pytest.approx(t_div) and np.isnan(flagged.diverged_time[[0, 2]]).all()
+    assert np.isnan(flagged.bit_speed[1]).all() and np.isnan(flagged.steady_bit_speed_max[1])
+    ref = simulate(red100, [60.0, 90.0], "rayleigh", lateral_modal_damping=np.stack([good, good]), **kw)
+    for name in ("bit_speed", "v_obs", "w_obs", "radial_ratio_max", "steady_bit_speed_max", "steady_bit_speed_min"):
+        got, want = getattr(flagged, name)[[0, 2]], getattr(ref, name)
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.nanmax(np.abs(want)), err_msg=name)
+    # the full modal damping matrix equal to the diagonal law gives the diagonal run
+    diag = simulate(red100, [60.0, 90.0], "rayleigh", **kw)
+    np.testing.assert_allclose(ref.bit_speed, diag.bit_speed, rtol=0, atol=1e-9)
+
+
+def test_lateral_modal_damping_when_n_modes_splits_a_yz_pair(params, default_modal):
+    """n_modes = 50 keeps 25 y and 24 z modes (a degenerate pair is cut): the run must work, or be
+    refused with a ConfigError that names n_modes -- not crash in numpy broadcasting."""
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=50, modal=default_modal)
+    assert model.families["y"].n != model.families["z"].n
+    try:
+        res = simulate(model, [60.0], "rayleigh", duration=0.2, dt=0.01)
+    except ConfigError as exc:
+        assert "n_modes" in str(exc)
+    else:
+        assert np.all(np.isfinite(res.bit_speed))
+
+
+# ------------------------------------------------------------------ 8. batch == one by one
+def _compare_batch_to_singles(model, rel_signal, rel_index):
+    rpm = [40.0, 80.0, 120.0]
+    names = ["rayleigh", "adapted", "polynomial"]
+    kw = dict(duration=5.0, dt=0.01)
+    batch = simulate(model, rpm, names, **kw)
+    assert batch.bit_speed.shape[0] == 3 and batch.damping == names
+    for i, (r, d) in enumerate(zip(rpm, names)):
+        one = simulate(model, [r], d, **kw)
+        for name in ("bit_speed", "v_obs", "w_obs", "radial_ratio_max"):
+            want = getattr(one, name)[0]
+            np.testing.assert_allclose(getattr(batch, name)[i], want, rtol=0,
+                                       atol=rel_signal * np.abs(want).max(), err_msg=f"{name} case {i}")
+        for name in ("steady_bit_speed_max", "steady_bit_speed_min", "steady_radial_ratio_max"):
+            assert getattr(batch, name)[i] == pytest.approx(getattr(one, name)[0], rel=rel_index), name
+        assert batch.contact_any[i] == one.contact_any[0]
+    # the members differ: the comparison is not trivially satisfied
+    assert np.abs(batch.bit_speed[0] - batch.bit_speed[2]).max() > 1.0
+    return batch
+
+
+def test_batched_call_equals_single_runs_without_contact(params, default_modal):
+    """Batch [40, 80, 120] rpm x [rayleigh, adapted, polynomial] == three single runs.
+
+    Not bitwise: the batch's (3 x n) @ (n x m) products round differently from the single run's
+    (1 x n) ones (1 ulp from the first steps), and the stick-slip of the bit amplifies that a little.
+    """
+    model = TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
+    batch = _compare_batch_to_singles(model, rel_signal=1e-11, rel_index=1e-11)
+    assert not batch.contact_any.any()
+
+
+def test_batched_call_equals_single_runs_with_contact(red100):
+    """Same with the wall (Table 5.1 hole): frictional contact amplifies the round-off to ~1e-8."""
+    batch = _compare_batch_to_singles(red100, rel_signal=1e-6, rel_index=1e-6)
+    assert batch.contact_any.all()
+
+
+# ------------------------------------------------------------------ 9. top-drive formulation
+def test_relative_and_absolute_topdrive_formulations_agree(quiet_params, quiet_modal):
+    """Integrate Eq. 3.49 in absolute angles with phi_top = Omega t prescribed, independently.
+
+    M_ff phi'' + C_ff phi' + K_ff phi = -K_f0 Omega t - C_f0 Omega - e_bit T_bit(phi_bit'),
+    C = b1 M + b2 K from the string's all-DOF matrices, central differences with centred damping and
+    the bit torque at the centred speed (scalar Newton with the analytic slope).
+    """
+    p = quiet_params  # default damping and bit-rock law: the bit decelerates strongly
+    model = TimeDomainModel(p, "n", WOB, kind="full", modal=quiet_modal)
+    rpm, dt, duration = 60.0, 1.0e-3, 2.5
+    Omega = rpm * 2 * np.pi / 60
+    res = simulate(model, [rpm], duration=duration, dt=dt, output_dt=dt)
+
+    ds = model.string
+    tors = DOF_PER_NODE * np.arange(ds.mesh.n_nodes) + PHI
+    M = ds.mass_all[tors][:, tors].toarray()
+    K = ds.stiffness_all[tors][:, tors].toarray()
+    b1, b2 = p.damping["torsional_b1"], p.damping["torsional_b2"]
+    C = b1 * M + b2 * K
+    f, top = slice(1, None), 0
+    Mff, Kff, Cff = M[f, f], K[f, f], C[f, f]
+    Kf0, Cf0 = K[f, top], C[f, top]
+    nf = Mff.shape[0]
+    bit = nf - 1
+    A = Mff + 0.5 * dt * Cff
+    Ainv = np.linalg.inv(A)
+    Bm = Mff - 0.5 * dt * Cff
+    g = Ainv[:, bit]
+    gamma = g[bit]
+    br = p.bit_rock
+    W_a0 = WOB * br["a0"]
+
+    def T(wb):
+        return W_a0 * (np.tanh(br["a1"] * wb) + br["a2"] * wb / (1 + br["a3"] * wb**2))
+
+    def dT(wb):
+        return W_a0 * (br["a1"] / np.cosh(br["a1"] * wb) ** 2 + br["a2"] * (1 - br["a3"] * wb**2) / (1 + br["a3"] * wb**2) ** 2)
+
+    e_bit = np.zeros(nf)
+    e_bit[bit] = 1.0
+    n_steps = int(round(duration / dt))
+    phi = np.zeros(nf)  # rigid rotation at t = 0: phi = 0, phi' = Omega
+    acc0 = np.linalg.solve(Mff, -Cff @ np.full(nf, Omega) - Cf0 * Omega - e_bit * T(Omega))
+    phi_prev = phi - dt * Omega + 0.5 * dt**2 * acc0
+    speeds = np.empty(n_steps + 1)
+    for n in range(n_steps + 1):
+        tn = n * dt
+        rhs = dt**2 * (-Kff @ phi - Kf0 * Omega * tn - Cf0 * Omega) + 2 * Mff @ phi - Bm @ phi_prev
+        star = Ainv @ rhs
+        s_star, s_prev = star[bit], phi_prev[bit]
+        s = s_star
+        for _ in range(50):
+            wb = (s - s_prev) / (2 * dt)
+            res_s = s - s_star + dt**2 * gamma * T(wb)
+            step = res_s / (1 + dt * gamma * dT(wb) / 2)
+            s -= step
+            if abs(step) < 1e-15 * max(1.0, abs(s)):
+                break
+        wb = (s - s_prev) / (2 * dt)
+        speeds[n] = wb
+        phi_new = star - dt**2 * T(wb) * g
+        phi_prev, phi = phi, phi_new
+
+    assert speeds.min() < 0.5 * Omega  # a strong torsional transient (near stick)
+    print('T9 maxdiff', np.abs(res.bit_speed[0]-speeds).max(), speeds.min())
+    np.testing.assert_allclose(res.bit_speed[0], speeds, rtol=0, atol=1e-7 * Omega)
+    assert np.all(res.v_obs == 0)
+
+
+# ------------------------------------------------------------------ regimes (synthetic signals)
+def _synthetic_result(t, bit, v, w, rpm):
+    n = t.size
+    steady_start = 0.8 * t[-1]
+    late = t >= steady_start
+    return SimulationResult(
+        t=t, bit_speed=bit[None], v_obs=v[None], w_obs=w[None], radial_ratio_max=np.zeros((1, n)),
+        rpm=np.array([rpm]), wob=WOB, damping=["rayleigh"], kind="reduced", geometric=False, dt=t[1] - t[0],
+        steady_bit_speed_max=np.array([bit[late].max()]), steady_bit_speed_min=np.array([bit[late].min()]),
+        steady_radial_ratio_max=np.array([0.5]), contact_any=np.array([False]), contact_steady=np.array([False]),
+        diverged=np.array([False]), diverged_time=np.array([np.nan]), wall_time_s=0.0, steady_start=steady_start,
+        observation_clearance=0.087)
+
+
+@pytest.mark.parametrize("direction", [+1, -1])
+def test_identify_whirl_direction_and_severity(direction):
+    rpm = 60.0
+    Omega = 2 * np.pi
+    t = np.arange(0, 100, 0.01)
+    f_whirl = 0.7  # Hz, on the FFT grid of the 20 s steady window
+    v = 1e-3 * np.cos(2 * np.pi * f_whirl * t)
+    w = direction * 1e-3 * np.sin(2 * np.pi * f_whirl * t)  # z = v + j w turns with +f (forward) or -f
+    bit = Omega * (1 + 0.5 * np.sin(2 * np.pi * 0.15 * t))
+    reg = identify(_synthetic_result(t, bit, v, w, rpm), 0.8, 0.121)
+    assert reg.whirl_frequency_hz[0] == pytest.approx(direction * f_whirl, abs=0.05)
+    assert bool(reg.backward_whirl[0]) is (direction < 0)
+    late = t >= 80
+    S = (bit[late].max() - bit[late].min()) / (2 * Omega)
+    assert reg.severity_index[0] == pytest.approx(S, rel=1e-12) and S == pytest.approx(0.5, rel=1e-3)
+    assert severity_index(bit.max(), bit.min(), Omega) == pytest.approx(0.5, rel=1e-6)
+    assert not reg.severe[0]
+    assert reg.rolling_whirl_hz[0] == pytest.approx(-Omega * 0.121 / 0.087 / (2 * np.pi), rel=1e-12)
+
+
+# ------------------------------------------------------------------ 10. command line
+def _cli(*args, timeout=240):
+    exe = Path(sys.executable).with_name("drillstring")
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "drillstring.cli"]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    return subprocess.run(cmd + list(args), capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def test_cli_simulate_json():
+    proc = _cli("simulate", "--wob", "220", "--rpm", "40", "--damping", "rayleigh", "--model", "reduced",
+                "--duration", "5", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    types = {"severity_index": float, "severe": bool, "whirl_frequency_hz": float, "backward_whirl": bool,
+             "contact": bool, "max_radial_over_clearance": float, "wall_time_s": float}
+    for key, typ in types.items():
+        assert key in out, key
+        assert type(out[key]) is typ, (key, out[key])
+    assert out["severity_index"] >= 0 and out["max_radial_over_clearance"] >= 0 and out["wall_time_s"] > 0
+    assert out["severe"] is (out["severity_index"] > 0.8)
+    assert out["backward_whirl"] is (out["whirl_frequency_hz"] < 0)
+    assert out["contact"] is (out["max_radial_over_clearance"] > 1)
+    assert out["dt"] == 0.01 and out["rpm"] == 40 and out["wob_kN"] == 220
+
+
+def test_cli_unstable_dt_fails_with_message():
+    proc = _cli("simulate", "--mesh", "n", "--modes", "100", "--duration", "1", "--dt", "1")
+    assert proc.returncode != 0
+    assert "unstable" in proc.stderr
+    assert proc.stdout == ""
