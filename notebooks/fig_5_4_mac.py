@@ -43,7 +43,10 @@ threshold_hz = meta["frequency_threshold_hz"]
 converged = ctx.params.analysis["mac_converged"]
 meshes = [m for m in meta["meshes"] if m != reference]
 diagonal = {m: arrays[f"mac/{m}"] for m in meshes}
-reference_hz = arrays.get(f"lateral_hz/{reference}")
+if f"lateral_hz/{reference}" in arrays:
+    reference_hz = arrays[f"lateral_hz/{reference}"]
+else:  # the workflow stores frequencies only for the meshes of mesh.convergence
+    reference_hz = modal_analysis(DrillString(ctx.params, reference, meta["wob_N"])).lateral_hz
 modes_below_threshold = int(np.sum(reference_hz < threshold_hz))
 print(f"profile {ctx.profile_name}: reference mesh {reference}, MAC of the first {n_modes} lateral modes; "
       f"the reference mesh has {modes_below_threshold} lateral modes below {threshold_hz:g} Hz; "

@@ -158,7 +158,6 @@ def test_undamped_step_torque_is_modal_free_vibration(quiet_params, quiet_modal)
     # |a sin(x) - b sin(y)| <= |a - b| + |b| |x - y| mode by mode
     a_d, b_c = phib * f / om**2 * np.sin(om_d * dt) / dt, phib * f / om
     bound = np.abs(a_d - b_c).sum() + np.outer(t, np.abs(om_d - om)) @ np.abs(b_c)
-    print('T1 bound/amp', bound.max()/amp, 'err/amp', np.abs(w-exact).max()/amp, 'disc err/amp', np.abs(w-exact_discrete).max()/amp)
     assert np.all(np.abs(w - exact) <= bound + 1e-9 * amp)
     # steady-window extremes are taken at every step: they match the closed form there too
     late = t >= res.steady_start
@@ -330,7 +329,6 @@ def test_reduced_with_every_mode_equals_full_model(params, default_modal):
     assert a.contact_any[0] and b.contact_any[0]  # the comparison covers wall contact
     assert np.abs(b.v_obs).max() > 1e-3  # and a real lateral motion
     Omega = 2 * np.pi
-    print('T5', np.abs(a.bit_speed-b.bit_speed).max(), np.abs(a.v_obs-b.v_obs).max()/np.abs(b.v_obs).max())
     np.testing.assert_allclose(a.bit_speed, b.bit_speed, rtol=0, atol=1e-6 * Omega)
     for x, y in ((a.v_obs, b.v_obs), (a.w_obs, b.w_obs), (a.radial_ratio_max, b.radial_ratio_max)):
         np.testing.assert_allclose(x, y, rtol=0, atol=1e-6 * np.abs(y).max())
@@ -344,7 +342,6 @@ def test_no_bit_torque_no_contact_settles_without_torsional_vibration(params, de
     res = simulate(model, [60.0], "rayleigh", duration=60.0, dt=0.02)
     reg = identify(res, 0.8, model.R_o[model.obs_node])
     assert not res.contact_any[0]
-    print('T6 S', reg.severity_index[0])
     assert 0 <= reg.severity_index[0] < 1e-3
     # the mean bit speed is the top speed (no torque at the bit, a rigid rotation plus drag twist)
     late = res.t >= res.steady_start
@@ -352,7 +349,6 @@ def test_no_bit_torque_no_contact_settles_without_torsional_vibration(params, de
     # control: the same string with the bit-rock law of Table 5.1 at 40 rpm vibrates
     res_bit = simulate(TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100,
                                        modal=default_modal), [40.0], "rayleigh", duration=60.0, dt=0.02)
-    print('T6 control S', identify(res_bit, 0.8).severity_index[0])
     assert identify(res_bit, 0.8).severity_index[0] > 0.05
 
 
@@ -548,7 +544,6 @@ def test_relative_and_absolute_topdrive_formulations_agree(quiet_params, quiet_m
         phi_prev, phi = phi, phi_new
 
     assert speeds.min() < 0.5 * Omega  # a strong torsional transient (near stick)
-    print('T9 maxdiff', np.abs(res.bit_speed[0]-speeds).max(), speeds.min())
     np.testing.assert_allclose(res.bit_speed[0], speeds, rtol=0, atol=1e-7 * Omega)
     assert np.all(res.v_obs == 0)
 

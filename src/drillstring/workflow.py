@@ -75,7 +75,7 @@ def linear_model(params, profile, out: Path) -> None:
     fits = fit_all(params)
     threshold = params.analysis["frequency_threshold"]
     lat = res.families["y"].omega
-    inside = lat[lat / (2 * np.pi) <= threshold]
+    inside = lat[lat / (2 * np.pi) < threshold]  # same rule as ModalResult.modes_below
     damping = {}
     for name in MODELS:
         dm = damping_model(params, name, omega_1)
