@@ -50,6 +50,13 @@ FIGURES.update({
     "fig_d_2_full_vs_reduced_220kN_40rpm": FULL_RUNS + [f"{RES}/time_histories_reduced.npz"],
     "fig_d_3_full_vs_reduced_220kN_60rpm": FULL_RUNS + [f"{RES}/time_histories_reduced.npz"],
 })
+from drillstring.maps import grid as _map_grid  # noqa: E402
+
+MAP_GRID = _map_grid(PROFILE)
+MAP_DAMPING = MAP_GRID.damping
+MAP_FIGURES = {"rayleigh": "fig_5_14_map_rayleigh", "adapted": "fig_5_15_map_adapted", "polynomial": "fig_5_16_map_polynomial"}
+for _d in MAP_DAMPING:
+    FIGURES[MAP_FIGURES[_d]] = [f"{RES}/maps/map_{_d}.nc"]
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 NOTEBOOKS = list(FIGURES) + ["tables"]
 
@@ -126,6 +133,41 @@ rule time_history_full:
     shell:
         "{PY} -m drillstring.workflow time_history_full --profile {PROFILE_NAME} --case {wildcards.case} "
         "--model {wildcards.model} --out {output} --log {log}"
+
+
+# Dynamic maps: shards of whole W_ob rows (one batch per W_ob), gathered per damping model.
+rule map_shard:
+    output:
+        f"{RES}/maps/{{damping}}/shard_{{shard}}.nc",
+    params:
+        model_hash=MODEL.hash,
+        maps=PROFILE.values["maps"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+        shard="[0-9]{3}",
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    log:
+        f"logs/{PROFILE_NAME}/maps/{{damping}}_shard_{{shard}}.log",
+    shell:
+        "{PY} -m drillstring.workflow map_shard --profile {PROFILE_NAME} --damping {wildcards.damping} "
+        "--shard {wildcards.shard} --out {output} --log {log} 2>> {log}"
+
+
+rule map_gather:
+    input:
+        lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
+    output:
+        f"{RES}/maps/map_{{damping}}.nc",
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+    log:
+        f"logs/{PROFILE_NAME}/maps/{{damping}}_gather.log",
+    shell:
+        "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input} > {log} 2>&1"
 
 
 # ---------------------------------------------------------------- figures

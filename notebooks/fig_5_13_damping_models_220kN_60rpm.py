@@ -173,8 +173,10 @@ for m in MODELS:
 # not even contain the backward whirl the text reports, which lies near the rolling
 # frequency of Eq. 5.4 (printed below, about $-1.4$ Hz here). As "extent" we take the
 # largest $|f|$ at which the amplitude still reaches 1 % (and, for comparison, 10 %) of
-# the largest peak; the spectrum has no window, so leakage sets a floor well below the
-# peak, and a lower threshold would measure that floor rather than the dynamics.
+# the law's own largest peak, and, so that a law with a lower peak is not credited with
+# a wider spectrum, the largest $|f|$ above one common level (1 % of the highest of the
+# three peaks). The spectrum has no window, so leakage sets a floor not far below 1 %
+# of the peak; a lower threshold would measure that floor rather than the dynamics.
 
 # %%
 outer_radius = float(string.node_outer_diameter[obs] / 2)
@@ -194,9 +196,18 @@ for m in MODELS:
           f"{extent[0.10]:.2f} Hz, at 1 %: {extent[0.01]:.2f} Hz; dissertation |theta_dot| < "
           f"{DISSERTATION_EXTENT_HZ[m]:g} (Hz)")
 print(f"rolling backward whirl -Omega R_o / r_c = {rolling_hz:+.3f} Hz; resolution {f[1] - f[0]:.3f} Hz")
-order = sorted(MODELS, key=lambda m: summary[m]["extent_1pct_hz"])
-print("ordering by 1 % extent (narrowest first):", ", ".join(order),
-      "| dissertation: polynomial, rayleigh, adapted")
+# the same absolute level for the three laws (1 % of the highest of their peaks), so a
+# law with a lower peak is not credited with a wider spectrum
+common_level = 1e-2 * max(spectra[m][1].max() for m in MODELS)
+for m in MODELS:
+    f, amp = spectra[m]
+    summary[m]["extent_common_level_hz"] = float(np.abs(f[amp >= common_level]).max())
+    print(f"{m:10s} extent at the common level {1e3 * common_level:.2f} mm: "
+          f"{summary[m]['extent_common_level_hz']:.2f} Hz")
+for measure in ("extent_1pct_hz", "extent_common_level_hz"):
+    order = sorted(MODELS, key=lambda m: summary[m][measure])
+    print(f"ordering by {measure} (narrowest first):", ", ".join(order),
+          "| dissertation: polynomial, rayleigh, adapted")
 
 # %% [markdown]
 # ## The figure
@@ -239,7 +250,7 @@ bit_top = max(np.nanmax(runs[m]["bit_speed"][shown]) for m in MODELS)
 ax_b.set_ylim(min(0.0, min(np.nanmin(runs[m]["bit_speed"][shown]) for m in MODELS)), 1.2 * max(bit_top, omega))
 ax_r.legend(loc="upper right", fontsize=8, ncols=3)
 ax_b.legend(loc="upper right", fontsize=8, ncols=4)
-F_MAX = 10.0  # Hz, the range of panel (c)
+F_MAX = 15.0  # Hz, the range of panel (c)
 for m in MODELS:
     f, amp = spectra[m]
     band = (np.abs(f) <= F_MAX) & (f != 0.0)  # the mean is removed: the f = 0 bin is empty
@@ -289,7 +300,11 @@ ctx.save(fig, {
 #
 # - *Sequence of events.* The text describes stick-slip first, then impact, then backward
 #   whirl. Ours: the printed first-contact times, the severity index before contact,
-#   and the sign of the largest whirl peak of each law.
+#   and the sign of the largest whirl peak of each law. A first contact within the first
+#   second or two is not caused by stick-slip: the string starts straight (MODEL_NOTES
+#   §2), the unbalance and the weight on bit act at once, and the lateral overshoot of
+#   the start-up reaches the wall. The text does not state its initial conditions, so
+#   this part of the sequence depends on a choice the dissertation leaves open.
 # - *Radial displacement alike, bit speed very different.* Compare the printed
 #   steady-window mean $r/r_c$ of the three laws (alike when they agree to a few per
 #   cent) with the printed largest bit-speed differences to the Rayleigh run.

@@ -52,6 +52,7 @@ for model in MODELS:
         "t": arrays[f"{key}/t"],
         "radial": np.hypot(arrays[f"{key}/v_obs"], arrays[f"{key}/w_obs"]),
         "bit_speed": arrays[f"{key}/bit_speed"],
+        "radial_ratio_max": arrays[f"{key}/radial_ratio_max"],  # max over all nodes of r / r_c
         "meta": meta,
     }
 meta = runs["complete"]["meta"]
@@ -103,7 +104,8 @@ print("radial displacements differ by more than 1 % of r_c from t =",
 # ## Regime indicators of the two runs
 #
 # The indicators are those of the workflow (Sec. 5.3): severity index $S$ (Eq. 5.2),
-# dominant whirl frequency and contact, over the last 20 % of the run.
+# dominant whirl frequency and contact, over the last 20 % of the run; the first
+# contact of any node with the wall is read from the recorded maximum of $r/r_c$.
 
 # %%
 indicators = {}
@@ -111,10 +113,15 @@ for model in MODELS:
     reg = runs[model]["meta"]["regime"]
     indicators[model] = {k: reg[k] for k in ("severity_index", "severe", "whirl_frequency_hz", "backward_whirl",
                                              "contact", "max_radial_over_clearance", "diverged")}
+    touching = np.flatnonzero(runs[model]["radial_ratio_max"] > 1.0)
+    indicators[model]["first_contact_any_node_s"] = float(t[touching[0]]) if touching.size else None
     print(f"{model:10s} S = {reg['severity_index']:.4f} ({'severe' if reg['severe'] else 'not severe'}), "
           f"whirl {reg['whirl_frequency_hz']:+.3f} Hz, contact {reg['contact']}, "
           f"max r/r_c (all nodes) {reg['max_radial_over_clearance']:.3f}, "
           f"wall time {runs[model]['meta']['wall_time_s']:.1f} s")
+    first = indicators[model]["first_contact_any_node_s"]
+    print(f"{'':10s} first contact of any node with the wall: "
+          f"{'none within the run' if first is None else f't = {first:.2f} s'}")
 print(f"complete / simplified wall time: "
       f"{runs['complete']['meta']['wall_time_s'] / runs['simplified']['meta']['wall_time_s']:.2f}")
 

@@ -53,6 +53,7 @@ for model in MODELS:
         "t": arrays[f"{key}/t"],
         "radial": np.hypot(arrays[f"{key}/v_obs"], arrays[f"{key}/w_obs"]),
         "bit_speed": arrays[f"{key}/bit_speed"],
+        "radial_ratio_max": arrays[f"{key}/radial_ratio_max"],  # max over all nodes of r / r_c
         "meta": meta,
     }
 meta = runs["complete"]["meta"]
@@ -104,7 +105,8 @@ print("radial displacements differ by more than 1 % of r_c from t =",
 # ## Regime indicators of the two runs
 #
 # The indicators are those of the workflow (Sec. 5.3): severity index $S$ (Eq. 5.2),
-# dominant whirl frequency and contact, over the last 20 % of the run.
+# dominant whirl frequency and contact, over the last 20 % of the run; the first
+# contact of any node with the wall is read from the recorded maximum of $r/r_c$.
 
 # %%
 indicators = {}
@@ -112,10 +114,15 @@ for model in MODELS:
     reg = runs[model]["meta"]["regime"]
     indicators[model] = {k: reg[k] for k in ("severity_index", "severe", "whirl_frequency_hz", "backward_whirl",
                                              "contact", "max_radial_over_clearance", "diverged")}
+    touching = np.flatnonzero(runs[model]["radial_ratio_max"] > 1.0)
+    indicators[model]["first_contact_any_node_s"] = float(t[touching[0]]) if touching.size else None
     print(f"{model:10s} S = {reg['severity_index']:.4f} ({'severe' if reg['severe'] else 'not severe'}), "
           f"whirl {reg['whirl_frequency_hz']:+.3f} Hz, contact {reg['contact']}, "
           f"max r/r_c (all nodes) {reg['max_radial_over_clearance']:.3f}, "
           f"wall time {runs[model]['meta']['wall_time_s']:.1f} s")
+    first = indicators[model]["first_contact_any_node_s"]
+    print(f"{'':10s} first contact of any node with the wall: "
+          f"{'none within the run' if first is None else f't = {first:.2f} s'}")
 print(f"complete / simplified wall time: "
       f"{runs['complete']['meta']['wall_time_s'] / runs['simplified']['meta']['wall_time_s']:.2f}")
 
@@ -206,8 +213,8 @@ ctx.save(fig, {
 #   impact and to separate after it. Ours: the printed onset time is the instant at
 #   which the radial displacements first differ by more than 1 % of the clearance, and
 #   the printed maximum differences cover the whole run. If the run ends before any
-#   node touches the wall (contact `False` in the indicators), it cannot show the
-#   divergence the text describes, only the agreement before it. The reduced-model
+#   node touches the wall (no first contact printed), it cannot show the divergence the
+#   text describes, only the agreement before it. The reduced-model
 #   runs of the Fig. 5.13 notebook are longer and report whether, and when, this case
 #   reaches the wall.
 # - *Cost.* The text adopts the simplified model because the geometric forces are

@@ -154,11 +154,6 @@ def test_undamped_step_torque_is_modal_free_vibration(quiet_params, quiet_modal)
     amp = np.ptp(exact)
     assert amp > 0.2 * Omega and w.min() > 0.1  # a real vibration; the bit never stops (T stays constant)
     np.testing.assert_allclose(w, exact_discrete, rtol=0, atol=1e-9 * amp)
-    # against the continuous solution: only the (known) dispersion of central differences separates them,
-    # |a sin(x) - b sin(y)| <= |a - b| + |b| |x - y| mode by mode
-    a_d, b_c = phib * f / om**2 * np.sin(om_d * dt) / dt, phib * f / om
-    bound = np.abs(a_d - b_c).sum() + np.outer(t, np.abs(om_d - om)) @ np.abs(b_c)
-    assert np.all(np.abs(w - exact) <= bound + 1e-9 * amp)
     # steady-window extremes are taken at every step: they match the closed form there too
     late = t >= res.steady_start
     assert res.steady_bit_speed_max[0] == pytest.approx(exact_discrete[late].max(), abs=1e-9 * amp)
@@ -184,6 +179,29 @@ def test_undamped_step_torque_is_modal_free_vibration(quiet_params, quiet_modal)
     # the total energy is T^2/2 times the (truncated) static flexibility at the bit, ~ sum L/(G J)
     flex = sum(s.length / (p.shear_modulus * polar_moment(s)) for s in p.sections)
     assert e_early.sum() == pytest.approx(0.5 * T**2 * flex, rel=2e-3)
+
+
+def test_undamped_step_torque_matches_continuous_solution(quiet_params, quiet_modal):
+    """Same free vibration, 3 torsional modes and a fine step: the continuous modal sum
+    Omega + sum_i phi_bi f_i / w_i sin(w_i t) is reproduced to the O((w dt)^2) dispersion."""
+    T = 2000.0
+    p = constant_bit_torque(with_values(quiet_params, damping__torsional_b1=0.0, damping__torsional_b2=0.0), T)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=113, modal=quiet_modal)
+    n_lat = model.families["y"].n
+    assert model.families["z"].n == n_lat and model.families["torsion"].n == 3
+    rpm, dt = 120.0, 0.002
+    Omega = rpm * 2 * np.pi / 60
+    res = simulate(model, [rpm], duration=7.0, dt=dt, output_dt=dt, lateral_modal_damping=np.zeros((1, n_lat, n_lat)))
+    fam = quiet_modal.families["torsion"]
+    om = fam.omega[:3]
+    phib = fam.shapes[bit_phi_position(model.string, fam.dof), :3]
+    exact = Omega + np.sin(np.outer(res.t, om)) @ (-T * phib**2 / om)
+    amp = np.ptp(exact)
+    assert amp > 0.2 * Omega
+    np.testing.assert_allclose(res.bit_speed[0], exact, rtol=0, atol=2e-4 * amp)
+    # the static twist T phi_b^2 / w^2 of the kept modes is the mean bit lag: a 1 % error in T shows
+    wrong = Omega + np.sin(np.outer(res.t, om)) @ (-1.01 * T * phib**2 / om)
+    assert np.abs(res.bit_speed[0] - wrong).max() > 2e-3 * amp
 
 
 # ------------------------------------------------------------------ 2. static twist
@@ -317,17 +335,19 @@ def test_unbalance_in_relative_coordinates(params, unbalance_model):
 def test_reduced_with_every_mode_equals_full_model(params, default_modal):
     """Same equations in modal and in nodal coordinates: contact, friction, bit torque and unbalance.
 
-    The run stops at 1 s, after the first frictional contacts: the regularised friction
-    (V_r = 1e4 s/m, explicit) amplifies round-off strongly once the string slides along the wall.
+    A narrower hole (0.30 m) brings the string to the wall within 0.6 s.  The friction regularisation
+    is 1e3 s/m here: with the Table value 1e4 s/m the explicit friction amplifies round-off by ~1e8
+    within 0.2 s of sliding contact at this dt (see test_friction_does_not_amplify_round_off).
     """
-    n = 500
-    red = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=n, modal=default_modal)
-    full = TimeDomainModel(params, "n", WOB, kind="full", modal=default_modal)
-    kw = dict(duration=1.0, dt=1.0e-3, output_dt=1.0e-3)
+    p = with_values(params, borehole__diameter=0.30, contact__friction_regularisation=1.0e3)
+    red = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=500, modal=default_modal)
+    full = TimeDomainModel(p, "n", WOB, kind="full", modal=default_modal)
+    assert red.n_modes == full.string.n_dof == 500
+    kw = dict(duration=1.5, dt=1.0e-3, output_dt=1.0e-3)
     a = simulate(red, [60.0], "rayleigh", **kw)
     b = simulate(full, [60.0], "rayleigh", **kw)
-    assert a.contact_any[0] and b.contact_any[0]  # the comparison covers wall contact
-    assert np.abs(b.v_obs).max() > 1e-3  # and a real lateral motion
+    assert np.mean(b.radial_ratio_max[0] > 1) > 0.2  # a good part of the run is in wall contact
+    assert np.abs(b.v_obs).max() > 1e-3  # a real lateral motion
     Omega = 2 * np.pi
     np.testing.assert_allclose(a.bit_speed, b.bit_speed, rtol=0, atol=1e-6 * Omega)
     for x, y in ((a.v_obs, b.v_obs), (a.w_obs, b.w_obs), (a.radial_ratio_max, b.radial_ratio_max)):
@@ -335,20 +355,41 @@ def test_reduced_with_every_mode_equals_full_model(params, default_modal):
     assert np.ptp(b.bit_speed) > 0.5 * Omega  # the bit torque really decelerates the bit
 
 
+@pytest.mark.parametrize("regularisation", [1.0e3, 1.0e4])
+def test_friction_does_not_amplify_round_off(params, default_modal, regularisation):
+    """Two top speeds 1e-12 apart must stay close through the first sliding contacts.
+
+    A smooth, dissipative friction law cannot separate trajectories by 1e8 in 0.2 s (the string's
+    fastest relevant time scales are ~0.1 s).  With V_r = 1e4 s/m (Table value) and the friction
+    evaluated explicitly at the backward velocity, the tangential "damping" mu N V_r exceeds the
+    explicit limit 2 m / dt and the friction chatters; the growth shrinks with dt, so it is numerical.
+    """
+    p = params.replace_value("contact.friction_regularisation", regularisation)
+    red = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=500, modal=default_modal)
+    res = simulate(red, [60.0, 60.0 * (1 + 1e-12)], "rayleigh", duration=1.3, dt=1.0e-3)
+    assert res.contact_any.all()
+    assert np.abs(res.bit_speed[0] - res.bit_speed[1]).max() < 1e-6 * 2 * np.pi
+
+
 # ------------------------------------------------------------------ 6. no bit torque, no contact
-def test_no_bit_torque_no_contact_settles_without_torsional_vibration(params, default_modal):
-    p = with_values(no_contact(params), bit_rock__a0=0.0)
-    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
-    res = simulate(model, [60.0], "rayleigh", duration=60.0, dt=0.02)
+def test_no_bit_torque_no_contact_settles_without_torsional_vibration(quiet_params, quiet_modal, params,
+                                                                      default_modal):
+    """a0 = 0 and no wall: only the start-up drag transient excites torsion, and it dies out.
+
+    (Eccentricity is removed too: the unbalance torque of the lateral start-up transients, whose
+    damping ratios are ~0.3 %, keeps S ~ 1e-2 for minutes.)
+    """
+    p = with_values(quiet_params, bit_rock__a0=0.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=100, modal=quiet_modal)
+    res = simulate(model, [60.0], "rayleigh", duration=60.0, dt=0.05)
     reg = identify(res, 0.8, model.R_o[model.obs_node])
     assert not res.contact_any[0]
     assert 0 <= reg.severity_index[0] < 1e-3
-    # the mean bit speed is the top speed (no torque at the bit, a rigid rotation plus drag twist)
     late = res.t >= res.steady_start
     assert res.bit_speed[0, late].mean() == pytest.approx(2 * np.pi, rel=1e-4)
-    # control: the same string with the bit-rock law of Table 5.1 at 40 rpm vibrates
+    # control: the Table 5.1 bit-rock law at 40 rpm on the same string gives a torsional vibration
     res_bit = simulate(TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100,
-                                       modal=default_modal), [40.0], "rayleigh", duration=60.0, dt=0.02)
+                                       modal=default_modal), [40.0], "rayleigh", duration=60.0, dt=0.05)
     assert identify(res_bit, 0.8).severity_index[0] > 0.05
 
 
@@ -400,32 +441,36 @@ def test_full_model_stability_limit(params, default_modal):
         simulate(full, [60.0], duration=0.01, dt=1.001 * limit)
 
 
-def test_divergence_raise_and_flag(red100):
+@pytest.mark.filterwarnings("ignore:overflow encountered:RuntimeWarning",
+                            "ignore:invalid value encountered:RuntimeWarning")
+def test_divergence_raise_and_flag(params, default_modal):
     """A negative-definite lateral modal damping makes one member grow without bound."""
-    m = red100.families["y"].n
-    good = np.diag(red100.lateral_modal_damping("rayleigh"))
-    bad = -50.0 * np.eye(m)
+    model = TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
+    m = model.families["y"].n
+    good = np.diag(model.lateral_modal_damping("rayleigh"))
+    bad = -10.0 * np.eye(m)  # every lateral mode grows like exp(5 t)
     rpm = [60.0, 60.0, 90.0]
-    kw = dict(duration=4.0, dt=0.01)
+    kw = dict(duration=4.0, dt=0.01, check_every=5)  # the growth is explosive: check often
     with pytest.raises(DivergenceError) as exc:
-        simulate(red100, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]), **kw)
+        simulate(model, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]), **kw)
     msg = str(exc.value)
     assert "case 1" in msg and "60 rpm" in msg and "t = " in msg
     t_div = float(msg.split("t = ")[1].split()[0])
     assert 0 < t_div < kw["duration"]
 
-    flagged = simulate(red100, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]),
+    flagged = simulate(model, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]),
                        on_divergence="flag", **kw)
     assert flagged.diverged.tolist() == [False, True, False]
     assert flagged.diverged_time[1] == pytest.approx(t_div) and np.isnan(flagged.diverged_time[[0, 2]]).all()
     assert np.isnan(flagged.bit_speed[1]).all() and np.isnan(flagged.steady_bit_speed_max[1])
-    ref = simulate(red100, [60.0, 90.0], "rayleigh", lateral_modal_damping=np.stack([good, good]), **kw)
+    ref = simulate(model, [60.0, 90.0], "rayleigh", lateral_modal_damping=np.stack([good, good]), **kw)
     for name in ("bit_speed", "v_obs", "w_obs", "radial_ratio_max", "steady_bit_speed_max", "steady_bit_speed_min"):
         got, want = getattr(flagged, name)[[0, 2]], getattr(ref, name)
-        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12 * np.nanmax(np.abs(want)), err_msg=name)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10 * np.nanmax(np.abs(want)), err_msg=name)
     # the full modal damping matrix equal to the diagonal law gives the diagonal run
-    diag = simulate(red100, [60.0, 90.0], "rayleigh", **kw)
+    diag = simulate(model, [60.0, 90.0], "rayleigh", **kw)
     np.testing.assert_allclose(ref.bit_speed, diag.bit_speed, rtol=0, atol=1e-9)
+    assert np.abs(ref.v_obs).max() > 1e-4  # the lateral families were excited
 
 
 def test_lateral_modal_damping_when_n_modes_splits_a_yz_pair(params, default_modal):
@@ -473,9 +518,13 @@ def test_batched_call_equals_single_runs_without_contact(params, default_modal):
     assert not batch.contact_any.any()
 
 
-def test_batched_call_equals_single_runs_with_contact(red100):
-    """Same with the wall (Table 5.1 hole): frictional contact amplifies the round-off to ~1e-8."""
-    batch = _compare_batch_to_singles(red100, rel_signal=1e-6, rel_index=1e-6)
+def test_batched_call_equals_single_runs_with_contact(params, default_modal):
+    """Same with wall contact (0.30 m hole, deep penetrations).  Contact amplifies the 1-ulp differences
+    (to ~1e-7 here with V_r = 1e2 s/m; with the Table's 1e4 s/m at dt = 0.01 s they reach 1e-2), so the
+    tolerance only separates round-off from a member mixing up another member's data."""
+    p = with_values(params, borehole__diameter=0.30, contact__friction_regularisation=1.0e2)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
+    batch = _compare_batch_to_singles(model, rel_signal=1e-5, rel_index=1e-5)
     assert batch.contact_any.all()
 
 

@@ -10,3 +10,10 @@ time_histories:
   reduced_duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2: 100 s, indices over the last 20 %"}
   full_duration: {value: 20.0, unit: s, source: "project default: a full-DOF run costs ~9 s (simplified) per simulated second on 2 cores; 100 s runs belong to the full profile"}
   output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}
+maps:
+  wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "MODEL_NOTES §2: 20-220 kN step 10"}
+  rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "MODEL_NOTES §2: 40-140 rpm step 5"}
+  duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2"}
+  output_interval: {value: 0.01, unit: s, source: "project default: resolves whirl up to 50 Hz"}
+  wob_per_shard: {value: 3, unit: "-", source: "project default: 7 shards per damping model, ~2-3 min each on one core"}
+  damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}

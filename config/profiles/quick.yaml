@@ -10,3 +10,10 @@ time_histories:
   reduced_duration: {value: 20.0, unit: s, source: "project default: CI"}
   full_duration: {value: 0.5, unit: s, source: "project default: CI (exercises the full and complete models)"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
+maps:
+  wob: {value: [100, 220], unit: kN, source: "project default: CI"}
+  rpm: {value: [40, 80, 120], unit: rpm, source: "project default: CI"}
+  duration: {value: 10.0, unit: s, source: "project default: CI"}
+  output_interval: {value: 0.01, unit: s, source: "project default"}
+  wob_per_shard: {value: 1, unit: "-", source: "project default: two shards exercise the gather"}
+  damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}

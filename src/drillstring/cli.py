@@ -76,6 +76,27 @@ def _simulate(args) -> int:
     return 0
 
 
+def _map(args) -> int:
+    from pathlib import Path
+
+    from .config import load_profile
+    from .maps import gather, grid, run_shard
+
+    params = load_model(args.config)
+    profile = load_profile(args.profile)
+    g = grid(profile)
+    out = Path(args.out) if args.out else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
+    shard_dir = out.parent / args.damping
+    files = []
+    for i in range(g.n_shards):
+        f = shard_dir / f"shard_{i:03d}.nc"
+        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet)
+        files.append(f)
+    gather(files, out=out)
+    print(out)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="drillstring", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -110,6 +131,16 @@ def build_parser() -> argparse.ArgumentParser:
                    help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
                         "max_radial_over_clearance, wall_time_s")
     s.set_defaults(func=_simulate)
+
+    mp = sub.add_parser("map", help="dynamic map over W_ob x top speed",
+                        description="Severity and whirl maps of the reduced model over the profile's grid (Sec. 5.3.3).")
+    mp.add_argument("--damping", choices=["rayleigh", "adapted", "polynomial"], default="rayleigh",
+                    help="lateral damping model (default rayleigh)")
+    mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
+    mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")
+    mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    mp.add_argument("--quiet", action="store_true", help="no progress bar")
+    mp.set_defaults(func=_map)
     return p
 
 

@@ -266,6 +266,21 @@ class TimeDomainModel:
         self._rhoAe = (rho * ep["A"] * ep["e"])[self.ecc_elements]
         self._ecc_phase = ep["phase"][self.ecc_elements]
         self._ecc_len = ds.mesh.length[self.ecc_elements]
+        # Sparse interpolation (Gauss-point field <- all DOF): one sparse product per field
+        # replaces the gather/einsum/scatter-add of the element loop (App. D: forces are local).
+        import scipy.sparse as sps
+
+        n_el, n_g = self._Nv.shape[:2]
+        rows = np.repeat(np.arange(n_el * n_g), 10)
+        cols = np.repeat(self._ecc_dofs, n_g, axis=0).ravel()
+        shape = (n_el * n_g, n_all)
+        self._S = {k: sps.csr_matrix((N.reshape(-1), (rows, cols)), shape=shape)
+                   for k, N in (("v", self._Nv), ("w", self._Nw), ("phi", self._Nphi))}
+        for k in list(self._S):
+            self._S[k].eliminate_zeros()
+            self._S[k + "T"] = self._S[k].T.tocsr()
+        self._gauss_phase = np.repeat(self._ecc_phase, n_g)
+        self._gauss_scale = np.repeat(self._rhoAe * self._ecc_len, n_g) * np.tile(self._gw, n_el)
 
     # ------------------------------------------------------------------ damping
     def lateral_modal_damping(self, name: str) -> np.ndarray:
@@ -359,23 +374,19 @@ class TimeDomainModel:
         """
         if self.ecc_elements.size == 0:
             return
-        d = self._ecc_dofs
-        qe, qde, qdde = q_all[:, d], qd_all[:, d], qdd_all[:, d]  # (B, n_el, 10)
-        phi = np.einsum("egk,bek->beg", self._Nphi, qe) + theta[:, None, None]
-        phid = np.einsum("egk,bek->beg", self._Nphi, qde)
-        phidd = np.einsum("egk,bek->beg", self._Nphi, qdde)
-        vdd = np.einsum("egk,bek->beg", self._Nv, qdde)
-        wdd = np.einsum("egk,bek->beg", self._Nw, qdde)
-        psi = phi + self._ecc_phase[None, :, None]
+        S = self._S
+        qT, qdT, qddT = q_all.T, qd_all.T, qdd_all.T  # (n_all, B): sparse @ dense on the DOF axis
+        psi = S["phi"] @ qT + (theta[None, :] + self._gauss_phase[:, None])
+        phid = S["phi"] @ qdT
+        phidd = S["phi"] @ qddT
+        vdd = S["v"] @ qddT
+        wdd = S["w"] @ qddT
         c, s = np.cos(psi), np.sin(psi)
-        scale = (self._rhoAe * self._ecc_len)[None, :, None] * self._gw[None, None, :]
+        scale = self._gauss_scale[:, None]
         fv = scale * (phid**2 * c + phidd * s)
         fw = scale * (phid**2 * s - phidd * c)
         fp = -scale * (wdd * c - vdd * s)
-        fe = (np.einsum("egk,beg->bek", self._Nv, fv) + np.einsum("egk,beg->bek", self._Nw, fw)
-              + np.einsum("egk,beg->bek", self._Nphi, fp))
-        B = q_all.shape[0]
-        np.add.at(out, (np.arange(B)[:, None, None], d[None, :, :]), fe)
+        out += (S["vT"] @ fv + S["wT"] @ fw + S["phiT"] @ fp).T
 
     def nonlinear_forces(self, q_all, qd_all, qdd_all, theta, Omega, include_bit=False):
         """All nonlinear generalised forces on every DOF, shape (B, n_all).

@@ -188,6 +188,14 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
     write_npz(out, metadata=meta, **arrays)
 
 
+@step
+def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0) -> None:
+    """One shard of a dynamic map (Sec. 5.3.3): whole W_ob rows, every top speed, one damping model."""
+    from .maps import run_shard
+
+    run_shard(params, profile, damping, int(shard), out=out)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
@@ -197,6 +205,8 @@ def main(argv=None) -> int:
     ap.add_argument("--log", default=None)
     ap.add_argument("--case", default=None, help="drilling case of time_history_full: " + ", ".join(CASES))
     ap.add_argument("--model", default=None, help="simplified or complete (time_history_full)")
+    ap.add_argument("--damping", default=None, help="damping model (map_shard)")
+    ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
     args = ap.parse_args(argv)
     handlers = [logging.StreamHandler(sys.stderr)]
     if args.log:
@@ -211,6 +221,10 @@ def main(argv=None) -> int:
         kwargs["case"] = args.case
     if args.model is not None:
         kwargs["model_kind"] = args.model
+    if args.damping is not None:
+        kwargs["damping"] = args.damping
+    if args.shard is not None:
+        kwargs["shard"] = args.shard
     STEPS[args.step](params, profile, Path(args.out), **kwargs)
     log.info("%s done in %.1f s -> %s", args.step, time.perf_counter() - t0, args.out)
     return 0

@@ -1,0 +1,186 @@
+"""Deterministic dynamic maps over weight on bit x top speed (Sec. 5.3.3, Figs. 5.14-5.16).
+
+The grid is split into *shards*, each a group of whole W_ob values.  For one W_ob
+all top speeds share the reduced model's modal basis and are integrated as one
+batch (:func:`drillstring.timedomain.simulate`), so every W_ob row is computed by
+exactly the same batched call whichever shard holds it: the map is bit-for-bit
+the same for 1 shard or many.  Each shard is written atomically as netCDF;
+:func:`gather` checks that every shard is present and was made with the same
+parameters, profile and code before assembling the map.
+
+Map files are labelled arrays (xarray, netCDF via h5netcdf) with dims
+``damping``, ``wob`` (kN) and ``rpm``, readable without this package.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .config import ConfigError, ModelParameters, Profile
+from .provenance import atomic_path, stamp
+
+log = logging.getLogger("drillstring.maps")
+
+__all__ = ["MapGrid", "grid", "shard_wobs", "run_shard", "gather", "VARIABLES", "ShardError"]
+
+VARIABLES = {
+    "severity_index": ("float64", "torsional severity index S (Eq. 5.2), last 20 % of the run"),
+    "severe": ("int8", "1 where S > 0.8"),
+    "whirl_frequency_hz": ("float64", "dominant whirl frequency at the observation node (Hz, negative = backward)"),
+    "backward_whirl": ("int8", "1 where the dominant whirl frequency is negative"),
+    "contact": ("int8", "1 where any node touches the wall in the last 20 %"),
+    "max_radial_over_clearance": ("float64", "max over nodes and the last 20 % of r / r_c"),
+    "diverged": ("int8", "1 where the integration diverged (other values are NaN)"),
+}
+
+
+class ShardError(ValueError):
+    """A shard is missing, or was made with other parameters, profile or code."""
+
+
+class MapGrid:
+    """The W_ob x Omega grid of a profile and its split into shards."""
+
+    def __init__(self, wob_kN, rpm, wob_per_shard: int, damping_models):
+        self.wob = np.asarray(wob_kN, dtype=float)
+        self.rpm = np.asarray(rpm, dtype=float)
+        self.wob_per_shard = int(wob_per_shard)
+        self.damping = list(damping_models)
+        if self.wob_per_shard < 1:
+            raise ConfigError(f"maps.wob_per_shard = {wob_per_shard!r}: must be >= 1")
+
+    @property
+    def n_shards(self) -> int:
+        return int(np.ceil(self.wob.size / self.wob_per_shard))
+
+    def shard_wobs(self, shard: int) -> np.ndarray:
+        if not 0 <= shard < self.n_shards:
+            raise ConfigError(f"shard = {shard!r}: must be in 0..{self.n_shards - 1}")
+        return self.wob[shard * self.wob_per_shard:(shard + 1) * self.wob_per_shard]
+
+
+def grid(profile: Profile, wob_per_shard: int | None = None) -> MapGrid:
+    m = profile["maps"]
+    return MapGrid(m["wob"], m["rpm"], wob_per_shard or m["wob_per_shard"], m["damping_models"])
+
+
+def shard_wobs(profile: Profile, shard: int) -> np.ndarray:
+    return grid(profile).shard_wobs(shard)
+
+
+def _attrs(params: ModelParameters, profile: Profile, **extra) -> dict:
+    meta = stamp(params, profile, **extra)
+    meta["parameters"] = json.dumps(params.document, sort_keys=True)
+    meta["profile_document"] = json.dumps(profile.document, sort_keys=True)
+    return {k: (v if isinstance(v, (str, int, float)) else json.dumps(v)) for k, v in meta.items()}
+
+
+def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: int, out: Path | None = None,
+              wob_per_shard: int | None = None, progress: bool = True):
+    """Simulate every point of one shard for one damping model; return (and write) an xarray Dataset."""
+    import xarray as xr
+
+    from .regimes import identify
+    from .timedomain import TimeDomainModel, simulate
+
+    g = grid(profile, wob_per_shard)
+    wobs = g.shard_wobs(shard)
+    maps = profile["maps"]
+    duration = float(maps["duration"])
+    mesh = profile["mesh.simulation"]
+    data = {k: np.full((1, wobs.size, g.rpm.size), np.nan) for k in VARIABLES}
+    t0 = time.perf_counter()
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=wobs.size * int(round(duration / params.analysis["time_step_reduced"])),
+                   desc=f"map {damping} shard {shard}", file=sys.stderr, mininterval=10.0, unit="step")
+    for i, wob in enumerate(wobs):
+        model = TimeDomainModel(params, mesh, wob * 1e3, kind="reduced")
+        last = [0]
+
+        def report(n, total):
+            if bar is not None:
+                bar.update(n - last[0])
+                last[0] = n
+
+        res = simulate(model, g.rpm, damping, duration=duration, output_dt=maps["output_interval"],
+                       on_divergence="flag", progress=report)
+        if bar is not None:
+            bar.update(int(round(duration / res.dt)) - last[0])
+        reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+        for k in VARIABLES:
+            value = getattr(reg, k).astype(float)
+            if VARIABLES[k][0] == "int8" and k != "diverged":
+                value[reg.diverged] = np.nan  # unknown where the run diverged
+            data[k][0, i] = value
+        log.info("W_ob %g kN: %d top speeds, %d diverged, %.1f s wall", wob, g.rpm.size, int(reg.diverged.sum()),
+                 time.perf_counter() - t0)
+    if bar is not None:
+        bar.close()
+    ds = xr.Dataset(
+        {k: (("damping", "wob", "rpm"), np.where(np.isnan(v), -1, v).astype(VARIABLES[k][0])
+             if VARIABLES[k][0] == "int8" else v, {"description": VARIABLES[k][1]}) for k, v in data.items()},
+        coords={"damping": [damping], "wob": ("wob", wobs, {"units": "kN", "long_name": "weight on bit"}),
+                "rpm": ("rpm", g.rpm, {"units": "rpm", "long_name": "top-drive speed"})},
+        attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
+                     dt_s=params.analysis["time_step_reduced"], n_modes=int(params.analysis["reduced_modes"]),
+                     wall_time_s=time.perf_counter() - t0),
+    )
+    if out is not None:
+        write_dataset(ds, out)
+    return ds
+
+
+def write_dataset(ds, out: Path) -> Path:
+    out = Path(out)
+    with atomic_path(out, suffix=".nc") as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
+    return out
+
+
+IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "code_version", "damping", "n_shards")
+
+
+def gather(shard_files, out: Path | None = None):
+    """Assemble shard files into one map; refuse missing or foreign shards with a clear error."""
+    import xarray as xr
+
+    files = [Path(f) for f in shard_files]
+    if not files:
+        raise ShardError("no shard files given")
+    for f in files:
+        if not f.exists():
+            raise ShardError(f"shard file {f} is missing")
+    parts = []
+    for f in files:
+        with xr.open_dataset(f, engine="h5netcdf") as d:
+            parts.append(d.load())
+    ref = parts[0].attrs
+    for f, d in zip(files, parts):
+        for k in IDENTITY_KEYS:
+            if str(d.attrs.get(k)) != str(ref.get(k)):
+                raise ShardError(
+                    f"shard {f} is foreign: its {k} = {d.attrs.get(k)!r} but {files[0]} has {ref.get(k)!r}; "
+                    f"remove it and rerun the shard")
+    n = int(ref["n_shards"])
+    got = sorted(int(d.attrs["shard"]) for d in parts)
+    if got != list(range(n)):
+        missing = sorted(set(range(n)) - set(got))
+        dup = sorted({s for s in got if got.count(s) > 1})
+        raise ShardError(f"shards {missing} are missing (have {got} of 0..{n - 1}; duplicates {dup})")
+    ds = xr.concat(sorted(parts, key=lambda d: int(d.attrs["shard"])), dim="wob", combine_attrs="drop")
+    attrs = {k: v for k, v in ref.items() if k not in ("shard", "wall_time_s")}
+    attrs["wall_time_s_total"] = float(sum(float(d.attrs["wall_time_s"]) for d in parts))
+    attrs["created"] = stamp()["created"]
+    ds.attrs = attrs
+    if out is not None:
+        write_dataset(ds, out)
+    return ds
