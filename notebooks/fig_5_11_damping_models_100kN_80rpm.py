@@ -151,9 +151,9 @@ for m in MODELS:
 r_top = 1e3 * max(np.nanmax(runs[m]["radial"][shown]) for m in MODELS)
 if r_top > 0.5e3 * clearance:
     ax_r.axhline(1e3 * clearance, color="0.3", ls="-.", lw=1.0, label=f"clearance $r_c$ = {1e3 * clearance:.0f} mm")
-    ax_r.set_ylim(0.0, 1.25 * max(r_top, 1e3 * clearance))
+    ax_r.set_ylim(0.0, 1.4 * max(r_top, 1e3 * clearance))
 else:
-    ax_r.set_ylim(0.0, 1.25 * r_top)
+    ax_r.set_ylim(0.0, 1.4 * r_top)
     ax_r.set_title(f"observation node; clearance $r_c$ = {1e3 * clearance:.0f} mm lies above the plotted range",
                    fontsize=9)
 ax_b.axhline(omega, color="0.3", ls="-.", lw=1.0, label=rf"top speed $\Omega$ = {omega:.2f} rad/s")

@@ -234,9 +234,9 @@ for m in MODELS:
 r_top = 1e3 * max(np.nanmax(runs[m]["radial"][shown]) for m in MODELS)
 if r_top > 0.5e3 * clearance:
     ax_r.axhline(1e3 * clearance, color="0.3", ls="-.", lw=1.0, label=f"clearance $r_c$ = {1e3 * clearance:.0f} mm")
-    ax_r.set_ylim(0.0, 1.25 * max(r_top, 1e3 * clearance))
+    ax_r.set_ylim(0.0, 1.4 * max(r_top, 1e3 * clearance))
 else:
-    ax_r.set_ylim(0.0, 1.25 * r_top)
+    ax_r.set_ylim(0.0, 1.4 * r_top)
     ax_r.set_title(f"observation node; clearance $r_c$ = {1e3 * clearance:.0f} mm lies above the plotted range",
                    fontsize=9)
 ax_b.axhline(omega, color="0.3", ls="-.", lw=1.0, label=rf"top speed $\Omega$ = {omega:.2f} rad/s")
@@ -267,7 +267,7 @@ ax_s.set_xlabel("whirl frequency (Hz)   [< 0: backward, > 0: forward]")
 ax_s.set_ylabel("whirl amplitude (mm)")
 ax_s.set_title("whirl spectrum at the observation node, steady window (bars: extent at 1 % of each peak)",
               fontsize=9)
-ax_s.legend(loc="lower center", fontsize=8, ncols=3)
+ax_s.legend(loc="lower center", fontsize=8, ncols=3, frameon=True, framealpha=0.9, edgecolor="none")
 figures.label_panels([ax_r, ax_b, ax_s])
 fig.suptitle(f"Damping models, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm (reduced model, {meta['n_modes']} modes)",
              fontsize=10)

@@ -157,8 +157,8 @@ for case in CASES:
     t = run["t"]
     rows = []
     for start in np.arange(0.0, duration - window_s + 1e-9, window_s):
-        sel = (t >= start - 1e-9) & (t < start + window_s - 1e-9) if start + window_s < duration - 1e-9 \
-            else t >= start - 1e-9
+        last = start + window_s >= duration - 1e-9  # the last window keeps the final sample
+        sel = (t >= start - 1e-9) & ((t < start + window_s - 1e-9) | last)
         f, amp = whirl_spectrum(run["v"][sel], run["w"][sel], t[1] - t[0])
         i = int(np.argmax(amp))
         i_sync = bin_near(f, run["omega"] / (2 * np.pi))

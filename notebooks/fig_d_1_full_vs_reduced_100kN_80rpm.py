@@ -109,9 +109,11 @@ comparisons = {f"{a}_vs_{b}": differences(a, b) for a, b in
 for name, d in comparisons.items():
     onset = "never" if d["radial_onset_s"] is None else f"{d['radial_onset_s']:.2f} s"
     print(f"{name:24s} max |dr| = {d['max_radial_difference_mm']:.3g} mm "
-          f"({100 * d['max_radial_difference_over_clearance']:.3g} % of r_c), rms {d['rms_radial_difference_mm']:.3g} mm; "
+          f"({100 * d['max_radial_difference_over_clearance']:.3g} % of r_c), "
+          f"rms {d['rms_radial_difference_mm']:.3g} mm; "
           f"max |d bit speed| = {d['max_bit_speed_difference_rad_s']:.3g} rad/s "
-          f"({100 * d['max_bit_speed_difference_over_omega']:.3g} % of Omega) at t = {d['max_bit_speed_difference_at_s']:.2f} s; "
+          f"({100 * d['max_bit_speed_difference_over_omega']:.3g} % of Omega) "
+          f"at t = {d['max_bit_speed_difference_at_s']:.2f} s; "
           f"|dr| > 1 % r_c from {onset}")
 
 # %% [markdown]

@@ -199,7 +199,7 @@ def test_undamped_step_torque_matches_continuous_solution(quiet_params, quiet_mo
     amp = np.ptp(exact)
     assert amp > 0.2 * Omega
     np.testing.assert_allclose(res.bit_speed[0], exact, rtol=0, atol=2e-4 * amp)
-    # the static twist T phi_b^2 / w^2 of the kept modes is the mean bit lag: a 1 % error in T shows
+    # sensitivity: a 1 % error in the torque would be detected
     wrong = Omega + np.sin(np.outer(res.t, om)) @ (-1.01 * T * phib**2 / om)
     assert np.abs(res.bit_speed[0] - wrong).max() > 2e-3 * amp
 
@@ -337,7 +337,7 @@ def test_reduced_with_every_mode_equals_full_model(params, default_modal):
 
     A narrower hole (0.30 m) brings the string to the wall within 0.6 s.  The friction regularisation
     is 1e3 s/m here: with the Table value 1e4 s/m the explicit friction amplifies round-off by ~1e8
-    within 0.2 s of sliding contact at this dt (see test_friction_does_not_amplify_round_off).
+    within 0.2 s of contact at this dt (see test_friction_does_not_amplify_round_off).
     """
     p = with_values(params, borehole__diameter=0.30, contact__friction_regularisation=1.0e3)
     red = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=500, modal=default_modal)
@@ -357,16 +357,17 @@ def test_reduced_with_every_mode_equals_full_model(params, default_modal):
 
 @pytest.mark.parametrize("regularisation", [1.0e3, 1.0e4])
 def test_friction_does_not_amplify_round_off(params, default_modal, regularisation):
-    """Two top speeds 1e-12 apart must stay close through the first sliding contacts.
+    """Two top speeds 1e-12 apart must stay close over 2 s that include wall contact (0.26 m hole).
 
-    A smooth, dissipative friction law cannot separate trajectories by 1e8 in 0.2 s (the string's
-    fastest relevant time scales are ~0.1 s).  With V_r = 1e4 s/m (Table value) and the friction
-    evaluated explicitly at the backward velocity, the tangential "damping" mu N V_r exceeds the
-    explicit limit 2 m / dt and the friction chatters; the growth shrinks with dt, so it is numerical.
+    A smooth, dissipative friction law cannot separate trajectories by 1e8 within tenths of a second.
+    With V_r = 1e4 s/m (the project default) and the friction evaluated explicitly at the backward
+    velocity, the tangential "damping" mu k_s (r - r_c) V_r exceeds the explicit limit 2 m / dt whenever
+    the slip passes through zero, and the friction chatters (the growth shrinks with dt: it is numerical).
+    V_r = 1e3 s/m is the control that passes.
     """
-    p = params.replace_value("contact.friction_regularisation", regularisation)
+    p = with_values(params, borehole__diameter=0.26, contact__friction_regularisation=regularisation)
     red = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=500, modal=default_modal)
-    res = simulate(red, [60.0, 60.0 * (1 + 1e-12)], "rayleigh", duration=1.3, dt=1.0e-3)
+    res = simulate(red, [60.0, 60.0 * (1 + 1e-12)], "rayleigh", duration=2.0, dt=1.0e-3)
     assert res.contact_any.all()
     assert np.abs(res.bit_speed[0] - res.bit_speed[1]).max() < 1e-6 * 2 * np.pi
 
@@ -377,7 +378,7 @@ def test_no_bit_torque_no_contact_settles_without_torsional_vibration(quiet_para
     """a0 = 0 and no wall: only the start-up drag transient excites torsion, and it dies out.
 
     (Eccentricity is removed too: the unbalance torque of the lateral start-up transients, whose
-    damping ratios are ~0.3 %, keeps S ~ 1e-2 for minutes.)
+    damping ratios are ~0.3 %, can keep S ~ 1e-2 after 60 s.)
     """
     p = with_values(quiet_params, bit_rock__a0=0.0)
     model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=100, modal=quiet_modal)
@@ -448,9 +449,9 @@ def test_divergence_raise_and_flag(params, default_modal):
     model = TimeDomainModel(no_contact(params), "n", WOB, kind="reduced", n_modes=100, modal=default_modal)
     m = model.families["y"].n
     good = np.diag(model.lateral_modal_damping("rayleigh"))
-    bad = -10.0 * np.eye(m)  # every lateral mode grows like exp(5 t)
+    bad = -10.0 * np.eye(m)  # negative damping: every excited lateral mode grows
     rpm = [60.0, 60.0, 90.0]
-    kw = dict(duration=4.0, dt=0.01, check_every=5)  # the growth is explosive: check often
+    kw = dict(duration=4.0, dt=0.01, check_every=5)  # unbalance feedback makes the growth explosive
     with pytest.raises(DivergenceError) as exc:
         simulate(model, rpm, "rayleigh", lateral_modal_damping=np.stack([good, bad, good]), **kw)
     msg = str(exc.value)
