@@ -90,3 +90,9 @@ analysis:
   reduced_modes: {value: 500, unit: "-", source: "MODEL_NOTES §2 (Sec. 5.3.3, App. D)"}
   time_step_full: {value: 2.5e-4, unit: s, source: "Sec. 5 / MODEL_NOTES §2"}
   time_step_reduced: {value: 1.0e-2, unit: s, source: "Sec. 5 / MODEL_NOTES §2"}
+
+stochastic:
+  seed: {value: 20240517, unit: "-", source: "project default: root of every SeedSequence stream (keyed by purpose, damping model, grid point, sample)"}
+  dispersions: {value: [0.1, 0.3, 0.5], unit: "-", source: "Sec. 5.4.1: delta = 0.1, 0.3, 0.5"}
+  map_dispersion: {value: 0.3, unit: "-", source: "Sec. 5.4.3 / MODEL_NOTES §2"}
+  frf_frequency_range: {value: [0.05, 3.0], unit: Hz, source: "MODEL_NOTES §2 (Sec. 5.4.2)"}

@@ -331,6 +331,45 @@ def test_unbalance_in_relative_coordinates(params, unbalance_model):
     assert f[W::DOF_PER_NODE].sum() == pytest.approx(fz, rel=1e-9)
 
 
+@pytest.mark.parametrize("eccentric", [False, True])
+def test_contact_is_applied_with_the_absolute_speed_and_current_lever_arm(params, default_modal, eccentric):
+    """One node of BHA 4 pressed 2 mm into the wall, string in rigid rotation (relative state at rest).
+
+    Expected from Eqs. 3.55-3.63 by hand: normal k_s * 2 mm inward, friction mu N against the surface
+    speed R_o Omega > 0 (along -t), torque (b x f)_x with b = R_o n - e (cos psi, sin psi), psi = theta + alpha_0.
+    """
+    p = params if eccentric else no_eccentricity(params)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=10, modal=default_modal)
+    node = model.obs_node
+    sec = p.sections[-1]
+    R_o = sec.outer_diameter / 2
+    r_c = (p.borehole_diameter - sec.outer_diameter) / 2
+    Omega, theta, alpha = 2 * np.pi, 0.4, 1.1  # alpha: direction of the displacement
+    delta = 2e-3
+    q = np.zeros((1, model.n_all))
+    q[0, DOF_PER_NODE * node + V] = (r_c + delta) * np.cos(alpha)
+    q[0, DOF_PER_NODE * node + W] = (r_c + delta) * np.sin(alpha)
+    f = model.nonlinear_forces(q, np.zeros_like(q), np.zeros_like(q), np.array([theta]), np.array([Omega]))[0]
+    k_s, mu = p.contact_stiffness, p.friction_coefficient
+    N = k_s * delta
+    n = np.array([np.cos(alpha), np.sin(alpha)])
+    t = np.array([-np.sin(alpha), np.cos(alpha)])
+    force = -N * n - mu * N * t  # tanh(V_r R_o Omega) = 1
+    e = sec.eccentricity_ratio * sec.outer_diameter
+    psi = theta + sec.eccentricity_phase
+    b = R_o * n - e * np.array([np.cos(psi), np.sin(psi)])
+    torque = b[0] * force[1] - b[1] * force[0]
+    assert f[DOF_PER_NODE * node + PHI] == pytest.approx(torque, rel=1e-12)
+    assert torque < 0  # the wall brakes the string
+    if not eccentric:  # (with eccentricity the unbalance adds to the nodal forces)
+        assert f[DOF_PER_NODE * node + V] == pytest.approx(force[0], rel=1e-12)
+        assert f[DOF_PER_NODE * node + W] == pytest.approx(force[1], rel=1e-12)
+        others = np.delete(f, [DOF_PER_NODE * node + V, DOF_PER_NODE * node + W, DOF_PER_NODE * node + PHI])
+        assert np.all(others == 0)
+    else:
+        assert abs(torque - R_o * (-mu * N)) > 1e-3 * abs(torque)  # the lever arm e matters here
+
+
 # ------------------------------------------------------------------ 5. reduced (all modes) == full
 def test_reduced_with_every_mode_equals_full_model(params, default_modal):
     """Same equations in modal and in nodal coordinates: contact, friction, bit torque and unbalance.

@@ -17,3 +17,17 @@ maps:
   output_interval: {value: 0.01, unit: s, source: "project default: resolves whirl up to 50 Hz"}
   wob_per_shard: {value: 3, unit: "-", source: "project default: 7 shards per damping model, ~2-3 min each on one core"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}
+stochastic:
+  dispersion_samples: {value: 50, unit: "-", source: "Sec. 5.4.1: 50 samples"}
+  frf_samples: {value: 50, unit: "-", source: "Sec. 5.4 / MODEL_NOTES §2: 50 samples"}
+  frf_frequencies: {value: 600, unit: "-", source: "project default: 0.005 Hz spacing over 0.05-3 Hz"}
+probability_maps:
+  wob: {value: [20, 60, 100, 140, 180, 220], unit: kN, source: "project default: a coarser grid than the maps (step 40 kN) keeps the default run within 2 h on 2 cores; the full profile has the dissertation's 21 x 21"}
+  rpm: {value: [40, 60, 80, 100, 120, 140], unit: rpm, source: "project default: step 20 rpm (see wob)"}
+  duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2"}
+  output_interval: {value: 0.01, unit: s, source: "project default"}
+  samples: {value: 20, unit: "-", source: "project default: 20 of the dissertation's 50 per point; the Wilson intervals show the resulting uncertainty"}
+  batch_size: {value: 60, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
+  wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
+  damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
+  convergence_points: {value: [[220, 40], [160, 100], [100, 80]], unit: "kN, rpm", source: "project default: a stick-slip, an impact and a quiet point for the convergence figure"}

@@ -17,3 +17,17 @@ maps:
   output_interval: {value: 0.01, unit: s, source: "project default"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: two shards exercise the gather"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}
+stochastic:
+  dispersion_samples: {value: 20, unit: "-", source: "project default: CI"}
+  frf_samples: {value: 8, unit: "-", source: "project default: CI"}
+  frf_frequencies: {value: 120, unit: "-", source: "project default: CI"}
+probability_maps:
+  wob: {value: [100, 220], unit: kN, source: "project default: CI"}
+  rpm: {value: [40, 80], unit: rpm, source: "project default: CI"}
+  duration: {value: 5.0, unit: s, source: "project default: CI"}
+  output_interval: {value: 0.01, unit: s, source: "project default"}
+  samples: {value: 4, unit: "-", source: "project default: CI"}
+  batch_size: {value: 8, unit: "-", source: "project default: CI"}
+  wob_per_shard: {value: 1, unit: "-", source: "project default: CI"}
+  damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
+  convergence_points: {value: [[220, 40], [100, 80]], unit: "kN, rpm", source: "project default: CI"}

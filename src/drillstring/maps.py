@@ -184,3 +184,116 @@ def gather(shard_files, out: Path | None = None):
     if out is not None:
         write_dataset(ds, out)
     return ds
+
+
+# ---------------------------------------------------------------------------- probability maps
+PROBABILITY_VARIABLES = {
+    "severe_count": "samples with S > 0.8",
+    "backward_count": "samples with a dominant backward whirl",
+    "contact_count": "samples touching the wall in the last 20 %",
+    "valid_count": "samples that did not diverge (the N of the probabilities)",
+    "diverged_count": "samples whose integration diverged",
+    "p_severe": "P(S > 0.8) = severe_count / valid_count",
+    "p_backward": "P(backward whirl) = backward_count / valid_count",
+    "p_severe_low": "95 % Wilson interval of p_severe, lower bound",
+    "p_severe_high": "95 % Wilson interval of p_severe, upper bound",
+    "p_backward_low": "95 % Wilson interval of p_backward, lower bound",
+    "p_backward_high": "95 % Wilson interval of p_backward, upper bound",
+}
+
+
+def pgrid(profile: Profile) -> MapGrid:
+    m = profile["probability_maps"]
+    return MapGrid(m["wob"], m["rpm"], m["wob_per_shard"], m["damping_models"])
+
+
+def run_probability_shard(params: ModelParameters, profile: Profile, damping: str, shard: int, out: Path | None = None,
+                          progress: bool = True, wob_per_shard: int | None = None):
+    """Monte Carlo over random non-proportional damping for the points of one shard (Sec. 5.4.3).
+
+    Every (W_ob, Omega, sample) member gets its own germ from the stream
+    ``(probability_map, damping, W_ob index, Omega index, sample)``; members are
+    integrated in fixed blocks of ``probability_maps.batch_size`` in (Omega, sample)
+    order within one W_ob row, so the numbers do not depend on the sharding.
+    """
+    import xarray as xr
+
+    from .regimes import identify
+    from .stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng, wilson_interval
+    from .timedomain import TimeDomainModel, simulate
+
+    pm = profile["probability_maps"]
+    g = MapGrid(pm["wob"], pm["rpm"], wob_per_shard or pm["wob_per_shard"], pm["damping_models"])
+    wobs = g.shard_wobs(shard)
+    first = shard * g.wob_per_shard
+    N = int(pm["samples"])
+    delta = float(params.document["stochastic"]["map_dispersion"]["value"])
+    seed = int(params.document["stochastic"]["seed"]["value"])
+    duration = float(pm["duration"])
+    shape = (1, wobs.size, g.rpm.size, N)
+    per_sample = {k: np.full(shape, np.nan) for k in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance",
+                                                      "radial_rms", "severe", "backward_whirl", "contact", "diverged")}
+    t0 = time.perf_counter()
+    members = [(ir, k) for ir in range(g.rpm.size) for k in range(N)]
+    blocks = [members[i:i + int(pm["batch_size"])] for i in range(0, len(members), int(pm["batch_size"]))]
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=wobs.size * len(blocks), desc=f"probability map {damping} shard {shard}", file=sys.stderr,
+                   mininterval=10.0, unit="batch")
+    for i, wob in enumerate(wobs):
+        iw = first + i
+        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+        c_det = model.lateral_modal_damping(damping)
+        m = c_det.size
+        for block in blocks:
+            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], iw, ir, k))
+                          for ir, k in block])
+            C_hat = random_modal_damping(c_det, G)
+            rpm = np.array([g.rpm[ir] for ir, _ in block])
+            res = simulate(model, rpm, damping, duration=duration, output_dt=pm["output_interval"],
+                           lateral_modal_damping=C_hat, on_divergence="flag")
+            reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+            steady = res.t >= res.steady_start - 1e-12
+            rms = np.sqrt(np.nanmean(res.v_obs[:, steady] ** 2 + res.w_obs[:, steady] ** 2, axis=1))
+            for j, (ir, k) in enumerate(block):
+                for key in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance", "severe",
+                            "backward_whirl", "contact", "diverged"):
+                    per_sample[key][0, i, ir, k] = float(getattr(reg, key)[j])
+                per_sample["radial_rms"][0, i, ir, k] = rms[j]
+            if bar is not None:
+                bar.update(1)
+        log.info("W_ob %g kN: %d members, %.1f s wall", wob, len(members), time.perf_counter() - t0)
+    if bar is not None:
+        bar.close()
+    div = per_sample["diverged"] > 0
+    ok = ~div
+    counts = {
+        "severe_count": np.sum((per_sample["severe"] > 0) & ok, axis=-1),
+        "backward_count": np.sum((per_sample["backward_whirl"] > 0) & ok, axis=-1),
+        "contact_count": np.sum((per_sample["contact"] > 0) & ok, axis=-1),
+        "valid_count": np.sum(ok, axis=-1),
+        "diverged_count": np.sum(div, axis=-1),
+    }
+    with np.errstate(invalid="ignore", divide="ignore"):
+        counts["p_severe"] = counts["severe_count"] / counts["valid_count"]
+        counts["p_backward"] = counts["backward_count"] / counts["valid_count"]
+    counts["p_severe_low"], counts["p_severe_high"] = wilson_interval(counts["severe_count"], counts["valid_count"])
+    counts["p_backward_low"], counts["p_backward_high"] = wilson_interval(counts["backward_count"], counts["valid_count"])
+    dims3 = ("damping", "wob", "rpm")
+    dims4 = dims3 + ("sample",)
+    variables = {k: (dims3, np.asarray(v), {"description": PROBABILITY_VARIABLES[k]}) for k, v in counts.items()}
+    for k, v in per_sample.items():
+        variables[f"sample_{k}"] = (dims4, v, {"description": f"{k} of each sample (NaN where diverged)"})
+    ds = xr.Dataset(
+        variables,
+        coords={"damping": [damping], "wob": ("wob", wobs, {"units": "kN"}), "rpm": ("rpm", g.rpm, {"units": "rpm"}),
+                "sample": np.arange(N)},
+        attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
+                     dispersion=delta, seed=seed, samples=N, n_modes=int(params.analysis["reduced_modes"]),
+                     wall_time_s=time.perf_counter() - t0),
+    )
+    if out is not None:
+        write_dataset(ds, out)
+    return ds

@@ -29,7 +29,9 @@ DOF vector and projected back with ``P_f^T`` (App. D).
 Integrator
 ----------
 Central differences, with the damping centred in time,
-``(M + dt/2 C) x_{n+1} = dt^2 (F_n - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}``.
+``(M + dt/2 C) x_{n+1} = dt^2 (F_n - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}``,
+evaluated as ``x_{n+1} = x_{n-1} + A^-1 [dt^2 (F_n - K x_n) + 2 M (x_n - x_{n-1})]`` with
+``A = M + dt/2 C`` (one product with ``A^-1`` per step and family, none with C).
 The centred damping does not shorten the stability limit ``dt < 2/omega_max``;
 the limit is computed with the contact stiffness of every node added (the
 stiffest the system can become).  The bit torque is applied implicitly at the
@@ -91,7 +93,7 @@ class _Op:
         if k == "dense":
             return X @ A.T
         if k == "dense_batch":
-            return np.einsum("bij,bj->bi", A, X, optimize=False)
+            return np.matmul(A, X[..., None])[..., 0]
         if k == "sparse":
             return np.asarray((A @ X.T).T)
         raise AssertionError(k)
@@ -118,7 +120,6 @@ class _Family:
     K: _Op = None
     C: _Op = None
     Ainv: _Op = None
-    Bm: _Op = None  # M - dt/2 C
     M_dense: np.ndarray | None = None
 
     @property
@@ -307,8 +308,7 @@ class TimeDomainModel:
                 n_l = self.families["y"].n
                 if lm.shape != (B, n_l, n_l):
                     raise ConfigError(f"lateral_modal_damping: shape {lm.shape}, expected {(B, n_l, n_l)}")
-                for f in ("y", "z"):
-                    ops[f] = _Op("dense_batch", lm)
+                ops["y"] = ops["z"] = _Op("dense_batch", lm)  # one object: y and z share A^-1
             else:
                 uniq = {nm: self.lateral_modal_damping(nm) for nm in set(names)}
                 if len(uniq) == 1:
@@ -515,24 +515,25 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
             fam.M = _Op("sparse", ds.M[fam.dof][:, fam.dof])
             fam.K = _Op("sparse", ds.K[fam.dof][:, fam.dof])
             fam.M_dense = ds.block(ds.M, f)
-    # A = M + dt/2 C, its inverse, and Bm = M - dt/2 C
+    # A = M + dt/2 C and its inverse (one per distinct C)
+    shared = {}
     for f, fam in fams.items():
         C = Cops[f]
-        if model.kind == "reduced" and C.kind == "diag":
+        if model.kind == "reduced" and id(C) in shared:  # same C (and M = I) as another family
+            fam.Ainv = shared[id(C)]
+        elif model.kind == "reduced" and C.kind == "diag":
             A = 1.0 + 0.5 * dt * C.data
             fam.Ainv = _Op("diag", 1.0 / A)
-            fam.Bm = _Op("diag", 1.0 - 0.5 * dt * C.data)
         else:
             Mmat = np.eye(fam.n) if model.kind == "reduced" else fam.M_dense
             if C.kind in ("dense_batch",):
                 A = Mmat[None] + 0.5 * dt * C.data
                 fam.Ainv = _Op("dense_batch", np.linalg.inv(A))
-                fam.Bm = _Op("dense_batch", Mmat[None] - 0.5 * dt * C.data)
             else:
                 Cm = np.diag(C.data) if C.kind == "diag" else C.data
                 A = Mmat + 0.5 * dt * Cm
                 fam.Ainv = _Op("dense", np.linalg.inv(A))
-                fam.Bm = _Op("dense", Mmat - 0.5 * dt * Cm)
+        shared[id(C)] = fam.Ainv
         fam.C = C
 
     # rank-one data for the implicit bit torque: e = P_t[bit_row]; g = A^-1 e; gamma = e.g
@@ -593,8 +594,9 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
             G = fam.to_generalised(F[:, model.family_all[f]])
             if f == "torsion":
                 G = G + f_top
-            rhs = dt**2 * (G - fam.K(x[f])) + 2.0 * fam.M(x[f]) - fam.Bm(x_prev[f])
-            x_new[f] = fam.Ainv(rhs)
+            # (M + dt/2 C) x_{n+1} = dt^2 (F - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}, rewritten with
+            # M - dt/2 C = 2 M - A so that one product with A^-1 (and none with C) is needed:
+            x_new[f] = x_prev[f] + fam.Ainv(dt**2 * (G - fam.K(x[f])) + 2.0 * fam.M(x[f] - x_prev[f]))
         # implicit bit torque at the centred bit speed: s = s* - dt^2 gamma T((s - s_prev)/(2 dt) + Omega)
         xt = x_new["torsion"]
         s_star = xt @ e_bit
