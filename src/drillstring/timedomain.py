@@ -284,10 +284,10 @@ class TimeDomainModel:
         self._gauss_scale = np.repeat(self._rhoAe * self._ecc_len, n_g) * np.tile(self._gw, n_el)
 
     # ------------------------------------------------------------------ damping
-    def lateral_modal_damping(self, name: str) -> np.ndarray:
-        """Diagonal modal damping 2 xi omega of the kept lateral modes (reduced model)."""
+    def lateral_modal_damping(self, name: str, family: str = "y") -> np.ndarray:
+        """Diagonal modal damping 2 xi omega of the kept lateral modes of ``family`` (reduced model)."""
         dm = damping_model(self.params, name, self.omega_1)
-        om = self.families["y"].omega
+        om = self.families[family].omega
         return 2.0 * dm.ratio(om) * om
 
     def _damping_ops(self, damping, B: int, lateral_modal=None):
@@ -306,19 +306,20 @@ class TimeDomainModel:
             if lateral_modal is not None:
                 lm = np.asarray(lateral_modal, dtype=float)
                 n_l = self.families["y"].n
+                if self.families["z"].n != n_l:
+                    raise ConfigError(
+                        f"n_modes = {self.n_modes}: keeps {n_l} y and {self.families['z'].n} z modes; a random "
+                        f"lateral damping shared by y and z (Sec. 4.2) needs whole y/z pairs (use an even split)")
                 if lm.shape != (B, n_l, n_l):
                     raise ConfigError(f"lateral_modal_damping: shape {lm.shape}, expected {(B, n_l, n_l)}")
                 ops["y"] = ops["z"] = _Op("dense_batch", lm)  # one object: y and z share A^-1
             else:
-                uniq = {nm: self.lateral_modal_damping(nm) for nm in set(names)}
-                if len(uniq) == 1:
-                    d = next(iter(uniq.values()))
-                    for f in ("y", "z"):
-                        ops[f] = _Op("diag", d)
-                else:
-                    d = np.stack([uniq[nm] for nm in names])
-                    for f in ("y", "z"):
-                        ops[f] = _Op("diag", d)
+                for f in ("y", "z"):
+                    uniq = {nm: self.lateral_modal_damping(nm, f) for nm in set(names)}
+                    if len(uniq) == 1:
+                        ops[f] = _Op("diag", next(iter(uniq.values())))
+                    else:
+                        ops[f] = _Op("diag", np.stack([uniq[nm] for nm in names]))
         else:
             ds = self.string
             Mt, Kt = ds.block(ds.M, "torsion"), ds.block(ds.K, "torsion")
@@ -408,7 +409,10 @@ class TimeDomainModel:
         f[:, V::DOF_PER_NODE] += fy
         f[:, W::DOF_PER_NODE] += fz
         f[:, PHI::DOF_PER_NODE] += tq
-        self._unbalance(q_all, qd_all, qdd_all, theta, f)
+        # the unbalance needs the absolute speed (centrifugal force rho A e phi_dot_abs^2)
+        qd_abs = qd_all.copy()
+        qd_abs[:, PHI::DOF_PER_NODE] = phid_abs
+        self._unbalance(q_all, qd_abs, qdd_all, theta, f)
         if include_bit:
             br = p.bit_rock
             f[:, DOF_PER_NODE * self.bit_node + PHI] -= bit_torque(self.wob, phid_abs[:, -1], br["a0"], br["a1"],
@@ -416,9 +420,7 @@ class TimeDomainModel:
         if self._geometric is not None:
             qa = q_all.copy()
             qa[:, PHI::DOF_PER_NODE] = phi_abs
-            qda = qd_all.copy()
-            qda[:, PHI::DOF_PER_NODE] = phid_abs
-            f += self._geometric.total(qa, qda, qdd_all)
+            f += self._geometric.total(qa, qd_abs, qdd_all)
         return f
 
     def topdrive_force(self, Omega) -> np.ndarray:
