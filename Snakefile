@@ -14,6 +14,10 @@ import sys
 from pathlib import Path
 
 ROOT = Path(workflow.basedir)
+# One BLAS thread per job: parallelism comes from the jobs (--cores), and the
+# integrator's small products are many times slower with contending threads.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 sys.path.insert(0, str(ROOT / "src"))
 from drillstring.config import load_model, load_profile  # noqa: E402  (validates the files)
 
@@ -57,6 +61,19 @@ MAP_DAMPING = MAP_GRID.damping
 MAP_FIGURES = {"rayleigh": "fig_5_14_map_rayleigh", "adapted": "fig_5_15_map_adapted", "polynomial": "fig_5_16_map_polynomial"}
 for _d in MAP_DAMPING:
     FIGURES[MAP_FIGURES[_d]] = [f"{RES}/maps/map_{_d}.nc"]
+from drillstring.maps import pgrid as _pgrid  # noqa: E402
+
+P_GRID = _pgrid(PROFILE)
+PROB_FIGURES = {"rayleigh": "fig_5_22_probability_rayleigh", "adapted": "fig_5_23_probability_adapted",
+                "polynomial": "fig_5_24_probability_polynomial"}
+PROB_MAPS = [f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping]
+for _d in P_GRID.damping:
+    FIGURES[PROB_FIGURES[_d]] = [f"{RES}/probability/pmap_{_d}.nc"]
+FIGURES["fig_mc_convergence"] = PROB_MAPS
+FIGURES["fig_5_17_dispersion_error"] = [f"{RES}/dispersion.npz"]
+FIGURES["fig_5_18_dispersion_ratios"] = [f"{RES}/dispersion.npz"]
+for _n, _d in (("19", "rayleigh"), ("20", "adapted"), ("21", "polynomial")):
+    FIGURES[f"fig_5_{_n}_frf_{_d}"] = [f"{RES}/frf_bands.npz"]
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 NOTEBOOKS = list(FIGURES) + ["tables"]
 
@@ -165,6 +182,68 @@ rule map_gather:
         damping="rayleigh|adapted|polynomial",
     log:
         f"logs/{PROFILE_NAME}/maps/{{damping}}_gather.log",
+    shell:
+        "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input} > {log} 2>&1"
+
+
+# Stochastic damping (Sec. 5.4)
+rule dispersion:
+    output:
+        f"{RES}/dispersion.npz",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["stochastic"],
+    log:
+        f"logs/{PROFILE_NAME}/dispersion.log",
+    shell:
+        "{PY} -m drillstring.workflow dispersion --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+rule frf_bands:
+    output:
+        f"{RES}/frf_bands.npz",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["stochastic"],
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    log:
+        f"logs/{PROFILE_NAME}/frf_bands.log",
+    shell:
+        "{PY} -m drillstring.workflow frf_bands --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
+rule probability_shard:
+    output:
+        f"{RES}/probability/{{damping}}/shard_{{shard}}.nc",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["probability_maps"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+        shard="[0-9]{3}",
+    resources:
+        mem_mb=3000,
+        runtime=120,
+    log:
+        f"logs/{PROFILE_NAME}/probability/{{damping}}_shard_{{shard}}.log",
+    shell:
+        "{PY} -m drillstring.workflow probability_shard --profile {PROFILE_NAME} --damping {wildcards.damping} "
+        "--shard {wildcards.shard} --out {output} --log {log} 2>> {log}"
+
+
+rule probability_gather:
+    input:
+        lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
+    output:
+        f"{RES}/probability/pmap_{{damping}}.nc",
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+    log:
+        f"logs/{PROFILE_NAME}/probability/{{damping}}_gather.log",
     shell:
         "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
         "{output} {input} > {log} 2>&1"

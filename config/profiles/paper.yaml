@@ -20,7 +20,7 @@ maps:
 stochastic:
   dispersion_samples: {value: 50, unit: "-", source: "Sec. 5.4.1: 50 samples"}
   frf_samples: {value: 50, unit: "-", source: "Sec. 5.4 / MODEL_NOTES §2: 50 samples"}
-  frf_frequencies: {value: 600, unit: "-", source: "project default: 0.005 Hz spacing over 0.05-3 Hz"}
+  frf_frequencies: {value: 296, unit: "-", source: "project default: 0.01 Hz spacing over 0.05-3 Hz"}
 probability_maps:
   wob: {value: [20, 60, 100, 140, 180, 220], unit: kN, source: "project default: a coarser grid than the maps (step 40 kN) keeps the default run within 2 h on 2 cores; the full profile has the dissertation's 21 x 21"}
   rpm: {value: [40, 60, 80, 100, 120, 140], unit: rpm, source: "project default: step 20 rpm (see wob)"}

@@ -196,6 +196,123 @@ def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int 
     run_shard(params, profile, damping, int(shard), out=out)
 
 
+@step
+def probability_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0) -> None:
+    """One shard of a Monte Carlo probability map (Sec. 5.4.3)."""
+    from .maps import run_probability_shard
+
+    run_probability_shard(params, profile, damping, int(shard), out=out)
+
+
+def _reduced_lateral_basis(params, profile, wob_kN: float):
+    """Kept lateral-y modes of the reduced model and its observation row (the FRF plane, Sec. 5.4.2)."""
+    from .timedomain import TimeDomainModel
+
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob_kN * 1e3, kind="reduced")
+    return model
+
+
+@step
+def dispersion(params, profile, out: Path) -> None:
+    """Damping ratios read from the diagonal of random modal damping matrices (Sec. 5.4.1, Figs. 5.17-5.18).
+
+    For each damping model and dispersion: ``xi_rnd_ik = C_hat_ii / (2 omega_i)`` for the kept lateral
+    modes of the reduced model at the reference W_ob, and the maximum relative error over the samples.
+    """
+    from .stochastic import DAMPING_ID, PURPOSE, damping_ratio_from_diagonal, germ, random_modal_damping, sample_rng
+
+    st = params.document["stochastic"]
+    seed = int(st["seed"]["value"])
+    deltas = [float(d) for d in st["dispersions"]["value"]]
+    N = int(profile["stochastic.dispersion_samples"])
+    wob = profile["wob_reference"]
+    model = _reduced_lateral_basis(params, profile, wob)
+    om = model.families["y"].omega
+    m = om.size
+    arrays = {"omega": om}
+    summary = {}
+    for name in MODELS:
+        c = model.lateral_modal_damping(name)
+        xi_det = c / (2 * om)
+        arrays[f"{name}/xi_det"] = xi_det
+        for idelta, delta in enumerate(deltas):
+            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["dispersion"], DAMPING_ID[name], idelta, k))
+                          for k in range(N)])
+            xi = damping_ratio_from_diagonal(random_modal_damping(c, G), om)
+            err = np.max(np.abs(xi_det - xi) / xi_det, axis=0)
+            arrays[f"{name}/{delta:g}/xi_samples"] = xi
+            arrays[f"{name}/{delta:g}/max_relative_error"] = err
+            summary[f"{name}/{delta:g}"] = {
+                "max_error_over_modes": float(err.max()),
+                "median_max_error": float(np.median(err)),
+                "predicted_cv": delta * np.sqrt(2.0 / (m + 1)),
+                "observed_cv": float(np.mean(np.std(xi / xi_det, axis=0))),
+            }
+    meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, summary=summary)
+    write_npz(out, metadata=meta, **arrays)
+
+
+@step
+def frf_bands(params, profile, out: Path) -> None:
+    """FRF envelopes of the lateral plane under unbalance at constant rotation (Sec. 5.4.2, Figs. 5.19-5.21).
+
+    One plane (v, theta_z), no torsion, no impact; excitation = the BHA unbalance at speed w,
+    ``F(w) = w^2 int N_v^T rho A e exp(j alpha_0) dx``; response at the observation node.  For each
+    damping model and dispersion: min-max over samples of |v_obs| with the diagonal of C_hat ('prop')
+    and the full C_hat ('nonprop'), exact (dense solve per frequency and sample) and Bellos-Inman.
+    """
+    from .fem import DOF_PER_NODE
+    from .stochastic import DAMPING_ID, PURPOSE, frf_bellos_inman, frf_exact, germ, random_modal_damping, sample_rng
+
+    st = params.document["stochastic"]
+    seed = int(st["seed"]["value"])
+    deltas = [float(d) for d in st["dispersions"]["value"]]
+    f0, f1 = (float(v) for v in st["frf_frequency_range"]["value"])
+    N = int(profile["stochastic.frf_samples"])
+    freqs = np.linspace(f0, f1, int(profile["stochastic.frf_frequencies"]))
+    w = 2 * np.pi * freqs
+    wob = profile["wob_reference"]
+    model = _reduced_lateral_basis(params, profile, wob)
+    fam = model.families["y"]
+    om = fam.omega
+    m = om.size
+    # unbalance force per unit w^2 on every DOF (Gauss quadrature of the model's unbalance kernel)
+    S = model._S
+    amp = model._gauss_scale * np.exp(1j * model._gauss_phase)  # rho A e L w_g exp(j alpha0)
+    f_all = S["vT"] @ amp  # y-plane generalised force per unit w^2
+    f_y = f_all[model.family_all["y"]]
+    F = (w[:, None] ** 2) * (f_y @ fam.P)[None, :]  # (n_f, m) modal force
+    obs_row = int(np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node)[0])
+    phi_obs = fam.P[obs_row]
+    arrays = {"frequency_hz": freqs}
+    summary = {}
+    for name in MODELS:
+        c = model.lateral_modal_damping(name)
+        det = frf_exact(om, np.diag(c), F, w)
+        arrays[f"{name}/deterministic"] = np.abs(det @ phi_obs)
+        for idelta, delta in enumerate(deltas):
+            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["frf"], DAMPING_ID[name], idelta, k)) for k in range(N)])
+            C = random_modal_damping(c, G)
+            Cd = np.einsum("kii->ki", C)[:, None, :]  # diagonal only: the modal equations decouple
+            resp = {
+                "prop": np.abs((F / (om**2 - w[:, None] ** 2 + 1j * w[:, None] * Cd)) @ phi_obs),
+                "nonprop": np.abs(frf_exact(om, C, F, w) @ phi_obs),
+                "nonprop_bellos_inman": np.abs(frf_bellos_inman(om, C, F, w) @ phi_obs),
+            }
+            for k, v in resp.items():
+                arrays[f"{name}/{delta:g}/{k}/min"] = v.min(axis=0)
+                arrays[f"{name}/{delta:g}/{k}/max"] = v.max(axis=0)
+            err = np.abs(resp["nonprop_bellos_inman"] - resp["nonprop"]) / np.maximum(resp["nonprop"], 1e-30)
+            summary[f"{name}/{delta:g}"] = {
+                "bellos_inman_max_relative_error": float(err.max()),
+                "nonprop_vs_prop_max_band_gap": float(np.max(np.abs(resp["nonprop"].max(0) - resp["prop"].max(0))
+                                                            / resp["prop"].max(0))),
+            }
+    meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, observation_node=model.obs_node,
+                 summary=summary)
+    write_npz(out, metadata=meta, **arrays)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
