@@ -11,7 +11,6 @@
 # %% [markdown]
 # # Fig. 5.16 — dynamic maps with the polynomial lateral damping ($C_{L_3}$)
 #
-#
 # The third lateral damping law, $C_{L_3}$, is a polynomial in the frequency (Eq. 4.12,
 # the generalised Rayleigh form of Adhikari) fitted to four of the six measured ratios of
 # Table 4.1. The dissertation's fit matches those points exactly but rises steeply beyond
@@ -47,7 +46,7 @@ from drillstring.modal import modal_analysis
 figures.style()
 ctx = figures.context("fig_5_16_map_polynomial")
 DAMPING = "polynomial"
-REFERENCE = 'rayleigh'  # the map this one is compared with (None: none)
+REFERENCE = "rayleigh"  # the map this one is compared with
 LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
           "polynomial": r"$C_{L_3}$ polynomial"}
 threshold = ctx.params.analysis["severity_threshold"]
@@ -161,6 +160,7 @@ def indicators(ds):
         "rolling_share_of_backward_whirl": fraction(rolling, backward),
         "rolling_section_counts": {s: int(np.sum(rolling & (nearest == s))) for s in rolling_ratio},
         "backward_whirl_with_contact_share": fraction(contact, backward),
+        "backward_share_of_severe_points": fraction(backward, severe),
         "mean_abs_backward_whirl_hz": float(np.mean(np.abs(f[backward]))) if backward.any() else float("nan"),
         "max_abs_whirl_hz": float(np.nanmax(np.abs(f))) if np.isfinite(f).any() else float("nan"),
         # distinct backward frequencies (in bins) at the same top speed, largest over the speeds
@@ -170,21 +170,26 @@ def indicators(ds):
     return out, {"S": S, "f": f, **flag, "corner": corner, "synchronous": synchronous, "rolling": rolling}
 
 
+def percent(share, digits=1):
+    return "n/a" if not np.isfinite(share) else f"{100 * share:.{digits}f} %"
+
+
 summary, fields = indicators(the_map)
 S, f_whirl = fields["S"], fields["f"]
 print(f"{LABELS[DAMPING]}: {summary['points']} points")
-print(f"  severe (S > {threshold:g}) {100 * summary['severe_fraction']:.1f} %, "
-      f"backward whirl {100 * summary['backward_whirl_fraction']:.1f} %, "
-      f"contact {100 * summary['contact_fraction']:.1f} %, diverged {100 * summary['diverged_fraction']:.1f} %")
-print(f"  severe in the stick-slip corner {100 * summary['severe_fraction_in_corner']:.1f} % of its points, "
-      f"outside it {100 * summary['severe_fraction_outside_corner']:.1f} %; "
-      f"{100 * summary['share_of_severe_points_in_corner']:.0f} % of the severe points lie in the corner")
+print(f"  severe (S > {threshold:g}) {percent(summary['severe_fraction'], 1)}, "
+      f"backward whirl {percent(summary['backward_whirl_fraction'], 1)}, "
+      f"contact {percent(summary['contact_fraction'], 1)}, diverged {percent(summary['diverged_fraction'], 1)}")
+print(f"  severe in the stick-slip corner {percent(summary['severe_fraction_in_corner'], 1)} of its points, "
+      f"outside it {percent(summary['severe_fraction_outside_corner'], 1)}; "
+      f"{percent(summary['share_of_severe_points_in_corner'], 0)} of the severe points lie in the corner")
 print(f"  outside the corner, mean S with contact {summary['mean_severity_outside_corner_with_contact']:.3f}, "
       f"without {summary['mean_severity_outside_corner_without_contact']:.3f}")
-print(f"  forward whirl within one bin of synchronous: {100 * summary['synchronous_share_of_forward_whirl']:.0f} %; "
-      f"backward whirl within one bin of a rolling line: {100 * summary['rolling_share_of_backward_whirl']:.0f} % "
+print(f"  forward whirl within one bin of synchronous: {percent(summary['synchronous_share_of_forward_whirl'], 0)}; "
+      f"backward whirl within one bin of a rolling line: {percent(summary['rolling_share_of_backward_whirl'], 0)} "
       f"(nearest section: {summary['rolling_section_counts']}); backward whirl with contact "
-      f"{100 * summary['backward_whirl_with_contact_share']:.0f} %")
+      f"{percent(summary['backward_whirl_with_contact_share'], 0)}; severe points with backward whirl "
+      f"{percent(summary['backward_share_of_severe_points'], 0)}")
 print(f"  mean |f| of backward whirl {summary['mean_abs_backward_whirl_hz']:.3f} Hz, "
       f"largest |f| {summary['max_abs_whirl_hz']:.3f} Hz; up to "
       f"{summary['max_distinct_backward_frequencies_per_speed']} distinct backward frequencies at one top speed")
@@ -332,7 +337,10 @@ if wob.size >= 2 and rpm.size >= 2 and finite.any() and np.nanmin(S) < threshold
 if (fields["severe"] == 1).any() and (min(wob.size, rpm.size) < 6 or not handles_s):
     # a contour on a coarse grid can shrink to nothing: mark the severe points as well
     ax_s.plot(Rg[fields["severe"] == 1], Wg[fields["severe"] == 1], "+", color="#d62728", ms=10, mew=1.8)
-    handles_s.append(Line2D([], [], color="#d62728", marker="+", ls="none", ms=10, mew=1.8, label=f"$S$ > {threshold:g}"))
+    handles_s.append(Line2D([], [], color="#d62728", marker="+", ls="none", ms=10, mew=1.8,
+                            label=f"$S$ > {threshold:g}"))
+if not handles_s:
+    handles_s.append(Line2D([], [], ls="none", label=f"no point with $S$ > {threshold:g}"))
 
 # (b) dominant whirl frequency, diverging colours centred on zero
 cmap_f = plt.get_cmap("RdBu_r").copy()
@@ -354,7 +362,8 @@ for ax, handles in ((ax_s, handles_s), (ax_f, handles_f)):
     ax.set_ylabel("weight on bit $W_{ob}$ (kN)")
     ax.grid(False)
     if handles:
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncols=len(handles), fontsize=8)
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncols=len(handles),
+                  fontsize=8)
 ax_s.set_title("torsional severity index")
 ax_f.set_title("whirl frequency at the observation node")
 
@@ -382,7 +391,8 @@ ax_c.set_ylabel("dominant whirl frequency (Hz)")
 ax_c.set_title(f"whirl against top speed (bin {bin_hz:.2f} Hz)")
 marker_handles = [Line2D([], [], marker="o", ls="none", color="0.4", ms=5, label="with wall contact"),
                   Line2D([], [], marker="o", ls="none", color="0.4", mfc="none", ms=5, label="without contact")]
-ax_c.legend(handles=ax_c.get_legend_handles_labels()[0] + marker_handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncols=2, fontsize=7.5)
+ax_c.legend(handles=ax_c.get_legend_handles_labels()[0] + marker_handles, loc="upper center",
+            bbox_to_anchor=(0.5, -0.14), ncols=2, fontsize=7.5)
 bar_w = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap_w), ax=ax_c, pad=0.02)
 bar_w.set_label("weight on bit $W_{ob}$ (kN)")
 figures.label_panels([ax_s, ax_f, ax_c])
@@ -397,16 +407,24 @@ def listed(a):
     return [[None if not np.isfinite(v) else float(v) for v in row] for row in np.asarray(a, dtype=float)]
 
 
+def no_nan(node):
+    """The same summary with NaN (an empty selection) written as None."""
+    if isinstance(node, dict):
+        return {k: no_nan(v) for k, v in node.items()}
+    return None if isinstance(node, float) and not np.isfinite(node) else node
+
+
 data = {
     "damping": DAMPING, "wob_kN": wob, "rpm": rpm, "duration_s": duration, "whirl_bin_hz": bin_hz,
     "severity_threshold": threshold, "rolling_ratio": rolling_ratio,
     **{k: listed(the_map[k].values) for k in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance")},
     **{k: the_map[k].values.astype(int).tolist() for k in ("severe", "backward_whirl", "contact", "diverged")},
-    "summary": summary, "severe_onset_wob_kN": {f"{r:g}": w for r, w in onset.items()}, "text_map": text_map,
+    "summary": no_nan(summary), "severe_onset_wob_kN": {f"{r:g}": w for r, w in onset.items()}, "text_map": text_map,
     "lateral_band_hz": list(band_hz), "lateral_mode_shift_median": float(np.median(shift)),
+    "lateral_modes_in_band": {f"{w:g}": int(in_band[w].sum()) for w in lateral},
     "damping_in_band": damping_in_band,
 }
-data["reference"] = {"damping": REFERENCE, "summary": reference_summary, "changes": changes}
+data["reference"] = {"damping": REFERENCE, "summary": no_nan(reference_summary), "changes": no_nan(changes)}
 ctx.save(fig, data)
 
 # %% [markdown]

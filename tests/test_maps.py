@@ -145,16 +145,17 @@ def test_destabilised_member_is_flagged_and_the_others_are_untouched(params, mod
     assert np.isfinite(ref.bit_speed).all() and np.abs(ref.v_obs).max() > 1e-4  # lateral families excited
 
 
-@pytest.mark.xfail(strict=True, reason="src bug: timedomain._simulate checks divergence only every check_every "
-                   "steps (never after the last one) and keeps steady_radial_ratio_max / contact of diverged "
-                   "members; see the report of this test module")
+@pytest.mark.xfail(strict=True, reason="known bug in timedomain._simulate: the divergence check runs every "
+                   "check_every steps but not after the last one, and steady_radial_ratio_max of a diverged "
+                   "member is not set to NaN; remove this mark with the fix")
 def test_every_member_is_either_finite_or_flagged(params, model_220):
     """Invariant of a map point: finite indicators, or diverged with NaN indicators — never a mixture.
 
-    Destabilising damping of several strengths in one batch: the weakest grow past
-    the 1 km check only between the last check and the end of the run (-10/s), the
-    middle ones are flagged before the steady window and, frozen at rest, grow again
-    within it (-20, -30/s).
+    Destabilising damping of several strengths in one batch, 3 s at 40 rpm. Observed
+    with the code of this commit: at -10/s the member passes the 1 km check only after
+    the last check (t = 2 s), turns NaN by the end and is reported as not diverged with
+    a whirl frequency; at -20 and -30/s it is flagged, frozen at rest, grows again in
+    the steady window and keeps a finite ``max_radial_over_clearance`` (1e3-1e8).
     """
     strengths = [0.0, -10.0, -20.0, -30.0, -100.0]
     n = model_220.families["y"].n
@@ -310,8 +311,8 @@ def test_map_file_opens_with_plain_xarray(params, profile, sharded_map):
     assert float(attrs["duration_s"]) == DURATION_S
 
 
-@pytest.mark.xfail(strict=True, reason="src bug: maps.gather concatenates with combine_attrs='drop', which drops the "
-                   "units of wob and the description of every variable; combine_attrs='override' keeps them")
+@pytest.mark.xfail(strict=True, reason="known bug in maps.gather: xr.concat(..., combine_attrs='drop') drops the "
+                   "units of wob and every variable's description; 'override' keeps them; remove this mark with the fix")
 def test_gathered_map_keeps_units_and_descriptions(shard_files, sharded_map):
     import xarray as xr
 

@@ -212,6 +212,11 @@ class TimeDomainModel:
             raise ConfigError(f"n_modes = {n_modes!r}: must be between 1 and the model's {n_total} DOF")
         self.n_modes = n_modes if kind == "reduced" else n_total
         _, labels, _ = self.modal.combined(self.n_modes)
+        if kind == "reduced" and np.sum(labels == "y") != np.sum(labels == "z"):
+            # keep whole y/z pairs (equal frequencies): the symmetric string has the same lateral
+            # modes in both planes, and a random damping shared by y and z (Sec. 4.2) needs them
+            self.n_modes += 1
+            _, labels, _ = self.modal.combined(self.n_modes)
         self.families: dict[str, _Family] = {}
         for fam in FAMILIES:
             fm = self.modal.families[fam]

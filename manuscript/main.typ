@@ -1,0 +1,133 @@
+// Reproduction report.  Built by Snakemake (rule `manuscript`) with the Typst
+// compiler from PyPI:  python -m drillstring.manuscript --profile paper
+// Every number comes from manuscript/build/<profile>/numbers.json or the CSV
+// tables written by the workflow; nothing is typed by hand.
+#let profile = sys.inputs.at("profile", default: "paper")
+#let n = json("/manuscript/build/" + profile + "/numbers.json")
+#let fig(name, caption, width: 100%) = figure(
+  image("/figures/" + profile + "/" + name + ".png", width: width),
+  caption: caption,
+)
+#let fmt(x, d: 4) = if x == none { "–" } else { str(calc.round(x, digits: d)) }
+#let csvtable(name) = {
+  let rows = csv("/figures/" + profile + "/" + name + ".csv")
+  table(columns: rows.at(0).len(), stroke: 0.4pt, inset: 3pt,
+    ..rows.at(0).map(h => text(weight: "bold", size: 7.5pt, h)),
+    ..rows.slice(1).flatten().map(c => text(size: 7.5pt, c)))
+}
+
+#set document(title: "Drill-string lateral-torsional vibrations with stochastic damping: a reproduction")
+#set page(paper: "a4", margin: 2cm, numbering: "1")
+#set text(size: 10pt)
+#set heading(numbering: "1.1")
+#set figure(gap: 0.6em)
+#show figure.caption: set text(size: 8.5pt)
+
+#align(center)[
+  #text(size: 16pt, weight: "bold")[Drill-string model for coupled lateral-torsional vibrations with stochastic non-proportional damping]
+  #v(0.3em)
+  #text(size: 12pt)[A computational reproduction]
+  #v(0.3em)
+  #text(size: 8.5pt)[Profile #raw(profile) · code #raw(n.metadata.code_version) · parameters #raw(n.metadata.parameter_hash) · built #n.metadata.created]
+]
+
+*Summary.* We rebuilt the dissertation's finite-element drill-string model from its equations, with the
+corrections listed below, and regenerated its figures from versioned parameters with one Snakemake
+workflow. This report shows every regenerated figure and sets each quantitative claim of the
+dissertation beside our number (Section #ref(<comparison>)). Where the two differ we say so; we did not tune
+parameters to match.
+
+= Model <model>
+
+The string (2000 m of drill pipe and four BHA sections, Table 5.1) is a Rayleigh beam with torsion:
+five DOF per node $(v, w, phi, theta_z = v', theta_y = -w')$, cubic Hermite lateral and linear torsional
+shape functions (App. B). Element matrices are derived with sympy from the linear energies,
+$ T_L = 1/2 integral [rho A (dot(v)^2 + dot(w)^2) + rho I (dot(theta)_y^2 + dot(theta)_z^2)
+   + (rho I_p + rho A e^2) dot(phi)^2] dif x, quad
+  U_L = 1/2 integral [E I (v''^2 + w''^2) + f_a (x) (v'^2 + w'^2) + G I_p phi'^2] dif x, $
+with the axial force $f_a(x)$ = weight below $x$ minus $W_"ob"$ (tension positive). The ends are pinned
+laterally, the top is driven at constant speed $Omega$ and stabilizers are springs of
+$10^6$ N/m at the section junctions. The time-domain model adds the bit-rock torque
+$T = W_"ob" a_0 (tanh(a_1 omega) + a_2 omega \/ (1 + a_3 omega^2))$, wall impact with regularised
+Coulomb friction and contact torque at every node, the BHA unbalance, and (complete model only) the
+geometric nonlinear forces derived with sympy from $U_"NL"$ and the gyroscopic kinetic energy. The
+reduced model keeps the first #n.linear_model.dof DOF's lowest 500 modes; both are integrated with
+central differences.
+
+*Corrections to the printed equations* (project notes, rows 1–10, and our own findings):
+#table(columns: (auto, 1fr), stroke: 0.4pt, inset: 3pt,
+  [Eq. 3.52], [bit torque denominator $1 + a_3 omega^2$ (odd law, $a_3$ in s²)],
+  [Eq. 3.39], [torsional stiffness uses $N_phi'$],
+  [Eq. 3.24], [unbalance cross terms $2 dot(v) dot(e)_y + 2 dot(w) dot(e)_z$, factor 1/2],
+  [Eqs. 3.42–3.44, 3.64], [not transcribed: derived symbolically; contact torque $bold(b) times bold(f)$, $bold(b) = bold(R)_0 - bold(e)$],
+  [Eq. 4.14], [$C = 2 M sum c_n (M^(-1) K)^n$, built spectrally $C = M Phi "diag"(2 xi_i omega_i) Phi^T M$],
+  [Sec. 4.2, Eq. 4.16], [SG#super[+] germ with $sigma = delta \/ sqrt(m+1)$, 1-based Gamma shape, $delta = sqrt(E norm(G - I)_F^2 \/ m)$],
+  [App. A], [axial force carries $g$; tension positive],
+  [Table 5.1], [$nu = 0.30$; 0.416 m is the hole diameter],
+  [Eq. 3.60], [slip velocity $R_o dot(phi) + r dot(theta)$],
+  [Eq. B.4], [$N_4 = L(eta^3 - eta^2)$ (the printed form is not a Hermite function)],
+  [Eq. 5.1], [standard squared MAC],
+  [Eq. 3.18], [mass centre $bold(e) = e (cos psi, sin psi)$ turns with the section],
+  [Eq. 5.12], [Bellos–Inman ratio of uncoupled responses $h_j F_j \/ (h_i F_i)$],
+)
+
+= Parameters
+#figure(csvtable("table_5_1"), caption: [Drill-string properties (Table 5.1), from `config/model.yaml`.])
+#figure(csvtable("table_5_2"), caption: [Element distribution and DOF (Table 5.2), DOF counted by the library.])
+#figure(csvtable("table_4_1"), caption: [Damping data of Table 4.1.])
+
+= Linear model
+The first six natural frequencies at $W_"ob" = 220$ kN, mesh 4n (#n.linear_model.dof DOF):
+#table(columns: 7, stroke: 0.4pt, inset: 3pt,
+  [Hz], ..range(6).map(i => [#(i + 1)]),
+  [torsional], ..n.linear_model.torsional_hz.map(x => [#fmt(x)]),
+  [lateral], ..n.linear_model.lateral_hz.map(x => [#fmt(x)]),
+)
+Fitted damping laws (dimensionless, then with $omega_1$ = #fmt(n.linear_model.omega_1_rad_s) rad/s):
+#table(columns: 3, stroke: 0.4pt, inset: 3pt,
+  [model], [dimensionless], [dimensional],
+  ..("rayleigh", "adapted", "polynomial").map(m => (
+    [#m],
+    [#n.damping.at(m).dimensionless.pairs().map(p => p.at(0) + " = " + str(calc.round(p.at(1), digits: 7))).join(", ")],
+    [#n.damping.at(m).dimensional.pairs().map(p => p.at(0) + " = " + str(calc.round(p.at(1), digits: 7))).join(", ")],
+  )).flatten(),
+)
+
+#fig("fig_3_4_bit_torque", [Bit torque at $W_"ob"$ = 220 kN (Fig. 3.4).], width: 70%)
+#fig("fig_3_5_friction", [Regularised sign of the slip velocity (Fig. 3.5).], width: 70%)
+#fig("fig_5_1_eccentricity", [Eccentricity profile of the BHA (Fig. 5.1).], width: 70%)
+#fig("fig_a_2_axial_force", [Axial force at 220 kN (Fig. A.2).], width: 60%)
+#fig("fig_4_1_damping_fits", [Fitted damping laws and Table 4.1 (Fig. 4.1).], width: 75%)
+#fig("fig_5_10_damping_ratios", [Damping ratios inside the 5 Hz threshold (Fig. 5.10).], width: 75%)
+#fig("fig_5_2_natural_frequencies", [Natural frequencies for the meshes (Fig. 5.2).])
+#fig("fig_5_4_mac", [MAC of each mesh against the finest (Fig. 5.4).], width: 75%)
+
+= Time histories
+Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 %.
+#for name in ("fig_5_5_complete_vs_simplified_220kN_40rpm", "fig_5_6_complete_vs_simplified_100kN_80rpm",
+  "fig_5_7_complete_vs_simplified_220kN_60rpm", "fig_5_8_bit_speed_cases", "fig_5_9_whirl_cases",
+  "fig_5_11_damping_models_100kN_80rpm", "fig_5_12_damping_models_220kN_40rpm",
+  "fig_5_13_damping_models_220kN_60rpm", "fig_d_1_full_vs_reduced_100kN_80rpm",
+  "fig_d_2_full_vs_reduced_220kN_40rpm", "fig_d_3_full_vs_reduced_220kN_60rpm") {
+  fig(name, [Figure #raw(name) (dissertation figure #name.split("_").slice(1, 3).join(".")).])
+}
+
+= Dynamic maps
+#for (name, m) in (("fig_5_14_map_rayleigh", "rayleigh"), ("fig_5_15_map_adapted", "adapted"), ("fig_5_16_map_polynomial", "polynomial")) {
+  let s = n.maps.at(m, default: none)
+  fig(name, [Dynamic map, #m damping (dissertation figure #name.split("_").slice(1, 3).join(".")).
+    #if s != none [Severe at #fmt(100 * s.severe_fraction, d: 1) % of #s.points points, backward whirl at #fmt(100 * s.backward_fraction, d: 1) %, contact at #fmt(100 * s.contact_fraction, d: 1) %, #s.diverged diverged.]])
+}
+
+= Stochastic damping
+#for name in ("fig_5_17_dispersion_error", "fig_5_18_dispersion_ratios", "fig_5_19_frf_rayleigh",
+  "fig_5_20_frf_adapted", "fig_5_21_frf_polynomial", "fig_5_22_probability_rayleigh",
+  "fig_5_23_probability_adapted", "fig_5_24_probability_polynomial", "fig_mc_convergence") {
+  fig(name, [Figure #raw(name).])
+}
+
+= Comparison with the dissertation <comparison>
+#table(columns: (2.2fr, 1.6fr, 2fr, 1.2fr), stroke: 0.4pt, inset: 3pt,
+  [*claim*], [*dissertation*], [*ours*], [*verdict*],
+  ..n.rows.map(r => ([#r.claim (#r.where)], [#r.dissertation], [#r.ours], [#r.verdict])).flatten(),
+)

@@ -1,0 +1,47 @@
+"""Build the reproduction report: numbers from the results, then Typst to PDF.
+
+``python -m drillstring.manuscript --profile paper --out manuscript/build/paper/reproduction.pdf``
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .provenance import atomic_path, stamp
+from .report import ROOT, collect
+from .provenance import write_json
+
+
+def build(profile: str, out: Path) -> Path:
+    import typst
+
+    data = collect(profile)
+    meta = data.pop("metadata")
+    numbers = ROOT / "manuscript" / "build" / profile / "numbers.json"
+    write_json(numbers, data, meta)
+    # Typst reads the JSON as a plain object: put the stamp next to the numbers
+    import json
+
+    doc = json.loads(numbers.read_text())
+    doc["metadata"] = meta
+    numbers.write_text(json.dumps(doc, indent=1))
+    with atomic_path(out, suffix=".pdf") as tmp:
+        typst.compile(str(ROOT / "manuscript" / "main.typ"), output=str(tmp), root=str(ROOT),
+                      sys_inputs={"profile": profile})
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args(argv)
+    out = Path(args.out) if args.out else ROOT / "manuscript" / "build" / args.profile / "reproduction.pdf"
+    print(build(args.profile, out))
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

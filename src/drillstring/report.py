@@ -1,0 +1,212 @@
+"""Numbers for the manuscript: every quantitative claim of the dissertation next to ours.
+
+``python -m drillstring.report --profile paper --out manuscript/build/paper/numbers.json``
+reads the result files of a profile and writes one JSON document that the Typst
+manuscript reads; no number in the manuscript is typed by hand.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .config import load_model, load_profile
+from .provenance import read_npz, stamp, write_json
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _rel(ours: float, theirs: float) -> float:
+    return (ours - theirs) / theirs
+
+
+def _maps_summary(path: Path) -> dict | None:
+    if not path.exists():
+        return None
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        S = d.severity_index.values[0]
+        wob, rpm = d.wob.values, d.rpm.values
+        back = d.backward_whirl.values[0]
+        contact = d.contact.values[0]
+        diverged = d.diverged.values[0]
+    W, R = np.meshgrid(wob, rpm, indexing="ij")
+    corner = (W >= wob.max() - 60) & (R <= rpm.min() + 20)  # high W_ob, low speed
+    return {
+        "points": int(S.size),
+        "severe_fraction": float(np.nanmean(S > 0.8)),
+        "severe_fraction_high_wob_low_rpm": float(np.nanmean(S[corner] > 0.8)) if corner.any() else None,
+        "severe_fraction_elsewhere": float(np.nanmean(S[~corner] > 0.8)) if (~corner).any() else None,
+        "backward_fraction": float(np.mean(back == 1)),
+        "contact_fraction": float(np.mean(contact == 1)),
+        "diverged": int(np.sum(diverged == 1)),
+    }
+
+
+def _pmaps_summary(path: Path) -> dict | None:
+    if not path.exists():
+        return None
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        ps, pb = d.p_severe.values[0], d.p_backward.values[0]
+        lo, hi = d.p_severe_low.values[0], d.p_severe_high.values[0]
+        n = d.valid_count.values[0]
+    return {
+        "points": int(ps.size),
+        "samples": int(np.max(n)),
+        "always_severe_fraction": float(np.mean(ps == 1.0)),
+        "never_severe_fraction": float(np.mean(ps == 0.0)),
+        "mean_p_backward": float(np.nanmean(pb)),
+        "max_wilson_half_width": float(np.nanmax((hi - lo) / 2)),
+    }
+
+
+def collect(profile_name: str) -> dict:
+    params = load_model()
+    profile = load_profile(profile_name)
+    res = ROOT / "results" / profile_name
+    out: dict = {"profile": profile_name, "rows": []}
+    rows = out["rows"]
+
+    def row(claim, theirs, ours, verdict, where):
+        rows.append({"claim": claim, "dissertation": theirs, "ours": ours, "verdict": verdict, "where": where})
+
+    lm_path = res / "linear_model.json"
+    if lm_path.exists():
+        lm = json.loads(lm_path.read_text())
+        out["linear_model"] = {k: lm[k] for k in ("dof", "omega_1_rad_s", "modes_below_threshold")}
+        out["linear_model"]["torsional_hz"] = lm["torsional_hz"][:6]
+        out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
+        out["damping"] = lm["damping"]
+        f_t1 = lm["torsional_hz"][0]
+        row("First torsional frequency, mesh 4n (MODEL_NOTES §3)", "about 0.156 Hz", f"{f_t1:.4f} Hz",
+            "agrees" if abs(_rel(f_t1, 0.156)) < 0.03 else "differs", "Sec. 5.1")
+        n_lat = lm["modes_below_threshold"]["y"]
+        row("Lateral frequencies per direction below 5 Hz", "more than 150", f"{n_lat}",
+            "agrees" if n_lat > 150 else "differs", "Sec. 5.1")
+        poly = lm["damping"]["polynomial"]["dimensionless"]
+        zero = [k for k, v in poly.items() if v == 0.0]
+        row("Model 3 interpolates the four kept points of Table 4.1", "exact at the known points",
+            f"max residual {100 * lm['damping']['polynomial']['max_abs_residual_used']:.3f} % points; "
+            f"{', '.join(zero) or 'none'} = 0", "differs" if zero else "agrees", "Sec. 4.1")
+
+    mc_path = res / "modal_convergence.npz"
+    if mc_path.exists():
+        a, meta = read_npz(mc_path)
+        first = {}
+        for mesh in meta["meshes"]:
+            mac = a[f"mac/{mesh}"]
+            bad = np.flatnonzero(mac < 0.99)
+            first[mesh] = int(bad[0]) + 1 if bad.size else None
+        out["mac_first_below_099"] = first
+        if "3n" in first:
+            row("MAC of mesh 3n against 5n first drops below 0.99", "near mode 140", f"mode {first['3n']}",
+                "differs (close mode pairs mix)", "Sec. 5.1, Fig. 5.4")
+        if "4n" in first:
+            row("MAC of mesh 4n against 5n first drops below 0.99", "near mode 200", f"mode {first['4n']}",
+                "differs (close mode pairs mix)", "Sec. 5.1, Fig. 5.4")
+
+    th_path = res / "time_histories_reduced.npz"
+    if th_path.exists():
+        _, meta = read_npz(th_path)
+        cases = meta["cases"]
+        out["time_histories"] = cases
+        out["time_histories_duration_s"] = meta["duration"]
+        c = cases.get("c220_40/rayleigh")
+        if c:
+            row("Severity index at 220 kN, 40 rpm", "1.328 (severe)", f"{c['severity_index']:.3f}",
+                f"{'severe in both' if c['severe'] else 'not severe here'}; {100 * _rel(c['severity_index'], 1.328):+.0f} %",
+                "Sec. 5.3.1, Fig. 5.8")
+        c = cases.get("c160_105/rayleigh")
+        if c:
+            row("Severity index and whirl at 160 kN, 105 rpm", "0.634, backward whirl, permanent contact",
+                f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
+                f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}",
+                "agrees" if c["backward_whirl"] and c["severity_index"] < 0.8 else "differs",
+                "Sec. 5.3.1, Figs. 5.8-5.9")
+        c = cases.get("c100_80/rayleigh")
+        if c:
+            row("Severity index and whirl at 100 kN, 80 rpm", "about 0, forward whirl, no contact",
+                f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
+                f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}",
+                "agrees" if (not c["backward_whirl"] and c["severity_index"] < 0.1) else "differs",
+                "Sec. 5.3.1, Figs. 5.8-5.9")
+
+    disp = res / "dispersion.npz"
+    if disp.exists():
+        _, meta = read_npz(disp)
+        out["dispersion"] = meta["summary"]
+        bands = {0.1: "below 5 %", 0.3: "5-10 %", 0.5: "10-20 %"}
+        for delta, text in bands.items():
+            errs = [v["max_error_over_modes"] for k, v in meta["summary"].items() if k.endswith(f"/{delta:g}")]
+            med = [v["median_max_error"] for k, v in meta["summary"].items() if k.endswith(f"/{delta:g}")]
+            if errs:
+                row(f"Max relative error of the damping ratios, delta = {delta:g}", text,
+                    f"median over modes {100 * np.mean(med):.1f} %, worst mode {100 * max(errs):.1f} %",
+                    "agrees" if {0.1: 0.05, 0.3: 0.10, 0.5: 0.20}[delta] >= np.mean(med) else "differs",
+                    "Sec. 5.4.1, Fig. 5.17")
+
+    frf = res / "frf_bands.npz"
+    if frf.exists():
+        _, meta = read_npz(frf)
+        out["frf"] = meta["summary"]
+        worst = max(v["bellos_inman_max_relative_error"] for v in meta["summary"].values())
+        row("Bellos-Inman decoupling vs exact non-proportional FRF", "used as an approximation (no error given)",
+            f"max relative error {100 * worst:.2f} %", "reported", "Sec. 5.4.2")
+
+    out["maps"] = {}
+    for d in ("rayleigh", "adapted", "polynomial"):
+        s = _maps_summary(res / "maps" / f"map_{d}.nc")
+        if s:
+            out["maps"][d] = s
+    if "rayleigh" in out["maps"]:
+        s = out["maps"]["rayleigh"]
+        row("Stick-slip region at high W_ob and low speed (model 1 map)", "severe zone grows with W_ob, falls with speed",
+            f"severe at {100 * s['severe_fraction_high_wob_low_rpm']:.0f} % of the high-W_ob/low-speed corner, "
+            f"{100 * s['severe_fraction_elsewhere']:.0f} % elsewhere" if s["severe_fraction_high_wob_low_rpm"] is not None
+            else "grid too small", "see Fig. 5.14", "Sec. 5.3.3")
+        row("Backward whirl regions (model 1 map)", "near resonance lines", f"{100 * s['backward_fraction']:.0f} % of points",
+            "see Fig. 5.14", "Sec. 5.3.3")
+    out["probability_maps"] = {}
+    for d in ("rayleigh", "adapted", "polynomial"):
+        s = _pmaps_summary(res / "probability" / f"pmap_{d}.nc")
+        if s:
+            out["probability_maps"][d] = s
+
+    # time steps of Sec. 5 and App. D against our stability limits
+    try:
+        from .timedomain import TimeDomainModel
+
+        mesh = profile["mesh.simulation"]
+        red = TimeDomainModel(params, mesh, 220e3, kind="reduced").stability_limit()
+        full = TimeDomainModel(params, mesh, 220e3, kind="full").stability_limit()
+        out["stability"] = {"reduced_limit_s": red, "full_limit_s": full}
+        row("Time step of the full model", "2.5e-4 s (converged)", f"stability limit {full:.3g} s",
+            "stable" if 2.5e-4 < full else "unstable", "Sec. 5, App. D")
+        row("Time step of the reduced model (500 modes)", "1e-2 s (converged)", f"stability limit {red:.3g} s",
+            "stable" if 1e-2 < red else "unstable", "Sec. 5, App. D")
+    except Exception as exc:  # pragma: no cover - reported in the document
+        out["stability_error"] = str(exc)
+    out["metadata"] = stamp(params, profile)
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="Collect the manuscript's numbers from the result files.")
+    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args(argv)
+    data = collect(args.profile)
+    meta = data.pop("metadata")
+    write_json(args.out, data, meta)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
