@@ -60,7 +60,8 @@ MAP_GRID = _map_grid(PROFILE)
 MAP_DAMPING = MAP_GRID.damping
 MAP_FIGURES = {"rayleigh": "fig_5_14_map_rayleigh", "adapted": "fig_5_15_map_adapted", "polynomial": "fig_5_16_map_polynomial"}
 for _d in MAP_DAMPING:
-    FIGURES[MAP_FIGURES[_d]] = [f"{RES}/maps/map_{_d}.nc"]
+    # 5.15 and 5.16 compare with the Rayleigh map
+    FIGURES[MAP_FIGURES[_d]] = sorted({f"{RES}/maps/map_{_d}.nc", f"{RES}/maps/map_rayleigh.nc"})
 from drillstring.maps import pgrid as _pgrid  # noqa: E402
 
 P_GRID = _pgrid(PROFILE)
@@ -83,6 +84,7 @@ NB_ENV = f"DRILLSTRING_PROFILE={PROFILE_NAME} DRILLSTRING_RESULTS={ROOT}/{RES} M
 
 rule all:
     input:
+        f"manuscript/build/{PROFILE_NAME}/reproduction.pdf",
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
@@ -250,21 +252,34 @@ rule probability_gather:
 
 
 # ---------------------------------------------------------------- figures
-rule figure:
-    input:
-        notebook="notebooks/{fig}.py",
-        data=lambda wc: FIGURES[wc.fig],
-    output:
-        png=f"{FIG}/{{fig}}.png",
-        data=f"{FIG}/{{fig}}.json",
-    params:
-        model_hash=MODEL.hash,
-    wildcard_constraints:
-        fig="fig_[a-z0-9_]+",
-    log:
-        f"logs/{PROFILE_NAME}/{{fig}}.log",
-    shell:
-        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+# One plotting rule per chapter so that `snakemake --report` groups the figures.
+CHAPTERS = {
+    "fig_3_": "Chapter 3: drill-string model",
+    "fig_4_": "Chapter 4: damping models",
+    "fig_5_": "Chapter 5: results",
+    "fig_mc_": "Chapter 5: results",
+    "fig_a_": "Appendix A: axial force",
+    "fig_d_": "Appendix D: modal reduction",
+}
+for _prefix, _chapter in CHAPTERS.items():
+
+    rule:
+        name:
+            f"figure_{_prefix.strip('_')}"
+        input:
+            notebook="notebooks/{fig}.py",
+            data=lambda wc: FIGURES[wc.fig],
+        output:
+            png=report(f"{FIG}/{{fig}}.png", category=_chapter),
+            data=f"{FIG}/{{fig}}.json",
+        params:
+            model_hash=MODEL.hash,
+        wildcard_constraints:
+            fig=_prefix + "[a-z0-9_]+",
+        log:
+            f"logs/{PROFILE_NAME}/{{fig}}.log",
+        shell:
+            "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
 
 
 rule tables:
@@ -279,6 +294,22 @@ rule tables:
         f"logs/{PROFILE_NAME}/tables.log",
     shell:
         "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+
+
+rule manuscript:
+    input:
+        "manuscript/main.typ",
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        f"{RES}/linear_model.json",
+        f"{RES}/modal_convergence.npz",
+    output:
+        pdf=report(f"manuscript/build/{PROFILE_NAME}/reproduction.pdf", category="Manuscript"),
+        numbers=f"manuscript/build/{PROFILE_NAME}/numbers.json",
+    log:
+        f"logs/{PROFILE_NAME}/manuscript.log",
+    shell:
+        "{PY} -m drillstring.manuscript --profile {PROFILE_NAME} --out {output.pdf} > {log} 2>&1"
 
 
 # Executed notebooks for reading (figures go to a scratch folder: the plotting

@@ -145,9 +145,6 @@ def test_destabilised_member_is_flagged_and_the_others_are_untouched(params, mod
     assert np.isfinite(ref.bit_speed).all() and np.abs(ref.v_obs).max() > 1e-4  # lateral families excited
 
 
-@pytest.mark.xfail(strict=True, reason="known bug in timedomain._simulate: the divergence check runs every "
-                   "check_every steps but not after the last one, and steady_radial_ratio_max of a diverged "
-                   "member is not set to NaN; remove this mark with the fix")
 def test_every_member_is_either_finite_or_flagged(params, model_220):
     """Invariant of a map point: finite indicators, or diverged with NaN indicators — never a mixture.
 
@@ -262,7 +259,7 @@ def test_gather_refuses_a_missing_shard(shard_files, tmp_path):
 
 
 @pytest.mark.parametrize("key, value", [("parameter_hash", "0123456789abcdef"), ("profile", "paper"),
-                                        ("code_version", "not-this-code")])
+                                        ("profile_hash", "fedcba9876543210")])
 def test_gather_refuses_a_foreign_shard(shard_files, tmp_path, key, value):
     import xarray as xr
 
@@ -275,6 +272,19 @@ def test_gather_refuses_a_foreign_shard(shard_files, tmp_path, key, value):
         gather([shard_files[0], path])
     msg = str(exc.value)
     assert str(path) in msg and key in msg and value in msg and "foreign" in msg, msg
+
+
+def test_gather_records_every_code_version(shard_files, tmp_path):
+    """Shards from two code versions are gathered, and the map names both versions."""
+    import xarray as xr
+
+    with xr.open_dataset(shard_files[1], engine="h5netcdf") as f:
+        other = f.load()
+    original = str(other.attrs["code_version"])
+    other.attrs["code_version"] = "another-commit"
+    path = write_dataset(other, tmp_path / "shard_001_other_code.nc")
+    ds = gather([shard_files[0], path])
+    assert set(ds.attrs["code_version"].split(",")) == {original, "another-commit"}
 
 
 # ------------------------------------------------------------------ 5. the file format
@@ -311,8 +321,6 @@ def test_map_file_opens_with_plain_xarray(params, profile, sharded_map):
     assert float(attrs["duration_s"]) == DURATION_S
 
 
-@pytest.mark.xfail(strict=True, reason="known bug in maps.gather: xr.concat(..., combine_attrs='drop') drops the "
-                   "units of wob and every variable's description; 'override' keeps them; remove this mark with the fix")
 def test_gathered_map_keeps_units_and_descriptions(shard_files, sharded_map):
     import xarray as xr
 

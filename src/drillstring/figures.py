@@ -54,6 +54,9 @@ _TRACED = ("code_version", "created", "parameter_hash", "profile_hash")
 _PRODUCERS = {
     "modal_convergence.npz": "modal_convergence",
     "linear_model.json": "linear_model",
+    "time_histories_reduced.npz": "time_histories_reduced",
+    "dispersion.npz": "dispersion",
+    "frf_bands.npz": "frf_bands",
 }
 
 

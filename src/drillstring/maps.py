@@ -146,7 +146,10 @@ def write_dataset(ds, out: Path) -> Path:
     return out
 
 
-IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "code_version", "damping", "n_shards")
+# What makes a shard foreign.  The code version is recorded, not enforced: shards computed
+# before and after an edit that does not touch the numbers (a docstring, a log line) belong
+# together; the gathered map lists every code version that contributed.
+IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "damping", "n_shards")
 
 
 def gather(shard_files, out: Path | None = None):
@@ -176,9 +179,13 @@ def gather(shard_files, out: Path | None = None):
         missing = sorted(set(range(n)) - set(got))
         dup = sorted({s for s in got if got.count(s) > 1})
         raise ShardError(f"shards {missing} are missing (have {got} of 0..{n - 1}; duplicates {dup})")
-    ds = xr.concat(sorted(parts, key=lambda d: int(d.attrs["shard"])), dim="wob", combine_attrs="drop")
+    ds = xr.concat(sorted(parts, key=lambda d: int(d.attrs["shard"])), dim="wob", combine_attrs="override")
     attrs = {k: v for k, v in ref.items() if k not in ("shard", "wall_time_s")}
     attrs["wall_time_s_total"] = float(sum(float(d.attrs["wall_time_s"]) for d in parts))
+    versions = sorted({str(d.attrs.get("code_version")) for d in parts})
+    attrs["code_version"] = versions[0] if len(versions) == 1 else ",".join(versions)
+    if len(versions) > 1:
+        log.warning("shards were computed with %d code versions: %s", len(versions), versions)
     attrs["created"] = stamp()["created"]
     ds.attrs = attrs
     if out is not None:

@@ -92,7 +92,15 @@ def modal_analysis(model: DrillString, families=FAMILIES) -> ModalResult:
 
     Returns mass-normalised modes (Eq. 3.65).
     """
+    from threadpoolctl import threadpool_limits
+
     res = ModalResult(model=model)
+    with threadpool_limits(limits=1, user_api="blas"):  # 30x faster than 2 contending threads here
+        _solve_families(model, families, res)
+    return res
+
+
+def _solve_families(model, families, res):
     for fam in families:
         Kf = model.block(model.K, fam)
         Mf = model.block(model.M, fam)
@@ -102,7 +110,6 @@ def modal_analysis(model: DrillString, families=FAMILIES) -> ModalResult:
         idx = np.argmax(np.abs(vec), axis=0)
         vec *= np.sign(vec[idx, np.arange(vec.shape[1])])
         res.families[fam] = FamilyModes(fam, omega, vec, model.families[fam])
-    return res
 
 
 def mac(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:

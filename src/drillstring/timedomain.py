@@ -667,8 +667,21 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         if progress is not None and n % 1000 == 0:
             progress(n, n_steps)
 
+    # a member that blew up after the last periodic check, or whose indicators are not finite
+    late = ~diverged & (~np.isfinite(q_all).all(axis=1) | (np.abs(q_all).max(axis=1) > 1e3)
+                        | ~np.isfinite(s_max) | ~np.isfinite(s_min) | ~np.isfinite(r_steady))
+    if late.any():
+        if on_divergence == "raise":
+            i = int(np.flatnonzero(late)[0])
+            raise DivergenceError(
+                f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, damping "
+                f"{names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km by t = {duration:.4g} s "
+                f"(dt = {dt:g} s)")
+        diverged |= late
+        diverged_t[late] = duration
     for arr in (rec_bit, rec_v, rec_w, rec_r):
         arr[diverged] = np.nan
+    r_steady[diverged] = np.nan
     s_max[diverged] = np.nan
     s_min[diverged] = np.nan
     return SimulationResult(
