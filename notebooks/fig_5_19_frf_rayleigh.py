@@ -128,10 +128,64 @@ resolution = {"modes_in_band": int(in_band.sum()), "half_power_bandwidth_hz_min"
               "half_power_bandwidth_hz_max": float(half_power.max()), "grid_step_hz": step_hz,
               "modes_with_a_grid_point_within_half_bandwidth": int(np.sum(miss <= 1.0)),
               "median_distance_in_half_bandwidths": float(np.median(miss))}
+# the highest sampled peak: how far from its natural frequency, and how much of the true peak it shows
+top = int(np.argmax(deterministic))
+k_top = int(np.argmin(np.abs(f_n[in_band] - f[top])))
+offset = abs(f[top] - f_n[in_band][k_top]) / (0.5 * half_power[k_top])
+resolution.update({"highest_sampled_peak_hz": float(f[top]), "its_mode_hz": float(f_n[in_band][k_top]),
+                   "its_distance_in_half_bandwidths": float(offset),
+                   "single_mode_estimate_of_sampled_over_true_peak": float(1 / np.sqrt(1 + offset**2))})
+print(f"highest sampled peak {f[top]:.4f} Hz, {offset:.1f} half-bandwidths from the mode at {f_n[in_band][k_top]:.4f} Hz: "
+      f"by a one-mode estimate the grid shows about {100 / np.sqrt(1 + offset**2):.0f} % of the true resonant amplitude")
 print(f"{resolution['modes_in_band']} lateral modes between {f[0]:g} and {f[-1]:g} Hz; half-power bandwidths "
       f"{1e3 * half_power.min():.2f}-{1e3 * half_power.max():.2f} mHz against a grid step of {1e3 * step_hz:.1f} mHz; "
       f"{resolution['modes_with_a_grid_point_within_half_bandwidth']} modes have a grid point within half a bandwidth, "
       f"median distance {np.median(miss):.1f} half-bandwidths")
+
+# %% [markdown]
+# ## Where the gap comes from: resonances, anti-resonances, modal overlap
+#
+# A relative gap is large where the response is small: at an anti-resonance the
+# contributions of neighbouring modes cancel, and a small change of any of them changes
+# the remainder by a large fraction. We therefore split the grid points into local maxima
+# (peaks) and local minima (dips) of the deterministic response and give the largest gap
+# on each. The spacing of neighbouring modes in units of their mean half-power bandwidth
+# (the *modal overlap*; below about 1 two peaks merge) tells where off-diagonal damping can
+# couple resonances at all. Last, how far this law's ratio is from the Rayleigh law,
+# $C_{L_1}$, in the band.
+
+# %%
+f_band = f_n[in_band]
+overlap = np.diff(f_band) / (0.5 * (half_power[1:] + half_power[:-1]))
+inner = np.arange(1, f.size - 1)
+peaks = inner[(deterministic[inner] > deterministic[inner - 1]) & (deterministic[inner] > deterministic[inner + 1])]
+dips = inner[(deterministic[inner] < deterministic[inner - 1]) & (deterministic[inner] < deterministic[inner + 1])]
+where = {}
+for s in deltas:
+    g = gap(s)
+    at = int(np.argmax(g))
+    nearest = int(np.argmin(np.abs(f_band - f[at])))
+    where[f"{s:g}"] = {"max_gap_on_peaks": float(g[peaks].max()), "at_peak_hz": float(f[peaks][np.argmax(g[peaks])]),
+                       "max_gap_on_dips": float(g[dips].max()), "at_dip_hz": float(f[dips][np.argmax(g[dips])]),
+                       "largest_gap_point_is_a_dip": bool(at in dips),
+                       "largest_gap_point_response_m": float(deterministic[at]),
+                       "largest_gap_point_distance_to_nearest_mode_in_half_bandwidths":
+                           float(abs(f_band[nearest] - f[at]) / (0.5 * half_power[nearest]))}
+    w = where[f"{s:g}"]
+    print(f"delta {s:g}: largest gap on the {peaks.size} peaks {100 * w['max_gap_on_peaks']:.2f} % "
+          f"(at {w['at_peak_hz']:.2f} Hz), on the {dips.size} dips {100 * w['max_gap_on_dips']:.2f} % "
+          f"(at {w['at_dip_hz']:.2f} Hz); the overall largest is {'a dip' if w['largest_gap_point_is_a_dip'] else 'not a dip'} "
+          f"(|v_det| = {w['largest_gap_point_response_m']:.2g} m, "
+          f"{w['largest_gap_point_distance_to_nearest_mode_in_half_bandwidths']:.0f} half-bandwidths from the nearest mode)")
+low = f_band[1:] < 1.5
+print(f"neighbouring modes closer than 1.5 bandwidths: {int(np.sum(overlap[low] < 1.5))} of {int(low.sum())} pairs "
+      f"below 1.5 Hz, {int(np.sum(overlap[~low] < 1.5))} of {int((~low).sum())} above")
+xi_rayleigh = damping_model(ctx.params, "rayleigh", float(omega[0])).ratio(omega[in_band])
+relative_to_rayleigh = xi / xi_rayleigh
+if DAMPING != "rayleigh":
+    print(f"xi of {DAMPING} / xi of rayleigh over the band: {relative_to_rayleigh.min():.3f}-"
+          f"{relative_to_rayleigh.max():.3f}; "
+          + ", ".join(f"at {x:g} Hz {np.interp(x, f_band, relative_to_rayleigh):.3f}" for x in (0.65, 2.0, 2.8)))
 
 # %% [markdown]
 # ## The figure
@@ -205,9 +259,38 @@ ctx.save(fig, {
     "frequency_hz": thin(f), "deterministic_m": thin(deterministic),
     **{f"{k}/{s:g}/{edge}_m": thin(band[s, k][i]) for s in deltas for k in KINDS for i, edge in enumerate(("min", "max"))},
     "natural_frequencies_in_band_hz": f_n[in_band], "summary": summary, "resolution": resolution,
+    "gap_location": where, "xi_relative_to_rayleigh": relative_to_rayleigh,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# - *Size of the effect.* The dissertation finds that none of the three dispersions
+#   changes the response much, although the diagonal errors at $\delta$ = 0.5 are large
+#   (Fig. 5.17). We agree: on the logarithmic scale of the upper row the Prop, Non-prop and
+#   Bellos-Inman envelopes lie on top of each other, and relative to the deterministic
+#   response the bands are at most a few per cent wide (lower row). The exact Non-prop band
+#   is wider than the Prop one and the gap grows with $\delta$ (printed; quick profile
+#   about 0.8, 2.0 and 3.2 % for $\delta$ = 0.1, 0.3, 0.5).
+# - *Where the gap is.* The text sees a small gap only at the largest dispersion near
+#   2 Hz. We do not find it there: between 1.8 and 2.2 Hz the gap stays below 1 % for every
+#   $\delta$ (printed), because above about 1.5 Hz neighbouring modes overlap (spacing of
+#   about one half-power bandwidth or less, printed counts) and the unbalance response at the
+#   BHA flattens to a mass line near 0.018 m that hardly depends on damping. Our largest
+#   relative gap lies at an anti-resonance near 0.64 Hz, where $|v|$ is small and a
+#   cancellation of modal contributions magnifies any change; on the sampled peaks the gap
+#   stays below 0.5 %. The positions of the modes depend on open inputs (stabiliser
+#   positions and stiffness, MODEL_NOTES §2), so a gap "near 2 Hz" in the dissertation may
+#   be an anti-resonance of its own model that ours places elsewhere.
+# - *Bellos-Inman.* Its largest error against the exact solution is below 0.5 % for every
+#   $\delta$ (printed), far smaller than the gap it is meant to capture. The decoupling
+#   works because the off-diagonal terms are small: their standard deviation is
+#   $\sigma = \delta/\sqrt{m+1}$ times the geometric mean of the two diagonal terms, about
+#   2 % for $\delta$ = 0.3 and $m$ = 243.
+# - *Caveats.* The envelopes are over $N$ samples (8 in the quick profile, 50 in the
+#   dissertation) and widen with $N$. The frequency grid does not resolve the resonances
+#   below about 1 Hz, whose half-power bandwidths ($2\xi_i f_i$, well under 1 mHz at
+#   0.1-0.3 Hz) are far narrower than the grid step: the highest sampled peak shows only a
+#   fraction of the resonant amplitude (printed one-mode estimate), and the band width at
+#   the true peaks, where $|v| \propto 1/\xi$ and the damping matters most, is not seen.
+#   The `paper` profile's 0.01 Hz step improves but does not remove this.

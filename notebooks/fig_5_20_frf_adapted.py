@@ -128,10 +128,64 @@ resolution = {"modes_in_band": int(in_band.sum()), "half_power_bandwidth_hz_min"
               "half_power_bandwidth_hz_max": float(half_power.max()), "grid_step_hz": step_hz,
               "modes_with_a_grid_point_within_half_bandwidth": int(np.sum(miss <= 1.0)),
               "median_distance_in_half_bandwidths": float(np.median(miss))}
+# the highest sampled peak: how far from its natural frequency, and how much of the true peak it shows
+top = int(np.argmax(deterministic))
+k_top = int(np.argmin(np.abs(f_n[in_band] - f[top])))
+offset = abs(f[top] - f_n[in_band][k_top]) / (0.5 * half_power[k_top])
+resolution.update({"highest_sampled_peak_hz": float(f[top]), "its_mode_hz": float(f_n[in_band][k_top]),
+                   "its_distance_in_half_bandwidths": float(offset),
+                   "single_mode_estimate_of_sampled_over_true_peak": float(1 / np.sqrt(1 + offset**2))})
+print(f"highest sampled peak {f[top]:.4f} Hz, {offset:.1f} half-bandwidths from the mode at {f_n[in_band][k_top]:.4f} Hz: "
+      f"by a one-mode estimate the grid shows about {100 / np.sqrt(1 + offset**2):.0f} % of the true resonant amplitude")
 print(f"{resolution['modes_in_band']} lateral modes between {f[0]:g} and {f[-1]:g} Hz; half-power bandwidths "
       f"{1e3 * half_power.min():.2f}-{1e3 * half_power.max():.2f} mHz against a grid step of {1e3 * step_hz:.1f} mHz; "
       f"{resolution['modes_with_a_grid_point_within_half_bandwidth']} modes have a grid point within half a bandwidth, "
       f"median distance {np.median(miss):.1f} half-bandwidths")
+
+# %% [markdown]
+# ## Where the gap comes from: resonances, anti-resonances, modal overlap
+#
+# A relative gap is large where the response is small: at an anti-resonance the
+# contributions of neighbouring modes cancel, and a small change of any of them changes
+# the remainder by a large fraction. We therefore split the grid points into local maxima
+# (peaks) and local minima (dips) of the deterministic response and give the largest gap
+# on each. The spacing of neighbouring modes in units of their mean half-power bandwidth
+# (the *modal overlap*; below about 1 two peaks merge) tells where off-diagonal damping can
+# couple resonances at all. Last, how far this law's ratio is from the Rayleigh law,
+# $C_{L_1}$, in the band.
+
+# %%
+f_band = f_n[in_band]
+overlap = np.diff(f_band) / (0.5 * (half_power[1:] + half_power[:-1]))
+inner = np.arange(1, f.size - 1)
+peaks = inner[(deterministic[inner] > deterministic[inner - 1]) & (deterministic[inner] > deterministic[inner + 1])]
+dips = inner[(deterministic[inner] < deterministic[inner - 1]) & (deterministic[inner] < deterministic[inner + 1])]
+where = {}
+for s in deltas:
+    g = gap(s)
+    at = int(np.argmax(g))
+    nearest = int(np.argmin(np.abs(f_band - f[at])))
+    where[f"{s:g}"] = {"max_gap_on_peaks": float(g[peaks].max()), "at_peak_hz": float(f[peaks][np.argmax(g[peaks])]),
+                       "max_gap_on_dips": float(g[dips].max()), "at_dip_hz": float(f[dips][np.argmax(g[dips])]),
+                       "largest_gap_point_is_a_dip": bool(at in dips),
+                       "largest_gap_point_response_m": float(deterministic[at]),
+                       "largest_gap_point_distance_to_nearest_mode_in_half_bandwidths":
+                           float(abs(f_band[nearest] - f[at]) / (0.5 * half_power[nearest]))}
+    w = where[f"{s:g}"]
+    print(f"delta {s:g}: largest gap on the {peaks.size} peaks {100 * w['max_gap_on_peaks']:.2f} % "
+          f"(at {w['at_peak_hz']:.2f} Hz), on the {dips.size} dips {100 * w['max_gap_on_dips']:.2f} % "
+          f"(at {w['at_dip_hz']:.2f} Hz); the overall largest is {'a dip' if w['largest_gap_point_is_a_dip'] else 'not a dip'} "
+          f"(|v_det| = {w['largest_gap_point_response_m']:.2g} m, "
+          f"{w['largest_gap_point_distance_to_nearest_mode_in_half_bandwidths']:.0f} half-bandwidths from the nearest mode)")
+low = f_band[1:] < 1.5
+print(f"neighbouring modes closer than 1.5 bandwidths: {int(np.sum(overlap[low] < 1.5))} of {int(low.sum())} pairs "
+      f"below 1.5 Hz, {int(np.sum(overlap[~low] < 1.5))} of {int((~low).sum())} above")
+xi_rayleigh = damping_model(ctx.params, "rayleigh", float(omega[0])).ratio(omega[in_band])
+relative_to_rayleigh = xi / xi_rayleigh
+if DAMPING != "rayleigh":
+    print(f"xi of {DAMPING} / xi of rayleigh over the band: {relative_to_rayleigh.min():.3f}-"
+          f"{relative_to_rayleigh.max():.3f}; "
+          + ", ".join(f"at {x:g} Hz {np.interp(x, f_band, relative_to_rayleigh):.3f}" for x in (0.65, 2.0, 2.8)))
 
 # %% [markdown]
 # ## The figure
@@ -205,9 +259,28 @@ ctx.save(fig, {
     "frequency_hz": thin(f), "deterministic_m": thin(deterministic),
     **{f"{k}/{s:g}/{edge}_m": thin(band[s, k][i]) for s in deltas for k in KINDS for i, edge in enumerate(("min", "max"))},
     "natural_frequencies_in_band_hz": f_n[in_band], "summary": summary, "resolution": resolution,
+    "gap_location": where, "xi_relative_to_rayleigh": relative_to_rayleigh,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# - *The dissertation's reading.* Fig. 5.20 repeats Fig. 5.19: neither a larger
+#   dispersion nor the off-diagonal terms change the response in the interval.
+# - *Ours.* On the logarithmic scale of the upper row this holds: the three envelopes
+#   coincide. Relative to the deterministic response, however, the adapted law shows the
+#   largest Non-prop/Prop gap of the three laws (printed; quick profile about 0.6, 3.5 and
+#   7.6 % for $\delta$ = 0.1, 0.3, 0.5, against 0.8, 2.0, 3.2 % with $C_{L_1}$). As for
+#   $C_{L_1}$ it sits at the anti-resonance near 0.64 Hz; on the sampled peaks the gap stays
+#   below 0.5 %. The reason it is larger than with $C_{L_1}$: near 0.65 Hz this law damps
+#   about a third more than the Rayleigh law (printed ratio), and the off-diagonal terms
+#   scale with the diagonal ones ($\hat C_{ij} = \sqrt{c_i c_j}\,G_{ij}$), so the coupling
+#   of the modes around the anti-resonance is stronger. Above 1.5 Hz the adapted law damps
+#   less than $C_{L_1}$ (down to about 0.7 times), so there the bands are even narrower:
+#   the flat part of the response is as insensitive as in Fig. 5.19.
+# - *So we agree with the dissertation only in the upper row*: the effect exists but is a
+#   few per cent of a small response at one anti-resonance, invisible on a log scale.
+# - *Bellos-Inman* stays within 0.3 % of the exact response (printed).
+# - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
+#   dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
+#   one-mode estimate of how much of the highest peak is seen).

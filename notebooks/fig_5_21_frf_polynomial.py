@@ -128,10 +128,64 @@ resolution = {"modes_in_band": int(in_band.sum()), "half_power_bandwidth_hz_min"
               "half_power_bandwidth_hz_max": float(half_power.max()), "grid_step_hz": step_hz,
               "modes_with_a_grid_point_within_half_bandwidth": int(np.sum(miss <= 1.0)),
               "median_distance_in_half_bandwidths": float(np.median(miss))}
+# the highest sampled peak: how far from its natural frequency, and how much of the true peak it shows
+top = int(np.argmax(deterministic))
+k_top = int(np.argmin(np.abs(f_n[in_band] - f[top])))
+offset = abs(f[top] - f_n[in_band][k_top]) / (0.5 * half_power[k_top])
+resolution.update({"highest_sampled_peak_hz": float(f[top]), "its_mode_hz": float(f_n[in_band][k_top]),
+                   "its_distance_in_half_bandwidths": float(offset),
+                   "single_mode_estimate_of_sampled_over_true_peak": float(1 / np.sqrt(1 + offset**2))})
+print(f"highest sampled peak {f[top]:.4f} Hz, {offset:.1f} half-bandwidths from the mode at {f_n[in_band][k_top]:.4f} Hz: "
+      f"by a one-mode estimate the grid shows about {100 / np.sqrt(1 + offset**2):.0f} % of the true resonant amplitude")
 print(f"{resolution['modes_in_band']} lateral modes between {f[0]:g} and {f[-1]:g} Hz; half-power bandwidths "
       f"{1e3 * half_power.min():.2f}-{1e3 * half_power.max():.2f} mHz against a grid step of {1e3 * step_hz:.1f} mHz; "
       f"{resolution['modes_with_a_grid_point_within_half_bandwidth']} modes have a grid point within half a bandwidth, "
       f"median distance {np.median(miss):.1f} half-bandwidths")
+
+# %% [markdown]
+# ## Where the gap comes from: resonances, anti-resonances, modal overlap
+#
+# A relative gap is large where the response is small: at an anti-resonance the
+# contributions of neighbouring modes cancel, and a small change of any of them changes
+# the remainder by a large fraction. We therefore split the grid points into local maxima
+# (peaks) and local minima (dips) of the deterministic response and give the largest gap
+# on each. The spacing of neighbouring modes in units of their mean half-power bandwidth
+# (the *modal overlap*; below about 1 two peaks merge) tells where off-diagonal damping can
+# couple resonances at all. Last, how far this law's ratio is from the Rayleigh law,
+# $C_{L_1}$, in the band.
+
+# %%
+f_band = f_n[in_band]
+overlap = np.diff(f_band) / (0.5 * (half_power[1:] + half_power[:-1]))
+inner = np.arange(1, f.size - 1)
+peaks = inner[(deterministic[inner] > deterministic[inner - 1]) & (deterministic[inner] > deterministic[inner + 1])]
+dips = inner[(deterministic[inner] < deterministic[inner - 1]) & (deterministic[inner] < deterministic[inner + 1])]
+where = {}
+for s in deltas:
+    g = gap(s)
+    at = int(np.argmax(g))
+    nearest = int(np.argmin(np.abs(f_band - f[at])))
+    where[f"{s:g}"] = {"max_gap_on_peaks": float(g[peaks].max()), "at_peak_hz": float(f[peaks][np.argmax(g[peaks])]),
+                       "max_gap_on_dips": float(g[dips].max()), "at_dip_hz": float(f[dips][np.argmax(g[dips])]),
+                       "largest_gap_point_is_a_dip": bool(at in dips),
+                       "largest_gap_point_response_m": float(deterministic[at]),
+                       "largest_gap_point_distance_to_nearest_mode_in_half_bandwidths":
+                           float(abs(f_band[nearest] - f[at]) / (0.5 * half_power[nearest]))}
+    w = where[f"{s:g}"]
+    print(f"delta {s:g}: largest gap on the {peaks.size} peaks {100 * w['max_gap_on_peaks']:.2f} % "
+          f"(at {w['at_peak_hz']:.2f} Hz), on the {dips.size} dips {100 * w['max_gap_on_dips']:.2f} % "
+          f"(at {w['at_dip_hz']:.2f} Hz); the overall largest is {'a dip' if w['largest_gap_point_is_a_dip'] else 'not a dip'} "
+          f"(|v_det| = {w['largest_gap_point_response_m']:.2g} m, "
+          f"{w['largest_gap_point_distance_to_nearest_mode_in_half_bandwidths']:.0f} half-bandwidths from the nearest mode)")
+low = f_band[1:] < 1.5
+print(f"neighbouring modes closer than 1.5 bandwidths: {int(np.sum(overlap[low] < 1.5))} of {int(low.sum())} pairs "
+      f"below 1.5 Hz, {int(np.sum(overlap[~low] < 1.5))} of {int((~low).sum())} above")
+xi_rayleigh = damping_model(ctx.params, "rayleigh", float(omega[0])).ratio(omega[in_band])
+relative_to_rayleigh = xi / xi_rayleigh
+if DAMPING != "rayleigh":
+    print(f"xi of {DAMPING} / xi of rayleigh over the band: {relative_to_rayleigh.min():.3f}-"
+          f"{relative_to_rayleigh.max():.3f}; "
+          + ", ".join(f"at {x:g} Hz {np.interp(x, f_band, relative_to_rayleigh):.3f}" for x in (0.65, 2.0, 2.8)))
 
 # %% [markdown]
 # ## The figure
@@ -205,9 +259,31 @@ ctx.save(fig, {
     "frequency_hz": thin(f), "deterministic_m": thin(deterministic),
     **{f"{k}/{s:g}/{edge}_m": thin(band[s, k][i]) for s in deltas for k in KINDS for i, edge in enumerate(("min", "max"))},
     "natural_frequencies_in_band_hz": f_n[in_band], "summary": summary, "resolution": resolution,
+    "gap_location": where, "xi_relative_to_rayleigh": relative_to_rayleigh,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# - *The dissertation's reading.* With the third law the response near the end of the
+#   interval becomes sensitive to the uncertainty: the Prop band already widens there, and
+#   the off-diagonal terms widen it visibly more, which the text relates to the size of
+#   the damping terms. (The caption of Fig. 5.21 in the text names the second model; the
+#   text and the figure order show it is the third.)
+# - *Ours: not reproduced.* Between 2.6 and 3 Hz our bands are a fraction of a per cent
+#   wide and the gap stays below about 0.5 % for every $\delta$ (printed), no more than with
+#   $C_{L_1}$; the largest gap is again the anti-resonance near 0.64 Hz (quick profile
+#   about 0.3, 0.8 and 3.9 % for $\delta$ = 0.1, 0.3, 0.5). The cause is visible in the
+#   damping itself: over 0.05-3 Hz our $C_{L_3}$ gives 0.96-0.97 times the Rayleigh ratios
+#   (printed), so Fig. 5.21 is nearly a copy of Fig. 5.19. The dissertation built
+#   $C_{L_3}$ with explicit powers of $\mathbf M^{-1}\mathbf K$ (Eq. 4.14, printed with a
+#   spurious $\mathbf M^{-1}$, MODEL_NOTES row 5) and itself warns that these powers lose
+#   accuracy; we build it spectrally, which is exact. Large or inaccurate high-frequency
+#   terms of its matrix would make the end of the interval sensitive, as it reports. This
+#   is an explanation we cannot check without its matrices, not a finding.
+# - *Bellos-Inman* stays within 0.4 % of the exact response (printed).
+# - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
+#   dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
+#   one-mode estimate of how much of the highest peak is seen). Near 3 Hz the half-power
+#   bandwidths (several tens of mHz) exceed the grid step, so the end of the interval is
+#   resolved, and the absence of a sensitive region there is not a sampling artefact.

@@ -515,17 +515,15 @@ def test_divergence_raise_and_flag(params, default_modal):
     assert np.abs(ref.v_obs).max() > 1e-4  # the lateral families were excited
 
 
-def test_lateral_modal_damping_when_n_modes_splits_a_yz_pair(params, default_modal):
-    """n_modes = 50 keeps 25 y and 24 z modes (a degenerate pair is cut): the run must work, or be
-    refused with a ConfigError that names n_modes -- not crash in numpy broadcasting."""
+def test_reduced_model_keeps_whole_yz_pairs(params, default_modal):
+    """n_modes = 50 would cut a degenerate y/z pair (25 y, 24 z): the model keeps the partner too
+    (51 modes), so y and z have the same modes and a shared random damping works."""
     model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=50, modal=default_modal)
-    assert model.families["y"].n != model.families["z"].n
-    try:
-        res = simulate(model, [60.0], "rayleigh", duration=0.2, dt=0.01)
-    except ConfigError as exc:
-        assert "n_modes" in str(exc)
-    else:
-        assert np.all(np.isfinite(res.bit_speed))
+    fy, fz = model.families["y"], model.families["z"]
+    assert fy.n == fz.n and model.n_modes == 51
+    np.testing.assert_allclose(fy.omega, fz.omega, rtol=1e-10)
+    res = simulate(model, [60.0], "rayleigh", duration=0.2, dt=0.01)
+    assert np.all(np.isfinite(res.bit_speed))
 
 
 # ------------------------------------------------------------------ 8. batch == one by one
