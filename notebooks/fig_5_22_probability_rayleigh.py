@@ -228,7 +228,7 @@ for ax, p, title in ((ax_s, p_severe, rf"P($S$ > {threshold:g})"), (ax_b, p_back
 for ax, h, title in ((ax_hs, half["severe"], rf"P($S$ > {threshold:g})"), (ax_hb, half["backward"], "P(backward)")):
     mesh = ax.pcolormesh(rpm_edges, wob_edges, np.ma.masked_invalid(h), cmap=cmap_h, vmin=0.0, vmax=0.5)
     fig.colorbar(mesh, ax=ax, pad=0.03).set_label("half-width (-)", fontsize=8)
-    if annotate and wob.size * rpm.size <= 36:
+    if wob.size * rpm.size <= 16:  # the small panels have room for numbers only on tiny grids
         for i in range(wob.size):
             for j in range(rpm.size):
                 if np.isfinite(h[i, j]):
@@ -258,10 +258,42 @@ ctx.save(fig, {
     "p_severe": listed(p_severe), "p_backward": listed(p_backward), "p_contact": listed(p_contact),
     "valid_count": valid.astype(int).tolist(), "diverged_count": diverged.astype(int).tolist(),
     "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
-    "summary": summary, "text_map": text_map,
+    "summary": {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in summary.items()},
+    "text_map": text_map,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# The dissertation reads four features from Fig. 5.22; the printed statistics test each
+# of them on whatever grid the profile runs.
+#
+# - *Two well-defined zones, one always and one never severe.* Expected: many points
+#   with P(severe) = 0 or 1 and few mixed ones, the always-severe points in the
+#   stick-slip corner (heavy $W_{ob}$, slow $\Omega$). See the never/always/mixed counts,
+#   the mean P(severe) inside and outside the corner, and the share of always-severe points
+#   that lie in it.
+# - *Impact-driven torsional vibration near lateral resonances.* Outside the stick-slip
+#   zone the text sees small probabilities of severe vibration at points close to lateral
+#   natural frequencies, larger at slower speeds, and lower again at heavy $W_{ob}$. The
+#   per-run P(severe | contact) against P(severe | no contact) outside the corner tests the
+#   link to wall contact.
+# - *Backward whirl near resonances, fading towards the stick-slip zone.* See the mean
+#   P(backward) with and without wall contact, and P(backward | severe) against
+#   P(backward | not severe): the text implies the first is the smaller.
+# - *How much the random damping moves a run.* The printed spread of $S$ over the runs of
+#   one point and the CV of the radial RMS say whether a mixed cell can occur at all: with
+#   $\delta$ = 0.3 the diagonal of the modal damping moves by only about 3 % per mode
+#   (Fig. 5.17), so points far from a regime boundary stay at 0 or 1.
+#
+# *What the quick profile shows.* Its 2 x 2 grid, 4 runs per point and 5 s per run
+# cannot test these statements: the steady window (1 s) is shorter than one torsional
+# period (about 6 s), so no run is severe, not even at 220 kN and 40 rpm (the 10 s
+# deterministic map of the same profile reaches $S \approx$ 0.80 there). Every point is
+# either never or always backward (only 220 kN, 80 rpm, with wall contact in every
+# run), and the spread of $S$ between the runs of a point is of order $10^{-4}$ to
+# $10^{-3}$: in such short runs the random lateral damping does not change the regime.
+# With 4 runs, a share of 0 or 1 still has a 95 % interval about 0.49 wide (printed), so
+# no cell can be told from 0.5 with confidence. The `paper` profile (6 x 6 points, 20 runs
+# of 100 s) is needed for a comparison; even there the half-widths (up to about 0.2 at
+# mixed points) are as large as most of the differences the text describes.

@@ -228,7 +228,7 @@ for ax, p, title in ((ax_s, p_severe, rf"P($S$ > {threshold:g})"), (ax_b, p_back
 for ax, h, title in ((ax_hs, half["severe"], rf"P($S$ > {threshold:g})"), (ax_hb, half["backward"], "P(backward)")):
     mesh = ax.pcolormesh(rpm_edges, wob_edges, np.ma.masked_invalid(h), cmap=cmap_h, vmin=0.0, vmax=0.5)
     fig.colorbar(mesh, ax=ax, pad=0.03).set_label("half-width (-)", fontsize=8)
-    if annotate and wob.size * rpm.size <= 36:
+    if wob.size * rpm.size <= 16:  # the small panels have room for numbers only on tiny grids
         for i in range(wob.size):
             for j in range(rpm.size):
                 if np.isfinite(h[i, j]):
@@ -258,10 +258,33 @@ ctx.save(fig, {
     "p_severe": listed(p_severe), "p_backward": listed(p_backward), "p_contact": listed(p_contact),
     "valid_count": valid.astype(int).tolist(), "diverged_count": diverged.astype(int).tolist(),
     "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
-    "summary": summary, "text_map": text_map,
+    "summary": {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in summary.items()},
+    "text_map": text_map,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# The dissertation reads Fig. 5.23 as Fig. 5.22 on a larger scale: the same zones, more
+# points with impact-driven severe torsional vibration at the slower speeds, which it
+# explains by the interplay of stick-slip and backward whirl (backward whirl brings high
+# excitation frequencies into the lateral model), although this law damps the low modes
+# slightly more and the high ones less than $C_{L_1}$.
+#
+# - *Zones.* Tested as for Fig. 5.22: never/always/mixed counts, mean P(severe) inside and
+#   outside the stick-slip corner, share of the always-severe points in the corner.
+# - *More impact-driven severity at slow speeds.* Outside the corner, compare
+#   P(severe | contact) with P(severe | no contact), and with the same numbers printed by
+#   the notebook of Fig. 5.22: "larger scale" means larger values here.
+# - *Backward whirl and severity together.* P(backward | severe) against
+#   P(backward | not severe): the text's explanation needs the first to be substantial.
+# - A side-by-side comparison with the Rayleigh map would need `pmap_rayleigh.nc` as an
+#   input of this figure, which the workflow does not declare; compare the printed
+#   numbers of the two notebooks instead.
+#
+# *What the quick profile shows.* The same as for Fig. 5.22, to the digit of the text map:
+# no severe run (the 1 s steady window is shorter than one torsional period), backward
+# whirl in every run at 220 kN and 80 rpm and in none elsewhere, and a spread of $S$
+# between the runs of a point of order $10^{-4}$. With 4 runs per point the Wilson
+# half-width is about 0.25 everywhere, so nothing here can confirm or refute "a larger
+# scale"; that needs the `paper` profile.

@@ -228,7 +228,7 @@ for ax, p, title in ((ax_s, p_severe, rf"P($S$ > {threshold:g})"), (ax_b, p_back
 for ax, h, title in ((ax_hs, half["severe"], rf"P($S$ > {threshold:g})"), (ax_hb, half["backward"], "P(backward)")):
     mesh = ax.pcolormesh(rpm_edges, wob_edges, np.ma.masked_invalid(h), cmap=cmap_h, vmin=0.0, vmax=0.5)
     fig.colorbar(mesh, ax=ax, pad=0.03).set_label("half-width (-)", fontsize=8)
-    if annotate and wob.size * rpm.size <= 36:
+    if wob.size * rpm.size <= 16:  # the small panels have room for numbers only on tiny grids
         for i in range(wob.size):
             for j in range(rpm.size):
                 if np.isfinite(h[i, j]):
@@ -258,10 +258,36 @@ ctx.save(fig, {
     "p_severe": listed(p_severe), "p_backward": listed(p_backward), "p_contact": listed(p_contact),
     "valid_count": valid.astype(int).tolist(), "diverged_count": diverged.astype(int).tolist(),
     "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
-    "summary": summary, "text_map": text_map,
+    "summary": {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in summary.items()},
+    "text_map": text_map,
 })
 
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# (to do)
+# The dissertation reads three features from Fig. 5.24:
+#
+# - *A high-probability zone of severe torsional vibration that goes with backward
+#   whirl.* Tested by the never/always/mixed counts, the mean P(severe) in the stick-slip
+#   corner, and by P(backward | severe) against P(backward | not severe).
+# - *Little impact-driven severity, despite frequent backward whirl*, unlike Figs. 5.22
+#   and 5.23: outside the corner P(severe | contact) should be close to
+#   P(severe | no contact) here, while it is larger in the other two maps.
+# - *Backward whirl less frequent at high speeds, as in the deterministic map (Fig. 5.16),
+#   slightly more frequent at low speeds.* Read from panel (b) and the text map along the
+#   rows.
+#
+# Two remarks on our model. First, our $C_{L_3}$ is within about 4 % of the Rayleigh law over
+# the whole frequency range that matters (see the notebooks of Figs. 5.18 and 5.21), so we
+# expect this map to be close to Fig. 5.22, not a distinct picture; the dissertation's
+# $C_{L_3}$, built with explicit matrix powers (Eq. 4.14, MODEL_NOTES row 5), damped its
+# high modes more, which is how the text explains the rarer backward whirl at high speeds.
+# Second, the random damping perturbs each law by the same relative amount (the diagonal
+# moves by $G_{ii}$, Fig. 5.17), so differences between Figs. 5.22-5.24 come from the
+# deterministic laws, not from the randomness.
+#
+# *What the quick profile shows.* The same as for Figs. 5.22 and 5.23: no severe run in
+# 5 s runs (1 s steady window, shorter than a torsional period), backward whirl in every
+# run at 220 kN and 80 rpm and in none elsewhere, and a spread of $S$ of order $10^{-4}$
+# between the runs of one point. With 4 runs per point every share carries a Wilson
+# half-width of about 0.25; the `paper` profile is needed for the comparison.

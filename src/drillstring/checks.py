@@ -30,13 +30,15 @@ DEFAULT = {"rtol": 1e-6, "atol": 1e-9}
 TOLERANCES: dict[str, dict] = {}
 
 SKIP_KEYS = {"metadata"}
+# quantities that change from run to run without the results changing
+VOLATILE = ("wall_time", "created", "code_version", "parameter_file", "elapsed")
 
 
 def _leaves(node, prefix=""):
     """Yield (dotted key, value) for every leaf of a JSON document."""
     if isinstance(node, dict):
         for k, v in node.items():
-            if prefix == "" and k in SKIP_KEYS:
+            if (prefix == "" and k in SKIP_KEYS) or any(tag in str(k) for tag in VOLATILE):
                 continue
             yield from _leaves(v, f"{prefix}.{k}" if prefix else str(k))
     elif isinstance(node, list) and node and all(isinstance(x, (int, float)) or x is None for x in node):

@@ -246,7 +246,7 @@ def dispersion(params, profile, out: Path) -> None:
                 "max_error_over_modes": float(err.max()),
                 "median_max_error": float(np.median(err)),
                 "predicted_cv": delta * np.sqrt(2.0 / (m + 1)),
-                "observed_cv": float(np.mean(np.std(xi / xi_det, axis=0))),
+                "observed_cv": float(np.sqrt(np.mean(np.var(xi / xi_det, axis=0, ddof=1)))),
             }
     meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, summary=summary)
     write_npz(out, metadata=meta, **arrays)
@@ -269,12 +269,15 @@ def frf_bands(params, profile, out: Path) -> None:
     deltas = [float(d) for d in st["dispersions"]["value"]]
     f0, f1 = (float(v) for v in st["frf_frequency_range"]["value"])
     N = int(profile["stochastic.frf_samples"])
-    freqs = np.linspace(f0, f1, int(profile["stochastic.frf_frequencies"]))
-    w = 2 * np.pi * freqs
     wob = profile["wob_reference"]
     model = _reduced_lateral_basis(params, profile, wob)
     fam = model.families["y"]
     om = fam.omega
+    # an even grid plus every natural frequency in the band: the lightly damped peaks
+    # (half-power widths down to 0.4 mHz) would otherwise fall between grid points
+    fn = om / (2 * np.pi)
+    freqs = np.union1d(np.linspace(f0, f1, int(profile["stochastic.frf_frequencies"])), fn[(fn >= f0) & (fn <= f1)])
+    w = 2 * np.pi * freqs
     m = om.size
     # unbalance force per unit w^2 on every DOF (Gauss quadrature of the model's unbalance kernel)
     S = model._S
