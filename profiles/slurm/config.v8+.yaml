@@ -4,10 +4,21 @@
 #   snakemake --profile profiles/slurm                       # paper profile
 #   snakemake --profile profiles/slurm --config profile=full # the dissertation's full resolution
 #
-# Set your partition/account below (or with --default-resources slurm_partition=...).
+# What to set for your cluster:
+#   slurm_partition  "" submits to the cluster's default partition (the one `sinfo` marks
+#                    with *); set it where there is none or the default does not fit.
+#   slurm_account    "" lets the plugin try to guess one and otherwise submits without -A
+#                    (your default account); set it where the cluster requires one.
+#   Set them in default-resources below (a --default-resources on the command line replaces
+#   that whole list, so it would have to repeat mem_mb, runtime and cpus_per_task too).
+#   slurm-status-command  the plugin polls job states with sacct by default; a cluster without
+#                    accounting (no slurmdbd) needs squeue and a MinJobAge of >= 120 s:
+#                    uncomment the line below or pass --slurm-status-command squeue.
 # Every job is single-threaded: the integrator caps BLAS at one thread, and the
 # map and Monte Carlo work is parallel across shards, not inside one.
+# tests/cluster/run_cluster_test.sh runs this profile against a one-node SLURM (opt-in).
 executor: slurm
+# slurm-status-command: squeue
 jobs: 100
 latency-wait: 60
 retries: 1

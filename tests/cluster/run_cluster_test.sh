@@ -147,6 +147,19 @@ else
     mkdir -p "$STATE"
     # daemons left running by an earlier, interrupted run of this script (their pid
     # files are in our private state directory): stop them, then start afresh
+    old_ctld=$(pid_from_file "$STATE/slurmctld.pid" slurmctld)
+    if [[ -n $old_ctld ]] && [[ -e $CONF ]] && head -1 "$CONF" | grep -qF "$MARKER"; then
+        # its jobs are this test's jobs (the cluster is private to it): cancel them first
+        mapfile -t old_jobs < <(squeue -h -t PENDING,CONFIGURING,RUNNING,COMPLETING -o %i 2>/dev/null || true)
+        if ((${#old_jobs[@]})); then
+            say "cancelling jobs left over from an earlier run: ${old_jobs[*]}"
+            scancel "${old_jobs[@]}" || true
+            for ((i = 0; i < 60; i++)); do
+                [[ -z $(squeue -h -t PENDING,CONFIGURING,RUNNING,COMPLETING -o %i 2>/dev/null) ]] && break
+                sleep 0.5
+            done
+        fi
+    fi
     for pair in slurmd:slurmd.pid slurmctld:slurmctld.pid; do
         old=$(pid_from_file "$STATE/${pair#*:}" "${pair%%:*}")
         [[ -z $old ]] || { say "left over from an earlier run:"; stop_pid "${pair%%:*}" "$old"; }
@@ -169,7 +182,11 @@ else
             MUNGE_PID=$(pid_from_file /run/munge/munged.pid munged)
             [[ -z $MUNGE_PID ]] || STARTED_MUNGE=1  # ours, from an interrupted run: stop it at the end
         fi
-        say "munged is running (pid ${MUNGE_PID:-$(cat /run/munge/munged.pid 2>/dev/null || echo ?)}); not started by this run"
+        if ((STARTED_MUNGE)); then
+            say "munged (pid $MUNGE_PID) was started by an earlier, interrupted run of this script: using it, stopping it at the end"
+        else
+            say "munged is already running (pid $(cat /run/munge/munged.pid 2>/dev/null || echo ?)): using it, leaving it running"
+        fi
     else
         install -d -o munge -g munge -m 0755 /run/munge
         install -d -o munge -g munge -m 0700 /var/lib/munge /var/log/munge
@@ -287,7 +304,7 @@ N_SHARDS=$(cd "$WORKDIR/slurm" && PYTHONPATH=src "$VENV/bin/python" -c \
 expected=$((N_SHARDS + 1))
 ((${#JOBIDS[@]} == expected)) || fail "expected $expected SLURM jobs ($N_SHARDS map_shard + 1 map_gather), got ${#JOBIDS[@]}: ${JOBIDS[*]}"
 say "squeue (finished jobs stay listed for MinJobAge):"
-squeue --states=all -o "%.8i %.40j %.10T %.10M %.6C %.8m %N %k" -j "$(IFS=,; echo "${JOBIDS[*]}")" || true
+squeue --states=all -o "%.6i %.10P %.38j %.10T %.8M %.5C %.8m %N %k" -j "$(IFS=,; echo "${JOBIDS[*]}")" || true
 for id in "${JOBIDS[@]}"; do
     info=$(scontrol -o show job "$id" 2>/dev/null || true)
     if [[ -n $info ]]; then
