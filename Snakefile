@@ -275,7 +275,7 @@ for _prefix, _chapter in CHAPTERS.items():
         params:
             model_hash=MODEL.hash,
         wildcard_constraints:
-            fig=_prefix + "[a-z0-9_]+",
+            fig=_prefix + "[A-Za-z0-9_]+",
         log:
             f"logs/{PROFILE_NAME}/{{fig}}.log",
         shell:
