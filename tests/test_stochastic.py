@@ -1,0 +1,178 @@
+"""Random non-proportional damping (Sec. 4.2, 5.4): sampler, random damping, FRFs, probability maps."""
+
+import copy
+
+import numpy as np
+import pytest
+import scipy.stats
+
+from drillstring.config import ConfigError, load_model, load_profile
+from drillstring.stochastic import (admissible_dispersion, frf_bellos_inman, frf_exact, germ, germs,
+                                    random_modal_damping, sample_rng, wilson_interval)
+
+
+@pytest.mark.parametrize("m", [20, 200])
+@pytest.mark.parametrize("delta", [0.1, 0.5])
+def test_germ_mean_is_identity_and_dispersion_is_delta(m, delta):
+    """E[G] = I and sqrt(E||G - I||_F^2 / m) = delta (MODEL_NOTES rows 6-7), within sampling error."""
+    n = 400
+    G = germs(m, delta, 11, [(9, k) for k in range(n)])
+    # each entry's mean within 5 standard errors of the identity
+    se = G.std(axis=0, ddof=1) / np.sqrt(n)
+    assert np.all(np.abs(G.mean(axis=0) - np.eye(m)) < 5 * se + 1e-12)
+    # the estimated dispersion within 5 standard errors of delta (delta method on the squared norm)
+    sq = np.linalg.norm(G - np.eye(m), axis=(1, 2)) ** 2 / m
+    est = np.sqrt(sq.mean())
+    err = 0.5 / est * sq.std(ddof=1) / np.sqrt(n)
+    assert abs(est - delta) < 5 * err
+
+
+def test_germ_diagonal_follows_the_scaled_chi_square_law():
+    """G_jj = sigma^2 (2 V_j + sum_{i<j} N_ij^2 / sigma^2) is sigma^2 chi^2 with (m+1)/delta^2 degrees of freedom
+    for every j when the Gamma shape is 1-based; the 0-based off-by-one biases the last modes."""
+    m, delta, n = 30, 0.4, 3000
+    G = germs(m, delta, 5, [(8, k) for k in range(n)])
+    sigma2 = delta**2 / (m + 1)
+    dof = (m + 1) / delta**2
+    for j in (0, m // 2, m - 1):
+        stat = scipy.stats.kstest(G[:, j, j] / sigma2, scipy.stats.chi2(dof).cdf)
+        assert stat.pvalue > 1e-3, (j, stat)
+
+
+def test_germ_diagonal_mean_is_exactly_one():
+    """The 0-based Gamma shape (1 - i)/2, i = 0..m-1, adds sigma^2 to every E[G_jj]; at delta = 0.7 and
+    3000 samples that bias is ~25 standard errors of the diagonal mean, so this test catches it."""
+    m, delta, n = 30, 0.7, 3000
+    G = germs(m, delta, 6, [(8, k) for k in range(n)])
+    d = np.einsum("kjj->kj", G).mean(axis=1)  # mean diagonal entry of each sample
+    se = d.std(ddof=1) / np.sqrt(n)
+    assert abs(d.mean() - 1.0) < 4 * se
+    assert delta**2 / (m + 1) > 15 * se  # the off-by-one bias would be detected
+
+
+def test_germ_symmetric_positive_definite():
+    G = germ(50, 0.6, sample_rng(1, 2, 3))
+    np.testing.assert_allclose(G, G.T, rtol=0, atol=1e-14)
+    assert np.linalg.eigvalsh(G).min() > 0
+
+
+@pytest.mark.parametrize("delta", [0.0, -0.1, 0.96, 2.0])
+def test_dispersion_outside_admissible_range_is_refused(delta):
+    m = 20
+    assert admissible_dispersion(m) == pytest.approx(np.sqrt(21 / 25))
+    with pytest.raises(ConfigError) as exc:
+        germ(m, delta, np.random.default_rng(0))
+    msg = str(exc.value)
+    assert "delta" in msg and repr(delta) in msg and "sqrt((m+1)/(m+5))" in msg
+
+
+def test_streams_do_not_depend_on_order_or_batch():
+    """A sample's germ depends only on its key, not on which other samples are drawn with it."""
+    keys = [(3, 0, 1, 2, k) for k in range(6)]
+    all_at_once = germs(15, 0.3, 42, keys)
+    one = germs(15, 0.3, 42, [keys[4]])[0]
+    np.testing.assert_array_equal(all_at_once[4], one)
+    reversed_ = germs(15, 0.3, 42, keys[::-1])
+    np.testing.assert_array_equal(reversed_[::-1], all_at_once)
+    assert not np.array_equal(all_at_once[0], all_at_once[1])
+
+
+def test_random_damping_spd_and_deterministic_limit():
+    rng = np.random.default_rng(0)
+    c = rng.uniform(0.01, 2.0, size=40)
+    C = random_modal_damping(c, germ(40, 0.3, rng))
+    np.testing.assert_allclose(C, C.T, rtol=0, atol=1e-14)
+    assert np.linalg.eigvalsh(C).min() > 0
+    # the diagonal scales with G_ii: xi_rnd / xi_det = G_ii exactly
+    G = germ(40, 0.3, sample_rng(0, 1))
+    np.testing.assert_allclose(np.diag(random_modal_damping(c, G)) / c, np.diag(G), rtol=1e-13)
+    # delta -> 0
+    C0 = random_modal_damping(c, germ(40, 1e-8, rng))
+    np.testing.assert_allclose(C0, np.diag(c), rtol=0, atol=1e-6 * c.max())
+    with pytest.raises(ConfigError):
+        random_modal_damping(np.r_[c[:-1], 0.0], G)
+
+
+@pytest.fixture(scope="module")
+def small_string():
+    from drillstring.fem import DrillString
+    from drillstring.modal import modal_analysis
+
+    ds = DrillString(load_model(), "n", 220e3)
+    return ds, modal_analysis(ds)
+
+
+def test_exact_modal_frf_equals_direct_physical_solve(small_string):
+    """The modal FRF with a full random C_hat equals (K - w^2 M + j w C) q = F solved in nodal coordinates,
+    with C = M Phi C_hat Phi^T M (all modes of the y family, mesh n)."""
+    ds, res = small_string
+    fm = res.families["y"]
+    M, K = ds.block(ds.M, "y"), ds.block(ds.K, "y")
+    Phi, om = fm.shapes, fm.omega
+    m = om.size
+    c = 2 * 0.01 * om + 0.05
+    C_hat = random_modal_damping(c, germ(m, 0.4, sample_rng(7, 1)))
+    C = M @ Phi @ C_hat @ Phi.T @ M
+    rng = np.random.default_rng(3)
+    F = rng.normal(size=m) + 1j * rng.normal(size=m)
+    w = 2 * np.pi * np.array([0.07, 0.5, 1.3, 2.9])
+    eta = frf_exact(om, C_hat, np.broadcast_to(Phi.T @ F, (w.size, m)), w)
+    for i, wi in enumerate(w):
+        q = np.linalg.solve(K - wi**2 * M + 1j * wi * C, F)
+        np.testing.assert_allclose(Phi @ eta[i], q, rtol=1e-8, atol=1e-10 * np.abs(q).max())
+
+
+def test_bellos_inman_equals_exact_for_diagonal_damping(small_string):
+    _, res = small_string
+    om = res.families["y"].omega[:60]
+    c = 2 * 0.02 * om
+    F = np.random.default_rng(1).normal(size=(30, 60)) + 0j
+    w = np.linspace(0.1, 20, 30)
+    exact = frf_exact(om, np.diag(c), F, w)
+    approx = frf_bellos_inman(om, np.diag(c), F, w)
+    np.testing.assert_allclose(approx, exact, rtol=1e-10)
+    # with off-diagonal terms it is an approximation: close for weak coupling, not exact
+    C = random_modal_damping(c, germ(60, 0.3, sample_rng(2, 2)))
+    ex, ap = frf_exact(om, C, F, w), frf_bellos_inman(om, C, F, w)
+    rel = np.abs(ap - ex) / np.abs(ex)
+    assert 0 < np.median(rel) < 0.1
+
+
+def test_wilson_interval_matches_closed_form():
+    lo, hi = wilson_interval(np.array([0, 5, 20]), np.array([20, 20, 20]))
+    # k = 0: the lower bound is 0 and the upper bound z^2 / (n + z^2)
+    z = 1.959963984540054
+    assert lo[0] == pytest.approx(0.0, abs=1e-15) and hi[0] == pytest.approx(z**2 / (20 + z**2))
+    assert lo[2] == pytest.approx(1 - hi[0]) and hi[2] == pytest.approx(1.0)
+    assert lo[1] < 0.25 < hi[1]
+
+
+def _tiny_profile(wob_per_shard):
+    doc = copy.deepcopy(load_profile("quick").document)
+    pm = doc["probability_maps"]
+    pm["wob"]["value"] = [100, 220]
+    pm["rpm"]["value"] = [60]
+    pm["duration"]["value"] = 1.0
+    pm["samples"]["value"] = 3
+    pm["batch_size"]["value"] = 2
+    pm["wob_per_shard"]["value"] = wob_per_shard
+    return load_profile(doc)
+
+
+def test_probability_counts_identical_for_one_and_several_shards(tmp_path):
+    from drillstring.maps import gather, run_probability_shard
+
+    params = load_model()
+    one = run_probability_shard(params, _tiny_profile(2), "rayleigh", 0, progress=False)
+    files = [run_probability_shard(params, _tiny_profile(1), "rayleigh", i, out=tmp_path / f"s{i}.nc",
+                                   progress=False) for i in range(2)]
+    many = gather([tmp_path / "s0.nc", tmp_path / "s1.nc"])
+    assert len(files) == 2
+    for k in ("severe_count", "backward_count", "valid_count", "diverged_count", "sample_radial_rms",
+              "sample_severity_index"):
+        a, b = one[k].values, many[k].values
+        assert np.array_equal(a, b, equal_nan=True), k
+    assert int(many.valid_count.sum()) == 2 * 1 * 3
+    # the samples differ from each other (different germs)
+    rms = many.sample_radial_rms.values[0, 0, 0]
+    assert np.unique(rms).size == rms.size
