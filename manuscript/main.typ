@@ -51,7 +51,7 @@ $10^6$ N/m at the section junctions. The time-domain model adds the bit-rock tor
 $T = W_"ob" a_0 (tanh(a_1 omega) + a_2 omega \/ (1 + a_3 omega^2))$, wall impact with regularised
 Coulomb friction and contact torque at every node, the BHA unbalance, and (complete model only) the
 geometric nonlinear forces derived with sympy from $U_"NL"$ and the gyroscopic kinetic energy. The
-reduced model keeps the first #n.linear_model.dof DOF's lowest 500 modes; both are integrated with
+reduced model keeps the lowest 500 of the #n.linear_model.dof modes (whole y/z pairs); both are integrated with
 central differences.
 
 *Corrections to the printed equations* (project notes, rows 1–10, and our own findings):
