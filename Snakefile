@@ -269,6 +269,8 @@ for _prefix, _chapter in CHAPTERS.items():
         input:
             notebook="notebooks/{fig}.py",
             data=lambda wc: FIGURES[wc.fig],
+            # the shared drawing code: restyling a family of figures reruns exactly those plots
+            plotting=["src/drillstring/figures.py"] + sorted(str(p) for p in (ROOT / "src/drillstring/plots").glob("*.py")),
         output:
             png=report(f"{FIG}/{{fig}}.png", category=_chapter),
             data=f"{FIG}/{{fig}}.json",

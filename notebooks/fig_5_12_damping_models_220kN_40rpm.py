@@ -25,44 +25,30 @@
 # node (middle of the last BHA section), panel (b) the bit speed.
 #
 # Input: `time_histories_reduced.npz` (reduced model, 500 modes).
+#
+# Reading the runs, the indicators and the drawing are shared with the other two
+# figures of Sec. 5.3.2 in `drillstring.plots.timehistory`.
 
 # %%
-import numpy as np
-import matplotlib.pyplot as plt
-
 from drillstring import figures
-from drillstring.damping import MODELS, damping_model
-from drillstring.fem import DrillString
-from drillstring.modal import modal_analysis
-from drillstring.provenance import read_npz
+from drillstring.damping import MODELS
+from drillstring.plots import timehistory
 
 figures.style()
 ctx = figures.context("fig_5_12_damping_models_220kN_40rpm")
 CASE = "c220_40"
 SHOW_S = 25.0  # s: like the dissertation, show only the end of the run (all of it when shorter)
-arrays, meta = read_npz(ctx.result("time_histories_reduced.npz"))
-duration = meta["duration"]
+reduced = timehistory.read_reduced(ctx)
+runs = {law: reduced.run(CASE, law) for law in MODELS}
+t, duration = runs["rayleigh"].t, runs["rayleigh"].duration
+wob_kN, rpm, omega = runs["rayleigh"].wob_kN, runs["rayleigh"].rpm, runs["rayleigh"].omega  # omega in rad/s
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
-runs = {}
-for model in MODELS:
-    key = f"{CASE}/{model}"
-    runs[model] = {"t": arrays[f"{key}/t"],
-                   "radial": np.hypot(arrays[f"{key}/v_obs"], arrays[f"{key}/w_obs"]),
-                   "bit_speed": arrays[f"{key}/bit_speed"],
-                   "info": meta["cases"][key]}
-info = runs["rayleigh"]["info"]
-wob_kN, rpm = info["wob_kN"], info["rpm"]
-omega = 2 * np.pi * rpm / 60.0
-t = runs["rayleigh"]["t"]
-steady = t >= (1.0 - steady_fraction) * duration - 1e-9
-print(f"profile {ctx.profile_name}: W_ob = {wob_kN:g} kN, {rpm:g} rpm (Omega = {omega:.3f} rad/s), "
-      f"{meta['n_modes']} modes, {duration:g} s simulated (the dissertation: 100 s)")
+steady = timehistory.steady_window(t, duration, steady_fraction)
+print(timehistory.describe_reduced_runs(ctx, runs["rayleigh"]))
 
 # %%
-string = DrillString(ctx.params, ctx.profile["mesh.simulation"], wob_kN * 1e3)
-obs = string.observation_node()
-clearance = float(string.clearance[obs])  # m
-print(f"observation node {obs} at x = {string.mesh.nodes[obs]:.2f} m, clearance r_c = {1e3 * clearance:.1f} mm")
+point = timehistory.observation_point(ctx, wob_kN)
+print(point)
 
 # %% [markdown]
 # ## How the three laws differ at this string's modes
@@ -72,14 +58,8 @@ print(f"observation node {obs} at x = {string.mesh.nodes[obs]:.2f} m, clearance 
 # frequency $\omega_1$ as in the simulation.
 
 # %%
-threshold_hz = ctx.params.analysis["frequency_threshold"]
-omega_lat = modal_analysis(string).families["y"].omega
-inside = omega_lat[omega_lat / (2 * np.pi) <= threshold_hz]
-ratios = {m: damping_model(ctx.params, m, float(omega_lat[0])).ratio(inside) for m in MODELS}
-for m in MODELS:
-    rel = ratios[m] / ratios["rayleigh"]
-    print(f"{m:10s} xi = {100 * ratios[m].min():.3f}..{100 * ratios[m].max():.3f} % over {inside.size} modes "
-          f"below {threshold_hz:g} Hz; relative to Rayleigh {rel.min():.3f}..{rel.max():.3f}")
+ratios = timehistory.lateral_damping_ratios(ctx, point.string)
+print(timehistory.describe_damping_ratios(ratios, ctx.params.analysis["frequency_threshold"]))
 
 # %% [markdown]
 # ## Indicators and differences
@@ -89,97 +69,33 @@ for m in MODELS:
 # difference to the Rayleigh run over the whole run.
 
 # %%
-summary = {}
-for m in MODELS:
-    run, inf = runs[m], runs[m]["info"]
-    r = run["radial"]
-    summary[m] = {
-        "severity_index": inf["severity_index"], "severe": inf["severe"],
-        "whirl_frequency_hz": inf["whirl_frequency_hz"], "backward_whirl": inf["backward_whirl"],
-        "contact_any_node": inf["contact"], "max_radial_over_clearance_any_node": inf["max_radial_over_clearance"],
-        "diverged": inf["diverged"],
-        "steady_radial_mean_mm": 1e3 * float(np.nanmean(r[steady])),
-        "steady_radial_max_mm": 1e3 * float(np.nanmax(r[steady])),
-        "steady_radial_std_mm": 1e3 * float(np.nanstd(r[steady])),
-        "max_radial_difference_to_rayleigh_mm": 1e3 * float(np.nanmax(np.abs(r - runs["rayleigh"]["radial"]))),
-        "max_bit_speed_difference_to_rayleigh_rad_s":
-            float(np.nanmax(np.abs(run["bit_speed"] - runs["rayleigh"]["bit_speed"]))),
-        "steady_bit_speed_mean_rad_s": float(np.nanmean(run["bit_speed"][steady])),
-    }
-    s = summary[m]
-    print(f"{m:10s} S = {s['severity_index']:.3f} ({'severe' if s['severe'] else 'not severe'}), "
-          f"whirl {s['whirl_frequency_hz']:+.3f} Hz, contact (any node) {s['contact_any_node']}, "
-          f"max r/r_c (any node) {s['max_radial_over_clearance_any_node']:.3f}")
-    print(f"{'':10s} observation node, steady window: r mean {s['steady_radial_mean_mm']:.1f} mm, "
-          f"max {s['steady_radial_max_mm']:.1f} mm, std {s['steady_radial_std_mm']:.1f} mm; "
-          f"mean bit speed {s['steady_bit_speed_mean_rad_s']:.3f} rad/s")
-    if m != "rayleigh":
-        print(f"{'':10s} largest difference to Rayleigh: r {s['max_radial_difference_to_rayleigh_mm']:.1f} mm, "
-              f"bit speed {s['max_bit_speed_difference_to_rayleigh_rad_s']:.3f} rad/s")
-smallest = min(MODELS, key=lambda m: summary[m]["steady_radial_mean_mm"])
-print(f"smallest mean radial displacement in the steady window: {smallest}")
+summary = timehistory.damping_summary(runs, steady)
+print(timehistory.describe_damping_summary(summary))
 
 # %% [markdown]
 # How fast does the bit settle? The time after which the bit speed stays within 5 % of
 # $\Omega$ (none if it never does within the run).
 
 # %%
-for m in MODELS:
-    outside = np.flatnonzero(np.abs(runs[m]["bit_speed"] - omega) > 0.05 * omega)
-    settled = float(t[outside[-1] + 1]) if outside.size and outside[-1] + 1 < t.size else (
-        0.0 if not outside.size else None)
-    summary[m]["bit_speed_settled_s"] = settled
-    print(f"{m:10s} bit speed within 5 % of Omega from t = "
-          f"{'never (within the run)' if settled is None else f'{settled:.2f} s'}")
+for law, run in runs.items():
+    summary[law]["bit_speed_settled_s"] = timehistory.bit_speed_settled_s(t, run.bit_speed, omega)
+print(timehistory.describe_settling(summary))
 
 # %% [markdown]
 # ## The figure
 
 # %%
-def stride(n, limit=2000):
-    """Step that leaves at most ``limit`` samples of ``n``."""
-    return max(1, -(-n // limit))
-
-
-labels = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-          "polynomial": r"$C_{L_3}$ polynomial"}
-styles = {"rayleigh": dict(color="C0", ls="-", lw=1.2), "adapted": dict(color="C1", ls="--", lw=1.1),
-          "polynomial": dict(color="k", ls=":", lw=1.4)}
-shown = np.ones_like(t, bool) if SHOW_S is None else t >= duration - SHOW_S - 1e-9
-fig, (ax_r, ax_b) = plt.subplots(2, 1, figsize=(10.0, 7.0), sharex=True)
-for m in MODELS:
-    ax_r.plot(t[shown], 1e3 * runs[m]["radial"][shown], label=labels[m], **styles[m])
-    ax_b.plot(t[shown], runs[m]["bit_speed"][shown], label=labels[m], **styles[m])
-r_top = 1e3 * max(np.nanmax(runs[m]["radial"][shown]) for m in MODELS)
-if r_top > 0.5e3 * clearance:
-    ax_r.axhline(1e3 * clearance, color="0.3", ls="-.", lw=1.0, label=f"clearance $r_c$ = {1e3 * clearance:.0f} mm")
-    ax_r.set_ylim(0.0, 1.4 * max(r_top, 1e3 * clearance))
-else:
-    ax_r.set_ylim(0.0, 1.4 * r_top)
-    ax_r.set_title(f"observation node; clearance $r_c$ = {1e3 * clearance:.0f} mm lies above the plotted range",
-                   fontsize=9)
-ax_b.axhline(omega, color="0.3", ls="-.", lw=1.0, label=rf"top speed $\Omega$ = {omega:.2f} rad/s")
-ax_r.axvspan((1.0 - steady_fraction) * duration, duration, color="0.92", zorder=0, label="steady window")
-ax_r.set_ylabel("radial displacement $r$ (mm)")
-ax_b.set_ylabel(r"bit speed $\dot\phi_{bit}$ (rad/s)")
-ax_b.set_xlabel("time $t$ (s)")
-ax_b.set_xlim(t[shown][0], t[shown][-1])
-bit_top = max(np.nanmax(runs[m]["bit_speed"][shown]) for m in MODELS)
-ax_b.set_ylim(min(0.0, min(np.nanmin(runs[m]["bit_speed"][shown]) for m in MODELS)), 1.2 * max(bit_top, omega))
-ax_r.legend(loc="upper right", fontsize=8, ncols=3)
-ax_b.legend(loc="upper right", fontsize=8, ncols=4)
-figures.label_panels([ax_r, ax_b])
-fig.suptitle(f"Damping models, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm (reduced model, {meta['n_modes']} modes)",
-             fontsize=10)
-fig.tight_layout()
+shown = timehistory.shown_samples(t, duration, SHOW_S)
+fig = timehistory.damping_figure(
+    t, runs, shown=shown, clearance=point.clearance, omega=omega,
+    steady_span=((1.0 - steady_fraction) * duration, duration),
+    title=f"Damping models, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm (reduced model, {reduced.meta['n_modes']} modes)")
 
 # %%
-k = stride(int(shown.sum()))
 ctx.save(fig, {
-    "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration, "clearance_m": clearance,
-    "t_s": t[shown][::k],
-    **{f"radial_mm/{m}": 1e3 * runs[m]["radial"][shown][::k] for m in MODELS},
-    **{f"bit_speed_rad_s/{m}": runs[m]["bit_speed"][shown][::k] for m in MODELS},
+    "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration, "clearance_m": point.clearance,
+    **timehistory.curve_data(t[shown], {law: timehistory.Signals(run.radial[shown], run.bit_speed[shown])
+                                        for law, run in runs.items()}),
     **{f"damping_ratio_range/{m}": [float(ratios[m].min()), float(ratios[m].max())] for m in MODELS},
     "summary": summary,
 })

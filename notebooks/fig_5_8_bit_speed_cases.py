@@ -32,12 +32,13 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 from drillstring import figures
-from drillstring.provenance import read_npz
+from drillstring.plots import timehistory
 from drillstring.regimes import severity_index
 
 figures.style()
 ctx = figures.context("fig_5_8_bit_speed_cases")
-arrays, meta = read_npz(ctx.result("time_histories_reduced.npz"))
+reduced = timehistory.read_reduced(ctx)
+meta = reduced.meta
 CASES = {  # case -> the dissertation's severity index (Fig. 5.8 caption; case 1 is "close to zero")
     "c100_80": 0.0,
     "c220_40": 1.328,
@@ -50,16 +51,7 @@ threshold = ctx.params.analysis["severity_threshold"]
 print(f"profile {ctx.profile_name}: reduced model, {meta['n_modes']} modes, dt = {meta['dt']:g} s, "
       f"{duration:g} s simulated (the dissertation: 100 s), steady window = last {100 * steady_fraction:g} %")
 
-runs = {}
-for case in CASES:
-    key = f"{case}/{DAMPING}"
-    info = meta["cases"][key]
-    runs[case] = {
-        "t": arrays[f"{key}/t"],
-        "bit_speed": arrays[f"{key}/bit_speed"],
-        "omega": 2 * np.pi * info["rpm"] / 60.0,
-        "info": info,
-    }
+runs = {case: reduced.run(case, DAMPING) for case in CASES}
 
 # %% [markdown]
 # ## Severity indices
@@ -83,12 +75,12 @@ def period_s(t, speed, omega, smoothing_s=0.5):
 summary = {}
 for case, dissertation_S in CASES.items():
     run = runs[case]
-    t, speed, omega = run["t"], run["bit_speed"], run["omega"]
-    steady = t >= (1.0 - steady_fraction) * duration - 1e-9
+    t, speed, omega = run.t, run.bit_speed, run.omega
+    steady = timehistory.steady_window(t, duration, steady_fraction)
     late = t >= 0.5 * duration - 1e-9
     S_record = float(severity_index(speed[steady].max(), speed[steady].min(), omega))
     S_half = float(severity_index(speed[late].max(), speed[late].min(), omega))
-    info = run["info"]
+    info = run.regime
     summary[case] = {
         "wob_kN": info["wob_kN"], "rpm": info["rpm"],
         "severity_index": info["severity_index"], "severe": info["severe"],
@@ -108,20 +100,15 @@ for case, dissertation_S in CASES.items():
           f"contact in the steady window: {info['contact']}")
 
 # %%
-def stride(n, limit=2000):
-    """Step that leaves at most ``limit`` samples of ``n``."""
-    return max(1, -(-n // limit))
-
-
 titles = {"c100_80": "case 1", "c220_40": "case 2", "c160_105": "case 3"}
 fig, axes = plt.subplots(3, 1, figsize=(10.0, 8.0), sharex=True)
 for ax, (case, dissertation_S) in zip(axes, CASES.items()):
     run, s = runs[case], summary[case]
     ax.axvspan((1.0 - steady_fraction) * duration, duration, color="0.9", zorder=0, label="steady window")
-    ax.plot(run["t"], run["bit_speed"], color="C0", lw=1.0, label="bit speed")
-    ax.axhline(run["omega"], color="k", ls=":", lw=1.0, label=rf"top speed $\Omega$ = {run['omega']:.2f} rad/s")
+    ax.plot(run.t, run.bit_speed, color="C0", lw=1.0, label="bit speed")
+    ax.axhline(run.omega, color="k", ls=":", lw=1.0, label=rf"top speed $\Omega$ = {run.omega:.2f} rad/s")
     ax.set_ylabel(r"$\dot\phi_{bit}$ (rad/s)")
-    ax.set_ylim(min(0.0, np.nanmin(run["bit_speed"])), 1.12 * np.nanmax(run["bit_speed"]))
+    ax.set_ylim(min(0.0, np.nanmin(run.bit_speed)), 1.12 * np.nanmax(run.bit_speed))
     dissertation = r"$\approx$ 0" if dissertation_S == 0.0 else f"= {dissertation_S:.3f}"
     ax.set_title(f"{titles[case]}: $W_{{ob}}$ = {s['wob_kN']:g} kN, {s['rpm']:g} rpm — "
                  f"ours S = {s['severity_index']:.3f}, dissertation S {dissertation}", fontsize=10)
@@ -132,14 +119,14 @@ figures.label_panels(axes)
 fig.tight_layout()
 
 # %%
-k = stride(runs["c100_80"]["t"].size)
+k = timehistory.stride(runs["c100_80"].t.size)
 ctx.save(fig, {
     "duration_s": duration,
     "steady_fraction": steady_fraction,
     "severity_threshold": threshold,
-    "t_s": runs["c100_80"]["t"][::k],
-    **{f"bit_speed_rad_s/{case}": runs[case]["bit_speed"][::k] for case in CASES},
-    **{f"omega_rad_s/{case}": runs[case]["omega"] for case in CASES},
+    "t_s": runs["c100_80"].t[::k],
+    **{f"bit_speed_rad_s/{case}": runs[case].bit_speed[::k] for case in CASES},
+    **{f"omega_rad_s/{case}": runs[case].omega for case in CASES},
     "summary": summary,
 })
 

@@ -37,12 +37,13 @@ from drillstring import figures
 from drillstring.damping import damping_model
 from drillstring.fem import DrillString
 from drillstring.modal import modal_analysis
-from drillstring.provenance import read_npz
-from drillstring.regimes import rolling_whirl_frequency, whirl_spectrum
+from drillstring.plots import timehistory
+from drillstring.regimes import whirl_spectrum
 
 figures.style()
 ctx = figures.context("fig_5_9_whirl_cases")
-arrays, meta = read_npz(ctx.result("time_histories_reduced.npz"))
+reduced = timehistory.read_reduced(ctx)
+meta = reduced.meta
 CASES = {"c100_80": "forward", "c160_105": "backward"}  # case -> whirl direction in the dissertation
 DAMPING = "rayleigh"
 duration = meta["duration"]
@@ -55,25 +56,18 @@ print(f"profile {ctx.profile_name}: {duration:g} s simulated (the dissertation: 
 # finite-element model (they do not depend on $W_{ob}$).
 
 # %%
-string = DrillString(ctx.params, ctx.profile["mesh.simulation"], 220e3)
-obs = string.observation_node()
-clearance = float(string.clearance[obs])  # m
-outer_radius = float(string.node_outer_diameter[obs] / 2)  # m
-print(f"observation node {obs} at x = {string.mesh.nodes[obs]:.2f} m: R_o = {1e3 * outer_radius:.1f} mm, "
+point = timehistory.observation_point(ctx, 220.0)
+clearance, outer_radius = point.clearance, point.outer_radius  # m
+print(f"observation node {point.node} at x = {point.position:.2f} m: R_o = {1e3 * outer_radius:.1f} mm, "
       f"r_c = {1e3 * clearance:.1f} mm, R_o / r_c = {outer_radius / clearance:.3f}")
 
 runs = {}
 for case in CASES:
-    key = f"{case}/{DAMPING}"
-    info = meta["cases"][key]
-    t = arrays[f"{key}/t"]
-    v, w = arrays[f"{key}/v_obs"], arrays[f"{key}/w_obs"]
-    omega = 2 * np.pi * info["rpm"] / 60.0
-    steady = t >= (1.0 - steady_fraction) * duration - 1e-9
-    f, amp = whirl_spectrum(v[steady], w[steady], t[1] - t[0])
-    runs[case] = {"t": t, "v": v, "w": w, "radial": np.hypot(v, w), "steady": steady, "omega": omega,
-                  "f": f, "amp": amp, "info": info,
-                  "rolling_hz": float(rolling_whirl_frequency(omega, outer_radius, clearance)) / (2 * np.pi)}
+    run = reduced.run(case, DAMPING)
+    steady = timehistory.steady_window(run.t, duration, steady_fraction)
+    f, amp = whirl_spectrum(run.v[steady], run.w[steady], run.t[1] - run.t[0])
+    runs[case] = {"t": run.t, "v": run.v, "w": run.w, "radial": run.radial, "steady": steady, "omega": run.omega,
+                  "f": f, "amp": amp, "info": run.regime, "rolling_hz": point.rolling_whirl_hz(run.omega)}
 
 # %% [markdown]
 # ## The whirl criterion, and what stands behind the largest peak
@@ -189,11 +183,6 @@ for case in CASES:
 # ## The figure
 
 # %%
-def stride(n, limit=2000):
-    """Step that leaves at most ``limit`` samples of ``n``."""
-    return max(1, -(-n // limit))
-
-
 F_MAX = 5.0  # Hz, the range of panel (a)
 titles = {"c100_80": "case 1", "c160_105": "case 2"}
 fig, axes = plt.subplots(2, 2, figsize=(11.0, 7.5))
@@ -228,15 +217,14 @@ figures.label_panels([axes[0, 0], axes[1, 0]])
 fig.tight_layout()
 
 # %%
-k = stride(runs["c100_80"]["t"].size)
+k = timehistory.stride(runs["c100_80"]["t"].size)
 data = {"duration_s": duration, "steady_fraction": steady_fraction, "clearance_m": clearance,
         "outer_radius_m": outer_radius, "t_s": runs["c100_80"]["t"][::k], "summary": summary}
 for case in CASES:
     run = runs[case]
-    band = np.abs(run["f"]) <= F_MAX
-    kf = stride(int(band.sum()))
-    data[f"spectrum_hz/{case}"] = run["f"][band][::kf]
-    data[f"spectrum_mm/{case}"] = 1e3 * run["amp"][band][::kf]
+    f, amp = timehistory.spectrum_band(run["f"], run["amp"], F_MAX)
+    data[f"spectrum_hz/{case}"] = f
+    data[f"spectrum_mm/{case}"] = 1e3 * amp
     data[f"radial_mm/{case}"] = 1e3 * run["radial"][::k]
 ctx.save(fig, data)
 

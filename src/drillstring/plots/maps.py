@@ -42,7 +42,7 @@ from ..modal import modal_analysis
 from ..stochastic import wilson_interval
 
 __all__ = ["DAMPING_LABELS", "FLAGS", "COMPARED_KEYS", "fraction", "percent", "listed", "no_nan",
-           "stick_slip_corner", "synchronous_hz", "load_map", "DynamicMap", "read_dynamic_map",
+           "stick_slip_corner", "synchronous_hz", "load_map", "GridMap", "DynamicMap", "read_dynamic_map",
            "LateralModes", "lateral_modes_in_band", "compare_maps", "describe_comparison", "draw_dynamic_map",
            "dynamic_map_data", "ProbabilityMap", "read_probability_map", "draw_probability_map"]
 
@@ -157,38 +157,29 @@ def load_map(ctx: figures.FigureContext, damping: str) -> xr.Dataset:
 
 
 @dataclass
-class DynamicMap:
-    """One dynamic map (a lateral damping law over the W_ob x Omega grid) and what is read from it.
+class GridMap:
+    """What a dynamic map and a probability map share: one damping law over the W_ob x Omega grid.
 
     Attributes
     ----------
     damping : str
         The lateral damping law.
     dataset : xarray.Dataset
-        The gathered map (:func:`load_map`).
-    sections : list
-        The BHA sections of Table 5.1 (:class:`drillstring.config.Section`), whose rolling
-        whirl lines the map is compared with.
-    hole : float
-        Borehole diameter (m).
+        The gathered map, variables over ``(wob, rpm)`` (and ``sample`` for the per-run arrays).
     threshold : float
         Severity threshold on ``S`` (0.8).
-    steady_fraction : float
-        Share of each run taken as its steady window (0.2).
     profile_name : str
         The workflow profile, for the figure title.
     """
 
     damping: str
     dataset: xr.Dataset
-    sections: list
-    hole: float
     threshold: float
-    steady_fraction: float
     profile_name: str
 
     @property
     def label(self) -> str:
+        """The law as the figures name it (:data:`DAMPING_LABELS`)."""
         return DAMPING_LABELS[self.damping]
 
     @property
@@ -203,8 +194,30 @@ class DynamicMap:
 
     @property
     def duration(self) -> float:
-        """Simulated time per point (s)."""
+        """Simulated time per run (s)."""
         return float(self.dataset.attrs["duration_s"])
+
+
+@dataclass
+class DynamicMap(GridMap):
+    """One dynamic map (a lateral damping law over the W_ob x Omega grid) and what is read from it.
+
+    Besides the attributes of :class:`GridMap`:
+
+    Attributes
+    ----------
+    sections : list
+        The BHA sections of Table 5.1 (:class:`drillstring.config.Section`), whose rolling
+        whirl lines the map is compared with.
+    hole : float
+        Borehole diameter (m).
+    steady_fraction : float
+        Share of each run taken as its steady window (0.2).
+    """
+
+    sections: list
+    hole: float
+    steady_fraction: float
 
     @property
     def bin_hz(self) -> float:
@@ -660,50 +673,18 @@ def dynamic_map_data(the_map: DynamicMap, lateral: LateralModes, reference: Dyna
 # --- probability maps (Sec. 5.4.3, Figs. 5.22-5.24) ----------------------------------------------
 
 @dataclass
-class ProbabilityMap:
+class ProbabilityMap(GridMap):
     """One probability map: at every point of the W_ob x Omega grid, N runs with random lateral damping.
 
-    Attributes
-    ----------
-    damping : str
-        The lateral damping law the random matrices are built on (Eq. 4.20).
-    dataset : xarray.Dataset
-        The gathered map, ``probability/pmap_<damping>.nc``: counts, shares, Wilson bounds and the
-        per-run arrays ``sample_*`` over ``(wob, rpm, sample)``.
-    threshold : float
-        Severity threshold on ``S`` (0.8).
-    profile_name : str
-        The workflow profile.
+    ``dataset`` is ``probability/pmap_<damping>.nc``: counts, shares, Wilson bounds and the
+    per-run arrays ``sample_*`` over ``(wob, rpm, sample)``; ``damping`` is the law the random
+    matrices are built on (Eq. 4.20).
     """
-
-    damping: str
-    dataset: xr.Dataset
-    threshold: float
-    profile_name: str
-
-    @property
-    def label(self) -> str:
-        return DAMPING_LABELS[self.damping]
-
-    @property
-    def wob(self) -> np.ndarray:
-        """Weights on bit (kN)."""
-        return self.dataset["wob"].values
-
-    @property
-    def rpm(self) -> np.ndarray:
-        """Top speeds (rpm)."""
-        return self.dataset["rpm"].values
 
     @property
     def samples(self) -> int:
         """Runs per point, N."""
         return int(self.dataset.attrs["samples"])
-
-    @property
-    def duration(self) -> float:
-        """Simulated time per run (s)."""
-        return float(self.dataset.attrs["duration_s"])
 
     @property
     def dispersion(self) -> float:

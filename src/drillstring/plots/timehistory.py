@@ -38,7 +38,7 @@ from ..modal import modal_analysis
 from ..provenance import read_npz
 from ..regimes import rolling_whirl_frequency, severity_index
 
-__all__ = ["DISSERTATION_DURATION_S", "DAMPING_LABELS", "DAMPING_STYLES", "stride", "steady_window",
+__all__ = ["DISSERTATION_DURATION_S", "DAMPING_LABELS", "DAMPING_STYLES", "stride", "spectrum_band", "steady_window",
            "shown_samples", "Signals", "Run", "read_full", "ReducedRuns", "read_reduced", "ObservationPoint",
            "observation_point", "first_contact_s", "model_differences", "zoom_window", "common_span",
            "comparison_figure", "curve_data",
@@ -68,6 +68,13 @@ def stride(n: int, limit: int = 2000) -> int:
     stays small while the figure itself is drawn from every stored sample.
     """
     return max(1, -(-n // limit))
+
+
+def spectrum_band(f: np.ndarray, amp: np.ndarray, f_max: float) -> tuple[np.ndarray, np.ndarray]:
+    """The part :math:`|f| \\le f_{max}` of a whirl spectrum (Hz, m), thinned like :func:`stride` for a JSON file."""
+    band = np.abs(f) <= f_max
+    step = stride(int(band.sum()))
+    return f[band][::step], amp[band][::step]
 
 
 def steady_window(t: np.ndarray, duration: float, fraction: float) -> np.ndarray:
