@@ -50,7 +50,7 @@ t, duration = runs["rayleigh"].t, runs["rayleigh"].duration
 wob_kN, rpm, omega = runs["rayleigh"].wob_kN, runs["rayleigh"].rpm, runs["rayleigh"].omega  # omega in rad/s
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
 steady = timehistory.steady_window(t, duration, steady_fraction)
-print(timehistory.describe_reduced_runs(ctx, runs["rayleigh"]))
+print(timehistory.describe_reduced_run(ctx, runs["rayleigh"]))
 
 # %%
 point = timehistory.observation_point(ctx, wob_kN)

@@ -45,7 +45,7 @@ MODELS = ("simplified", "complete")
 runs = {model: timehistory.read_full(ctx, CASE, model) for model in MODELS}
 complete = runs["complete"]
 wob_kN, rpm, duration, omega = complete.wob_kN, complete.rpm, complete.duration, complete.omega  # omega in rad/s
-print(timehistory.describe_full_runs(ctx, complete))
+print(timehistory.describe_full_run(ctx, complete))
 
 # %% [markdown]
 # The observation node and its radial clearance $r_c = (D_{hole} - D_o)/2$ come from the

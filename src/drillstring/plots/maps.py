@@ -47,8 +47,7 @@ __all__ = ["DAMPING_LABELS", "FLAGS", "COMPARED_KEYS", "fraction", "percent", "l
            "dynamic_map_data", "ProbabilityMap", "read_probability_map", "draw_probability_map"]
 
 # How the figures name the three lateral damping laws of chapter 4.
-DAMPING_LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-                  "polynomial": r"$C_{L_3}$ polynomial"}
+from . import DAMPING_LABELS  # noqa: E402  (one naming for every figure)
 # The 0/1 flags of a dynamic map (-1 where the run diverged and the flag is unknown).
 FLAGS = ("severe", "backward_whirl", "contact", "diverged")
 # The statistics set side by side when one dynamic map is compared with another.

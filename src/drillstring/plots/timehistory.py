@@ -42,18 +42,17 @@ __all__ = ["DISSERTATION_DURATION_S", "DAMPING_LABELS", "DAMPING_STYLES", "strid
            "shown_samples", "Signals", "Run", "read_full", "ReducedRuns", "read_reduced", "ObservationPoint",
            "observation_point", "first_contact_s", "model_differences", "zoom_window", "common_span",
            "comparison_figure", "curve_data",
-           "describe_full_runs", "describe_complete_vs_simplified", "complete_vs_simplified_indicators",
+           "describe_full_run", "describe_complete_vs_simplified", "complete_vs_simplified_indicators",
            "describe_complete_vs_simplified_indicators",
            "describe_runs", "describe_comparisons", "reduction_indicators", "describe_reduction_indicators",
-           "describe_reduced_runs", "lateral_damping_ratios", "describe_damping_ratios", "damping_summary",
+           "describe_reduced_run", "lateral_damping_ratios", "describe_damping_ratios", "damping_summary",
            "describe_damping_summary", "bit_speed_settled_s", "describe_settling", "draw_whirl_spectra",
            "damping_figure"]
 
 DISSERTATION_DURATION_S = 100.0  # Sec. 5.3: every time history of the text runs 100 s
 
 # How the figures name and draw the three lateral damping laws of chapter 4.
-DAMPING_LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-                  "polynomial": r"$C_{L_3}$ polynomial"}
+from . import DAMPING_LABELS  # noqa: E402  (one naming for every figure)
 DAMPING_STYLES = {"rayleigh": dict(color="C0", ls="-", lw=1.2), "adapted": dict(color="C1", ls="--", lw=1.1),
                   "polynomial": dict(color="k", ls=":", lw=1.4)}
 # The first run of a two-run comparison is drawn solid, the second dashed on top of it.
@@ -222,7 +221,7 @@ class ObservationPoint:
 
     @property
     def position(self) -> float:
-        """Distance of the node from the top of the string (m)."""
+        """Coordinate x of the node, measured from the top drive (m)."""
         return self.string.mesh.nodes[self.node]
 
     @property
@@ -397,7 +396,7 @@ def curve_data(t: np.ndarray, runs: Mapping[str, Any]) -> dict:
 
 
 # ------------------------------------------- complete vs simplified (Figs. 5.5-5.7)
-def describe_full_runs(ctx: figures.FigureContext, run: Run) -> str:
+def describe_full_run(ctx: figures.FigureContext, run: Run) -> str:
     """Drilling condition, model size, time step and simulated time of a full-model run."""
     return (f"profile {ctx.profile_name}: W_ob = {run.wob_kN:g} kN, {run.rpm:g} rpm (Omega = {run.omega:.3f} rad/s = "
             f"{run.rpm / 60:.2f} Hz), {run.meta['dof']} DOF, dt = {run.meta['dt']:g} s\n"
@@ -507,10 +506,11 @@ def describe_reduction_indicators(indicators: Mapping[str, dict]) -> str:
 
 
 # --------------------------------------------------- damping models (Figs. 5.11-5.13)
-def describe_reduced_runs(ctx: figures.FigureContext, run: Run) -> str:
+def describe_reduced_run(ctx: figures.FigureContext, run: Run) -> str:
     """Drilling condition, number of modes and simulated time of a reduced-model run."""
     return (f"profile {ctx.profile_name}: W_ob = {run.wob_kN:g} kN, {run.rpm:g} rpm (Omega = {run.omega:.3f} rad/s), "
-            f"{run.meta['n_modes']} modes, {run.duration:g} s simulated (the dissertation: 100 s)")
+            f"{run.meta['n_modes']} modes, {run.duration:g} s simulated "
+            f"(the dissertation: {DISSERTATION_DURATION_S:g} s)")
 
 
 def lateral_damping_ratios(ctx: figures.FigureContext, string: DrillString) -> dict[str, np.ndarray]:
