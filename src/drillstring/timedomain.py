@@ -583,6 +583,22 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     bit_phi_all = DOF_PER_NODE * model.bit_node + PHI
     ir = 0
 
+    def blown_up(q):
+        return ~np.isfinite(q).all(axis=1) | (np.abs(q).max(axis=1) > 1e3)
+
+    def mark_diverged(bad, when: str, t_mark: float):
+        """Raise for the first newly diverged member, or flag the new ones (on_divergence='flag')."""
+        new = bad & ~diverged
+        if not new.any():
+            return
+        if on_divergence == "raise":
+            i = int(np.flatnonzero(new)[0])
+            raise DivergenceError(
+                f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, damping "
+                f"{names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km {when} (dt = {dt:g} s)")
+        diverged[new] = True
+        diverged_t[new] = t_mark
+
     def physical(xs):
         q = np.zeros((B, model.n_all))
         for f, fam in fams.items():
@@ -644,18 +660,7 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         x_prev, x = x, x_new
         q_prev_all, q_all = q_all, q_new_all
         if n % check_every == 0:
-            bad = ~np.isfinite(q_all).all(axis=1) | (np.abs(q_all).max(axis=1) > 1e3)
-            new_bad = bad & ~diverged
-            if new_bad.any():
-                if on_divergence == "raise":
-                    i = int(np.flatnonzero(new_bad)[0])
-                    raise DivergenceError(
-                        f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, "
-                        f"damping {names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km "
-                        f"at t = {tn:.4g} s (dt = {dt:g} s)"
-                    )
-                diverged |= new_bad
-                diverged_t[new_bad] = tn
+            mark_diverged(blown_up(q_all), f"at t = {tn:.4g} s", tn)
             if diverged.any():
                 # freeze diverged members at zero so they cannot poison the batch
                 for f in fams:
@@ -668,17 +673,8 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
             progress(n, n_steps)
 
     # a member that blew up after the last periodic check, or whose indicators are not finite
-    late = ~diverged & (~np.isfinite(q_all).all(axis=1) | (np.abs(q_all).max(axis=1) > 1e3)
-                        | ~np.isfinite(s_max) | ~np.isfinite(s_min) | ~np.isfinite(r_steady))
-    if late.any():
-        if on_divergence == "raise":
-            i = int(np.flatnonzero(late)[0])
-            raise DivergenceError(
-                f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, damping "
-                f"{names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km by t = {duration:.4g} s "
-                f"(dt = {dt:g} s)")
-        diverged |= late
-        diverged_t[late] = duration
+    mark_diverged(blown_up(q_all) | ~np.isfinite(s_max) | ~np.isfinite(s_min) | ~np.isfinite(r_steady),
+                  f"by t = {duration:.4g} s", duration)
     for arr in (rec_bit, rec_v, rec_w, rec_r):
         arr[diverged] = np.nan
     r_steady[diverged] = np.nan
