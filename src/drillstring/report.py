@@ -103,13 +103,15 @@ def collect(profile_name: str) -> dict:
         for mesh in meta["meshes"]:
             mac = a[f"mac/{mesh}"]
             bad = np.flatnonzero(mac < 0.99)
-            first[mesh] = int(bad[0]) + 1 if bad.size else None
+            first[mesh] = int(bad[0]) + 1 if bad.size else None  # None: all compared modes correlate
         out["mac_first_below_099"] = first
         if "3n" in first:
-            row("MAC of mesh 3n against 5n first drops below 0.99", "near mode 140", f"mode {first['3n']}",
+            row("MAC of mesh 3n against 5n first drops below 0.99", "near mode 140",
+                f"mode {first['3n']}" if first["3n"] else f"never in the first {meta['mac_modes']} modes",
                 "differs (close mode pairs mix)", "Sec. 5.1, Fig. 5.4")
         if "4n" in first:
-            row("MAC of mesh 4n against 5n first drops below 0.99", "near mode 200", f"mode {first['4n']}",
+            row("MAC of mesh 4n against 5n first drops below 0.99", "near mode 200",
+                f"mode {first['4n']}" if first["4n"] else f"never in the first {meta['mac_modes']} modes",
                 "differs (close mode pairs mix)", "Sec. 5.1, Fig. 5.4")
 
     th_path = res / "time_histories_reduced.npz"
@@ -123,18 +125,18 @@ def collect(profile_name: str) -> dict:
             row("Severity index at 220 kN, 40 rpm", "1.328 (severe)", f"{c['severity_index']:.3f}",
                 f"{'severe in both' if c['severe'] else 'not severe here'}; {100 * _rel(c['severity_index'], 1.328):+.0f} %",
                 "Sec. 5.3.1, Fig. 5.8")
+        def regime(c):
+            return (f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
+                    f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}")
+
         c = cases.get("c160_105/rayleigh")
         if c:
-            row("Severity index and whirl at 160 kN, 105 rpm", "0.634, backward whirl, permanent contact",
-                f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
-                f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}",
+            row("Severity index and whirl at 160 kN, 105 rpm", "0.634, backward whirl, permanent contact", regime(c),
                 "agrees" if c["backward_whirl"] and c["severity_index"] < 0.8 else "differs",
                 "Sec. 5.3.1, Figs. 5.8-5.9")
         c = cases.get("c100_80/rayleigh")
         if c:
-            row("Severity index and whirl at 100 kN, 80 rpm", "about 0, forward whirl, no contact",
-                f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
-                f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}",
+            row("Severity index and whirl at 100 kN, 80 rpm", "about 0, forward whirl, no contact", regime(c),
                 "agrees" if (not c["backward_whirl"] and c["severity_index"] < 0.1) else "differs",
                 "Sec. 5.3.1, Figs. 5.8-5.9")
 
