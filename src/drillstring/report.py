@@ -172,9 +172,12 @@ def collect(profile_name: str) -> dict:
         row("Stick-slip region at high W_ob and low speed (model 1 map)", "severe zone grows with W_ob, falls with speed",
             f"severe at {100 * s['severe_fraction_high_wob_low_rpm']:.0f} % of the high-W_ob/low-speed corner, "
             f"{100 * s['severe_fraction_elsewhere']:.0f} % elsewhere" if s["severe_fraction_high_wob_low_rpm"] is not None
-            else "grid too small", "see Fig. 5.14", "Sec. 5.3.3")
-        row("Backward whirl regions (model 1 map)", "near resonance lines", f"{100 * s['backward_fraction']:.0f} % of points",
-            "see Fig. 5.14", "Sec. 5.3.3")
+            else "grid too small",
+            "agrees" if (s["severe_fraction_high_wob_low_rpm"] or 0) > 0.5 and (s["severe_fraction_elsewhere"] or 0) < 0.2
+            else "differs", "Sec. 5.3.3, Fig. 5.14")
+        row("Backward whirl regions (model 1 map)", "near resonance lines",
+            f"{100 * s['backward_fraction']:.0f} % of points, contact at {100 * s['contact_fraction']:.0f} %",
+            "differs (nearly everywhere)" if s["backward_fraction"] > 0.8 else "see Fig. 5.14", "Sec. 5.3.3, Fig. 5.14")
     out["probability_maps"] = {}
     for d in ("rayleigh", "adapted", "polynomial"):
         s = _pmaps_summary(res / "probability" / f"pmap_{d}.nc")
