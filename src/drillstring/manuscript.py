@@ -9,9 +9,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from .provenance import atomic_path, stamp
+from .provenance import atomic_path, write_json
 from .report import ROOT, collect
-from .provenance import write_json
 
 
 def build(profile: str, out: Path) -> Path:
@@ -20,13 +19,7 @@ def build(profile: str, out: Path) -> Path:
     data = collect(profile)
     meta = data.pop("metadata")
     numbers = ROOT / "manuscript" / "build" / profile / "numbers.json"
-    write_json(numbers, data, meta)
-    # Typst reads the JSON as a plain object: put the stamp next to the numbers
-    import json
-
-    doc = json.loads(numbers.read_text())
-    doc["metadata"] = meta
-    numbers.write_text(json.dumps(doc, indent=1))
+    write_json(numbers, data, meta)  # the stamp is its "metadata" entry, which the title block reads
     with atomic_path(out, suffix=".pdf") as tmp:
         typst.compile(str(ROOT / "manuscript" / "main.typ"), output=str(tmp), root=str(ROOT),
                       sys_inputs={"profile": profile})

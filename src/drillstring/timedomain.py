@@ -84,8 +84,6 @@ class _Op:
 
     def __call__(self, X):
         k, A = self.kind, self.data
-        if k == "zero":
-            return np.zeros_like(X)
         if k == "identity":
             return X
         if k == "diag":
@@ -118,7 +116,6 @@ class _Family:
     omega: np.ndarray  # natural frequencies of the kept coordinates (reduced) or of the family (full)
     M: _Op = None
     K: _Op = None
-    C: _Op = None
     Ainv: _Op = None
     M_dense: np.ndarray | None = None
 
@@ -302,7 +299,7 @@ class TimeDomainModel:
         if len(names) != B:
             raise ConfigError(f"damping: got {len(names)} entries for a batch of {B}")
         for nm in names:
-            if nm not in MODELS and nm != "custom":
+            if nm not in MODELS and nm != "custom":  # "custom": a label for members given lateral_modal_damping
                 raise ConfigError(f"damping = {nm!r}: unknown; allowed models are {list(MODELS)}")
         ops = {}
         if self.kind == "reduced":
@@ -541,7 +538,6 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
                 A = Mmat + 0.5 * dt * Cm
                 fam.Ainv = _Op("dense", np.linalg.inv(A))
         shared[id(C)] = fam.Ainv
-        fam.C = C
 
     # rank-one data for the implicit bit torque: e = P_t[bit_row]; g = A^-1 e; gamma = e.g
     tors = fams["torsion"]

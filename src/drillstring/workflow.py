@@ -204,14 +204,6 @@ def probability_shard(params, profile, out: Path, damping: str = "rayleigh", sha
     run_probability_shard(params, profile, damping, int(shard), out=out)
 
 
-def _reduced_lateral_basis(params, profile, wob_kN: float):
-    """Kept lateral-y modes of the reduced model and its observation row (the FRF plane, Sec. 5.4.2)."""
-    from .timedomain import TimeDomainModel
-
-    model = TimeDomainModel(params, profile["mesh.simulation"], wob_kN * 1e3, kind="reduced")
-    return model
-
-
 @step
 def dispersion(params, profile, out: Path) -> None:
     """Damping ratios read from the diagonal of random modal damping matrices (Sec. 5.4.1, Figs. 5.17-5.18).
@@ -220,13 +212,14 @@ def dispersion(params, profile, out: Path) -> None:
     modes of the reduced model at the reference W_ob, and the maximum relative error over the samples.
     """
     from .stochastic import DAMPING_ID, PURPOSE, damping_ratio_from_diagonal, germ, random_modal_damping, sample_rng
+    from .timedomain import TimeDomainModel
 
     st = params.document["stochastic"]
     seed = int(st["seed"]["value"])
     deltas = [float(d) for d in st["dispersions"]["value"]]
     N = int(profile["stochastic.dispersion_samples"])
     wob = profile["wob_reference"]
-    model = _reduced_lateral_basis(params, profile, wob)
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
     om = model.families["y"].omega
     m = om.size
     arrays = {"omega": om}
@@ -263,6 +256,7 @@ def frf_bands(params, profile, out: Path) -> None:
     """
     from .fem import DOF_PER_NODE
     from .stochastic import DAMPING_ID, PURPOSE, frf_bellos_inman, frf_exact, germ, random_modal_damping, sample_rng
+    from .timedomain import TimeDomainModel
 
     st = params.document["stochastic"]
     seed = int(st["seed"]["value"])
@@ -270,7 +264,7 @@ def frf_bands(params, profile, out: Path) -> None:
     f0, f1 = (float(v) for v in st["frf_frequency_range"]["value"])
     N = int(profile["stochastic.frf_samples"])
     wob = profile["wob_reference"]
-    model = _reduced_lateral_basis(params, profile, wob)
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
     fam = model.families["y"]
     om = fam.omega
     # an even grid plus every natural frequency in the band: the lightly damped peaks
