@@ -122,6 +122,81 @@ def test_exact_modal_frf_equals_direct_physical_solve(small_string):
         np.testing.assert_allclose(Phi @ eta[i], q, rtol=1e-8, atol=1e-10 * np.abs(q).max())
 
 
+def _frf_one_stack(omega_n, C, F, w):
+    """The former frf_exact: the whole (samples, frequencies, m, m) system assembled before one solve."""
+    m = omega_n.size
+    ww = w[:, None, None]
+    A = (np.diag(omega_n**2)[None] - ww**2 * np.eye(m)[None]) + 1j * ww * C[..., None, :, :]
+    return np.linalg.solve(A, F[..., None])[..., 0]
+
+
+def test_chunked_frf_equals_one_stack_solve():
+    """Samples solved one by one and frequencies in chunks give the stacked solve's result."""
+    rng = np.random.default_rng(11)
+    m, n_f = 40, 37
+    om = np.sort(rng.uniform(0.2, 20.0, m))
+    c = 2 * 0.01 * om
+    C = random_modal_damping(c, germs(m, 0.3, 5, [(1, k) for k in range(3)]))
+    F = rng.normal(size=(n_f, m)) + 1j * rng.normal(size=(n_f, m))
+    w = np.linspace(0.1, 21.0, n_f)
+    ref = _frf_one_stack(om, C, F, w)
+    for chunk in (16 * m * m, 7 * 16 * m * m, 2**30):  # one frequency, 7, and all at a time
+        got = frf_exact(om, C, F, w, chunk_bytes=chunk)
+        assert got.shape == (3, n_f, m)
+        np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
+    np.testing.assert_allclose(frf_exact(om, C[1], F, w), ref[1], rtol=1e-10, atol=1e-12 * np.abs(ref).max())
+
+
+_FRF_PEAK = """
+import sys, tracemalloc
+import numpy as np
+sys.path.insert(0, {src!r})
+from drillstring.stochastic import frf_exact
+import tests.test_stochastic as t
+m, samples, n_f, old = 243, int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "old"
+rng = np.random.default_rng(0)
+om = np.sort(rng.uniform(0.3, 19.0, m))
+C = np.broadcast_to(np.diag(2 * 0.005 * om), (samples, m, m)).copy()
+F = rng.normal(size=(n_f, m)) + 0j
+w = np.linspace(0.3, 19.0, n_f)
+tracemalloc.start()
+(t._frf_one_stack if old else frf_exact)(om, C, F, w)
+print(tracemalloc.get_traced_memory()[1])
+"""
+
+
+def _frf_peak_bytes(samples, n_f, old=False):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    code = _FRF_PEAK.format(src=str(root / "src"))
+    out = subprocess.run([sys.executable, "-c", code, str(samples), str(n_f), "old" if old else "new"],
+                         cwd=root, capture_output=True, text=True, check=True)
+    return int(out.stdout.split()[-1])
+
+
+def test_frf_memory_does_not_grow_with_samples_times_frequencies():
+    """At the paper's m = 243, 16x more (sample, frequency) pairs leave the peak allocation bounded.
+
+    The stacked solve held samples x frequencies x m^2 complex numbers (21 GB at the paper sizes);
+    at 8 samples x 80 frequencies that is already 0.6 GB, which this bound refuses (next test).
+    """
+    small = _frf_peak_bytes(2, 40)  # 40 frequencies fill one chunk
+    large = _frf_peak_bytes(8, 160)
+    out_bytes = 8 * 160 * 243 * 16  # the returned amplitudes themselves
+    bound = 40 * 2**20 + out_bytes  # one chunk of systems (32 MiB) plus solver temporaries
+    assert large < bound, f"peak {large / 2**20:.0f} MiB > {bound / 2**20:.0f} MiB"
+    assert large - small < out_bytes + 4 * 2**20
+
+
+def test_frf_memory_bound_refuses_the_stacked_solve():
+    """The bound of the test above fails on the former stacked solve (the test can fail)."""
+    large = _frf_peak_bytes(8, 80, old=True)
+    assert large > 40 * 2**20 + 8 * 80 * 243 * 16
+
+
 def test_bellos_inman_equals_exact_for_diagonal_damping(small_string):
     _, res = small_string
     om = res.families["y"].omega[:60]

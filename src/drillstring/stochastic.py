@@ -93,7 +93,12 @@ def damping_ratio_from_diagonal(C_hat: np.ndarray, omega: np.ndarray) -> np.ndar
     return np.diagonal(C_hat, axis1=-2, axis2=-1) / (2.0 * omega)
 
 
-def frf_exact(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray, freqs_rad: np.ndarray) -> np.ndarray:
+#: Bytes of complex system matrices one batched solve of :func:`frf_exact` may hold.
+FRF_CHUNK_BYTES = 32 * 2**20
+
+
+def frf_exact(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray, freqs_rad: np.ndarray,
+              chunk_bytes: int = FRF_CHUNK_BYTES) -> np.ndarray:
     """Exact modal response ``(Lambda - w^2 I + j w C) eta = F(w)`` for every frequency.
 
     Parameters
@@ -102,17 +107,41 @@ def frf_exact(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray, freqs
     C : (..., m, m) modal damping (full).
     modal_force : (n_f, m) complex modal force at each frequency.
     freqs_rad : (n_f,) excitation frequencies (rad/s).
+    chunk_bytes : int
+        Memory bound of the system matrices assembled at once.  The samples of the
+        leading axes are solved one after another and their frequencies in chunks of
+        ``chunk_bytes / (16 m^2)``, so the working memory is independent of the
+        numbers of samples and frequencies (LAPACK ``gesv`` on each matrix, the
+        same arithmetic as one solve over the whole stack).
 
     Returns
     -------
     eta : (..., n_f, m) complex modal amplitudes (one dense solve per frequency and sample).
     """
     C = np.asarray(C)
+    omega_n = np.asarray(omega_n, dtype=float)
     m = omega_n.size
-    w = np.asarray(freqs_rad)[:, None, None]
-    D = np.diag(omega_n**2)[None] - (w**2) * np.eye(m)[None]  # (n_f, m, m)
-    A = D + 1j * w * C[..., None, :, :]
-    return np.linalg.solve(A, modal_force[..., None])[..., 0]
+    if C.shape[-2:] != (m, m):
+        raise ValueError(f"C: shape {C.shape}, expected (..., {m}, {m}) for {m} modes")
+    w = np.asarray(freqs_rad, dtype=float)
+    F = np.asarray(modal_force)
+    n_f = w.size
+    if F.shape != (n_f, m):
+        raise ValueError(f"modal_force: shape {F.shape}, expected ({n_f}, {m})")
+    lead = C.shape[:-2]
+    Cs = C.reshape((-1, m, m))
+    out = np.empty((Cs.shape[0], n_f, m), dtype=complex)
+    step = max(1, int(chunk_bytes // (16 * m * m)))
+    lam = omega_n**2
+    diag = np.arange(m)
+    for k, Ck in enumerate(Cs):
+        for i0 in range(0, n_f, step):
+            wc = w[i0:i0 + step]
+            A = (1j * wc)[:, None, None] * Ck[None]
+            A[:, diag, diag] += lam[None, :] - wc[:, None] ** 2
+            out[k, i0:i0 + step] = np.linalg.solve(A, F[i0:i0 + step, :, None])[..., 0]
+            del A  # before the next chunk is assembled: one chunk alive at a time
+    return out.reshape(lead + (n_f, m))
 
 
 def frf_bellos_inman(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray, freqs_rad: np.ndarray) -> np.ndarray:

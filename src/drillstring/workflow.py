@@ -288,22 +288,30 @@ def frf_bands(params, profile, out: Path) -> None:
         det = frf_exact(om, np.diag(c), F, w)
         arrays[f"{name}/deterministic"] = np.abs(det @ phi_obs)
         for idelta, delta in enumerate(deltas):
-            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["frf"], DAMPING_ID[name], idelta, k)) for k in range(N)])
-            C = random_modal_damping(c, G)
-            Cd = np.einsum("kii->ki", C)[:, None, :]  # diagonal only: the modal equations decouple
-            resp = {
-                "prop": np.abs((F / (om**2 - w[:, None] ** 2 + 1j * w[:, None] * Cd)) @ phi_obs),
-                "nonprop": np.abs(frf_exact(om, C, F, w) @ phi_obs),
-                "nonprop_bellos_inman": np.abs(frf_bellos_inman(om, C, F, w) @ phi_obs),
-            }
-            for k, v in resp.items():
-                arrays[f"{name}/{delta:g}/{k}/min"] = v.min(axis=0)
-                arrays[f"{name}/{delta:g}/{k}/max"] = v.max(axis=0)
-            err = np.abs(resp["nonprop_bellos_inman"] - resp["nonprop"]) / np.maximum(resp["nonprop"], 1e-30)
+            # one sample at a time: the working memory is that of one sample's (n_f, m) responses,
+            # whatever the numbers of samples and frequencies
+            env = {k: (np.full(w.size, np.inf), np.full(w.size, -np.inf)) for k in ("prop", "nonprop", "nonprop_bellos_inman")}
+            bi_err = 0.0
+            for k in range(N):
+                C = random_modal_damping(c, germ(m, delta, sample_rng(seed, PURPOSE["frf"], DAMPING_ID[name], idelta, k)))
+                Cd = np.diagonal(C)[None, :]  # diagonal only: the modal equations decouple
+                resp = {
+                    "prop": np.abs((F / (om**2 - w[:, None] ** 2 + 1j * w[:, None] * Cd)) @ phi_obs),
+                    "nonprop": np.abs(frf_exact(om, C, F, w) @ phi_obs),
+                    "nonprop_bellos_inman": np.abs(frf_bellos_inman(om, C, F, w) @ phi_obs),
+                }
+                for key, v in resp.items():
+                    lo, hi = env[key]
+                    np.minimum(lo, v, out=lo)
+                    np.maximum(hi, v, out=hi)
+                err = np.abs(resp["nonprop_bellos_inman"] - resp["nonprop"]) / np.maximum(resp["nonprop"], 1e-30)
+                bi_err = max(bi_err, float(err.max()))
+            for key, (lo, hi) in env.items():
+                arrays[f"{name}/{delta:g}/{key}/min"] = lo
+                arrays[f"{name}/{delta:g}/{key}/max"] = hi
             summary[f"{name}/{delta:g}"] = {
-                "bellos_inman_max_relative_error": float(err.max()),
-                "nonprop_vs_prop_max_band_gap": float(np.max(np.abs(resp["nonprop"].max(0) - resp["prop"].max(0))
-                                                            / resp["prop"].max(0))),
+                "bellos_inman_max_relative_error": bi_err,
+                "nonprop_vs_prop_max_band_gap": float(np.max(np.abs(env["nonprop"][1] - env["prop"][1]) / env["prop"][1])),
             }
     meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, observation_node=model.obs_node,
                  summary=summary)
