@@ -66,6 +66,9 @@ contact:
   stiffness: {value: 1.0e+6, unit: N/m, source: "Table 5.1, k_s (Eq. 3.55)"}
   friction_coefficient: {value: 0.30, unit: "-", source: "Table 5.1, mu (Eq. 3.60)"}
   friction_regularisation: {value: 1.0e+4, unit: s/m, source: "MODEL_NOTES §2: V_r of the authors' lumped code"}
+  # mass_centre: b = R_0 - e as printed in Eq. 3.61 (the reproduction's default);
+  # geometric_centre: b = R_0, the torque of the contact force about the section's axis of rotation.
+  lever_arm: {value: mass_centre, unit: "-", source: "Eq. 3.61 (b = R_0 - e); geometric_centre is the consistent alternative, see README, Deviations"}
 
 bit_rock:
   a0: {value: 0.024, unit: m, source: "Table 5.1 (Eq. 3.52, corrected: MODEL_NOTES row 1)"}
@@ -90,6 +93,9 @@ analysis:
   reduced_modes: {value: 500, unit: "-", source: "MODEL_NOTES §2 (Sec. 5.3.3, App. D)"}
   time_step_full: {value: 2.5e-4, unit: s, source: "Sec. 5 / MODEL_NOTES §2"}
   time_step_reduced: {value: 1.0e-2, unit: s, source: "Sec. 5 / MODEL_NOTES §2"}
+  # rest: every DOF at rest in the absolute formulation (Eqs. 3.48-3.49), the top drive at Omega from t = 0;
+  # rigid_rotation: the former start, the string turning rigidly at Omega with the geometric centres at rest.
+  initial_state: {value: rest, unit: "-", source: "zero initial conditions of Eqs. 3.48-3.49 (Sec. 5.3.3: 'same initial conditions'); see README, Deviations"}
 
 stochastic:
   seed: {value: 20240517, unit: "-", source: "project default: root of every SeedSequence stream (keyed by purpose, damping model, grid point, sample)"}

@@ -99,7 +99,8 @@ def test_map_does_not_depend_on_the_shard_split(params, profile, sharded_map):
     many, _ = sharded_map
     one = run_shard(params, profile, "rayleigh", 0, wob_per_shard=len(WOB_KN), progress=False)
     assert one.attrs["n_shards"] == 1 and int(many.attrs["n_shards"]) == len(WOB_KN)
-    assert many.sizes == one.sizes == {"damping": 1, "wob": len(WOB_KN), "rpm": len(RPM)}
+    assert many.sizes == one.sizes
+    assert {k: many.sizes[k] for k in ("damping", "wob", "rpm")} == {"damping": 1, "wob": len(WOB_KN), "rpm": len(RPM)}
     np.testing.assert_array_equal(many["wob"], WOB_KN)
     np.testing.assert_array_equal(one["rpm"], RPM)
     for k in VARIABLES:
@@ -305,7 +306,9 @@ def test_map_file_opens_with_plain_xarray(params, profile, sharded_map):
     proc = subprocess.run([sys.executable, "-c", script, str(path)], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)
-    assert set(out["dims"]) == set(VARIABLES)
+    assert set(out["dims"]) == set(VARIABLES) | {"contact_node"}
+    assert out["dims"].pop("contact_node") == ["damping", "wob", "rpm", "x"]
+    assert out["dtypes"]["contact_node"] == "int8"
     for k, dims in out["dims"].items():
         assert dims == ["damping", "wob", "rpm"], k
         assert out["dtypes"][k] == VARIABLES[k][0], k

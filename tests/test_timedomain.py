@@ -101,7 +101,10 @@ def start_value_at_bit(ds, params, torque, omega, dt):
 
 @pytest.fixture(scope="module")
 def params():
-    return load_model()
+    """The model with the former start (rigid rotation at Omega): the closed forms of this module
+    (step responses, static twist, start values) are written for it.  The default start from rest
+    is verified in tests/test_lateral_response.py."""
+    return load_model().replace_value("analysis.initial_state", "rigid_rotation")
 
 
 @pytest.fixture(scope="module")

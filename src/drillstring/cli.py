@@ -55,7 +55,7 @@ def _simulate(args) -> int:
     kind, geometric = MODEL_KINDS[args.model]
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
-    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt)
+    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
     reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
     out = {
         "wob_kN": args.wob,
@@ -64,6 +64,8 @@ def _simulate(args) -> int:
         "model": args.model,
         "dt": res.dt,
         "duration": args.duration,
+        "initial_state": res.initial_state,
+        "lever_arm": params.contact_lever_arm,
         **reg.member(0),
         "wall_time_s": time.perf_counter() - t0,
         "parameter_hash": params.hash,
@@ -126,10 +128,15 @@ def build_parser() -> argparse.ArgumentParser:
                    help="time step in s (default: analysis.time_step_reduced or time_step_full of config/model.yaml)")
     s.add_argument("--modes", type=int, default=None, help="modes of the reduced model (default analysis.reduced_modes)")
     s.add_argument("--mesh", default="4n", help="Table 5.2 mesh (default 4n)")
+    s.add_argument("--start", choices=["rest", "rigid_rotation"], default=None,
+                   help="initial state: rest (every DOF at rest, the top drive at Omega from t = 0) or "
+                        "rigid_rotation (the former start: the string turning rigidly at Omega); "
+                        "default analysis.initial_state of the model file")
     s.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     s.add_argument("--json", action="store_true",
                    help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
-                        "max_radial_over_clearance, wall_time_s")
+                        "max_radial_over_clearance, first_contact_s, contact_positions_m, contact_observation, "
+                        "max_radial_over_clearance_observation, wall_time_s")
     s.set_defaults(func=_simulate)
 
     mp = sub.add_parser("map", help="dynamic map over W_ob x top speed",

@@ -186,6 +186,7 @@ class ModelParameters:
     bit_rock: dict
     damping: dict
     analysis: dict
+    contact_lever_arm: str  # 'mass_centre' (b = R_0 - e, Eq. 3.61) or 'geometric_centre' (b = R_0)
     document: dict = field(repr=False, compare=False)
     origin: str = field(default="<mapping>", compare=False)
 
@@ -303,6 +304,7 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
         bit_rock=values(doc["bit_rock"]),
         damping=values(doc["damping"]),
         analysis=values(doc["analysis"]),
+        contact_lever_arm=str(_value(doc["contact"]["lever_arm"])),
         document=doc,
         origin=origin,
     )

@@ -37,6 +37,9 @@ VARIABLES = {
     "contact": ("int8", "1 where any node touches the wall in the last 20 %"),
     "max_radial_over_clearance": ("float64", "max over nodes and the last 20 % of r / r_c"),
     "diverged": ("int8", "1 where the integration diverged (other values are NaN)"),
+    "contact_observation": ("int8", "1 where the observation node touches the wall in the last 20 %"),
+    "max_radial_over_clearance_observation": ("float64", "max over the last 20 % of r / r_c at the observation node"),
+    "first_contact_s": ("float64", "first time any node touches the wall (s); NaN where none does"),
 }
 
 
@@ -95,6 +98,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     duration = float(maps["duration"])
     mesh = profile["mesh.simulation"]
     data = {k: np.full((1, wobs.size, g.rpm.size), np.nan) for k in VARIABLES}
+    contact_nodes = None  # (1, n_wob, n_rpm, n_nodes): where the steady window touches
     t0 = time.perf_counter()
     bar = None
     if progress:
@@ -121,15 +125,24 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
             if VARIABLES[k][0] == "int8" and k != "diverged":
                 value[reg.diverged] = np.nan  # unknown where the run diverged
             data[k][0, i] = value
+        if contact_nodes is None:
+            node_x = res.node_x
+            contact_nodes = np.zeros((1, wobs.size, g.rpm.size, node_x.size), np.int8)
+        contact_nodes[0, i] = np.where(reg.diverged[:, None], -1, res.contact_nodes_steady)
         log.info("W_ob %g kN: %d top speeds, %d diverged, %.1f s wall", wob, g.rpm.size, int(reg.diverged.sum()),
                  time.perf_counter() - t0)
     if bar is not None:
         bar.close()
+    variables = {k: (("damping", "wob", "rpm"), np.where(np.isnan(v), -1, v).astype(VARIABLES[k][0])
+                     if VARIABLES[k][0] == "int8" else v, {"description": VARIABLES[k][1]}) for k, v in data.items()}
+    variables["contact_node"] = (("damping", "wob", "rpm", "x"), contact_nodes,
+                                 {"description": "1 where the node at x touches the wall in the last 20 % "
+                                                 "(contact_positions_m); -1 where the run diverged"})
     ds = xr.Dataset(
-        {k: (("damping", "wob", "rpm"), np.where(np.isnan(v), -1, v).astype(VARIABLES[k][0])
-             if VARIABLES[k][0] == "int8" else v, {"description": VARIABLES[k][1]}) for k, v in data.items()},
+        variables,
         coords={"damping": [damping], "wob": ("wob", wobs, {"units": "kN", "long_name": "weight on bit"}),
-                "rpm": ("rpm", g.rpm, {"units": "rpm", "long_name": "top-drive speed"})},
+                "rpm": ("rpm", g.rpm, {"units": "rpm", "long_name": "top-drive speed"}),
+                "x": ("x", node_x, {"units": "m", "long_name": "node position below the top drive"})},
         attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
                      dt_s=params.analysis["time_step_reduced"], n_modes=int(params.analysis["reduced_modes"]),
                      wall_time_s=time.perf_counter() - t0),

@@ -58,8 +58,13 @@ class Regime:
     max_radial_over_clearance: np.ndarray
     diverged: np.ndarray
     rolling_whirl_hz: np.ndarray
+    first_contact_s: np.ndarray  # first time any node touches the wall; NaN: never
+    contact_observation: np.ndarray  # the observation node touches in the steady window
+    max_radial_over_clearance_observation: np.ndarray  # steady window, observation node (what Fig. 5.9 reads)
+    contact_positions_m: list  # per member: positions x (m) of the nodes touching in the steady window
 
     def member(self, i: int) -> dict:
+        first = float(self.first_contact_s[i])
         return {
             "severity_index": float(self.severity_index[i]),
             "severe": bool(self.severe[i]),
@@ -69,6 +74,10 @@ class Regime:
             "max_radial_over_clearance": float(self.max_radial_over_clearance[i]),
             "diverged": bool(self.diverged[i]),
             "rolling_whirl_hz": float(self.rolling_whirl_hz[i]),
+            "first_contact_s": None if np.isnan(first) else first,
+            "contact_positions_m": [float(x) for x in self.contact_positions_m[i]],
+            "contact_observation": bool(self.contact_observation[i]),
+            "max_radial_over_clearance_observation": float(self.max_radial_over_clearance_observation[i]),
         }
 
 
@@ -94,4 +103,20 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
         max_radial_over_clearance=result.steady_radial_ratio_max.copy(),
         diverged=result.diverged.copy(),
         rolling_whirl_hz=rolling,
+        **_contact_diagnostics(result),
     )
+
+
+def _contact_diagnostics(result: SimulationResult) -> dict:
+    """Where and when the wall is touched; NaN / empty for a result that did not record it."""
+    B = result.rpm.size
+    if result.contact_nodes_steady is None:
+        return {"first_contact_s": np.full(B, np.nan), "contact_observation": np.zeros(B, bool),
+                "max_radial_over_clearance_observation": np.full(B, np.nan),
+                "contact_positions_m": [np.zeros(0)] * B}
+    return {
+        "first_contact_s": result.first_contact_time.copy(),
+        "contact_observation": result.contact_observation & ~result.diverged,
+        "max_radial_over_clearance_observation": result.steady_radial_ratio_obs.copy(),
+        "contact_positions_m": [result.node_x[row] for row in result.contact_nodes_steady],
+    }

@@ -61,6 +61,7 @@ from .modal import ModalResult, modal_analysis
 __all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "simulate", "rpm_to_rad_s"]
 
 FAMILIES = ("y", "z", "torsion")
+INITIAL_STATES = ("rest", "rigid_rotation")
 
 
 class StabilityError(ValueError):
@@ -164,6 +165,12 @@ class SimulationResult:
     wall_time_s: float
     steady_start: float
     observation_clearance: float
+    first_contact_time: np.ndarray = None  # (B,) first time any node touches the wall (s); NaN: never
+    contact_nodes_steady: np.ndarray = None  # (B, n_nodes) nodes touching the wall in the steady window
+    contact_observation: np.ndarray = None  # (B,) the observation node touches in the steady window
+    steady_radial_ratio_obs: np.ndarray = None  # (B,) max of r / r_c at the observation node, steady window
+    node_x: np.ndarray = None  # (n_nodes,) node positions (m)
+    initial_state: str = "rest"
     metadata: dict = field(default_factory=dict)
 
     @property
@@ -404,8 +411,11 @@ class TimeDomainModel:
         vd, wd = qd_all[:, V::DOF_PER_NODE], qd_all[:, W::DOF_PER_NODE]
         phi_abs = q_all[:, PHI::DOF_PER_NODE] + theta[:, None]
         phid_abs = qd_all[:, PHI::DOF_PER_NODE] + Omega[:, None]
-        psi = phi_abs + self.node_phase[None, :]
-        ey, ez = self.node_e * np.cos(psi), self.node_e * np.sin(psi)
+        if p.contact_lever_arm == "mass_centre":  # b = R_0 - e (Eq. 3.61)
+            psi = phi_abs + self.node_phase[None, :]
+            ey, ez = self.node_e * np.cos(psi), self.node_e * np.sin(psi)
+        else:  # 'geometric_centre': b = R_0, the torque about the axis phi turns about
+            ey = ez = 0.0
         fy, fz, tq = wall_contact(v, w, vd, wd, phid_abs, self.r_c, self.R_o, p.contact_stiffness,
                                   p.friction_coefficient, p.friction_regularisation, ey, ez)
         f[:, V::DOF_PER_NODE] += fy
@@ -459,7 +469,9 @@ def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_thread
 
 def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
              output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
-             on_divergence: str = "raise", progress=None, check_every: int = 100) -> SimulationResult:
+             on_divergence: str = "raise", progress=None, check_every: int = 100,
+             initial_state: str | None = None, initial_displacement: dict | None = None,
+             initial_velocity: dict | None = None) -> SimulationResult:
     """Integrate a batch of drilling conditions with central differences.
 
     Parameters
@@ -483,6 +495,15 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         same for y and z (Sec. 4.2); overrides ``damping``.
     on_divergence : {'raise', 'flag'}
         Raise :class:`DivergenceError`, or freeze the diverged member, mark it and go on.
+    initial_state : {'rest', 'rigid_rotation'}, optional
+        Default ``analysis.initial_state``.  ``'rest'``: every DOF at rest in the absolute
+        formulation (zero initial conditions of Eqs. 3.48-3.49) while the top drive turns at
+        Omega from t = 0, i.e. ``phi = 0`` and ``phi_dot = -Omega`` in the relative torsion
+        coordinates.  ``'rigid_rotation'``: the string turning rigidly at Omega, geometric
+        centres at rest (every eccentric mass centre then starts at ``e Omega``).
+    initial_displacement, initial_velocity : dict, optional
+        Generalised coordinates ``{family: (B, n_f)}`` added to the named initial state,
+        e.g. to start on a known steady orbit (relative torsion coordinates).
     """
     p = model.params
     t_wall = time.perf_counter()
@@ -503,6 +524,9 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
             f"(omega_max = {2 / limit:.4g} rad/s with the wall stiffness at every node)"
         )
     steady_fraction = p.analysis["steady_state_fraction"] if steady_fraction is None else steady_fraction
+    initial_state = p.analysis["initial_state"] if initial_state is None else initial_state
+    if initial_state not in INITIAL_STATES:
+        raise ConfigError(f"initial_state = {initial_state!r}: allowed are {list(INITIAL_STATES)}")
     n_steps = int(round(duration / dt))
     every = max(1, int(round(output_dt / dt)))
     steady_start_step = int(np.floor((1.0 - steady_fraction) * n_steps))
@@ -551,15 +575,35 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     x = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
     x_prev = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
     a_prev_all = np.zeros((B, model.n_all))
-    # start from rest in relative coordinates: x_{-1} = x_0 + dt^2/2 a_0 with a_0 = M^-1 F_0
+    # initial velocity in relative coordinates: zero (rigid rotation at Omega), or -Omega on every free
+    # torsion DOF (absolute rest).  Generalised: xd_0 = P^T M ud_0 (mass-normalised modes) or ud_0.
+    xd0 = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
+    if initial_state == "rest":
+        ud_t = -np.outer(Omega, np.ones(tors.dof.size))
+        if model.kind == "reduced":
+            ds = model.string
+            xd0["torsion"] = (ud_t @ ds.block(ds.M, "torsion")) @ tors.P
+        else:
+            xd0["torsion"] = ud_t
+    # x_{-1} = x_0 - dt xd_0 + dt^2/2 a_0, a_0 = M^-1 (F_0 - C xd_0 - K x_0)
+    for given, target in ((initial_displacement, x), (initial_velocity, xd0)):
+        for f, value in (given or {}).items():
+            if f not in fams:
+                raise ConfigError(f"initial state: unknown family {f!r}; allowed are {list(fams)}")
+            value = np.broadcast_to(np.asarray(value, dtype=float), (B, fams[f].n))
+            target[f] = target[f] + value
     q_all0 = np.zeros((B, model.n_all))
-    F0 = model.nonlinear_forces(q_all0, q_all0, q_all0, np.zeros(B), Omega, include_bit=True)
+    qd_all0 = np.zeros((B, model.n_all))
     for f, fam in fams.items():
-        G = fam.to_generalised(F0[:, model.family_all[f]])
+        q_all0[:, model.family_all[f]] = fam.to_physical(x[f])
+        qd_all0[:, model.family_all[f]] = fam.to_physical(xd0[f])
+    F0 = model.nonlinear_forces(q_all0, qd_all0, np.zeros_like(q_all0), np.zeros(B), Omega, include_bit=True)
+    for f, fam in fams.items():
+        G = fam.to_generalised(F0[:, model.family_all[f]]) - Cops[f](xd0[f]) - fam.K(x[f])
         if f == "torsion":
             G = G + f_top
         a0 = G if model.kind == "reduced" else np.linalg.solve(fam.M_dense, G.T).T
-        x_prev[f] = 0.5 * dt**2 * a0
+        x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
 
     n_out = n_steps // every + 1
     rec_t = np.arange(n_out) * every * dt
@@ -572,6 +616,9 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     r_steady = np.zeros(B)
     contact_any = np.zeros(B, bool)
     contact_steady = np.zeros(B, bool)
+    first_contact = np.full(B, np.nan)
+    contact_nodes = np.zeros((B, model.string.mesh.n_nodes), bool)
+    r_obs_steady = np.zeros(B)
     diverged = np.zeros(B, bool)
     diverged_t = np.full(B, np.nan)
     rc = model.r_c
@@ -635,13 +682,17 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         # record (centred bit speed is known now)
         r_nodes = np.hypot(q_all[:, V::DOF_PER_NODE], q_all[:, W::DOF_PER_NODE])
         ratio = np.max(r_nodes / rc, axis=1)
-        touching = np.any(r_nodes > rc, axis=1)
+        touch_nodes = r_nodes > rc
+        touching = np.any(touch_nodes, axis=1)
+        first_contact[touching & np.isnan(first_contact)] = tn
         contact_any |= touching
         if n >= steady_start_step:
             s_max = np.maximum(s_max, wbit)
             s_min = np.minimum(s_min, wbit)
             r_steady = np.maximum(r_steady, ratio)
             contact_steady |= touching
+            contact_nodes |= touch_nodes
+            r_obs_steady = np.maximum(r_obs_steady, r_nodes[:, obs] / rc[obs])
         if n % every == 0 and ir < n_out:
             rec_bit[:, ir] = wbit
             rec_v[:, ir] = q_all[:, DOF_PER_NODE * obs + V]
@@ -674,6 +725,8 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     for arr in (rec_bit, rec_v, rec_w, rec_r):
         arr[diverged] = np.nan
     r_steady[diverged] = np.nan
+    r_obs_steady[diverged] = np.nan
+    first_contact[diverged] = np.nan
     s_max[diverged] = np.nan
     s_min[diverged] = np.nan
     return SimulationResult(
@@ -683,4 +736,7 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         contact_any=contact_any, contact_steady=contact_steady, diverged=diverged, diverged_time=diverged_t,
         wall_time_s=time.perf_counter() - t_wall, steady_start=steady_start_step * dt,
         observation_clearance=float(rc[obs]),
+        first_contact_time=first_contact, contact_nodes_steady=contact_nodes,
+        contact_observation=contact_nodes[:, obs].copy(), steady_radial_ratio_obs=r_obs_steady,
+        node_x=model.string.mesh.nodes.copy(), initial_state=initial_state,
     )
