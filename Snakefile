@@ -22,11 +22,37 @@ sys.path.insert(0, str(ROOT / "src"))
 from drillstring.config import load_model, load_profile  # noqa: E402  (validates the files)
 
 PROFILE_NAME = config.get("profile", "paper")
-MODEL = load_model(config.get("model", str(ROOT / "config" / "model.yaml")))
+# The model file of this run: every job, notebook and the report read it through $DRILLSTRING_MODEL.
+MODEL_FILE = Path(config.get("model", str(ROOT / "config" / "model.yaml"))).resolve()
+MODEL = load_model(MODEL_FILE)
+os.environ["DRILLSTRING_MODEL"] = str(MODEL_FILE)
 PROFILE = load_profile(PROFILE_NAME)
 RES = f"results/{PROFILE_NAME}"
 FIG = f"figures/{PROFILE_NAME}"
 PY = sys.executable
+
+# Peak memory of one job of each rule (MB), declared to the scheduler as resources: mem_mb.
+# Measured at the paper profile from the benchmark files (max_rss) that every rule writes to
+# logs/<profile>/benchmarks/, rounded up with a margin; README "Profiles and their cost" lists
+# the measured peaks.  profiles/default caps the sum of the running jobs at 80 % of the RAM.
+MEM_MB = {
+    "modal_convergence": 1000,
+    "linear_model": 800,
+    "time_histories_reduced": 800,
+    "time_history_full": 1500,
+    "map_shard": 800,
+    "map_gather": 500,
+    "dispersion": 800,
+    "frf_bands": 800,
+    "probability_shard": 1000,
+    "probability_gather": 500,
+    "figure": 1200,
+    "tables": 600,
+    "manuscript": 1000,
+    "identification_candidate": 800,
+    "identification": 300,
+}
+BENCH = f"logs/{PROFILE_NAME}/benchmarks"
 
 # figure notebook -> result files it reads
 FIGURES = {
@@ -76,10 +102,25 @@ FIGURES["fig_5_18_dispersion_ratios"] = [f"{RES}/dispersion.npz"]
 for _n, _d in (("19", "rayleigh"), ("20", "adapted"), ("21", "polynomial")):
     FIGURES[f"fig_5_{_n}_frf_{_d}"] = [f"{RES}/frf_bands.npz"]
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
-NOTEBOOKS = list(FIGURES) + ["tables"]
+from drillstring.identification import candidates as _candidates  # noqa: E402
+
+ID_CANDIDATES = list(_candidates(MODEL, PROFILE))
+STUDY = "config/identification.yaml"
+NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 
 # Environment a notebook reads its paths from (drillstring.figures.context).
 NB_ENV = f"DRILLSTRING_PROFILE={PROFILE_NAME} DRILLSTRING_RESULTS={ROOT}/{RES} MPLBACKEND=Agg"
+# One job per notebook: executing it writes the figure, its numbers and the executed notebook.
+RUN_NB = (
+    "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} -m jupytext --to ipynb --execute "
+    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 && mv {output.notebook}.tmp.ipynb {output.notebook}"
+)
+
+
+# target rules: they run nothing
+localrules:
+    all,
+    figures,
 
 
 rule all:
@@ -89,10 +130,12 @@ rule all:
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         expand(f"rendered/{PROFILE_NAME}/{{nb}}.ipynb", nb=NOTEBOOKS),
+        f"{FIG}/identification.png",
 
 
 rule figures:
     input:
+        f"{FIG}/identification.png",
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
 
@@ -105,6 +148,10 @@ rule modal_convergence:
         model_hash=MODEL.hash,
         profile_mesh=PROFILE.values["mesh"],
         wob=PROFILE.values["wob_reference"],
+    benchmark:
+        f"{BENCH}/modal_convergence.tsv"
+    resources:
+        mem_mb=MEM_MB["modal_convergence"],
     log:
         f"logs/{PROFILE_NAME}/modal_convergence.log",
     shell:
@@ -118,6 +165,10 @@ rule linear_model:
         model_hash=MODEL.hash,
         mesh=PROFILE.values["mesh"]["simulation"],
         wob=PROFILE.values["wob_reference"],
+    benchmark:
+        f"{BENCH}/linear_model.tsv"
+    resources:
+        mem_mb=MEM_MB["linear_model"],
     log:
         f"logs/{PROFILE_NAME}/linear_model.log",
     shell:
@@ -131,6 +182,10 @@ rule time_histories_reduced:
         model_hash=MODEL.hash,
         sizes=PROFILE.values["time_histories"],
         mesh=PROFILE.values["mesh"]["simulation"],
+    benchmark:
+        f"{BENCH}/time_histories_reduced.tsv"
+    resources:
+        mem_mb=MEM_MB["time_histories_reduced"],
     log:
         f"logs/{PROFILE_NAME}/time_histories_reduced.log",
     shell:
@@ -147,6 +202,10 @@ rule time_history_full:
     wildcard_constraints:
         case="c[0-9]+_[0-9]+",
         model="simplified|complete",
+    benchmark:
+        f"{BENCH}/time_history_full/{{case}}_{{model}}.tsv"
+    resources:
+        mem_mb=MEM_MB["time_history_full"],
     log:
         f"logs/{PROFILE_NAME}/full_{{case}}_{{model}}.log",
     shell:
@@ -165,8 +224,10 @@ rule map_shard:
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
         shard="[0-9]{3}",
+    benchmark:
+        f"{BENCH}/map_shard/{{damping}}_{{shard}}.tsv"
     resources:
-        mem_mb=2000,
+        mem_mb=MEM_MB["map_shard"],
         runtime=60,
     log:
         f"logs/{PROFILE_NAME}/maps/{{damping}}_shard_{{shard}}.log",
@@ -182,6 +243,10 @@ rule map_gather:
         f"{RES}/maps/map_{{damping}}.nc",
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
+    benchmark:
+        f"{BENCH}/map_gather/{{damping}}.tsv"
+    resources:
+        mem_mb=MEM_MB["map_gather"],
     log:
         f"logs/{PROFILE_NAME}/maps/{{damping}}_gather.log",
     shell:
@@ -196,6 +261,10 @@ rule dispersion:
     params:
         model_hash=MODEL.hash,
         sizes=PROFILE.values["stochastic"],
+    benchmark:
+        f"{BENCH}/dispersion.tsv"
+    resources:
+        mem_mb=MEM_MB["dispersion"],
     log:
         f"logs/{PROFILE_NAME}/dispersion.log",
     shell:
@@ -208,8 +277,10 @@ rule frf_bands:
     params:
         model_hash=MODEL.hash,
         sizes=PROFILE.values["stochastic"],
+    benchmark:
+        f"{BENCH}/frf_bands.tsv"
     resources:
-        mem_mb=3000,
+        mem_mb=MEM_MB["frf_bands"],
         runtime=30,
     log:
         f"logs/{PROFILE_NAME}/frf_bands.log",
@@ -227,8 +298,10 @@ rule probability_shard:
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
         shard="[0-9]{3}",
+    benchmark:
+        f"{BENCH}/probability_shard/{{damping}}_{{shard}}.tsv"
     resources:
-        mem_mb=3000,
+        mem_mb=MEM_MB["probability_shard"],
         runtime=120,
     log:
         f"logs/{PROFILE_NAME}/probability/{{damping}}_shard_{{shard}}.log",
@@ -244,11 +317,79 @@ rule probability_gather:
         f"{RES}/probability/pmap_{{damping}}.nc",
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
+    benchmark:
+        f"{BENCH}/probability_gather/{{damping}}.tsv"
+    resources:
+        mem_mb=MEM_MB["probability_gather"],
     log:
         f"logs/{PROFILE_NAME}/probability/{{damping}}_gather.log",
     shell:
         "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
         "{output} {input} > {log} 2>&1"
+
+
+# Identification of the open stabilizer values (README, "Identified values"): one job per candidate.
+rule identification_candidate:
+    input:
+        STUDY,
+    output:
+        f"{RES}/identification/{{candidate}}.json",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["identification"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        candidate="[a-z0-9]+-k[0-9]+",
+    benchmark:
+        f"{BENCH}/identification_candidate/{{candidate}}.tsv"
+    resources:
+        mem_mb=MEM_MB["identification_candidate"],
+        runtime=30,
+    log:
+        f"logs/{PROFILE_NAME}/identification/{{candidate}}.log",
+    shell:
+        "{PY} -m drillstring.workflow identification_candidate --profile {PROFILE_NAME} "
+        "--candidate {wildcards.candidate} --out {output} --log {log}"
+
+
+rule identification:
+    input:
+        study=STUDY,
+        runs=expand(f"{RES}/identification/{{candidate}}.json", candidate=ID_CANDIDATES),
+    output:
+        f"{RES}/identification.json",
+    params:
+        model_hash=MODEL.hash,
+    benchmark:
+        f"{BENCH}/identification.tsv"
+    resources:
+        mem_mb=MEM_MB["identification"],
+    log:
+        f"logs/{PROFILE_NAME}/identification/rank.log",
+    shell:
+        "{PY} -m drillstring.workflow identification --profile {PROFILE_NAME} --out {output} --log {log} "
+        "--inputs {input.runs}"
+
+
+rule identification_figure:
+    input:
+        notebook="notebooks/identification.py",
+        data=f"{RES}/identification.json",
+        plotting=["src/drillstring/figures.py"],
+    output:
+        png=report(f"{FIG}/identification.png", category="Identification of the open values"),
+        data=f"{FIG}/identification.json",
+        notebook=f"rendered/{PROFILE_NAME}/identification.ipynb",
+    params:
+        model_hash=MODEL.hash,
+    benchmark:
+        f"{BENCH}/figure/identification.tsv"
+    resources:
+        mem_mb=MEM_MB["figure"],
+    log:
+        f"logs/{PROFILE_NAME}/identification.log",
+    shell:
+        RUN_NB
 
 
 # ---------------------------------------------------------------- figures
@@ -274,14 +415,19 @@ for _prefix, _chapter in CHAPTERS.items():
         output:
             png=report(f"{FIG}/{{fig}}.png", category=_chapter),
             data=f"{FIG}/{{fig}}.json",
+            notebook=f"rendered/{PROFILE_NAME}/{{fig}}.ipynb",
         params:
             model_hash=MODEL.hash,
         wildcard_constraints:
             fig=_prefix + "[A-Za-z0-9_]+",
+        benchmark:
+            f"{BENCH}/figure/{{fig}}.tsv"
+        resources:
+            mem_mb=MEM_MB["figure"],
         log:
             f"logs/{PROFILE_NAME}/{{fig}}.log",
         shell:
-            "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+            RUN_NB
 
 
 rule tables:
@@ -290,12 +436,17 @@ rule tables:
     output:
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         f"{FIG}/tables.json",
+        notebook=f"rendered/{PROFILE_NAME}/tables.ipynb",
     params:
         model_hash=MODEL.hash,
+    benchmark:
+        f"{BENCH}/tables.tsv"
+    resources:
+        mem_mb=MEM_MB["tables"],
     log:
         f"logs/{PROFILE_NAME}/tables.log",
     shell:
-        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} {input.notebook} > {log} 2>&1"
+        RUN_NB
 
 
 rule manuscript:
@@ -303,29 +454,18 @@ rule manuscript:
         "manuscript/main.typ",
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        f"{FIG}/identification.png",
         f"{RES}/linear_model.json",
         f"{RES}/modal_convergence.npz",
+        f"{RES}/identification.json",
     output:
         pdf=report(f"manuscript/build/{PROFILE_NAME}/reproduction.pdf", category="Manuscript"),
         numbers=f"manuscript/build/{PROFILE_NAME}/numbers.json",
+    benchmark:
+        f"{BENCH}/manuscript.tsv"
+    resources:
+        mem_mb=MEM_MB["manuscript"],
     log:
         f"logs/{PROFILE_NAME}/manuscript.log",
     shell:
         "{PY} -m drillstring.manuscript --profile {PROFILE_NAME} --out {output.pdf} > {log} 2>&1"
-
-
-# Executed notebooks for reading (figures go to a scratch folder: the plotting
-# rules above own figures/).
-rule render_notebook:
-    input:
-        notebook="notebooks/{nb}.py",
-        data=lambda wc: FIGURES.get(wc.nb, []),
-    output:
-        f"rendered/{PROFILE_NAME}/{{nb}}.ipynb",
-    log:
-        f"logs/{PROFILE_NAME}/render_{{nb}}.log",
-    shell:
-        "mkdir -p rendered/{PROFILE_NAME}/scratch && "
-        "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/rendered/{PROFILE_NAME}/scratch "
-        "{PY} -m jupytext --to ipynb --execute --output {output}.tmp.ipynb {input.notebook} > {log} 2>&1 && "
-        "mv {output}.tmp.ipynb {output}"

@@ -46,8 +46,10 @@ $ T_L = 1/2 integral [rho A (dot(v)^2 + dot(w)^2) + rho I (dot(theta)_y^2 + dot(
    + (rho I_p + rho A e^2) dot(phi)^2] dif x, quad
   U_L = 1/2 integral [E I (v''^2 + w''^2) + f_a (x) (v'^2 + w'^2) + G I_p phi'^2] dif x, $
 with the axial force $f_a(x)$ = weight below $x$ minus $W_"ob"$ (tension positive). The ends are pinned
-laterally, the top is driven at constant speed $Omega$ and stabilizers are springs of
-$10^6$ N/m at the section junctions. The time-domain model adds the bit-rock torque
+laterally, the top is driven at constant speed $Omega$ and the stabilizers are lateral springs whose
+positions and stiffness the dissertation leaves open; we identified them (Section #ref(<identification>)).
+Every time-domain run starts from rest (zero initial conditions of Eqs. 3.48–3.49) with the top drive
+turning at $Omega$ from $t = 0$. The time-domain model adds the bit-rock torque
 $T = W_"ob" a_0 (tanh(a_1 omega) + a_2 omega \/ (1 + a_3 omega^2))$, wall impact with regularised
 Coulomb friction and contact torque at every node, the BHA unbalance, and (complete model only) the
 geometric nonlinear forces derived with sympy from $U_"NL"$ and the gyroscopic kinetic energy. The
@@ -101,6 +103,21 @@ Fitted damping laws (dimensionless, then with $omega_1$ = #fmt(n.linear_model.om
 #fig("fig_5_10_damping_ratios", [Damping ratios inside the 5 Hz threshold (Fig. 5.10).], width: 75%)
 #fig("fig_5_2_natural_frequencies", [Natural frequencies for the meshes (Fig. 5.2).])
 #fig("fig_5_4_mac", [MAC of each mesh against the finest (Fig. 5.4).], width: 75%)
+
+= Identified values <identification>
+The dissertation gives neither the positions nor the wall stiffness $k_"bw"$ of its stabilizers. A fixed
+set of #n.identification.candidates candidates (three layouts: the four section junctions; the junctions plus
+stabilizers at most 30 m apart in BHA 3–4; the same along the whole BHA; each with $k_"bw"$ = $10^6$ to
+$10^9$ N/m) was run through the drilling conditions the dissertation documents and a coarse Rayleigh map
+(reduced model, start from rest) and scored claim by claim. The best candidate, #raw(n.identification.best),
+passes #n.identification.best_passed of #n.identification.claims claims
+#if n.identification.failed_by_best.len() > 0 [(it fails #n.identification.failed_by_best.map(c => raw(c)).join(", "))]
+and is the default of `config/model.yaml`#if n.identification.model_default != n.identification.best [ -- *but the model file used here holds #raw(str(n.identification.model_default))*]:
+#n.identification.best_positions_m.len() stabilizers of #n.identification.best_stiffness N/m.
+The results are sensitive to this choice: over the candidates the severity index spans
+#fmt(n.identification.severity_spread.c220_40.at(0), d: 2)–#fmt(n.identification.severity_spread.c220_40.at(1), d: 2) at 220 kN / 40 rpm and
+#fmt(n.identification.severity_spread.c160_105.at(0), d: 2)–#fmt(n.identification.severity_spread.c160_105.at(1), d: 2) at 160 kN / 105 rpm.
+#fig("identification", [Claims passed by each stabilizer candidate (green), best on top, and the severity index at the two conditions whose values the dissertation prints.])
 
 = Time histories
 Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 %.

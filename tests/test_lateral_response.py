@@ -211,3 +211,22 @@ def test_rest_and_rigid_rotation_starts_differ_only_in_the_transient(params):
     assert abs(rigid.bit_speed[0, 0] - Omega) < 0.05 * Omega
     with pytest.raises(ValueError, match="initial_state = 'spinning'"):
         simulate(model, [80.0], duration=0.1, initial_state="spinning")
+
+
+@pytest.mark.parametrize("kind", ["reduced", "full"])
+def test_library_steady_orbit_equals_independent_closed_form(params, kind):
+    """TimeDomainModel.steady_unbalance_orbit (used by the identification study for its linear check)
+    equals the closed form of this module with the load integrated from the element data."""
+    model = TimeDomainModel(params, "n", WOB, kind=kind, n_modes=200 if kind == "reduced" else None)
+    rpm = np.array([45.0, 95.0, 135.0])
+    Vn, Wn = model.steady_unbalance_orbit(rpm)
+    orbit = _steady_orbit(model, rpm_to_rad_s(rpm))
+    for fam, nodal, comp in (("y", Vn, V), ("z", Wn, W)):
+        eta, P = orbit[fam]
+        rows = np.flatnonzero(model.family_all[fam] % DOF_PER_NODE == comp)
+        ref = np.zeros_like(nodal)
+        ref[:, model.family_all[fam][rows] // DOF_PER_NODE] = (eta @ P.T)[:, rows]
+        np.testing.assert_allclose(nodal, ref, rtol=1e-8, atol=1e-12 * np.abs(ref).max())
+    # a symmetric string whirls on circles: W = -j V, so the radius is |V|
+    r = model.steady_unbalance_radius(rpm)
+    np.testing.assert_allclose(r, np.abs(Vn), rtol=1e-6, atol=1e-12)

@@ -31,3 +31,9 @@ probability_maps:
   wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
   convergence_points: {value: [[220, 40], [160, 100], [100, 80]], unit: "kN, rpm", source: "project default: a stick-slip, an impact and a quiet point for the convergence figure"}
+identification:
+  candidates: {value: all, unit: "-", source: "every candidate of config/identification.yaml"}
+  duration: {value: 100.0, unit: s, source: "Sec. 5.3: runs of 100 s, indices over the last 20 %"}
+  output_interval: {value: 0.01, unit: s, source: "project default"}
+  map_wob: {value: [60, 140, 220], unit: kN, source: "project default: a coarse 3 x 4 Rayleigh map spanning the grid of Fig. 5.14"}
+  map_rpm: {value: [40, 70, 100, 130], unit: rpm, source: "project default: a coarse 3 x 4 Rayleigh map spanning the grid of Fig. 5.14"}

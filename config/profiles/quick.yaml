@@ -31,3 +31,9 @@ probability_maps:
   wob_per_shard: {value: 1, unit: "-", source: "project default: CI"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
   convergence_points: {value: [[220, 40], [100, 80]], unit: "kN, rpm", source: "project default: CI"}
+identification:
+  candidates: {value: [junctions-k6, bha34-k8], unit: "-", source: "CI: two of the study's candidates"}
+  duration: {value: 10.0, unit: s, source: "CI: short runs"}
+  output_interval: {value: 0.01, unit: s, source: "project default"}
+  map_wob: {value: [100, 220], unit: kN, source: "CI: a 2 x 2 coarse map"}
+  map_rpm: {value: [40, 100], unit: rpm, source: "CI: a 2 x 2 coarse map"}

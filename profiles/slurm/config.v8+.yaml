@@ -1,8 +1,11 @@
 # Snakemake profile for a SLURM cluster (snakemake-executor-plugin-slurm, pinned in
 # envs/requirements.txt).  Use:
 #
-#   snakemake --profile profiles/slurm                       # paper profile
-#   snakemake --profile profiles/slurm --config profile=full # the dissertation's full resolution
+#   snakemake --profile profiles/slurm --workflow-profile none                       # paper profile
+#   snakemake --profile profiles/slurm --workflow-profile none --config profile=full # full resolution
+#
+# `--workflow-profile none` skips profiles/default, whose memory budget (80 % of one
+# workstation's RAM, shared by the running jobs) would otherwise throttle the cluster.
 #
 # What to set for your cluster:
 #   slurm_partition  "" submits to the cluster's default partition (the one `sinfo` marks

@@ -225,9 +225,14 @@ class ModelParameters:
 
 
 def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
-    """Load and validate the physical model (default ``config/model.yaml``)."""
+    """Load and validate the physical model.
+
+    The default is ``$DRILLSTRING_MODEL`` when set (the workflow sets it to the model file of the
+    run, ``--config model=...``, so every job, notebook and the report read the same file), else
+    ``config/model.yaml``.
+    """
     if source is None:
-        source = config_dir() / "model.yaml"
+        source = os.environ.get("DRILLSTRING_MODEL") or config_dir() / "model.yaml"
     doc, origin = _read(source)
     if isinstance(source, (str, Path)):
         origin = str(source)

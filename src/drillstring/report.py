@@ -35,11 +35,14 @@ def _maps_summary(path: Path) -> dict | None:
         back = d.backward_whirl.values[0]
         contact = d.contact.values[0]
         diverged = d.diverged.values[0]
-    W, R = np.meshgrid(wob, rpm, indexing="ij")
-    corner = (W >= wob.max() - 60) & (R <= rpm.min() + 20)  # high W_ob, low speed
+    from .identification import stick_slip_quarter
+
+    corner = stick_slip_quarter(wob, rpm)  # W_ob at or above, speed at or below the medians
+    severe = S > 0.8
     return {
         "points": int(S.size),
-        "severe_fraction": float(np.nanmean(S > 0.8)),
+        "severe_fraction": float(np.nanmean(severe)),
+        "share_of_severe_in_quarter": float(severe[corner].sum() / severe.sum()) if severe.any() else None,
         "severe_fraction_high_wob_low_rpm": float(np.nanmean(S[corner] > 0.8)) if corner.any() else None,
         "severe_fraction_elsewhere": float(np.nanmean(S[~corner] > 0.8)) if (~corner).any() else None,
         "backward_fraction": float(np.mean(back == 1)),
@@ -85,7 +88,7 @@ def collect(profile_name: str) -> dict:
         out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
         out["damping"] = lm["damping"]
         f_t1 = lm["torsional_hz"][0]
-        row("First torsional frequency, mesh 4n (MODEL_NOTES §3)", "about 0.156 Hz", f"{f_t1:.4f} Hz",
+        row("First torsional frequency, mesh 4n", "about 0.156 Hz", f"{f_t1:.4f} Hz",
             "agrees" if abs(_rel(f_t1, 0.156)) < 0.03 else "differs", "Sec. 5.1")
         n_lat = lm["modes_below_threshold"]["y"]
         row("Lateral frequencies per direction below 5 Hz", "more than 150", f"{n_lat}",
@@ -120,25 +123,56 @@ def collect(profile_name: str) -> dict:
         cases = meta["cases"]
         out["time_histories"] = cases
         out["time_histories_duration_s"] = meta["duration"]
-        c = cases.get("c220_40/rayleigh")
-        if c:
-            row("Severity index at 220 kN, 40 rpm", "1.328 (severe)", f"{c['severity_index']:.3f}",
-                f"{'severe in both' if c['severe'] else 'not severe here'}; {100 * _rel(c['severity_index'], 1.328):+.0f} %",
-                "Sec. 5.3.1, Fig. 5.8")
         def regime(c):
             return (f"{c['severity_index']:.3f}, {'backward' if c['backward_whirl'] else 'forward'} "
-                    f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'}")
+                    f"({c['whirl_frequency_hz']:+.2f} Hz), contact {'yes' if c['contact'] else 'no'} "
+                    f"(observation node: {'yes' if c.get('contact_observation') else 'no'})")
 
+        c = cases.get("c220_40/rayleigh")
+        if c:
+            ok = c["severe"] and abs(_rel(c["severity_index"], 1.328)) <= 0.2
+            row("Severity index at 220 kN, 40 rpm", "1.328 (severe), forward whirl", regime(c),
+                f"{'agrees' if ok else 'differs'} ({100 * _rel(c['severity_index'], 1.328):+.0f} %)"
+                + ("" if not c["backward_whirl"] else "; whirl differs"), "Sec. 5.3.1, Fig. 5.8")
         c = cases.get("c160_105/rayleigh")
         if c:
+            ok = c["backward_whirl"] and c.get("contact_observation") and c["severity_index"] < 0.8
             row("Severity index and whirl at 160 kN, 105 rpm", "0.634, backward whirl, permanent contact", regime(c),
-                "agrees" if c["backward_whirl"] and c["severity_index"] < 0.8 else "differs",
-                "Sec. 5.3.1, Figs. 5.8-5.9")
+                "agrees" if ok else "differs", "Sec. 5.3.1, Figs. 5.8-5.9")
         c = cases.get("c100_80/rayleigh")
         if c:
+            ok = not c["backward_whirl"] and c["severity_index"] < 0.1 and not c.get("contact_observation")
             row("Severity index and whirl at 100 kN, 80 rpm", "about 0, forward whirl, no contact", regime(c),
-                "agrees" if (not c["backward_whirl"] and c["severity_index"] < 0.1) else "differs",
-                "Sec. 5.3.1, Figs. 5.8-5.9")
+                "agrees" if ok else "differs", "Sec. 5.3.1, Figs. 5.8-5.9")
+        c = cases.get("c220_60/rayleigh")
+        if c:
+            ok = c["severe"] and c["contact"] and c["backward_whirl"]
+            row("Regime at 220 kN, 60 rpm", "stick-slip, then impact and backward whirl", regime(c),
+                "agrees" if ok else "differs", "Sec. 5.2, Figs. 5.7, 5.13")
+
+    ident = res / "identification.json"
+    if ident.exists():
+        study = json.loads(ident.read_text())
+        top = study["ranking"]
+        runs = {r["candidate"]: r for r in study["runs"]}
+
+        def spread(claim):
+            vals = [r["claims"][claim].get("S") for r in top if r["claims"][claim].get("S") is not None]
+            return [float(min(vals)), float(max(vals))] if vals else None
+
+        out["identification"] = {
+            "best": study["best"], "model_default": study["model_default"],
+            "best_passed": top[0]["passed"], "claims": len(top[0]["claims"]), "candidates": len(top),
+            "best_positions_m": runs[study["best"]]["positions"], "best_stiffness": runs[study["best"]]["stiffness"],
+            "table": [{"candidate": r["candidate"], "passed": r["passed"],
+                       **{k: v["pass"] for k, v in r["claims"].items()}} for r in top],
+            "severity_spread": {c: spread(c) for c in ("c100_80", "c220_40", "c160_105", "c220_60")},
+            "failed_by_best": [k for k, v in top[0]["claims"].items() if not v["pass"]],
+        }
+        row("Stabilizer layout and stiffness (not given)", "springs of wall stiffness k_bw",
+            f"{study['best']}: {top[0]['passed']} of {len(top[0]['claims'])} documented claims",
+            "identified" if study["model_default"] == study["best"] else "model file differs from the best candidate",
+            "Sec. 3, identification study")
 
     disp = res / "dispersion.npz"
     if disp.exists():
@@ -169,15 +203,16 @@ def collect(profile_name: str) -> dict:
             out["maps"][d] = s
     if "rayleigh" in out["maps"]:
         s = out["maps"]["rayleigh"]
+        share = s["share_of_severe_in_quarter"]
         row("Stick-slip region at high W_ob and low speed (model 1 map)", "severe zone grows with W_ob, falls with speed",
-            f"severe at {100 * s['severe_fraction_high_wob_low_rpm']:.0f} % of the high-W_ob/low-speed corner, "
-            f"{100 * s['severe_fraction_elsewhere']:.0f} % elsewhere" if s["severe_fraction_high_wob_low_rpm"] is not None
-            else "grid too small",
-            "agrees" if (s["severe_fraction_high_wob_low_rpm"] or 0) > 0.5 and (s["severe_fraction_elsewhere"] or 0) < 0.2
-            else "differs", "Sec. 5.3.3, Fig. 5.14")
-        row("Backward whirl regions (model 1 map)", "near resonance lines",
-            f"{100 * s['backward_fraction']:.0f} % of points, contact at {100 * s['contact_fraction']:.0f} %",
-            "differs (nearly everywhere)" if s["backward_fraction"] > 0.8 else "see Fig. 5.14", "Sec. 5.3.3, Fig. 5.14")
+            (f"severe at {100 * s['severe_fraction']:.0f} % of the points; {100 * share:.0f} % of them in the "
+             f"heavy-W_ob/slow-speed quarter" if share is not None else "no severe point"),
+            "agrees" if share is not None and share > 0.5 else "differs", "Sec. 5.3.3, Fig. 5.14")
+        row("Backward whirl and impact (model 1 map)", "along a few resonance lines, a minority of points",
+            f"backward whirl at {100 * s['backward_fraction']:.0f} % of points, contact at "
+            f"{100 * s['contact_fraction']:.0f} %",
+            "agrees" if s["contact_fraction"] <= 0.4 and s["backward_fraction"] <= 0.5 else "differs",
+            "Sec. 5.3.3, Fig. 5.14")
     out["probability_maps"] = {}
     for d in ("rayleigh", "adapted", "polynomial"):
         s = _pmaps_summary(res / "probability" / f"pmap_{d}.nc")

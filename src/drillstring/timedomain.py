@@ -435,6 +435,43 @@ class TimeDomainModel:
             f += self._geometric.total(qa, qd_abs, qdd_all)
         return f
 
+    def steady_unbalance_orbit(self, rpm, damping: str = "rayleigh"):
+        """Linear steady orbit of the unbalance at constant rotation, without wall contact or bit torque.
+
+        Mode by mode, ``eta_i = Omega^2 phi_i^T f / (omega_i^2 - Omega^2 + j Omega c_i)`` with ``f`` the
+        unbalance load per unit Omega^2 (``rho A e exp(j alpha_0)`` in the y plane, ``-j`` times it in
+        the z plane) and ``c_i = 2 xi_i omega_i`` of the damping model; the kept modes of a reduced
+        model, every mode of a full one.  Returns the complex amplitudes ``(V, W)`` of v and w at every
+        node, shape (B, n_nodes) each; the orbit of a node is ``Re((V, W) exp(j Omega t))``.
+        """
+        Omega = rpm_to_rad_s(np.atleast_1d(rpm))
+        amp = self._gauss_scale * np.exp(1j * self._gauss_phase)
+        loads = {"y": self._S["vT"] @ amp, "z": self._S["wT"] @ (-1j * amp)}
+        n_nodes = self.string.mesh.n_nodes
+        out = {}
+        for f, comp in (("y", V), ("z", W)):
+            fam = self.families[f]
+            P = fam.P if fam.P is not None else self.modal.families[f].shapes
+            om = fam.omega
+            c = 2.0 * damping_model(self.params, damping, self.omega_1).ratio(om) * om
+            modal_f = P.T @ loads[f][self.family_all[f]]
+            eta = Omega[:, None] ** 2 * modal_f / (om**2 - Omega[:, None] ** 2 + 1j * Omega[:, None] * c)
+            phys = eta @ P.T  # (B, n_family_dof)
+            nodal = np.zeros((Omega.size, n_nodes), complex)
+            rows = np.flatnonzero(self.family_all[f] % DOF_PER_NODE == comp)
+            nodal[:, self.family_all[f][rows] // DOF_PER_NODE] = phys[:, rows]
+            out[f] = nodal
+        return out["y"], out["z"]
+
+    def steady_unbalance_radius(self, rpm, damping: str = "rayleigh"):
+        """Largest radial excursion of each node on the linear steady orbit, (B, n_nodes) in m.
+
+        The orbit ``Re((V, W) e^{j Omega t})`` is an ellipse whose semi-major axis is
+        ``sqrt((|V|^2 + |W|^2 + |V^2 + W^2|) / 2)``.
+        """
+        Vn, Wn = self.steady_unbalance_orbit(rpm, damping)
+        return np.sqrt(0.5 * (np.abs(Vn) ** 2 + np.abs(Wn) ** 2 + np.abs(Vn**2 + Wn**2)))
+
     def topdrive_force(self, Omega) -> np.ndarray:
         """Constant generalised force of the top drive in relative coordinates, (B, n_torsion_phys).
 

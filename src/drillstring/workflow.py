@@ -318,6 +318,39 @@ def frf_bands(params, profile, out: Path) -> None:
     write_npz(out, metadata=meta, **arrays)
 
 
+@step
+def identification_candidate(params, profile, out: Path, candidate: str = "") -> None:
+    """Regimes of one stabilizer candidate at the documented cases and on a coarse map (identification study)."""
+    from .identification import run_candidate
+
+    run = run_candidate(params, profile, candidate)
+    write_json(out, run, metadata=stamp(params, profile, candidate=candidate))
+
+
+@step
+def identification(params, profile, out: Path, inputs=()) -> None:
+    """Score every candidate against the dissertation's claims and rank them (identification study)."""
+    import json
+
+    from .identification import candidates, rank
+
+    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    missing = sorted(set(candidates(params, profile)) - {r["candidate"] for r in runs})
+    if missing:
+        raise SystemExit(f"identification: no result for candidates {missing}")
+    for f, r in zip(inputs, runs):
+        if r["metadata"]["parameter_hash"] != params.hash:
+            raise SystemExit(f"identification: {f} was computed with other parameters "
+                             f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
+    ranking = rank(runs)
+    current = {"positions": [float(x) for x in params.stabilizer_positions], "stiffness": params.stabilizer_stiffness}
+    default = next((r["candidate"] for r in runs if r["positions"] == current["positions"]
+                    and r["stiffness"] == current["stiffness"]), None)
+    write_json(out, {"ranking": [{"candidate": c, **s} for c, s in ranking], "runs": runs, "best": ranking[0][0],
+                     "model_default": default, "model_stabilizers": current},
+               metadata=stamp(params, profile))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
@@ -329,6 +362,8 @@ def main(argv=None) -> int:
     ap.add_argument("--model", default=None, help="simplified or complete (time_history_full)")
     ap.add_argument("--damping", default=None, help="damping model (map_shard)")
     ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
+    ap.add_argument("--candidate", default=None, help="stabilizer candidate (identification_candidate)")
+    ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification)")
     args = ap.parse_args(argv)
     handlers = [logging.StreamHandler(sys.stderr)]
     if args.log:
@@ -347,6 +382,10 @@ def main(argv=None) -> int:
         kwargs["damping"] = args.damping
     if args.shard is not None:
         kwargs["shard"] = args.shard
+    if args.candidate is not None:
+        kwargs["candidate"] = args.candidate
+    if args.inputs:
+        kwargs["inputs"] = args.inputs
     STEPS[args.step](params, profile, Path(args.out), **kwargs)
     log.info("%s done in %.1f s -> %s", args.step, time.perf_counter() - t0, args.out)
     return 0

@@ -285,7 +285,7 @@ say "local run done in $(($(date +%s) - t)) s"
 
 step "SLURM run (copy B): snakemake --executor slurm --profile profiles/slurm --jobs $JOBS"
 # squeue, not sacct: the test cluster has no accounting database (MinJobAge=600 keeps finished jobs in squeue)
-SLURM_ARGS=(--executor slurm --profile profiles/slurm --jobs "$JOBS"
+SLURM_ARGS=(--executor slurm --profile profiles/slurm --workflow-profile none --jobs "$JOBS"
     --slurm-status-command squeue --slurm-keep-successful-logs --slurm-init-seconds-before-status-checks 5
     --config profile=quick)
 say "snakemake $TARGET ${SLURM_ARGS[*]}"
