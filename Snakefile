@@ -51,6 +51,7 @@ MEM_MB = {
     "manuscript": 1000,
     "identification_candidate": 800,
     "identification": 300,
+    "lever_arm_comparison": 800,
 }
 BENCH = f"logs/{PROFILE_NAME}/benchmarks"
 
@@ -371,10 +372,30 @@ rule identification:
         "--inputs {input.runs}"
 
 
+rule lever_arm_comparison:
+    input:
+        STUDY,
+    output:
+        f"{RES}/lever_arm.json",
+    params:
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["identification"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    benchmark:
+        f"{BENCH}/lever_arm_comparison.tsv"
+    resources:
+        mem_mb=MEM_MB["lever_arm_comparison"],
+        runtime=30,
+    log:
+        f"logs/{PROFILE_NAME}/lever_arm.log",
+    shell:
+        "{PY} -m drillstring.workflow lever_arm_comparison --profile {PROFILE_NAME} --out {output} --log {log}"
+
+
 rule identification_figure:
     input:
         notebook="notebooks/identification.py",
-        data=f"{RES}/identification.json",
+        data=[f"{RES}/identification.json", f"{RES}/lever_arm.json"],
         plotting=["src/drillstring/figures.py"],
     output:
         png=report(f"{FIG}/identification.png", category="Identification of the open values"),
@@ -458,6 +479,7 @@ rule manuscript:
         f"{RES}/linear_model.json",
         f"{RES}/modal_convergence.npz",
         f"{RES}/identification.json",
+        f"{RES}/lever_arm.json",
     output:
         pdf=report(f"manuscript/build/{PROFILE_NAME}/reproduction.pdf", category="Manuscript"),
         numbers=f"manuscript/build/{PROFILE_NAME}/numbers.json",

@@ -59,8 +59,10 @@ borehole:
   diameter: {value: 0.416, unit: m, source: "Table 5.1 ('D_bit', the hole diameter; MODEL_NOTES row 9)"}
 
 stabilizers:
-  positions: {value: [2000.00, 2273.11, 2388.66, 2552.29], unit: m, source: "MODEL_NOTES §2: the four section junctions"}
-  stiffness: {value: 1.0e+6, unit: N/m, source: "MODEL_NOTES §2: the wall stiffness k_s of Table 5.1, both lateral directions"}
+  # Not given by the dissertation: identified by the study of notebooks/identification.py
+  # (config/identification.yaml; candidate junctions-k7, 6 of 7 documented claims).
+  positions: {value: [2000.00, 2273.11, 2388.66, 2552.29], unit: m, source: "identification study (notebooks/identification.py): the four section junctions, candidate junctions-k7"}
+  stiffness: {value: 1.0e+7, unit: N/m, source: "identification study (notebooks/identification.py): k_bw of candidate junctions-k7, both lateral directions"}
 
 contact:
   stiffness: {value: 1.0e+6, unit: N/m, source: "Table 5.1, k_s (Eq. 3.55)"}

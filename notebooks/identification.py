@@ -148,6 +148,30 @@ if study["model_default"] != best:
 failed = [c for c in CLAIMS if not ranking[0]["claims"][c]["pass"]]
 print("claims the best candidate does not reproduce:", ", ".join(failed) if failed else "none")
 
+# %% [markdown]
+# ## Lever arm of the contact torque
+#
+# Eq. 3.61 takes the lever arm of the wall force from the mass centre, $\mathbf b = \mathbf R_0 - \mathbf e$.
+# With $v, w$ the coordinates of the geometric centre and $\phi$ the rotation about it, the torque
+# that does work on $\phi$ is $\mathbf R_0 \times \mathbf f$; the extra $-\mathbf e \times \mathbf f$ is of
+# order $e N$, a third of $\mu N R_o$ for the BHA. The reproduction keeps Eq. 3.61
+# (`contact.lever_arm: mass_centre`); the same cases and coarse map with the consistent arm
+# (`geometric_centre`), run with the stabilizers of the model file, show what the choice changes.
+
+# %%
+arms = json.loads(ctx.result("lever_arm.json").read_text())
+lever = {}
+for key in next(iter(arms["runs"].values()))["points"]:
+    a, b = (arms["runs"][arm]["points"][key] for arm in ("mass_centre", "geometric_centre"))
+    lever[key] = (a["severity_index"], b["severity_index"], a["backward_whirl"], b["backward_whirl"],
+                  a["contact"], b["contact"])
+    print(f"{key:>9} kN/rpm: S {a['severity_index']:.3f} -> {b['severity_index']:.3f}; backward whirl "
+          f"{a['backward_whirl']} -> {b['backward_whirl']}; contact {a['contact']} -> {b['contact']}")
+for arm, sc in arms["scores"].items():
+    print(f"{arm}: {sc['passed']}/{len(CLAIMS)} claims")
+changed = sum(1 for v in lever.values() if (v[2] != v[3]) or (v[4] != v[5]) or ((v[0] > 0.8) != (v[1] > 0.8)))
+print(f"points whose regime (severe, whirl direction or contact) changes with the lever arm: {changed} of {len(lever)}")
+
 # %%
 ctx.save(fig, {
     "candidates": names,
@@ -158,4 +182,6 @@ ctx.save(fig, {
     "severity_160kN_105rpm": S_3.tolist(),
     "best": best,
     "model_default": study["model_default"],
+    "lever_arm_passed": {arm: sc["passed"] for arm, sc in arms["scores"].items()},
+    "lever_arm_regime_changes": changed,
 })

@@ -286,3 +286,34 @@ def test_buckling_wob_is_a_validation_error(params):
     assert "not positive definite" in msg
     assert "lowest eigenvalue -" in msg
     assert "allowed: a weight on bit below the first buckling load" in msg
+
+
+def test_variant_file_changes_only_what_it_names(tmp_path):
+    """A variant (extends + overrides) equals the base model with the named quantity replaced."""
+    from drillstring.config import config_dir
+
+    base = load_model()
+    var = tmp_path / "soft.yaml"
+    var.write_text(
+        f"extends: {config_dir() / 'model.yaml'}\n"
+        "overrides:\n"
+        "  stabilizers.stiffness: {value: 2.0e+6, unit: N/m, source: test}\n"
+        "  sections.1.elements: {value: 7, unit: '-', source: test}\n"
+    )
+    v = load_model(var)
+    assert v.stabilizer_stiffness == 2.0e6 and v.sections[1].elements == 7
+    assert v.stabilizer_positions == base.stabilizer_positions
+    assert v.hash != base.hash
+    assert base.replace_value("stabilizers.stiffness", 2.0e6).replace_value("sections.1.elements", 7).hash == v.hash
+
+
+def test_variant_file_with_unknown_key_is_refused(tmp_path):
+    from drillstring.config import config_dir
+
+    var = tmp_path / "bad.yaml"
+    var.write_text(f"extends: {config_dir() / 'model.yaml'}\noverrides:\n  stabilizers.stifness: {{value: 1, unit: N/m, source: x}}\n")
+    with pytest.raises(ConfigError, match="overrides.stabilizers.stifness: no such quantity"):
+        load_model(var)
+    var.write_text(f"extends: {config_dir() / 'model.yaml'}\nprofile: x\n")
+    with pytest.raises(ConfigError, match="only 'extends' and 'overrides'"):
+        load_model(var)

@@ -224,6 +224,36 @@ class ModelParameters:
         return load_model(doc)
 
 
+def _extend(doc: Mapping, folder: Path, origin: str) -> dict:
+    """A variant file: ``extends: <model file>`` plus ``overrides: {dotted.key: {value, unit, source}}``.
+
+    The result is the base document with each named quantity replaced, validated like any model file,
+    so a variant states only what it changes.
+    """
+    unknown = sorted(set(doc) - {"extends", "overrides"})
+    if unknown:
+        raise ConfigError(f"{origin}: a variant file has only 'extends' and 'overrides' (got {unknown})")
+    base_path = (folder / str(doc["extends"])).resolve()
+    base, _ = _read(base_path)
+    if isinstance(base, Mapping) and "extends" in base:
+        raise ConfigError(f"{origin}: extends {base_path}, itself a variant; extend a complete model file")
+    for key, quantity in (doc.get("overrides") or {}).items():
+        node = base
+        parts = str(key).split(".")
+        try:
+            for part in parts[:-1]:
+                node = node[int(part)] if isinstance(node, list) else node[part]
+            if (int(parts[-1]) if isinstance(node, list) else parts[-1]) not in (range(len(node)) if isinstance(node, list) else node):
+                raise KeyError(parts[-1])
+        except (KeyError, IndexError, ValueError, TypeError):
+            raise ConfigError(f"{origin}: overrides.{key}: no such quantity in {base_path}") from None
+        if isinstance(node, list):
+            node[int(parts[-1])] = quantity
+        else:
+            node[parts[-1]] = quantity
+    return base
+
+
 def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     """Load and validate the physical model.
 
@@ -236,6 +266,8 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     doc, origin = _read(source)
     if isinstance(source, (str, Path)):
         origin = str(source)
+    if isinstance(doc, Mapping) and "extends" in doc:
+        doc = _extend(doc, Path(origin).parent if isinstance(source, (str, Path)) else Path.cwd(), origin)
     _validate(doc, "model.schema.json", origin)
 
     sections = []

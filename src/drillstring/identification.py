@@ -40,7 +40,7 @@ from .config import ConfigError, ModelParameters, Profile, config_dir
 
 log = logging.getLogger("drillstring.identification")
 
-__all__ = ["candidates", "layout_positions", "run_candidate", "score", "rank", "stick_slip_quarter", "CLAIMS"]
+__all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank", "stick_slip_quarter", "CLAIMS"]
 
 CLAIMS = ("c100_80", "c220_40", "c220_40_forward", "c160_105", "c220_60", "map_contact", "map_severe_zone")
 
@@ -117,15 +117,12 @@ def _points(profile: Profile, claims: dict) -> dict[float, list[float]]:
     return {w: sorted(r) for w, r in sorted(pts.items())}
 
 
-def run_candidate(params: ModelParameters, profile: Profile, candidate: str, progress: bool = False) -> dict:
-    """Regimes of one candidate at every claimed case and on the coarse map (reduced model, Rayleigh)."""
+def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
+    """Regimes of the model ``p`` at every claimed case and on the coarse map (reduced model, Rayleigh)."""
     from .fem import BucklingError
     from .regimes import identify
     from .timedomain import TimeDomainModel, simulate
 
-    cand = candidates(params)[candidate]
-    p = params.replace_value("stabilizers.positions", cand["positions"]).replace_value(
-        "stabilizers.stiffness", cand["stiffness"])
     study = _study()
     duration = float(profile["identification.duration"])
     mesh = profile["mesh.simulation"]
@@ -137,7 +134,7 @@ def run_candidate(params: ModelParameters, profile: Profile, candidate: str, pro
             model = TimeDomainModel(p, mesh, wob * 1e3, kind="reduced")
         except BucklingError as exc:
             status = f"buckles at {wob:g} kN: {exc}"
-            log.warning("%s: %s", candidate, status)
+            log.warning("%s: %s", label, status)
             break
         res = simulate(model, rpms, "rayleigh", duration=duration, output_dt=profile["identification.output_interval"],
                        on_divergence="flag")
@@ -150,10 +147,26 @@ def run_candidate(params: ModelParameters, profile: Profile, candidate: str, pro
             m["linear_max_radial_over_clearance"] = float(linear[i].max())
             m["linear_radial_over_clearance_observation"] = float(linear[i, model.obs_node])
             points[f"{wob:g}/{rpm:g}"] = m
-        log.info("%s: W_ob %g kN, %d speeds, %.0f s wall", candidate, wob, len(rpms), time.perf_counter() - t0)
-    return {"candidate": candidate, **cand, "status": status, "duration_s": duration, "points": points,
+        log.info("%s: W_ob %g kN, %d speeds, %.0f s wall", label, wob, len(rpms), time.perf_counter() - t0)
+    return {"status": status, "duration_s": duration, "points": points,
             "map_wob": list(profile["identification.map_wob"]), "map_rpm": list(profile["identification.map_rpm"]),
             "wall_time_s": time.perf_counter() - t0}
+
+
+def run_candidate(params: ModelParameters, profile: Profile, candidate: str) -> dict:
+    """:func:`run_points` with the stabilizers of one candidate."""
+    cand = candidates(params)[candidate]
+    p = params.replace_value("stabilizers.positions", cand["positions"]).replace_value(
+        "stabilizers.stiffness", cand["stiffness"])
+    return {"candidate": candidate, **cand, **run_points(p, profile, candidate)}
+
+
+def run_lever_arms(params: ModelParameters, profile: Profile) -> dict:
+    """:func:`run_points` with both lever arms of the contact torque (the model file's stabilizers)."""
+    out = {}
+    for arm in ("mass_centre", "geometric_centre"):
+        out[arm] = run_points(params.replace_value("contact.lever_arm", arm), profile, f"lever arm {arm}")
+    return out
 
 
 def score(run: dict, claims: dict | None = None) -> dict:

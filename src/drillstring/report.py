@@ -174,6 +174,19 @@ def collect(profile_name: str) -> dict:
             "identified" if study["model_default"] == study["best"] else "model file differs from the best candidate",
             "Sec. 3, identification study")
 
+    arms = res / "lever_arm.json"
+    if arms.exists():
+        la = json.loads(arms.read_text())
+        cases = {"c100_80": "100/80", "c220_40": "220/40", "c160_105": "160/105", "c220_60": "220/60"}
+        out["lever_arm"] = {arm: {"passed": la["scores"][arm]["passed"],
+                                  **{c: la["runs"][arm]["points"][k]["severity_index"] for c, k in cases.items()}}
+                            for arm in la["runs"]}
+        a, b = out["lever_arm"]["mass_centre"], out["lever_arm"]["geometric_centre"]
+        row("Lever arm of the contact torque", "b = R_0 - e (Eq. 3.61)",
+            "S at (100,80), (220,40), (160,105), (220,60): "
+            + ", ".join(f"{a[c]:.2f}/{b[c]:.2f}" for c in cases) + " (Eq. 3.61 / R_0 x f); claims "
+            f"{a['passed']} / {b['passed']}", "reported", "Sec. 3.3")
+
     disp = res / "dispersion.npz"
     if disp.exists():
         _, meta = read_npz(disp)

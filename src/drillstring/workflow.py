@@ -328,6 +328,16 @@ def identification_candidate(params, profile, out: Path, candidate: str = "") ->
 
 
 @step
+def lever_arm_comparison(params, profile, out: Path) -> None:
+    """The documented cases and the coarse map with both lever arms of the contact torque (Eq. 3.61 vs R_0 x f)."""
+    from .identification import run_lever_arms, score
+
+    runs = run_lever_arms(params, profile)
+    scores = {arm: score(r) for arm, r in runs.items()}
+    write_json(out, {"runs": runs, "scores": scores}, metadata=stamp(params, profile))
+
+
+@step
 def identification(params, profile, out: Path, inputs=()) -> None:
     """Score every candidate against the dissertation's claims and rank them (identification study)."""
     import json
