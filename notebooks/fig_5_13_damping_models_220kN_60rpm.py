@@ -92,7 +92,7 @@ print(timehistory.describe_settling(summary))
 #
 # First instant at which the observation node, or any node, has $r > r_c$, and the
 # severity index of the bit speed before that instant (from 1 s on, to skip the first
-# drop of the bit speed from the initial rigid rotation).
+# second of the start-up from rest, while the string winds up and the bit begins to turn).
 
 # %%
 clearance = point.clearance  # m
@@ -186,11 +186,11 @@ ctx.save(fig, {
 #
 # - *Sequence of events.* The text describes stick-slip first, then impact, then backward
 #   whirl. Ours: the printed first-contact times, the severity index before contact,
-#   and the sign of the largest whirl peak of each law. A first contact within the first
-#   second or two is not caused by stick-slip: the string starts straight (MODEL_NOTES
-#   §2), the unbalance and the weight on bit act at once, and the lateral overshoot of
-#   the start-up reaches the wall. The text does not state its initial conditions, so
-#   this part of the sequence depends on a choice the dissertation leaves open.
+#   and the sign of the largest whirl peak of each law. Every run starts from rest (the
+#   zero initial conditions of Eqs. 3.48-3.49; README, "Initial state"): the bit starts at
+#   zero speed and the first stick phase comes before any lateral motion of note, so a
+#   first contact after the first stick-slip cycle follows the text's order. The text
+#   does not state its initial conditions; this part of the sequence rests on that choice.
 # - *Radial displacement alike, bit speed very different.* Compare the printed
 #   steady-window mean $r/r_c$ of the three laws (alike when they agree to a few per
 #   cent) with the printed largest bit-speed differences to the Rayleigh run.

@@ -136,7 +136,7 @@ fig.tight_layout()
 #
 # The best candidate of this study is the default of `config/model.yaml` (its source note names
 # this study); the former default, the four junctions at $k_{bw}$ = 1e6 N/m, stays runnable as
-# `config/variants/stabilizers_junctions.yaml`. The cell below says whether the model file still
+# `config/variants/stabilizers_k1e6.yaml`. The cell below says whether the model file still
 # holds the winner, so a change of the study or of the model that moves the winner is visible.
 
 # %%

@@ -264,11 +264,12 @@ def test_axial_force_hook_load_and_bit(model_4n):
 @pytest.mark.parametrize("plane", ["y", "z"])
 def test_stabilizer_spring_energy(params, positions, plane):
     """Springs k at x_s: v = 1 gives k * n_s, v = x gives k * sum x_s^2 (Eq. 3.53)."""
+    k = 3.0e6  # a test value, set explicitly (the default k_bw is an identified value)
+    params = params.replace_value("stabilizers.stiffness", k)
     if positions is not None:
         params = params.replace_value("stabilizers.positions", positions)
     model = DrillString(params, "n", WOB_REFERENCE, check=False)
     xs = np.array(params.stabilizer_positions)
-    k = 1.0e6  # MODEL_NOTES §2
     comp, slope, sign = (V, THETA_Z, 1.0) if plane == "y" else (W, THETA_Y, -1.0)
     x = model.mesh.nodes
     Ks = model.stabilizer_stiffness_all

@@ -105,7 +105,9 @@ def test_steady_unbalance_orbit_equals_modal_solution(params, kind):
     xi = [10 * x for x in params.document["damping"]["reference_damping_ratio"]["value"]]
     p = (_wide_hole_no_bit(params).replace_value("analysis.initial_state", "rigid_rotation")
          .replace_value("damping.reference_damping_ratio", xi))
-    mesh, duration = ("4n", 30.0) if kind == "reduced" else ("n", 30.0)
+    # 60 s: the twist settles and the small transient it launches decays; the amplitude is read
+    # from the last 20 s
+    mesh, duration = ("4n", 60.0) if kind == "reduced" else ("n", 60.0)
     model = TimeDomainModel(p, mesh, WOB, kind=kind)
     rpm = np.array([50.0, 80.0, 120.0])
     Omega = rpm_to_rad_s(rpm)
@@ -124,7 +126,7 @@ def test_steady_unbalance_orbit_equals_modal_solution(params, kind):
     obs_w = np.flatnonzero(model.family_all["z"] == DOF_PER_NODE * model.obs_node + W)[0]
     V_ref = orbit["y"][0] @ orbit["y"][1][obs_v]
     W_ref = orbit["z"][0] @ orbit["z"][1][obs_w]
-    late = res.t >= res.t[-1] - min(10.0, duration / 2)
+    late = res.t >= res.t[-1] - 20.0
     for b in range(rpm.size):
         Vs = _synchronous_amplitude(res.t[late], res.v_obs[b, late], Omega[b])
         Ws = _synchronous_amplitude(res.t[late], res.w_obs[b, late], Omega[b])

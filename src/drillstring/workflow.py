@@ -121,7 +121,9 @@ def _signals(result, regime, member: int, prefix: str) -> dict:
         f"{prefix}/v_obs": result.v_obs[member],
         f"{prefix}/w_obs": result.w_obs[member],
         f"{prefix}/radial_ratio_max": result.radial_ratio_max[member],
-        **{f"{prefix}/{k}": np.array(v) for k, v in regime.member(member).items()},
+        # numeric arrays only (npz without pickles): a missing first contact is NaN
+        **{f"{prefix}/{k}": np.array(np.nan if v is None else v, dtype=float if v is None or isinstance(v, list) else None)
+           for k, v in regime.member(member).items()},
     }
 
 
