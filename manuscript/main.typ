@@ -112,8 +112,13 @@ $10^9$ N/m) was run through the drilling conditions the dissertation documents a
 (reduced model, start from rest) and scored claim by claim. The best candidate, #raw(n.identification.best),
 passes #n.identification.best_passed of #n.identification.claims claims
 #if n.identification.failed_by_best.len() > 0 [(it fails #n.identification.failed_by_best.map(c => raw(c)).join(", "))]
-and is the default of `config/model.yaml`#if n.identification.model_default != n.identification.best [ -- *but the model file used here holds #raw(str(n.identification.model_default))*]:
-#n.identification.best_positions_m.len() stabilizers of #n.identification.best_stiffness N/m.
+(#n.identification.best_positions_m.len() stabilizers of #n.identification.best_stiffness N/m).
+#{
+  let held = n.identification.model_default
+  if held == n.identification.best [It is the default of `config/model.yaml` and the stabilizers of every result in this report.]
+  else if held == none [*The model file of this report holds stabilizers that are not a candidate of this run of the study* (the `quick` profile runs only two candidates).]
+  else [*The model file of this report holds candidate #raw(held), not the best one.*]
+}
 The results are sensitive to this choice: over the candidates the severity index spans
 #fmt(n.identification.severity_spread.c220_40.at(0), d: 2)–#fmt(n.identification.severity_spread.c220_40.at(1), d: 2) at 220 kN / 40 rpm and
 #fmt(n.identification.severity_spread.c160_105.at(0), d: 2)–#fmt(n.identification.severity_spread.c160_105.at(1), d: 2) at 160 kN / 105 rpm.

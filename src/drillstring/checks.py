@@ -50,6 +50,11 @@ def _leaves(node, prefix=""):
         yield prefix, node
 
 
+def _figure_data(figures_dir: Path) -> list[Path]:
+    """The numbers files of the figures: every ``fig_*.json`` and the identification study's."""
+    return sorted(list(figures_dir.glob("fig_*.json")) + list(figures_dir.glob("identification.json")))
+
+
 def tolerance(name: str) -> dict:
     for prefix, tol in TOLERANCES.items():
         if name.startswith(prefix):
@@ -102,7 +107,7 @@ def check(profile: str, figures_dir: Path | None = None, baselines_dir: Path | N
     if not baselines:
         return [f"no baselines in {baselines_dir}; create them with python -m drillstring.checks --profile {profile} --update"]
     names = {p.stem for p in baselines}
-    for produced in sorted(figures_dir.glob("fig_*.json")):
+    for produced in _figure_data(figures_dir):
         if produced.stem not in names:
             problems.append(f"{produced.stem}: figure has no baseline in {baselines_dir}")
     for bpath in baselines:
@@ -129,7 +134,7 @@ def update(profile: str) -> list[Path]:
     out_dir = ROOT / "tests" / "baselines" / profile
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
-    for data_path in sorted(figures_dir.glob("fig_*.json")):
+    for data_path in _figure_data(figures_dir):
         png = data_path.with_suffix(".png")
         data = json.loads(data_path.read_text())
         data.pop("metadata", None)
