@@ -16,6 +16,7 @@ import argparse
 import ast
 import csv
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -24,11 +25,11 @@ LIMIT_MB = 4000.0
 
 
 def declared_memory(snakefile: Path = ROOT / "Snakefile") -> dict[str, float]:
-    """The ``MEM_MB`` table of the Snakefile (a plain dict literal)."""
-    for node in ast.parse(snakefile.read_text()).body:
-        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "MEM_MB" for t in node.targets):
-            return {k: float(v) for k, v in ast.literal_eval(node.value).items()}
-    raise SystemExit(f"{snakefile}: no MEM_MB table")
+    """The ``MEM_MB`` table of the Snakefile (a plain dict literal; the Snakefile itself is not Python)."""
+    m = re.search(r"^MEM_MB = (\{.*?^\})", snakefile.read_text(), flags=re.S | re.M)
+    if not m:
+        raise SystemExit(f"{snakefile}: no MEM_MB table")
+    return {k: float(v) for k, v in ast.literal_eval(m.group(1)).items()}
 
 
 def family(path: Path, root: Path) -> str:
