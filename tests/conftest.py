@@ -59,6 +59,16 @@ def shear_modulus_table() -> float:
     return E_TABLE / (2.0 * (1.0 + NU_TABLE))
 
 
+@pytest.fixture(scope="module")
+def one_blas_thread():
+    """One BLAS thread for a module: the dense eigensolver of the model set-up is many times slower
+    with BLAS threads contending on busy cores.  Use with ``pytestmark = pytest.mark.usefixtures(...)``."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
+
+
 @pytest.fixture(scope="session")
 def default_document():
     """A private deep copy of the parsed ``config/model.yaml`` document."""

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from threadpoolctl import threadpool_limits
 
 from drillstring import load_model
 from drillstring.fem import DOF_PER_NODE, PHI, V, W
@@ -22,10 +21,7 @@ from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s, simulate
 WOB = 100.0e3  # N
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _one_blas_thread():
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
+pytestmark = pytest.mark.usefixtures("one_blas_thread")
 
 
 @pytest.fixture(scope="module")

@@ -19,7 +19,6 @@ import sys
 
 import numpy as np
 import pytest
-from threadpoolctl import threadpool_limits
 
 from drillstring import load_model
 from drillstring import timedomain
@@ -35,11 +34,7 @@ POINT = (220.0, 40.0)  # (kN, rpm): the stick-slip condition of Fig. 5.12
 DESTABILISING_DAMPING = -100.0  # 1/s on every lateral mode: grows like exp(50 t), flagged at the first check
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _one_blas_thread():
-    """The dense eigensolver of the model set-up is much slower with BLAS threads on busy cores."""
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
+pytestmark = pytest.mark.usefixtures("one_blas_thread")
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from threadpoolctl import threadpool_limits
 
 from drillstring import load_model
 from drillstring.config import ConfigError
@@ -35,11 +34,7 @@ from drillstring.timedomain import (
 WOB = 220.0e3  # N, Sec. 5.1
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _one_blas_thread():
-    """Dense eigh of the model set-up is 50x slower with BLAS threads on busy cores."""
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
+pytestmark = pytest.mark.usefixtures("one_blas_thread")
 
 
 # ------------------------------------------------------------------ parameter helpers
