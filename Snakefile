@@ -1,15 +1,22 @@
 # Drill-string reproduction workflow.
 #
-#   snakemake --cores 2                         # default profile (paper)
-#   snakemake --cores 2 --config profile=quick  # small sizes, for CI
+#   snakemake --cores 2                                 # default size (paper)
+#   snakemake --cores 2 --config size=quick             # small sizes, for CI
+#   snakemake --cores 2 --config model=config/variants/stabilizers_k1e6.yaml
 #
-# Simulation rules write stamped result files under results/<profile>/; plotting
-# rules run one notebook each (notebooks/<figure>.py) and write the figure and the
-# numbers behind it to figures/<profile>/.  Restyling a figure reruns only its
-# plotting rule.  A simulation rule reruns when the parameters it depends on change
-# (their hashes are rule params).
+# Simulation rules write stamped result files under results/<size>/; plotting rules run one
+# notebook each (notebooks/<figure>.py) and write the figure and the numbers behind it to
+# figures/<size>/.  A rule reruns when its inputs change: the model file (and the file a variant
+# extends), the library modules it runs (drillstring.provenance.code_files follows the imports),
+# its notebook, or the sizes and hashes passed as params.
+#
+# `snakemake --lint`: every rule is linted clean except "Specify a conda environment or container
+# for each rule".  That one is deliberate: the software is the pinned virtual environment of
+# envs/requirements.txt (README, Quickstart) that runs Snakemake itself; the rules call its Python
+# (params.py) and declare no conda environment, and the README makes no --use-conda claim.
 
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -19,17 +26,46 @@ ROOT = Path(workflow.basedir)
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 sys.path.insert(0, str(ROOT / "src"))
-from drillstring.config import load_model, load_profile  # noqa: E402  (validates the files)
+from drillstring.config import ConfigError, load_model, load_profile, model_files  # noqa: E402
+from drillstring.provenance import code_files  # noqa: E402
 
-PROFILE_NAME = config.get("profile", "paper")
-# The model file of this run: every job, notebook and the report read it through $DRILLSTRING_MODEL.
-MODEL_FILE = Path(config.get("model", str(ROOT / "config" / "model.yaml"))).resolve()
-MODEL = load_model(MODEL_FILE)
-os.environ["DRILLSTRING_MODEL"] = str(MODEL_FILE)
-PROFILE = load_profile(PROFILE_NAME)
-RES = f"results/{PROFILE_NAME}"
-FIG = f"figures/{PROFILE_NAME}"
+# The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key
+# `profile` still works, with a warning: it reads like Snakemake's own --profile option.
+if "profile" in config:
+    if "size" in config:
+        raise ConfigError(f"--config profile={config['profile']} and size={config['size']}: give only size")
+    print(f"warning: --config profile={config['profile']} is deprecated (it is not Snakemake's --profile); "
+          f"use --config size={config['profile']}", file=sys.stderr)
+SIZE = str(config.get("size", config.get("profile", "paper")))
+if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
+    raise ConfigError(f"--config size={SIZE!r}: must be the name of a file in config/profiles/ "
+                      f"(letters, digits, _), not a path; results land in results/<size>/")
+PROFILE = load_profile(SIZE)
+# The model file of this run: an input of every rule that reads it and passed to each job
+# (--config), notebook (DRILLSTRING_MODEL on its command line) and the report.
+_model = Path(str(config.get("model", "config/model.yaml")))
+_model = _model if _model.is_absolute() else (Path.cwd() / _model)
+MODEL = load_model(_model)
+
+
+def _rel(path):
+    path = Path(path).resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
+MODEL_FILE = _rel(_model)
+MODEL_INPUTS = [_rel(f) for f in model_files(_model)]
+RES = f"results/{SIZE}"
+FIG = f"figures/{SIZE}"
 PY = sys.executable
+# What every job's shell command needs, passed as params (not read from the Snakefile's globals).
+JOB = dict(py=PY, size=SIZE, model=MODEL_FILE)
+
+
+def code(*modules):
+    """Library files a simulation rule runs: the dispatcher drillstring.workflow and the step's modules."""
+    return code_files("drillstring.workflow", *modules, toplevel_only=("drillstring.workflow",))
+
 
 # Peak memory of one job of each rule (MB), declared to the scheduler as resources: mem_mb.
 # Measured at the paper profile from the benchmark files (max_rss) that every rule writes to
@@ -53,7 +89,7 @@ MEM_MB = {
     "identification": 300,
     "lever_arm_comparison": 800,
 }
-BENCH = f"logs/{PROFILE_NAME}/benchmarks"
+BENCH = f"logs/{SIZE}/benchmarks"
 
 # figure notebook -> result files it reads
 FIGURES = {
@@ -109,13 +145,22 @@ ID_CANDIDATES = list(_candidates(MODEL, PROFILE))
 STUDY = "config/identification.yaml"
 NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 
-# Environment a notebook reads its paths from (drillstring.figures.context).
-NB_ENV = f"DRILLSTRING_PROFILE={PROFILE_NAME} DRILLSTRING_RESULTS={ROOT}/{RES} MPLBACKEND=Agg"
 # One job per notebook: executing it writes the figure, its numbers and the executed notebook.
+# The notebook reads its paths and the model file from the environment set on its command line
+# (drillstring.figures.context).
+NB = dict(
+    JOB,
+    env=f"DRILLSTRING_PROFILE={SIZE} DRILLSTRING_MODEL={ROOT}/{MODEL_FILE} DRILLSTRING_RESULTS={ROOT}/{RES} "
+    f"DRILLSTRING_FIGURES={ROOT}/{FIG} MPLBACKEND=Agg",
+)
 RUN_NB = (
-    "{NB_ENV} DRILLSTRING_FIGURES={ROOT}/{FIG} {PY} -m jupytext --to ipynb --execute "
+    "{params.nb[env]} {params.nb[py]} -m jupytext --to ipynb --execute "
     "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 && mv {output.notebook}.tmp.ipynb {output.notebook}"
 )
+
+
+def notebook_code(wildcards):
+    return code_files(scripts=[f"notebooks/{wildcards.fig}.py"])
 
 
 # target rules: they run nothing
@@ -126,11 +171,11 @@ localrules:
 
 rule all:
     input:
-        f"manuscript/build/{PROFILE_NAME}/reproduction.pdf",
+        f"manuscript/build/{SIZE}/reproduction.pdf",
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
-        expand(f"rendered/{PROFILE_NAME}/{{nb}}.ipynb", nb=NOTEBOOKS),
+        expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
         f"{FIG}/identification.png",
 
 
@@ -142,10 +187,15 @@ rule figures:
 
 
 # ---------------------------------------------------------------- simulations
+# Each job logs to stderr, which the shell sends to its log file: one writer per log.
 rule modal_convergence:
+    input:
+        model=MODEL_INPUTS,
+        code=code(),
     output:
         f"{RES}/modal_convergence.npz",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         profile_mesh=PROFILE.values["mesh"],
         wob=PROFILE.values["wob_reference"],
@@ -154,15 +204,20 @@ rule modal_convergence:
     resources:
         mem_mb=MEM_MB["modal_convergence"],
     log:
-        f"logs/{PROFILE_NAME}/modal_convergence.log",
+        f"logs/{SIZE}/modal_convergence.log",
     shell:
-        "{PY} -m drillstring.workflow modal_convergence --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule linear_model:
+    input:
+        model=MODEL_INPUTS,
+        code=code(),
     output:
         f"{RES}/linear_model.json",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         mesh=PROFILE.values["mesh"]["simulation"],
         wob=PROFILE.values["wob_reference"],
@@ -171,15 +226,20 @@ rule linear_model:
     resources:
         mem_mb=MEM_MB["linear_model"],
     log:
-        f"logs/{PROFILE_NAME}/linear_model.log",
+        f"logs/{SIZE}/linear_model.log",
     shell:
-        "{PY} -m drillstring.workflow linear_model --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule time_histories_reduced:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/time_histories_reduced.npz",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["time_histories"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -188,15 +248,20 @@ rule time_histories_reduced:
     resources:
         mem_mb=MEM_MB["time_histories_reduced"],
     log:
-        f"logs/{PROFILE_NAME}/time_histories_reduced.log",
+        f"logs/{SIZE}/time_histories_reduced.log",
     shell:
-        "{PY} -m drillstring.workflow time_histories_reduced --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule time_history_full:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/full/{{case}}_{{model}}.npz",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["time_histories"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -208,17 +273,21 @@ rule time_history_full:
     resources:
         mem_mb=MEM_MB["time_history_full"],
     log:
-        f"logs/{PROFILE_NAME}/full_{{case}}_{{model}}.log",
+        f"logs/{SIZE}/full_{{case}}_{{model}}.log",
     shell:
-        "{PY} -m drillstring.workflow time_history_full --profile {PROFILE_NAME} --case {wildcards.case} "
-        "--model {wildcards.model} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[size]} "
+        "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --out {output} 2> {log}"
 
 
 # Dynamic maps: shards of whole W_ob rows (one batch per W_ob), gathered per damping model.
 rule map_shard:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.maps"),
     output:
         f"{RES}/maps/{{damping}}/shard_{{shard}}.nc",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         maps=PROFILE.values["maps"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -231,17 +300,20 @@ rule map_shard:
         mem_mb=MEM_MB["map_shard"],
         runtime=60,
     log:
-        f"logs/{PROFILE_NAME}/maps/{{damping}}_shard_{{shard}}.log",
+        f"logs/{SIZE}/maps/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{PY} -m drillstring.workflow map_shard --profile {PROFILE_NAME} --damping {wildcards.damping} "
-        "--shard {wildcards.shard} --out {output} --log {log} 2>> {log}"
+        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[size]} "
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 
 rule map_gather:
     input:
-        lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
+        shards=lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
+        code=code_files("drillstring.maps"),
     output:
         f"{RES}/maps/map_{{damping}}.nc",
+    params:
+        job=JOB,
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
     benchmark:
@@ -249,17 +321,21 @@ rule map_gather:
     resources:
         mem_mb=MEM_MB["map_gather"],
     log:
-        f"logs/{PROFILE_NAME}/maps/{{damping}}_gather.log",
+        f"logs/{SIZE}/maps/{{damping}}_gather.log",
     shell:
-        "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
-        "{output} {input} > {log} 2>&1"
+        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input.shards} > {log} 2>&1"
 
 
 # Stochastic damping (Sec. 5.4)
 rule dispersion:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
         f"{RES}/dispersion.npz",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["stochastic"],
     benchmark:
@@ -267,15 +343,20 @@ rule dispersion:
     resources:
         mem_mb=MEM_MB["dispersion"],
     log:
-        f"logs/{PROFILE_NAME}/dispersion.log",
+        f"logs/{SIZE}/dispersion.log",
     shell:
-        "{PY} -m drillstring.workflow dispersion --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule frf_bands:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
         f"{RES}/frf_bands.npz",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["stochastic"],
     benchmark:
@@ -284,15 +365,20 @@ rule frf_bands:
         mem_mb=MEM_MB["frf_bands"],
         runtime=30,
     log:
-        f"logs/{PROFILE_NAME}/frf_bands.log",
+        f"logs/{SIZE}/frf_bands.log",
     shell:
-        "{PY} -m drillstring.workflow frf_bands --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule probability_shard:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.maps"),
     output:
         f"{RES}/probability/{{damping}}/shard_{{shard}}.nc",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["probability_maps"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -305,17 +391,20 @@ rule probability_shard:
         mem_mb=MEM_MB["probability_shard"],
         runtime=120,
     log:
-        f"logs/{PROFILE_NAME}/probability/{{damping}}_shard_{{shard}}.log",
+        f"logs/{SIZE}/probability/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{PY} -m drillstring.workflow probability_shard --profile {PROFILE_NAME} --damping {wildcards.damping} "
-        "--shard {wildcards.shard} --out {output} --log {log} 2>> {log}"
+        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[size]} "
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 
 rule probability_gather:
     input:
-        lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
+        shards=lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
+        code=code_files("drillstring.maps"),
     output:
         f"{RES}/probability/pmap_{{damping}}.nc",
+    params:
+        job=JOB,
     wildcard_constraints:
         damping="rayleigh|adapted|polynomial",
     benchmark:
@@ -323,19 +412,22 @@ rule probability_gather:
     resources:
         mem_mb=MEM_MB["probability_gather"],
     log:
-        f"logs/{PROFILE_NAME}/probability/{{damping}}_gather.log",
+        f"logs/{SIZE}/probability/{{damping}}_gather.log",
     shell:
-        "{PY} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
-        "{output} {input} > {log} 2>&1"
+        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input.shards} > {log} 2>&1"
 
 
 # Identification of the open stabilizer values (README, "Identified values"): one job per candidate.
 rule identification_candidate:
     input:
-        STUDY,
+        study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
     output:
         f"{RES}/identification/{{candidate}}.json",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["identification"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -347,37 +439,43 @@ rule identification_candidate:
         mem_mb=MEM_MB["identification_candidate"],
         runtime=30,
     log:
-        f"logs/{PROFILE_NAME}/identification/{{candidate}}.log",
+        f"logs/{SIZE}/identification/{{candidate}}.log",
     shell:
-        "{PY} -m drillstring.workflow identification_candidate --profile {PROFILE_NAME} "
-        "--candidate {wildcards.candidate} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[size]} "
+        "--config {params.job[model]} --candidate {wildcards.candidate} --out {output} 2> {log}"
 
 
 rule identification:
     input:
         study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
         runs=expand(f"{RES}/identification/{{candidate}}.json", candidate=ID_CANDIDATES),
     output:
         f"{RES}/identification.json",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
     benchmark:
         f"{BENCH}/identification.tsv"
     resources:
         mem_mb=MEM_MB["identification"],
     log:
-        f"logs/{PROFILE_NAME}/identification/rank.log",
+        f"logs/{SIZE}/identification/rank.log",
     shell:
-        "{PY} -m drillstring.workflow identification --profile {PROFILE_NAME} --out {output} --log {log} "
-        "--inputs {input.runs}"
+        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} --inputs {input.runs} 2> {log}"
 
 
 rule lever_arm_comparison:
     input:
-        STUDY,
+        study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
     output:
         f"{RES}/lever_arm.json",
     params:
+        job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["identification"],
         mesh=PROFILE.values["mesh"]["simulation"],
@@ -387,34 +485,39 @@ rule lever_arm_comparison:
         mem_mb=MEM_MB["lever_arm_comparison"],
         runtime=30,
     log:
-        f"logs/{PROFILE_NAME}/lever_arm.log",
+        f"logs/{SIZE}/lever_arm.log",
     shell:
-        "{PY} -m drillstring.workflow lever_arm_comparison --profile {PROFILE_NAME} --out {output} --log {log}"
+        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
 
 
 rule identification_figure:
     input:
         notebook="notebooks/identification.py",
+        model=MODEL_INPUTS,
         data=[f"{RES}/identification.json", f"{RES}/lever_arm.json"],
-        plotting=["src/drillstring/figures.py"],
+        code=code_files(scripts=["notebooks/identification.py"]),
     output:
         png=report(f"{FIG}/identification.png", category="Identification of the open values"),
         data=f"{FIG}/identification.json",
-        notebook=f"rendered/{PROFILE_NAME}/identification.ipynb",
+        notebook=f"rendered/{SIZE}/identification.ipynb",
     params:
+        nb=NB,
         model_hash=MODEL.hash,
     benchmark:
         f"{BENCH}/figure/identification.tsv"
     resources:
         mem_mb=MEM_MB["figure"],
     log:
-        f"logs/{PROFILE_NAME}/identification.log",
+        f"logs/{SIZE}/identification.log",
     shell:
         RUN_NB
 
 
 # ---------------------------------------------------------------- figures
-# One plotting rule per chapter so that `snakemake --report` groups the figures.
+# One plotting rule per chapter so that `snakemake --report` groups the figures.  Each figure
+# depends on the library files its notebook imports: restyling one family of figures reruns
+# exactly those plots.
 CHAPTERS = {
     "fig_3_": "Chapter 3: drill-string model",
     "fig_4_": "Chapter 4: damping models",
@@ -430,23 +533,24 @@ for _prefix, _chapter in CHAPTERS.items():
             f"figure_{_prefix.strip('_')}"
         input:
             notebook="notebooks/{fig}.py",
+            model=MODEL_INPUTS,
             data=lambda wc: FIGURES[wc.fig],
-            # the shared drawing code: restyling a family of figures reruns exactly those plots
-            plotting=["src/drillstring/figures.py"] + sorted(str(p) for p in (ROOT / "src/drillstring/plots").glob("*.py")),
+            code=notebook_code,
         output:
             png=report(f"{FIG}/{{fig}}.png", category=_chapter),
             data=f"{FIG}/{{fig}}.json",
-            notebook=f"rendered/{PROFILE_NAME}/{{fig}}.ipynb",
+            notebook=f"rendered/{SIZE}/{{fig}}.ipynb",
         params:
+            nb=NB,
             model_hash=MODEL.hash,
         wildcard_constraints:
-            fig=_prefix + "[A-Za-z0-9_]+",
+            fig=f"{_prefix}[A-Za-z0-9_]+",
         benchmark:
             f"{BENCH}/figure/{{fig}}.tsv"
         resources:
             mem_mb=MEM_MB["figure"],
         log:
-            f"logs/{PROFILE_NAME}/{{fig}}.log",
+            f"logs/{SIZE}/{{fig}}.log",
         shell:
             RUN_NB
 
@@ -454,18 +558,21 @@ for _prefix, _chapter in CHAPTERS.items():
 rule tables:
     input:
         notebook="notebooks/tables.py",
+        model=MODEL_INPUTS,
+        code=code_files(scripts=["notebooks/tables.py"]),
     output:
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         f"{FIG}/tables.json",
-        notebook=f"rendered/{PROFILE_NAME}/tables.ipynb",
+        notebook=f"rendered/{SIZE}/tables.ipynb",
     params:
+        nb=NB,
         model_hash=MODEL.hash,
     benchmark:
         f"{BENCH}/tables.tsv"
     resources:
         mem_mb=MEM_MB["tables"],
     log:
-        f"logs/{PROFILE_NAME}/tables.log",
+        f"logs/{SIZE}/tables.log",
     shell:
         RUN_NB
 
@@ -480,14 +587,19 @@ rule manuscript:
         f"{RES}/modal_convergence.npz",
         f"{RES}/identification.json",
         f"{RES}/lever_arm.json",
+        model=MODEL_INPUTS,
+        code=code_files("drillstring.manuscript"),
     output:
-        pdf=report(f"manuscript/build/{PROFILE_NAME}/reproduction.pdf", category="Manuscript"),
-        numbers=f"manuscript/build/{PROFILE_NAME}/numbers.json",
+        pdf=report(f"manuscript/build/{SIZE}/reproduction.pdf", category="Manuscript"),
+        numbers=f"manuscript/build/{SIZE}/numbers.json",
+    params:
+        job=JOB,
     benchmark:
         f"{BENCH}/manuscript.tsv"
     resources:
         mem_mb=MEM_MB["manuscript"],
     log:
-        f"logs/{PROFILE_NAME}/manuscript.log",
+        f"logs/{SIZE}/manuscript.log",
     shell:
-        "{PY} -m drillstring.manuscript --profile {PROFILE_NAME} --out {output.pdf} > {log} 2>&1"
+        "{params.job[py]} -m drillstring.manuscript --profile {params.job[size]} --config {params.job[model]} "
+        "--out {output.pdf} > {log} 2>&1"

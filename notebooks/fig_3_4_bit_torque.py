@@ -16,7 +16,7 @@
 # $W_{ob} = 220$ kN, as Fig. 3.4 of the dissertation does, for bit speeds on both
 # sides of zero.
 #
-# We use Eq. 3.52 with the correction of MODEL_NOTES row 1: the denominator of the
+# We use Eq. 3.52 with the correction of docs/model_notes.md row 1: the denominator of the
 # second term is $1 + a_3\dot\phi_n^2$, not $1 + a_3\dot\phi_n$,
 #
 # $$T_{bit} = W_{ob}\,a_0\left(\tanh(a_1\dot\phi_n) + \frac{a_2\dot\phi_n}{1 + a_3\dot\phi_n^2}\right).$$
@@ -106,6 +106,6 @@ ctx.save(fig, {
 # symmetry exactly (the printed odd-symmetry error is at round-off level). The law as
 # printed would not: it has a pole at the negative speed printed above and, at high
 # speed, tends to the larger limit printed above instead of $W_{ob}a_0$. That is why
-# we follow MODEL_NOTES row 1 (it also matches the `vphi.^2` of the authors' code).
+# we follow docs/model_notes.md row 1 (it also matches the `vphi.^2` of the authors' code).
 # The dissertation gives no numbers read off Fig. 3.4, so the peak torque and its
 # speed printed above cannot be checked against it.

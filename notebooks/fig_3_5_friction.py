@@ -14,12 +14,12 @@
 # Coulomb friction at the borehole wall switches direction with the sign of the slip
 # velocity $u$ of the contact point. A discontinuous sign is awkward for an explicit time
 # integrator, so the model replaces it by $\tanh(V_r u)$ (Eq. 3.60; the slip velocity is
-# $u = R_o\dot\phi + r\dot\theta$, MODEL_NOTES row 10). The larger the constant $V_r$, the
+# $u = R_o\dot\phi + r\dot\theta$, docs/model_notes.md row 10). The larger the constant $V_r$, the
 # closer the smooth curve is to $\mathrm{sign}(u)$.
 #
 # Fig. 3.5 of the dissertation shows this for two values of $V_r$. We draw the value the
 # project uses, $V_r = 10^4$ s/m from `config/model.yaml` (the value of the authors'
-# lumped-model code, MODEL_NOTES §2), and one ten times smaller.
+# lumped-model code, docs/model_notes.md §2), and one ten times smaller.
 
 # %%
 import numpy as np

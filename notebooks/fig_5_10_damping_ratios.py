@@ -14,7 +14,7 @@
 # The laws of Fig. 4.1 live in dimensionless frequency. To damp the drill string they
 # are scaled with its own first lateral natural frequency $\omega_1$ (Eqs. 4.5, 4.9,
 # 4.13), and each lateral mode $i$ then receives the ratio $\xi(\omega_i)$; the damping
-# matrix is built from these ratios spectrally (MODEL_NOTES row 5). Fig. 5.10 of the
+# matrix is built from these ratios spectrally (docs/model_notes.md row 5). Fig. 5.10 of the
 # dissertation shows the ratios the three models give to the modes below the frequency
 # threshold of 5 Hz.
 #

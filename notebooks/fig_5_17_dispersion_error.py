@@ -74,7 +74,7 @@ print(f"largest |xi_rnd/xi_det - G_ii| over all laws, deltas, samples and modes:
 # %% [markdown]
 # ## The distribution of $G_{ii}$ is known in closed form
 #
-# With the ensemble of MODEL_NOTES row 6, $G_{ii} = \sum_{j \le i} L_{ji}^2$ is the sum of
+# With the ensemble of docs/model_notes.md row 6, $G_{ii} = \sum_{j \le i} L_{ji}^2$ is the sum of
 # $\sigma^2 \cdot 2V_i$, with $2V_i$ a chi-square variable with $(m+1)/\delta^2 + 1 - i$
 # degrees of freedom, and of $i-1$ squared $N(0,\sigma^2)$ terms. The degrees of freedom add
 # up to $(m+1)/\delta^2$ for every $i$, so
@@ -84,7 +84,7 @@ print(f"largest |xi_rnd/xi_det - G_ii| over all laws, deltas, samples and modes:
 #
 # the same for all modes. The per-mode coefficient of variation of the sampled ratios is
 # therefore $\delta\sqrt{2/(m+1)}$, far below $\delta$ itself: $\delta$ measures the whole
-# matrix (Eq. 4.16, with the correction of MODEL_NOTES row 7), and most of
+# matrix (Eq. 4.16, with the correction of docs/model_notes.md row 7), and most of
 # $\mathrm E\|\mathbf G - \mathbf I\|_F^2 = m\delta^2$ sits in the $m(m-1)$ off-diagonal terms.
 # Below, the observed CV is the root of the mean over modes of the unbiased sample variance
 # of $\xi_{rnd}/\xi_{det}$ (the workflow's summary averages the biased standard deviation,
@@ -206,7 +206,7 @@ ctx.save(fig, {
 #   statistics.
 # - *Coefficient of variation.* The printed per-mode CV matches
 #   $\delta\sqrt{2/(m+1)}$: with $m$ = 243 it is about 0.9 %, 2.7 % and 4.5 % for
-#   $\delta$ = 0.1, 0.3, 0.5. The dissertation's garbled germ recipe (MODEL_NOTES rows 6-7)
+#   $\delta$ = 0.1, 0.3, 0.5. The dissertation's garbled germ recipe (docs/model_notes.md rows 6-7)
 #   cannot be checked against this directly, but its bands below are consistent with it.
 # - *The bands.* The dissertation reads below 5 % for $\delta$ = 0.1, about 5-10 % for 0.3
 #   and 10-20 % for 0.5. Our per-mode maxima (printed quantiles and the figure) sit in

@@ -122,7 +122,7 @@ ctx.save(fig, frf.frf_band_data(bands, modes, summary, resolution, where))
 #   relative gap lies at an anti-resonance near 0.64 Hz, where $|v|$ is small and a
 #   cancellation of modal contributions magnifies any change; on the sampled peaks the gap
 #   stays below 0.5 %. The positions of the modes depend on open inputs (stabiliser
-#   positions and stiffness, MODEL_NOTES §2), so a gap "near 2 Hz" in the dissertation may
+#   positions and stiffness, docs/model_notes.md §2), so a gap "near 2 Hz" in the dissertation may
 #   be an anti-resonance of its own model that ours places elsewhere.
 # - *Bellos-Inman.* Its largest error against the exact solution is below 0.5 % for every
 #   $\delta$ (printed), far smaller than the gap it is meant to capture. The decoupling

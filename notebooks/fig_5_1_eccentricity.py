@@ -17,7 +17,7 @@
 # length and $\alpha_0$ its initial angle. All simulations of chapter 5 share one
 # profile: no eccentricity in the drill pipe, $e = 0.05\,D_o$ in each of the four BHA
 # sections, and initial angles $0, \pi, 0, \pi$, so that neighbouring BHA sections are
-# unbalanced in opposite directions (Sec. 5, Fig. 5.1, MODEL_NOTES §2).
+# unbalanced in opposite directions (Sec. 5, Fig. 5.1, docs/model_notes.md §2).
 #
 # This notebook draws the two components along the BHA at the initial instant
 # ($\phi = 0$), from the section data in `config/model.yaml`, and checks that the
@@ -108,4 +108,4 @@ ctx.save(fig, {
 # grows down the BHA, the offset grows too, from the first to the last BHA section. The
 # finite-element model carries exactly these values (the printed mismatch is zero or at
 # round-off). The text does not say where the sequence of angles starts; starting with
-# $\alpha_0 = 0$ in BHA 1 is the project default of MODEL_NOTES §2.
+# $\alpha_0 = 0$ in BHA 1 is the project default of docs/model_notes.md §2.

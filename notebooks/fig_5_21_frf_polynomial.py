@@ -119,7 +119,7 @@ ctx.save(fig, frf.frf_band_data(bands, modes, summary, resolution, where))
 #   damping itself: over 0.05-3 Hz our $C_{L_3}$ gives 0.96-0.97 times the Rayleigh ratios
 #   (printed), so Fig. 5.21 is nearly a copy of Fig. 5.19. The dissertation built
 #   $C_{L_3}$ with explicit powers of $\mathbf M^{-1}\mathbf K$ (Eq. 4.14, printed with a
-#   spurious $\mathbf M^{-1}$, MODEL_NOTES row 5) and itself warns that these powers lose
+#   spurious $\mathbf M^{-1}$, docs/model_notes.md row 5) and itself warns that these powers lose
 #   accuracy; we build it spectrally, which is exact. Large or inaccurate high-frequency
 #   terms of its matrix would make the end of the interval sensitive, as it reports. This
 #   is an explanation we cannot check without its matrices, not a finding.

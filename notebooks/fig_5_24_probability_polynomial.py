@@ -97,7 +97,7 @@ ctx.save(fig, pmap.figure_data())
 # Two remarks on our model. First, our $C_{L_3}$ is within about 4 % of the Rayleigh law over
 # the whole frequency range that matters (see the notebooks of Figs. 5.18 and 5.21), so we
 # expect this map to be close to Fig. 5.22, not a distinct picture; the dissertation's
-# $C_{L_3}$, built with explicit matrix powers (Eq. 4.14, MODEL_NOTES row 5), damped its
+# $C_{L_3}$, built with explicit matrix powers (Eq. 4.14, docs/model_notes.md row 5), damped its
 # high modes more, which is how the text explains the rarer backward whirl at high speeds.
 # Second, the random damping perturbs each law by the same relative amount (the diagonal
 # moves by $G_{ii}$, Fig. 5.17), so differences between Figs. 5.22-5.24 come from the

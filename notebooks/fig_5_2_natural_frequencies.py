@@ -137,7 +137,7 @@ ctx.save(fig, {
 #   ones.* The printed counts of the refined meshes agree with this for the `paper`
 #   profile.
 #
-# The first torsional frequency can also be checked against MODEL_NOTES §3 (about
+# The first torsional frequency can also be checked against docs/model_notes.md §3 (about
 # 0.156 Hz for mesh `4n`, string fixed at the top with the BHA inertia at the bottom): see
 # the printed first torsional frequencies. With the `quick` profile the finest mesh is
 # `3n`, so the "largest difference to the finest mesh" is measured against a coarser

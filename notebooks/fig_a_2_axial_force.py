@@ -14,7 +14,7 @@
 # The string hangs from the hook and presses on the rock with the weight on bit. Since
 # axial dynamics are left out, the axial force at depth $x$ is static: the weight of the
 # string below $x$ minus $W_{ob}$ (App. A, Eq. A.2, with tension positive and the weight
-# $\rho g A L$ as in MODEL_NOTES row 8). It is linear inside each section and enters the
+# $\rho g A L$ as in docs/model_notes.md row 8). It is linear inside each section and enters the
 # lateral stiffness through the geometric stiffness matrix (Eq. 3.39).
 #
 # As in Fig. A.2 of the dissertation, depth runs downwards on the vertical axis, the
@@ -113,7 +113,7 @@ ctx.save(fig, {
 # profile agrees: the neutral point printed above lies in the BHA, below the first two
 # BHA sections, and only the bottom tens of metres are in compression, reaching $-W_{ob}$
 # at the bit. Two remarks on App. A: its formula for the hook load sums $\rho A_k L_k$,
-# a mass, and has to be multiplied by $g$ to be a force (MODEL_NOTES row 8); and Eqs.
+# a mass, and has to be multiplied by $g$ to be a force (docs/model_notes.md row 8); and Eqs.
 # 3.50–3.51 write the force with the opposite sign convention (compression positive).
 # Neither changes the figure, only how it is labelled: here tension is positive and the
 # hook load equals the total weight minus $W_{ob}$, as printed.

@@ -100,7 +100,7 @@ for row in rows_5_1:
 #
 # Mesh `kn` uses $k$ times the elements of mesh `n` in every region. The total is not
 # computed by formula here but read from the assembled model: five DOF per node minus the
-# five constrained ones (MODEL_NOTES, under the corrections table).
+# five constrained ones (docs/model_notes.md, under the corrections table).
 
 # %%
 meshes = ["n", "2n", "3n", "4n", "5n"]
@@ -132,7 +132,7 @@ print(f"wrote {ctx.figures / 'tables.json'}")
 # the printed column to its two decimals (difference printed above). Table 5.1: the
 # values are those of the dissertation, with two corrections recorded in the source
 # column, namely the Poisson ratio printed with the symbol $G$ and the "borehole wall
-# diameter" $D_{bit}$, which is the hole diameter (MODEL_NOTES row 9). Young's modulus is
+# diameter" $D_{bit}$, which is the hole diameter (docs/model_notes.md row 9). Young's modulus is
 # stored in Pa, not GPa. Table 5.2: the element counts follow the mesh-`n` counts of the
 # parameter file, and the degrees of freedom counted by the model match the printed row
 # (see the printed check).

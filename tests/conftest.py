@@ -1,7 +1,7 @@
 """Shared fixtures of the physics test suite.
 
 Reference values are typed here from the dissertation (Table 5.1, Table 5.2,
-Table 4.1; ``shared/seed``) and from ``shared/MODEL_NOTES.md`` so that the tests
+Table 4.1 of the dissertation, CITATION.cff) and from ``docs/model_notes.md`` so that the tests
 compare the library against an independent source, never against its own output.
 """
 
@@ -18,7 +18,7 @@ from drillstring.modal import modal_analysis
 
 # ----------------------------------------------------------------- Table 5.1 (typed)
 E_TABLE = 210.0e9  # Pa
-NU_TABLE = 0.30  # MODEL_NOTES row 9
+NU_TABLE = 0.30  # docs/model_notes.md row 9
 RHO_TABLE = 7800.0  # kg/m^3
 G_ACC_TABLE = 9.81  # m/s^2
 HOLE_TABLE = 0.416  # m (D_bit, hole diameter)
@@ -30,7 +30,7 @@ SECTIONS_TABLE = [
     ("bha_3", 163.63, 0.2413, 0.0768),
     ("bha_4", 29.30, 0.2420, 0.0759),
 ]
-# BHA eccentricity e = 0.05 D_o (Sec. 5, MODEL_NOTES §2); none in the drill pipe
+# BHA eccentricity e = 0.05 D_o (Sec. 5, docs/model_notes.md §2); none in the drill pipe
 ECC_RATIO_TABLE = [0.0, 0.05, 0.05, 0.05, 0.05]
 # ----------------------------------------------------------------- Table 5.2 (typed)
 ELEMENTS_MESH_N = [48, 24, 12, 12, 4]

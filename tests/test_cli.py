@@ -35,7 +35,7 @@ def test_modal_json_dof_and_frequencies(modal_json):
         assert isinstance(f, list) and len(f) == 50  # --modes default
         assert all(isinstance(v, float) and v > 0 for v in f)
         assert all(a <= b for a, b in zip(f, f[1:])), f"{key} not ascending"
-    # MODEL_NOTES §3: first torsional ~0.156 Hz, lowest lateral ~0.05 Hz
+    # docs/model_notes.md §3: first torsional ~0.156 Hz, lowest lateral ~0.05 Hz
     assert out["torsional_hz"][0] == pytest.approx(0.156, rel=0.03)
     assert out["lateral_hz"][0] == pytest.approx(0.05, rel=0.3)
     # each lateral y/z pair listed once: no repeated frequency in the list
@@ -53,7 +53,7 @@ def test_modal_help_lists_every_option():
 
 
 def test_console_script_is_installed():
-    exe = Path(sys.executable).with_name("drillstring")  # /work/venv/bin/drillstring
+    exe = Path(sys.executable).with_name("drillstring")  # the venv's bin/drillstring
     assert exe.exists()
     proc = subprocess.run([exe, "modal", "--help"], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0 and "--mesh" in proc.stdout

@@ -49,7 +49,7 @@ def test_default_parameters_are_table_5_1(params):
 
 
 def test_shear_modulus_from_poisson_ratio(params):
-    # MODEL_NOTES row 9: G = E / (2 (1 + nu)) = 80.77 GPa
+    # docs/model_notes.md row 9: G = E / (2 (1 + nu)) = 80.77 GPa
     assert params.shear_modulus == pytest.approx(210e9 / 2.6, rel=1e-12)
 
 
@@ -272,12 +272,13 @@ def test_mesh_multiplier_must_be_positive():
 
 @pytest.mark.parametrize("wob", [np.nan, np.inf])
 def test_wob_must_be_finite(params, wob):
+    # A negative W_ob (the bit pulled) stays allowed in the library: the beam tests use it for tension.
     with pytest.raises(ConfigError, match=f"wob = {wob!r}: must be a finite force in N"):
         DrillString(params, "n", wob)
 
 
 def test_buckling_wob_is_a_validation_error(params):
-    # Without stabilizers the BHA buckles at 220 kN (MODEL_NOTES §2).
+    # Without stabilizers the BHA buckles at 220 kN (docs/model_notes.md §2).
     with pytest.raises(BucklingError) as info:
         DrillString(params, "n", 220e3, stabilizers=False)
     msg = str(info.value)

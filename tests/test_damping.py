@@ -1,4 +1,4 @@
-"""Damping laws fitted to Table 4.1 and their spectral matrices (chapter 4, MODEL_NOTES row 5)."""
+"""Damping laws fitted to Table 4.1 and their spectral matrices (chapter 4, docs/model_notes.md row 5)."""
 
 from __future__ import annotations
 

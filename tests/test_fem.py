@@ -38,7 +38,7 @@ EULER_LOAD = BEAM_EI * (math.pi / BEAM_L) ** 2  # first buckling load, pinned-pi
 
 
 def pinned_beam_omega(n, P):
-    """Rayleigh beam, pinned-pinned, constant axial force P (tension > 0), MODEL_NOTES §3."""
+    """Rayleigh beam, pinned-pinned, constant axial force P (tension > 0), docs/model_notes.md §3."""
     k = np.asarray(n) * np.pi / BEAM_L
     return np.sqrt((BEAM_EI * k**4 + P * k**2) / (BEAM_RHOA + BEAM_RHOI * k**2))
 

@@ -1,7 +1,7 @@
 """Bit-rock torque and borehole-wall contact (Sec. 3.3, Eqs. 3.52, 3.55-3.63, 5.4).
 
 Every expected value is derived here from the geometry of the contact (unit normal,
-tangent, lever arm) or typed from the dissertation / MODEL_NOTES, never read back
+tangent, lever arm) or typed from the dissertation / docs/model_notes.md, never read back
 from the library.
 """
 
@@ -13,7 +13,7 @@ import pytest
 from drillstring.forces import bit_torque, regularised_sign, wall_contact
 from drillstring.regimes import rolling_whirl_frequency
 
-# Table 5.1 (typed) and MODEL_NOTES §2
+# Table 5.1 (typed) and docs/model_notes.md §2
 A0, A1, A2, A3 = 0.024, 1.910, 8.500, 5.470  # m, s, s, s^2
 WOB = 220.0e3  # N
 K_S = 1.0e6  # N/m
@@ -36,7 +36,7 @@ def frame(v, w):
     return r, (ny, nz), (-nz, ny)
 
 
-# ------------------------------------------------------------------ bit torque (Eq. 3.52, MODEL_NOTES row 1)
+# ------------------------------------------------------------------ bit torque (Eq. 3.52, docs/model_notes.md row 1)
 def test_bit_torque_corrected_law_values():
     w = np.array([0.5, 1.0, 2.0, 4.18879, 10.0])
     expected = WOB * A0 * (np.tanh(A1 * w) + A2 * w / (1.0 + A3 * w**2))

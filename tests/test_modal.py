@@ -1,4 +1,4 @@
-"""Modal analysis: MAC properties, orthogonality, and the checks of MODEL_NOTES §3."""
+"""Modal analysis: MAC properties, orthogonality, and the checks of docs/model_notes.md §3."""
 
 from __future__ import annotations
 
@@ -119,7 +119,7 @@ def test_interpolated_shapes_match_nodal_values(model_4n, modes_4n):
     np.testing.assert_allclose(shapes[1:-1, 0], modes_4n.families["z"].shapes[col, 0], rtol=1e-12, atol=1e-15)
 
 
-# ------------------------------------------------------------------ MODEL_NOTES §3
+# ------------------------------------------------------------------ docs/model_notes.md §3
 def test_first_torsional_frequency_about_0156_hz(modes_4n):
     f1 = modes_4n.torsional_hz[0]
     assert f1 == pytest.approx(0.156, rel=0.03)

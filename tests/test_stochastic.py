@@ -14,7 +14,7 @@ from drillstring.stochastic import (admissible_dispersion, frf_bellos_inman, frf
 @pytest.mark.parametrize("m", [20, 200])
 @pytest.mark.parametrize("delta", [0.1, 0.5])
 def test_germ_mean_is_identity_and_dispersion_is_delta(m, delta):
-    """E[G] = I and sqrt(E||G - I||_F^2 / m) = delta (MODEL_NOTES rows 6-7), within sampling error."""
+    """E[G] = I and sqrt(E||G - I||_F^2 / m) = delta (docs/model_notes.md rows 6-7), within sampling error."""
     n = 400
     G = germs(m, delta, 11, [(9, k) for k in range(n)])
     # each entry's mean within 5 standard errors of the identity

@@ -108,7 +108,7 @@ def test_elastic_stiffness_is_the_textbook_matrix():
     ky, kz, kt = blocks(k)
     np.testing.assert_allclose(ky, textbook_stiffness(ei, L), rtol=1e-13)
     np.testing.assert_allclose(kz, Z_SIGN @ textbook_stiffness(ei, L) @ Z_SIGN, rtol=1e-13)
-    # torsion with phi' (MODEL_NOTES row 2), not phi
+    # torsion with phi' (docs/model_notes.md row 2), not phi
     np.testing.assert_allclose(kt, gj / L * np.array([[1, -1], [-1, 1]]), rtol=1e-13)
     assert_decoupled(k)
 

@@ -7,26 +7,26 @@ mesh:
   mac_modes: {value: 200, unit: "-", source: "Fig. 5.4: first 200 lateral modes"}
 wob_reference: {value: 220.0, unit: kN, source: "Sec. 5.1: convergence shown for W_ob = 220 kN"}
 time_histories:
-  reduced_duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2: 100 s, indices over the last 20 %"}
-  full_duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2"}
+  reduced_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2: 100 s, indices over the last 20 %"}
+  full_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}
 maps:
-  wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "MODEL_NOTES §2: 20-220 kN step 10"}
-  rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "MODEL_NOTES §2: 40-140 rpm step 5"}
-  duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2"}
+  wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "docs/model_notes.md §2: 20-220 kN step 10"}
+  rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "docs/model_notes.md §2: 40-140 rpm step 5"}
+  duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default: resolves whirl up to 50 Hz"}
   wob_per_shard: {value: 3, unit: "-", source: "project default: 7 shards per damping model, ~2-3 min each on one core"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}
 stochastic:
   dispersion_samples: {value: 50, unit: "-", source: "Sec. 5.4.1: 50 samples"}
-  frf_samples: {value: 50, unit: "-", source: "Sec. 5.4 / MODEL_NOTES §2: 50 samples"}
+  frf_samples: {value: 50, unit: "-", source: "Sec. 5.4 / docs/model_notes.md §2: 50 samples"}
   frf_frequencies: {value: 591, unit: "-", source: "project default: 0.005 Hz spacing over 0.05-3 Hz"}
 probability_maps:
-  wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "MODEL_NOTES §2: the map grid"}
-  rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "MODEL_NOTES §2: the map grid"}
-  duration: {value: 100.0, unit: s, source: "MODEL_NOTES §2"}
+  wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "docs/model_notes.md §2: the map grid"}
+  rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "docs/model_notes.md §2: the map grid"}
+  duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
-  samples: {value: 50, unit: "-", source: "MODEL_NOTES §2: 50 samples per point"}
+  samples: {value: 50, unit: "-", source: "docs/model_notes.md §2: 50 samples per point"}
   batch_size: {value: 105, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}

@@ -2,7 +2,7 @@
 # envs/requirements.txt).  Use:
 #
 #   snakemake --profile profiles/slurm --workflow-profile none                       # paper profile
-#   snakemake --profile profiles/slurm --workflow-profile none --config profile=full # full resolution
+#   snakemake --profile profiles/slurm --workflow-profile none --config size=full # full resolution
 #
 # `--workflow-profile none` skips profiles/default, whose memory budget (80 % of one
 # workstation's RAM, shared by the running jobs) would otherwise throttle the cluster.

@@ -53,6 +53,9 @@ def _simulate(args) -> int:
 
     params = load_model(args.config)
     kind, geometric = MODEL_KINDS[args.model]
+    if args.modes is not None and kind == "full":
+        raise ConfigError(f"--modes = {args.modes}: applies to --model reduced only; the {args.model} model keeps "
+                          f"every DOF (drop --modes, or use --model reduced)")
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
     res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
@@ -88,6 +91,7 @@ def _map(args) -> int:
     profile = load_profile(args.profile)
     g = grid(profile)
     out = Path(args.out) if args.out else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
+    _check_writable(out, "--out")
     shard_dir = out.parent / args.damping
     files = []
     for i in range(g.n_shards):
@@ -99,15 +103,66 @@ def _map(args) -> int:
     return 0
 
 
+def _check_writable(path, option: str) -> None:
+    """Refuse an output path that cannot be written before any computing starts."""
+    import tempfile
+    from pathlib import Path
+
+    path = Path(path)
+    if path.exists() and path.is_dir():
+        raise ConfigError(f"{option} = {str(path)!r}: is a directory; give a file name")
+    try:  # create the folder and a scratch file: os.access cannot tell for root or special file systems
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=path.parent):
+            pass
+    except OSError as exc:
+        raise ConfigError(f"{option} = {str(path)!r}: cannot be written ({exc.strerror or exc})") from None
+
+
+def _positive(kind, name):
+    """argparse type: a finite number > 0 (``kind`` float or int)."""
+
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be a {kind.__name__} > 0") from None
+        if not (np.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be a finite {kind.__name__} > 0")
+        return value
+
+    return parse
+
+
+def _non_negative(name):
+    def parse(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be a number >= 0") from None
+        if not (np.isfinite(value) and value >= 0):
+            raise argparse.ArgumentTypeError(f"{name} = {text!r}: must be a finite number >= 0")
+        return value
+
+    return parse
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad option in one line (no usage block), exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="drillstring", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="command", required=True)
+    p = _Parser(prog="drillstring", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     m = sub.add_parser("modal", help="natural frequencies of the linear model",
                        description="Natural frequencies of the linear undamped model (Sec. 5.1).")
     m.add_argument("--mesh", default="4n", help="Table 5.2 mesh: n, 2n, 3n, 4n, 5n (default 4n)")
-    m.add_argument("--wob", type=float, default=220.0, help="weight on bit W_ob in kN (default 220)")
-    m.add_argument("--modes", type=int, default=50, help="how many frequencies of each family to list (default 50)")
+    m.add_argument("--wob", type=_non_negative("--wob"), default=220.0, help="weight on bit W_ob in kN (default 220)")
+    m.add_argument("--modes", type=_positive(int, "--modes"), default=50, help="how many frequencies of each family to list (default 50)")
     m.add_argument("--no-stabilizers", action="store_true", help="remove the stabilizer springs")
     m.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     m.add_argument("--json", action="store_true",
@@ -116,17 +171,17 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("simulate", help="time history of one drilling condition",
                        description="Integrate one drilling condition and identify its regime (Sec. 5.3).")
-    s.add_argument("--wob", type=float, default=220.0, help="weight on bit W_ob in kN (default 220)")
-    s.add_argument("--rpm", type=float, default=40.0, help="top-drive speed in rpm (default 40)")
+    s.add_argument("--wob", type=_non_negative("--wob"), default=220.0, help="weight on bit W_ob in kN (default 220)")
+    s.add_argument("--rpm", type=_positive(float, "--rpm"), default=40.0, help="top-drive speed in rpm (default 40)")
     s.add_argument("--damping", choices=["rayleigh", "adapted", "polynomial"], default="rayleigh",
                    help="lateral damping model of chapter 4 (default rayleigh)")
     s.add_argument("--model", choices=list(MODEL_KINDS), default="reduced",
                    help="reduced: modal reduction of the simplified model; simplified: every DOF, without the "
                         "geometric nonlinear forces; complete: every DOF with them (default reduced)")
-    s.add_argument("--duration", type=float, default=100.0, help="simulated time in s (default 100)")
-    s.add_argument("--dt", type=float, default=None,
+    s.add_argument("--duration", type=_positive(float, "--duration"), default=100.0, help="simulated time in s (default 100)")
+    s.add_argument("--dt", type=_positive(float, "--dt"), default=None,
                    help="time step in s (default: analysis.time_step_reduced or time_step_full of config/model.yaml)")
-    s.add_argument("--modes", type=int, default=None, help="modes of the reduced model (default analysis.reduced_modes)")
+    s.add_argument("--modes", type=_positive(int, "--modes"), default=None, help="modes of the reduced model (default analysis.reduced_modes)")
     s.add_argument("--mesh", default="4n", help="Table 5.2 mesh (default 4n)")
     s.add_argument("--start", choices=["rest", "rigid_rotation"], default=None,
                    help="initial state: rest (every DOF at rest, the top drive at Omega from t = 0) or "
@@ -155,6 +210,13 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
+    except BrokenPipeError:
+        # the reader went away (``drillstring modal | head``): stop quietly, as the Python docs advise
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
     except ConfigError as exc:
         print(f"drillstring: error: {exc}", file=sys.stderr)
         return 2

@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import copy
 import hashlib
+import importlib.resources
 import json
 import math
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -31,6 +31,7 @@ __all__ = [
     "Profile",
     "config_dir",
     "load_model",
+    "model_files",
     "load_profile",
     "parameter_hash",
 ]
@@ -41,15 +42,27 @@ class ConfigError(ValueError):
 
 
 def config_dir() -> Path:
-    """Directory holding ``model.yaml``, ``profiles/`` and ``schema/``.
+    """The default parameter files: ``model.yaml``, ``profiles/``, ``schema/``, ``identification.yaml``.
 
-    ``$DRILLSTRING_CONFIG`` overrides the default, which is the ``config/`` folder
-    of the repository this package is installed from.
+    They are the repository's ``config/`` folder, shipped as the package data ``drillstring.defaults``
+    (pyproject.toml), so an editable and a regular install find the same files.  Nothing else
+    (no environment variable, no install location) chooses them: another model is always passed
+    explicitly (``load_model(path)``, ``--config``, ``snakemake --config model=...``).
     """
-    env = os.environ.get("DRILLSTRING_CONFIG")
-    if env:
-        return Path(env)
-    return Path(__file__).resolve().parents[2] / "config"
+    return Path(str(importlib.resources.files("drillstring.defaults")))
+
+
+def _non_finite(node, where=()) -> list[tuple[tuple, float]]:
+    """Every NaN or infinite number in a document, with its key path (JSON Schema lets them through)."""
+    if isinstance(node, bool):
+        return []
+    if isinstance(node, float):
+        return [] if math.isfinite(node) else [(where, node)]
+    if isinstance(node, Mapping):
+        return [hit for k, v in node.items() for hit in _non_finite(v, where + (k,))]
+    if isinstance(node, (list, tuple)):
+        return [hit for i, v in enumerate(node) for hit in _non_finite(v, where + (i,))]
+    return []
 
 
 def _path(parts) -> str:
@@ -86,6 +99,13 @@ def _describe(error: jsonschema.ValidationError) -> str:
 
 
 def _validate(document: Any, schema_name: str, origin: str) -> None:
+    if not isinstance(document, Mapping):
+        raise ConfigError(f"{origin}: must be a mapping of parameters (YAML keys), got {type(document).__name__} "
+                          f"{str(document)[:60]!r}")
+    bad = _non_finite(document)
+    if bad:
+        raise ConfigError("invalid parameters:\n  " + "\n  ".join(
+            f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad))
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
@@ -106,8 +126,18 @@ def _read(source: str | Path | Mapping) -> tuple[dict, str]:
     path = Path(source)
     if not path.exists():
         raise ConfigError(f"parameter file {path} does not exist")
-    with path.open() as fh:
-        data = yaml.safe_load(fh)
+    if not path.is_file():
+        raise ConfigError(f"parameter file {path}: is not a file (a YAML file is expected)")
+    try:
+        text = path.read_text(encoding="utf-8")
+        data = yaml.safe_load(text)
+    except UnicodeDecodeError:
+        raise ConfigError(f"parameter file {path}: is not text (a UTF-8 YAML file is expected)") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"parameter file {path}: invalid YAML{at}: {problem}") from None
     return data, str(path)
 
 
@@ -192,7 +222,7 @@ class ModelParameters:
 
     @property
     def shear_modulus(self) -> float:
-        """G = E / (2 (1 + nu)) (MODEL_NOTES row 9)."""
+        """G = E / (2 (1 + nu)) (docs/model_notes.md row 9)."""
         return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
 
     @property
@@ -254,15 +284,24 @@ def _extend(doc: Mapping, folder: Path, origin: str) -> dict:
     return base
 
 
+def model_files(path: str | Path) -> list[Path]:
+    """The files a model file is read from: itself and, for a variant, the file it extends."""
+    path = Path(path)
+    doc, origin = _read(path)
+    files = [path]
+    if isinstance(doc, Mapping) and "extends" in doc:
+        files.append((path.parent / str(doc["extends"])).resolve())
+    return files
+
+
 def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     """Load and validate the physical model.
 
-    The default is ``$DRILLSTRING_MODEL`` when set (the workflow sets it to the model file of the
-    run, ``--config model=...``, so every job, notebook and the report read the same file), else
-    ``config/model.yaml``.
+    The default is ``config/model.yaml`` (:func:`config_dir`); the workflow passes its model file
+    (``snakemake --config model=...``) explicitly to every job, notebook and the report.
     """
     if source is None:
-        source = os.environ.get("DRILLSTRING_MODEL") or config_dir() / "model.yaml"
+        source = config_dir() / "model.yaml"
     doc, origin = _read(source)
     if isinstance(source, (str, Path)):
         origin = str(source)
@@ -301,6 +340,10 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
                 f"{origin}: stabilizers.positions.value[{j}] = {p!r}: must lie inside the string, "
                 f"0 < x < {length:.2f} m (the ends are pinned)"
             )
+    if len(set(positions)) != len(positions):
+        dup = sorted({p for p in positions if positions.count(p) > 1})
+        problems.append(f"{origin}: stabilizers.positions.value = {list(positions)!r}: must be distinct "
+                        f"(repeated: {dup}); two springs at one node would double its stiffness silently")
     hole = float(_value(doc["borehole"]["diameter"]))
     for i, s in enumerate(sections):
         if s.outer_diameter >= hole:
@@ -320,6 +363,18 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
             problems.append(
                 f"{origin}: damping.polynomial_dropped_points: {j} is not a point of Table 4.1 (1..{n_ref})"
             )
+    dropped = set(_value(d["polynomial_dropped_points"]))
+    kept = n_ref - len(dropped & set(range(1, n_ref + 1)))
+    order = int(_value(d["polynomial_order"]))
+    if order + 1 > kept:
+        problems.append(
+            f"{origin}: damping.polynomial_order.value = {order}: must be <= {kept - 1} (the {kept} points of "
+            f"Table 4.1 kept determine at most {kept} coefficients, order + 1)"
+        )
+    lo, hi = (float(f) for f in _value(doc["stochastic"]["frf_frequency_range"]))
+    if not lo < hi:
+        problems.append(f"{origin}: stochastic.frf_frequency_range.value = {[lo, hi]!r}: must be increasing "
+                        f"[f_min, f_max] with f_min < f_max")
     if problems:
         raise ConfigError("invalid parameters:\n  " + "\n  ".join(problems))
 
@@ -389,4 +444,7 @@ def load_profile(name_or_path: str | Path | Mapping = "paper") -> Profile:
         return node
 
     values = strip(doc)
+    if not isinstance(name_or_path, Mapping) and values["profile"] != Path(origin).stem:
+        raise ConfigError(f"{origin}: profile = {values['profile']!r}: must equal the file name "
+                          f"{Path(origin).stem!r} (results and figures land in folders named after it)")
     return Profile(name=values["profile"], values=values, document=doc)

@@ -11,7 +11,7 @@ three damping-ratio laws fitted to Table 4.1 in dimensionless frequency
    the second and third points of Table 4.1 (Sec. 4.1).
 
 The laws are made dimensional with the first lateral natural frequency of this
-model (Eqs. 4.5, 4.9, 4.13) and turned into matrices spectrally (MODEL_NOTES
+model (Eqs. 4.5, 4.9, 4.13) and turned into matrices spectrally (docs/model_notes.md
 row 5): with ``Phi^T M Phi = I``, ``C_L = M Phi diag(2 xi(w_i) w_i) Phi^T M``.
 This is exact for any xi(w); in the modal base the damping is ``diag(2 xi_i w_i)``.
 """
@@ -144,7 +144,7 @@ def modal_damping(omega: np.ndarray, ratio: np.ndarray) -> np.ndarray:
 
 
 def lateral_damping_matrix(M: np.ndarray, shapes: np.ndarray, omega: np.ndarray, model: DampingModel) -> np.ndarray:
-    """Spectral damping ``M Phi diag(2 xi w) Phi^T M`` of one lateral family (MODEL_NOTES row 5).
+    """Spectral damping ``M Phi diag(2 xi w) Phi^T M`` of one lateral family (docs/model_notes.md row 5).
 
     ``shapes`` must hold all modes of the family, mass normalised on ``M``.
     """

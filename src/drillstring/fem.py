@@ -85,9 +85,28 @@ class Mesh:
         return np.arange(els[0], els[-1] + 2)
 
 
+# The modal analysis is dense (LAPACK eigh on each family): refuse meshes whose matrices would not
+# fit the memory a workflow job may take (README, "Profiles and their cost").
+DENSE_MODAL_LIMIT_BYTES = 4 * 2**30
+
+
+def dense_modal_bytes(n_elements: int) -> int:
+    """Working set of the dense modal analysis of one lateral family: K, M, eigenvectors, workspace."""
+    n_family = 2 * (n_elements + 1)  # displacement and slope at every node
+    return 4 * 8 * n_family**2
+
+
 def build_mesh(params: ModelParameters, mesh: str | int = "4n") -> Mesh:
     """Uniform elements inside each section, ``k * elements`` per section (Table 5.2)."""
     k = mesh_multiplier(mesh)
+    n_base = sum(s.elements for s in params.sections)
+    need = dense_modal_bytes(k * n_base)
+    if need > DENSE_MODAL_LIMIT_BYTES:
+        k_max = max(k_ for k_ in range(1, k) if dense_modal_bytes(k_ * n_base) <= DENSE_MODAL_LIMIT_BYTES)
+        raise ConfigError(
+            f"mesh = {mesh!r}: {k * n_base} elements; the dense modal analysis would need {need / 2**30:.3g} GiB, "
+            f"more than the {DENSE_MODAL_LIMIT_BYTES / 2**30:.0f} GiB allowed; allowed meshes are n ... {k_max}n"
+        )
     xs = [np.zeros(1)]
     sec_of_el, lengths = [], []
     x0 = 0.0
@@ -110,7 +129,7 @@ def build_mesh(params: ModelParameters, mesh: str | int = "4n") -> Mesh:
 def axial_force(params: ModelParameters, x, wob: float) -> np.ndarray:
     """Axial force f_a(x) (N), tension positive: weight of the string below x minus W_ob.
 
-    App. A with MODEL_NOTES row 8 (the weight carries g).  ``wob`` in N.
+    App. A with docs/model_notes.md row 8 (the weight carries g).  ``wob`` in N.
     """
     x = np.asarray(x, dtype=float)
     g, rho = params.gravity, params.density
@@ -346,7 +365,7 @@ class DrillString:
         return (self.params.borehole_diameter - self.node_outer_diameter) / 2.0
 
     def observation_node(self) -> int:
-        """Middle node of the last BHA section (MODEL_NOTES §2)."""
+        """Middle node of the last BHA section (docs/model_notes.md §2)."""
         nodes = self.mesh.section_nodes(len(self.params.sections) - 1)
         return int(nodes[len(nodes) // 2])
 

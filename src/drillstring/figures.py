@@ -16,6 +16,9 @@ Environment variables (all optional):
 
 ``DRILLSTRING_PROFILE``
     workflow profile, ``paper`` (default) or ``quick``;
+``DRILLSTRING_MODEL``
+    the model file of the run (default ``config/model.yaml``); the workflow sets it on the
+    notebook's command line to its ``--config model=...``;
 ``DRILLSTRING_RESULTS``
     folder with the simulation results (default ``<repo>/results/<profile>``);
 ``DRILLSTRING_FIGURES``
@@ -68,12 +71,13 @@ class FigureContext:
     profile_name: str
     results: Path
     figures: Path
+    model_file: str | None = None
     _inputs: dict = field(default_factory=dict, repr=False)
 
     @cached_property
     def params(self) -> ModelParameters:
-        """The physical model, ``config/model.yaml`` (or ``$DRILLSTRING_CONFIG``)."""
-        return load_model()
+        """The physical model of the run (``model_file``, default ``config/model.yaml``)."""
+        return load_model(self.model_file)
 
     @cached_property
     def profile(self) -> Profile:
@@ -136,7 +140,8 @@ def context(name: str) -> FigureContext:
     profile = os.environ.get("DRILLSTRING_PROFILE", "paper")
     results = Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile))
     figures = Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile))
-    ctx = FigureContext(name=name, profile_name=profile, results=results, figures=figures)
+    ctx = FigureContext(name=name, profile_name=profile, results=results, figures=figures,
+                        model_file=os.environ.get("DRILLSTRING_MODEL") or None)
     ctx.profile  # fail early on an unknown profile name, before any computing
     return ctx
 

@@ -1,8 +1,8 @@
 """External and interaction forces (Sec. 3.3), as pure functions with a leading batch axis.
 
-* bit-rock torque (Eq. 3.52 corrected, MODEL_NOTES row 1),
+* bit-rock torque (Eq. 3.52 corrected, docs/model_notes.md row 1),
 * borehole-wall impact, regularised Coulomb friction and the contact torque
-  (Eqs. 3.55-3.63, MODEL_NOTES rows 4 and 10).
+  (Eqs. 3.55-3.63, docs/model_notes.md rows 4 and 10).
 
 All inputs are arrays that broadcast against each other; the last axis of the
 nodal quantities is the node index.
@@ -19,7 +19,7 @@ def bit_torque(wob, bit_speed, a0: float, a1: float, a2: float, a3: float):
     """Bit-rock torque magnitude law (N m) acting *against* the rotation.
 
     ``T_bit = W_ob a0 (tanh(a1 w) + a2 w / (1 + a3 w^2))`` with the bit speed ``w``
-    in rad/s (Eq. 3.52 with the ``w^2`` of MODEL_NOTES row 1).  It is odd in ``w``;
+    in rad/s (Eq. 3.52 with the ``w^2`` of docs/model_notes.md row 1).  It is odd in ``w``;
     the torque applied to the bit DOF is ``-T_bit``.
     """
     w = np.asarray(bit_speed, dtype=float)
@@ -66,12 +66,12 @@ def wall_contact(v, w, vd, wd, phid, clearance, outer_radius, stiffness, frictio
     ``t = (-n_z, n_y)`` is the direction of positive rotation.  The wall pushes
     back with ``N = k_s (r - r_c)`` along ``-n`` when ``r > r_c`` (Eq. 3.55).  The
     material point of the pipe at the contact moves along ``t`` with the slip
-    velocity ``u = R_o phi_dot + r theta_dot`` (MODEL_NOTES row 10), where
+    velocity ``u = R_o phi_dot + r theta_dot`` (docs/model_notes.md row 10), where
     ``r theta_dot = (v wd - w vd)/r`` is the tangential velocity of the centre;
     friction ``-mu N tanh(V_r u) t`` opposes it (Eq. 3.60).  Rolling without slip,
     ``u = 0``, gives the backward whirl ``theta_dot = -phi_dot R_o / r_c`` (Eq. 5.4).
     The torque on phi is the x-component of ``b x f`` with ``b = R_0 - e``, R_0 the
-    contact point relative to the centre (Eqs. 3.61-3.63, MODEL_NOTES row 4).
+    contact point relative to the centre (Eqs. 3.61-3.63, docs/model_notes.md row 4).
     """
     v = np.asarray(v, dtype=float)
     w = np.asarray(w, dtype=float)

@@ -4,7 +4,7 @@ The right-hand side of Eq. 3.37 contains, besides the unbalance terms, three
 nonlinear generalized forces: the stiffness part ``f_K`` (Eq. 3.43), the
 gyroscopic part ``f_G`` (Eq. 3.42) and the nonlinear-mass part ``f_M`` (first
 part of Eq. 3.44).  The printed equations contain index and sign typos
-(MODEL_NOTES row 4), so they are *not* transcribed here; they are derived with
+(docs/model_notes.md row 4), so they are *not* transcribed here; they are derived with
 sympy from the energies by Lagrange's equations.
 
 Energies (per unit length; the bending angles are those of App. B,
@@ -19,7 +19,7 @@ does leaves every product below unchanged):
 
   with ``phi`` the *absolute* torsion angle (rigid top-drive rotation included);
 * nonlinear kinetic energy, the gyroscopic part of Eq. 3.24 with the factor 1/2
-  of Eq. 3.8 (MODEL_NOTES row 3), ``(phi_z_dot phi_y)^2`` dropped as in the text::
+  of Eq. 3.8 (docs/model_notes.md row 3), ``(phi_z_dot phi_y)^2`` dropped as in the text::
 
       t_NL = 1/2 rho I_p (2 phi_dot phi_z_dot phi_y)
 

@@ -9,14 +9,15 @@ import argparse
 import sys
 from pathlib import Path
 
+from .config import ConfigError
 from .provenance import atomic_path, write_json
 from .report import ROOT, collect
 
 
-def build(profile: str, out: Path) -> Path:
+def build(profile: str, out: Path, model=None) -> Path:
     import typst
 
-    data = collect(profile)
+    data = collect(profile, model)
     meta = data.pop("metadata")
     numbers = ROOT / "manuscript" / "build" / profile / "numbers.json"
     write_json(numbers, data, meta)  # the stamp is its "metadata" entry, which the title block reads
@@ -28,11 +29,16 @@ def build(profile: str, out: Path) -> Path:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--profile", default="paper", help="workflow size whose results the report shows")
+    ap.add_argument("--config", default=None, help="model parameter file of the run (default config/model.yaml)")
     ap.add_argument("--out", default=None)
     args = ap.parse_args(argv)
     out = Path(args.out) if args.out else ROOT / "manuscript" / "build" / args.profile / "reproduction.pdf"
-    print(build(args.profile, out))
+    try:
+        print(build(args.profile, out, args.config))
+    except ConfigError as exc:
+        print(f"drillstring.manuscript: error: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 

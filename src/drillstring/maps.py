@@ -68,6 +68,39 @@ class MapGrid:
         return self.wob[shard * self.wob_per_shard:(shard + 1) * self.wob_per_shard]
 
 
+
+_log = logging.getLogger("drillstring.maps")
+
+class _LogProgress:
+    """Progress as whole log lines (at most one per ``interval`` s): what a job's log file can hold."""
+
+    def __init__(self, total: int, desc: str, unit: str, interval: float = 30.0):
+        self.total, self.desc, self.unit, self.interval = int(total), desc, unit, interval
+        self.n = 0
+        self.t0 = self.last = time.perf_counter()
+
+    def update(self, k: int) -> None:
+        self.n += int(k)
+        now = time.perf_counter()
+        if now - self.last >= self.interval or self.n >= self.total:
+            self.last = now
+            rate = self.n / max(now - self.t0, 1e-9)
+            eta = (self.total - self.n) / rate if rate > 0 else float("nan")
+            _log.info("%s: %d/%d %s (%.0f %%), %.0f s elapsed, %.0f s left", self.desc, self.n, self.total,
+                      self.unit, 100.0 * self.n / max(self.total, 1), now - self.t0, eta)
+
+    def close(self) -> None:
+        pass
+
+
+def _progress_bar(total: int, desc: str, unit: str):
+    """A tqdm bar on a terminal; whole log lines otherwise (a job's stderr goes to its log file)."""
+    if sys.stderr.isatty():
+        from tqdm import tqdm
+
+        return tqdm(total=total, desc=desc, file=sys.stderr, mininterval=1.0, unit=unit)
+    return _LogProgress(total, desc, unit)
+
 def grid(profile: Profile, wob_per_shard: int | None = None) -> MapGrid:
     m = profile["maps"]
     return MapGrid(m["wob"], m["rpm"], wob_per_shard or m["wob_per_shard"], m["damping_models"])
@@ -102,10 +135,8 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     t0 = time.perf_counter()
     bar = None
     if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=wobs.size * int(round(duration / params.analysis["time_step_reduced"])),
-                   desc=f"map {damping} shard {shard}", file=sys.stderr, mininterval=10.0, unit="step")
+        bar = _progress_bar(wobs.size * int(round(duration / params.analysis["time_step_reduced"])),
+                            f"map {damping} shard {shard}", "step")
     for i, wob in enumerate(wobs):
         model = TimeDomainModel(params, mesh, wob * 1e3, kind="reduced")
         last = [0]
@@ -258,10 +289,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
     blocks = [members[i:i + int(pm["batch_size"])] for i in range(0, len(members), int(pm["batch_size"]))]
     bar = None
     if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=wobs.size * len(blocks), desc=f"probability map {damping} shard {shard}", file=sys.stderr,
-                   mininterval=10.0, unit="batch")
+        bar = _progress_bar(wobs.size * len(blocks), f"probability map {damping} shard {shard}", "batch")
     for i, wob in enumerate(wobs):
         iw = first + i
         model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")

@@ -8,6 +8,7 @@ an interrupted run never leaves a half-written output behind.
 
 from __future__ import annotations
 
+import ast
 import datetime as _dt
 import json
 import os
@@ -20,7 +21,75 @@ import numpy as np
 
 from . import __version__
 
-__all__ = ["code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure"]
+__all__ = ["code_files", "code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure"]
+
+
+_PACKAGE_DIR = Path(__file__).resolve().parent
+
+
+def _imported(tree, package: str, toplevel_only: bool) -> set[str]:
+    """Modules of ``drillstring`` named by the import statements of a parsed file."""
+    nodes = tree.body if toplevel_only else list(ast.walk(tree))
+    found = set()
+    for node in nodes:
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names if a.name.split(".")[0] == "drillstring"}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: from .x import y / from . import y
+                base = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                mod = f"{base}.{node.module}" if node.module else base
+            elif node.module and node.module.split(".")[0] == "drillstring":
+                mod = node.module
+            else:
+                continue
+            found.add(mod)
+            found |= {f"{mod}.{a.name}" for a in node.names}  # names that are submodules
+    return found
+
+
+def _module_file(name: str) -> Path | None:
+    rel = Path(*name.split(".")[1:])
+    if not name.split(".")[1:]:
+        return _PACKAGE_DIR / "__init__.py"
+    for candidate in (_PACKAGE_DIR / rel.with_suffix(".py"), _PACKAGE_DIR / rel / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def code_files(*modules: str, scripts=(), toplevel_only=()) -> list[str]:
+    """Source files of the package that ``modules`` and ``scripts`` import, transitively.
+
+    The workflow makes them inputs of the rules, so editing the integrator reruns the simulations
+    and editing a plot helper reruns exactly the figures whose notebooks import it.  Every import
+    statement counts (also those inside functions), except in the modules of ``toplevel_only``
+    (the workflow's dispatcher, whose steps import what they need and are listed per rule).
+    Paths are relative to the repository when the package runs from one.
+    """
+    pending = [("drillstring", m) for m in modules]
+    for script in scripts:
+        tree = ast.parse(Path(script).read_text())
+        pending += [("drillstring", m) for m in sorted(_imported(tree, "drillstring", False))]
+    seen: dict[str, Path] = {}
+    while pending:
+        _, name = pending.pop()
+        if name in seen:
+            continue
+        path = _module_file(name)
+        if path is None:
+            continue
+        seen[name] = path
+        parts = name.split(".")
+        package = name if path.name == "__init__.py" else ".".join(parts[:-1])
+        for parent in range(2, len(parts)):  # importing a.b.c runs a.b's __init__
+            pending.append(("drillstring", ".".join(parts[:parent])))
+        tree = ast.parse(path.read_text())
+        pending += [("drillstring", m) for m in sorted(_imported(tree, package, name in toplevel_only))]
+    root = _PACKAGE_DIR.parents[1]
+    out = []
+    for path in seen.values():
+        out.append(str(path.relative_to(root)) if path.is_relative_to(root) else str(path))
+    return sorted(set(out))
 
 
 def code_version() -> str:

@@ -1,6 +1,6 @@
 """Regime identification (Sec. 5.3): severity index, whirl direction, contact.
 
-All indicators use the steady state, the last 20 % of a run (MODEL_NOTES §2).
+All indicators use the steady state, the last 20 % of a run (docs/model_notes.md §2).
 """
 
 from __future__ import annotations
@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from .config import ConfigError
 
 from .timedomain import SimulationResult
 
@@ -81,6 +83,11 @@ class Regime:
         }
 
 
+# Fewest recorded samples in the steady window from which a whirl frequency is read: with two, the
+# spectrum's only non-zero bin is the Nyquist frequency, a "backward whirl" of -1/(2 output_dt).
+MIN_STEADY_SAMPLES = 8
+
+
 def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_radius: float | None = None) -> Regime:
     """Severity, whirl and contact of every member of a simulated batch.
 
@@ -90,6 +97,16 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
     S = severity_index(result.steady_bit_speed_max, result.steady_bit_speed_min, result.omega)
     steady = result.t >= result.steady_start - 1e-12
     dt_out = float(result.t[1] - result.t[0]) if result.t.size > 1 else result.dt
+    n_steady = int(np.count_nonzero(steady))
+    if n_steady < MIN_STEADY_SAMPLES:
+        duration = float(result.t[-1]) if result.t.size else 0.0
+        fraction = 1.0 - float(result.steady_start) / duration if duration > 0 else float("nan")
+        need = MIN_STEADY_SAMPLES * dt_out / fraction if fraction > 0 else float("nan")
+        raise ConfigError(
+            f"duration = {duration:g} s: its steady window (the last {fraction:.0%}) holds {n_steady} recorded "
+            f"sample(s) at {dt_out:g} s; the whirl frequency needs >= {MIN_STEADY_SAMPLES}, so the duration "
+            f"must be >= {need:.3g} s"
+        )
     v, w = result.v_obs[:, steady], result.w_obs[:, steady]
     whirl = np.where(result.diverged, np.nan, dominant_whirl(np.nan_to_num(v), np.nan_to_num(w), dt_out))
     r_o = outer_radius if outer_radius is not None else np.nan

@@ -70,8 +70,9 @@ def _pmaps_summary(path: Path) -> dict | None:
     }
 
 
-def collect(profile_name: str) -> dict:
-    params = load_model()
+def collect(profile_name: str, model=None) -> dict:
+    """Every number the report shows, for the results of ``profile_name`` made with the model file ``model``."""
+    params = load_model(model)
     profile = load_profile(profile_name)
     res = ROOT / "results" / profile_name
     out: dict = {"profile": profile_name, "rows": []}

@@ -1,6 +1,6 @@
 """Stochastic non-proportional damping (Sec. 4.2, 5.4): random germs, random modal damping, FRFs.
 
-Random germ (Soize's ensemble SG+, MODEL_NOTES rows 6-7)
+Random germ (Soize's ensemble SG+, docs/model_notes.md rows 6-7)
 ---------------------------------------------------------
 ``G = L^T L`` with ``L`` upper triangular (m x m), ``sigma = delta / sqrt(m + 1)``:
 
@@ -59,7 +59,7 @@ def sample_rng(seed: int, *key: int) -> np.random.Generator:
 
 
 def germ(m: int, delta: float, rng: np.random.Generator) -> np.ndarray:
-    """One SG+ germ ``G = L^T L`` (MODEL_NOTES row 6), symmetric positive definite, E[G] = I."""
+    """One SG+ germ ``G = L^T L`` (docs/model_notes.md row 6), symmetric positive definite, E[G] = I."""
     _check(m, delta)
     sigma = delta / np.sqrt(m + 1.0)
     L = np.triu(rng.normal(0.0, sigma, size=(m, m)), k=1)

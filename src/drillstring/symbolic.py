@@ -11,10 +11,10 @@ vector (per node) ``[v, w, phi, theta_z, theta_y]`` where ``theta_z = v'`` and
 
 The element matrices follow from the linear energies by Lagrange's equations:
 
-* kinetic energy (Eq. 3.24 with the correction of MODEL_NOTES row 3): the linear
+* kinetic energy (Eq. 3.24 with the correction of docs/model_notes.md row 3): the linear
   part ``1/2 int [rho A (v_t^2 + w_t^2) + rho I_xx (phiy_t^2 + phiz_t^2)
   + (rho I_p + rho A e^2) phi_t^2] dx`` (the ``e^2 phi_t^2`` term is Eq. 3.25);
-* strain energy U_L (Eq. 3.17 with the correction of MODEL_NOTES row 2: the
+* strain energy U_L (Eq. 3.17 with the correction of docs/model_notes.md row 2: the
   torsional term uses ``phi'``), with the axial force ``f_a`` varying linearly
   along the element between its nodal values ``f1`` and ``f2`` (App. A).
 

@@ -64,6 +64,7 @@ FAMILIES = ("y", "z", "torsion")
 INITIAL_STATES = ("rest", "rigid_rotation")
 
 
+
 class StabilityError(ValueError):
     """The time step exceeds the central-difference stability limit."""
 
@@ -374,7 +375,7 @@ class TimeDomainModel:
 
     # ------------------------------------------------------------------ nonlinear forces
     def _unbalance(self, q_all, qd_all, qdd_all, theta, out):
-        """Unbalance forces of the eccentric BHA elements (Eqs. 3.40-3.41, 3.44; MODEL_NOTES row 3).
+        """Unbalance forces of the eccentric BHA elements (Eqs. 3.40-3.41, 3.44; docs/model_notes.md row 3).
 
         From the kinetic energy with the mass centre at ``(v, w) + e (cos psi, sin psi)``,
         ``psi = phi_abs + alpha_0``: per unit length
@@ -547,12 +548,23 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
     if np.any(~np.isfinite(rpm)) or np.any(rpm <= 0):
         raise ConfigError(f"rpm = {rpm.tolist()}: top speeds must be finite and > 0 rpm")
-    if not duration > 0:
-        raise ConfigError(f"duration = {duration!r}: must be > 0 s")
+    if not (np.isfinite(duration) and duration > 0):
+        raise ConfigError(f"duration = {duration!r}: must be a finite number > 0 s")
+    if model.families["torsion"].omega.size == 0:
+        _, all_labels, _ = model.modal.combined(model.string.n_dof)
+        first = int(np.flatnonzero(all_labels == "torsion")[0]) + 1
+        raise ConfigError(
+            f"n_modes = {model.n_modes!r}: keeps no torsional mode (the first {model.n_modes} modes are lateral); "
+            f"a time history needs the bit speed, so n_modes must be >= {first}"
+        )
     B = rpm.size
     Omega = rpm_to_rad_s(rpm)
     if dt is None:
         dt = p.analysis["time_step_reduced" if model.kind == "reduced" else "time_step_full"]
+    if not (np.isfinite(dt) and dt > 0):
+        raise ConfigError(f"dt = {dt!r}: the time step must be a finite number > 0 s")
+    if not (np.isfinite(output_dt) and output_dt > 0):
+        raise ConfigError(f"output_dt = {output_dt!r}: the output interval must be a finite number > 0 s")
     limit = model.stability_limit()
     if not dt < limit:
         raise StabilityError(

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import load_model, load_profile
+from .config import ConfigError, load_model, load_profile
 from .damping import MODELS, damping_model, fit_all, reference_points
 from .fem import DrillString
 from .modal import lateral_shapes_at, mac_diagonal, modal_analysis
@@ -366,10 +366,12 @@ def identification(params, profile, out: Path, inputs=()) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
-    ap.add_argument("--profile", default="paper")
-    ap.add_argument("--config", default=None)
+    ap.add_argument("--profile", default="paper", help="workflow size: quick, paper (default) or full")
+    ap.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--log", default=None)
+    ap.add_argument("--log", default=None,
+                    help="write the log to this file instead of stderr (the workflow redirects stderr instead, "
+                         "so that each log file has one writer)")
     ap.add_argument("--case", default=None, help="drilling case of time_history_full: " + ", ".join(CASES))
     ap.add_argument("--model", default=None, help="simplified or complete (time_history_full)")
     ap.add_argument("--damping", default=None, help="damping model (map_shard)")
@@ -377,13 +379,18 @@ def main(argv=None) -> int:
     ap.add_argument("--candidate", default=None, help="stabilizer candidate (identification_candidate)")
     ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification)")
     args = ap.parse_args(argv)
-    handlers = [logging.StreamHandler(sys.stderr)]
     if args.log:
         Path(args.log).parent.mkdir(parents=True, exist_ok=True)
-        handlers.append(logging.FileHandler(args.log, mode="w"))
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s", handlers=handlers)
-    params = load_model(args.config)
-    profile = load_profile(args.profile)
+        handler = logging.FileHandler(args.log, mode="w")
+    else:
+        handler = logging.StreamHandler(sys.stderr)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s", handlers=[handler])
+    try:
+        params = load_model(args.config)
+        profile = load_profile(args.profile)
+    except ConfigError as exc:
+        print(f"drillstring.workflow: error: {exc}", file=sys.stderr)
+        return 2
     t0 = time.perf_counter()
     kwargs = {}
     if args.case is not None:

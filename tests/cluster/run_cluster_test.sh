@@ -275,11 +275,11 @@ say "copied $(du -sh "$WORKDIR/local" | cut -f1) twice"
 
 # ------------------------------------------------------------------ 3. local and SLURM runs
 # PYTHONPATH: the jobs import drillstring from their copy, not from wherever VENV's editable install points
-step "local run (copy A): snakemake $TARGET --cores $CORES --config profile=quick"
+step "local run (copy A): snakemake $TARGET --cores $CORES --config size=quick"
 t=$(date +%s)
 # (targets before --config: --config takes every following word as a key=value pair)
 (cd "$WORKDIR/local" && PYTHONPATH="$WORKDIR/local/src" "$VENV/bin/snakemake" "$TARGET" --cores "$CORES" \
-    --printshellcmds --config profile=quick) >"$WORKDIR/local.log" 2>&1 \
+    --printshellcmds --config size=quick) >"$WORKDIR/local.log" 2>&1 \
     || { tail -30 "$WORKDIR/local.log"; fail "the local run failed (log: $WORKDIR/local.log)"; }
 say "local run done in $(($(date +%s) - t)) s"
 
@@ -287,7 +287,7 @@ step "SLURM run (copy B): snakemake --executor slurm --profile profiles/slurm --
 # squeue, not sacct: the test cluster has no accounting database (MinJobAge=600 keeps finished jobs in squeue)
 SLURM_ARGS=(--executor slurm --profile profiles/slurm --workflow-profile none --jobs "$JOBS"
     --slurm-status-command squeue --slurm-keep-successful-logs --slurm-init-seconds-before-status-checks 5
-    --config profile=quick)
+    --config size=quick)
 say "snakemake $TARGET ${SLURM_ARGS[*]}"
 t=$(date +%s)
 (cd "$WORKDIR/slurm" && PYTHONPATH="$WORKDIR/slurm/src" "$VENV/bin/snakemake" "$TARGET" "${SLURM_ARGS[@]}") \

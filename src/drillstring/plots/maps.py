@@ -727,7 +727,7 @@ class ProbabilityMap(GridMap):
         wob, rpm, N = self.wob, self.rpm, self.samples
         return (f"profile {self.profile_name}: {self.label}, delta = {self.dispersion:g}, {wob.size} W_ob x "
                 f"{rpm.size} top speeds ({wob.min():g}-{wob.max():g} kN, {rpm.min():g}-{rpm.max():g} rpm), "
-                f"N = {N} samples per point (MODEL_NOTES: 50), {self.duration:g} s per run (the dissertation: 100 s); "
+                f"N = {N} samples per point (docs/model_notes.md: 50), {self.duration:g} s per run (the dissertation: 100 s); "
                 f"{int(self.diverged.sum())} of {int(N * wob.size * rpm.size)} runs diverged")
 
     def describe_interval_checks(self) -> str:
