@@ -88,6 +88,7 @@ MEM_MB = {
     "identification_candidate": 800,
     "identification": 300,
     "lever_arm_comparison": 800,
+    "site": 600,
 }
 BENCH = f"logs/{SIZE}/benchmarks"
 
@@ -163,15 +164,29 @@ def notebook_code(wildcards):
     return code_files(scripts=[f"notebooks/{wildcards.fig}.py"])
 
 
-# target rules: they run nothing
+import yaml  # noqa: E402
+
+NOTEBOOK_INDEX = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
+# The README shows small copies of the paper run's key figures (docs/figures/, committed).
+README_FIGURES = [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" else []
+
+
+# target rules run nothing; gathers, the site and the thumbnails take seconds
 localrules:
     all,
     figures,
+    map_gather,
+    probability_gather,
+    identification,
+    site,
+    readme_figures,
 
 
 rule all:
     input:
         f"manuscript/build/{SIZE}/reproduction.pdf",
+        f"site/{SIZE}/index.html",
+        README_FIGURES,
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
@@ -603,3 +618,46 @@ rule manuscript:
     shell:
         "{params.job[py]} -m drillstring.manuscript --profile {params.job[size]} --config {params.job[model]} "
         "--out {output.pdf} > {log} 2>&1"
+
+
+# ---------------------------------------------------------------- browsable view
+rule site:
+    input:
+        "notebooks/index.yaml",
+        expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        f"{FIG}/identification.png",
+        f"manuscript/build/{SIZE}/reproduction.pdf",
+        f"manuscript/build/{SIZE}/numbers.json",
+        code=code_files("drillstring.site"),
+    output:
+        f"site/{SIZE}/index.html",
+    params:
+        job=JOB,
+    benchmark:
+        f"{BENCH}/site.tsv"
+    resources:
+        mem_mb=MEM_MB["site"],
+    log:
+        f"logs/{SIZE}/site.log",
+    shell:
+        "{params.job[py]} -m drillstring.site --size {params.job[size]} --out site/{params.job[size]} > {log} 2>&1"
+
+
+rule readme_figures:
+    input:
+        pngs=[f"figures/paper/{Path(f).name}" for f in README_FIGURES],
+        code=code_files("drillstring.site"),
+    output:
+        README_FIGURES,
+    params:
+        job=JOB,
+        pairs=" ".join(f"figures/paper/{Path(f).name}:{f}" for f in README_FIGURES),
+    benchmark:
+        f"{BENCH}/readme_figures.tsv"
+    resources:
+        mem_mb=MEM_MB["site"],
+    log:
+        f"logs/{SIZE}/readme_figures.log",
+    shell:
+        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} > {log} 2>&1"
