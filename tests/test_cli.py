@@ -81,3 +81,89 @@ def test_invalid_config_file_exits_2(tmp_path):
     proc = run("modal", "--mesh", "n", "--config", str(path))
     assert proc.returncode == 2
     assert "sections[1].length.value = -5.0: must be > 0" in proc.stderr
+
+
+# ------------------------------------------------------------------ bad input: one line, exit status 2
+def run_inprocess(argv, capsys):
+    """Run the CLI in this process (fast); returns (exit status, stderr lines)."""
+    from drillstring.cli import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse
+        code = exc.code
+    err = capsys.readouterr().err.strip().splitlines()
+    return code, err
+
+
+@pytest.mark.parametrize("argv, expected", [
+    (["simulate", "--dt", "0"], "--dt = '0': must be a finite float > 0"),
+    (["simulate", "--dt", "-0.01"], "--dt = '-0.01': must be a finite float > 0"),
+    (["simulate", "--dt", "nan"], "--dt = 'nan': must be a finite float > 0"),
+    (["simulate", "--wob", "-5"], "--wob = '-5': must be a finite number >= 0"),
+    (["simulate", "--rpm", "0"], "--rpm = '0': must be a finite float > 0"),
+    (["simulate", "--duration", "0"], "--duration = '0': must be a finite float > 0"),
+    (["simulate", "--modes", "0"], "--modes = '0': must be a finite int > 0"),
+    (["simulate", "--mesh", "n", "--modes", "3", "--duration", "1"], "n_modes = 4: keeps no torsional mode"),
+    (["simulate", "--model", "simplified", "--modes", "10"], "--modes = 10: applies to --model reduced only"),
+    (["simulate", "--mesh", "n", "--modes", "30", "--duration", "0.05"], "duration = 0.05 s: its steady window"),
+    (["simulate", "--mesh", "n", "--duration", "1"], "dt = 0.01 s is unstable for the reduced model"),
+    (["modal", "--mesh", "1000n"], "mesh = '1000n': 100000 elements; the dense modal analysis would need"),
+    (["modal", "--mesh", "4x"], "mesh = '4x': must be 'n', '2n', '3n'"),
+    (["modal", "--modes", "-1"], "--modes = '-1': must be a finite int > 0"),
+])
+def test_bad_option_gives_one_line_and_status_2(argv, expected, capsys):
+    code, err = run_inprocess(argv, capsys)
+    assert code == 2, err
+    assert len(err) == 1 and expected in err[0], err
+    assert "Traceback" not in err[0]
+
+
+def test_bad_config_files_give_one_line(tmp_path, capsys):
+    bad_yaml = tmp_path / "bad.yaml"
+    bad_yaml.write_text("material: [1, 2\n")
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(bytes(range(256)) * 4)
+    not_mapping = tmp_path / "list.yaml"
+    not_mapping.write_text("- 1\n- 2\n")
+    cases = {
+        str(bad_yaml): "invalid YAML at line 2",
+        str(tmp_path): "is not a file",
+        str(binary): "is not text",
+        str(not_mapping): "must be a mapping of parameters",
+        str(tmp_path / "missing.yaml"): "does not exist",
+    }
+    for path, expected in cases.items():
+        code, err = run_inprocess(["modal", "--mesh", "n", "--config", path], capsys)
+        assert code == 2 and len(err) == 1 and expected in err[0], (path, err)
+
+
+def test_unwritable_map_output_is_refused_before_computing(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    for out in (blocker / "map.nc", tmp_path):
+        code, err = run_inprocess(["map", "--profile", "quick", "--out", str(out), "--quiet"], capsys)
+        assert code == 2 and len(err) == 1 and f"--out = {str(out)!r}" in err[0], err
+    assert not (tmp_path / "rayleigh").exists()  # nothing computed, nothing half-written
+
+
+def test_closed_pipe_ends_quietly():
+    """``drillstring modal | head -1``: no BrokenPipeError traceback when the reader goes away."""
+    proc = subprocess.Popen([sys.executable, "-m", "drillstring.cli", "modal", "--mesh", "n", "--modes", "2000"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # the reader is gone before anything is printed
+    err = proc.stderr.read().decode()
+    proc.wait(timeout=120)
+    assert "Traceback" not in err and "BrokenPipe" not in err, err
+    assert proc.returncode == 1
+
+
+def test_workflow_step_reports_a_bad_model_file_in_one_line(tmp_path):
+    bad = tmp_path / "m.yaml"
+    bad.write_text("gravity: {value: .nan, unit: m/s^2, source: x}\n")
+    proc = subprocess.run([sys.executable, "-m", "drillstring.workflow", "linear_model", "--profile", "quick",
+                           "--config", str(bad), "--out", str(tmp_path / "o.json")],
+                          capture_output=True, text=True, timeout=120)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and "gravity.value = nan: must be a finite number" in proc.stderr, proc.stderr
+    assert not any("Traceback" in l for l in lines) and not (tmp_path / "o.json").exists()

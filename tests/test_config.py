@@ -318,3 +318,113 @@ def test_variant_file_with_unknown_key_is_refused(tmp_path):
     var.write_text(f"extends: {config_dir() / 'model.yaml'}\nprofile: x\n")
     with pytest.raises(ConfigError, match="only 'extends' and 'overrides'"):
         load_model(var)
+
+
+# ------------------------------------------------------------------ NaN, inf and cross-field rules
+def _numeric_leaves(node, where=()):
+    if isinstance(node, bool):
+        return
+    if isinstance(node, (int, float)):
+        yield where
+    elif isinstance(node, dict):
+        for k, v in node.items():
+            yield from _numeric_leaves(v, where + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _numeric_leaves(v, where + (i,))
+
+
+def _dotted(where):
+    out = ""
+    for p in where:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out
+
+
+def _set(doc, where, value):
+    node = doc
+    for p in where[:-1]:
+        node = node[p]
+    node[where[-1]] = value
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_every_numeric_leaf_of_the_model_refuses_nan_and_inf(default_document, bad):
+    leaves = [w for w in _numeric_leaves(default_document) if w[0] != "schema_version"]
+    assert len(leaves) > 60  # every value of Tables 4.1, 5.1, 5.2 and the defaults
+    for where in leaves:
+        doc = copy.deepcopy(default_document)
+        _set(doc, where, bad)
+        with pytest.raises(ConfigError) as info:
+            load_model(doc)
+        assert f"{_dotted(where)} = {bad!r}: must be a finite number" in str(info.value), where
+
+
+def test_every_numeric_leaf_of_a_profile_refuses_nan():
+    doc = load_profile("quick").document
+    leaves = list(_numeric_leaves(doc))
+    assert len(leaves) > 20
+    for where in leaves:
+        d = copy.deepcopy(doc)
+        _set(d, where, math.nan)
+        with pytest.raises(ConfigError, match=r"must be a finite number"):
+            load_profile(d)
+
+
+@pytest.mark.parametrize("text, key", [
+    ("severity_threshold: {value: .nan, unit: '-', source: x}", "analysis.severity_threshold.value = nan"),
+    ("a1: {value: .inf, unit: s/rad, source: x}", "bit_rock.a1.value = inf"),
+])
+def test_yaml_nan_and_inf_spellings_are_refused(tmp_path, default_document, text, key):
+    doc = copy.deepcopy(default_document)
+    section = "analysis" if "severity" in text else "bit_rock"
+    doc[section].update(yaml.safe_load(text))
+    path = tmp_path / "m.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ConfigError) as info:
+        load_model(path)
+    assert str(info.value) == f"{path}: {key}: must be a finite number"  # one line
+
+
+def test_infinite_borehole_is_refused(document):
+    document["borehole"]["diameter"]["value"] = math.inf
+    assert "borehole.diameter.value = inf: must be a finite number" in _error(document)
+
+
+def test_duplicate_stabilizer_positions(document):
+    document["stabilizers"]["positions"]["value"] = [2000.0, 2273.11, 2000.0]
+    assert "stabilizers.positions.value = [2000.0, 2273.11, 2000.0]: must be distinct (repeated: [2000.0])" \
+        in _error(document)
+
+
+def test_polynomial_order_above_the_points_kept(document):
+    document["damping"]["polynomial_order"]["value"] = 4  # 6 points, 2 dropped: at most order 3
+    assert "damping.polynomial_order.value = 4: must be <= 3 (the 4 points of Table 4.1 kept" in _error(document)
+
+
+def test_reversed_frf_frequency_range(document):
+    document["stochastic"]["frf_frequency_range"]["value"] = [3.0, 0.05]
+    assert "stochastic.frf_frequency_range.value = [3.0, 0.05]: must be increasing" in _error(document)
+
+
+def test_profile_name_must_equal_its_file_name(tmp_path):
+    doc = load_profile("quick").document
+    path = tmp_path / "mine.yaml"
+    path.write_text(yaml.safe_dump(doc))  # says profile: quick
+    with pytest.raises(ConfigError, match=r"profile = 'quick': must equal the file name 'mine'"):
+        load_profile(path)
+
+
+def test_a_single_problem_is_one_line(document):
+    document["sections"][1]["length"]["value"] = -5.0
+    assert len(_error(document).splitlines()) == 1
+
+
+def test_defaults_are_package_data():
+    """config/ ships as drillstring.defaults: the schemas, profiles and model are found through it."""
+    from drillstring.config import config_dir
+
+    d = config_dir()
+    for rel in ("model.yaml", "identification.yaml", "schema/model.schema.json", "schema/profile.schema.json",
+                "profiles/quick.yaml", "profiles/paper.yaml", "profiles/full.yaml"):
+        assert (d / rel).is_file(), rel

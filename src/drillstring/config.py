@@ -52,6 +52,13 @@ def config_dir() -> Path:
     return Path(str(importlib.resources.files("drillstring.defaults")))
 
 
+def _problems(lines: list[str]) -> ConfigError:
+    """One line per problem: a single problem is the whole message, several follow a count."""
+    if len(lines) == 1:
+        return ConfigError(lines[0])
+    return ConfigError(f"{len(lines)} invalid parameters:\n  " + "\n  ".join(lines))
+
+
 def _non_finite(node, where=()) -> list[tuple[tuple, float]]:
     """Every NaN or infinite number in a document, with its key path (JSON Schema lets them through)."""
     if isinstance(node, bool):
@@ -104,8 +111,7 @@ def _validate(document: Any, schema_name: str, origin: str) -> None:
                           f"{str(document)[:60]!r}")
     bad = _non_finite(document)
     if bad:
-        raise ConfigError("invalid parameters:\n  " + "\n  ".join(
-            f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad))
+        raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad])
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
@@ -117,7 +123,7 @@ def _validate(document: Any, schema_name: str, origin: str) -> None:
                 lines.append(f"{origin}: {where}: {_describe(e)}")
             else:
                 lines.append(f"{origin}: {where} = {e.instance!r}: {_describe(e)}")
-        raise ConfigError("invalid parameters:\n  " + "\n  ".join(lines))
+        raise _problems(lines)
 
 
 def _read(source: str | Path | Mapping) -> tuple[dict, str]:
@@ -376,7 +382,7 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
         problems.append(f"{origin}: stochastic.frf_frequency_range.value = {[lo, hi]!r}: must be increasing "
                         f"[f_min, f_max] with f_min < f_max")
     if problems:
-        raise ConfigError("invalid parameters:\n  " + "\n  ".join(problems))
+        raise _problems(problems)
 
     def values(node):
         return {k: _value(v) for k, v in node.items()}

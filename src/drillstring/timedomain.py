@@ -65,7 +65,7 @@ INITIAL_STATES = ("rest", "rigid_rotation")
 
 
 
-class StabilityError(ValueError):
+class StabilityError(ConfigError):
     """The time step exceeds the central-difference stability limit."""
 
 

@@ -1,0 +1,228 @@
+"""The Snakemake workflow: what reruns after a change, the model file of a run, lint, packaging.
+
+These tests run Snakemake on a copy of the repository (``tmp_path``), never on the work tree.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from drillstring import load_model
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+COPIED = ("Snakefile", "config", "notebooks", "src", "manuscript", "profiles")
+
+
+def _copy_repo(dest: Path) -> Path:
+    for name in COPIED:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info", "build"))
+        else:
+            shutil.copy2(src, dest / name)
+    return dest
+
+
+def _snakemake(repo: Path, *args, timeout=300) -> subprocess.CompletedProcess:
+    env = dict(os.environ, PYTHONPATH=str(repo / "src"))
+    return subprocess.run([*SNAKEMAKE, "--cores", "1", *args], cwd=repo, capture_output=True, text=True,
+                          timeout=timeout, env=env)
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory):
+    return _copy_repo(tmp_path_factory.mktemp("repo"))
+
+
+# ------------------------------------------------------------------ code is a rerun trigger
+def _outputs(repo: Path) -> list[Path]:
+    """Every output file of the quick DAG, from Snakemake's own summary."""
+    proc = _snakemake(repo, "--config", "size=quick", "--summary")
+    assert proc.returncode == 0, proc.stderr
+    files = []
+    for line in proc.stdout.splitlines()[1:]:
+        path = line.split("\t")[0]
+        if path and not path.startswith(("logs/", "Building")):
+            files.append(repo / path)
+    return files
+
+
+def _jobs(proc: subprocess.CompletedProcess) -> dict[str, int]:
+    """Job counts by rule from a dry run's 'Job stats' table."""
+    out = proc.stdout + proc.stderr
+    stats = out.split("Job stats:")[-1] if "Job stats:" in out else ""
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", stats, re.M) if m.group(1) != "total"}
+
+
+@pytest.fixture(scope="module")
+def built(repo):
+    """The quick DAG with every output present and newer than every input (as after a run)."""
+    outputs = _outputs(repo)
+    assert len(outputs) > 60
+    old = time.time() - 10_000
+    for path in repo.rglob("*"):
+        if path.is_file():
+            os.utime(path, (old, old))
+    now = time.time() - 5_000  # one instant for every output: none is newer than another
+    for path in outputs:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.touch()
+        os.utime(path, (now, now))
+    return repo
+
+
+def _dry_run_after_touching(repo: Path, rel: str) -> dict[str, int]:
+    target = repo / rel
+    now = time.time()
+    os.utime(target, (now, now))
+    try:
+        proc = _snakemake(repo, "--config", "size=quick", "-n", "--rerun-triggers", "mtime")
+        assert proc.returncode == 0, proc.stderr
+        return _jobs(proc)
+    finally:
+        old = time.time() - 10_000
+        os.utime(target, (old, old))
+
+
+def test_nothing_to_do_when_every_output_is_newer(built):
+    proc = _snakemake(built, "--config", "size=quick", "-n", "--rerun-triggers", "mtime")
+    assert proc.returncode == 0 and _jobs(proc) == {}, proc.stdout[-2000:]
+
+
+SIMULATIONS = {"time_histories_reduced", "time_history_full", "map_shard", "probability_shard",
+               "identification_candidate", "lever_arm_comparison", "dispersion", "frf_bands"}
+
+
+def test_touching_the_integrator_reruns_the_simulations(built):
+    jobs = _dry_run_after_touching(built, "src/drillstring/timedomain.py")
+    assert SIMULATIONS <= set(jobs), jobs
+    assert jobs["map_shard"] == 6 and jobs["probability_shard"] == 6 and jobs["time_history_full"] == 6
+    # the modal analysis and the linear model do not run the integrator
+    assert "modal_convergence" not in jobs and "linear_model" not in jobs
+
+
+def test_touching_a_plot_helper_reruns_only_its_figures(built):
+    jobs = _dry_run_after_touching(built, "src/drillstring/plots/frf.py")
+    assert not (SIMULATIONS & set(jobs)) and "modal_convergence" not in jobs, jobs
+    figures = {k: v for k, v in jobs.items() if k.startswith("figure_")}
+    # the FRF family (Figs. 5.19-5.21) and what imports plots.frf; not the chapter 3 and appendix figures
+    assert 3 <= sum(figures.values()) < 20 and "figure_fig_3" not in figures and "figure_fig_a" not in figures, jobs
+
+
+def test_touching_the_model_file_reruns_everything_that_reads_it(built):
+    jobs = _dry_run_after_touching(built, "config/model.yaml")
+    assert SIMULATIONS | {"modal_convergence", "linear_model", "tables"} <= set(jobs), jobs
+
+
+def test_touching_a_notebook_reruns_only_that_figure(built):
+    jobs = _dry_run_after_touching(built, "notebooks/fig_3_4_bit_torque.py")
+    assert {k: v for k, v in jobs.items() if k.startswith("figure_")} == {"figure_fig_3": 1}, jobs
+
+
+# ------------------------------------------------------------------ the model file of a run
+VARIANT = """extends: {base}
+overrides:
+  material.density: {{value: 8100.0, unit: kg/m^3, source: "test: a heavier steel"}}
+"""
+
+
+def test_alternative_model_reaches_the_job_and_its_stamp(tmp_path):
+    repo = _copy_repo(tmp_path)
+    variant = repo / "config" / "variants" / "heavy.yaml"
+    variant.write_text(VARIANT.format(base="../model.yaml"))
+    results = {}
+    for label, extra in (("default", []), ("heavy", ["model=config/variants/heavy.yaml"])):
+        proc = _snakemake(repo, "--config", "size=quick", *extra, "-f", "results/quick/linear_model.json")
+        assert proc.returncode == 0, proc.stderr[-3000:]
+        results[label] = json.loads((repo / "results/quick/linear_model.json").read_text())
+        log = (repo / "logs/quick/linear_model.log").read_text().splitlines()
+        assert log and all(re.match(r"\d{4}-\d\d-\d\d ", line) for line in log), log  # one writer, whole lines
+    default, heavy = results["default"], results["heavy"]
+    expected_hash = load_model(variant).hash
+    assert heavy["metadata"]["parameter_hash"] == expected_hash != default["metadata"]["parameter_hash"]
+    assert heavy["metadata"]["parameter_file"] == "config/variants/heavy.yaml"
+    # a heavier string: the torsional frequencies fall by sqrt(7800 / 8100) (G I_p unchanged, inertia
+    # rho I_p); the lowest lateral mode is a tensioned string whose tension per unit mass,
+    # g (L - x) - W_ob / (rho A), grows with rho, so it rises
+    ratio = (7800.0 / 8100.0) ** 0.5
+    assert heavy["torsional_hz"][0] == pytest.approx(default["torsional_hz"][0] * ratio, rel=1e-6)
+    assert heavy["lateral_hz"][0] > default["lateral_hz"][0]
+
+
+def test_deprecated_profile_key_still_works_and_warns(repo):
+    proc = _snakemake(repo, "--config", "profile=quick", "-n", "results/quick/linear_model.json")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode == 0 and "--config profile=quick is deprecated" in out and "use --config size=quick" in out
+
+
+@pytest.mark.parametrize("value", ["/some/path.yaml", "Quick", "../x"])
+def test_size_must_be_a_profile_name(repo, value):
+    proc = _snakemake(repo, "--config", f"size={value}", "-n")
+    assert proc.returncode != 0 and f"--config size={value!r}: must be the name of a file in config/profiles/" \
+        in proc.stdout + proc.stderr
+
+
+# ------------------------------------------------------------------ Snakemake conventions
+def test_lint_is_clean_except_the_justified_conda_lint(repo):
+    proc = subprocess.run([*SNAKEMAKE, "--lint"], cwd=repo, capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONPATH=str(repo / "src")))
+    findings = set(re.findall(r"^\s+\* (.+?):?$", proc.stdout + proc.stderr, re.M))
+    kinds = {f.split(" in line")[0].split(":")[0] for f in findings}
+    assert kinds <= {"Specify a conda environment or container for each rule."}, kinds
+    assert "Specify a conda environment or container" in (ROOT / "Snakefile").read_text()  # the justification
+
+
+# ------------------------------------------------------------------ packaging
+def test_regular_install_finds_its_defaults_from_another_directory(tmp_path):
+    """``pip install .`` (not editable): the schema, profiles and model come as package data."""
+    wheels = tmp_path / "wheels"
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
+                            "-w", str(wheels), str(ROOT)], capture_output=True, text=True, timeout=300)
+    if build.returncode != 0 and "bdist_wheel" in build.stderr:
+        pytest.skip("setuptools of this environment cannot build wheels offline (envs/requirements.txt pins one)")
+    assert build.returncode == 0, build.stderr
+    target = tmp_path / "site"
+    inst = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "-q", "--target",
+                           str(target), *map(str, wheels.glob("*.whl"))], capture_output=True, text=True, timeout=300)
+    assert inst.returncode == 0, inst.stderr
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    code = ("import drillstring, drillstring.config as c; from pathlib import Path; "
+            "m = c.load_model(); p = c.load_profile('quick'); "
+            "print(Path(drillstring.__file__).parent, c.config_dir(), m.hash, p.name)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=elsewhere, capture_output=True, text=True, timeout=120,
+                          env=dict(os.environ, PYTHONPATH=str(target)))
+    assert proc.returncode == 0, proc.stderr
+    package, defaults, model_hash, profile = proc.stdout.split()
+    assert Path(package).is_relative_to(target) and Path(defaults).is_relative_to(target)
+    assert model_hash == load_model().hash and profile == "quick"
+
+
+# ------------------------------------------------------------------ logs
+def test_progress_in_a_job_log_is_whole_lines(monkeypatch, caplog):
+    """Without a terminal (a workflow job), progress is logged as whole lines, not a tqdm bar's \\r frames."""
+    import io
+    import logging
+
+    from drillstring import maps
+
+    monkeypatch.setattr(sys, "stderr", io.StringIO())
+    bar = maps._progress_bar(100, "map rayleigh shard 0", "step")
+    assert isinstance(bar, maps._LogProgress)
+    bar.interval = 0.0
+    with caplog.at_level(logging.INFO, logger="drillstring.maps"):
+        for _ in range(4):
+            bar.update(25)
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(lines) == 4 and lines[-1].startswith("map rayleigh shard 0: 100/100 step (100 %)")
+    assert not any("\r" in line for line in lines) and sys.stderr.getvalue() == ""
