@@ -79,7 +79,9 @@ def main(argv=None):
         res[name]["speedup_vs_one_at_a_time"] = res[name]["simulated_s_per_wall_s_per_core"] / base
     rate = res["batch_21"]["simulated_s_per_wall_s_per_core"]
     res["projected_paper_maps_wall_min_on_2_cores"] = 3 * 441 * 100.0 / rate / 2 / 60
-    write_json(OUT, res, stamp(params, None, cpus=os.cpu_count()))
+    meta = stamp(params, None, cpus=os.cpu_count())
+    meta["parameter_file"] = os.path.relpath(meta["parameter_file"])  # no path of this machine in the JSON
+    write_json(OUT, res, meta)
     print(json.dumps(res, indent=1))
 
 

@@ -115,6 +115,7 @@ def main(argv=None):
         "best_batched_speedup": max(v["speedup_vs_one_at_a_time"] for v in results["batched"].values()),
     }
     meta = stamp(params, None, machine=platform.machine(), cpus=os.cpu_count(), numpy=np.__version__)
+    meta["parameter_file"] = os.path.relpath(meta["parameter_file"])  # no path of this machine in the JSON
     write_json(OUT, results, meta)
     print(json.dumps(results, indent=1))
 

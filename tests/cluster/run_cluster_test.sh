@@ -16,7 +16,7 @@
 #
 # Environment (all optional):
 #   VENV                  virtual environment with the pinned requirements and the SLURM plugin
-#                         (default: <repo>/.venv if it has snakemake, else /work/venv)
+#                         (default: <repo>/.venv, the one the README creates)
 #   DAMPING               damping model of the map (default rayleigh)
 #   CLUSTER_TEST_WORKDIR  where the two copies go (default /tmp/drillstring-cluster-test)
 #   SLURM_TEST_STATE      config, state and logs of the test cluster (default /var/tmp/drillstring-slurm-test)
@@ -29,7 +29,7 @@ set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 REPO=$(cd "$HERE/../.." && pwd)
 if [[ -z "${VENV:-}" ]]; then
-    if [[ -x "$REPO/.venv/bin/snakemake" ]]; then VENV=$REPO/.venv; else VENV=/work/venv; fi
+    VENV=$REPO/.venv  # the README's virtual environment; set VENV to use another
 fi
 DAMPING=${DAMPING:-rayleigh}
 WORKDIR=${CLUSTER_TEST_WORKDIR:-/tmp/drillstring-cluster-test}

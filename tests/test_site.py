@@ -1,0 +1,149 @@
+"""The browsable site: every link and image of the index resolves, nothing loads from the network."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+import yaml
+
+from drillstring.site import build, figure_numbers, thumbnail, verdicts_by_figure
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+class _Links(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        for key, value in attrs:
+            if key in ("href", "src") and value:
+                self.links.append(value)
+
+
+def _links(path: Path) -> list[str]:
+    p = _Links()
+    p.feed(path.read_text())
+    return p.links
+
+
+@pytest.fixture(scope="module")
+def fake_run(tmp_path_factory):
+    """A run of size 'demo' with every notebook of the index executed (tiny notebooks, real PNGs)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import nbformat
+
+    root = tmp_path_factory.mktemp("run")
+    (root / "notebooks").mkdir()
+    shutil.copy2(ROOT / "notebooks" / "index.yaml", root / "notebooks" / "index.yaml")
+    index = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
+    index.pop("readme")
+    rendered, figures = root / "rendered" / "demo", root / "figures" / "demo"
+    rendered.mkdir(parents=True)
+    figures.mkdir(parents=True)
+    for name in index:
+        nb = nbformat.v4.new_notebook()
+        nb.cells = [nbformat.v4.new_markdown_cell(f"# {name}"), nbformat.v4.new_code_cell("1 + 1")]
+        nb.cells[1].outputs = [nbformat.v4.new_output("execute_result", {"text/plain": "2"}, execution_count=1)]
+        nbformat.write(nb, rendered / f"{name}.ipynb")
+        if name != "tables":
+            fig, ax = plt.subplots(figsize=(4, 3))
+            ax.plot([0, 1], [0, 1])
+            fig.savefig(figures / f"{name}.png")
+            plt.close(fig)
+            (figures / f"{name}.json").write_text("{}")
+    (figures / "table_4_1.csv").write_text("a,b\n1,2\n")
+    build_dir = root / "manuscript" / "build" / "demo"
+    build_dir.mkdir(parents=True)
+    rows = [{"claim": "Severity index at 220 kN, 40 rpm", "dissertation": "1.328", "ours": "1.33",
+             "verdict": "agrees", "where": "Sec. 5.3.1, Fig. 5.8"},
+            {"claim": "Regime at 220 kN, 60 rpm", "dissertation": "severe", "ours": "not severe",
+             "verdict": "differs", "where": "Sec. 5.2, Figs. 5.7, 5.13"}]
+    (build_dir / "numbers.json").write_text(json.dumps({"metadata": {"code_version": "abc"}, "rows": rows}))
+    (build_dir / "reproduction.pdf").write_bytes(b"%PDF-1.4\n")
+    return root, index
+
+
+def test_every_link_and_image_of_the_site_resolves(fake_run):
+    root, index = fake_run
+    out = build("demo", root / "site" / "demo", root=root)
+    pages = [out / "index.html", *sorted((out / "notebooks").glob("*.html"))]
+    assert len(pages) == len(index) + 1
+    for page in pages:
+        for link in _links(page):
+            assert not link.startswith(("http:", "https:", "//")), (page.name, link)  # offline
+            if link.startswith(("#", "data:")):
+                continue
+            assert (page.parent / link).resolve().is_file(), (page.name, link)
+    html = (out / "index.html").read_text()
+    for name, entry in index.items():
+        assert f'id="{name}"' in html and entry["caption"].split()[0] in html
+    assert html.count('class="card"') == len(index)
+
+
+def test_verdicts_come_from_the_report_rows(fake_run):
+    root, index = fake_run
+    html = (build("demo", root / "site" / "v", root=root) / "index.html").read_text()
+    card_58 = html.split('id="fig_5_8_bit_speed_cases"')[1].split('class="card"')[0]
+    assert "Severity index at 220 kN, 40 rpm: <b>agrees</b>" in card_58
+    for name in ("fig_5_7_complete_vs_simplified_220kN_60rpm", "fig_5_13_damping_models_220kN_60rpm"):
+        card = html.split(f'id="{name}"')[1].split('class="card"')[0]
+        assert "<b>differs</b>" in card
+    card_54 = html.split('id="fig_5_4_mac"')[1].split('class="card"')[0]
+    assert "verdict" not in card_54
+
+
+def test_figure_numbers_of_a_report_row():
+    assert figure_numbers("Sec. 5.3.1, Figs. 5.8-5.9") == ["5.8", "5.9"]
+    assert figure_numbers("Sec. 5.2, Figs. 5.7, 5.13") == ["5.7", "5.13"]
+    assert figure_numbers("Figs. 5.14–5.16") == ["5.14", "5.15", "5.16"]
+    assert figure_numbers("Sec. 5.4") == [] and figure_numbers("Fig. D.1") == ["D.1"]
+    rows = [{"where": "Sec. 5.1, Fig. 5.4", "claim": "c", "verdict": "v"}]
+    assert list(verdicts_by_figure(rows, {"fig_5_4_mac": {"number": "Fig. 5.4"},
+                                          "fig_mc_convergence": {"number": "Sec. 5.4"}})) == ["fig_5_4_mac"]
+
+
+def test_missing_notebook_leaves_no_half_written_site(fake_run, tmp_path):
+    root, index = fake_run
+    broken = tmp_path / "r"
+    shutil.copytree(root, broken)
+    shutil.rmtree(broken / "site", ignore_errors=True)
+    (broken / "rendered" / "demo" / "fig_5_4_mac.ipynb").unlink()
+    with pytest.raises(FileNotFoundError, match="fig_5_4_mac"):
+        build("demo", broken / "site" / "demo", root=broken)
+    assert not (broken / "site" / "demo").exists() and not list((broken / "site").glob(".demo.*"))  # nothing left
+
+
+def test_thumbnail_is_small_and_keeps_the_aspect(fake_run, tmp_path):
+    from PIL import Image
+
+    root, _ = fake_run
+    src = root / "figures" / "demo" / "fig_5_2_natural_frequencies.png"
+    out = thumbnail(src, tmp_path / "t.png", width=200)
+    with Image.open(src) as a, Image.open(out) as b:
+        assert b.width == 200 and abs(b.height / b.width - a.height / a.width) < 0.01
+
+
+@pytest.mark.skipif(not any(shutil.which(c) for c in ("chromium", "chromium-browser")),
+                    reason="Debian's headless chromium is not installed")
+def test_index_renders_in_headless_chromium(fake_run, tmp_path):
+    from PIL import Image
+
+    root, _ = fake_run
+    out = build("demo", root / "site" / "shot", root=root)
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    shot = tmp_path / "index.png"
+    subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", f"--screenshot={shot}",
+                    "--window-size=1200,900", (out / "index.html").as_uri()], capture_output=True, timeout=120)
+    with Image.open(shot) as img:
+        colours = img.convert("L").getcolors(maxcolors=1 << 16)
+    assert colours is not None and len(colours) > 10  # text and figures drawn, not a blank page
