@@ -36,7 +36,7 @@ from drillstring.damping import MODELS, fit_all, reference_points
 
 figures.style()
 ctx = figures.context("fig_4_1_damping_fits")
-linear_model = json.loads(ctx.result("linear_model.json").read_text())
+linear_model = json.loads(ctx.input("linear_model", "linear_model.json").read_text())
 wstar, xi = reference_points(ctx.params)  # Table 4.1: w* and xi as a fraction
 fits = fit_all(ctx.params)
 print("Table 4.1 w*:", np.round(wstar, 2))

@@ -35,7 +35,7 @@ from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, sample_rng
 
 figures.style()
 ctx = figures.context("fig_5_17_dispersion_error")
-arrays, meta = read_npz(ctx.result("dispersion.npz"))
+arrays, meta = read_npz(ctx.input("dispersion", "dispersion.npz"))
 omega = arrays["omega"]
 m, N, deltas = int(meta["m"]), int(meta["samples"]), [float(d) for d in meta["dispersions"]]
 LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",

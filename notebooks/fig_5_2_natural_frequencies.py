@@ -30,7 +30,7 @@ from drillstring.provenance import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_2_natural_frequencies")
-arrays, meta = read_npz(ctx.result("modal_convergence.npz"))
+arrays, meta = read_npz(ctx.input("modal_convergence", "modal_convergence.npz"))
 meshes = list(meta["meshes"])
 threshold_hz = meta["frequency_threshold_hz"]
 finest = max(meshes, key=mesh_multiplier)

@@ -37,7 +37,7 @@ from drillstring.regimes import severity_index
 
 figures.style()
 ctx = figures.context("fig_5_8_bit_speed_cases")
-reduced = timehistory.read_reduced(ctx)
+reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 meta = reduced.meta
 CASES = {  # case -> the dissertation's severity index (Fig. 5.8 caption; case 1 is "close to zero")
     "c100_80": 0.0,

@@ -42,7 +42,7 @@ from drillstring.regimes import whirl_spectrum
 
 figures.style()
 ctx = figures.context("fig_5_9_whirl_cases")
-reduced = timehistory.read_reduced(ctx)
+reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 meta = reduced.meta
 CASES = {"c100_80": "forward", "c160_105": "backward"}  # case -> whirl direction in the dissertation
 DAMPING = "rayleigh"

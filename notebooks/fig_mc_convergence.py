@@ -44,7 +44,7 @@ LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayl
 laws = [d for d in MODELS if d in ctx.profile["probability_maps"]["damping_models"]]
 maps = {}
 for d in laws:
-    with xr.open_dataset(ctx.result(f"probability/pmap_{d}.nc"), engine="h5netcdf") as ds:
+    with xr.open_dataset(ctx.input(f"pmap_{d}", f"probability/pmap_{d}.nc"), engine="h5netcdf") as ds:
         maps[d] = ds.sel(damping=d).load()
 first = maps[laws[0]]
 wob, rpm = first["wob"].values, first["rpm"].values

@@ -46,7 +46,7 @@ from drillstring.identification import CLAIMS
 
 figures.style()
 ctx = figures.context("identification")
-study = json.loads(ctx.result("identification.json").read_text())
+study = json.loads(ctx.input("identification", "identification.json").read_text())
 runs = {r["candidate"]: r for r in study["runs"]}
 ranking = study["ranking"]
 duration = next(iter(runs.values()))["duration_s"]
@@ -159,7 +159,7 @@ print("claims the best candidate does not reproduce:", ", ".join(failed) if fail
 # (`geometric_centre`), run with the stabilizers of the model file, show what the choice changes.
 
 # %%
-arms = json.loads(ctx.result("lever_arm.json").read_text())
+arms = json.loads(ctx.input("lever_arm", "lever_arm.json").read_text())
 lever = {}
 for key in next(iter(arms["runs"].values()))["points"]:
     a, b = (arms["runs"][arm]["points"][key] for arm in ("mass_centre", "geometric_centre"))

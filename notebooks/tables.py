@@ -122,8 +122,8 @@ print("total DOF equal to the printed Table 5.2:", total_dof == printed_dof)
 tables = {"table_4_1": table_4_1, "table_5_1": table_5_1, "table_5_2": table_5_2}
 for name, table in tables.items():
     ctx.save_table(name, table["header"], table["rows"])
-write_json(ctx.figures / "tables.json", tables, ctx.stamp())
-print(f"wrote {ctx.figures / 'tables.json'}")
+write_json(ctx.output("data", "tables.json"), tables, ctx.stamp())
+print(f"wrote {ctx.output('data', 'tables.json')}")
 
 # %% [markdown]
 # ## Comparison with the dissertation

@@ -1,4 +1,4 @@
-"""The small context every figure notebook shares: where to read, where to write, one style.
+"""The small context every figure notebook shares: what to read, where to write, one style.
 
 A notebook starts with::
 
@@ -6,19 +6,50 @@ A notebook starts with::
     figures.style()
     ctx = figures.context("fig_5_2_natural_frequencies")
 
-and ends with ``ctx.save(fig, data)``, which writes ``<figures>/<name>.png`` and
-``<figures>/<name>.json`` atomically, both stamped with the parameters' hash, the
-profile and the code version (:func:`drillstring.provenance.stamp`).  The JSON holds
-the numbers drawn in the figure, so CI can compare them with a baseline without
-looking at pixels.
+reads each result file through ``ctx.input(role)`` and ends with ``ctx.save(fig, data)``,
+which writes the figure's PNG and JSON atomically, both stamped with the parameters' hash,
+the profile, the code version and the result files read (:func:`drillstring.provenance.stamp`).
+The JSON holds the numbers drawn in the figure, so CI can compare them with a baseline
+without looking at pixels.
 
-Environment variables (all optional):
+A *family notebook* draws several figures of the dissertation that differ only in one
+member value (a damping law, a drilling case); it starts with::
+
+    ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+
+and reads its member from ``ctx.member`` and the member's prose from ``ctx.text``
+(:meth:`FigureContext.markdown`).  The families, their members and their prose are listed in
+``notebooks/index.yaml`` (fields ``family``, ``member`` and ``text`` of a figure).
+
+The job: the workflow owns every path
+-------------------------------------
+The workflow passes each notebook its job in one environment variable, ``DRILLSTRING_JOB``,
+a JSON object made by the Snakefile (``rules/figures.smk``)::
+
+    {"figure": "fig_5_15_map_adapted", "family": "map",
+     "member": {"damping": "adapted", "reference": "rayleigh"}, "text": {...},
+     "size": "quick", "model": "config/model.yaml",
+     "inputs": {"map": "results/quick/maps/map_adapted.nc",
+                "reference": "results/quick/maps/map_rayleigh.nc"},
+     "outputs": {"png": "figures/quick/fig_5_15_map_adapted.png",
+                 "data": "figures/quick/fig_5_15_map_adapted.json"}}
+
+Relative paths are relative to the working directory of the job (the repository; the rule
+executes the notebook with ``--run-path .``).  With a job, ``ctx.input(role)`` returns exactly
+the declared path and refuses a role the job does not declare, and :meth:`FigureContext.save`
+refuses to write a figure that did not read every declared input: each figure declares
+exactly the files it reads.
+
+Without ``DRILLSTRING_JOB`` (a notebook opened in Jupyter), the context falls back to the
+notebook's documented default member (``default=``, or the figure named by
+``DRILLSTRING_FIGURE``, which must belong to the family), the member and prose of that
+figure in ``notebooks/index.yaml`` and the default result paths, from these optional
+variables:
 
 ``DRILLSTRING_PROFILE``
-    workflow profile, ``paper`` (default) or ``quick``;
+    workflow size, ``paper`` (default) or ``quick``;
 ``DRILLSTRING_MODEL``
-    the model file of the run (default ``config/model.yaml``); the workflow sets it on the
-    notebook's command line to its ``--config model=...``;
+    the model file of the run (default ``config/model.yaml``);
 ``DRILLSTRING_RESULTS``
     folder with the simulation results (default ``<repo>/results/<profile>``);
 ``DRILLSTRING_FIGURES``
@@ -40,7 +71,8 @@ from typing import Any, Iterable, Mapping, Sequence
 from .config import ModelParameters, Profile, load_model, load_profile
 from .provenance import atomic_path, read_npz, save_figure, stamp, write_json
 
-__all__ = ["REPOSITORY", "SINGLE", "DOUBLE", "TALL", "DPI", "FigureContext", "context", "style", "label_panels"]
+__all__ = ["REPOSITORY", "SINGLE", "DOUBLE", "TALL", "DPI", "JOB_VARIABLE", "JobError", "FigureContext", "context",
+           "read_index", "family_members", "read_job", "style", "label_panels"]
 
 REPOSITORY = Path(__file__).resolve().parents[2]
 
@@ -63,15 +95,34 @@ _PRODUCERS = {
 }
 
 
+JOB_VARIABLE = "DRILLSTRING_JOB"
+INDEX = REPOSITORY / "notebooks" / "index.yaml"
+_JOB_KEYS = {"figure", "family", "member", "text", "size", "model", "inputs", "outputs"}
+
+
+class JobError(ValueError):
+    """A notebook's job (``DRILLSTRING_JOB``) does not fit the notebook, or the notebook not its job."""
+
+
 @dataclass
 class FigureContext:
-    """Paths, parameters and profile for one figure called ``name``."""
+    """Paths, parameters, profile and member for one figure called ``name``.
+
+    ``declared`` holds the job's ``inputs`` (role -> path) and ``outputs``; both are ``None``
+    when the notebook runs without a job (then :meth:`input` and :meth:`output` use their
+    defaults under ``results`` and ``figures``).
+    """
 
     name: str
     profile_name: str
     results: Path
     figures: Path
     model_file: str | None = None
+    family: str | None = None
+    member: dict = field(default_factory=dict)
+    text: dict = field(default_factory=dict)
+    declared: dict | None = None
+    outputs: dict | None = None
     _inputs: dict = field(default_factory=dict, repr=False)
 
     @cached_property
@@ -83,41 +134,115 @@ class FigureContext:
     def profile(self) -> Profile:
         return load_profile(self.profile_name)
 
+    @property
+    def from_job(self) -> bool:
+        """True when the workflow passed the job (``DRILLSTRING_JOB``)."""
+        return self.declared is not None
+
+    def input(self, role: str, default: str | None = None) -> Path:
+        """The result file the figure reads as ``role``, with its provenance recorded.
+
+        With a job: exactly the path the rule declared for ``role`` (``default`` is ignored); a
+        role the job does not declare is an error, so a notebook cannot read an undeclared
+        file.  Without one: ``<results>/<default>``.  Says how to make a missing file.
+        """
+        if self.declared is not None:
+            if role not in self.declared:
+                raise JobError(f"{self.name}: the job declares no input {role!r} (it declares "
+                               f"{sorted(self.declared) or 'none'}); declare it in the figure's rule")
+            path = Path(self.declared[role])
+        elif default is None:
+            raise JobError(f"{self.name}: no job and no default path for input {role!r}")
+        else:
+            path = self.results / default
+        return self._record(role, path, default or path.name)
+
     def result(self, filename: str) -> Path:
-        """Path of a result file of this profile; says how to make it when it is missing."""
-        path = self.results / filename
+        """Path of the result file ``filename`` (relative to the results folder), provenance recorded.
+
+        Kept for scripts that run without a job; inside a job use :meth:`input`, which reads the
+        paths the workflow declared.  Inside a job, ``filename`` must be one of the declared inputs.
+        """
+        if self.declared is not None:
+            for role, declared in self.declared.items():
+                if Path(declared).as_posix() == filename or Path(declared).as_posix().endswith("/" + filename):
+                    return self.input(role)
+            raise JobError(f"{self.name}: {filename} is not an input of the job; declared: {self.declared}")
+        return self._record(filename, self.results / filename, filename)
+
+    def _record(self, role: str, path: Path, filename: str) -> Path:
         if not path.exists():
-            step = _PRODUCERS.get(filename, Path(filename).stem)
-            rel = path.relative_to(REPOSITORY) if path.is_relative_to(REPOSITORY) else path
+            step = _PRODUCERS.get(Path(filename).name, Path(filename).stem)
+            rel = path.relative_to(REPOSITORY) if path.is_absolute() and path.is_relative_to(REPOSITORY) else path
             raise FileNotFoundError(
                 f"{path} does not exist; make it with\n"
                 f"  python -m drillstring.workflow {step} --profile {self.profile_name} --out {rel}"
             )
         meta = _result_metadata(path)
-        self._inputs[filename] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
+        self._inputs[role] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
         for key, current in (("parameter_hash", self.params.hash), ("profile_hash", self.profile.hash)):
             if meta.get(key) not in (None, current):
                 warnings.warn(f"{path} was made with {key} {meta[key]}, the current one is {current}; "
-                              f"the figure may not match the parameters (rerun the workflow step)", stacklevel=2)
+                              f"the figure may not match the parameters (rerun the workflow step)", stacklevel=3)
         return path
 
+    def output(self, role: str, default: str | None = None) -> Path:
+        """Where the output ``role`` goes: the job's path, else ``<figures>/<default>``."""
+        if self.outputs is not None:
+            if role not in self.outputs:
+                raise JobError(f"{self.name}: the job declares no output {role!r} (it declares {sorted(self.outputs)})")
+            return Path(self.outputs[role])
+        return self.figures / (default or role)
+
+    def markdown(self, key: str, heading: int | None = None):
+        """The member's prose ``text[key]`` of ``notebooks/index.yaml``, as IPython Markdown.
+
+        ``heading`` makes it a Markdown heading of that level (the title).
+        """
+        from IPython.display import Markdown
+
+        if key not in self.text:
+            raise KeyError(f"{self.name}: notebooks/index.yaml gives no text {key!r} (it gives {sorted(self.text)})")
+        text = str(self.text[key]).strip()
+        return Markdown(f"{'#' * heading} {text}" if heading else text)
+
+    def describe(self) -> str:
+        """Which figure this run draws, for which member, and from where it reads."""
+        member = ", ".join(f"{k}={v}" for k, v in self.member.items())
+        head = f"figure {self.name}" + (f" (family {self.family}: {member})" if self.family else "")
+        if self.declared is None:
+            return f"{head}; no {JOB_VARIABLE}: default paths under {self.results}, profile {self.profile_name}"
+        inputs = "".join(f"\n  {role}: {path}" for role, path in self.declared.items()) or " none"
+        return f"{head}; the workflow's job, size {self.profile_name}; inputs:{inputs}"
+
     def stamp(self, **extra) -> dict:
-        """Provenance of this figure: code, parameters, profile and the result files read."""
+        """Provenance of this figure: code, parameters, profile, member and the result files read."""
+        if self.family is not None:
+            extra = {"family": self.family, "member": dict(self.member), **extra}
         return stamp(self.params, self.profile, figure=self.name, inputs=dict(self._inputs), **extra)
 
+    def check_inputs_read(self) -> None:
+        """With a job: every declared input was read (a declared input nobody reads is a wrong declaration)."""
+        if self.declared is not None:
+            unread = sorted(set(self.declared) - set(self._inputs))
+            if unread:
+                raise JobError(f"{self.name}: the job declares inputs {unread} that the notebook did not read; "
+                               f"declare exactly the files the figure reads")
+
     def save(self, fig, data: Mapping[str, Any]) -> None:
-        """Write ``<figures>/<name>.png`` and ``<figures>/<name>.json`` (the numbers drawn).
+        """Write the figure's PNG and JSON (the numbers drawn): ``<figures>/<name>.png`` and ``.json``.
 
         ``data`` maps names (with units) to numbers or arrays; arrays are stored as lists.
         """
+        self.check_inputs_read()
         meta = self.stamp()
-        png = save_figure(fig, self.figures / f"{self.name}.png", metadata=meta, dpi=DPI)
-        js = write_json(self.figures / f"{self.name}.json", data, meta)
+        png = save_figure(fig, self.output("png", f"{self.name}.png"), metadata=meta, dpi=DPI)
+        js = write_json(self.output("data", f"{self.name}.json"), data, meta)
         print(f"wrote {png}\nwrote {js}")
 
     def save_table(self, name: str, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> None:
         """Write ``<figures>/<name>.csv`` atomically (header line, then one line per row)."""
-        path = self.figures / f"{name}.csv"
+        path = self.output(name, f"{name}.csv")
         with atomic_path(path) as tmp:
             with tmp.open("w", newline="") as fh:
                 writer = csv.writer(fh)
@@ -135,13 +260,77 @@ def _result_metadata(path: Path) -> dict:
     return {}
 
 
-def context(name: str) -> FigureContext:
-    """The figure context for the notebook ``name`` (its file stem)."""
-    profile = os.environ.get("DRILLSTRING_PROFILE", "paper")
-    results = Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile))
-    figures = Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile))
-    ctx = FigureContext(name=name, profile_name=profile, results=results, figures=figures,
-                        model_file=os.environ.get("DRILLSTRING_MODEL") or None)
+def read_index(path: Path | None = None) -> dict[str, dict]:
+    """The figure entries of ``notebooks/index.yaml`` (number, chapter, caption; family, member, text)."""
+    import yaml
+
+    index = yaml.safe_load(Path(path or INDEX).read_text())
+    index.pop("readme", None)
+    return index
+
+
+def family_members(family: str, index: Mapping[str, dict] | None = None) -> dict[str, dict]:
+    """The figures of ``family`` in ``notebooks/index.yaml``, in the order of the index."""
+    index = read_index() if index is None else index
+    return {name: entry for name, entry in index.items() if entry.get("family") == family}
+
+
+def read_job(value: str) -> dict:
+    """Parse and check a ``DRILLSTRING_JOB`` value."""
+    try:
+        job = json.loads(value)
+    except json.JSONDecodeError as e:
+        raise JobError(f"{JOB_VARIABLE} is not JSON: {e}") from None
+    if not isinstance(job, dict) or "figure" not in job:
+        raise JobError(f"{JOB_VARIABLE} must be a JSON object with at least a 'figure'")
+    unknown = set(job) - _JOB_KEYS
+    if unknown:
+        raise JobError(f"{JOB_VARIABLE}: unknown keys {sorted(unknown)} (known: {sorted(_JOB_KEYS)})")
+    return job
+
+
+def context(name: str | None = None, *, family: str | None = None, default: str | None = None) -> FigureContext:
+    """The figure context of a notebook: a single-figure notebook ``name``, or a ``family`` notebook.
+
+    A family notebook gives its ``default`` member figure, which it draws when it runs without
+    a job (``DRILLSTRING_FIGURE`` picks another figure of the family).  See the module docstring
+    for the job.
+    """
+    if (name is None) == (family is None):
+        raise TypeError("give a figure name or a family (with its default figure)")
+    if family is not None and default is None:
+        raise TypeError(f"family {family!r}: give the default figure drawn without a job")
+    raw = os.environ.get(JOB_VARIABLE)
+    if raw:
+        job = read_job(raw)
+        figure = job["figure"]
+        if name is not None and figure != name:
+            raise JobError(f"{JOB_VARIABLE} is for figure {figure!r}, but this notebook draws {name!r}")
+        if job.get("family") != family:
+            raise JobError(f"{JOB_VARIABLE} is for family {job.get('family')!r}, but this notebook is "
+                           f"{'family ' + repr(family) if family else 'the single figure ' + repr(name)}")
+        size = str(job.get("size", "paper"))
+        outputs = dict(job.get("outputs", {}))
+        figures_dir = Path(outputs["png"]).parent if "png" in outputs else REPOSITORY / "figures" / size
+        ctx = FigureContext(name=figure, profile_name=size, results=REPOSITORY / "results" / size,
+                            figures=figures_dir, model_file=job.get("model") or None, family=family,
+                            member=dict(job.get("member", {})), text=dict(job.get("text", {})),
+                            declared={k: str(v) for k, v in job.get("inputs", {}).items()}, outputs=outputs)
+    else:
+        profile = os.environ.get("DRILLSTRING_PROFILE", "paper")
+        figure, member, text = name, {}, {}
+        if family is not None:
+            members = family_members(family)
+            figure = os.environ.get("DRILLSTRING_FIGURE") or default
+            if figure not in members:
+                raise JobError(f"{figure!r} is not a figure of family {family!r} in notebooks/index.yaml "
+                               f"(its figures: {sorted(members)})")
+            member, text = dict(members[figure].get("member", {})), dict(members[figure].get("text", {}))
+        ctx = FigureContext(name=figure, profile_name=profile,
+                            results=Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile)),
+                            figures=Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile)),
+                            model_file=os.environ.get("DRILLSTRING_MODEL") or None, family=family,
+                            member=member, text=text)
     ctx.profile  # fail early on an unknown profile name, before any computing
     return ctx
 

@@ -21,6 +21,7 @@ functions return the lines a notebook prints.  Frequencies are in Hz, amplitudes
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import matplotlib.pyplot as plt
@@ -111,7 +112,7 @@ class FrfBands:
         ])
 
 
-def read_frf_bands(ctx: figures.FigureContext, damping: str) -> FrfBands:
+def read_frf_bands(ctx: figures.FigureContext, damping: str, path: Path) -> FrfBands:
     """The envelopes of ``damping`` from the workflow's ``frf_bands.npz``.
 
     Parameters
@@ -119,12 +120,14 @@ def read_frf_bands(ctx: figures.FigureContext, damping: str) -> FrfBands:
     ctx : FigureContext
     damping : str
         ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        ``frf_bands.npz``, as the figure's job declares it (``ctx.input(...)``).
 
     Returns
     -------
     FrfBands
     """
-    arrays, meta = read_npz(ctx.result("frf_bands.npz"))
+    arrays, meta = read_npz(path)
     deltas = [float(d) for d in meta["dispersions"]]
     band = {(s, k): (arrays[f"{damping}/{s:g}/{k}/min"], arrays[f"{damping}/{s:g}/{k}/max"])
             for s in deltas for k in KINDS}

@@ -25,6 +25,7 @@ import json
 import warnings
 from dataclasses import dataclass
 from functools import cached_property
+from pathlib import Path
 from typing import Any
 
 import matplotlib.pyplot as plt
@@ -123,7 +124,7 @@ def _masked(a) -> np.ma.MaskedArray:
 
 # --- dynamic maps (Sec. 5.3.3, Figs. 5.14-5.16) --------------------------------------------------
 
-def load_map(ctx: figures.FigureContext, damping: str) -> xr.Dataset:
+def load_map(ctx: figures.FigureContext, damping: str, path: Path) -> xr.Dataset:
     """The gathered dynamic map of one damping law, ``maps/map_<damping>.nc``, with its provenance.
 
     Warns when the file was made with other parameters or another ``maps`` section of the
@@ -135,13 +136,14 @@ def load_map(ctx: figures.FigureContext, damping: str) -> xr.Dataset:
         The figure's context (results folder, parameters, profile).
     damping : str
         ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        The gathered map, as the figure's job declares it (``ctx.input(...)``).
 
     Returns
     -------
     xarray.Dataset
         2-D variables over ``(wob, rpm)`` (:data:`drillstring.maps.VARIABLES`), loaded into memory.
     """
-    path = ctx.result(f"maps/map_{damping}.nc")
     with xr.open_dataset(path, engine="h5netcdf") as ds:
         ds = ds.sel(damping=damping).load()
     rerun = f"rerun `drillstring map --damping {damping} --profile {ctx.profile_name}`"
@@ -382,7 +384,7 @@ class DynamicMap(GridMap):
         return "\n".join(lines)
 
 
-def read_dynamic_map(ctx: figures.FigureContext, damping: str) -> DynamicMap:
+def read_dynamic_map(ctx: figures.FigureContext, damping: str, path: Path) -> DynamicMap:
     """Load the dynamic map of ``damping`` (:func:`load_map`) with what is needed to read it.
 
     Parameters
@@ -391,12 +393,14 @@ def read_dynamic_map(ctx: figures.FigureContext, damping: str) -> DynamicMap:
         The figure's context.
     damping : str
         ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        ``maps/map_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
 
     Returns
     -------
     DynamicMap
     """
-    return DynamicMap(damping=damping, dataset=load_map(ctx, damping),
+    return DynamicMap(damping=damping, dataset=load_map(ctx, damping, path),
                       sections=list(ctx.params.sections[1:]),  # Table 5.1: the first is the drill pipe
                       hole=ctx.params.borehole_diameter, threshold=ctx.params.analysis["severity_threshold"],
                       steady_fraction=ctx.params.analysis["steady_state_fraction"], profile_name=ctx.profile_name)
@@ -862,7 +866,7 @@ class ProbabilityMap(GridMap):
         }
 
 
-def read_probability_map(ctx: figures.FigureContext, damping: str) -> ProbabilityMap:
+def read_probability_map(ctx: figures.FigureContext, damping: str, path: Path) -> ProbabilityMap:
     """Load ``probability/pmap_<damping>.nc`` and print where it comes from.
 
     Warns when the file was made with other parameters or another ``probability_maps``
@@ -873,12 +877,13 @@ def read_probability_map(ctx: figures.FigureContext, damping: str) -> Probabilit
     ctx : FigureContext
     damping : str
         ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        ``probability/pmap_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
 
     Returns
     -------
     ProbabilityMap
     """
-    path = ctx.result(f"probability/pmap_{damping}.nc")
     with xr.open_dataset(path, engine="h5netcdf") as ds:
         pmap = ds.sel(damping=damping).load()
     if pmap.attrs.get("parameter_hash") != ctx.params.hash:

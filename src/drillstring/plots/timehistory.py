@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from pathlib import Path
 from typing import Any, Mapping, NamedTuple
 
 import matplotlib.pyplot as plt
@@ -161,7 +162,7 @@ def _run(arrays: Mapping[str, np.ndarray], key: str, regime: dict, meta: dict, w
                regime=regime, meta=meta, wob_kN=wob_kN, rpm=rpm)
 
 
-def read_full(ctx: figures.FigureContext, case: str, model: str) -> Run:
+def read_full(ctx: figures.FigureContext, case: str, model: str, path: Path) -> Run:
     """The full-model run ``full/<case>_<model>.npz`` of the workflow step ``time_history_full``.
 
     Parameters
@@ -172,8 +173,10 @@ def read_full(ctx: figures.FigureContext, case: str, model: str) -> Run:
         Drilling condition, e.g. ``"c220_40"`` (220 kN, 40 rpm).
     model : str
         ``"complete"`` (with the geometric forces) or ``"simplified"`` (without).
+    path : Path
+        The file, as the figure's job declares it (``ctx.input(...)``).
     """
-    arrays, meta = read_npz(ctx.result(f"full/{case}_{model}.npz"))
+    arrays, meta = read_npz(path)
     return _run(arrays, f"{case}/{model}", meta["regime"], meta, meta["wob_kN"], meta["rpm"])
 
 
@@ -195,9 +198,9 @@ class ReducedRuns:
         return _run(self.arrays, key, info, self.meta, info["wob_kN"], info["rpm"])
 
 
-def read_reduced(ctx: figures.FigureContext) -> ReducedRuns:
-    """All reduced-model runs of the workflow step ``time_histories_reduced``."""
-    arrays, meta = read_npz(ctx.result("time_histories_reduced.npz"))
+def read_reduced(ctx: figures.FigureContext, path: Path) -> ReducedRuns:
+    """All reduced-model runs of the workflow step ``time_histories_reduced``, from ``path`` (``ctx.input(...)``)."""
+    arrays, meta = read_npz(path)
     return ReducedRuns(arrays, meta)
 
 

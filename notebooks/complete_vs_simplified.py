@@ -9,7 +9,15 @@
 # ---
 
 # %% [markdown]
-# # Fig. 5.5 — complete and simplified models at $W_{ob}$ = 220 kN, 40 rpm
+# # Complete and simplified models (family notebook of Figs. 5.5–5.7)
+#
+# One notebook for the three figures of Sec. 5.2, one per drilling case. The member of the
+# family is the case (`case`: `c220_40` for Fig. 5.5, `c100_80` for Fig. 5.6, `c220_60` for
+# Fig. 5.7; `c<W_ob in kN>_<top speed in rpm>`). The workflow passes the member, the two runs
+# to read and the member's prose (`notebooks/index.yaml`) in the job (`DRILLSTRING_JOB`);
+# opened without a job, the notebook draws its default member, **Fig. 5.5 (220 kN, 40 rpm)**,
+# from the default result paths (set
+# `DRILLSTRING_FIGURE=fig_5_6_complete_vs_simplified_100kN_80rpm` for another member).
 #
 # Sec. 5.2 asks whether the geometric nonlinear forces $\mathbf f_K$, $\mathbf f_M$ and
 # $\mathbf f_G$ (the terms of Eqs. 3.42–3.44 beyond the unbalance) change the response.
@@ -18,31 +26,34 @@
 # every degree of freedom of the simulation mesh (2000 DOF for mesh `4n`), Rayleigh
 # damping and the time step of the full model.
 #
-# This is the first of the three cases of Sec. 5.2: a heavy weight on bit at a low top
-# speed, $\Omega$ = 40 rpm = 0.67 Hz, where the dissertation reports severe stick-slip
-# with forward whirl and no noticeable effect of the geometric forces.
-#
 # Panel (a) shows the radial displacement $r = \sqrt{v^2 + w^2}$ of the geometric centre
 # at the observation node (the middle node of the last BHA section), with a zoom on a
 # short interval; panel (b) the bit speed.
 #
-# Input: `full/c220_40_simplified.npz` and `full/c220_40_complete.npz` of the workflow
-# step `time_history_full`.
+# Inputs: `simplified` and `complete`, the case's two runs `full/<case>_simplified.npz` and
+# `full/<case>_complete.npz` of the workflow step `time_history_full` (only these two: each
+# figure reads one case).
 #
-# Reading the runs, the differences and the drawing are shared with the other two
-# figures of Sec. 5.2 in `drillstring.plots.timehistory`.
+# Reading the runs, the differences and the drawing live in `drillstring.plots.timehistory`;
+# what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
 
 # %%
 import numpy as np
+from IPython.display import display
 
 from drillstring import figures
 from drillstring.plots import timehistory
 
 figures.style()
-ctx = figures.context("fig_5_5_complete_vs_simplified_220kN_40rpm")
-CASE = "c220_40"
+ctx = figures.context(family="complete_vs_simplified", default="fig_5_5_complete_vs_simplified_220kN_40rpm")
+CASE = ctx.member["case"]
+print(ctx.describe())
+display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
+
+# %%
 MODELS = ("simplified", "complete")
-runs = {model: timehistory.read_full(ctx, CASE, model) for model in MODELS}
+runs = {model: timehistory.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+        for model in MODELS}
 complete = runs["complete"]
 wob_kN, rpm, duration, omega = complete.wob_kN, complete.rpm, complete.duration, complete.omega  # omega in rad/s
 print(timehistory.describe_full_run(ctx, complete))
@@ -109,14 +120,12 @@ ctx.save(fig, {
 #   full model for a shorter time and the `quick` profile for a fraction of a second; the
 #   simulated time is printed at the top and in the figure title. The "last 20 %" of a
 #   shorter run is not the dissertation's steady state, so the severity indices above
-#   describe the start-up, not the limit cycle: the text classifies this case as severe
-#   ($S > 0.8$); a run too short to complete a stick-slip cycle cannot reach that value.
-# - *Effect of the geometric forces.* The text finds no sensible difference between the
-#   two models for this case. Ours is measured by the printed maximum differences of the
-#   radial displacement (relative to the clearance) and of the bit speed (relative to
-#   $\Omega$): as long as no impact occurs they stay small and the curves of panel (a)
-#   lie on top of each other, which is the dissertation's conclusion. An onset time
-#   printed above marks where the two runs separate.
+#   describe the start-up, not the limit cycle.
+
+# %%
+display(ctx.markdown("claims"))
+
+# %% [markdown]
 # - *Cost.* The text adopts the simplified model because the geometric forces are
 #   expensive; the printed wall-time ratio quantifies that for our implementation
 #   (it is the wall time recorded by each run, so other jobs sharing the machine at the

@@ -9,35 +9,48 @@
 # ---
 
 # %% [markdown]
-# # Fig. 5.14 — dynamic maps with the Rayleigh lateral damping ($C_{L_1}$)
+# # Dynamic maps (family notebook of Figs. 5.14–5.16)
+#
+# One notebook for the three dynamic maps of Sec. 5.3.3, one per lateral damping law of
+# chapter 4. The member of the family is the law (`damping`: `rayleigh` for Fig. 5.14,
+# `adapted` for Fig. 5.15, `polynomial` for Fig. 5.16); Figs. 5.15 and 5.16 also compare with
+# the Rayleigh map (`reference`). The workflow passes the member, the files to read and the
+# member's prose (`notebooks/index.yaml`) in the job (`DRILLSTRING_JOB`); opened without a
+# job, the notebook draws its default member, **Fig. 5.14 (Rayleigh)**, from the default
+# result paths (set `DRILLSTRING_FIGURE=fig_5_15_map_adapted` for another member).
 #
 # Sec. 5.3.3 sweeps the reduced model (first 500 modes) over a grid of weights on bit
 # $W_{ob}$ and top-drive speeds $\Omega$, starting every point from the same state, and
 # reduces each run to two numbers taken from its steady window (the last 20 %): the
 # torsional severity index $S$ of Eq. 5.2, and the signed frequency of the highest peak of
-# the whirl spectrum at the observation node (Eq. 5.3; negative is backward whirl). This
-# notebook draws the map for the first lateral damping law, $C_{L_1}$ (Rayleigh), and
-# tests the features the dissertation reads from it; Figs. 5.15 and 5.16 repeat it for the
-# other two laws.
+# the whirl spectrum at the observation node (Eq. 5.3; negative is backward whirl).
 #
 # How to read the statistics printed below: *severe* means $S > 0.8$; a point is
 # *backward* when the dominant whirl frequency is negative; *contact* means that some node
 # passed the clearance in the steady window; *diverged* points have no indicators.
 #
-# Input: `maps/map_rayleigh.nc` (`drillstring map --damping rayleigh`, or the workflow's
-# shards and gather).
+# Inputs: `map`, the gathered map of the member's law (`maps/map_<damping>.nc`, from the
+# workflow's shards and gather or `drillstring map --damping <damping>`), and, for a member
+# with a reference, `reference` (`maps/map_rayleigh.nc`).
 #
-# The reading, the statistics and the drawing are shared with Figs. 5.15 and 5.16 and live
-# in `drillstring.plots.maps`; this notebook keeps what is said about them.
+# The reading, the statistics and the drawing live in `drillstring.plots.maps`; what the
+# dissertation says about each map is the member's text in `notebooks/index.yaml`.
 
 # %%
+from IPython.display import display
+
 from drillstring import figures
 from drillstring.plots import maps
 
 figures.style()
-ctx = figures.context("fig_5_14_map_rayleigh")
-DAMPING = "rayleigh"
-the_map = maps.read_dynamic_map(ctx, DAMPING)
+ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+DAMPING = ctx.member["damping"]
+REFERENCE = ctx.member.get("reference")  # the map this one is compared with, if any
+print(ctx.describe())
+display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
+
+# %%
+the_map = maps.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
 print(the_map.describe_grid())
 
 # %% [markdown]
@@ -98,6 +111,22 @@ lateral = maps.lateral_modes_in_band(ctx, the_map)
 print(lateral.describe())
 
 # %% [markdown]
+# ## Against the reference map
+#
+# Only for a member with a `reference` (Figs. 5.15 and 5.16, against the Rayleigh map of
+# Fig. 5.14): the same statistics for the reference map, and the points where a flag
+# changes. Fig. 5.14 is the reference itself and skips this section.
+
+# %%
+reference = changes = None
+if REFERENCE is not None:
+    reference = maps.read_dynamic_map(ctx, REFERENCE, ctx.input("reference", f"maps/map_{REFERENCE}.nc"))
+    changes = maps.compare_maps(the_map, reference)
+    print(maps.describe_comparison(the_map, reference, changes))
+else:
+    print(f"{DAMPING}: no reference map")
+
+# %% [markdown]
 # ## The figure
 #
 # Panel (a): the severity index with the $S$ = 0.8 contour. Panel (b): the dominant
@@ -111,36 +140,15 @@ print(lateral.describe())
 fig = maps.draw_dynamic_map(the_map)
 
 # %%
-ctx.save(fig, maps.dynamic_map_data(the_map, lateral))
+ctx.save(fig, maps.dynamic_map_data(the_map, lateral, reference, changes))
 
 # %% [markdown]
 # ## Comparison with the dissertation
-#
-# - *Stick-slip zone.* The dissertation's severe zone grows toward heavy weights on bit
-#   and slow top speeds, the usual picture in the literature, and the index is mostly
-#   small elsewhere. The printed share of severe points that lie in the stick-slip
-#   corner, the severe fractions inside and outside it, and the lightest severe $W_{ob}$
-#   per top speed (it should rise with $\Omega$) test this; panel (a) shows the zone
-#   bounded by the $S$ = 0.8 contour.
-# - *Torsional vibration caused by impacts.* Outside the stick-slip zone the text finds
-#   scattered points with torsional vibration, some of them severe, and blames the wall
-#   impacts whose torque reaches the bit. If that holds here, the printed mean $S$
-#   outside the corner is larger with contact than without.
-# - *Resonance lines.* The text ties most impact regions to lateral resonances, and sees
-#   them as lines that lean slightly with $W_{ob}$ because the static axial load moves the
-#   lateral natural frequencies. The modal analysis above gives the size of that move
-#   across the grid: a shift of a few per cent moves a resonance at 100 rpm by a few rpm,
-#   about one column of the `paper` grid (5 rpm) from the lightest to the heaviest
-#   $W_{ob}$ — a slight lean, as described. In the character map it appears as `B`/`C`
-#   runs that drift by a column or so over the rows. There are dozens of lateral modes
-#   (one plane) in the band, so not every mode makes a line.
-# - *Backward whirl.* The text's backward-whirl regions follow stick-slip and impact, and
-#   at one top speed several backward frequencies occur because the section that rolls
-#   on the wall differs, each at $-\Omega R_o / r_c$ (Eq. 5.4). The printed share of
-#   backward points within one bin of a rolling line, the sections they are nearest to,
-#   the number of distinct backward frequencies at one speed, and panel (c) test this.
-#   Forward whirl should sit on the synchronous line (printed share).
-#
+
+# %%
+display(ctx.markdown("claims"))
+
+# %% [markdown]
 # - *What the `quick` profile can show.* It runs 2 weights on bit x 3 top speeds for 10 s
 #   each. The steady window is then 2 s, shorter than one stick-slip cycle (the first
 #   torsional mode is near 0.16 Hz), and the whirl bin is 0.5 Hz, about as wide as the

@@ -9,39 +9,53 @@
 # ---
 
 # %% [markdown]
-# # Fig. D.3 — full and reduced models at $W_{ob}$ = 220 kN, 60 rpm
+# # Full and reduced models (family notebook of Figs. D.1–D.3)
+#
+# One notebook for the three figures of appendix D, one per drilling case. The member of the
+# family is the case (`case`: `c100_80` for Fig. D.1, `c220_40` for Fig. D.2, `c220_60` for
+# Fig. D.3) and the dissertation's zoom window where it gives one (`zoom_s`, Fig. D.1 only).
+# The workflow passes the member, the three runs to read and the member's prose
+# (`notebooks/index.yaml`) in the job (`DRILLSTRING_JOB`); opened without a job, the notebook
+# draws its default member, **Fig. D.1 (100 kN, 80 rpm)**, from the default result paths (set
+# `DRILLSTRING_FIGURE=fig_d_2_full_vs_reduced_220kN_40rpm` for another member).
 #
 # Appendix D checks the modal reduction used for the maps and the Monte Carlo runs: the
 # reduced model keeps the first 500 modes (lateral in both planes, torsional, and the
 # torsional rigid-body mode) of the simplified model and is integrated with a 40 times
 # larger time step (1e-2 s instead of 2.5e-4 s). It is compared with the *complete*
 # full model (every DOF, geometric nonlinear forces included), both with Rayleigh
-# damping. For this condition, $\Omega$ = 60 rpm = 1 Hz, the dissertation sees the runs
-# separate after the string hits the wall (as the complete and simplified models do in
-# Fig. 5.7), while both still show the same phenomena.
+# damping.
 #
 # Panel (a) shows the radial displacement $r = \sqrt{v^2 + w^2}$ at the observation
 # node (middle of the last BHA section) with a zoom, panel (b) the bit speed, both over
 # the time span the two runs share.
 #
-# Input: `full/c220_60_complete.npz`, `full/c220_60_simplified.npz` and
-# `time_histories_reduced.npz`.
+# Inputs: `complete` and `simplified`, the case's full runs `full/<case>_complete.npz` and
+# `full/<case>_simplified.npz`, and `reduced`, `time_histories_reduced.npz` (only these three:
+# each figure reads one case).
 #
-# Reading the runs, the differences and the drawing are shared with the other two
-# figures of appendix D in `drillstring.plots.timehistory`.
+# Reading the runs, the differences and the drawing live in `drillstring.plots.timehistory`;
+# what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
 
 # %%
+from IPython.display import display
+
 from drillstring import figures
 from drillstring.plots import timehistory
 
 figures.style()
-ctx = figures.context("fig_d_3_full_vs_reduced_220kN_60rpm")
-CASE = "c220_60"
-DISSERTATION_ZOOM_S = None  # the text gives no zoom window for this figure
+ctx = figures.context(family="full_vs_reduced", default="fig_d_1_full_vs_reduced_100kN_80rpm")
+CASE = ctx.member["case"]
+# the dissertation's zoom window, used when the common span reaches it; None: centred on the largest difference
+DISSERTATION_ZOOM_S = tuple(ctx.member["zoom_s"]) if ctx.member.get("zoom_s") else None
+print(ctx.describe())
+display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
-runs = {"complete": timehistory.read_full(ctx, CASE, "complete"),
-        "simplified": timehistory.read_full(ctx, CASE, "simplified"),
-        "reduced": timehistory.read_reduced(ctx).run(CASE, "rayleigh")}
+# %%
+runs = {"complete": timehistory.read_full(ctx, CASE, "complete", ctx.input("complete", f"full/{CASE}_complete.npz")),
+        "simplified": timehistory.read_full(ctx, CASE, "simplified",
+                                            ctx.input("simplified", f"full/{CASE}_simplified.npz")),
+        "reduced": timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")}
 wob_kN, rpm, omega = runs["complete"].wob_kN, runs["complete"].rpm, runs["complete"].omega  # omega in rad/s
 print(timehistory.describe_runs(runs))
 print(f"W_ob = {wob_kN:g} kN, {rpm:g} rpm; the dissertation runs both models for "
@@ -110,22 +124,14 @@ ctx.save(fig, {
 #
 # - *Span.* The dissertation compares 100 s; we compare over the common span printed
 #   above, which is the full run's length (shorter than 100 s for cost; a fraction of a
-#   second with the `quick` profile). The zoom is centred on the largest difference.
-# - *Agreement.* The text expects agreement until the impact and a quantitative
-#   divergence after it. Ours: the printed onset time at which the radial displacements
-#   first differ by more than 1 % of the clearance, and the maximum differences over the
-#   span. If the full run ends before any node touches the wall (no first contact
-#   printed for the complete model), the comparison covers only the phase before the
-#   impact.
-#   The reduced-vs-simplified line isolates the truncation to 500 modes and the larger
-#   time step; the complete-vs-simplified line is the effect of the geometric forces
-#   (Fig. 5.7 notebook).
+#   second with the `quick` profile). The zoom shows the dissertation's window where the
+#   member gives one (`zoom_s`; Fig. D.1: 50–60 s) and the span reaches it; otherwise it is
+#   centred on the largest difference.
 # - *Start-up.* The bit torque acts from $t = 0$ on a bit that turns at the top speed,
 #   so the bit speed drops sharply in the first hundredths of a second; the reduced model
 #   resolves that drop with its 40 times larger step less well. A largest bit-speed
 #   difference printed at the first output samples is this start-up offset, not a
 #   drift.
-# - *Phenomena.* The qualitative check of the text — impact, severe torsional vibration
-#   and backward whirl in both models — needs a full run that reaches the impact: compare
-#   the printed contact flags and whirl frequencies of the two runs, which cover the last
-#   20 % of each run's own length.
+
+# %%
+display(ctx.markdown("claims"))

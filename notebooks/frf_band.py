@@ -9,14 +9,22 @@
 # ---
 
 # %% [markdown]
-# # Fig. 5.20 — stochastic frequency response with the adapted Rayleigh lateral damping ($C_{L_2}$)
+# # Stochastic frequency responses (family notebook of Figs. 5.19–5.21)
+#
+# One notebook for the three FRF-band figures of Sec. 5.4.2, one per lateral damping law of
+# chapter 4, around which the damping is made random. The member of the family is the law
+# (`damping`: `rayleigh` for Fig. 5.19, `adapted` for Fig. 5.20, `polynomial` for Fig. 5.21).
+# The workflow passes the member, the file to read and the member's prose
+# (`notebooks/index.yaml`) in the job (`DRILLSTRING_JOB`); opened without a job, the notebook
+# draws its default member, **Fig. 5.19 (Rayleigh)**, from the default result paths (set
+# `DRILLSTRING_FIGURE=fig_5_20_frf_adapted` for another member).
 #
 # Sec. 5.4.2 looks at the random damping in the frequency domain. One lateral plane of
 # the reduced model is excited by the unbalance of the BHA at a constant rotation (no
 # torsion, no wall contact, so the problem is linear), and the amplitude $|v|$ at the
 # observation node (middle of the last BHA section) is computed from 0.05 to 3 Hz for
 # every random damping matrix $\hat{\mathbf C} = \mathbf L^T \mathbf G \mathbf L$
-# (Eq. 4.20) built on $C_{L_2}$. Each panel is one dispersion $\delta$ and shows the
+# (Eq. 4.20) built on the member's law. Each panel is one dispersion $\delta$ and shows the
 # envelope (minimum and maximum over the samples) of two responses:
 #
 # - *Prop*: only the diagonal of $\hat{\mathbf C}$ is kept, so the modal equations
@@ -31,20 +39,27 @@
 # $h_i/h_j$; `drillstring.stochastic.frf_bellos_inman` uses the ratio of the uncoupled
 # responses, forces included, which is what the hypothesis means.)
 #
-# Input: `frf_bands.npz` of the workflow (step `frf_bands`); the modal analysis below
-# only serves to place the natural frequencies and their half-power bandwidths.
+# Input: `frf_bands`, the `frf_bands.npz` of the workflow (step `frf_bands`), which holds the
+# bands of every law; the modal analysis below only serves to place the natural frequencies
+# and their half-power bandwidths.
 #
-# The reading, the statistics and the drawing are shared with Figs. 5.19 and 5.21 and live
-# in `drillstring.plots.frf`; this notebook keeps what is said about them.
+# The reading, the statistics and the drawing live in `drillstring.plots.frf`; what the
+# dissertation says about each law's figure is the member's text in `notebooks/index.yaml`.
 
 # %%
+from IPython.display import display
+
 from drillstring import figures
 from drillstring.plots import frf
 
 figures.style()
-ctx = figures.context("fig_5_20_frf_adapted")
-DAMPING = "adapted"
-bands = frf.read_frf_bands(ctx, DAMPING)
+ctx = figures.context(family="frf_band", default="fig_5_19_frf_rayleigh")
+DAMPING = ctx.member["damping"]
+print(ctx.describe())
+display(ctx.markdown("title", heading=2))
+
+# %%
+bands = frf.read_frf_bands(ctx, DAMPING, ctx.input("frf_bands", "frf_bands.npz"))
 print(bands.describe())
 
 # %% [markdown]
@@ -106,23 +121,6 @@ ctx.save(fig, frf.frf_band_data(bands, modes, summary, resolution, where))
 
 # %% [markdown]
 # ## Comparison with the dissertation
-#
-# - *The dissertation's reading.* Fig. 5.20 repeats Fig. 5.19: neither a larger
-#   dispersion nor the off-diagonal terms change the response in the interval.
-# - *Ours.* On the logarithmic scale of the upper row this holds: the three envelopes
-#   coincide. Relative to the deterministic response, however, the adapted law shows the
-#   largest Non-prop/Prop gap of the three laws (printed; quick profile about 0.6, 3.5 and
-#   7.6 % for $\delta$ = 0.1, 0.3, 0.5, against 0.8, 2.0, 3.2 % with $C_{L_1}$). As for
-#   $C_{L_1}$ it sits at the anti-resonance near 0.64 Hz; on the sampled peaks the gap stays
-#   below 0.5 %. The reason it is larger than with $C_{L_1}$: near 0.65 Hz this law damps
-#   about a third more than the Rayleigh law (printed ratio), and the off-diagonal terms
-#   scale with the diagonal ones ($\hat C_{ij} = \sqrt{c_i c_j}\,G_{ij}$), so the coupling
-#   of the modes around the anti-resonance is stronger. Above 1.5 Hz the adapted law damps
-#   less than $C_{L_1}$ (down to about 0.7 times), so there the bands are even narrower:
-#   the flat part of the response is as insensitive as in Fig. 5.19.
-# - *So we agree with the dissertation only in the upper row*: the effect exists but is a
-#   few per cent of a small response at one anti-resonance, invisible on a log scale.
-# - *Bellos-Inman* stays within 0.3 % of the exact response (printed).
-# - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
-#   dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
-#   one-mode estimate of how much of the highest peak is seen).
+
+# %%
+display(ctx.markdown("claims"))

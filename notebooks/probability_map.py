@@ -9,13 +9,21 @@
 # ---
 
 # %% [markdown]
-# # Fig. 5.23 — probability maps with the random adapted Rayleigh lateral damping ($C_{L_2}$)
+# # Probability maps (family notebook of Figs. 5.22–5.24)
+#
+# One notebook for the three probability maps of Sec. 5.4.3, one per lateral damping law of
+# chapter 4, around which the damping is made random. The member of the family is the law
+# (`damping`: `rayleigh` for Fig. 5.22, `adapted` for Fig. 5.23, `polynomial` for Fig. 5.24).
+# The workflow passes the member, the file to read and the member's prose
+# (`notebooks/index.yaml`) in the job (`DRILLSTRING_JOB`); opened without a job, the notebook
+# draws its default member, **Fig. 5.22 (Rayleigh)**, from the default result paths (set
+# `DRILLSTRING_FIGURE=fig_5_23_probability_adapted` for another member).
 #
 # Sec. 5.4.3 turns the dynamic maps of Sec. 5.3.3 into probability maps. At every point
 # of a grid of weights on bit $W_{ob}$ and top-drive speeds $\Omega$ the reduced model
 # (500 modes) is run $N$ times from the same initial state, each time with its own random
 # lateral damping $\hat{\mathbf C} = \mathbf L^T \mathbf G \mathbf L$ (Eq. 4.20, dispersion
-# $\delta$ = 0.3) built on $C_{L_2}$, and each run is classified from its steady window (last
+# $\delta$ = 0.3) built on the member's law, and each run is classified from its steady window (last
 # 20 %): severe torsional vibration when $S > 0.8$ (Eq. 5.2), backward whirl when the
 # dominant whirl frequency at the observation node is negative (Eq. 5.3). Panel (a) is the
 # share of severe runs, panel (b) the share of backward-whirl runs; runs that diverged
@@ -23,20 +31,26 @@
 # itself uncertain, so the small panels (c) and (d) give the half-width of its 95 % Wilson
 # score interval.
 #
-# Input: `probability/pmap_adapted.nc` (`drillstring.maps.run_probability_shard` and the
-# workflow's gather).
+# Input: `pmap`, the probability map of the member's law, `probability/pmap_<damping>.nc`
+# (`drillstring.maps.run_probability_shard` and the workflow's gather).
 #
-# The reading, the statistics and the drawing are shared with Figs. 5.22 and 5.24 and live
-# in `drillstring.plots.maps`; this notebook keeps what is said about them.
+# The reading, the statistics and the drawing live in `drillstring.plots.maps`; what the
+# dissertation says about each law's map is the member's text in `notebooks/index.yaml`.
 
 # %%
+from IPython.display import display
+
 from drillstring import figures
 from drillstring.plots import maps
 
 figures.style()
-ctx = figures.context("fig_5_23_probability_adapted")
-DAMPING = "adapted"
-pmap = maps.read_probability_map(ctx, DAMPING)
+ctx = figures.context(family="probability_map", default="fig_5_22_probability_rayleigh")
+DAMPING = ctx.member["damping"]
+print(ctx.describe())
+display(ctx.markdown("title", heading=2))
+
+# %%
+pmap = maps.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
 print(pmap.describe())
 
 # %% [markdown]
@@ -54,7 +68,7 @@ print(pmap.describe_interval_checks())
 #
 # *Never* / *always* / *mixed*: points where no run, every run, or only some runs show the
 # phenomenon; the mixed points are where the random damping decides. The *stick-slip
-# corner* is, as in the notebooks of Figs. 5.14-5.16, the quarter of the grid with the
+# corner* is, as in the dynamic maps (Figs. 5.14-5.16, `map.py`), the quarter of the grid with the
 # heavier weights on bit and the slower speeds ($W_{ob}$ at or above the grid median,
 # $\Omega$ at or below it). The per-run arrays also tell how much the random damping moves
 # the indices at one point (spread of $S$ and of the steady radial RMS over the runs) and
@@ -81,27 +95,6 @@ ctx.save(fig, pmap.figure_data())
 
 # %% [markdown]
 # ## Comparison with the dissertation
-#
-# The dissertation reads Fig. 5.23 as Fig. 5.22 on a larger scale: the same zones, more
-# points with impact-driven severe torsional vibration at the slower speeds, which it
-# explains by the interplay of stick-slip and backward whirl (backward whirl brings high
-# excitation frequencies into the lateral model), although this law damps the low modes
-# slightly more and the high ones less than $C_{L_1}$.
-#
-# - *Zones.* Tested as for Fig. 5.22: never/always/mixed counts, mean P(severe) inside and
-#   outside the stick-slip corner, share of the always-severe points in the corner.
-# - *More impact-driven severity at slow speeds.* Outside the corner, compare
-#   P(severe | contact) with P(severe | no contact), and with the same numbers printed by
-#   the notebook of Fig. 5.22: "larger scale" means larger values here.
-# - *Backward whirl and severity together.* P(backward | severe) against
-#   P(backward | not severe): the text's explanation needs the first to be substantial.
-# - A side-by-side comparison with the Rayleigh map would need `pmap_rayleigh.nc` as an
-#   input of this figure, which the workflow does not declare; compare the printed
-#   numbers of the two notebooks instead.
-#
-# *What the quick profile shows.* The same as for Fig. 5.22, to the digit of the text map:
-# no severe run (the 1 s steady window is shorter than one torsional period), backward
-# whirl in every run at 220 kN and 80 rpm and in none elsewhere, and a spread of $S$
-# between the runs of a point of order $10^{-4}$. With 4 runs per point the Wilson
-# half-width is about 0.25 everywhere, so nothing here can confirm or refute "a larger
-# scale"; that needs the `paper` profile.
+
+# %%
+display(ctx.markdown("claims"))

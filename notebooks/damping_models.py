@@ -1,0 +1,206 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # The three damping models (family notebook of Figs. 5.11–5.13)
+#
+# One notebook for the three figures of Sec. 5.3.2, one per drilling case. The member of the
+# family is the case (`case`: `c100_80` for Fig. 5.11, `c220_40` for Fig. 5.12, `c220_60` for
+# Fig. 5.13), the part of the run drawn (`show_s`: the last 25 s for Fig. 5.12, the whole run
+# otherwise) and, for Fig. 5.13 only (`impact_and_spectrum`), the sections on the first wall
+# contact and on the whirl spectra, which also draw panel (c). The workflow passes the member,
+# the file to read and the member's prose (`notebooks/index.yaml`) in the job
+# (`DRILLSTRING_JOB`); opened without a job, the notebook draws its default member,
+# **Fig. 5.11 (100 kN, 80 rpm)**, from the default result paths (set
+# `DRILLSTRING_FIGURE=fig_5_13_damping_models_220kN_60rpm` for another member).
+#
+# Sec. 5.3.2 runs the same drilling condition with the three deterministic lateral
+# damping laws of chapter 4 (Fig. 5.10): $C_{L_1}$ Rayleigh, $C_{L_2}$ adapted Rayleigh
+# and $C_{L_3}$ polynomial. Torsional damping is the same in all three.
+#
+# Panel (a) shows the radial displacement $r = \sqrt{v^2 + w^2}$ at the observation
+# node (middle of the last BHA section), panel (b) the bit speed; for Fig. 5.13, panel (c)
+# the whirl spectrum.
+#
+# Input: `reduced`, `time_histories_reduced.npz` (reduced model, 500 modes).
+#
+# Reading the runs, the indicators and the drawing live in `drillstring.plots.timehistory`;
+# what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
+
+# %%
+import numpy as np
+from IPython.display import Markdown, display
+
+from drillstring import figures
+from drillstring.damping import MODELS
+from drillstring.plots import timehistory
+from drillstring.regimes import whirl_spectrum
+
+figures.style()
+ctx = figures.context(family="damping_models", default="fig_5_11_damping_models_100kN_80rpm")
+CASE = ctx.member["case"]
+SHOW_S = ctx.member.get("show_s")  # s: show only the end of the run (all of it when shorter); None: the whole run
+IMPACT_AND_SPECTRUM = bool(ctx.member.get("impact_and_spectrum"))  # Fig. 5.13: wall contact, spectra, panel (c)
+print(ctx.describe())
+display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
+
+# %%
+reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+runs = {law: reduced.run(CASE, law) for law in MODELS}
+t, duration = runs["rayleigh"].t, runs["rayleigh"].duration
+wob_kN, rpm, omega = runs["rayleigh"].wob_kN, runs["rayleigh"].rpm, runs["rayleigh"].omega  # omega in rad/s
+steady_fraction = ctx.params.analysis["steady_state_fraction"]
+steady = timehistory.steady_window(t, duration, steady_fraction)
+print(timehistory.describe_reduced_run(ctx, runs["rayleigh"]))
+
+# %%
+point = timehistory.observation_point(ctx, wob_kN)
+print(point)
+
+# %% [markdown]
+# ## How the three laws differ at this string's modes
+#
+# The laws are evaluated at the lateral natural frequencies of the string at this
+# $W_{ob}$ below the 5 Hz threshold, each scaled with the string's first lateral
+# frequency $\omega_1$ as in the simulation.
+
+# %%
+ratios = timehistory.lateral_damping_ratios(ctx, point.string)
+print(timehistory.describe_damping_ratios(ratios, ctx.params.analysis["frequency_threshold"]))
+
+# %% [markdown]
+# ## Indicators and differences
+#
+# Per law: the workflow's regime indicators over the steady window (last 20 %), the
+# radial displacement at the observation node in that window, and the largest
+# difference to the Rayleigh run over the whole run.
+
+# %%
+summary = timehistory.damping_summary(runs, steady)
+print(timehistory.describe_damping_summary(summary))
+
+# %% [markdown]
+# How fast does the bit settle? The time after which the bit speed stays within 5 % of
+# $\Omega$ (none if it never does within the run).
+
+# %%
+for law, run in runs.items():
+    summary[law]["bit_speed_settled_s"] = timehistory.bit_speed_settled_s(t, run.bit_speed, omega)
+print(timehistory.describe_settling(summary))
+
+# %% [markdown]
+# ## Wall contact and whirl spectra (Fig. 5.13 only)
+#
+# The next two sections run only for a member with `impact_and_spectrum` (Fig. 5.13, where
+# the dissertation reports an impact followed by backward whirl); for the other members they
+# print nothing and the figure has two panels.
+
+# %%
+if IMPACT_AND_SPECTRUM:
+    display(Markdown(r"""## When does the string reach the wall?
+
+First instant at which the observation node, or any node, has $r > r_c$, and the
+severity index of the bit speed before that instant (from 1 s on, to skip the first
+second of the start-up from rest, while the string winds up and the bit begins to turn)."""))
+    clearance = point.clearance  # m
+    for law, run in runs.items():
+        at_obs = np.flatnonzero(run.radial > clearance)
+        first_obs = float(t[at_obs[0]]) if at_obs.size else None
+        first_any = timehistory.first_contact_s(t, run.radial_ratio_max)
+        before = (t >= 1.0) & (t < (first_any if first_any is not None else duration))
+        speed = run.bit_speed[before]
+        # undefined when the wall is reached within the first second, before any stick-slip cycle
+        S_before = float((speed.max() - speed.min()) / (2 * omega)) if speed.size > 1 else float("nan")
+        r_steady = run.radial[steady]
+        summary[law].update({"first_contact_observation_node_s": first_obs, "first_contact_any_node_s": first_any,
+                             "severity_before_contact": S_before,
+                             "steady_radial_mean_over_clearance": float(np.nanmean(r_steady)) / clearance,
+                             "steady_fraction_in_contact": float(np.mean(r_steady > clearance))})
+        print(f"{law:10s} first contact: any node "
+              f"{'never' if first_any is None else f't = {first_any:.2f} s'}, observation node "
+              f"{'never' if first_obs is None else f't = {first_obs:.2f} s'}; S before contact = "
+              f"{'undefined (contact within the first second)' if np.isnan(S_before) else f'{S_before:.3f}'}; "
+              f"steady window: mean r/r_c = {summary[law]['steady_radial_mean_over_clearance']:.3f}, "
+              f"in contact {100 * summary[law]['steady_fraction_in_contact']:.0f} % of the time")
+
+# %%
+rolling_hz = spectra = None
+if IMPACT_AND_SPECTRUM:
+    display(Markdown(r"""## Whirl spectra and their extent
+
+The text's $\dot\theta$ ranges carry no unit. We read them as Hz, the unit of its
+whirl-frequency maps: in rad/s, model 3's range $|\dot\theta| < 2$ rad/s = 0.32 Hz could
+not even contain the backward whirl the text reports, which lies near the rolling
+frequency of Eq. 5.4 (printed below, about $-1.4$ Hz here). As "extent" we take the
+largest $|f|$ at which the amplitude still reaches 1 % (and, for comparison, 10 %) of
+the law's own largest peak, and, so that a law with a lower peak is not credited with
+a wider spectrum, the largest $|f|$ above one common level (1 % of the highest of the
+three peaks). The spectrum has no window, so leakage sets a floor not far below 1 %
+of the peak; a lower threshold would measure that floor rather than the dynamics."""))
+    rolling_hz = point.rolling_whirl_hz(omega)
+    DISSERTATION_EXTENT_HZ = ctx.member["dissertation_extent_hz"]  # the text's |theta_dot| bounds, read as Hz
+    spectra = {}
+    for law, run in runs.items():
+        f, amp = whirl_spectrum(run.v[steady], run.w[steady], t[1] - t[0])
+        spectra[law] = (f, amp)
+        peak = amp.max()
+        extent = {frac: float(np.abs(f[amp >= frac * peak]).max()) for frac in (0.10, 0.01)}
+        summary[law].update({"spectrum_peak_hz": float(f[np.argmax(amp)]), "spectrum_peak_mm": 1e3 * float(peak),
+                             "extent_10pct_hz": extent[0.10], "extent_1pct_hz": extent[0.01],
+                             "dissertation_extent_hz": DISSERTATION_EXTENT_HZ[law]})
+        print(f"{law:10s} largest peak {f[np.argmax(amp)]:+.3f} Hz ({1e3 * peak:.1f} mm); extent |f| at 10 %: "
+              f"{extent[0.10]:.2f} Hz, at 1 %: {extent[0.01]:.2f} Hz; dissertation |theta_dot| < "
+              f"{DISSERTATION_EXTENT_HZ[law]:g} (Hz)")
+    print(f"rolling backward whirl -Omega R_o / r_c = {rolling_hz:+.3f} Hz; resolution {f[1] - f[0]:.3f} Hz")
+    # the same absolute level for the three laws (1 % of the highest of their peaks), so a
+    # law with a lower peak is not credited with a wider spectrum
+    common_level = 1e-2 * max(amp.max() for f, amp in spectra.values())
+    for law, (f, amp) in spectra.items():
+        summary[law]["extent_common_level_hz"] = float(np.abs(f[amp >= common_level]).max())
+        print(f"{law:10s} extent at the common level {1e3 * common_level:.2f} mm: "
+              f"{summary[law]['extent_common_level_hz']:.2f} Hz")
+    for measure in ("extent_1pct_hz", "extent_common_level_hz"):
+        order = sorted(MODELS, key=lambda law: summary[law][measure])
+        print(f"ordering by {measure} (narrowest first):", ", ".join(order),
+              "| dissertation: polynomial, rayleigh, adapted")
+
+# %% [markdown]
+# ## The figure
+
+# %%
+F_MAX = 15.0  # Hz, the range of panel (c)
+shown = timehistory.shown_samples(t, duration, SHOW_S)
+panel_c = dict(spectra=spectra, summary=summary, rolling_hz=rolling_hz, f_max=F_MAX) if IMPACT_AND_SPECTRUM else {}
+fig = timehistory.damping_figure(
+    t, runs, shown=shown, clearance=point.clearance, omega=omega,
+    steady_span=((1.0 - steady_fraction) * duration, duration),
+    title=f"Damping models, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm (reduced model, {reduced.meta['n_modes']} modes)",
+    **panel_c)
+
+# %%
+spectrum_data = {
+    **{f"spectrum_hz/{m}": timehistory.spectrum_band(*spectra[m], F_MAX)[0] for m in MODELS},
+    **{f"spectrum_mm/{m}": 1e3 * timehistory.spectrum_band(*spectra[m], F_MAX)[1] for m in MODELS},
+    "rolling_whirl_hz": rolling_hz,
+} if IMPACT_AND_SPECTRUM else {}
+ctx.save(fig, {
+    "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration, "clearance_m": point.clearance,
+    **timehistory.curve_data(t[shown], {law: timehistory.Signals(run.radial[shown], run.bit_speed[shown])
+                                        for law, run in runs.items()}),
+    **{f"damping_ratio_range/{m}": [float(ratios[m].min()), float(ratios[m].max())] for m in MODELS},
+    **spectrum_data,
+    "summary": summary,
+})
+
+# %% [markdown]
+# ## Comparison with the dissertation
+
+# %%
+display(ctx.markdown("claims"))

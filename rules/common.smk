@@ -1,0 +1,57 @@
+# Helpers of the workflow, included first by the Snakefile (this file defines no jobs; Snakemake's
+# lint wants functions and rules in separate files).  They read the Snakefile's globals (ROOT,
+# RES, FIG, SIZE, MODEL_FILE, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called.
+
+import json
+import shlex
+from functools import lru_cache
+from pathlib import Path
+
+from drillstring.provenance import code_files
+
+
+def _rel(path):
+    """``path`` relative to the repository when it lies inside it, else absolute."""
+    path = Path(path).resolve()
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
+def code(*modules):
+    """Library files of a simulation step: the dispatcher drillstring.workflow and the step's modules."""
+    return code_files("drillstring.workflow", *modules, toplevel_only=("drillstring.workflow",))
+
+
+def in_this_size(entry):
+    """A family figure of a damping law is drawn when the size's grid runs that law (and its reference)."""
+    laws = {"map": MAP_GRID.damping, "probability_map": P_GRID.damping}.get(entry["family"])
+    member = entry["member"]
+    return laws is None or all(member[k] in laws for k in ("damping", "reference") if member.get(k))
+
+
+def notebook_of(fig):
+    """The notebook that draws ``fig``: its family notebook, else notebooks/<fig>.py."""
+    family = NOTEBOOK_INDEX.get(fig, {}).get("family")
+    return f"notebooks/{family}.py" if family else f"notebooks/{fig}.py"
+
+
+@lru_cache(maxsize=None)
+def notebook_code_files(notebook):
+    """Library files the notebook imports (code_files follows them): restyling one family reruns its figures."""
+    return code_files(scripts=[notebook])
+
+
+def notebook_job(figure, inputs, outputs):
+    """The job of one notebook run, shell-quoted JSON: figure, member and prose, size, model, inputs, outputs."""
+    entry = NOTEBOOK_INDEX.get(figure, {})
+    job = {"figure": figure, "size": SIZE, "model": MODEL_FILE, "inputs": dict(inputs), "outputs": dict(outputs)}
+    if entry.get("family"):
+        job.update(family=entry["family"], member=entry["member"], text=entry.get("text", {}))
+    return shlex.quote(json.dumps(job, ensure_ascii=False, sort_keys=True))
+
+
+def figure_caption(wildcards):
+    """Caption of the report entry (report/figure.rst): number, caption, notebook and member."""
+    entry = NOTEBOOK_INDEX[wildcards.fig]
+    member = ", ".join(f"{k} = {v}" for k, v in entry.get("member", {}).items())
+    where = f"notebook ``{notebook_of(wildcards.fig)}``" + (f", member {member}" if member else "")
+    return f"**{entry['number']}** {entry['caption']} ({where})"

@@ -1,0 +1,75 @@
+# The identification of the open stabilizer values (README, "Identified values"; not in the
+# dissertation).  Included from the Snakefile (ID_CANDIDATES, STUDY).  Its figure is drawn by
+# rules/figures.smk.
+
+# One job per candidate, then the ranking.
+rule identification_candidate:
+    input:
+        study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
+    output:
+        f"{RES}/identification/{{candidate}}.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["identification"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        candidate="[a-z0-9]+-k[0-9]+",
+    benchmark:
+        f"{BENCH}/identification_candidate/{{candidate}}.tsv"
+    resources:
+        mem_mb=MEM_MB["identification_candidate"],
+        runtime=30,
+    log:
+        f"logs/{SIZE}/identification/{{candidate}}.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[size]} "
+        "--config {params.job[model]} --candidate {wildcards.candidate} --out {output} 2> {log}"
+
+
+rule identification:
+    input:
+        study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
+        runs=expand(f"{RES}/identification/{{candidate}}.json", candidate=ID_CANDIDATES),
+    output:
+        f"{RES}/identification.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+    benchmark:
+        f"{BENCH}/identification.tsv"
+    resources:
+        mem_mb=MEM_MB["identification"],
+    log:
+        f"logs/{SIZE}/identification/rank.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} --inputs {input.runs} 2> {log}"
+
+
+rule lever_arm_comparison:
+    input:
+        study=STUDY,
+        model=MODEL_INPUTS,
+        code=code("drillstring.identification"),
+    output:
+        f"{RES}/lever_arm.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["identification"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    benchmark:
+        f"{BENCH}/lever_arm_comparison.tsv"
+    resources:
+        mem_mb=MEM_MB["lever_arm_comparison"],
+        runtime=30,
+    log:
+        f"logs/{SIZE}/lever_arm.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"

@@ -1,0 +1,48 @@
+# The dynamic maps of Sec. 5.3.3 (Figs. 5.14-5.16).  Included from the Snakefile (MAP_GRID).
+
+# Dynamic maps: shards of whole W_ob rows (one batch per W_ob), gathered per damping model.
+rule map_shard:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.maps"),
+    output:
+        f"{RES}/maps/{{damping}}/shard_{{shard}}.nc",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        maps=PROFILE.values["maps"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+        shard="[0-9]{3}",
+    benchmark:
+        f"{BENCH}/map_shard/{{damping}}_{{shard}}.tsv"
+    resources:
+        mem_mb=MEM_MB["map_shard"],
+        runtime=60,
+    log:
+        f"logs/{SIZE}/maps/{{damping}}_shard_{{shard}}.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[size]} "
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
+
+
+rule map_gather:
+    input:
+        shards=lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
+        code=code_files("drillstring.maps"),
+    output:
+        f"{RES}/maps/map_{{damping}}.nc",
+    params:
+        job=JOB,
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+    benchmark:
+        f"{BENCH}/map_gather/{{damping}}.tsv"
+    resources:
+        mem_mb=MEM_MB["map_gather"],
+    log:
+        f"logs/{SIZE}/maps/{{damping}}_gather.log",
+    shell:
+        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input.shards} > {log} 2>&1"

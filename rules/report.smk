@@ -1,0 +1,72 @@
+# The reproduction report (manuscript/), the browsable offline site and the README thumbnails.
+# Included from the Snakefile.
+
+rule manuscript:
+    input:
+        "manuscript/main.typ",
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        f"{FIG}/identification.png",
+        f"{RES}/linear_model.json",
+        f"{RES}/modal_convergence.npz",
+        f"{RES}/identification.json",
+        f"{RES}/lever_arm.json",
+        model=MODEL_INPUTS,
+        code=code_files("drillstring.manuscript"),
+    output:
+        pdf=report(f"manuscript/build/{SIZE}/reproduction.pdf", category="Manuscript"),
+        numbers=f"manuscript/build/{SIZE}/numbers.json",
+    params:
+        job=JOB,
+    benchmark:
+        f"{BENCH}/manuscript.tsv"
+    resources:
+        mem_mb=MEM_MB["manuscript"],
+    log:
+        f"logs/{SIZE}/manuscript.log",
+    shell:
+        "{params.job[py]} -m drillstring.manuscript --profile {params.job[size]} --config {params.job[model]} "
+        "--out {output.pdf} > {log} 2>&1"
+
+
+# The browsable view of one run (drillstring.site).
+rule site:
+    input:
+        "notebooks/index.yaml",
+        expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
+        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        f"{FIG}/identification.png",
+        f"manuscript/build/{SIZE}/reproduction.pdf",
+        f"manuscript/build/{SIZE}/numbers.json",
+        code=code_files("drillstring.site"),
+    output:
+        f"site/{SIZE}/index.html",
+    params:
+        job=JOB,
+    benchmark:
+        f"{BENCH}/site.tsv"
+    resources:
+        mem_mb=MEM_MB["site"],
+    log:
+        f"logs/{SIZE}/site.log",
+    shell:
+        "{params.job[py]} -m drillstring.site --size {params.job[size]} --out site/{params.job[size]} > {log} 2>&1"
+
+
+rule readme_figures:
+    input:
+        pngs=[f"figures/paper/{Path(f).name}" for f in README_FIGURES],
+        code=code_files("drillstring.site"),
+    output:
+        README_FIGURES,
+    params:
+        job=JOB,
+        pairs=" ".join(f"figures/paper/{Path(f).name}:{f}" for f in README_FIGURES),
+    benchmark:
+        f"{BENCH}/readme_figures.tsv"
+    resources:
+        mem_mb=MEM_MB["site"],
+    log:
+        f"logs/{SIZE}/readme_figures.log",
+    shell:
+        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} > {log} 2>&1"

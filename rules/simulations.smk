@@ -1,0 +1,94 @@
+# Simulations of Secs. 5.1-5.3.2: the modal analysis of the meshes, the linear model, the
+# reduced-model time histories and the full-model runs (one job per case and model).
+# Included from the Snakefile, which defines RES, JOB, MODEL, PROFILE, MEM_MB, BENCH and code().
+
+# Each job logs to stderr, which the shell sends to its log file: one writer per log.
+rule modal_convergence:
+    input:
+        model=MODEL_INPUTS,
+        code=code(),
+    output:
+        f"{RES}/modal_convergence.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        profile_mesh=PROFILE.values["mesh"],
+        wob=PROFILE.values["wob_reference"],
+    benchmark:
+        f"{BENCH}/modal_convergence.tsv"
+    resources:
+        mem_mb=MEM_MB["modal_convergence"],
+    log:
+        f"logs/{SIZE}/modal_convergence.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
+
+
+rule linear_model:
+    input:
+        model=MODEL_INPUTS,
+        code=code(),
+    output:
+        f"{RES}/linear_model.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        mesh=PROFILE.values["mesh"]["simulation"],
+        wob=PROFILE.values["wob_reference"],
+    benchmark:
+        f"{BENCH}/linear_model.tsv"
+    resources:
+        mem_mb=MEM_MB["linear_model"],
+    log:
+        f"logs/{SIZE}/linear_model.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
+
+
+rule time_histories_reduced:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.regimes", "drillstring.timedomain"),
+    output:
+        f"{RES}/time_histories_reduced.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["time_histories"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    benchmark:
+        f"{BENCH}/time_histories_reduced.tsv"
+    resources:
+        mem_mb=MEM_MB["time_histories_reduced"],
+    log:
+        f"logs/{SIZE}/time_histories_reduced.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
+
+
+rule time_history_full:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.regimes", "drillstring.timedomain"),
+    output:
+        f"{RES}/full/{{case}}_{{model}}.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["time_histories"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        case="c[0-9]+_[0-9]+",
+        model="simplified|complete",
+    benchmark:
+        f"{BENCH}/time_history_full/{{case}}_{{model}}.tsv"
+    resources:
+        mem_mb=MEM_MB["time_history_full"],
+    log:
+        f"logs/{SIZE}/full_{{case}}_{{model}}.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[size]} "
+        "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --out {output} 2> {log}"

@@ -1,0 +1,92 @@
+# Random damping, Sec. 5.4: the dispersion of the damping ratios (Figs. 5.17-5.18), the FRF
+# bands (Figs. 5.19-5.21) and the Monte Carlo probability maps (Figs. 5.22-5.24).  Included
+# from the Snakefile (P_GRID).
+
+rule dispersion:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.stochastic", "drillstring.timedomain"),
+    output:
+        f"{RES}/dispersion.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["stochastic"],
+    benchmark:
+        f"{BENCH}/dispersion.tsv"
+    resources:
+        mem_mb=MEM_MB["dispersion"],
+    log:
+        f"logs/{SIZE}/dispersion.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
+
+
+rule frf_bands:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.stochastic", "drillstring.timedomain"),
+    output:
+        f"{RES}/frf_bands.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["stochastic"],
+    benchmark:
+        f"{BENCH}/frf_bands.tsv"
+    resources:
+        mem_mb=MEM_MB["frf_bands"],
+        runtime=30,
+    log:
+        f"logs/{SIZE}/frf_bands.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[size]} "
+        "--config {params.job[model]} --out {output} 2> {log}"
+
+
+rule probability_shard:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.maps"),
+    output:
+        f"{RES}/probability/{{damping}}/shard_{{shard}}.nc",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["probability_maps"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+        shard="[0-9]{3}",
+    benchmark:
+        f"{BENCH}/probability_shard/{{damping}}_{{shard}}.tsv"
+    resources:
+        mem_mb=MEM_MB["probability_shard"],
+        runtime=120,
+    log:
+        f"logs/{SIZE}/probability/{{damping}}_shard_{{shard}}.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[size]} "
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
+
+
+rule probability_gather:
+    input:
+        shards=lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
+        code=code_files("drillstring.maps"),
+    output:
+        f"{RES}/probability/pmap_{{damping}}.nc",
+    params:
+        job=JOB,
+    wildcard_constraints:
+        damping="rayleigh|adapted|polynomial",
+    benchmark:
+        f"{BENCH}/probability_gather/{{damping}}.tsv"
+    resources:
+        mem_mb=MEM_MB["probability_gather"],
+    log:
+        f"logs/{SIZE}/probability/{{damping}}_gather.log",
+    shell:
+        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
+        "{output} {input.shards} > {log} 2>&1"
