@@ -163,7 +163,8 @@ NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 NB = dict(JOB, env="MPLBACKEND=Agg")
 RUN_NB = (
     "DRILLSTRING_JOB={params.job} {params.nb[env]} {params.nb[py]} -m jupytext --to ipynb --execute --run-path . "
-    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 && mv {output.notebook}.tmp.ipynb {output.notebook}"
+    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 "
+    "&& mv {output.notebook}.tmp.ipynb {output.notebook}"
 )
 
 

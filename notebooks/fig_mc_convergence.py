@@ -25,7 +25,7 @@
 # Carlo estimate has converged when $Q_n$ stops changing, so the lower panels show the
 # relative change $|Q_n - Q_{n-1}| / Q_n$. One line per lateral damping law.
 #
-# Inputs: `probability/pmap_<law>.nc` for the three laws (per-run `sample_radial_rms`);
+# Inputs: `pmap_<law>`, the `probability/pmap_<law>.nc` of each law of the profile (per-run `sample_radial_rms`);
 # the points are the profile's `probability_maps.convergence_points`, each moved to the
 # nearest point of the map grid.
 

@@ -52,10 +52,9 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-runs = {"complete": timehistory.read_full(ctx, CASE, "complete", ctx.input("complete", f"full/{CASE}_complete.npz")),
-        "simplified": timehistory.read_full(ctx, CASE, "simplified",
-                                            ctx.input("simplified", f"full/{CASE}_simplified.npz")),
-        "reduced": timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")}
+runs = {model: timehistory.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+        for model in ("complete", "simplified")}
+runs["reduced"] = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")
 wob_kN, rpm, omega = runs["complete"].wob_kN, runs["complete"].rpm, runs["complete"].omega  # omega in rad/s
 print(timehistory.describe_runs(runs))
 print(f"W_ob = {wob_kN:g} kN, {rpm:g} rpm; the dissertation runs both models for "

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -20,7 +21,7 @@ from drillstring import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-COPIED = ("Snakefile", "config", "notebooks", "src", "manuscript", "profiles")
+COPIED = ("Snakefile", "rules", "report", "config", "notebooks", "src", "manuscript", "profiles")
 
 
 def _copy_repo(dest: Path) -> Path:
@@ -81,17 +82,27 @@ def built(repo):
     return repo
 
 
-def _dry_run_after_touching(repo: Path, rel: str) -> dict[str, int]:
+def _figures(proc: subprocess.CompletedProcess) -> set[str]:
+    """The figures (wildcard ``fig`` of the rule ``figure``) that a dry run would draw."""
+    out = proc.stdout + proc.stderr
+    return set(re.findall(r"^rule figure:\n(?:    .*\n)*?    wildcards: fig=(\w+)$", out, re.M))
+
+
+def _dry_run(repo: Path, rel: str) -> subprocess.CompletedProcess:
     target = repo / rel
     now = time.time()
     os.utime(target, (now, now))
     try:
         proc = _snakemake(repo, "--config", "size=quick", "-n", "--rerun-triggers", "mtime")
         assert proc.returncode == 0, proc.stderr
-        return _jobs(proc)
+        return proc
     finally:
         old = time.time() - 10_000
         os.utime(target, (old, old))
+
+
+def _dry_run_after_touching(repo: Path, rel: str) -> dict[str, int]:
+    return _jobs(_dry_run(repo, rel))
 
 
 def test_nothing_to_do_when_every_output_is_newer(built):
@@ -112,11 +123,13 @@ def test_touching_the_integrator_reruns_the_simulations(built):
 
 
 def test_touching_a_plot_helper_reruns_only_its_figures(built):
-    jobs = _dry_run_after_touching(built, "src/drillstring/plots/frf.py")
+    proc = _dry_run(built, "src/drillstring/plots/frf.py")
+    jobs, figures = _jobs(proc), _figures(proc)
     assert not (SIMULATIONS & set(jobs)) and "modal_convergence" not in jobs, jobs
-    figures = {k: v for k, v in jobs.items() if k.startswith("figure_")}
     # the FRF family (Figs. 5.19-5.21) and what imports plots.frf; not the chapter 3 and appendix figures
-    assert 3 <= sum(figures.values()) < 20 and "figure_fig_3" not in figures and "figure_fig_a" not in figures, jobs
+    assert {"fig_5_19_frf_rayleigh", "fig_5_20_frf_adapted", "fig_5_21_frf_polynomial"} <= figures, figures
+    assert 3 <= jobs["figure"] == len(figures) < 20, jobs
+    assert not any(f.startswith(("fig_3_", "fig_a_")) for f in figures), figures
 
 
 def test_touching_the_model_file_reruns_everything_that_reads_it(built):
@@ -125,8 +138,59 @@ def test_touching_the_model_file_reruns_everything_that_reads_it(built):
 
 
 def test_touching_a_notebook_reruns_only_that_figure(built):
-    jobs = _dry_run_after_touching(built, "notebooks/fig_3_4_bit_torque.py")
-    assert {k: v for k, v in jobs.items() if k.startswith("figure_")} == {"figure_fig_3": 1}, jobs
+    proc = _dry_run(built, "notebooks/fig_3_4_bit_torque.py")
+    assert _jobs(proc)["figure"] == 1 and _figures(proc) == {"fig_3_4_bit_torque"}, _jobs(proc)
+
+
+FAMILIES = {
+    "map": {"fig_5_14_map_rayleigh", "fig_5_15_map_adapted", "fig_5_16_map_polynomial"},
+    "frf_band": {"fig_5_19_frf_rayleigh", "fig_5_20_frf_adapted", "fig_5_21_frf_polynomial"},
+    "probability_map": {"fig_5_22_probability_rayleigh", "fig_5_23_probability_adapted",
+                        "fig_5_24_probability_polynomial"},
+    "complete_vs_simplified": {"fig_5_5_complete_vs_simplified_220kN_40rpm",
+                               "fig_5_6_complete_vs_simplified_100kN_80rpm",
+                               "fig_5_7_complete_vs_simplified_220kN_60rpm"},
+    "full_vs_reduced": {"fig_d_1_full_vs_reduced_100kN_80rpm", "fig_d_2_full_vs_reduced_220kN_40rpm",
+                        "fig_d_3_full_vs_reduced_220kN_60rpm"},
+    "damping_models": {"fig_5_11_damping_models_100kN_80rpm", "fig_5_12_damping_models_220kN_40rpm",
+                       "fig_5_13_damping_models_220kN_60rpm"},
+}
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_touching_a_family_notebook_reruns_exactly_its_members(built, family):
+    proc = _dry_run(built, f"notebooks/{family}.py")
+    assert _figures(proc) == FAMILIES[family] and _jobs(proc)["figure"] == 3, _jobs(proc)
+
+
+def test_a_full_run_reruns_only_the_figures_of_its_case(built):
+    """Figs. 5.5-5.7 and D.1-D.3 each read the runs of one case, not all six."""
+    proc = _dry_run(built, "results/quick/full/c220_40_complete.npz")
+    assert _figures(proc) == {"fig_5_5_complete_vs_simplified_220kN_40rpm", "fig_d_2_full_vs_reduced_220kN_40rpm"}
+
+
+def _job_of(repo: Path, figure: str) -> dict:
+    """The DRILLSTRING_JOB that the rule passes to the notebook of ``figure`` (from a dry run's command)."""
+    proc = _snakemake(repo, "--config", "size=quick", "-n", "-p", "-f", f"figures/quick/{figure}.png")
+    assert proc.returncode == 0, proc.stderr
+    command = (proc.stdout + proc.stderr).split("DRILLSTRING_JOB=", 1)[1]
+    return json.loads(shlex.split(command)[0])
+
+
+def test_each_figure_job_declares_exactly_its_files(repo):
+    job = _job_of(repo, "fig_5_15_map_adapted")
+    assert job["family"] == "map" and job["member"] == {"damping": "adapted", "reference": "rayleigh"}
+    assert job["inputs"] == {"map": "results/quick/maps/map_adapted.nc",
+                             "reference": "results/quick/maps/map_rayleigh.nc"}
+    assert job["outputs"] == {"png": "figures/quick/fig_5_15_map_adapted.png",
+                              "data": "figures/quick/fig_5_15_map_adapted.json"}
+    assert job["text"]["title"].startswith("Fig. 5.15") and job["size"] == "quick"
+    job = _job_of(repo, "fig_d_1_full_vs_reduced_100kN_80rpm")
+    assert job["inputs"] == {"complete": "results/quick/full/c100_80_complete.npz",
+                             "simplified": "results/quick/full/c100_80_simplified.npz",
+                             "reduced": "results/quick/time_histories_reduced.npz"}
+    job = _job_of(repo, "fig_5_2_natural_frequencies")
+    assert "family" not in job and job["inputs"] == {"modal_convergence": "results/quick/modal_convergence.npz"}
 
 
 # ------------------------------------------------------------------ the model file of a run

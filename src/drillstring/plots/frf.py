@@ -11,7 +11,7 @@ responses (:data:`KINDS`):
 * ``nonprop_bellos_inman``: the full matrix with the decoupling approximation of
   Bellos and Inman (Eqs. 5.7-5.12, :func:`drillstring.stochastic.frf_bellos_inman`).
 
-The three figure notebooks read the bands (:func:`read_frf_bands`), summarise the gap
+The family notebook ``notebooks/frf_band.py`` (one member per law) reads the bands (:func:`read_frf_bands`), summarise the gap
 between them (:func:`band_summary`), place the lateral modes and check that the grid
 resolves them (:func:`modes_in_band`, :func:`grid_resolution`), find where the gap lies
 (:func:`gap_location`) and draw the figure (:func:`draw_frf_bands`).  The ``describe_*``

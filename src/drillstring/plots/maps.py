@@ -1,8 +1,10 @@
 """Dynamic maps and probability maps over weight on bit x top speed (Figs. 5.14-5.16, 5.22-5.24).
 
-The figure notebooks of the two families read the same kind of gathered map
-(netCDF from :mod:`drillstring.maps`), reduce it to the same statistics and draw
-the same panels; only the lateral damping law and the prose differ.  This module
+The two family notebooks (``notebooks/map.py``, ``notebooks/probability_map.py``; one
+member per lateral damping law) read the same kind of gathered map (netCDF from
+:mod:`drillstring.maps`), reduce it to the same statistics and draw the same panels;
+only the law and the prose differ.  The readers take the file the figure's job declares
+(``ctx.input(...)``).  This module
 holds that shared part:
 
 * :func:`read_dynamic_map` gives a :class:`DynamicMap` (Sec. 5.3.3, Figs. 5.14-5.16):

@@ -1,6 +1,8 @@
 """Time histories at the observation node: two models, or three damping laws, side by side.
 
-Three families of figure notebooks show the radial displacement
+Three family notebooks (``notebooks/complete_vs_simplified.py``,
+``notebooks/full_vs_reduced.py``, ``notebooks/damping_models.py``; one member per drilling
+case) show the radial displacement
 :math:`r = \\sqrt{v^2 + w^2}` of the observation node (the middle node of the last BHA
 section) and the bit speed of a few runs of one drilling condition:
 
@@ -12,7 +14,7 @@ section) and the bit speed of a few runs of one drilling condition:
   of chapter 4.
 
 This module holds what they share: reading the stored runs (:func:`read_full`,
-:func:`read_reduced`), the observation node and its clearance
+:func:`read_reduced`, from the files the figure's job declares), the observation node and its clearance
 (:func:`observation_point`), the differences and regime indicators they print, and
 the two figure layouts (:func:`comparison_figure`, :func:`damping_figure`).
 The ``describe*`` functions return the lines a notebook prints, so the numbers it

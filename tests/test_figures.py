@@ -1,0 +1,111 @@
+"""The notebooks' context: the job the workflow passes (DRILLSTRING_JOB), the fallback without one,
+and the figure families of notebooks/index.yaml."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from drillstring import figures
+from drillstring.figures import JobError
+
+ROOT = Path(__file__).resolve().parents[1]
+INDEX = figures.read_index(ROOT / "notebooks" / "index.yaml")
+FAMILIES = sorted({e["family"] for e in INDEX.values() if e.get("family")})
+
+
+@pytest.fixture
+def clean_env(monkeypatch):
+    for var in (figures.JOB_VARIABLE, "DRILLSTRING_FIGURE", "DRILLSTRING_PROFILE", "DRILLSTRING_RESULTS",
+                "DRILLSTRING_FIGURES", "DRILLSTRING_MODEL"):
+        monkeypatch.delenv(var, raising=False)
+    return monkeypatch
+
+
+def _job(tmp_path, **overrides) -> dict:
+    for name in ("map_adapted.nc", "map_rayleigh.nc"):
+        (tmp_path / name).write_text("")
+    job = {"figure": "fig_5_15_map_adapted", "family": "map", "member": {"damping": "adapted", "reference": "rayleigh"},
+           "text": {"title": "Fig. 5.15 — a title", "claims": "- a claim"}, "size": "quick",
+           "inputs": {"map": str(tmp_path / "map_adapted.nc"), "reference": str(tmp_path / "map_rayleigh.nc")},
+           "outputs": {"png": str(tmp_path / "out" / "f.png"), "data": str(tmp_path / "out" / "f.json")}}
+    job.update(overrides)
+    return job
+
+
+def test_job_gives_the_member_the_declared_inputs_and_outputs(clean_env, tmp_path):
+    clean_env.setenv(figures.JOB_VARIABLE, json.dumps(_job(tmp_path)))
+    ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+    assert ctx.name == "fig_5_15_map_adapted" and ctx.member["damping"] == "adapted" and ctx.from_job
+    assert ctx.profile_name == "quick"
+    # the declared path, whatever default the notebook names
+    assert ctx.input("map", "maps/elsewhere.nc") == tmp_path / "map_adapted.nc"
+    assert ctx.output("png") == tmp_path / "out" / "f.png"
+    assert ctx.markdown("title", heading=2).data == "## Fig. 5.15 — a title"
+    with pytest.raises(JobError, match="declares no input 'frf_bands'"):
+        ctx.input("frf_bands", "frf_bands.npz")
+    # a declared input the notebook never read is a wrong declaration: save refuses
+    with pytest.raises(JobError, match=r"inputs \['reference'\] that the notebook did not read"):
+        ctx.check_inputs_read()
+    ctx.input("reference")
+    ctx.check_inputs_read()
+    assert set(ctx.stamp()["inputs"]) == {"map", "reference"} and ctx.stamp()["member"]["damping"] == "adapted"
+    assert "map: " in ctx.describe() and "family map" in ctx.describe()
+
+
+def test_a_job_for_another_notebook_is_refused(clean_env, tmp_path):
+    clean_env.setenv(figures.JOB_VARIABLE, json.dumps(_job(tmp_path)))
+    with pytest.raises(JobError, match="family 'map'"):
+        figures.context(family="frf_band", default="fig_5_19_frf_rayleigh")
+    with pytest.raises(JobError, match="is for figure 'fig_5_15_map_adapted'"):
+        figures.context("fig_5_2_natural_frequencies")
+
+
+@pytest.mark.parametrize("value, message", [("{not json", "not JSON"), ('["a"]', "JSON object"),
+                                            ('{"figure": "x", "paths": {}}', "unknown keys")])
+def test_a_malformed_job_is_refused(value, message):
+    with pytest.raises(JobError, match=message):
+        figures.read_job(value)
+
+
+def test_without_a_job_the_default_member_and_paths(clean_env, tmp_path):
+    clean_env.setenv("DRILLSTRING_PROFILE", "quick")
+    clean_env.setenv("DRILLSTRING_RESULTS", str(tmp_path))
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "maps" / "map_rayleigh.nc").write_text("")
+    ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+    assert ctx.name == "fig_5_14_map_rayleigh" and ctx.member == {"damping": "rayleigh"} and not ctx.from_job
+    assert ctx.text["title"].startswith("Fig. 5.14")
+    assert ctx.input("map", "maps/map_rayleigh.nc") == tmp_path / "maps" / "map_rayleigh.nc"
+    assert ctx.output("png", "fig_5_14_map_rayleigh.png").name == "fig_5_14_map_rayleigh.png"
+    ctx.check_inputs_read()  # nothing declared, nothing to check
+    with pytest.raises(FileNotFoundError, match="drillstring.workflow"):
+        ctx.input("reference", "maps/map_adapted.nc")
+    # another member of the family, chosen by name
+    clean_env.setenv("DRILLSTRING_FIGURE", "fig_5_16_map_polynomial")
+    assert figures.context(family="map", default="fig_5_14_map_rayleigh").member["reference"] == "rayleigh"
+    clean_env.setenv("DRILLSTRING_FIGURE", "fig_5_19_frf_rayleigh")
+    with pytest.raises(JobError, match="not a figure of family 'map'"):
+        figures.context(family="map", default="fig_5_14_map_rayleigh")
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_each_family_has_one_notebook_whose_default_is_a_member(family):
+    members = figures.family_members(family, INDEX)
+    assert len(members) >= 2
+    source = (ROOT / "notebooks" / f"{family}.py").read_text()
+    default = re.search(rf'figures\.context\(family="{family}", default="(\w+)"\)', source)
+    assert default and default.group(1) in members, f"notebooks/{family}.py"
+    for name, entry in members.items():
+        assert entry["member"] and {"title", "claims"} <= set(entry["text"]), name
+        assert entry["text"]["title"].startswith(entry["number"].split("/")[0]), name
+        assert not (ROOT / "notebooks" / f"{name}.py").exists(), f"{name} is drawn by notebooks/{family}.py"
+
+
+def test_every_figure_of_the_index_has_a_notebook():
+    for name, entry in INDEX.items():
+        notebook = ROOT / "notebooks" / f"{entry.get('family') or name}.py"
+        assert notebook.exists(), name
