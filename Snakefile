@@ -17,6 +17,7 @@
 
 import os
 import re
+import shlex
 import sys
 from pathlib import Path
 
@@ -29,23 +30,38 @@ sys.path.insert(0, str(ROOT / "src"))
 from drillstring.config import ConfigError, load_model, load_profile, model_files  # noqa: E402
 from drillstring.provenance import code_files  # noqa: E402
 
+
+
+def _stop(message):
+    """A configuration error of the run: one line on stderr, exit status 2, nothing scheduled."""
+    print(f"snakemake: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 # The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key
 # `profile` still works, with a warning: it reads like Snakemake's own --profile option.
+_key = "size"
 if "profile" in config:
     if "size" in config:
-        raise ConfigError(f"--config profile={config['profile']} and size={config['size']}: give only size")
+        _stop(f"--config profile={config['profile']} size={config['size']}: give only size (profile is its "
+              f"deprecated spelling)")
+    _key = "profile"
     print(f"warning: --config profile={config['profile']} is deprecated (it is not Snakemake's --profile); "
-          f"use --config size={config['profile']}", file=sys.stderr)
+          f"use --config size=<name>", file=sys.stderr)
 SIZE = str(config.get("size", config.get("profile", "paper")))
 if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
-    raise ConfigError(f"--config size={SIZE!r}: must be the name of a file in config/profiles/ "
-                      f"(letters, digits, _), not a path; results land in results/<size>/")
-PROFILE = load_profile(SIZE)
+    _stop(f"--config {_key}={SIZE!r}: must be the name of a file in config/profiles/ (lowercase letters, "
+          f"digits, _), not a path; results land in results/<size>/")
 # The model file of this run: an input of every rule that reads it and passed to each job
 # (--config), notebook (DRILLSTRING_MODEL on its command line) and the report.
 _model = Path(str(config.get("model", "config/model.yaml")))
-_model = _model if _model.is_absolute() else (Path.cwd() / _model)
-MODEL = load_model(_model)
+_model = (_model if _model.is_absolute() else Path.cwd() / _model).resolve()
+try:
+    PROFILE = load_profile(SIZE)
+    MODEL = load_model(_model)
+    _model_files = model_files(_model)
+except ConfigError as exc:
+    _stop(" | ".join(line.strip() for line in str(exc).splitlines()))
 
 
 def _rel(path):
@@ -54,12 +70,14 @@ def _rel(path):
 
 
 MODEL_FILE = _rel(_model)
-MODEL_INPUTS = [_rel(f) for f in model_files(_model)]
+MODEL_INPUTS = [_rel(f) for f in _model_files]
+# The default model file: only its paper run refreshes the README's figures (docs/figures/).
+DEFAULT_MODEL = MODEL_FILE == "config/model.yaml"
 RES = f"results/{SIZE}"
 FIG = f"figures/{SIZE}"
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
-JOB = dict(py=PY, size=SIZE, model=MODEL_FILE)
+JOB = dict(py=PY, size=SIZE, model=shlex.quote(MODEL_FILE))
 
 
 def code(*modules):
@@ -151,7 +169,7 @@ NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 # (drillstring.figures.context).
 NB = dict(
     JOB,
-    env=f"DRILLSTRING_PROFILE={SIZE} DRILLSTRING_MODEL={ROOT}/{MODEL_FILE} DRILLSTRING_RESULTS={ROOT}/{RES} "
+    env=f"DRILLSTRING_PROFILE={SIZE} DRILLSTRING_MODEL={shlex.quote(str(_model))} DRILLSTRING_RESULTS={ROOT}/{RES} "
     f"DRILLSTRING_FIGURES={ROOT}/{FIG} MPLBACKEND=Agg",
 )
 RUN_NB = (
@@ -168,7 +186,9 @@ import yaml  # noqa: E402
 
 NOTEBOOK_INDEX = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
 # The README shows small copies of the paper run's key figures (docs/figures/, committed).
-README_FIGURES = [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" else []
+README_FIGURES = (
+    [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" and DEFAULT_MODEL else []
+)
 
 
 # target rules run nothing; gathers, the site and the thumbnails take seconds

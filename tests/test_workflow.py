@@ -162,14 +162,35 @@ def test_alternative_model_reaches_the_job_and_its_stamp(tmp_path):
 def test_deprecated_profile_key_still_works_and_warns(repo):
     proc = _snakemake(repo, "--config", "profile=quick", "-n", "results/quick/linear_model.json")
     out = proc.stdout + proc.stderr
-    assert proc.returncode == 0 and "--config profile=quick is deprecated" in out and "use --config size=quick" in out
+    assert proc.returncode == 0 and "--config profile=quick is deprecated" in out and "use --config size=<name>" in out
 
 
-@pytest.mark.parametrize("value", ["/some/path.yaml", "Quick", "../x"])
-def test_size_must_be_a_profile_name(repo, value):
-    proc = _snakemake(repo, "--config", f"size={value}", "-n")
-    assert proc.returncode != 0 and f"--config size={value!r}: must be the name of a file in config/profiles/" \
-        in proc.stdout + proc.stderr
+@pytest.mark.parametrize("config, expected", [
+    (["size=/some/path.yaml"], "--config size='/some/path.yaml': must be the name of a file in config/profiles/"),
+    (["size=Quick"], "--config size='Quick': must be the name of a file in config/profiles/"),
+    (["profile=../x"], "--config profile='../x': must be the name of a file in config/profiles/"),
+    (["size=nosuch"], "profile = 'nosuch': unknown; available profiles are ['full', 'paper', 'quick']"),
+    (["profile=quick", "size=quick"], "--config profile=quick size=quick: give only size"),
+    (["model=config"], "parameter file"),
+])
+def test_a_bad_run_configuration_is_one_line_with_status_2(repo, config, expected):
+    proc = _snakemake(repo, "--config", *config, "-n")
+    errors = [line for line in proc.stderr.splitlines() if "error" in line.lower() or "Traceback" in line]
+    assert proc.returncode == 2 and len(errors) == 1 and expected in errors[0], proc.stderr
+
+
+def test_a_model_file_outside_the_repository_reaches_the_notebooks(repo, tmp_path):
+    outside = tmp_path / "elsewhere" / "my model.yaml"  # a space: the path must be quoted
+    outside.parent.mkdir()
+    outside.write_text(VARIANT.format(base=repo / "config" / "model.yaml"))
+    proc = _snakemake(repo, "--config", "size=quick", f"model={outside}", "-n", "-p", "-f",
+                      "figures/quick/fig_5_10_damping_ratios.png")
+    assert proc.returncode == 0, proc.stderr
+    assert f"DRILLSTRING_MODEL='{outside}'" in proc.stdout
+    # a variant run leaves the README's figures alone (only the default model's paper run makes them)
+    paper = _snakemake(repo, "--config", f"model={outside}", "-n")
+    assert paper.returncode == 0 and "readme_figures" not in paper.stdout
+    assert "readme_figures" in _snakemake(repo, "-n").stdout
 
 
 # ------------------------------------------------------------------ Snakemake conventions
