@@ -164,6 +164,8 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
+from .provenance import atomic_path
+
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT = {"rtol": 1e-6, "atol": 1e-9}
 # name prefix -> tight tolerance (first match wins); overrides DEFAULT for the rules of kind "tight"
@@ -859,7 +861,8 @@ def update_baselines(profile: str, figures_dir: Path | None = None,
         text = json.dumps(doc, indent=1) + "\n"
         status = "new" if not out.exists() else ("unchanged" if out.read_text() == text else "changed")
         if status != "unchanged":
-            out.write_text(text)
+            with atomic_path(out) as tmp:  # an interrupted update leaves every baseline whole
+                tmp.write_text(text)
         written.append((out, status))
     return written
 
