@@ -29,6 +29,7 @@
 
 import os
 import re
+import shlex
 import sys
 from pathlib import Path
 
@@ -41,32 +42,46 @@ sys.path.insert(0, str(ROOT / "src"))
 from drillstring.config import ConfigError, load_model, load_profile, model_files  # noqa: E402
 from drillstring.provenance import code_files  # noqa: E402
 
+# The helpers (_stop, _rel, the figure jobs): defined before the configuration below uses them.
 include: "rules/common.smk"
 
 # The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key
 # `profile` still works, with a warning: it reads like Snakemake's own --profile option.
+_key = "size"
 if "profile" in config:
     if "size" in config:
-        raise ConfigError(f"--config profile={config['profile']} and size={config['size']}: give only size")
+        _stop(f"--config profile={config['profile']} size={config['size']}: give only size (profile is its "
+              f"deprecated spelling)")
+    _key = "profile"
     print(f"warning: --config profile={config['profile']} is deprecated (it is not Snakemake's --profile); "
-          f"use --config size={config['profile']}", file=sys.stderr)
+          f"use --config size=<name>", file=sys.stderr)
 SIZE = str(config.get("size", config.get("profile", "paper")))
 if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
-    raise ConfigError(f"--config size={SIZE!r}: must be the name of a file in config/profiles/ "
-                      f"(letters, digits, _), not a path; results land in results/<size>/")
-PROFILE = load_profile(SIZE)
+    _stop(f"--config {_key}={SIZE!r}: must be the name of a file in config/profiles/ (lowercase letters, "
+          f"digits, _), not a path; results land in results/<size>/")
 # The model file of this run: an input of every rule that reads it and passed to each job
 # (--config), notebook (the `model` of its DRILLSTRING_JOB) and the report.
 _model = Path(str(config.get("model", "config/model.yaml")))
-_model = _model if _model.is_absolute() else (Path.cwd() / _model)
-MODEL = load_model(_model)
+_model = (_model if _model.is_absolute() else Path.cwd() / _model).resolve()
+try:
+    PROFILE = load_profile(SIZE)
+    MODEL = load_model(_model)
+    _model_files = model_files(_model)
+except ConfigError as exc:
+    _stop(" | ".join(line.strip() for line in str(exc).splitlines()))
+# relative to the repository when inside it, else the absolute resolved path (a model elsewhere)
 MODEL_FILE = _rel(_model)
-MODEL_INPUTS = [_rel(f) for f in model_files(_model)]
+MODEL_INPUTS = [_rel(f) for f in _model_files]
+# The default model file: only its paper run refreshes the README's figures (docs/figures/).
+DEFAULT_MODEL = MODEL_FILE == "config/model.yaml"
 RES = f"results/{SIZE}"
 FIG = f"figures/{SIZE}"
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
-JOB = dict(py=PY, size=SIZE, model=MODEL_FILE)
+JOB = dict(py=PY, size=SIZE, model=shlex.quote(MODEL_FILE))
+# The model file as the notebooks get it (the `model` of DRILLSTRING_JOB): the absolute resolved
+# path, so a model file outside the repository reaches them whatever the notebook's directory.
+NOTEBOOK_MODEL = str(_model)
 
 
 # Peak memory of one job of each rule (MB), declared to the scheduler as resources: mem_mb.
@@ -108,7 +123,9 @@ STUDY = "config/identification.yaml"
 # member and prose: notebooks/index.yaml.
 NOTEBOOK_INDEX = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
 # The README shows small copies of the paper run's key figures (docs/figures/, committed).
-README_FIGURES = [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" else []
+README_FIGURES = (
+    [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" and DEFAULT_MODEL else []
+)
 
 
 # ---------------------------------------------------------------- what each figure reads

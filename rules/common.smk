@@ -1,13 +1,21 @@
 # Helpers of the workflow, included first by the Snakefile (this file defines no jobs; Snakemake's
 # lint wants functions and rules in separate files).  They read the Snakefile's globals (ROOT,
-# RES, FIG, SIZE, MODEL_FILE, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called.
+# RES, FIG, SIZE, NOTEBOOK_MODEL, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called; _stop and _rel are
+# called by the Snakefile's configuration, which comes after the include.
 
 import json
 import shlex
+import sys
 from functools import lru_cache
 from pathlib import Path
 
 from drillstring.provenance import code_files
+
+
+def _stop(message):
+    """A configuration error of the run: one line on stderr, exit status 2, nothing scheduled."""
+    print(f"snakemake: error: {message}", file=sys.stderr)
+    sys.exit(2)
 
 
 def _rel(path):
@@ -43,7 +51,7 @@ def notebook_code_files(notebook):
 def notebook_job(figure, inputs, outputs):
     """The job of one notebook run, shell-quoted JSON: figure, member and prose, size, model, inputs, outputs."""
     entry = NOTEBOOK_INDEX.get(figure, {})
-    job = {"figure": figure, "size": SIZE, "model": MODEL_FILE, "inputs": dict(inputs), "outputs": dict(outputs)}
+    job = {"figure": figure, "size": SIZE, "model": NOTEBOOK_MODEL, "inputs": dict(inputs), "outputs": dict(outputs)}
     if entry.get("family"):
         job.update(family=entry["family"], member=entry["member"], text=entry.get("text", {}))
     return shlex.quote(json.dumps(job, ensure_ascii=False, sort_keys=True))

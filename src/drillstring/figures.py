@@ -28,14 +28,15 @@ a JSON object made by the Snakefile (``rules/figures.smk``)::
 
     {"figure": "fig_5_15_map_adapted", "family": "map",
      "member": {"damping": "adapted", "reference": "rayleigh"}, "text": {...},
-     "size": "quick", "model": "config/model.yaml",
+     "size": "quick", "model": "/path/to/checkout/config/model.yaml",
      "inputs": {"map": "results/quick/maps/map_adapted.nc",
                 "reference": "results/quick/maps/map_rayleigh.nc"},
      "outputs": {"png": "figures/quick/fig_5_15_map_adapted.png",
                  "data": "figures/quick/fig_5_15_map_adapted.json"}}
 
 Relative paths are relative to the working directory of the job (the repository; the rule
-executes the notebook with ``--run-path .``).  With a job, ``ctx.input(role)`` returns exactly
+executes the notebook with ``--run-path .``); the model file is the absolute resolved path, so a
+model file outside the repository works too.  With a job, ``ctx.input(role)`` returns exactly
 the declared path and refuses a role the job does not declare, and :meth:`FigureContext.save`
 refuses to write a figure that did not read every declared input: each figure declares
 exactly the files it reads.
