@@ -56,8 +56,12 @@ if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
 # (--config), notebook (DRILLSTRING_MODEL on its command line) and the report.
 _model = Path(str(config.get("model", "config/model.yaml")))
 _model = (_model if _model.is_absolute() else Path.cwd() / _model).resolve()
+PROFILE_FILE = f"config/profiles/{SIZE}.yaml"  # this checkout's file, passed to every job and notebook
+if not (ROOT / PROFILE_FILE).is_file():
+    _stop(f"--config {_key}={SIZE!r}: unknown; available sizes are "
+          f"{sorted(p.stem for p in (ROOT / 'config' / 'profiles').glob('*.yaml'))}")
 try:
-    PROFILE = load_profile(SIZE)
+    PROFILE = load_profile(ROOT / PROFILE_FILE)
     MODEL = load_model(_model)
     _model_files = model_files(_model)
 except ConfigError as exc:
@@ -77,7 +81,7 @@ RES = f"results/{SIZE}"
 FIG = f"figures/{SIZE}"
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
-JOB = dict(py=PY, size=SIZE, model=shlex.quote(MODEL_FILE))
+JOB = dict(py=PY, size=SIZE, profile=PROFILE_FILE, model=shlex.quote(MODEL_FILE))
 
 
 def code(*modules):
@@ -160,7 +164,7 @@ for _n, _d in (("19", "rayleigh"), ("20", "adapted"), ("21", "polynomial")):
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 from drillstring.identification import candidates as _candidates  # noqa: E402
 
-ID_CANDIDATES = list(_candidates(MODEL, PROFILE))
+ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
 NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 
@@ -169,12 +173,13 @@ NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 # (drillstring.figures.context).
 NB = dict(
     JOB,
-    env=f"DRILLSTRING_PROFILE={SIZE} DRILLSTRING_MODEL={shlex.quote(str(_model))} DRILLSTRING_RESULTS={ROOT}/{RES} "
+    env=f"DRILLSTRING_PROFILE={ROOT}/{PROFILE_FILE} DRILLSTRING_MODEL={shlex.quote(str(_model))} DRILLSTRING_RESULTS={ROOT}/{RES} "
     f"DRILLSTRING_FIGURES={ROOT}/{FIG} MPLBACKEND=Agg",
 )
 RUN_NB = (
     "{params.nb[env]} {params.nb[py]} -m jupytext --to ipynb --execute "
-    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 && mv {output.notebook}.tmp.ipynb {output.notebook}"
+    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 && mv {output.notebook}.tmp.ipynb {output.notebook} "
+    "|| {{ rm -f {output.notebook}.tmp.ipynb; exit 1; }}"
 )
 
 
@@ -241,7 +246,7 @@ rule modal_convergence:
     log:
         f"logs/{SIZE}/modal_convergence.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -263,7 +268,7 @@ rule linear_model:
     log:
         f"logs/{SIZE}/linear_model.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -285,7 +290,7 @@ rule time_histories_reduced:
     log:
         f"logs/{SIZE}/time_histories_reduced.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -310,7 +315,7 @@ rule time_history_full:
     log:
         f"logs/{SIZE}/full_{{case}}_{{model}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[profile]} "
         "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --out {output} 2> {log}"
 
 
@@ -337,7 +342,7 @@ rule map_shard:
     log:
         f"logs/{SIZE}/maps/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[profile]} "
         "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 
@@ -380,7 +385,7 @@ rule dispersion:
     log:
         f"logs/{SIZE}/dispersion.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -402,7 +407,7 @@ rule frf_bands:
     log:
         f"logs/{SIZE}/frf_bands.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -428,7 +433,7 @@ rule probability_shard:
     log:
         f"logs/{SIZE}/probability/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[profile]} "
         "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 
@@ -476,8 +481,8 @@ rule identification_candidate:
     log:
         f"logs/{SIZE}/identification/{{candidate}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[size]} "
-        "--config {params.job[model]} --candidate {wildcards.candidate} --out {output} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --candidate {wildcards.candidate} --out {output} 2> {log}"
 
 
 rule identification:
@@ -498,8 +503,8 @@ rule identification:
     log:
         f"logs/{SIZE}/identification/rank.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[size]} "
-        "--config {params.job[model]} --out {output} --inputs {input.runs} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --out {output} --inputs {input.runs} 2> {log}"
 
 
 rule lever_arm_comparison:
@@ -522,8 +527,8 @@ rule lever_arm_comparison:
     log:
         f"logs/{SIZE}/lever_arm.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[size]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --out {output} 2> {log}"
 
 
 rule identification_figure:
@@ -539,6 +544,7 @@ rule identification_figure:
     params:
         nb=NB,
         model_hash=MODEL.hash,
+        profile_hash=PROFILE.hash,
     benchmark:
         f"{BENCH}/figure/identification.tsv"
     resources:
@@ -578,6 +584,7 @@ for _prefix, _chapter in CHAPTERS.items():
         params:
             nb=NB,
             model_hash=MODEL.hash,
+            profile_hash=PROFILE.hash,
         wildcard_constraints:
             fig=f"{_prefix}[A-Za-z0-9_]+",
         benchmark:
@@ -602,6 +609,7 @@ rule tables:
     params:
         nb=NB,
         model_hash=MODEL.hash,
+        profile_hash=PROFILE.hash,
     benchmark:
         f"{BENCH}/tables.tsv"
     resources:
@@ -636,7 +644,7 @@ rule manuscript:
     log:
         f"logs/{SIZE}/manuscript.log",
     shell:
-        "{params.job[py]} -m drillstring.manuscript --profile {params.job[size]} --config {params.job[model]} "
+        "{params.job[py]} -m drillstring.manuscript --profile {params.job[profile]} --config {params.job[model]} "
         "--out {output.pdf} > {log} 2>&1"
 
 

@@ -104,7 +104,7 @@ def run_inprocess(argv, capsys):
     (["simulate", "--rpm", "0"], "--rpm = '0': must be a finite float > 0"),
     (["simulate", "--duration", "0"], "--duration = '0': must be a finite float > 0"),
     (["simulate", "--modes", "0"], "--modes = '0': must be a finite int > 0"),
-    (["simulate", "--mesh", "n", "--modes", "3", "--duration", "1"], "n_modes = 4: keeps no torsional mode"),
+    (["simulate", "--mesh", "n", "--modes", "3", "--duration", "1"], "n_modes = 3 (--modes, or analysis.reduced_modes): keeps no torsional mode"),
     (["simulate", "--model", "simplified", "--modes", "10"], "--modes = 10: applies to --model reduced only"),
     (["simulate", "--mesh", "n", "--modes", "30", "--duration", "0.05"], "duration = 0.05 s: its steady window"),
     (["simulate", "--mesh", "n", "--duration", "1"], "dt = 0.01 s is unstable for the reduced model"),
@@ -167,3 +167,18 @@ def test_workflow_step_reports_a_bad_model_file_in_one_line(tmp_path):
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode == 2 and "gravity.value = nan: must be a finite number" in proc.stderr, proc.stderr
     assert not any("Traceback" in l for l in lines) and not (tmp_path / "o.json").exists()
+
+
+@pytest.mark.parametrize("args, expected", [
+    (["map_shard", "--damping", "bogus"], "argument --damping: invalid choice: 'bogus'"),
+    (["time_history_full", "--case", "bogus"], "argument --case: invalid choice: 'bogus'"),
+    (["time_history_full", "--model", "bogus"], "argument --model: invalid choice: 'bogus'"),
+    (["identification_candidate", "--candidate", "nope-k1"], "candidate = 'nope-k1': unknown; candidates are"),
+    (["linear_model", "--study", "config/identification.yaml"], "--study applies to the identification steps"),
+])
+def test_workflow_step_options_are_checked(tmp_path, args, expected):
+    proc = subprocess.run([sys.executable, "-m", "drillstring.workflow", *args, "--profile", "quick",
+                           "--out", str(tmp_path / "o.json")], capture_output=True, text=True, timeout=120)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and expected in proc.stderr and len(lines) == 1, proc.stderr
+    assert not (tmp_path / "o.json").exists()

@@ -428,3 +428,38 @@ def test_defaults_are_package_data():
     for rel in ("model.yaml", "identification.yaml", "schema/model.schema.json", "schema/profile.schema.json",
                 "profiles/quick.yaml", "profiles/paper.yaml", "profiles/full.yaml"):
         assert (d / rel).is_file(), rel
+
+
+def test_variant_overrides_must_be_a_mapping(tmp_path):
+    from drillstring.config import config_dir
+
+    var = tmp_path / "v.yaml"
+    var.write_text(f"extends: {config_dir() / 'model.yaml'}\noverrides:\n  - stabilizers.stiffness\n")
+    with pytest.raises(ConfigError, match=r"overrides = list: must be a mapping"):
+        load_model(var)
+
+
+def test_defaults_come_from_the_checkout_of_the_code():
+    from pathlib import Path
+
+    import drillstring
+    from drillstring.config import config_dir
+
+    package = Path(drillstring.__file__).resolve().parent
+    if package.parent.name == "src":  # a source checkout (editable install or PYTHONPATH)
+        assert config_dir() == package.parents[1] / "config"
+
+
+def test_stamp_records_the_files_and_their_sha256(tmp_path):
+    import hashlib
+
+    from drillstring.config import config_dir
+    from drillstring.provenance import stamp
+
+    var = tmp_path / "v.yaml"
+    var.write_text(f"extends: {config_dir() / 'model.yaml'}\noverrides:\n"
+                   "  stabilizers.stiffness: {value: 1.0e+6, unit: N/m, source: test}\n")
+    meta = stamp(load_model(var))
+    files = meta["parameter_files_sha256"]
+    assert len(files) == 2 and files[str(var)] == hashlib.sha256(var.read_bytes()).hexdigest()
+    assert meta["parameter_hash"] == load_model(var).hash

@@ -122,3 +122,19 @@ def test_rank_orders_by_claims_then_severity_error():
     assert [c for c, _ in rank([failing, worse_s, good])] == ["x", "y", "z"]
     broken = dict(good, candidate="b", status="buckles at 220 kN")
     assert rank([broken, good])[-1][0] == "b"
+
+
+def test_study_file_refuses_nan_in_one_line(tmp_path):
+    import yaml
+
+    from drillstring.config import ConfigError, config_dir
+    from drillstring.identification import _study
+
+    doc = yaml.safe_load((config_dir() / "identification.yaml").read_text())
+    claim = next(iter(doc["claims"]))
+    doc["claims"][claim]["wob"] = float("nan")
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ConfigError) as info:
+        _study(path)
+    assert str(info.value) == f"{path}: claims.{claim}.wob = nan: must be a finite number"

@@ -169,7 +169,7 @@ def test_deprecated_profile_key_still_works_and_warns(repo):
     (["size=/some/path.yaml"], "--config size='/some/path.yaml': must be the name of a file in config/profiles/"),
     (["size=Quick"], "--config size='Quick': must be the name of a file in config/profiles/"),
     (["profile=../x"], "--config profile='../x': must be the name of a file in config/profiles/"),
-    (["size=nosuch"], "profile = 'nosuch': unknown; available profiles are ['full', 'paper', 'quick']"),
+    (["size=nosuch"], "--config size='nosuch': unknown; available sizes are ['full', 'paper', 'quick']"),
     (["profile=quick", "size=quick"], "--config profile=quick size=quick: give only size"),
     (["model=config"], "parameter file"),
 ])
@@ -247,3 +247,16 @@ def test_progress_in_a_job_log_is_whole_lines(monkeypatch, caplog):
     lines = [r.getMessage() for r in caplog.records]
     assert len(lines) == 4 and lines[-1].startswith("map rayleigh shard 0: 100/100 step (100 %)")
     assert not any("\r" in line for line in lines) and sys.stderr.getvalue() == ""
+
+
+def test_the_run_reads_the_parameter_files_of_its_own_checkout(tmp_path):
+    """Profiles and the identification study come from the Snakefile's checkout, whatever the venv points to."""
+    repo = _copy_repo(tmp_path)
+    quick = repo / "config" / "profiles" / "quick.yaml"
+    quick.write_text(quick.read_text().replace("duration: {value: 10.0", "duration: {value: -10.0", 1))
+    proc = _snakemake(repo, "--config", "size=quick", "-n")
+    assert proc.returncode == 2 and f"{repo}/config/profiles/quick.yaml" in proc.stderr, proc.stderr
+    assert "must be > 0" in proc.stderr
+    dry = _snakemake(_copy_repo(tmp_path / "b"), "--config", "size=quick", "-n", "-p", "-f",
+                     "results/quick/identification/junctions-k6.json")
+    assert "--profile config/profiles/quick.yaml" in dry.stdout and "--study config/identification.yaml" in dry.stdout

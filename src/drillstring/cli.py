@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from .config import ConfigError, load_model
+from .config import ConfigError, OneLineParser, load_model
 
 
 def _modal(args) -> int:
@@ -147,16 +147,9 @@ def _non_negative(name):
     return parse
 
 
-class _Parser(argparse.ArgumentParser):
-    """argparse that reports a bad option in one line (no usage block), exit status 2."""
-
-    def error(self, message):
-        self.exit(2, f"{self.prog}: error: {message}\n")
-
-
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="drillstring", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p = OneLineParser(prog="drillstring", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
 
     m = sub.add_parser("modal", help="natural frequencies of the linear model",
                        description="Natural frequencies of the linear undamped model (Sec. 5.1).")

@@ -12,6 +12,7 @@ and what is allowed, e.g.::
 
 from __future__ import annotations
 
+import argparse
 import copy
 import hashlib
 import importlib.resources
@@ -26,6 +27,7 @@ import yaml
 
 __all__ = [
     "ConfigError",
+    "OneLineParser",
     "Section",
     "ModelParameters",
     "Profile",
@@ -41,14 +43,27 @@ class ConfigError(ValueError):
     """A parameter file (or a value derived from it) is invalid."""
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse that reports a bad option in one line (no usage block), exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def config_dir() -> Path:
     """The default parameter files: ``model.yaml``, ``profiles/``, ``schema/``, ``identification.yaml``.
 
-    They are the repository's ``config/`` folder, shipped as the package data ``drillstring.defaults``
-    (pyproject.toml), so an editable and a regular install find the same files.  Nothing else
-    (no environment variable, no install location) chooses them: another model is always passed
-    explicitly (``load_model(path)``, ``--config``, ``snakemake --config model=...``).
+    They are the ``config/`` folder of the checkout whose ``src/drillstring`` this code is, when it
+    runs from a source tree (so code and parameters always come from one checkout, the one the
+    Snakefile lives in), and otherwise the copy shipped as the package data ``drillstring.defaults``
+    (pyproject.toml), for a regular install.  Nothing else (no environment variable) chooses them:
+    another model is always passed explicitly (``load_model(path)``, ``--config``,
+    ``snakemake --config model=...``).
     """
+    here = Path(__file__).resolve().parent
+    checkout = here.parents[1]
+    if here == checkout / "src" / "drillstring" and (checkout / "config" / "schema" / "model.schema.json").is_file():
+        return checkout / "config"
     return Path(str(importlib.resources.files("drillstring.defaults")))
 
 
@@ -269,11 +284,15 @@ def _extend(doc: Mapping, folder: Path, origin: str) -> dict:
     unknown = sorted(set(doc) - {"extends", "overrides"})
     if unknown:
         raise ConfigError(f"{origin}: a variant file has only 'extends' and 'overrides' (got {unknown})")
+    overrides = doc.get("overrides") or {}
+    if not isinstance(overrides, Mapping):
+        raise ConfigError(f"{origin}: overrides = {type(overrides).__name__}: must be a mapping "
+                          f"dotted.key: {{value, unit, source}}")
     base_path = (folder / str(doc["extends"])).resolve()
     base, _ = _read(base_path)
     if isinstance(base, Mapping) and "extends" in base:
         raise ConfigError(f"{origin}: extends {base_path}, itself a variant; extend a complete model file")
-    for key, quantity in (doc.get("overrides") or {}).items():
+    for key, quantity in overrides.items():
         node = base
         parts = str(key).split(".")
         try:

@@ -15,7 +15,8 @@ looking at pixels.
 Environment variables (all optional):
 
 ``DRILLSTRING_PROFILE``
-    workflow profile, ``paper`` (default) or ``quick``;
+    workflow size, a name (``paper``, the default, or ``quick``) or the path of its profile file
+    (the workflow passes the file of its own checkout);
 ``DRILLSTRING_MODEL``
     the model file of the run (default ``config/model.yaml``); the workflow sets it on the
     notebook's command line to its ``--config model=...``;
@@ -72,6 +73,7 @@ class FigureContext:
     results: Path
     figures: Path
     model_file: str | None = None
+    profile_file: str | None = None
     _inputs: dict = field(default_factory=dict, repr=False)
 
     @cached_property
@@ -81,7 +83,7 @@ class FigureContext:
 
     @cached_property
     def profile(self) -> Profile:
-        return load_profile(self.profile_name)
+        return load_profile(self.profile_file or self.profile_name)
 
     def result(self, filename: str) -> Path:
         """Path of a result file of this profile; says how to make it when it is missing."""
@@ -137,11 +139,13 @@ def _result_metadata(path: Path) -> dict:
 
 def context(name: str) -> FigureContext:
     """The figure context for the notebook ``name`` (its file stem)."""
-    profile = os.environ.get("DRILLSTRING_PROFILE", "paper")
+    given = os.environ.get("DRILLSTRING_PROFILE", "paper")
+    profile_file = given if Path(given).suffix in (".yaml", ".yml") else None
+    profile = Path(given).stem if profile_file else given
     results = Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile))
     figures = Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile))
     ctx = FigureContext(name=name, profile_name=profile, results=results, figures=figures,
-                        model_file=os.environ.get("DRILLSTRING_MODEL") or None)
+                        model_file=os.environ.get("DRILLSTRING_MODEL") or None, profile_file=profile_file)
     ctx.profile  # fail early on an unknown profile name, before any computing
     return ctx
 

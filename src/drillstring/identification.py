@@ -46,14 +46,21 @@ CLAIMS = ("c100_80", "c220_40", "c220_40_forward", "c160_105", "c220_60", "map_c
 
 
 def _study(path: str | Path | None = None) -> dict:
+    """The identification study file (default ``config/identification.yaml``), checked."""
+    from .config import _non_finite, _path
+
     path = Path(path) if path is not None else config_dir() / "identification.yaml"
     try:
         doc = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise ConfigError(f"{path}: cannot read the identification study: {exc}") from None
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise ConfigError(f"{path}: cannot read the identification study: {str(exc).splitlines()[0]}") from None
     for key in ("layouts", "stiffness", "claims"):
         if not isinstance(doc, dict) or key not in doc:
             raise ConfigError(f"{path}: missing key {key!r} (needs layouts, stiffness, claims)")
+    bad = _non_finite(doc)
+    if bad:
+        where, value = bad[0]
+        raise ConfigError(f"{path}: {_path(where)} = {value!r}: must be a finite number")
     return doc
 
 
@@ -117,13 +124,13 @@ def _points(profile: Profile, claims: dict) -> dict[float, list[float]]:
     return {w: sorted(r) for w, r in sorted(pts.items())}
 
 
-def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
+def run_points(p: ModelParameters, profile: Profile, label: str = "", study=None) -> dict:
     """Regimes of the model ``p`` at every claimed case and on the coarse map (reduced model, Rayleigh)."""
     from .fem import BucklingError
     from .regimes import identify
     from .timedomain import TimeDomainModel, simulate
 
-    study = _study()
+    study = _study(study)
     duration = float(profile["identification.duration"])
     mesh = profile["mesh.simulation"]
     points = {}
@@ -153,25 +160,28 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
             "wall_time_s": time.perf_counter() - t0}
 
 
-def run_candidate(params: ModelParameters, profile: Profile, candidate: str) -> dict:
-    """:func:`run_points` with the stabilizers of one candidate."""
-    cand = candidates(params)[candidate]
+def run_candidate(params: ModelParameters, profile: Profile, candidate: str, study=None) -> dict:
+    """:func:`run_points` with the stabilizers of one candidate of the study file ``study``."""
+    known = candidates(params, path=study)
+    if candidate not in known:
+        raise ConfigError(f"candidate = {candidate!r}: unknown; candidates are {list(known)}")
+    cand = known[candidate]
     p = params.replace_value("stabilizers.positions", cand["positions"]).replace_value(
         "stabilizers.stiffness", cand["stiffness"])
-    return {"candidate": candidate, **cand, **run_points(p, profile, candidate)}
+    return {"candidate": candidate, **cand, **run_points(p, profile, candidate, study)}
 
 
-def run_lever_arms(params: ModelParameters, profile: Profile) -> dict:
+def run_lever_arms(params: ModelParameters, profile: Profile, study=None) -> dict:
     """:func:`run_points` with both lever arms of the contact torque (the model file's stabilizers)."""
     out = {}
     for arm in ("mass_centre", "geometric_centre"):
-        out[arm] = run_points(params.replace_value("contact.lever_arm", arm), profile, f"lever arm {arm}")
+        out[arm] = run_points(params.replace_value("contact.lever_arm", arm), profile, f"lever arm {arm}", study)
     return out
 
 
-def score(run: dict, claims: dict | None = None) -> dict:
+def score(run: dict, claims: dict | None = None, study=None) -> dict:
     """Pass/fail and the numbers of every claim of :data:`CLAIMS` for one candidate's run."""
-    claims = claims if claims is not None else _study()["claims"]
+    claims = claims if claims is not None else _study(study)["claims"]
     if run["status"] != "ok":
         return {"passed": 0, "claims": {c: {"pass": False, "why": run["status"]} for c in CLAIMS},
                 "severity_error": math.inf}
@@ -213,7 +223,8 @@ def score(run: dict, claims: dict | None = None) -> dict:
     return {"passed": int(sum(v["pass"] for v in out.values())), "claims": out, "severity_error": float(err)}
 
 
-def rank(runs: list[dict]) -> list[tuple[str, dict]]:
+def rank(runs: list[dict], study=None) -> list[tuple[str, dict]]:
     """(candidate, score) best first: most claims passed, then the smaller severity error."""
-    scored = [(r["candidate"], score(r)) for r in runs]
+    claims = _study(study)["claims"]
+    scored = [(r["candidate"], score(r, claims)) for r in runs]
     return sorted(scored, key=lambda cs: (-cs[1]["passed"], cs[1]["severity_error"]))

@@ -18,6 +18,7 @@ def build(profile: str, out: Path, model=None) -> Path:
     import typst
 
     data = collect(profile, model)
+    profile = data["profile"]  # the size name, also when a profile file was given
     meta = data.pop("metadata")
     numbers = ROOT / "manuscript" / "build" / profile / "numbers.json"
     write_json(numbers, data, meta)  # the stamp is its "metadata" entry, which the title block reads
@@ -33,7 +34,8 @@ def main(argv=None) -> int:
     ap.add_argument("--config", default=None, help="model parameter file of the run (default config/model.yaml)")
     ap.add_argument("--out", default=None)
     args = ap.parse_args(argv)
-    out = Path(args.out) if args.out else ROOT / "manuscript" / "build" / args.profile / "reproduction.pdf"
+    name = Path(args.profile).stem if Path(args.profile).suffix in (".yaml", ".yml") else args.profile
+    out = Path(args.out) if args.out else ROOT / "manuscript" / "build" / name / "reproduction.pdf"
     try:
         print(build(args.profile, out, args.config))
     except ConfigError as exc:

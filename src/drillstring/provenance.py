@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import datetime as _dt
+import hashlib
 import json
 import os
 import subprocess
@@ -108,6 +109,29 @@ def code_version() -> str:
         return f"drillstring-{__version__}"
 
 
+def _display_path(origin: str) -> str:
+    """A parameter file's path as a stamp shows it: relative to the repository when inside it."""
+    path = Path(origin)
+    if not path.is_absolute():
+        return origin
+    root = _PACKAGE_DIR.parents[1]
+    return str(path.relative_to(root)) if path.is_relative_to(root) else origin
+
+
+def _file_hashes(origin: str) -> dict:
+    """SHA-256 of the file(s) the parameters were read from (a variant and the file it extends)."""
+    from .config import ConfigError, model_files
+
+    path = Path(origin)
+    if not path.is_file():
+        return {}
+    try:
+        files = model_files(path)
+    except ConfigError:
+        files = [path]
+    return {_display_path(str(f.resolve())): hashlib.sha256(f.read_bytes()).hexdigest() for f in files}
+
+
 def stamp(params=None, profile=None, **extra) -> dict:
     """Metadata for a result file: code version, parameter hash, profile and date."""
     out: dict[str, Any] = {
@@ -117,7 +141,8 @@ def stamp(params=None, profile=None, **extra) -> dict:
     }
     if params is not None:
         out["parameter_hash"] = params.hash
-        out["parameter_file"] = params.origin
+        out["parameter_file"] = _display_path(params.origin)
+        out["parameter_files_sha256"] = _file_hashes(params.origin)
     if profile is not None:
         out["profile"] = profile.name
         out["profile_hash"] = profile.hash

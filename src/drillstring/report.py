@@ -7,14 +7,13 @@ manuscript reads; no number in the manuscript is typed by hand.
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from .config import load_model, load_profile
+from .config import ConfigError, OneLineParser, load_model, load_profile
 from .provenance import read_npz, stamp, write_json
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -71,9 +70,14 @@ def _pmaps_summary(path: Path) -> dict | None:
 
 
 def collect(profile_name: str, model=None) -> dict:
-    """Every number the report shows, for the results of ``profile_name`` made with the model file ``model``."""
+    """Every number the report shows, for the results of ``profile_name`` made with the model file ``model``.
+
+    ``profile_name`` is a size name or the path of its profile file (the results folder is named
+    after the file).
+    """
     params = load_model(model)
     profile = load_profile(profile_name)
+    profile_name = profile.name
     res = ROOT / "results" / profile_name
     out: dict = {"profile": profile_name, "rows": []}
     rows = out["rows"]
@@ -252,11 +256,16 @@ def collect(profile_name: str, model=None) -> dict:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Collect the manuscript's numbers from the result files.")
-    ap.add_argument("--profile", default="paper")
+    ap = OneLineParser(prog="drillstring.report", description="Collect the manuscript's numbers from the result files.")
+    ap.add_argument("--profile", default="paper", help="size name or profile file of the run")
+    ap.add_argument("--config", default=None, help="model parameter file of the run (default config/model.yaml)")
     ap.add_argument("--out", required=True)
     args = ap.parse_args(argv)
-    data = collect(args.profile)
+    try:
+        data = collect(args.profile, args.config)
+    except ConfigError as exc:
+        print(f"drillstring.report: error: {exc}", file=sys.stderr)
+        return 2
     meta = data.pop("metadata")
     write_json(args.out, data, meta)
     return 0

@@ -215,6 +215,7 @@ class TimeDomainModel:
             n_modes = int(params.analysis["reduced_modes"])
         if kind == "reduced" and not (1 <= n_modes <= n_total):
             raise ConfigError(f"n_modes = {n_modes!r}: must be between 1 and the model's {n_total} DOF")
+        self.n_modes_requested = n_modes if kind == "reduced" else n_total  # before completing y/z pairs
         self.n_modes = n_modes if kind == "reduced" else n_total
         _, labels, _ = self.modal.combined(self.n_modes)
         if kind == "reduced" and np.sum(labels == "y") != np.sum(labels == "z"):
@@ -554,7 +555,8 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         _, all_labels, _ = model.modal.combined(model.string.n_dof)
         first = int(np.flatnonzero(all_labels == "torsion")[0]) + 1
         raise ConfigError(
-            f"n_modes = {model.n_modes!r}: keeps no torsional mode (the first {model.n_modes} modes are lateral); "
+            f"n_modes = {model.n_modes_requested!r} (--modes, or analysis.reduced_modes): keeps no torsional mode "
+            f"(the first {model.n_modes} modes, y/z pairs completed, are lateral); "
             f"a time history needs the bit speed, so n_modes must be >= {first}"
         )
     B = rpm.size

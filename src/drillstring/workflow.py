@@ -11,7 +11,6 @@ Run one step by hand with::
 
 from __future__ import annotations
 
-import argparse
 import logging
 import sys
 import time
@@ -19,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import ConfigError, load_model, load_profile
+from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS, damping_model, fit_all, reference_points
 from .fem import DrillString
 from .modal import lateral_shapes_at, mac_diagonal, modal_analysis
@@ -321,40 +320,40 @@ def frf_bands(params, profile, out: Path) -> None:
 
 
 @step
-def identification_candidate(params, profile, out: Path, candidate: str = "") -> None:
+def identification_candidate(params, profile, out: Path, candidate: str = "", study=None) -> None:
     """Regimes of one stabilizer candidate at the documented cases and on a coarse map (identification study)."""
     from .identification import run_candidate
 
-    run = run_candidate(params, profile, candidate)
+    run = run_candidate(params, profile, candidate, study)
     write_json(out, run, metadata=stamp(params, profile, candidate=candidate))
 
 
 @step
-def lever_arm_comparison(params, profile, out: Path) -> None:
+def lever_arm_comparison(params, profile, out: Path, study=None) -> None:
     """The documented cases and the coarse map with both lever arms of the contact torque (Eq. 3.61 vs R_0 x f)."""
     from .identification import run_lever_arms, score
 
-    runs = run_lever_arms(params, profile)
-    scores = {arm: score(r) for arm, r in runs.items()}
+    runs = run_lever_arms(params, profile, study)
+    scores = {arm: score(r, study=study) for arm, r in runs.items()}
     write_json(out, {"runs": runs, "scores": scores}, metadata=stamp(params, profile))
 
 
 @step
-def identification(params, profile, out: Path, inputs=()) -> None:
+def identification(params, profile, out: Path, inputs=(), study=None) -> None:
     """Score every candidate against the dissertation's claims and rank them (identification study)."""
     import json
 
     from .identification import candidates, rank
 
     runs = [json.loads(Path(f).read_text()) for f in inputs]
-    missing = sorted(set(candidates(params, profile)) - {r["candidate"] for r in runs})
+    missing = sorted(set(candidates(params, profile, study)) - {r["candidate"] for r in runs})
     if missing:
-        raise SystemExit(f"identification: no result for candidates {missing}")
+        raise ConfigError(f"--inputs: no result for candidates {missing}")
     for f, r in zip(inputs, runs):
         if r["metadata"]["parameter_hash"] != params.hash:
-            raise SystemExit(f"identification: {f} was computed with other parameters "
-                             f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
-    ranking = rank(runs)
+            raise ConfigError(f"--inputs: {f} was computed with other parameters "
+                              f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
+    ranking = rank(runs, study)
     current = {"positions": [float(x) for x in params.stabilizer_positions], "stiffness": params.stabilizer_stiffness}
     default = next((r["candidate"] for r in runs if r["positions"] == current["positions"]
                     and r["stiffness"] == current["stiffness"]), None)
@@ -364,7 +363,7 @@ def identification(params, profile, out: Path, inputs=()) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Run one simulation step of the workflow.")
+    ap = OneLineParser(prog="drillstring.workflow", description="Run one simulation step of the workflow.")
     ap.add_argument("step", choices=sorted(STEPS))
     ap.add_argument("--profile", default="paper", help="workflow size: quick, paper (default) or full")
     ap.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
@@ -372,12 +371,16 @@ def main(argv=None) -> int:
     ap.add_argument("--log", default=None,
                     help="write the log to this file instead of stderr (the workflow redirects stderr instead, "
                          "so that each log file has one writer)")
-    ap.add_argument("--case", default=None, help="drilling case of time_history_full: " + ", ".join(CASES))
-    ap.add_argument("--model", default=None, help="simplified or complete (time_history_full)")
-    ap.add_argument("--damping", default=None, help="damping model (map_shard)")
+    ap.add_argument("--case", default=None, choices=sorted(CASES), help="drilling case of time_history_full")
+    ap.add_argument("--model", default=None, choices=["simplified", "complete"],
+                    help="simplified or complete (time_history_full)")
+    ap.add_argument("--damping", default=None, choices=["rayleigh", "adapted", "polynomial"],
+                    help="damping model (map_shard, probability_shard)")
     ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
     ap.add_argument("--candidate", default=None, help="stabilizer candidate (identification_candidate)")
     ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification)")
+    ap.add_argument("--study", default=None,
+                    help="identification study file (default config/identification.yaml; identification steps)")
     args = ap.parse_args(argv)
     if args.log:
         Path(args.log).parent.mkdir(parents=True, exist_ok=True)
@@ -405,7 +408,17 @@ def main(argv=None) -> int:
         kwargs["candidate"] = args.candidate
     if args.inputs:
         kwargs["inputs"] = args.inputs
-    STEPS[args.step](params, profile, Path(args.out), **kwargs)
+    if args.study is not None:
+        if not args.step.startswith(("identification", "lever_arm")):
+            print(f"drillstring.workflow: error: --study applies to the identification steps, not {args.step}",
+                  file=sys.stderr)
+            return 2
+        kwargs["study"] = args.study
+    try:
+        STEPS[args.step](params, profile, Path(args.out), **kwargs)
+    except ConfigError as exc:
+        print(f"drillstring.workflow: error: {exc}", file=sys.stderr)
+        return 2
     log.info("%s done in %.1f s -> %s", args.step, time.perf_counter() - t0, args.out)
     return 0
 
