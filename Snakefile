@@ -63,8 +63,12 @@ if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
 # (--config), notebook (the `model` of its DRILLSTRING_JOB) and the report.
 _model = Path(str(config.get("model", "config/model.yaml")))
 _model = (_model if _model.is_absolute() else Path.cwd() / _model).resolve()
+PROFILE_FILE = f"config/profiles/{SIZE}.yaml"  # this checkout's file, passed to every job and notebook
+if not (ROOT / PROFILE_FILE).is_file():
+    _stop(f"--config {_key}={SIZE!r}: unknown; available sizes are "
+          f"{sorted(p.stem for p in (ROOT / 'config' / 'profiles').glob('*.yaml'))}")
 try:
-    PROFILE = load_profile(SIZE)
+    PROFILE = load_profile(ROOT / PROFILE_FILE)
     MODEL = load_model(_model)
     _model_files = model_files(_model)
 except ConfigError as exc:
@@ -78,10 +82,11 @@ RES = f"results/{SIZE}"
 FIG = f"figures/{SIZE}"
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
-JOB = dict(py=PY, size=SIZE, model=shlex.quote(MODEL_FILE))
-# The model file as the notebooks get it (the `model` of DRILLSTRING_JOB): the absolute resolved
-# path, so a model file outside the repository reaches them whatever the notebook's directory.
+JOB = dict(py=PY, size=SIZE, profile=PROFILE_FILE, model=shlex.quote(MODEL_FILE))
+# The model and profile files as the notebooks get them (`model` and `profile` of DRILLSTRING_JOB):
+# absolute resolved paths, so a model file outside the repository reaches them too.
 NOTEBOOK_MODEL = str(_model)
+NOTEBOOK_PROFILE = str(ROOT / PROFILE_FILE)
 
 
 # Peak memory of one job of each rule (MB), declared to the scheduler as resources: mem_mb.
@@ -116,7 +121,8 @@ from drillstring.maps import grid as _map_grid, pgrid as _pgrid  # noqa: E402
 
 MAP_GRID = _map_grid(PROFILE)
 P_GRID = _pgrid(PROFILE)
-ID_CANDIDATES = list(_candidates(MODEL, PROFILE))
+# the identification study of this checkout (not of whichever checkout the package was installed from)
+ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
 
 # What each notebook shows (number, chapter, caption) and, for a family figure, its family,
@@ -176,12 +182,14 @@ NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 # One job per figure: executing its notebook writes the figure, its numbers and the executed
 # notebook.  The rule passes the job in one environment variable (drillstring.figures.context):
 # DRILLSTRING_JOB='{"figure": ..., "member": ..., "inputs": {role: path}, "outputs": ...}',
-# paths relative to the working directory, where the notebook runs (--run-path .).
+# paths relative to the working directory, where the notebook runs (--run-path .), except the
+# profile and model files (absolute).  A failed notebook leaves no temporary notebook behind.
 NB = dict(JOB, env="MPLBACKEND=Agg")
 RUN_NB = (
     "DRILLSTRING_JOB={params.job} {params.nb[env]} {params.nb[py]} -m jupytext --to ipynb --execute --run-path . "
     "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 "
-    "&& mv {output.notebook}.tmp.ipynb {output.notebook}"
+    "&& mv {output.notebook}.tmp.ipynb {output.notebook} "
+    "|| {{ rm -f {output.notebook}.tmp.ipynb; exit 1; }}"
 )
 
 

@@ -1,7 +1,7 @@
 # Helpers of the workflow, included first by the Snakefile (this file defines no jobs; Snakemake's
-# lint wants functions and rules in separate files).  They read the Snakefile's globals (ROOT,
-# RES, FIG, SIZE, NOTEBOOK_MODEL, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called; _stop and _rel are
-# called by the Snakefile's configuration, which comes after the include.
+# lint wants functions and rules in separate files).  _stop and _rel serve the Snakefile's
+# configuration, which comes after the include; the others read the Snakefile's globals (ROOT, RES,
+# FIG, SIZE, NOTEBOOK_MODEL, NOTEBOOK_PROFILE, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called.
 
 import json
 import shlex
@@ -49,9 +49,10 @@ def notebook_code_files(notebook):
 
 
 def notebook_job(figure, inputs, outputs):
-    """The job of one notebook run, shell-quoted JSON: figure, member and prose, size, model, inputs, outputs."""
+    """The job of one notebook run, shell-quoted JSON: figure, member and prose, size, profile, model, inputs, outputs."""
     entry = NOTEBOOK_INDEX.get(figure, {})
-    job = {"figure": figure, "size": SIZE, "model": NOTEBOOK_MODEL, "inputs": dict(inputs), "outputs": dict(outputs)}
+    job = {"figure": figure, "size": SIZE, "profile": NOTEBOOK_PROFILE, "model": NOTEBOOK_MODEL,
+           "inputs": dict(inputs), "outputs": dict(outputs)}
     if entry.get("family"):
         job.update(family=entry["family"], member=entry["member"], text=entry.get("text", {}))
     return shlex.quote(json.dumps(job, ensure_ascii=False, sort_keys=True))

@@ -26,6 +26,7 @@ rule figure:
     params:
         nb=NB,
         model_hash=MODEL.hash,
+        profile_hash=PROFILE.hash,
         job=lambda wc: notebook_job(
             wc.fig, FIGURES[wc.fig], {"png": f"{FIG}/{wc.fig}.png", "data": f"{FIG}/{wc.fig}.json"}
         ),
@@ -62,6 +63,7 @@ rule identification_figure:
     params:
         nb=NB,
         model_hash=MODEL.hash,
+        profile_hash=PROFILE.hash,
         job=notebook_job(
             "identification",
             IDENTIFICATION_INPUTS,
@@ -91,6 +93,7 @@ rule tables:
     params:
         nb=NB,
         model_hash=MODEL.hash,
+        profile_hash=PROFILE.hash,
         job=notebook_job(
             "tables", {}, {**{table: f"{FIG}/{table}.csv" for table in TABLES}, "data": f"{FIG}/tables.json"}
         ),

@@ -25,8 +25,8 @@ rule identification_candidate:
     log:
         f"logs/{SIZE}/identification/{{candidate}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[size]} "
-        "--config {params.job[model]} --candidate {wildcards.candidate} --out {output} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow identification_candidate --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --candidate {wildcards.candidate} --out {output} 2> {log}"
 
 
 rule identification:
@@ -47,8 +47,8 @@ rule identification:
     log:
         f"logs/{SIZE}/identification/rank.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[size]} "
-        "--config {params.job[model]} --out {output} --inputs {input.runs} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow identification --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --out {output} --inputs {input.runs} 2> {log}"
 
 
 rule lever_arm_comparison:
@@ -71,5 +71,5 @@ rule lever_arm_comparison:
     log:
         f"logs/{SIZE}/lever_arm.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[size]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --out {output} 2> {log}"

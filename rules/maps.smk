@@ -23,7 +23,7 @@ rule map_shard:
     log:
         f"logs/{SIZE}/maps/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[profile]} "
         "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 

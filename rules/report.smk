@@ -25,7 +25,7 @@ rule manuscript:
     log:
         f"logs/{SIZE}/manuscript.log",
     shell:
-        "{params.job[py]} -m drillstring.manuscript --profile {params.job[size]} --config {params.job[model]} "
+        "{params.job[py]} -m drillstring.manuscript --profile {params.job[profile]} --config {params.job[model]} "
         "--out {output.pdf} > {log} 2>&1"
 
 

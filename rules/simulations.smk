@@ -21,7 +21,7 @@ rule modal_convergence:
     log:
         f"logs/{SIZE}/modal_convergence.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -43,7 +43,7 @@ rule linear_model:
     log:
         f"logs/{SIZE}/linear_model.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -65,7 +65,7 @@ rule time_histories_reduced:
     log:
         f"logs/{SIZE}/time_histories_reduced.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -90,5 +90,5 @@ rule time_history_full:
     log:
         f"logs/{SIZE}/full_{{case}}_{{model}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[profile]} "
         "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --out {output} 2> {log}"

@@ -19,7 +19,7 @@ rule dispersion:
     log:
         f"logs/{SIZE}/dispersion.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -41,7 +41,7 @@ rule frf_bands:
     log:
         f"logs/{SIZE}/frf_bands.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[profile]} "
         "--config {params.job[model]} --out {output} 2> {log}"
 
 
@@ -67,7 +67,7 @@ rule probability_shard:
     log:
         f"logs/{SIZE}/probability/{{damping}}_shard_{{shard}}.log",
     shell:
-        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[size]} "
+        "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[profile]} "
         "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
 
 

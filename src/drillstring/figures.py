@@ -28,18 +28,20 @@ a JSON object made by the Snakefile (``rules/figures.smk``)::
 
     {"figure": "fig_5_15_map_adapted", "family": "map",
      "member": {"damping": "adapted", "reference": "rayleigh"}, "text": {...},
-     "size": "quick", "model": "/path/to/checkout/config/model.yaml",
+     "size": "quick", "profile": "/path/to/checkout/config/profiles/quick.yaml",
+     "model": "/path/to/checkout/config/model.yaml",
      "inputs": {"map": "results/quick/maps/map_adapted.nc",
                 "reference": "results/quick/maps/map_rayleigh.nc"},
      "outputs": {"png": "figures/quick/fig_5_15_map_adapted.png",
                  "data": "figures/quick/fig_5_15_map_adapted.json"}}
 
 Relative paths are relative to the working directory of the job (the repository; the rule
-executes the notebook with ``--run-path .``); the model file is the absolute resolved path, so a
-model file outside the repository works too.  With a job, ``ctx.input(role)`` returns exactly
-the declared path and refuses a role the job does not declare, and :meth:`FigureContext.save`
-refuses to write a figure that did not read every declared input: each figure declares
-exactly the files it reads.
+executes the notebook with ``--run-path .``).  ``profile`` is the profile file of the
+workflow's own checkout and ``model`` the model file, both absolute resolved paths, so a model
+file outside the repository works too; without ``profile`` the profile is looked up by
+``size``.  With a job, ``ctx.input(role)`` returns exactly the declared path and refuses a role
+the job does not declare, and :meth:`FigureContext.save` refuses to write a figure that did not
+read every declared input: each figure declares exactly the files it reads.
 
 Without ``DRILLSTRING_JOB`` (a notebook opened in Jupyter), the context falls back to the
 notebook's documented default member (``default=``, or the figure named by
@@ -48,7 +50,7 @@ figure in ``notebooks/index.yaml`` and the default result paths, from these opti
 variables:
 
 ``DRILLSTRING_PROFILE``
-    workflow size, ``paper`` (default) or ``quick``;
+    workflow size, a name (``paper``, the default, or ``quick``) or the path of its profile file;
 ``DRILLSTRING_MODEL``
     the model file of the run (default ``config/model.yaml``);
 ``DRILLSTRING_RESULTS``
@@ -98,7 +100,7 @@ _PRODUCERS = {
 
 JOB_VARIABLE = "DRILLSTRING_JOB"
 INDEX = REPOSITORY / "notebooks" / "index.yaml"
-_JOB_KEYS = {"figure", "family", "member", "text", "size", "model", "inputs", "outputs"}
+_JOB_KEYS = {"figure", "family", "member", "text", "size", "profile", "model", "inputs", "outputs"}
 
 
 class JobError(ValueError):
@@ -119,6 +121,7 @@ class FigureContext:
     results: Path
     figures: Path
     model_file: str | None = None
+    profile_file: str | None = None
     family: str | None = None
     member: dict = field(default_factory=dict)
     text: dict = field(default_factory=dict)
@@ -133,7 +136,7 @@ class FigureContext:
 
     @cached_property
     def profile(self) -> Profile:
-        return load_profile(self.profile_name)
+        return load_profile(self.profile_file or self.profile_name)
 
     @property
     def from_job(self) -> bool:
@@ -314,11 +317,14 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
         outputs = dict(job.get("outputs", {}))
         figures_dir = Path(outputs["png"]).parent if "png" in outputs else REPOSITORY / "figures" / size
         ctx = FigureContext(name=figure, profile_name=size, results=REPOSITORY / "results" / size,
-                            figures=figures_dir, model_file=job.get("model") or None, family=family,
+                            figures=figures_dir, model_file=job.get("model") or None,
+                            profile_file=job.get("profile") or None, family=family,
                             member=dict(job.get("member", {})), text=dict(job.get("text", {})),
                             declared={k: str(v) for k, v in job.get("inputs", {}).items()}, outputs=outputs)
     else:
-        profile = os.environ.get("DRILLSTRING_PROFILE", "paper")
+        given = os.environ.get("DRILLSTRING_PROFILE", "paper")
+        profile_file = given if Path(given).suffix in (".yaml", ".yml") else None
+        profile = Path(given).stem if profile_file else given
         figure, member, text = name, {}, {}
         if family is not None:
             members = family_members(family)
@@ -330,8 +336,8 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
         ctx = FigureContext(name=figure, profile_name=profile,
                             results=Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile)),
                             figures=Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile)),
-                            model_file=os.environ.get("DRILLSTRING_MODEL") or None, family=family,
-                            member=member, text=text)
+                            model_file=os.environ.get("DRILLSTRING_MODEL") or None, profile_file=profile_file,
+                            family=family, member=member, text=text)
     ctx.profile  # fail early on an unknown profile name, before any computing
     return ctx
 
