@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from drillstring import figures
+from drillstring.config import ConfigError
 from drillstring.figures import JobError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,6 +55,31 @@ def test_job_gives_the_member_the_declared_inputs_and_outputs(clean_env, tmp_pat
     ctx.check_inputs_read()
     assert set(ctx.stamp()["inputs"]) == {"map", "reference"} and ctx.stamp()["member"]["damping"] == "adapted"
     assert "map: " in ctx.describe() and "family map" in ctx.describe()
+
+
+def test_the_job_names_the_profile_and_model_files_of_the_run(clean_env, tmp_path):
+    """The workflow passes its own checkout's profile file and the model file (absolute paths)."""
+    profile = tmp_path / "profiles" / "quick.yaml"
+    profile.parent.mkdir()
+    profile.write_text((ROOT / "config" / "profiles" / "quick.yaml").read_text())
+    model = tmp_path / "elsewhere" / "my model.yaml"
+    model.parent.mkdir()
+    model.write_text((ROOT / "config" / "model.yaml").read_text())
+    clean_env.setenv(figures.JOB_VARIABLE, json.dumps(_job(tmp_path, profile=str(profile), model=str(model))))
+    ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+    assert ctx.profile_file == str(profile) and ctx.profile.name == "quick" and ctx.profile_name == "quick"
+    assert ctx.stamp()["parameter_file"] == str(model) and ctx.stamp()["profile"] == "quick"
+    # a file of the wrong size is refused before any computing
+    profile.write_text(profile.read_text().replace("profile: quick", "profile: paper", 1))
+    with pytest.raises(ConfigError, match="must equal the file name .quick."):
+        figures.context(family="map", default="fig_5_14_map_rayleigh")
+
+
+def test_without_a_job_the_profile_may_be_a_file(clean_env, tmp_path):
+    clean_env.setenv("DRILLSTRING_PROFILE", str(ROOT / "config" / "profiles" / "quick.yaml"))
+    ctx = figures.context("fig_3_4_bit_torque")
+    assert ctx.profile_name == "quick" and ctx.profile_file.endswith("quick.yaml") and ctx.profile.name == "quick"
+    assert ctx.figures == ROOT / "figures" / "quick"
 
 
 def test_a_job_for_another_notebook_is_refused(clean_env, tmp_path):

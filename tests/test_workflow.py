@@ -25,6 +25,7 @@ COPIED = ("Snakefile", "rules", "report", "config", "notebooks", "src", "manuscr
 
 
 def _copy_repo(dest: Path) -> Path:
+    dest.mkdir(parents=True, exist_ok=True)
     for name in COPIED:
         src = ROOT / name
         if src.is_dir():
