@@ -138,7 +138,7 @@ Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 
 #for (name, m) in (("fig_5_14_map_rayleigh", "rayleigh"), ("fig_5_15_map_adapted", "adapted"), ("fig_5_16_map_polynomial", "polynomial")) {
   let s = n.maps.at(m, default: none)
   fig(name, [Dynamic map, #m damping (dissertation figure #name.split("_").slice(1, 3).join(".")).
-    #if s != none [Severe at #fmt(100 * s.severe_fraction, d: 1) % of #s.points points, backward whirl at #fmt(100 * s.backward_fraction, d: 1) %, contact at #fmt(100 * s.contact_fraction, d: 1) %, #s.diverged diverged.]])
+    #if s != none [Severe at #fmt(100 * s.severe_fraction, d: 1) % of #s.points points, backward whirl at #fmt(100 * s.backward_whirl_fraction, d: 1) %, contact at #fmt(100 * s.contact_fraction, d: 1) %, #s.diverged diverged.]])
 }
 
 = Stochastic damping

@@ -9,7 +9,8 @@ import pytest
 
 from drillstring import load_model, load_profile
 from drillstring.config import ConfigError
-from drillstring.identification import CLAIMS, candidates, layout_positions, rank, score, stick_slip_quarter
+from drillstring.identification import CLAIMS, candidates, layout_positions, rank, score
+from drillstring.indicators import stick_slip_corner
 
 # section lengths of Table 5.1 (m), top to bit
 LENGTHS = [2000.0, 273.11, 115.55, 163.63, 29.30]
@@ -47,8 +48,8 @@ def test_candidates_cover_layouts_times_stiffnesses(params):
     assert list(quick) == ["junctions-k6", "bha34-k8"]
 
 
-def test_stick_slip_quarter():
-    q = stick_slip_quarter([20, 120, 220], [40, 90, 140])
+def test_stick_slip_corner():
+    q = stick_slip_corner([20, 120, 220], [40, 90, 140])
     assert q.tolist() == [[False, False, False], [True, True, False], [True, True, False]]
 
 

@@ -392,6 +392,25 @@ def test_reduced_with_every_mode_equals_full_model(params, default_modal):
     assert np.ptp(b.bit_speed) > 0.5 * Omega  # the bit torque really decelerates the bit
 
 
+def test_simulate_leaves_the_model_as_it_found_it(params, default_modal):
+    """A model is shared by every batch of a shard: an integration with one damping model and time
+    step must not leave its operators on it (a second run with another dt and damping would otherwise
+    depend on the first). Run B alone, then A, then B again: the two B runs are bitwise equal, and the
+    families carry no integration state."""
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40, modal=default_modal)
+    def state():  # every attribute of every family, with the identity of its value
+        return {f: {k: id(v) for k, v in vars(fam).items()} for f, fam in model.families.items()}
+
+    before = state()
+    kw = dict(duration=0.5, output_dt=1.0e-2)
+    first = simulate(model, [80.0], "polynomial", dt=2.0e-3, **kw)
+    simulate(model, [60.0, 100.0], "rayleigh", dt=1.0e-3, **kw)
+    again = simulate(model, [80.0], "polynomial", dt=2.0e-3, **kw)
+    assert state() == before
+    np.testing.assert_array_equal(first.bit_speed, again.bit_speed)
+    np.testing.assert_array_equal(first.v_obs, again.v_obs)
+
+
 @pytest.mark.parametrize("regularisation, dt", [(1.0e3, 1.0e-3), (1.0e4, 5.0e-5)])
 def test_friction_does_not_amplify_round_off(params, default_modal, regularisation, dt):
     """Two top speeds 1e-12 apart must stay close over a run that includes wall contact (0.26 m hole).

@@ -23,6 +23,7 @@ import scipy.sparse as sps
 
 from . import _generated_elements as gen
 from .config import ConfigError, ModelParameters
+from .shape import hermite
 
 __all__ = [
     "DOF_PER_NODE",
@@ -154,10 +155,7 @@ def hermite_displacement(mesh: Mesh, nodal_u: np.ndarray, nodal_slope: np.ndarra
     e = np.clip(np.searchsorted(mesh.nodes, x, side="right") - 1, 0, mesh.n_elements - 1)
     h = mesh.length[e]
     t = (x - mesh.nodes[e]) / h
-    n1 = 1 - 3 * t**2 + 2 * t**3
-    n2 = h * (t - 2 * t**2 + t**3)
-    n3 = 3 * t**2 - 2 * t**3
-    n4 = h * (-(t**2) + t**3)
+    n1, n2, n3, n4 = hermite(t, h)
     shape = (-1,) + (1,) * (nodal_u.ndim - 1)
     return (
         n1.reshape(shape) * nodal_u[e]
@@ -269,7 +267,7 @@ class DrillString:
             e = int(np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, self.mesh.n_elements - 1))
             t = (x - nodes[e]) / length[e]
             h = length[e]
-            n_lat = np.array([1 - 3 * t**2 + 2 * t**3, h * (t - 2 * t**2 + t**3), 3 * t**2 - 2 * t**3, h * (-(t**2) + t**3)])
+            n_lat = np.array(hermite(t, h))
             base = DOF_PER_NODE * e
             for comp, slope, sign in ((V, THETA_Z, 1.0), (W, THETA_Y, -1.0)):
                 d = np.array([base + comp, base + slope, base + DOF_PER_NODE + comp, base + DOF_PER_NODE + slope])

@@ -14,7 +14,7 @@ c220_40    severe (S > 0.8) with S within 20 % of 1.328; forward whirl is scored
 c160_105   backward whirl, the observation node touches the wall, S < 0.8
 c220_60    severe, wall contact, backward whirl
 map        contact at no more than 40 % of the coarse map; every severe point in the heavy-W_ob /
-           slow-speed quarter (:func:`stick_slip_quarter`) and at least one there
+           slow-speed quarter (:func:`drillstring.indicators.stick_slip_corner`) and at least one there
 ========  ==============================================================================
 
 The candidate that passes most claims is best; ties go to the smaller summed relative error of the
@@ -37,10 +37,11 @@ import numpy as np
 import yaml
 
 from .config import ConfigError, ModelParameters, Profile, config_dir
+from .indicators import stick_slip_corner
 
 log = logging.getLogger("drillstring.identification")
 
-__all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank", "stick_slip_quarter", "CLAIMS"]
+__all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank", "CLAIMS"]
 
 CLAIMS = ("c100_80", "c220_40", "c220_40_forward", "c160_105", "c220_60", "map_contact", "map_severe_zone")
 
@@ -62,12 +63,6 @@ def _study(path: str | Path | None = None) -> dict:
         where, value = bad[0]
         raise ConfigError(f"{path}: {_path(where)} = {value!r}: must be a finite number")
     return doc
-
-
-def stick_slip_quarter(wob_kN, rpm):
-    """Grid points at or above the median W_ob and at or below the median top speed."""
-    W, R = np.meshgrid(np.asarray(wob_kN, float), np.asarray(rpm, float), indexing="ij")
-    return (W >= np.median(wob_kN)) & (R <= np.median(rpm))
 
 
 def layout_positions(params: ModelParameters, spacing: float | None, sections) -> list[float]:
@@ -210,7 +205,7 @@ def score(run: dict, claims: dict | None = None, study=None) -> dict:
     wob, rpm = np.asarray(run["map_wob"], float), np.asarray(run["map_rpm"], float)
     S = np.array([[run["points"][f"{w:g}/{r:g}"]["severity_index"] for r in rpm] for w in wob])
     contact = np.array([[run["points"][f"{w:g}/{r:g}"]["contact"] for r in rpm] for w in wob])
-    quarter = stick_slip_quarter(wob, rpm)
+    quarter = stick_slip_corner(wob, rpm)
     severe = S > 0.8
     out["map_contact"] = {"pass": bool(contact.mean() <= 0.4), "contact_fraction": float(contact.mean())}
     out["map_severe_zone"] = {"pass": bool(severe[quarter].any() and not severe[~quarter].any()),

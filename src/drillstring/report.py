@@ -24,30 +24,17 @@ def _rel(ours: float, theirs: float) -> float:
 
 
 def _maps_summary(path: Path) -> dict | None:
+    """The map's shares, by :func:`drillstring.indicators.map_statistics` (the figures' definition)."""
     if not path.exists():
         return None
     import xarray as xr
 
-    with xr.open_dataset(path, engine="h5netcdf") as d:
-        S = d.severity_index.values[0]
-        wob, rpm = d.wob.values, d.rpm.values
-        back = d.backward_whirl.values[0]
-        contact = d.contact.values[0]
-        diverged = d.diverged.values[0]
-    from .identification import stick_slip_quarter
+    from .indicators import map_statistics
 
-    corner = stick_slip_quarter(wob, rpm)  # W_ob at or above, speed at or below the medians
-    severe = S > 0.8
-    return {
-        "points": int(S.size),
-        "severe_fraction": float(np.nanmean(severe)),
-        "share_of_severe_in_quarter": float(severe[corner].sum() / severe.sum()) if severe.any() else None,
-        "severe_fraction_high_wob_low_rpm": float(np.nanmean(S[corner] > 0.8)) if corner.any() else None,
-        "severe_fraction_elsewhere": float(np.nanmean(S[~corner] > 0.8)) if (~corner).any() else None,
-        "backward_fraction": float(np.mean(back == 1)),
-        "contact_fraction": float(np.mean(contact == 1)),
-        "diverged": int(np.sum(diverged == 1)),
-    }
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        flags = {k: d[k].values[0].astype(int) for k in ("severe", "backward_whirl", "contact", "diverged")}
+        stats = map_statistics(d.wob.values, d.rpm.values, **flags)
+    return {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in stats.items()}  # valid JSON
 
 
 def _pmaps_summary(path: Path) -> dict | None:
@@ -221,15 +208,15 @@ def collect(profile_name: str, model=None) -> dict:
             out["maps"][d] = s
     if "rayleigh" in out["maps"]:
         s = out["maps"]["rayleigh"]
-        share = s["share_of_severe_in_quarter"]
+        share = s["share_of_severe_points_in_corner"]
         row("Stick-slip region at high W_ob and low speed (model 1 map)", "severe zone grows with W_ob, falls with speed",
             (f"severe at {100 * s['severe_fraction']:.0f} % of the points; {100 * share:.0f} % of them in the "
              f"heavy-W_ob/slow-speed quarter" if share is not None else "no severe point"),
             "agrees" if share is not None and share > 0.5 else "differs", "Sec. 5.3.3, Fig. 5.14")
         row("Backward whirl and impact (model 1 map)", "along a few resonance lines, a minority of points",
-            f"backward whirl at {100 * s['backward_fraction']:.0f} % of points, contact at "
+            f"backward whirl at {100 * s['backward_whirl_fraction']:.0f} % of points, contact at "
             f"{100 * s['contact_fraction']:.0f} %",
-            "agrees" if s["contact_fraction"] <= 0.4 and s["backward_fraction"] <= 0.5 else "differs",
+            "agrees" if s["contact_fraction"] <= 0.4 and s["backward_whirl_fraction"] <= 0.5 else "differs",
             "Sec. 5.3.3, Fig. 5.14")
     out["probability_maps"] = {}
     for d in ("rayleigh", "adapted", "polynomial"):

@@ -30,6 +30,8 @@ from pathlib import Path
 
 import sympy as sp
 
+from .shape import element_rows
+
 GENERATED = Path(__file__).with_name("_generated_elements.py")
 
 eta, L = sp.symbols("eta L", positive=True)
@@ -37,18 +39,10 @@ rhoA, rhoI, rhoJ, EI, GJ, f1, f2 = sp.symbols("rhoA rhoI rhoJ EI GJ f1 f2", real
 
 
 def shape_functions():
-    """Row vectors N_v, N_w, N_phi (1 x 10) of App. B as functions of eta in [0, 1]."""
-    N1 = 1 - 3 * eta**2 + 2 * eta**3
-    N2 = L * (eta - 2 * eta**2 + eta**3)
-    N3 = 3 * eta**2 - 2 * eta**3
-    N4 = L * (-(eta**2) + eta**3)
-    N5 = 1 - eta
-    N6 = eta
-    z = sp.Integer(0)
-    Nv = sp.Matrix([[N1, z, z, N2, z, N3, z, z, N4, z]])
-    Nw = sp.Matrix([[z, N1, z, z, -N2, z, N3, z, z, -N4]])
-    Nphi = sp.Matrix([[z, z, N5, z, z, z, z, N6, z, z]])
-    return Nv, Nw, Nphi
+    """Row vectors N_v, N_w, N_phi (1 x 10) of App. B as functions of eta in [0, 1]
+    (:func:`drillstring.shape.element_rows`, evaluated on sympy symbols)."""
+    Nv, Nw, Nphi = element_rows(eta, L, zero=sp.Integer(0))
+    return sp.Matrix([Nv]), sp.Matrix([Nw]), sp.Matrix([Nphi])
 
 
 def d_dx(expr, order=1):

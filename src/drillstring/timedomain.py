@@ -57,6 +57,7 @@ from .damping import MODELS, damping_model, lateral_damping_matrix, torsional_da
 from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString
 from .forces import bit_torque, wall_contact
 from .modal import ModalResult, modal_analysis
+from .shape import element_rows
 
 __all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "simulate", "rpm_to_rad_s"]
 
@@ -116,10 +117,6 @@ class _Family:
     dof: np.ndarray  # positions in the free-DOF vector
     P: np.ndarray | None  # physical <- generalised (None: identity)
     omega: np.ndarray  # natural frequencies of the kept coordinates (reduced) or of the family (full)
-    M: _Op = None
-    K: _Op = None
-    Ainv: _Op = None
-    M_dense: np.ndarray | None = None
 
     @property
     def n(self) -> int:
@@ -136,6 +133,17 @@ class _Family:
 
     def to_generalised(self, G):
         return G if self.P is None else G @ self.P
+
+
+@dataclass
+class _StepOperators:
+    """One family's operators for one integration: ``M``, ``K``, ``(M + dt/2 C)^-1`` and the dense ``M``
+    of a full model. Built per call of :func:`simulate`, never stored on the (shared) model."""
+
+    M: _Op
+    K: _Op
+    Ainv: _Op = None
+    M_dense: np.ndarray | None = None
 
 
 @dataclass
@@ -265,14 +273,10 @@ class TimeDomainModel:
         t = 0.5 * (gp + 1.0)
         self._gw = 0.5 * gw
         h = ds.mesh.length[self.ecc_elements][:, None]
-        n1, n3 = 1 - 3 * t**2 + 2 * t**3, 3 * t**2 - 2 * t**3
-        n2, n4 = h * (t - 2 * t**2 + t**3), h * (-(t**2) + t**3)
-        z = np.zeros_like(n2)
-        one = np.ones_like(n2)
         # (n_el, n_g, 10) rows of N_v, N_w, N_phi (App. B)
-        self._Nv = np.stack([n1 * one, z, z, n2, z, n3 * one, z, z, n4, z], axis=-1)
-        self._Nw = np.stack([z, n1 * one, z, z, -n2, z, n3 * one, z, z, -n4], axis=-1)
-        self._Nphi = np.stack([z, z, (1 - t) * one, z, z, z, z, t * one, z, z], axis=-1)
+        t_el = np.broadcast_to(t, (h.shape[0], t.size))
+        self._Nv, self._Nw, self._Nphi = (np.stack(np.broadcast_arrays(*row), axis=-1)
+                                          for row in element_rows(t_el, h, zero=np.zeros_like(t_el)))
         self._ecc_dofs = DOF_PER_NODE * self.ecc_elements[:, None] + np.arange(10)[None, :]
         rho = self.params.density
         self._rhoAe = (rho * ep["A"] * ep["e"])[self.ecc_elements]
@@ -437,6 +441,19 @@ class TimeDomainModel:
             f += self._geometric.total(qa, qd_abs, qdd_all)
         return f
 
+    def unbalance_load(self) -> dict[str, np.ndarray]:
+        """Complex amplitude of the linear unbalance load per unit ``Omega^2`` on every DOF.
+
+        ``{"y": f_v, "z": f_w}``, each of length ``n_all``: the Gauss quadrature of
+        ``rho A e exp(j alpha_0)`` against ``N_v`` (y plane) and of ``-j`` times it against ``N_w``
+        (z plane), the load of a string turning rigidly at constant speed ``Omega`` (the real part
+        of ``Omega^2 f exp(j Omega t)``). Zero for a model without eccentric elements.
+        """
+        if self.ecc_elements.size == 0:
+            return {"y": np.zeros(self.n_all, complex), "z": np.zeros(self.n_all, complex)}
+        amp = self._gauss_scale * np.exp(1j * self._gauss_phase)
+        return {"y": self._S["vT"] @ amp, "z": self._S["wT"] @ (-1j * amp)}
+
     def steady_unbalance_orbit(self, rpm, damping: str = "rayleigh"):
         """Linear steady orbit of the unbalance at constant rotation, without wall contact or bit torque.
 
@@ -447,8 +464,7 @@ class TimeDomainModel:
         node, shape (B, n_nodes) each; the orbit of a node is ``Re((V, W) exp(j Omega t))``.
         """
         Omega = rpm_to_rad_s(np.atleast_1d(rpm))
-        amp = self._gauss_scale * np.exp(1j * self._gauss_phase)
-        loads = {"y": self._S["vT"] @ amp, "z": self._S["wT"] @ (-1j * amp)}
+        loads = self.unbalance_load()
         n_nodes = self.string.mesh.n_nodes
         out = {}
         for f, comp in (("y", V), ("z", W)):
@@ -585,39 +601,36 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
 
     fams = model.families
     if model.kind == "reduced":
-        for f, fam in fams.items():
-            fam.M = _Op("identity", None)
-            fam.K = _Op("diag", fam.omega**2)
+        ops = {f: _StepOperators(_Op("identity", None), _Op("diag", fam.omega**2)) for f, fam in fams.items()}
     else:
         ds = model.string
-        for f, fam in fams.items():
-            fam.M = _Op("sparse", ds.M[fam.dof][:, fam.dof])
-            fam.K = _Op("sparse", ds.K[fam.dof][:, fam.dof])
-            fam.M_dense = ds.block(ds.M, f)
+        ops = {f: _StepOperators(_Op("sparse", ds.M[fam.dof][:, fam.dof]), _Op("sparse", ds.K[fam.dof][:, fam.dof]),
+                                 M_dense=ds.block(ds.M, f))
+               for f, fam in fams.items()}
     # A = M + dt/2 C and its inverse (one per distinct C)
     shared = {}
     for f, fam in fams.items():
         C = Cops[f]
         if model.kind == "reduced" and id(C) in shared:  # same C (and M = I) as another family
-            fam.Ainv = shared[id(C)]
+            ops[f].Ainv = shared[id(C)]
         elif model.kind == "reduced" and C.kind == "diag":
             A = 1.0 + 0.5 * dt * C.data
-            fam.Ainv = _Op("diag", 1.0 / A)
+            ops[f].Ainv = _Op("diag", 1.0 / A)
         else:
-            Mmat = np.eye(fam.n) if model.kind == "reduced" else fam.M_dense
+            Mmat = np.eye(fam.n) if model.kind == "reduced" else ops[f].M_dense
             if C.kind in ("dense_batch",):
                 A = Mmat[None] + 0.5 * dt * C.data
-                fam.Ainv = _Op("dense_batch", np.linalg.inv(A))
+                ops[f].Ainv = _Op("dense_batch", np.linalg.inv(A))
             else:
                 Cm = np.diag(C.data) if C.kind == "diag" else C.data
                 A = Mmat + 0.5 * dt * Cm
-                fam.Ainv = _Op("dense", np.linalg.inv(A))
-        shared[id(C)] = fam.Ainv
+                ops[f].Ainv = _Op("dense", np.linalg.inv(A))
+        shared[id(C)] = ops[f].Ainv
 
     # rank-one data for the implicit bit torque: e = P_t[bit_row]; g = A^-1 e; gamma = e.g
     tors = fams["torsion"]
     e_bit = tors.P[model.bit_row].copy() if tors.P is not None else np.eye(tors.n)[model.bit_row]
-    g_bit = tors.Ainv(np.broadcast_to(e_bit, (B, tors.n)).copy())
+    g_bit = ops["torsion"].Ainv(np.broadcast_to(e_bit, (B, tors.n)).copy())
     gamma = g_bit @ e_bit
     br = p.bit_rock
     f_top = tors.to_generalised(model.topdrive_force(Omega))
@@ -650,10 +663,10 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         qd_all0[:, model.family_all[f]] = fam.to_physical(xd0[f])
     F0 = model.nonlinear_forces(q_all0, qd_all0, np.zeros_like(q_all0), np.zeros(B), Omega, include_bit=True)
     for f, fam in fams.items():
-        G = fam.to_generalised(F0[:, model.family_all[f]]) - Cops[f](xd0[f]) - fam.K(x[f])
+        G = fam.to_generalised(F0[:, model.family_all[f]]) - Cops[f](xd0[f]) - ops[f].K(x[f])
         if f == "torsion":
             G = G + f_top
-        a0 = G if model.kind == "reduced" else np.linalg.solve(fam.M_dense, G.T).T
+        a0 = G if model.kind == "reduced" else np.linalg.solve(ops[f].M_dense, G.T).T
         x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
 
     n_out = n_steps // every + 1
@@ -713,7 +726,7 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
                 G = G + f_top
             # (M + dt/2 C) x_{n+1} = dt^2 (F - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}, rewritten with
             # M - dt/2 C = 2 M - A so that one product with A^-1 (and none with C) is needed:
-            x_new[f] = x_prev[f] + fam.Ainv(dt**2 * (G - fam.K(x[f])) + 2.0 * fam.M(x[f] - x_prev[f]))
+            x_new[f] = x_prev[f] + ops[f].Ainv(dt**2 * (G - ops[f].K(x[f])) + 2.0 * ops[f].M(x[f] - x_prev[f]))
         # implicit bit torque at the centred bit speed: s = s* - dt^2 gamma T((s - s_prev)/(2 dt) + Omega)
         xt = x_new["torsion"]
         s_star = xt @ e_bit

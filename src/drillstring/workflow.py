@@ -274,11 +274,8 @@ def frf_bands(params, profile, out: Path) -> None:
     freqs = np.union1d(np.linspace(f0, f1, int(profile["stochastic.frf_frequencies"])), fn[(fn >= f0) & (fn <= f1)])
     w = 2 * np.pi * freqs
     m = om.size
-    # unbalance force per unit w^2 on every DOF (Gauss quadrature of the model's unbalance kernel)
-    S = model._S
-    amp = model._gauss_scale * np.exp(1j * model._gauss_phase)  # rho A e L w_g exp(j alpha0)
-    f_all = S["vT"] @ amp  # y-plane generalised force per unit w^2
-    f_y = f_all[model.family_all["y"]]
+    # y-plane unbalance force per unit w^2 on the family's DOF
+    f_y = model.unbalance_load()["y"][model.family_all["y"]]
     F = (w[:, None] ** 2) * (f_y @ fam.P)[None, :]  # (n_f, m) modal force
     obs_row = int(np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node)[0])
     phi_obs = fam.P[obs_row]

@@ -41,11 +41,12 @@ from threadpoolctl import threadpool_limits
 from .. import figures
 from ..damping import MODELS, damping_model
 from ..fem import DrillString
+from ..indicators import fraction, map_statistics, stick_slip_corner
 from ..modal import modal_analysis
 from ..stochastic import wilson_interval
 
 __all__ = ["DAMPING_LABELS", "FLAGS", "COMPARED_KEYS", "fraction", "percent", "listed", "no_nan",
-           "stick_slip_corner", "synchronous_hz", "load_map", "GridMap", "DynamicMap", "read_dynamic_map",
+           "stick_slip_corner", "corner_grid", "synchronous_hz", "load_map", "GridMap", "DynamicMap", "read_dynamic_map",
            "LateralModes", "lateral_modes_in_band", "compare_maps", "describe_comparison", "draw_dynamic_map",
            "dynamic_map_data", "ProbabilityMap", "read_probability_map", "draw_probability_map"]
 
@@ -61,12 +62,6 @@ _Z95 = 1.959963984540054  # the normal quantile of a 95 % interval (wilson_inter
 
 
 # --- small helpers shared by both kinds of map ---------------------------------------------------
-
-def fraction(mask: np.ndarray, where: np.ndarray | None = None) -> float:
-    """Share of True in ``mask`` over ``where`` (all points when None; NaN when ``where`` is empty)."""
-    where = np.ones_like(mask, bool) if where is None else where
-    return float(mask[where].mean()) if where.any() else float("nan")
-
 
 def percent(share: float, digits: int = 1) -> str:
     """A share as ``"12.3 %"``, or ``"n/a"`` when it is undefined (NaN)."""
@@ -85,24 +80,11 @@ def no_nan(node):
     return None if isinstance(node, float) and not np.isfinite(node) else node
 
 
-def stick_slip_corner(wob: np.ndarray, rpm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The grid and its *stick-slip corner*, where the dissertation places the severe zone.
-
-    Parameters
-    ----------
-    wob, rpm : ndarray
-        Weights on bit (kN) and top speeds (rpm) of the map.
-
-    Returns
-    -------
-    W, R : ndarray
-        Weight on bit and top speed at every point, shape ``(wob.size, rpm.size)``.
-    corner : ndarray of bool
-        The quarter of the grid with ``W`` at or above the median weight on bit and ``R`` at
-        or below the median top speed.
-    """
+def corner_grid(wob: np.ndarray, rpm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grid ``W, R`` (shape ``(wob.size, rpm.size)``) and its stick-slip corner
+    (:func:`drillstring.indicators.stick_slip_corner`)."""
     W, R = np.meshgrid(wob, rpm, indexing="ij")
-    return W, R, (W >= np.median(wob)) & (R <= np.median(rpm))
+    return W, R, stick_slip_corner(wob, rpm)
 
 
 def synchronous_hz(top_rpm) -> np.ndarray:
@@ -265,7 +247,7 @@ class DynamicMap(GridMap):
         S = ds["severity_index"].values
         f = ds["whirl_frequency_hz"].values
         flag = {k: ds[k].values.astype(int) for k in FLAGS}
-        W, R, corner = stick_slip_corner(wob, rpm)
+        W, R, corner = corner_grid(wob, rpm)
         severe, contact = flag["severe"] == 1, flag["contact"] == 1
         valid = flag["diverged"] == 0
         forward, backward = valid & (f > 0), valid & (f < 0)
@@ -274,15 +256,10 @@ class DynamicMap(GridMap):
         nearest = np.array(sections)[np.argmin(np.nan_to_num(distance, nan=np.inf), axis=0)]
         rolling = backward & (np.nanmin(np.where(np.isfinite(distance), distance, np.inf), axis=0) <= bin_hz)
         synchronous = forward & (np.abs(f - synchronous_hz(R)) <= bin_hz)
+        common = map_statistics(wob, rpm, flag["severe"], flag["backward_whirl"], flag["contact"], flag["diverged"])
+        common.pop("diverged")  # the count: the figures report the fraction
         summary = {
-            "points": int(S.size),
-            "severe_fraction": fraction(severe, flag["severe"] >= 0),
-            "backward_whirl_fraction": fraction(flag["backward_whirl"] == 1, flag["backward_whirl"] >= 0),
-            "contact_fraction": fraction(contact, flag["contact"] >= 0),
-            "diverged_fraction": fraction(flag["diverged"] == 1),
-            "severe_fraction_in_corner": fraction(severe, corner & valid),
-            "severe_fraction_outside_corner": fraction(severe, ~corner & valid),
-            "share_of_severe_points_in_corner": fraction(corner, severe),
+            **common,
             "mean_severity_outside_corner_with_contact": float(np.nanmean(S[~corner & valid & contact]))
             if (~corner & valid & contact).any() else float("nan"),
             "mean_severity_outside_corner_without_contact": float(np.nanmean(S[~corner & valid & ~contact]))
@@ -767,7 +744,7 @@ class ProbabilityMap(GridMap):
         shares, and the spread of the indices over the runs of one point (NaN where undefined)."""
         ds, wob, rpm, N = self.dataset, self.wob, self.rpm, self.samples
         p_severe, p_backward, p_contact = self.p_severe, self.p_backward, self.p_contact
-        W, R, corner = stick_slip_corner(wob, rpm)
+        W, R, corner = corner_grid(wob, rpm)
         known = self.valid > 0
 
         def classes(p):

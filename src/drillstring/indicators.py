@@ -1,0 +1,55 @@
+"""Indicators of a dynamic map, defined once for every reader.
+
+The figure notebooks (through :mod:`drillstring.plots.maps`), the manuscript's claim table
+(:mod:`drillstring.report`) and the identification study (:mod:`drillstring.identification`) all
+take their shares of severe, backward-whirl and contact points and their *stick-slip corner* from
+here, so one claim has one number wherever it is reported.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["stick_slip_corner", "fraction", "map_statistics"]
+
+
+def stick_slip_corner(wob, rpm) -> np.ndarray:
+    """Grid points at or above the median weight on bit and at or below the median top speed.
+
+    The quarter of a (W_ob, top speed) map where the dissertation places the severe stick-slip zone
+    (Sec. 5.3.3); shape ``(len(wob), len(rpm))``, indexing ``[W_ob, rpm]``.
+    """
+    wob, rpm = np.asarray(wob, dtype=float), np.asarray(rpm, dtype=float)
+    W, R = np.meshgrid(wob, rpm, indexing="ij")
+    return (W >= np.median(wob)) & (R <= np.median(rpm))
+
+
+def fraction(mask: np.ndarray, where: np.ndarray | None = None) -> float:
+    """Share of True in ``mask`` over ``where`` (all points when None; NaN when ``where`` is empty)."""
+    mask = np.asarray(mask, bool)
+    where = np.ones_like(mask, bool) if where is None else np.asarray(where, bool)
+    return float(mask[where].mean()) if where.any() else float("nan")
+
+
+def map_statistics(wob, rpm, severe, backward_whirl, contact, diverged) -> dict[str, float | int]:
+    """Shares of a dynamic map's points, with diverged points left out of the corner shares.
+
+    ``severe``, ``backward_whirl``, ``contact`` and ``diverged`` are the map's integer flags,
+    ``(len(wob), len(rpm))``: 1 for yes, 0 for no, negative where the flag is undefined (a diverged
+    run). A share is NaN where its reference set is empty.
+    """
+    severe, backward_whirl, contact, diverged = (np.asarray(a) for a in (severe, backward_whirl, contact, diverged))
+    corner = stick_slip_corner(wob, rpm)
+    is_severe = severe == 1
+    valid = diverged == 0
+    return {
+        "points": int(severe.size),
+        "severe_fraction": fraction(is_severe, severe >= 0),
+        "backward_whirl_fraction": fraction(backward_whirl == 1, backward_whirl >= 0),
+        "contact_fraction": fraction(contact == 1, contact >= 0),
+        "diverged_fraction": fraction(diverged == 1),
+        "diverged": int(np.sum(diverged == 1)),
+        "severe_fraction_in_corner": fraction(is_severe, corner & valid),
+        "severe_fraction_outside_corner": fraction(is_severe, ~corner & valid),
+        "share_of_severe_points_in_corner": fraction(corner, is_severe),
+    }
