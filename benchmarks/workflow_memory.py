@@ -24,6 +24,19 @@ ROOT = Path(__file__).resolve().parents[1]
 LIMIT_MB = 4000.0
 
 
+def _declared_keys() -> dict[str, str]:
+    """Rule name -> the MEM_MB key its ``resources: mem_mb=MEM_MB["..."]`` names (rules/*.smk):
+    a rule may share another's entry (``readme_figures`` declares ``MEM_MB["site"]``)."""
+    keys = {}
+    for path in [ROOT / "Snakefile", *sorted((ROOT / "rules").glob("*.smk"))]:
+        for block in re.split(r"^rule ", path.read_text(), flags=re.M)[1:]:
+            name = block.split(":", 1)[0].strip()
+            m = re.search(r'mem_mb=MEM_MB\["(\w+)"\]', block)
+            if m:
+                keys[name] = m.group(1)
+    return keys
+
+
 def declared_memory(snakefile: Path = ROOT / "Snakefile") -> dict[str, float]:
     """The ``MEM_MB`` table of the Snakefile (a plain dict literal; the Snakefile itself is not Python)."""
     m = re.search(r"^MEM_MB = (\{.*?^\})", snakefile.read_text(), flags=re.S | re.M)
@@ -58,7 +71,7 @@ def collect(profile: str) -> dict:
         d["wall_s_max"] = max(d["wall_s_max"], wall)
         if rss > d["peak_rss_mb"]:
             d["peak_rss_mb"], d["peak_job"] = rss, str(f.relative_to(ROOT))
-    key = {"figure": "figure"}
+    key = _declared_keys()
     problems = []
     for name, d in fam.items():
         decl = declared.get(key.get(name, name))
