@@ -7,8 +7,8 @@ import pytest
 import scipy.stats
 
 from drillstring.config import ConfigError, load_model, load_profile
-from drillstring.stochastic import (admissible_dispersion, frf_bellos_inman, frf_exact, germ, germs,
-                                    random_modal_damping, sample_rng, wilson_interval)
+from drillstring.stochastic import (FRF_KINDS, admissible_dispersion, frf_bellos_inman, frf_envelopes, frf_exact,
+                                    frf_frequency_grid, germ, germs, random_modal_damping, sample_rng, wilson_interval)
 
 
 @pytest.mark.parametrize("m", [20, 200])
@@ -211,6 +211,43 @@ def test_bellos_inman_equals_exact_for_diagonal_damping(small_string):
     ex, ap = frf_exact(om, C, F, w), frf_bellos_inman(om, C, F, w)
     rel = np.abs(ap - ex) / np.abs(ex)
     assert 0 < np.median(rel) < 0.1
+
+
+def test_frf_frequency_grid_adds_the_natural_frequencies_inside_the_range():
+    omega = 2 * np.pi * np.array([0.5, 1.25, 4.0])
+    np.testing.assert_allclose(frf_frequency_grid(omega, (1.0, 2.0), 3), [1.0, 1.25, 1.5, 2.0])
+
+
+def test_frf_envelopes_of_one_mode_are_the_single_dof_response():
+    """With one mode the random damping is a scalar: the three responses coincide, Bellos-Inman is
+    exact, and the deterministic response is the closed form w^2 u phi / |omega^2 - w^2 + j w c|."""
+    om, c, u, phi = 3.0, 0.12, 2.0, 0.5
+    f = np.array([0.2, om / (2 * np.pi), 0.8])
+    env = frf_envelopes(np.array([om]), {"rayleigh": np.array([c])}, np.array([u]), np.array([phi]), f,
+                        dispersions=[0.3], samples=4, seed=5)
+    w = 2 * np.pi * f
+    np.testing.assert_allclose(env.deterministic["rayleigh"], w**2 * u * phi / np.abs(om**2 - w**2 + 1j * w * c),
+                               rtol=1e-12)
+    lo, hi = env.band["rayleigh", 0.3, "prop"]
+    for kind in FRF_KINDS[1:]:
+        np.testing.assert_allclose(env.band["rayleigh", 0.3, kind], (lo, hi), rtol=1e-12)
+    assert np.all(lo < hi)  # four samples of a random damping
+    s = env.summary["rayleigh/0.3"]
+    assert s["bellos_inman_max_relative_error"] < 1e-12 and s["nonprop_vs_prop_max_band_gap"] < 1e-12
+    assert list(env.arrays()) == ["frequency_hz", "rayleigh/deterministic",
+                                  *(f"rayleigh/0.3/{k}/{e}" for k in FRF_KINDS for e in ("min", "max"))]
+
+
+def test_frf_envelope_of_more_samples_contains_that_of_fewer():
+    om = np.array([2.0, 2.3, 5.0])
+    c, u, phi = 2 * 0.02 * om, np.array([1.0, -0.5, 0.3]), np.array([0.7, 0.4, -0.2])
+    f = np.linspace(0.2, 1.0, 9)
+    few, more = (frf_envelopes(om, {"adapted": c}, u, phi, f, [0.3], n, seed=3) for n in (2, 5))
+    for kind in FRF_KINDS:
+        (lo2, hi2), (lo5, hi5) = few.band["adapted", 0.3, kind], more.band["adapted", 0.3, kind]
+        assert np.all(lo5 <= lo2) and np.all(hi5 >= hi2)
+    assert more.summary["adapted/0.3"]["bellos_inman_max_relative_error"] >= \
+        few.summary["adapted/0.3"]["bellos_inman_max_relative_error"]
 
 
 def test_wilson_interval_matches_closed_form():

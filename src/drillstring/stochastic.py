@@ -28,12 +28,15 @@ so a sample is the same whichever job, shard or batch computes it.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .config import ConfigError
 
 __all__ = ["admissible_dispersion", "germ", "germs", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
-           "frf_exact", "frf_bellos_inman", "wilson_interval", "PURPOSE", "DAMPING_ID"]
+           "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
+           "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID"]
 
 PURPOSE = {"dispersion": 1, "frf": 2, "probability_map": 3, "convergence": 4}
 DAMPING_ID = {"rayleigh": 0, "adapted": 1, "polynomial": 2}
@@ -164,6 +167,141 @@ def frf_bellos_inman(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio_term = np.where(eta0 != 0, coupling / eta0, 0.0)
     return modal_force / (omega_n**2 - w**2 + 1j * w * (Cd + ratio_term))
+
+
+#: The three responses of an FRF band (Sec. 5.4.2): the diagonal of the random modal damping
+#: (decoupled modal equations), the full matrix solved exactly, and the full matrix with the
+#: decoupling of Bellos and Inman.
+FRF_KINDS = ("prop", "nonprop", "nonprop_bellos_inman")
+
+
+def frf_frequency_grid(omega_n: np.ndarray, f_range: tuple[float, float], n: int) -> np.ndarray:
+    """An even grid of ``n`` frequencies over ``f_range`` (Hz) plus every natural frequency inside it.
+
+    The lightly damped peaks (half-power widths down to 0.4 mHz) would otherwise fall between
+    grid points.  ``omega_n`` in rad/s; returns sorted unique frequencies in Hz.
+    """
+    f0, f1 = f_range
+    fn = np.asarray(omega_n) / (2 * np.pi)
+    return np.union1d(np.linspace(f0, f1, int(n)), fn[(fn >= f0) & (fn <= f1)])
+
+
+@dataclass
+class FrfEnvelopes:
+    """Envelopes of the response amplitude over the samples of the random damping (Figs. 5.19-5.21).
+
+    Attributes
+    ----------
+    frequency_hz : ndarray
+        Excitation frequencies (Hz).
+    deterministic : dict
+        Law -> ``|v|`` with the deterministic modal damping.
+    band : dict
+        ``(law, delta, kind)`` -> (minimum, maximum) of ``|v|`` over the samples, ``kind`` in
+        :data:`FRF_KINDS`.
+    summary : dict
+        ``"<law>/<delta>"`` -> ``bellos_inman_max_relative_error`` (largest relative error of the
+        Bellos-Inman response against the exact one, over samples and frequencies) and
+        ``nonprop_vs_prop_max_band_gap`` (largest relative distance of the upper edges).
+    """
+
+    frequency_hz: np.ndarray
+    deterministic: dict[str, np.ndarray]
+    band: dict[tuple[str, float, str], tuple[np.ndarray, np.ndarray]]
+    summary: dict[str, dict[str, float]]
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The arrays as ``frf_bands.npz`` stores them: ``frequency_hz``, ``<law>/deterministic`` and
+        ``<law>/<delta>/<kind>/min|max``."""
+        out = {"frequency_hz": self.frequency_hz}
+        for law, det in self.deterministic.items():
+            out[f"{law}/deterministic"] = det
+            for (name, delta, kind), (lo, hi) in self.band.items():
+                if name == law:
+                    out[f"{law}/{delta:g}/{kind}/min"] = lo
+                    out[f"{law}/{delta:g}/{kind}/max"] = hi
+        return out
+
+
+def frf_envelopes(omega_n: np.ndarray, modal_damping: dict[str, np.ndarray], unit_force: np.ndarray,
+                  phi_obs: np.ndarray, frequency_hz: np.ndarray, dispersions, samples: int, seed: int) -> FrfEnvelopes:
+    """Min-max envelopes of ``|phi_obs . eta(w)|`` over random modal damping (Eq. 4.20), per law and dispersion.
+
+    Parameters
+    ----------
+    omega_n : (m,) natural frequencies (rad/s).
+    modal_damping : dict
+        Law -> deterministic modal damping, its diagonal ``(m,)`` ``2 xi_i omega_i``.
+    unit_force : (m,)
+        Modal force per unit ``w^2`` (the unbalance force grows with the square of the speed).
+    phi_obs : (m,)
+        The modes at the observed DOF.
+    frequency_hz : (n_f,) excitation frequencies (Hz).
+    dispersions : sequence of float
+        The dispersions delta.
+    samples : int
+        Samples N per law and dispersion; sample ``k`` of dispersion number ``i`` of law ``law`` uses
+        ``sample_rng(seed, PURPOSE["frf"], DAMPING_ID[law], i, k)``.
+    seed : int
+
+    Returns
+    -------
+    FrfEnvelopes
+    """
+    om = np.asarray(omega_n)
+    m = om.size
+    w = 2 * np.pi * np.asarray(frequency_hz)
+    F = (w[:, None] ** 2) * np.asarray(unit_force)[None, :]  # (n_f, m) modal force
+    deterministic, band, summary = {}, {}, {}
+    for name, c in modal_damping.items():
+        det = frf_exact(om, np.diag(c), F, w)
+        deterministic[name] = np.abs(det @ phi_obs)
+        for idelta, delta in enumerate(dispersions):
+            # one sample at a time: the working memory is that of one sample's (n_f, m) responses,
+            # whatever the numbers of samples and frequencies
+            env = {k: (np.full(w.size, np.inf), np.full(w.size, -np.inf)) for k in FRF_KINDS}
+            bi_err = 0.0
+            for k in range(samples):
+                C = random_modal_damping(c, germ(m, delta, sample_rng(seed, PURPOSE["frf"], DAMPING_ID[name], idelta, k)))
+                Cd = np.diagonal(C)[None, :]  # diagonal only: the modal equations decouple
+                resp = {
+                    "prop": np.abs((F / (om**2 - w[:, None] ** 2 + 1j * w[:, None] * Cd)) @ phi_obs),
+                    "nonprop": np.abs(frf_exact(om, C, F, w) @ phi_obs),
+                    "nonprop_bellos_inman": np.abs(frf_bellos_inman(om, C, F, w) @ phi_obs),
+                }
+                for key, v in resp.items():
+                    lo, hi = env[key]
+                    np.minimum(lo, v, out=lo)
+                    np.maximum(hi, v, out=hi)
+                err = np.abs(resp["nonprop_bellos_inman"] - resp["nonprop"]) / np.maximum(resp["nonprop"], 1e-30)
+                bi_err = max(bi_err, float(err.max()))
+            for key, edges in env.items():
+                band[name, delta, key] = edges
+            summary[f"{name}/{delta:g}"] = {
+                "bellos_inman_max_relative_error": bi_err,
+                "nonprop_vs_prop_max_band_gap": float(np.max(np.abs(env["nonprop"][1] - env["prop"][1]) / env["prop"][1])),
+            }
+    return FrfEnvelopes(frequency_hz=np.asarray(frequency_hz), deterministic=deterministic, band=band, summary=summary)
+
+
+def unbalance_frf_bands(model, laws, dispersions, samples: int, seed: int, frequency_range: tuple[float, float],
+                        frequencies: int) -> FrfEnvelopes:
+    """The FRF bands of Sec. 5.4.2: one lateral plane of ``model`` under the unbalance of the BHA.
+
+    One plane (v, theta_z) of the reduced model, no torsion, no impact; excitation = the BHA
+    unbalance at speed w, ``F(w) = w^2 int N_v^T rho A e exp(j alpha_0) dx``; response at the
+    observation node.  ``model`` is a reduced :class:`drillstring.timedomain.TimeDomainModel`;
+    the frequencies are :func:`frf_frequency_grid` of its ``y`` modes, and the envelopes
+    :func:`frf_envelopes` of each law's modal damping.
+    """
+    from .fem import DOF_PER_NODE
+
+    fam = model.families["y"]
+    freqs = frf_frequency_grid(fam.omega, frequency_range, frequencies)
+    f_y = model.unbalance_load()["y"][model.family_all["y"]]  # y-plane unbalance force per unit w^2
+    obs_row = int(np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node)[0])
+    return frf_envelopes(fam.omega, {name: model.lateral_modal_damping(name) for name in laws}, f_y @ fam.P,
+                         fam.P[obs_row], freqs, dispersions, samples, seed)
 
 
 def wilson_interval(k, n, z: float = 1.959963984540054):

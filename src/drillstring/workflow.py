@@ -250,70 +250,23 @@ def dispersion(params, profile, out: Path) -> None:
 def frf_bands(params, profile, out: Path) -> None:
     """FRF envelopes of the lateral plane under unbalance at constant rotation (Sec. 5.4.2, Figs. 5.19-5.21).
 
-    One plane (v, theta_z), no torsion, no impact; excitation = the BHA unbalance at speed w,
-    ``F(w) = w^2 int N_v^T rho A e exp(j alpha_0) dx``; response at the observation node.  For each
-    damping model and dispersion: min-max over samples of |v_obs| with the diagonal of C_hat ('prop')
-    and the full C_hat ('nonprop'), exact (dense solve per frequency and sample) and Bellos-Inman.
+    The bands are :func:`drillstring.stochastic.unbalance_frf_bands` of the reduced model at the
+    reference weight on bit, for every damping law and the dispersions of the model file.
     """
-    from .fem import DOF_PER_NODE
-    from .stochastic import DAMPING_ID, PURPOSE, frf_bellos_inman, frf_exact, germ, random_modal_damping, sample_rng
+    from .stochastic import unbalance_frf_bands
     from .timedomain import TimeDomainModel
 
     st = params.document["stochastic"]
-    seed = int(st["seed"]["value"])
     deltas = [float(d) for d in st["dispersions"]["value"]]
-    f0, f1 = (float(v) for v in st["frf_frequency_range"]["value"])
     N = int(profile["stochastic.frf_samples"])
     wob = profile["wob_reference"]
     model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
-    fam = model.families["y"]
-    om = fam.omega
-    # an even grid plus every natural frequency in the band: the lightly damped peaks
-    # (half-power widths down to 0.4 mHz) would otherwise fall between grid points
-    fn = om / (2 * np.pi)
-    freqs = np.union1d(np.linspace(f0, f1, int(profile["stochastic.frf_frequencies"])), fn[(fn >= f0) & (fn <= f1)])
-    w = 2 * np.pi * freqs
-    m = om.size
-    # y-plane unbalance force per unit w^2 on the family's DOF
-    f_y = model.unbalance_load()["y"][model.family_all["y"]]
-    F = (w[:, None] ** 2) * (f_y @ fam.P)[None, :]  # (n_f, m) modal force
-    obs_row = int(np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node)[0])
-    phi_obs = fam.P[obs_row]
-    arrays = {"frequency_hz": freqs}
-    summary = {}
-    for name in MODELS:
-        c = model.lateral_modal_damping(name)
-        det = frf_exact(om, np.diag(c), F, w)
-        arrays[f"{name}/deterministic"] = np.abs(det @ phi_obs)
-        for idelta, delta in enumerate(deltas):
-            # one sample at a time: the working memory is that of one sample's (n_f, m) responses,
-            # whatever the numbers of samples and frequencies
-            env = {k: (np.full(w.size, np.inf), np.full(w.size, -np.inf)) for k in ("prop", "nonprop", "nonprop_bellos_inman")}
-            bi_err = 0.0
-            for k in range(N):
-                C = random_modal_damping(c, germ(m, delta, sample_rng(seed, PURPOSE["frf"], DAMPING_ID[name], idelta, k)))
-                Cd = np.diagonal(C)[None, :]  # diagonal only: the modal equations decouple
-                resp = {
-                    "prop": np.abs((F / (om**2 - w[:, None] ** 2 + 1j * w[:, None] * Cd)) @ phi_obs),
-                    "nonprop": np.abs(frf_exact(om, C, F, w) @ phi_obs),
-                    "nonprop_bellos_inman": np.abs(frf_bellos_inman(om, C, F, w) @ phi_obs),
-                }
-                for key, v in resp.items():
-                    lo, hi = env[key]
-                    np.minimum(lo, v, out=lo)
-                    np.maximum(hi, v, out=hi)
-                err = np.abs(resp["nonprop_bellos_inman"] - resp["nonprop"]) / np.maximum(resp["nonprop"], 1e-30)
-                bi_err = max(bi_err, float(err.max()))
-            for key, (lo, hi) in env.items():
-                arrays[f"{name}/{delta:g}/{key}/min"] = lo
-                arrays[f"{name}/{delta:g}/{key}/max"] = hi
-            summary[f"{name}/{delta:g}"] = {
-                "bellos_inman_max_relative_error": bi_err,
-                "nonprop_vs_prop_max_band_gap": float(np.max(np.abs(env["nonprop"][1] - env["prop"][1]) / env["prop"][1])),
-            }
-    meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, observation_node=model.obs_node,
-                 summary=summary)
-    write_npz(out, metadata=meta, **arrays)
+    bands = unbalance_frf_bands(model, MODELS, deltas, N, seed=int(st["seed"]["value"]),
+                                frequency_range=tuple(float(v) for v in st["frf_frequency_range"]["value"]),
+                                frequencies=int(profile["stochastic.frf_frequencies"]))
+    meta = stamp(params, profile, wob_kN=wob, m=model.families["y"].omega.size, samples=N, dispersions=deltas,
+                 observation_node=model.obs_node, summary=bands.summary)
+    write_npz(out, metadata=meta, **bands.arrays())
 
 
 @step
