@@ -33,14 +33,17 @@
 # workflow's shards and gather or `drillstring map --damping <damping>`), and, for a member
 # with a reference, `reference` (`maps/map_rayleigh.nc`).
 #
-# The reading, the statistics and the drawing live in `drillstring.plots.maps`; what the
-# dissertation says about each map is the member's text in `notebooks/index.yaml`.
+# The reading and the statistics are functions of `drillstring.map_analysis` (the manuscript
+# takes its map numbers from the same functions), the drawing is `drillstring.plots.maps`;
+# what the dissertation says about each map is the member's text in `notebooks/index.yaml`.
 
 # %%
+import numpy as np
 from IPython.display import display
 
-from drillstring import figures
-from drillstring.plots import maps
+from drillstring import figures, map_analysis
+from drillstring.map_analysis import percent
+from drillstring.plots import DAMPING_LABELS, maps
 
 figures.style()
 ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
@@ -50,8 +53,12 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-the_map = maps.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
-print(the_map.describe_grid())
+the_map = map_analysis.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
+wob, rpm, duration = the_map.wob, the_map.rpm, the_map.duration
+print(f"profile {ctx.profile_name}: {wob.size} W_ob x {rpm.size} top speeds = {wob.size * rpm.size} points, "
+      f"W_ob {wob.min():g}-{wob.max():g} kN, {rpm.min():g}-{rpm.max():g} rpm; {duration:g} s per point "
+      f"(the dissertation: 100 s), steady window {the_map.steady_fraction * duration:g} s, "
+      f"whirl bin {the_map.bin_hz:.3f} Hz")
 
 # %% [markdown]
 # ## Reference whirl frequencies
@@ -65,7 +72,14 @@ print(the_map.describe_grid())
 # at the observation node, in the middle of the last BHA section.
 
 # %%
-print(the_map.describe_whirl_lines())
+for s in the_map.sections:
+    ratio = the_map.rolling_ratio[s.name]  # map_analysis.rolling_ratios
+    print(f"{s.name}: D_o = {1e3 * s.outer_diameter:.1f} mm, R_o = {1e3 * s.outer_diameter / 2:.1f} mm, "
+          f"r_c = {1e3 * (the_map.hole - s.outer_diameter) / 2:.1f} mm, R_o/r_c = {ratio:.3f}; "
+          f"rolling whirl at {rpm.min():g} / {rpm.max():g} rpm: "
+          f"{map_analysis.rolling_hz(rpm.min(), ratio):+.3f} / {map_analysis.rolling_hz(rpm.max(), ratio):+.3f} Hz")
+print(f"synchronous forward whirl: {map_analysis.synchronous_hz(rpm.min()):.3f} / "
+      f"{map_analysis.synchronous_hz(rpm.max()):.3f} Hz")
 
 # %% [markdown]
 # ## Map statistics
@@ -78,14 +92,41 @@ print(the_map.describe_whirl_lines())
 # section, when it lies within one spectral bin of that line.
 
 # %%
-print(the_map.describe_statistics())
+indicators = the_map.indicators  # map_analysis.dynamic_map_indicators of the stored S, f and flags
+s = indicators.summary
+print("\n".join([
+    f"{DAMPING_LABELS[DAMPING]}: {s['points']} points",
+    f"  severe (S > {the_map.threshold:g}) {percent(s['severe_fraction'], 1)}, "
+    f"backward whirl {percent(s['backward_whirl_fraction'], 1)}, "
+    f"contact {percent(s['contact_fraction'], 1)}, diverged {percent(s['diverged_fraction'], 1)}",
+    f"  severe in the stick-slip corner {percent(s['severe_fraction_in_corner'], 1)} of its points, "
+    f"outside it {percent(s['severe_fraction_outside_corner'], 1)}; "
+    f"{percent(s['share_of_severe_points_in_corner'], 0)} of the severe points lie in the corner",
+    f"  outside the corner, mean S with contact {s['mean_severity_outside_corner_with_contact']:.3f}, "
+    f"without {s['mean_severity_outside_corner_without_contact']:.3f}",
+    f"  forward whirl within one bin of synchronous: {percent(s['synchronous_share_of_forward_whirl'], 0)}; "
+    f"backward whirl within one bin of a rolling line: {percent(s['rolling_share_of_backward_whirl'], 0)} "
+    f"(nearest section: {s['rolling_section_counts']}); backward whirl with contact "
+    f"{percent(s['backward_whirl_with_contact_share'], 0)}; severe points with backward whirl "
+    f"{percent(s['backward_share_of_severe_points'], 0)}",
+    f"  mean |f| of backward whirl {s['mean_abs_backward_whirl_hz']:.3f} Hz, "
+    f"largest |f| {s['max_abs_whirl_hz']:.3f} Hz; up to "
+    f"{s['max_distinct_backward_frequencies_per_speed']} distinct backward frequencies at one top speed",
+]))
 
 # %% [markdown]
 # Where is the stick-slip onset? For each top speed, the lightest weight on bit from
 # which the map is severe.
 
 # %%
-print(the_map.describe_onset())
+onset = the_map.severe_onset  # map_analysis.severe_onset
+print("lightest severe W_ob (kN) per top speed: "
+      + ", ".join(f"{r:g} rpm: {'-' if w is None else f'{w:g}'}" for r, w in onset.items()))
+trend = map_analysis.onset_trend(onset)
+if trend is not None:
+    (r0, w0), (r1, w1) = trend["first"], trend["last"]
+    print(f"the onset {'rises' if trend['rising'] else 'does not rise monotonically'} with the top speed "
+          f"({w0:g} kN at {r0:g} rpm, {w1:g} kN at {r1:g} rpm)")
 
 # %% [markdown]
 # The whole map as characters, heaviest $W_{ob}$ on top like the figure: `S` severe,
@@ -94,7 +135,9 @@ print(the_map.describe_onset())
 # sideways from one $W_{ob}$ to the next are the sloped resonance lines of the text.
 
 # %%
-print(the_map.describe_text_map())
+print("W_ob (kN) | top speed " + f"{rpm.min():g} ... {rpm.max():g} rpm")
+for i in range(wob.size - 1, -1, -1):  # map_analysis.dynamic_text_map, heaviest W_ob first
+    print(f"{wob[i]:9g} | " + " ".join(the_map.text_map[i]))
 
 # %% [markdown]
 # ## Lateral modes in the speed range and the damping laws there
@@ -107,8 +150,15 @@ print(the_map.describe_text_map())
 # modes says how strongly each law damps them (relative to Rayleigh, $C_{L_1}$).
 
 # %%
-lateral = maps.lateral_modes_in_band(ctx, the_map)
-print(lateral.describe())
+lateral = maps.lateral_modes_in_band(ctx, the_map)  # modal analysis, then map_analysis.lateral_modes
+light, heavy, in_band, shift = lateral.light, lateral.heavy, lateral.in_band, lateral.shift
+print(f"lateral modes (one plane) between {lateral.band_hz[0]:.2f} and {lateral.band_hz[1]:.2f} Hz: "
+      f"{int(in_band[light].sum())} at {light:g} kN, {int(in_band[heavy].sum())} at {heavy:g} kN; "
+      f"the same mode numbers move by {100 * np.median(shift):+.1f} % (median; {100 * shift.min():+.1f} "
+      f"to {100 * shift.max():+.1f} %) from {light:g} to {heavy:g} kN")
+for law, d in lateral.damping_in_band.items():
+    print(f"{law:10s} at {heavy:g} kN: xi = {d['xi_min_percent']:.3f}..{d['xi_max_percent']:.3f} % "
+          f"in the band, {d['relative_to_rayleigh_min']:.3f}..{d['relative_to_rayleigh_max']:.3f} x Rayleigh")
 
 # %% [markdown]
 # ## Against the reference map
@@ -120,9 +170,16 @@ print(lateral.describe())
 # %%
 reference = changes = None
 if REFERENCE is not None:
-    reference = maps.read_dynamic_map(ctx, REFERENCE, ctx.input("reference", f"maps/map_{REFERENCE}.nc"))
-    changes = maps.compare_maps(the_map, reference)
-    print(maps.describe_comparison(the_map, reference, changes))
+    reference = map_analysis.read_dynamic_map(ctx, REFERENCE, ctx.input("reference", f"maps/map_{REFERENCE}.nc"))
+    changes = map_analysis.compare_maps(the_map.fields, reference.fields)
+    print(f"{'':42s} {DAMPING:>11s} {REFERENCE:>11s}")
+    for k in map_analysis.COMPARED_KEYS:
+        print(f"{k:42s} {the_map.summary[k]:11.3f} {reference.summary[k]:11.3f}")
+    print(f"of {changes['points_compared']} points run by both: severe flag changes at {changes['severe']} "
+          f"(+{changes['became_severe']} / -{changes['no_longer_severe']}), backward whirl at "
+          f"{changes['backward_whirl']} (+{changes['became_backward']} / -{changes['no_longer_backward']}), "
+          f"contact at {changes['contact']}; |S - S_{REFERENCE}| median "
+          f"{changes['median_abs_severity_difference']:.3f}, max {changes['max_abs_severity_difference']:.3f}")
 else:
     print(f"{DAMPING}: no reference map")
 
@@ -140,7 +197,7 @@ else:
 fig = maps.draw_dynamic_map(the_map)
 
 # %%
-ctx.save(fig, maps.dynamic_map_data(the_map, lateral, reference, changes))
+ctx.save(fig, map_analysis.dynamic_map_data(the_map, lateral, reference, changes))
 
 # %% [markdown]
 # ## Comparison with the dissertation

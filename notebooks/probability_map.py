@@ -34,14 +34,16 @@
 # Input: `pmap`, the probability map of the member's law, `probability/pmap_<damping>.nc`
 # (`drillstring.maps.run_probability_shard` and the workflow's gather).
 #
-# The reading, the statistics and the drawing live in `drillstring.plots.maps`; what the
-# dissertation says about each law's map is the member's text in `notebooks/index.yaml`.
+# The reading and the statistics are functions of `drillstring.map_analysis` (the manuscript
+# takes its probability-map numbers from the same functions), the drawing is
+# `drillstring.plots.maps`; what the dissertation says about each law's map is the member's
+# text in `notebooks/index.yaml`.
 
 # %%
 from IPython.display import display
 
-from drillstring import figures
-from drillstring.plots import maps
+from drillstring import figures, map_analysis
+from drillstring.plots import DAMPING_LABELS, maps
 
 figures.style()
 ctx = figures.context(family="probability_map", default="fig_5_22_probability_rayleigh")
@@ -50,8 +52,12 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2))
 
 # %%
-pmap = maps.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
-print(pmap.describe())
+pmap = map_analysis.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
+wob, rpm, N = pmap.wob, pmap.rpm, pmap.samples
+print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, delta = {pmap.dispersion:g}, {wob.size} W_ob x "
+      f"{rpm.size} top speeds ({wob.min():g}-{wob.max():g} kN, {rpm.min():g}-{rpm.max():g} rpm), "
+      f"N = {N} samples per point (docs/model_notes.md: 50), {pmap.duration:g} s per run (the dissertation: 100 s); "
+      f"{int(pmap.diverged.sum())} of {int(N * wob.size * rpm.size)} runs diverged")
 
 # %% [markdown]
 # ## Checks of the stored shares and intervals
@@ -61,7 +67,14 @@ print(pmap.describe())
 # reader should keep in mind when comparing two cells.
 
 # %%
-print(pmap.describe_interval_checks())
+for q, c in pmap.interval_checks().items():  # map_analysis.interval_checks of P(severe), P(backward)
+    print(f"P({q}): shares consistent with the counts: {c['shares_consistent']}; Wilson bounds reproduced: "
+          f"{c['bounds_reproduced']}; half-width {c['half_width_min']:.3f}-{c['half_width_max']:.3f}")
+limits = map_analysis.wilson_limits(N)
+print(f"with N = {N}: a share of 0 or 1 has the interval [0, {limits['upper_bound_at_share_0']:.3f}] or "
+      f"[{limits['lower_bound_at_share_1']:.3f}, 1]; a share of 0.5 has half-width "
+      f"{limits['half_width_at_share_half']:.3f} "
+      f"(50 samples would give {limits['half_width_at_share_half_of_50_runs']:.3f})")
 
 # %% [markdown]
 # ## Map statistics
@@ -75,14 +88,34 @@ print(pmap.describe_interval_checks())
 # whether severe runs and backward-whirl runs go together.
 
 # %%
-print(pmap.describe_statistics())
+s = pmap.summary  # map_analysis.probability_map_statistics of the shares and the per-run arrays
+for q in ("severe", "backward"):
+    c = s[q]
+    print(f"P({q}): never at {c['never']}, always at {c['always']}, mixed at {c['mixed']} of "
+          f"{s['points']} points ({c['unknown']} without a valid run)")
+print("\n".join([
+    f"mean P(severe) in the stick-slip corner {s['mean_p_severe_in_corner']:.2f}, outside "
+    f"{s['mean_p_severe_outside_corner']:.2f}; share of always-severe points in the corner "
+    f"{s['share_of_always_severe_points_in_corner']:.2f}",
+    f"mean P(backward) where some run touches the wall {s['mean_p_backward_with_contact']:.2f}, "
+    f"where none does {s['mean_p_backward_without_contact']:.2f}",
+    f"per run: P(backward | severe) {s['p_backward_given_severe_run']:.2f}, "
+    f"P(backward | not severe) {s['p_backward_given_not_severe_run']:.2f}; outside the corner "
+    f"P(severe | contact) {s['p_severe_given_contact_run_outside_corner']:.2f}, "
+    f"P(severe | no contact) {s['p_severe_given_no_contact_run_outside_corner']:.2f}",
+    f"spread of S over the runs of a point: median {s['median_spread_of_S_over_runs']:.3g}, "
+    f"largest {s['largest_spread_of_S_over_runs']:.3g}; coefficient of variation of the steady radial RMS: "
+    f"median {100 * s['median_cv_of_radial_rms']:.2f} %",
+]))
 
 # %% [markdown]
 # The map as characters, heaviest $W_{ob}$ on top like the figure: per point
 # `P(severe)/P(backward)` in tenths (`0`-`9`, `X` for 1), `--` where no run is valid.
 
 # %%
-print(pmap.describe_text_map())
+print("W_ob (kN) | top speed " + " ".join(f"{r:g}" for r in rpm) + " rpm")
+for i in range(wob.size - 1, -1, -1):  # map_analysis.probability_text_map, heaviest W_ob first
+    print(f"{wob[i]:9g} | {pmap.text_map[i]}")
 
 # %% [markdown]
 # ## The figure

@@ -1,6 +1,6 @@
 """Indicators of a dynamic map, defined once for every reader.
 
-The figure notebooks (through :mod:`drillstring.plots.maps`), the manuscript's claim table
+The figure notebooks (through :mod:`drillstring.map_analysis`), the manuscript's claim table
 (:mod:`drillstring.report`) and the identification study (:mod:`drillstring.identification`) all
 take their shares of severe, backward-whirl and contact points and their *stick-slip corner* from
 here, so one claim has one number wherever it is reported.

@@ -38,21 +38,25 @@ def _maps_summary(path: Path) -> dict | None:
 
 
 def _pmaps_summary(path: Path) -> dict | None:
+    """The probability map's classes and intervals, by :mod:`drillstring.map_analysis` (the figures' definitions)."""
     if not path.exists():
         return None
     import xarray as xr
+
+    from .map_analysis import probability_classes, wilson_half_width
 
     with xr.open_dataset(path, engine="h5netcdf") as d:
         ps, pb = d.p_severe.values[0], d.p_backward.values[0]
         lo, hi = d.p_severe_low.values[0], d.p_severe_high.values[0]
         n = d.valid_count.values[0]
+    severe = probability_classes(ps, n > 0)
     return {
         "points": int(ps.size),
         "samples": int(np.max(n)),
-        "always_severe_fraction": float(np.mean(ps == 1.0)),
-        "never_severe_fraction": float(np.mean(ps == 0.0)),
+        "always_severe_fraction": severe["always"] / ps.size,
+        "never_severe_fraction": severe["never"] / ps.size,
         "mean_p_backward": float(np.nanmean(pb)),
-        "max_wilson_half_width": float(np.nanmax((hi - lo) / 2)),
+        "max_wilson_half_width": float(np.nanmax(wilson_half_width(lo, hi))),
     }
 
 

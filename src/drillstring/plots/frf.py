@@ -33,7 +33,7 @@ from ..damping import damping_model
 from ..fem import DrillString
 from ..modal import modal_analysis
 from ..provenance import read_npz
-from .maps import DAMPING_LABELS
+from . import DAMPING_LABELS
 
 __all__ = ["KINDS", "WINDOWS", "COLOURS", "FrfBands", "read_frf_bands", "band_summary", "describe_band_summary",
            "ModesInBand", "modes_in_band", "grid_resolution", "describe_resolution", "peaks_and_dips",

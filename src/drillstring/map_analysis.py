@@ -1,0 +1,765 @@
+"""What is read from a dynamic map and from a probability map (Secs. 5.3.3, 5.4.3; Figs. 5.14-5.16, 5.22-5.24).
+
+The analysis behind the map figures, as functions of the stored arrays; the family notebooks
+(``notebooks/map.py``, ``notebooks/probability_map.py``) call them step by step and print what
+they return, :mod:`drillstring.plots.maps` draws, and :mod:`drillstring.report` takes the
+manuscript's map numbers from the same functions.
+
+Dynamic maps (one run per point of the W_ob x Omega grid):
+
+* :func:`whirl_bin_hz`, :func:`rolling_ratios`, :func:`rolling_hz`, :func:`synchronous_hz`: the
+  spectral bin of the steady window and the reference whirl lines (Eq. 5.4);
+* :func:`dynamic_map_indicators`: the shares of :func:`drillstring.indicators.map_statistics` and
+  the whirl classification (synchronous forward, rolling backward) as a :class:`MapIndicators`;
+* :func:`severe_onset`, :func:`onset_trend`: the lightest severe W_ob per top speed;
+* :func:`dynamic_text_map`: the map as characters;
+* :func:`compare_maps`: where the flags of two maps differ;
+* :func:`lateral_modes`: the lateral modes in the band of the map and the damping laws there.
+
+Probability maps (N runs with random damping per point):
+
+* :func:`wilson_half_width`, :func:`interval_checks`, :func:`wilson_limits`: the 95 % Wilson
+  intervals, whether the stored ones are reproduced, and what N runs allow at all;
+* :func:`probability_classes`, :func:`probability_map_statistics`: never / always / mixed points,
+  the stick-slip corner, per-run conditional shares, spread over the runs;
+* :func:`probability_text_map`.
+
+:func:`read_dynamic_map` and :func:`read_probability_map` load the gathered files into
+:class:`DynamicMap` and :class:`ProbabilityMap`, whose ``summary`` and ``fields`` are these
+functions' results.  Frequencies in Hz, weights on bit in kN, top speeds in rpm.
+"""
+
+from __future__ import annotations
+
+import json
+import warnings
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import xarray as xr
+
+from .damping import MODELS, damping_model
+from .indicators import fraction, map_statistics, stick_slip_corner
+from .stochastic import wilson_interval
+
+__all__ = ["FLAGS", "COMPARED_KEYS", "Z95", "percent", "listed", "no_nan", "corner_grid",
+           "synchronous_hz", "whirl_bin_hz", "rolling_ratios", "rolling_hz", "MapIndicators", "dynamic_map_indicators",
+           "severe_onset", "onset_trend", "point_character", "dynamic_text_map", "compare_maps", "LateralModes",
+           "lateral_band_hz", "lateral_modes", "wilson_half_width", "interval_checks", "wilson_limits",
+           "probability_classes", "probability_map_statistics", "probability_text_map", "load_map", "GridMap",
+           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "ProbabilityMap", "read_probability_map"]
+
+# The 0/1 flags of a dynamic map (-1 where the run diverged and the flag is unknown).
+FLAGS = ("severe", "backward_whirl", "contact", "diverged")
+# The statistics set side by side when one dynamic map is compared with another.
+COMPARED_KEYS = ("severe_fraction", "backward_whirl_fraction", "contact_fraction", "diverged_fraction",
+                 "severe_fraction_in_corner", "severe_fraction_outside_corner", "rolling_share_of_backward_whirl",
+                 "mean_abs_backward_whirl_hz", "max_abs_whirl_hz")
+Z95 = 1.959963984540054  # the normal quantile of a 95 % interval (wilson_interval's default)
+
+
+# --- small helpers shared by both kinds of map ---------------------------------------------------
+
+def percent(share: float, digits: int = 1) -> str:
+    """A share as ``"12.3 %"``, or ``"n/a"`` when it is undefined (NaN)."""
+    return "n/a" if not np.isfinite(share) else f"{100 * share:.{digits}f} %"
+
+
+def listed(a) -> list[list[float | None]]:
+    """2-D array as nested lists, NaN as None (valid JSON)."""
+    return [[None if not np.isfinite(v) else float(v) for v in row] for row in np.asarray(a, dtype=float)]
+
+
+def no_nan(node):
+    """The same summary with NaN (an empty selection) written as None, at any depth of dicts."""
+    if isinstance(node, dict):
+        return {k: no_nan(v) for k, v in node.items()}
+    return None if isinstance(node, float) and not np.isfinite(node) else node
+
+
+def corner_grid(wob: np.ndarray, rpm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grid ``W, R`` (shape ``(wob.size, rpm.size)``) and its stick-slip corner
+    (:func:`drillstring.indicators.stick_slip_corner`)."""
+    W, R = np.meshgrid(wob, rpm, indexing="ij")
+    return W, R, stick_slip_corner(wob, rpm)
+
+
+def _mean_or_nan(a: np.ndarray) -> float:
+    return float(np.mean(a)) if a.size else float("nan")
+
+
+# --- dynamic maps: reference whirl lines ---------------------------------------------------------
+
+def synchronous_hz(top_rpm) -> np.ndarray:
+    """Frequency (Hz) of a forward whirl that follows the top drive, ``Omega / 2 pi``."""
+    return np.asarray(top_rpm, dtype=float) / 60.0
+
+
+def whirl_bin_hz(duration: float, steady_fraction: float, output_dt: float) -> float:
+    """Bin of the whirl spectrum (Hz): one over the length of the recorded steady window.
+
+    The window of a run of ``duration`` s is its last ``steady_fraction``, recorded every
+    ``output_dt`` s, both ends included.
+    """
+    n_steady = int(round(steady_fraction * duration / output_dt)) + 1
+    return 1.0 / (n_steady * output_dt)
+
+
+def rolling_ratios(sections, hole: float) -> dict[str, float]:
+    """``R_o / r_c`` of each BHA section: outer radius over radial clearance ``(D_hole - D_o) / 2`` (Eq. 5.4)."""
+    return {s.name: (s.outer_diameter / 2) / ((hole - s.outer_diameter) / 2) for s in sections}
+
+
+def rolling_hz(top_rpm, ratio: float) -> np.ndarray:
+    """Frequency (Hz) of a backward whirl rolling without slip, ``-Omega R_o / (2 pi r_c)``, ``ratio = R_o / r_c``."""
+    return -np.asarray(top_rpm, dtype=float) / 60.0 * ratio
+
+
+# --- dynamic maps: indicators --------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class MapIndicators:
+    """What :func:`dynamic_map_indicators` reads from a dynamic map.
+
+    Attributes
+    ----------
+    summary : dict
+        Shares and means over the map (NaN where a selection is empty), see :func:`dynamic_map_indicators`.
+    fields : dict
+        2-D arrays over (W_ob, rpm): ``S``, ``f`` (Hz), the integer flags of :data:`FLAGS`, and the
+        masks ``corner``, ``synchronous``, ``rolling``.
+    """
+
+    summary: dict[str, Any]
+    fields: dict[str, np.ndarray]
+
+
+def dynamic_map_indicators(wob, rpm, severity_index, whirl_hz, flags: Mapping[str, np.ndarray],
+                           rolling_ratio: Mapping[str, float], bin_hz: float) -> MapIndicators:
+    """The statistics of a dynamic map and its whirl classification.
+
+    *Severe*, *backward whirl*, *contact* and *diverged* are the integer flags (1 yes, 0 no, -1
+    unknown); the shares of :func:`drillstring.indicators.map_statistics` come first.  A forward
+    whirl (``f > 0``) is *synchronous* when it lies within one bin of ``Omega / 2 pi``; a backward
+    whirl (``f < 0``) is *rolling* when it lies within one bin of the rolling line of some section
+    (``rolling_ratio``, section -> ``R_o / r_c``), and is counted for the section whose line is
+    nearest.  Diverged points are left out of every whirl share.
+
+    Parameters
+    ----------
+    wob, rpm : 1-D arrays
+        The grid (kN, rpm).
+    severity_index, whirl_hz : 2-D arrays ``(wob, rpm)``
+        ``S`` (Eq. 5.2) and the signed dominant whirl frequency (Hz, Eq. 5.3), NaN where diverged.
+    flags : mapping
+        :data:`FLAGS` -> 2-D integer arrays.
+    rolling_ratio : mapping
+        Section -> ``R_o / r_c`` (:func:`rolling_ratios`).
+    bin_hz : float
+        The spectral bin (:func:`whirl_bin_hz`).
+
+    Returns
+    -------
+    MapIndicators
+    """
+    S, f = np.asarray(severity_index, dtype=float), np.asarray(whirl_hz, dtype=float)
+    flag = {k: np.asarray(flags[k]).astype(int) for k in FLAGS}
+    W, R, corner = corner_grid(wob, rpm)
+    severe, contact = flag["severe"] == 1, flag["contact"] == 1
+    valid = flag["diverged"] == 0
+    forward, backward = valid & (f > 0), valid & (f < 0)
+    sections = list(rolling_ratio)
+    distance = np.stack([np.abs(f - rolling_hz(R, rolling_ratio[s])) for s in sections])  # (section, W_ob, rpm)
+    nearest = np.array(sections)[np.argmin(np.nan_to_num(distance, nan=np.inf), axis=0)]
+    rolling = backward & (np.nanmin(np.where(np.isfinite(distance), distance, np.inf), axis=0) <= bin_hz)
+    synchronous = forward & (np.abs(f - synchronous_hz(R)) <= bin_hz)
+    common = map_statistics(wob, rpm, flag["severe"], flag["backward_whirl"], flag["contact"], flag["diverged"])
+    common.pop("diverged")  # the count: the figures report the fraction
+    summary = {
+        **common,
+        "mean_severity_outside_corner_with_contact": float(np.nanmean(S[~corner & valid & contact]))
+        if (~corner & valid & contact).any() else float("nan"),
+        "mean_severity_outside_corner_without_contact": float(np.nanmean(S[~corner & valid & ~contact]))
+        if (~corner & valid & ~contact).any() else float("nan"),
+        "synchronous_share_of_forward_whirl": fraction(synchronous, forward),
+        "rolling_share_of_backward_whirl": fraction(rolling, backward),
+        "rolling_section_counts": {s: int(np.sum(rolling & (nearest == s))) for s in sections},
+        "backward_whirl_with_contact_share": fraction(contact, backward),
+        "backward_share_of_severe_points": fraction(backward, severe),
+        "mean_abs_backward_whirl_hz": _mean_or_nan(np.abs(f[backward])),
+        "max_abs_whirl_hz": float(np.nanmax(np.abs(f))) if np.isfinite(f).any() else float("nan"),
+        # distinct backward frequencies (in bins) at the same top speed, largest over the speeds
+        "max_distinct_backward_frequencies_per_speed": int(max(
+            (np.unique(np.round(f[backward[:, j], j] / bin_hz)).size for j in range(np.size(rpm))), default=0)),
+    }
+    fields = {"S": S, "f": f, **flag, "corner": corner, "synchronous": synchronous, "rolling": rolling}
+    return MapIndicators(summary=summary, fields=fields)
+
+
+def severe_onset(wob, rpm, severe) -> dict[float, float | None]:
+    """For each top speed (rpm), the lightest weight on bit (kN) with a severe point (flag 1), None if none."""
+    wob, severe = np.asarray(wob), np.asarray(severe)
+    onset = {}
+    for j, r in enumerate(rpm):
+        rows = np.flatnonzero(severe[:, j] == 1)
+        onset[float(r)] = float(wob[rows[0]]) if rows.size else None
+    return onset
+
+
+def onset_trend(onset: Mapping[float, float | None]) -> dict[str, Any] | None:
+    """Whether the onset W_ob of :func:`severe_onset` never falls as the top speed grows.
+
+    Returns None with fewer than two speeds that have an onset; otherwise ``rising`` (bool) and
+    the first and last ``(rpm, W_ob)`` with an onset.
+    """
+    found = [(r, w) for r, w in onset.items() if w is not None]
+    if len(found) < 2:
+        return None
+    return {"rising": all(b[1] >= a[1] for a, b in zip(found, found[1:])), "first": found[0], "last": found[-1]}
+
+
+def point_character(diverged: int, severe: int, backward_whirl: int, contact: int) -> str:
+    """One map point as a character: ``x`` diverged, ``S`` severe, ``B``/``b`` backward whirl
+    with/without wall contact, ``C``/``.`` forward whirl with/without."""
+    if diverged == 1:
+        return "x"
+    if severe == 1:
+        return "S"
+    backward, touching = backward_whirl == 1, contact == 1
+    return ("B" if touching else "b") if backward else ("C" if touching else ".")
+
+
+def dynamic_text_map(fields: Mapping[str, np.ndarray]) -> list[str]:
+    """One string of :func:`point_character` per weight on bit, lightest first."""
+    n_wob, n_rpm = np.shape(fields["severe"])
+    return ["".join(point_character(*(fields[k][i, j] for k in ("diverged", "severe", "backward_whirl", "contact")))
+                    for j in range(n_rpm)) for i in range(n_wob)]
+
+
+def compare_maps(fields: Mapping[str, np.ndarray], reference: Mapping[str, np.ndarray]) -> dict[str, Any]:
+    """Where the flags of one dynamic map differ from those of ``reference`` (same grid), and by how much ``S`` moves.
+
+    ``fields`` and ``reference`` are :attr:`MapIndicators.fields`.  Only the points where neither
+    run diverged are compared.
+
+    Returns
+    -------
+    dict
+        Counts of changed ``severe``, ``backward_whirl`` and ``contact`` flags, of points that
+        became or are no longer severe / backward, the number of points compared, and the median
+        and largest ``|S - S_reference|`` (NaN when no point is compared).
+    """
+    ref = reference
+    both = (fields["diverged"] == 0) & (ref["diverged"] == 0)
+    changes = {k: int(np.sum(both & (fields[k] != ref[k]))) for k in ("severe", "backward_whirl", "contact")}
+    dS = np.abs(fields["S"] - ref["S"])[both]
+    changes["max_abs_severity_difference"] = float(dS.max()) if dS.size else float("nan")
+    changes["median_abs_severity_difference"] = float(np.median(dS)) if dS.size else float("nan")
+    changes["points_compared"] = int(both.sum())
+    changes["became_severe"] = int(np.sum(both & (fields["severe"] == 1) & (ref["severe"] == 0)))
+    changes["no_longer_severe"] = int(np.sum(both & (fields["severe"] == 0) & (ref["severe"] == 1)))
+    changes["became_backward"] = int(np.sum(both & (fields["backward_whirl"] == 1) & (ref["backward_whirl"] == 0)))
+    changes["no_longer_backward"] = int(np.sum(both & (fields["backward_whirl"] == 0) & (ref["backward_whirl"] == 1)))
+    return changes
+
+
+# --- dynamic maps: lateral modes in the band -----------------------------------------------------
+
+@dataclass
+class LateralModes:
+    """Lateral natural frequencies (one plane) at the lightest and heaviest W_ob of a map, and the
+    damping laws in the band of its top speeds and rolling whirls.
+
+    Attributes
+    ----------
+    band_hz : tuple of float
+        From the slowest synchronous whirl to the fastest whirl of the map, synchronous or rolling (Hz).
+    omega : dict
+        W_ob (kN) -> lateral natural frequencies (rad/s).
+    in_band : dict
+        W_ob (kN) -> mask of the modes inside ``band_hz``.
+    shift : ndarray
+        Relative change of the in-band modes (numbered at the lightest W_ob) from the lightest to the
+        heaviest W_ob.
+    damping_in_band : dict
+        Per damping law, its smallest and largest damping ratio (%) over the in-band modes at the
+        heaviest W_ob, and their ratio to the Rayleigh law.
+    """
+
+    band_hz: tuple[float, float]
+    omega: dict[float, np.ndarray]
+    in_band: dict[float, np.ndarray]
+    shift: np.ndarray
+    damping_in_band: dict[str, dict[str, float]]
+
+    @property
+    def light(self) -> float:
+        return min(self.omega)
+
+    @property
+    def heavy(self) -> float:
+        return max(self.omega)
+
+
+def lateral_band_hz(rpm, rolling_ratio: Mapping[str, float]) -> tuple[float, float]:
+    """From the slowest synchronous whirl to the fastest whirl of the grid, synchronous or rolling (Hz)."""
+    rpm = np.asarray(rpm, dtype=float)
+    return (rpm.min() / 60.0, max(rpm.max() / 60.0, max(rolling_ratio.values()) * rpm.max() / 60.0))
+
+
+def lateral_modes(params, lateral: Mapping[float, np.ndarray], band_hz: tuple[float, float]) -> LateralModes:
+    """The lateral modes of ``lateral`` (W_ob in kN -> natural frequencies in rad/s) inside ``band_hz``.
+
+    The static axial load changes the geometric stiffness, so the lateral natural frequencies
+    move with W_ob and tilt the resonance lines of the map.  The damping ratios of every law
+    are taken at the in-band modes of the heaviest W_ob, made dimensional with its first
+    lateral frequency (Eqs. 4.5, 4.9, 4.13).
+    """
+    lateral = dict(lateral)
+    light, heavy = min(lateral), max(lateral)
+    in_band = {w: (om / (2 * np.pi) >= band_hz[0]) & (om / (2 * np.pi) <= band_hz[1]) for w, om in lateral.items()}
+    shift = lateral[heavy][in_band[light]] / lateral[light][in_band[light]] - 1.0
+    omega_1 = lateral[heavy][0]
+    om_band = lateral[heavy][in_band[heavy]]
+    xi = {m: damping_model(params, m, float(omega_1)).ratio(om_band) for m in MODELS}
+    damping_in_band = {}
+    for m in MODELS:
+        rel = xi[m] / xi["rayleigh"]
+        damping_in_band[m] = {"xi_min_percent": 100 * float(xi[m].min()), "xi_max_percent": 100 * float(xi[m].max()),
+                              "relative_to_rayleigh_min": float(rel.min()), "relative_to_rayleigh_max": float(rel.max())}
+    return LateralModes(band_hz=band_hz, omega=lateral, in_band=in_band, shift=shift, damping_in_band=damping_in_band)
+
+
+# --- probability maps ----------------------------------------------------------------------------
+
+def wilson_half_width(low, high) -> np.ndarray:
+    """Half-width of an interval from its bounds (NaN stays NaN)."""
+    return 0.5 * (np.asarray(high, dtype=float) - np.asarray(low, dtype=float))
+
+
+def interval_checks(count, valid, p, low, high) -> dict[str, Any]:
+    """Whether the stored share ``p`` equals ``count / valid`` and the stored bounds ``low``, ``high``
+    are those of :func:`drillstring.stochastic.wilson_interval`; and the range of the half-widths.
+
+    NaN (no valid run) must stand at the same points in the stored and the recomputed arrays.
+    """
+    valid = np.asarray(valid)
+    lo, hi = wilson_interval(count, valid)
+    consistent = np.allclose(np.nan_to_num(p, nan=-1),
+                             np.nan_to_num(np.where(valid > 0, count / np.maximum(valid, 1), np.nan), nan=-1))
+    stored = np.nan_to_num(low, nan=-1), np.nan_to_num(high, nan=-1)
+    reproduced = (np.allclose(stored[0], np.nan_to_num(lo, nan=-1))
+                  and np.allclose(stored[1], np.nan_to_num(hi, nan=-1)))
+    half = wilson_half_width(low, high)
+    return {"shares_consistent": bool(consistent), "bounds_reproduced": bool(reproduced),
+            "half_width_min": float(np.nanmin(half)), "half_width_max": float(np.nanmax(half))}
+
+
+def wilson_limits(n: int) -> dict[str, float]:
+    """What ``n`` runs allow at all: the upper bound of the interval of a share 0 (and by symmetry the
+    lower bound of a share 1), and the half-width at a share 0.5, for ``n`` and for 50 runs."""
+    z = Z95
+    return {"upper_bound_at_share_0": z**2 / (n + z**2), "lower_bound_at_share_1": n / (n + z**2),
+            "half_width_at_share_half": 0.5 * float(np.diff(wilson_interval(n / 2, n))[0]),
+            "half_width_at_share_half_of_50_runs": 0.5 * float(np.diff(wilson_interval(25, 50))[0])}
+
+
+def probability_classes(p, known) -> dict[str, int]:
+    """Points where no run (``never``), every run (``always``) or some runs (``mixed``) show the
+    phenomenon, among the ``known`` points (at least one valid run); ``unknown`` the others."""
+    p, known = np.asarray(p, dtype=float), np.asarray(known, bool)
+    with np.errstate(invalid="ignore"):
+        return {"never": int(np.sum(known & (p == 0))), "always": int(np.sum(known & (p == 1))),
+                "mixed": int(np.sum(known & (p > 0) & (p < 1))), "unknown": int(np.sum(~known))}
+
+
+def _nan_or(reduce, a) -> float:
+    return float(reduce(a)) if np.isfinite(a).any() else float("nan")
+
+
+def probability_map_statistics(wob, rpm, valid, p_severe, p_backward, p_contact, runs: Mapping[str, np.ndarray],
+                               half_width: Mapping[str, np.ndarray]) -> dict[str, Any]:
+    """The statistics of a probability map (NaN where a selection is empty).
+
+    Parameters
+    ----------
+    wob, rpm : 1-D arrays
+        The grid (kN, rpm).
+    valid : 2-D array
+        Valid (not diverged) runs per point.
+    p_severe, p_backward, p_contact : 2-D arrays
+        Shares of the valid runs, NaN where no run is valid.
+    runs : mapping
+        The per-run arrays ``(wob, rpm, sample)``: ``severity_index`` and ``radial_rms`` (NaN where
+        diverged), and the integer flags ``severe``, ``backward_whirl``, ``contact``, ``diverged``.
+    half_width : mapping
+        ``severe``, ``backward`` -> half-widths of the 95 % Wilson intervals (:func:`wilson_half_width`).
+
+    Returns
+    -------
+    dict
+        ``points``; ``severe`` and ``backward``, the :func:`probability_classes`; the mean P(severe)
+        in and outside the stick-slip corner and the share of always-severe points in it; the mean
+        P(backward) where some run touches the wall and where none does; per run, P(backward |
+        severe or not) and, outside the corner, P(severe | contact or not); the median and largest
+        spread (max - min) of ``S`` over the runs of a point; the median coefficient of variation of
+        the steady radial RMS over them; and the largest Wilson half-width of either share.
+    """
+    W, R, corner = corner_grid(wob, rpm)
+    known = np.asarray(valid) > 0
+
+    def mean_over(a, where):
+        return float(np.nanmean(a[where])) if np.any(where & np.isfinite(a)) else float("nan")
+
+    S_runs, rms_runs = runs["severity_index"], runs["radial_rms"]
+    severe_runs, backward_runs = runs["severe"] == 1, runs["backward_whirl"] == 1
+    contact_runs, ok_runs = runs["contact"] == 1, runs["diverged"] == 0
+    n_runs = np.shape(S_runs)[-1]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        S_spread = np.nanmax(S_runs, axis=-1) - np.nanmin(S_runs, axis=-1)
+        rms_cv = (np.nanstd(rms_runs, axis=-1, ddof=1) / np.nanmean(rms_runs, axis=-1) if n_runs > 1
+                  else np.full(W.shape, np.nan))
+    outside = ~corner[..., None]
+    with np.errstate(invalid="ignore"):
+        return {
+            "points": int(W.size),
+            "severe": probability_classes(p_severe, known), "backward": probability_classes(p_backward, known),
+            "mean_p_severe_in_corner": mean_over(p_severe, corner & known),
+            "mean_p_severe_outside_corner": mean_over(p_severe, ~corner & known),
+            "share_of_always_severe_points_in_corner": fraction(corner, known & (p_severe == 1)),
+            "mean_p_backward_with_contact": mean_over(p_backward, known & (p_contact > 0)),
+            "mean_p_backward_without_contact": mean_over(p_backward, known & (p_contact == 0)),
+            "p_backward_given_severe_run": fraction(backward_runs, ok_runs & severe_runs),
+            "p_backward_given_not_severe_run": fraction(backward_runs, ok_runs & ~severe_runs),
+            "p_severe_given_contact_run_outside_corner": fraction(severe_runs, ok_runs & contact_runs & outside),
+            "p_severe_given_no_contact_run_outside_corner": fraction(severe_runs, ok_runs & ~contact_runs & outside),
+            "median_spread_of_S_over_runs": _nan_or(np.nanmedian, S_spread),
+            "largest_spread_of_S_over_runs": _nan_or(np.nanmax, S_spread),
+            "median_cv_of_radial_rms": _nan_or(np.nanmedian, rms_cv),
+            "largest_wilson_half_width": float(np.nanmax([np.nanmax(half_width["severe"]),
+                                                          np.nanmax(half_width["backward"])])),
+        }
+
+
+def probability_text_map(p_severe, p_backward) -> list[str]:
+    """Per W_ob (lightest first) the points as ``P(severe)P(backward)`` in tenths (``0``-``9``,
+    ``X`` for 1, ``-`` where no run is valid)."""
+    def tenth(p):
+        return "-" if not np.isfinite(p) else ("X" if p >= 1 else str(int(np.floor(10 * p))))
+
+    p_severe, p_backward = np.asarray(p_severe, dtype=float), np.asarray(p_backward, dtype=float)
+    return [" ".join(f"{tenth(p_severe[i, j])}{tenth(p_backward[i, j])}" for j in range(p_severe.shape[1]))
+            for i in range(p_severe.shape[0])]
+
+
+# --- reading the gathered maps -------------------------------------------------------------------
+
+def load_map(ctx, damping: str, path: Path) -> xr.Dataset:
+    """The gathered dynamic map of one damping law, ``maps/map_<damping>.nc``, with its provenance.
+
+    Warns when the file was made with other parameters or another ``maps`` section of the
+    profile (other sections may change freely), and prints where it comes from.
+
+    Parameters
+    ----------
+    ctx : drillstring.figures.FigureContext
+        The figure's context (results folder, parameters, profile).
+    damping : str
+        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        The gathered map, as the figure's job declares it (``ctx.input(...)``).
+
+    Returns
+    -------
+    xarray.Dataset
+        2-D variables over ``(wob, rpm)`` (:data:`drillstring.maps.VARIABLES`), loaded into memory.
+    """
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        ds = ds.sel(damping=damping).load()
+    rerun = f"rerun `drillstring map --damping {damping} --profile {ctx.profile_name}`"
+    if ds.attrs.get("parameter_hash") != ctx.params.hash:
+        warnings.warn(f"{path} was made with parameter_hash {ds.attrs.get('parameter_hash')}, the current one is "
+                      f"{ctx.params.hash}; {rerun}")
+    if json.loads(ds.attrs["profile_document"])["maps"] != ctx.profile.document["maps"]:
+        warnings.warn(f"{path} was made with another maps section of profile {ctx.profile_name}; {rerun}")
+    print(f"{path.name}: code {ds.attrs.get('code_version')}, created {ds.attrs.get('created')}, "
+          f"parameters {ds.attrs.get('parameter_hash')}")
+    return ds
+
+
+@dataclass
+class GridMap:
+    """What a dynamic map and a probability map share: one damping law over the W_ob x Omega grid.
+
+    Attributes
+    ----------
+    damping : str
+        The lateral damping law.
+    dataset : xarray.Dataset
+        The gathered map, variables over ``(wob, rpm)`` (and ``sample`` for the per-run arrays).
+    threshold : float
+        Severity threshold on ``S`` (0.8).
+    profile_name : str
+        The workflow profile, for the figure title.
+    """
+
+    damping: str
+    dataset: xr.Dataset
+    threshold: float
+    profile_name: str
+
+    @property
+    def wob(self) -> np.ndarray:
+        """Weights on bit of the grid (kN)."""
+        return self.dataset["wob"].values
+
+    @property
+    def rpm(self) -> np.ndarray:
+        """Top speeds of the grid (rpm)."""
+        return self.dataset["rpm"].values
+
+    @property
+    def duration(self) -> float:
+        """Simulated time per run (s)."""
+        return float(self.dataset.attrs["duration_s"])
+
+
+@dataclass
+class DynamicMap(GridMap):
+    """One dynamic map (a lateral damping law over the W_ob x Omega grid) and what is read from it.
+
+    Besides the attributes of :class:`GridMap`:
+
+    Attributes
+    ----------
+    sections : list
+        The BHA sections of Table 5.1 (:class:`drillstring.config.Section`), whose rolling
+        whirl lines the map is compared with.
+    hole : float
+        Borehole diameter (m).
+    steady_fraction : float
+        Share of each run taken as its steady window (0.2).
+    """
+
+    sections: list
+    hole: float
+    steady_fraction: float
+
+    @property
+    def bin_hz(self) -> float:
+        """:func:`whirl_bin_hz` of the map's runs."""
+        output_dt = json.loads(self.dataset.attrs["profile_document"])["maps"]["output_interval"]["value"]
+        return whirl_bin_hz(self.duration, self.steady_fraction, output_dt)
+
+    @cached_property
+    def rolling_ratio(self) -> dict[str, float]:
+        """:func:`rolling_ratios` of the BHA sections."""
+        return rolling_ratios(self.sections, self.hole)
+
+    @cached_property
+    def indicators(self) -> MapIndicators:
+        """:func:`dynamic_map_indicators` of the stored arrays."""
+        ds = self.dataset
+        return dynamic_map_indicators(self.wob, self.rpm, ds["severity_index"].values, ds["whirl_frequency_hz"].values,
+                                      {k: ds[k].values for k in FLAGS}, self.rolling_ratio, self.bin_hz)
+
+    @property
+    def summary(self) -> dict[str, Any]:
+        """:attr:`MapIndicators.summary`."""
+        return self.indicators.summary
+
+    @property
+    def fields(self) -> dict[str, np.ndarray]:
+        """:attr:`MapIndicators.fields`."""
+        return self.indicators.fields
+
+    @cached_property
+    def severe_onset(self) -> dict[float, float | None]:
+        """:func:`severe_onset` of the map."""
+        return severe_onset(self.wob, self.rpm, self.fields["severe"])
+
+    @cached_property
+    def text_map(self) -> list[str]:
+        """:func:`dynamic_text_map` of the map."""
+        return dynamic_text_map(self.fields)
+
+
+def read_dynamic_map(ctx, damping: str, path: Path) -> DynamicMap:
+    """Load the dynamic map of ``damping`` (:func:`load_map`) with what is needed to read it.
+
+    Parameters
+    ----------
+    ctx : drillstring.figures.FigureContext
+        The figure's context.
+    damping : str
+        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        ``maps/map_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
+
+    Returns
+    -------
+    DynamicMap
+    """
+    return DynamicMap(damping=damping, dataset=load_map(ctx, damping, path),
+                      sections=list(ctx.params.sections[1:]),  # Table 5.1: the first is the drill pipe
+                      hole=ctx.params.borehole_diameter, threshold=ctx.params.analysis["severity_threshold"],
+                      steady_fraction=ctx.params.analysis["steady_state_fraction"], profile_name=ctx.profile_name)
+
+
+def dynamic_map_data(the_map: DynamicMap, lateral: LateralModes, reference: DynamicMap | None = None,
+                     changes: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The numbers behind a dynamic-map figure, for ``ctx.save``.
+
+    Parameters
+    ----------
+    the_map : DynamicMap
+    lateral : LateralModes
+        From :func:`lateral_modes`.
+    reference, changes : optional
+        The map compared with and :func:`compare_maps`'s result; stored under ``"reference"``.
+
+    Returns
+    -------
+    dict
+        Grid, stored variables (NaN as None), flags, :attr:`DynamicMap.summary`, onset, text map
+        and the lateral modes in the band.
+    """
+    ds, lat = the_map.dataset, lateral
+    data = {
+        "damping": the_map.damping, "wob_kN": the_map.wob, "rpm": the_map.rpm, "duration_s": the_map.duration,
+        "whirl_bin_hz": the_map.bin_hz, "severity_threshold": the_map.threshold, "rolling_ratio": the_map.rolling_ratio,
+        **{k: listed(ds[k].values) for k in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance")},
+        **{k: ds[k].values.astype(int).tolist() for k in FLAGS},
+        "summary": no_nan(the_map.summary), "severe_onset_wob_kN": {f"{r:g}": w for r, w in the_map.severe_onset.items()},
+        "text_map": the_map.text_map,
+        "lateral_band_hz": list(lat.band_hz), "lateral_mode_shift_median": float(np.median(lat.shift)),
+        "lateral_modes_in_band": {f"{w:g}": int(lat.in_band[w].sum()) for w in lat.omega},
+        "damping_in_band": lat.damping_in_band,
+    }
+    if reference is not None:
+        data["reference"] = {"damping": reference.damping, "summary": no_nan(reference.summary),
+                             "changes": no_nan(changes)}
+    return data
+
+
+@dataclass
+class ProbabilityMap(GridMap):
+    """One probability map: at every point of the W_ob x Omega grid, N runs with random lateral damping.
+
+    ``dataset`` is ``probability/pmap_<damping>.nc``: counts, shares, Wilson bounds and the
+    per-run arrays ``sample_*`` over ``(wob, rpm, sample)``; ``damping`` is the law the random
+    matrices are built on (Eq. 4.20).
+    """
+
+    @property
+    def samples(self) -> int:
+        """Runs per point, N."""
+        return int(self.dataset.attrs["samples"])
+
+    @property
+    def dispersion(self) -> float:
+        """Dispersion delta of the random damping."""
+        return float(self.dataset.attrs["dispersion"])
+
+    @property
+    def valid(self) -> np.ndarray:
+        """Runs per point that did not diverge."""
+        return self.dataset["valid_count"].values
+
+    @property
+    def diverged(self) -> np.ndarray:
+        """Runs per point that diverged."""
+        return self.dataset["diverged_count"].values
+
+    @property
+    def p_severe(self) -> np.ndarray:
+        """Share of the valid runs with ``S`` > 0.8 (NaN where no run is valid)."""
+        return self.dataset["p_severe"].values
+
+    @property
+    def p_backward(self) -> np.ndarray:
+        """Share of the valid runs with backward whirl (NaN where no run is valid)."""
+        return self.dataset["p_backward"].values
+
+    @property
+    def p_contact(self) -> np.ndarray:
+        """Share of the valid runs with wall contact (NaN where no run is valid)."""
+        valid = self.valid
+        return np.where(valid > 0, self.dataset["contact_count"].values / np.maximum(valid, 1), np.nan)
+
+    @cached_property
+    def half_width(self) -> dict[str, np.ndarray]:
+        """:func:`wilson_half_width` of the stored 95 % intervals of P(severe) and P(backward), keys
+        ``severe``, ``backward``."""
+        return {q: wilson_half_width(self.dataset[f"p_{q}_low"].values, self.dataset[f"p_{q}_high"].values)
+                for q in ("severe", "backward")}
+
+    def interval_checks(self) -> dict[str, dict[str, Any]]:
+        """:func:`interval_checks` of P(severe) and P(backward)."""
+        ds = self.dataset
+        return {q: interval_checks(ds[f"{q}_count"].values, self.valid, ds[f"p_{q}"].values,
+                                   ds[f"p_{q}_low"].values, ds[f"p_{q}_high"].values) for q in ("severe", "backward")}
+
+    @cached_property
+    def summary(self) -> dict[str, Any]:
+        """:func:`probability_map_statistics` of the map, with N, the run length and the dispersion."""
+        ds = self.dataset
+        runs = {k: ds[f"sample_{k}"].values for k in ("severity_index", "radial_rms", *FLAGS)}
+        stats = probability_map_statistics(self.wob, self.rpm, self.valid, self.p_severe, self.p_backward,
+                                           self.p_contact, runs, self.half_width)
+        points = stats.pop("points")
+        return {"points": points, "samples": self.samples, "duration_s": self.duration, "dispersion": self.dispersion,
+                **stats}
+
+    @cached_property
+    def text_map(self) -> list[str]:
+        """:func:`probability_text_map` of the map."""
+        return probability_text_map(self.p_severe, self.p_backward)
+
+    def figure_data(self) -> dict[str, Any]:
+        """The numbers behind the figure, for ``ctx.save`` (NaN as None)."""
+        half = self.half_width
+        return {
+            "damping": self.damping, "wob_kN": self.wob, "rpm": self.rpm, "samples": self.samples,
+            "dispersion": self.dispersion, "duration_s": self.duration,
+            "p_severe": listed(self.p_severe), "p_backward": listed(self.p_backward),
+            "p_contact": listed(self.p_contact),
+            "valid_count": self.valid.astype(int).tolist(), "diverged_count": self.diverged.astype(int).tolist(),
+            "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
+            "summary": no_nan(self.summary),
+            "text_map": self.text_map,
+        }
+
+
+def read_probability_map(ctx, damping: str, path: Path) -> ProbabilityMap:
+    """Load ``probability/pmap_<damping>.nc`` and print where it comes from.
+
+    Warns when the file was made with other parameters or another ``probability_maps``
+    section of the profile.
+
+    Parameters
+    ----------
+    ctx : drillstring.figures.FigureContext
+    damping : str
+        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
+    path : Path
+        ``probability/pmap_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
+
+    Returns
+    -------
+    ProbabilityMap
+    """
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        pmap = ds.sel(damping=damping).load()
+    if pmap.attrs.get("parameter_hash") != ctx.params.hash:
+        warnings.warn(f"{path} was made with parameter_hash {pmap.attrs.get('parameter_hash')}, the current one is "
+                      f"{ctx.params.hash}; rerun the probability shards of profile {ctx.profile_name}")
+    if json.loads(pmap.attrs["profile_document"])["probability_maps"] != ctx.profile.document["probability_maps"]:
+        warnings.warn(f"{path} was made with another probability_maps section of profile {ctx.profile_name}")
+    print(f"{path.name}: code {pmap.attrs.get('code_version')}, created {pmap.attrs.get('created')}")
+    return ProbabilityMap(damping=damping, dataset=pmap, threshold=ctx.params.analysis["severity_threshold"],
+                          profile_name=ctx.profile_name)
