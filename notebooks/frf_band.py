@@ -43,14 +43,17 @@
 # bands of every law; the modal analysis below only serves to place the natural frequencies
 # and their half-power bandwidths.
 #
-# The reading, the statistics and the drawing live in `drillstring.plots.frf`; what the
-# dissertation says about each law's figure is the member's text in `notebooks/index.yaml`.
+# The bands are computed by `drillstring.stochastic.unbalance_frf_bands` (the workflow step);
+# the reading and the statistics below are functions of `drillstring.frf_analysis`, the drawing
+# is `drillstring.plots.frf`; what the dissertation says about each law's figure is the
+# member's text in `notebooks/index.yaml`.
 
 # %%
+import numpy as np
 from IPython.display import display
 
-from drillstring import figures
-from drillstring.plots import frf
+from drillstring import figures, frf_analysis
+from drillstring.plots import DAMPING_LABELS, frf
 
 figures.style()
 ctx = figures.context(family="frf_band", default="fig_5_19_frf_rayleigh")
@@ -59,8 +62,12 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2))
 
 # %%
-bands = frf.read_frf_bands(ctx, DAMPING, ctx.input("frf_bands", "frf_bands.npz"))
-print(bands.describe())
+bands = frf_analysis.read_frf_bands(ctx, DAMPING, ctx.input("frf_bands", "frf_bands.npz"))
+f, det = bands.frequency_hz, bands.deterministic
+print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, W_ob = {bands.wob_kN:g} kN, m = {bands.modes} modes "
+      f"(one plane), N = {bands.samples} samples per delta (the dissertation: 50), {f.size} frequencies "
+      f"{f[0]:g}-{f[-1]:g} Hz (step {bands.step_hz:.4f} Hz), observation node {bands.meta['observation_node']}")
+print(f"deterministic |v|: {det.min():.3g}-{det.max():.3g} m, largest at {f[np.argmax(det)]:.3f} Hz")
 
 # %% [markdown]
 # ## Accuracy of the decoupling approximation and the gap between the bands
@@ -73,8 +80,17 @@ print(bands.describe())
 # windows: below 1.8 Hz, near 2 Hz (1.8-2.2 Hz) and at the end of the interval (2.6-3 Hz).
 
 # %%
-summary = frf.band_summary(bands)
-print(frf.describe_band_summary(summary))
+summary = frf_analysis.band_summary(bands)
+for delta, v in summary.items():
+    print(f"delta {delta}: Bellos-Inman vs exact, largest relative error "
+          f"{100 * v['bellos_inman_max_relative_error']:.3f} % (per sample), "
+          f"{100 * v['bellos_inman_envelope_max_relative_error']:.3f} % (envelope); gap of the upper edges "
+          f"{100 * v['nonprop_vs_prop_max_band_gap']:.2f} %, of either edge "
+          f"{100 * v['max_gap_either_edge']:.2f} % at {v['max_gap_at_hz']:.2f} Hz")
+    for window, w in v["by_window"].items():
+        print(f"    {window:12s}: largest gap {100 * w['max_gap']:.2f} % at {w['at_hz']:.2f} Hz; "
+              f"mean band width prop {100 * w['mean_width_prop']:.2f} %, "
+              f"non-prop {100 * w['mean_width_nonprop']:.2f} %")
 
 # %% [markdown]
 # ## Does the frequency grid resolve the resonances?
@@ -85,9 +101,17 @@ print(frf.describe_band_summary(summary))
 # with the distance from each natural frequency to the nearest point of the grid.
 
 # %%
-modes = frf.modes_in_band(ctx, bands)
-resolution = frf.grid_resolution(bands, modes)
-print(frf.describe_resolution(bands, resolution))
+modes = frf.modes_in_band(ctx, bands)  # modal analysis, then frf_analysis.modes_in_band
+resolution = frf_analysis.grid_resolution(bands, modes)
+r = resolution  # a short name for the lines below
+print(f"highest sampled peak {r['highest_sampled_peak_hz']:.4f} Hz, {r['its_distance_in_half_bandwidths']:.1f} "
+      f"half-bandwidths from the mode at {r['its_mode_hz']:.4f} Hz: by a one-mode estimate the grid shows about "
+      f"{100 * r['single_mode_estimate_of_sampled_over_true_peak']:.0f} % of the true resonant amplitude")
+print(f"{r['modes_in_band']} lateral modes between {f[0]:g} and {f[-1]:g} Hz; half-power bandwidths "
+      f"{1e3 * r['half_power_bandwidth_hz_min']:.2f}-{1e3 * r['half_power_bandwidth_hz_max']:.2f} mHz against a "
+      f"grid step of {1e3 * r['grid_step_hz']:.1f} mHz; {r['modes_with_a_grid_point_within_half_bandwidth']} modes "
+      f"have a grid point within half a bandwidth, median distance "
+      f"{r['median_distance_in_half_bandwidths']:.1f} half-bandwidths")
 
 # %% [markdown]
 # ## Where the gap comes from: resonances, anti-resonances, modal overlap
@@ -102,8 +126,23 @@ print(frf.describe_resolution(bands, resolution))
 # $C_{L_1}$, in the band.
 
 # %%
-where = frf.gap_location(bands, modes)
-print(frf.describe_gap_location(bands, modes, where))
+where = frf_analysis.gap_location(bands, modes)
+peaks, dips = frf_analysis.peaks_and_dips(det)
+for delta, w in where.items():
+    print(f"delta {delta}: largest gap on the {peaks.size} peaks {100 * w['max_gap_on_peaks']:.2f} % "
+          f"(at {w['at_peak_hz']:.2f} Hz), on the {dips.size} dips {100 * w['max_gap_on_dips']:.2f} % "
+          f"(at {w['at_dip_hz']:.2f} Hz); the overall largest is "
+          f"{'a dip' if w['largest_gap_point_is_a_dip'] else 'not a dip'} "
+          f"(|v_det| = {w['largest_gap_point_response_m']:.2g} m, "
+          f"{w['largest_gap_point_distance_to_nearest_mode_in_half_bandwidths']:.0f} half-bandwidths "
+          f"from the nearest mode)")
+close = frf_analysis.close_mode_pairs(modes, split_hz=1.5, limit=1.5)
+print(f"neighbouring modes closer than 1.5 bandwidths: {close['below']['close']} of {close['below']['pairs']} "
+      f"pairs below 1.5 Hz, {close['above']['close']} of {close['above']['pairs']} above")
+if DAMPING != "rayleigh":
+    rel = modes.relative_to_rayleigh
+    print(f"xi of {DAMPING} / xi of rayleigh over the band: {rel.min():.3f}-{rel.max():.3f}; "
+          + ", ".join(f"at {x:g} Hz {modes.relative_to_rayleigh_at(x):.3f}" for x in (0.65, 2.0, 2.8)))
 
 # %% [markdown]
 # ## The figure
@@ -117,7 +156,7 @@ print(frf.describe_gap_location(bands, modes, where))
 fig = frf.draw_frf_bands(bands, modes, summary)
 
 # %%
-ctx.save(fig, frf.frf_band_data(bands, modes, summary, resolution, where))
+ctx.save(fig, frf_analysis.frf_band_data(bands, modes, summary, resolution, where))
 
 # %% [markdown]
 # ## Comparison with the dissertation
