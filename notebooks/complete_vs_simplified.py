@@ -34,14 +34,15 @@
 # `full/<case>_complete.npz` of the workflow step `time_history_full` (only these two: each
 # figure reads one case).
 #
-# Reading the runs, the differences and the drawing live in `drillstring.plots.timehistory`;
+# Reading the runs and the differences are functions of `drillstring.history_analysis`, the
+# drawing is `drillstring.plots.timehistory`;
 # what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
 
 # %%
 import numpy as np
 from IPython.display import display
 
-from drillstring import figures
+from drillstring import figures, history_analysis
 from drillstring.plots import timehistory
 
 figures.style()
@@ -52,18 +53,20 @@ display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
 MODELS = ("simplified", "complete")
-runs = {model: timehistory.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
         for model in MODELS}
 complete = runs["complete"]
 wob_kN, rpm, duration, omega = complete.wob_kN, complete.rpm, complete.duration, complete.omega  # omega in rad/s
-print(timehistory.describe_full_run(ctx, complete))
+print(f"profile {ctx.profile_name}: W_ob = {wob_kN:g} kN, {rpm:g} rpm (Omega = {omega:.3f} rad/s = "
+      f"{rpm / 60:.2f} Hz), {complete.meta['dof']} DOF, dt = {complete.meta['dt']:g} s")
+print(f"simulated time: {duration:g} s (the dissertation integrates {history_analysis.DISSERTATION_DURATION_S:g} s)")
 
 # %% [markdown]
 # The observation node and its radial clearance $r_c = (D_{hole} - D_o)/2$ come from the
 # finite-element model of this profile, not from the result file.
 
 # %%
-point = timehistory.observation_point(ctx, wob_kN)
+point = history_analysis.observation_point(ctx, wob_kN)
 print(point)
 
 # %% [markdown]
@@ -76,8 +79,14 @@ print(point)
 # %%
 t = complete.t
 assert np.array_equal(t, runs["simplified"].t), "the two runs must share the output grid"
-differences = timehistory.model_differences(t, complete, runs["simplified"], point.clearance, omega)
-print(timehistory.describe_complete_vs_simplified(differences))
+differences = history_analysis.model_differences(t, complete, runs["simplified"], point.clearance, omega)
+d, onset = differences, differences["radial_onset_s"]
+print(f"max |r_complete - r_simplified| = {d['max_radial_difference_mm']:.3g} mm "
+      f"= {100 * d['max_radial_difference_over_clearance']:.3g} % of r_c")
+print(f"max |bit speed difference|      = {d['max_bit_speed_difference_rad_s']:.3g} rad/s "
+      f"= {100 * d['max_bit_speed_difference_over_omega']:.3g} % of Omega")
+print("radial displacements differ by more than 1 % of r_c from t = "
+      + (f"{onset:g} s" if onset is not None else "never (within this run)"))
 
 # %% [markdown]
 # ## Regime indicators of the two runs
@@ -87,8 +96,17 @@ print(timehistory.describe_complete_vs_simplified(differences))
 # contact of any node with the wall is read from the recorded maximum of $r/r_c$.
 
 # %%
-indicators = timehistory.complete_vs_simplified_indicators(runs)
-print(timehistory.describe_complete_vs_simplified_indicators(runs, indicators))
+indicators = history_analysis.complete_vs_simplified_indicators(runs)
+for model, ind in indicators.items():
+    first = ind["first_contact_any_node_s"]
+    print(f"{model:10s} S = {ind['severity_index']:.4f} ({'severe' if ind['severe'] else 'not severe'}), "
+          f"whirl {ind['whirl_frequency_hz']:+.3f} Hz, contact {ind['contact']}, "
+          f"max r/r_c (all nodes) {ind['max_radial_over_clearance']:.3f}, "
+          f"wall time {runs[model].meta['wall_time_s']:.1f} s")
+    print(f"{'':10s} first contact of any node with the wall: "
+          f"{'none within the run' if first is None else f't = {first:.2f} s'}")
+print(f"complete / simplified wall time: "
+      f"{runs['complete'].meta['wall_time_s'] / runs['simplified'].meta['wall_time_s']:.2f}")
 
 # %% [markdown]
 # ## The figure
@@ -98,7 +116,7 @@ print(timehistory.describe_complete_vs_simplified_indicators(runs, indicators))
 # curve.
 
 # %%
-zoom = timehistory.zoom_window(t, complete, runs["simplified"], duration)
+zoom = history_analysis.zoom_window(t, complete, runs["simplified"], duration)
 fig = timehistory.comparison_figure(
     t, runs, {m: f"{m} model" for m in MODELS}, clearance=point.clearance, omega=omega, zoom=zoom,
     time_range=(t[0], t[-1]),
@@ -107,8 +125,8 @@ fig = timehistory.comparison_figure(
 # %%
 ctx.save(fig, {
     "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration,
-    "dissertation_duration_s": timehistory.DISSERTATION_DURATION_S, "clearance_m": point.clearance,
-    **timehistory.curve_data(t, runs), "zoom_s": list(zoom), **differences, "indicators": indicators,
+    "dissertation_duration_s": history_analysis.DISSERTATION_DURATION_S, "clearance_m": point.clearance,
+    **history_analysis.curve_data(t, runs), "zoom_s": list(zoom), **differences, "indicators": indicators,
     "wall_time_s": {m: runs[m].meta["wall_time_s"] for m in MODELS},
 })
 

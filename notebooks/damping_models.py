@@ -31,14 +31,15 @@
 #
 # Input: `reduced`, `time_histories_reduced.npz` (reduced model, 500 modes).
 #
-# Reading the runs, the indicators and the drawing live in `drillstring.plots.timehistory`;
+# Reading the runs and the indicators are functions of `drillstring.history_analysis`, the
+# drawing is `drillstring.plots.timehistory`;
 # what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
 
 # %%
 import numpy as np
 from IPython.display import Markdown, display
 
-from drillstring import figures
+from drillstring import figures, history_analysis
 from drillstring.damping import MODELS
 from drillstring.plots import timehistory
 from drillstring.regimes import whirl_spectrum
@@ -52,16 +53,18 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 runs = {law: reduced.run(CASE, law) for law in MODELS}
 t, duration = runs["rayleigh"].t, runs["rayleigh"].duration
 wob_kN, rpm, omega = runs["rayleigh"].wob_kN, runs["rayleigh"].rpm, runs["rayleigh"].omega  # omega in rad/s
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
-steady = timehistory.steady_window(t, duration, steady_fraction)
-print(timehistory.describe_reduced_run(ctx, runs["rayleigh"]))
+steady = history_analysis.steady_window(t, duration, steady_fraction)
+print(f"profile {ctx.profile_name}: W_ob = {wob_kN:g} kN, {rpm:g} rpm (Omega = {omega:.3f} rad/s), "
+      f"{runs['rayleigh'].meta['n_modes']} modes, {duration:g} s simulated "
+      f"(the dissertation: {history_analysis.DISSERTATION_DURATION_S:g} s)")
 
 # %%
-point = timehistory.observation_point(ctx, wob_kN)
+point = history_analysis.observation_point(ctx, wob_kN)
 print(point)
 
 # %% [markdown]
@@ -73,7 +76,10 @@ print(point)
 
 # %%
 ratios = timehistory.lateral_damping_ratios(ctx, point.string)
-print(timehistory.describe_damping_ratios(ratios, ctx.params.analysis["frequency_threshold"]))
+for law, xi in ratios.items():
+    rel = xi / ratios["rayleigh"]
+    print(f"{law:10s} xi = {100 * xi.min():.3f}..{100 * xi.max():.3f} % over {xi.size} modes "
+          f"below {ctx.params.analysis['frequency_threshold']:g} Hz; relative to Rayleigh {rel.min():.3f}..{rel.max():.3f}")
 
 # %% [markdown]
 # ## Indicators and differences
@@ -83,8 +89,19 @@ print(timehistory.describe_damping_ratios(ratios, ctx.params.analysis["frequency
 # difference to the Rayleigh run over the whole run.
 
 # %%
-summary = timehistory.damping_summary(runs, steady)
-print(timehistory.describe_damping_summary(summary))
+summary = history_analysis.damping_summary(runs, steady)
+for law, s in summary.items():
+    print(f"{law:10s} S = {s['severity_index']:.3f} ({'severe' if s['severe'] else 'not severe'}), "
+          f"whirl {s['whirl_frequency_hz']:+.3f} Hz, contact (any node) {s['contact_any_node']}, "
+          f"max r/r_c (any node) {s['max_radial_over_clearance_any_node']:.3f}")
+    print(f"{'':10s} observation node, steady window: r mean {s['steady_radial_mean_mm']:.1f} mm, "
+          f"max {s['steady_radial_max_mm']:.1f} mm, std {s['steady_radial_std_mm']:.1f} mm; "
+          f"mean bit speed {s['steady_bit_speed_mean_rad_s']:.3f} rad/s")
+    if law != "rayleigh":
+        print(f"{'':10s} largest difference to Rayleigh: r {s['max_radial_difference_to_rayleigh_mm']:.1f} "
+              f"mm, bit speed {s['max_bit_speed_difference_to_rayleigh_rad_s']:.3f} rad/s")
+print("smallest mean radial displacement in the steady window:",
+      min(summary, key=lambda law: summary[law]["steady_radial_mean_mm"]))
 
 # %% [markdown]
 # How fast does the bit settle? The time after which the bit speed stays within 5 % of
@@ -92,8 +109,11 @@ print(timehistory.describe_damping_summary(summary))
 
 # %%
 for law, run in runs.items():
-    summary[law]["bit_speed_settled_s"] = timehistory.bit_speed_settled_s(t, run.bit_speed, omega)
-print(timehistory.describe_settling(summary))
+    summary[law]["bit_speed_settled_s"] = history_analysis.bit_speed_settled_s(t, run.bit_speed, omega)
+for law, s in summary.items():
+    settled = s["bit_speed_settled_s"]
+    print(f"{law:10s} bit speed within 5 % of Omega from t = "
+          f"{'never (within the run)' if settled is None else f'{settled:.2f} s'}")
 
 # %% [markdown]
 # ## Wall contact and whirl spectra (Fig. 5.13 only)
@@ -113,7 +133,7 @@ second of the start-up from rest, while the string winds up and the bit begins t
     for law, run in runs.items():
         at_obs = np.flatnonzero(run.radial > clearance)
         first_obs = float(t[at_obs[0]]) if at_obs.size else None
-        first_any = timehistory.first_contact_s(t, run.radial_ratio_max)
+        first_any = history_analysis.first_contact_s(t, run.radial_ratio_max)
         before = (t >= 1.0) & (t < (first_any if first_any is not None else duration))
         speed = run.bit_speed[before]
         # undefined when the wall is reached within the first second, before any stick-slip cycle
@@ -176,7 +196,7 @@ of the peak; a lower threshold would measure that floor rather than the dynamics
 
 # %%
 F_MAX = 15.0  # Hz, the range of panel (c)
-shown = timehistory.shown_samples(t, duration, SHOW_S)
+shown = history_analysis.shown_samples(t, duration, SHOW_S)
 panel_c = dict(spectra=spectra, summary=summary, rolling_hz=rolling_hz, f_max=F_MAX) if IMPACT_AND_SPECTRUM else {}
 fig = timehistory.damping_figure(
     t, runs, shown=shown, clearance=point.clearance, omega=omega,
@@ -186,13 +206,13 @@ fig = timehistory.damping_figure(
 
 # %%
 spectrum_data = {
-    **{f"spectrum_hz/{m}": timehistory.spectrum_band(*spectra[m], F_MAX)[0] for m in MODELS},
-    **{f"spectrum_mm/{m}": 1e3 * timehistory.spectrum_band(*spectra[m], F_MAX)[1] for m in MODELS},
+    **{f"spectrum_hz/{m}": history_analysis.spectrum_band(*spectra[m], F_MAX)[0] for m in MODELS},
+    **{f"spectrum_mm/{m}": 1e3 * history_analysis.spectrum_band(*spectra[m], F_MAX)[1] for m in MODELS},
     "rolling_whirl_hz": rolling_hz,
 } if IMPACT_AND_SPECTRUM else {}
 ctx.save(fig, {
     "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration, "clearance_m": point.clearance,
-    **timehistory.curve_data(t[shown], {law: timehistory.Signals(run.radial[shown], run.bit_speed[shown])
+    **history_analysis.curve_data(t[shown], {law: history_analysis.Signals(run.radial[shown], run.bit_speed[shown])
                                         for law, run in runs.items()}),
     **{f"damping_ratio_range/{m}": [float(ratios[m].min()), float(ratios[m].max())] for m in MODELS},
     **spectrum_data,

@@ -31,13 +31,12 @@
 import numpy as np
 import matplotlib.pyplot as plt
 
-from drillstring import figures
-from drillstring.plots import timehistory
+from drillstring import figures, history_analysis
 from drillstring.regimes import severity_index
 
 figures.style()
 ctx = figures.context("fig_5_8_bit_speed_cases")
-reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 meta = reduced.meta
 CASES = {  # case -> the dissertation's severity index (Fig. 5.8 caption; case 1 is "close to zero")
     "c100_80": 0.0,
@@ -76,7 +75,7 @@ summary = {}
 for case, dissertation_S in CASES.items():
     run = runs[case]
     t, speed, omega = run.t, run.bit_speed, run.omega
-    steady = timehistory.steady_window(t, duration, steady_fraction)
+    steady = history_analysis.steady_window(t, duration, steady_fraction)
     late = t >= 0.5 * duration - 1e-9
     S_record = float(severity_index(speed[steady].max(), speed[steady].min(), omega))
     S_half = float(severity_index(speed[late].max(), speed[late].min(), omega))
@@ -119,7 +118,7 @@ figures.label_panels(axes)
 fig.tight_layout()
 
 # %%
-k = timehistory.stride(runs["c100_80"].t.size)
+k = history_analysis.stride(runs["c100_80"].t.size)
 ctx.save(fig, {
     "duration_s": duration,
     "steady_fraction": steady_fraction,

@@ -33,16 +33,15 @@
 import numpy as np
 import matplotlib.pyplot as plt
 
-from drillstring import figures
+from drillstring import figures, history_analysis
 from drillstring.damping import damping_model
 from drillstring.fem import DrillString
 from drillstring.modal import modal_analysis
-from drillstring.plots import timehistory
 from drillstring.regimes import whirl_spectrum
 
 figures.style()
 ctx = figures.context("fig_5_9_whirl_cases")
-reduced = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 meta = reduced.meta
 CASES = {"c100_80": "forward", "c160_105": "backward"}  # case -> whirl direction in the dissertation
 DAMPING = "rayleigh"
@@ -56,7 +55,7 @@ print(f"profile {ctx.profile_name}: {duration:g} s simulated (the dissertation: 
 # finite-element model (they do not depend on $W_{ob}$).
 
 # %%
-point = timehistory.observation_point(ctx, 220.0)
+point = history_analysis.observation_point(ctx, 220.0)
 clearance, outer_radius = point.clearance, point.outer_radius  # m
 print(f"observation node {point.node} at x = {point.position:.2f} m: R_o = {1e3 * outer_radius:.1f} mm, "
       f"r_c = {1e3 * clearance:.1f} mm, R_o / r_c = {outer_radius / clearance:.3f}")
@@ -64,7 +63,7 @@ print(f"observation node {point.node} at x = {point.position:.2f} m: R_o = {1e3 
 runs = {}
 for case in CASES:
     run = reduced.run(case, DAMPING)
-    steady = timehistory.steady_window(run.t, duration, steady_fraction)
+    steady = history_analysis.steady_window(run.t, duration, steady_fraction)
     f, amp = whirl_spectrum(run.v[steady], run.w[steady], run.t[1] - run.t[0])
     runs[case] = {"t": run.t, "v": run.v, "w": run.w, "radial": run.radial, "steady": steady, "omega": run.omega,
                   "f": f, "amp": amp, "info": run.regime, "rolling_hz": point.rolling_whirl_hz(run.omega)}
@@ -217,12 +216,12 @@ figures.label_panels([axes[0, 0], axes[1, 0]])
 fig.tight_layout()
 
 # %%
-k = timehistory.stride(runs["c100_80"]["t"].size)
+k = history_analysis.stride(runs["c100_80"]["t"].size)
 data = {"duration_s": duration, "steady_fraction": steady_fraction, "clearance_m": clearance,
         "outer_radius_m": outer_radius, "t_s": runs["c100_80"]["t"][::k], "summary": summary}
 for case in CASES:
     run = runs[case]
-    f, amp = timehistory.spectrum_band(run["f"], run["amp"], F_MAX)
+    f, amp = history_analysis.spectrum_band(run["f"], run["amp"], F_MAX)
     data[f"spectrum_hz/{case}"] = f
     data[f"spectrum_mm/{case}"] = 1e3 * amp
     data[f"radial_mm/{case}"] = 1e3 * run["radial"][::k]

@@ -34,13 +34,14 @@
 # `full/<case>_simplified.npz`, and `reduced`, `time_histories_reduced.npz` (only these three:
 # each figure reads one case).
 #
-# Reading the runs, the differences and the drawing live in `drillstring.plots.timehistory`;
+# Reading the runs and the differences are functions of `drillstring.history_analysis`, the
+# drawing is `drillstring.plots.timehistory`;
 # what the dissertation says about each case is the member's text in `notebooks/index.yaml`.
 
 # %%
 from IPython.display import display
 
-from drillstring import figures
+from drillstring import figures, history_analysis
 from drillstring.plots import timehistory
 
 figures.style()
@@ -52,16 +53,20 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-runs = {model: timehistory.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
         for model in ("complete", "simplified")}
-runs["reduced"] = timehistory.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")
+runs["reduced"] = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")
 wob_kN, rpm, omega = runs["complete"].wob_kN, runs["complete"].rpm, runs["complete"].omega  # omega in rad/s
-print(timehistory.describe_runs(runs))
+for name, run in runs.items():
+    size = (f", {run.meta['n_modes']} modes" if "n_modes" in run.meta else
+            f", {run.meta['dof']} DOF, wall {run.meta['wall_time_s']:.1f} s")
+    print(f"{name:10s} {run.t[-1]:6.2f} s simulated, dt = {run.meta['dt']:g} s, output every "
+          f"{run.t[1] - run.t[0]:g} s" + size)
 print(f"W_ob = {wob_kN:g} kN, {rpm:g} rpm; the dissertation runs both models for "
-      f"{timehistory.DISSERTATION_DURATION_S:g} s")
+      f"{history_analysis.DISSERTATION_DURATION_S:g} s")
 
 # %%
-point = timehistory.observation_point(ctx, wob_kN)
+point = history_analysis.observation_point(ctx, wob_kN)
 print(point)
 
 # %% [markdown]
@@ -74,14 +79,22 @@ print(point)
 # separate the error of the reduction from the effect of the geometric forces.
 
 # %%
-span, t = timehistory.common_span(runs["complete"], runs["reduced"])
+span, t = history_analysis.common_span(runs["complete"], runs["reduced"])
 common = {name: run.resampled(t) for name, run in runs.items()}
 print(f"common span: 0-{span:g} s ({t.size} samples)")
 
-comparisons = {f"{a}_vs_{b}": timehistory.model_differences(t, common[a], common[b], point.clearance, omega,
+comparisons = {f"{a}_vs_{b}": history_analysis.model_differences(t, common[a], common[b], point.clearance, omega,
                                                             detail=True)
                for a, b in (("reduced", "complete"), ("reduced", "simplified"), ("complete", "simplified"))}
-print(timehistory.describe_comparisons(comparisons))
+for name, d in comparisons.items():
+    onset = "never" if d["radial_onset_s"] is None else f"{d['radial_onset_s']:.2f} s"
+    print(f"{name:24s} max |dr| = {d['max_radial_difference_mm']:.3g} mm "
+          f"({100 * d['max_radial_difference_over_clearance']:.3g} % of r_c), "
+          f"rms {d['rms_radial_difference_mm']:.3g} mm; "
+          f"max |d bit speed| = {d['max_bit_speed_difference_rad_s']:.3g} rad/s "
+          f"({100 * d['max_bit_speed_difference_over_omega']:.3g} % of Omega) "
+          f"at t = {d['max_bit_speed_difference_at_s']:.2f} s; "
+          f"|dr| > 1 % r_c from {onset}")
 
 # %% [markdown]
 # ## Regime indicators
@@ -94,15 +107,21 @@ print(timehistory.describe_comparisons(comparisons))
 
 # %%
 COMPARED = ("complete", "reduced")  # the two runs of the figure
-indicators = timehistory.reduction_indicators({name: runs[name] for name in COMPARED}, common, t, span, omega)
-print(timehistory.describe_reduction_indicators(indicators))
+indicators = history_analysis.reduction_indicators({name: runs[name] for name in COMPARED}, common, t, span, omega)
+for name, ind in indicators.items():
+    first = ind["first_contact_any_node_s"]
+    print(f"{name:10s} S = {ind['severity_index']:.3f} (own window), "
+          f"{ind['severity_index_common_window']:.3f} (last 20 % of the common "
+          f"span); whirl {ind['whirl_frequency_hz']:+.3f} Hz; contact {ind['contact']}; "
+          f"max r/r_c (any node) {ind['max_radial_over_clearance']:.3f}; first contact of any node "
+          f"{'none within the run' if first is None else f'at t = {first:.2f} s'}")
 
 # %% [markdown]
 # ## The figure
 
 # %%
 curves = {name: common[name] for name in COMPARED}
-zoom = timehistory.zoom_window(t, curves["reduced"], curves["complete"], span, preferred=DISSERTATION_ZOOM_S)
+zoom = history_analysis.zoom_window(t, curves["reduced"], curves["complete"], span, preferred=DISSERTATION_ZOOM_S)
 labels = {"complete": "complete full model (2000 DOF)",
           "reduced": f"reduced model ({runs['reduced'].meta['n_modes']} modes)"}
 fig = timehistory.comparison_figure(
@@ -115,7 +134,7 @@ ctx.save(fig, {
     "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "common_span_s": span,
     "full_duration_s": runs["complete"].duration, "reduced_duration_s": runs["reduced"].duration,
     "clearance_m": point.clearance, "zoom_s": list(zoom),
-    **timehistory.curve_data(t, curves), "comparisons": comparisons, "indicators": indicators,
+    **history_analysis.curve_data(t, curves), "comparisons": comparisons, "indicators": indicators,
 })
 
 # %% [markdown]

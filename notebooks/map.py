@@ -55,8 +55,7 @@ display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 # %%
 the_map = map_analysis.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
 wob, rpm, duration = the_map.wob, the_map.rpm, the_map.duration
-print(f"profile {ctx.profile_name}: {wob.size} W_ob x {rpm.size} top speeds = {wob.size * rpm.size} points, "
-      f"W_ob {wob.min():g}-{wob.max():g} kN, {rpm.min():g}-{rpm.max():g} rpm; {duration:g} s per point "
+print(f"profile {ctx.profile_name}: {the_map.grid_text} = {wob.size * rpm.size} points; {duration:g} s per point "
       f"(the dissertation: 100 s), steady window {the_map.steady_fraction * duration:g} s, "
       f"whirl bin {the_map.bin_hz:.3f} Hz")
 

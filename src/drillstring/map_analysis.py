@@ -527,6 +527,13 @@ class GridMap:
         """Simulated time per run (s)."""
         return float(self.dataset.attrs["duration_s"])
 
+    @property
+    def grid_text(self) -> str:
+        """The grid in words, ``"21 W_ob x 21 top speeds (20-220 kN, 40-140 rpm)"``."""
+        wob, rpm = self.wob, self.rpm
+        return (f"{wob.size} W_ob x {rpm.size} top speeds ({wob.min():g}-{wob.max():g} kN, "
+                f"{rpm.min():g}-{rpm.max():g} rpm)")
+
 
 @dataclass
 class DynamicMap(GridMap):

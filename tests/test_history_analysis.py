@@ -1,0 +1,93 @@
+"""The analysis of the stored time histories (drillstring.history_analysis) on signals written by hand."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from drillstring import history_analysis as ha
+from drillstring.config import load_model
+
+T = np.arange(11) * 0.1  # 0 .. 1 s
+
+
+def _run(radial, bit_speed, radial_ratio_max=None, regime=None, duration=1.0):
+    radial = np.asarray(radial, float)
+    return ha.Run(t=T, v=radial, w=np.zeros_like(radial), bit_speed=np.asarray(bit_speed, float),
+                  radial_ratio_max=np.zeros_like(radial) if radial_ratio_max is None else np.asarray(radial_ratio_max),
+                  regime=regime or {}, meta={"duration": duration}, wob_kN=100.0, rpm=60.0)
+
+
+def test_windows_and_thinning():
+    assert ha.steady_window(T, 1.0, 0.2).tolist() == [False] * 8 + [True] * 3  # t >= 0.8
+    assert ha.shown_samples(T, 1.0, 0.3).sum() == 4 and ha.shown_samples(T, 1.0).all()
+    assert ha.stride(2000) == 1 and ha.stride(2001) == 2 and ha.stride(10_000, limit=1000) == 10
+    f, amp = ha.spectrum_band(np.array([-3.0, -1.0, 0.0, 1.0, 3.0]), np.arange(5.0), 1.5)
+    assert f.tolist() == [-1.0, 0.0, 1.0] and amp.tolist() == [1.0, 2.0, 3.0]
+
+
+def test_first_contact_and_settling():
+    ratio = np.array([0.2, 0.5, 0.9, 1.0, 1.2, 0.8, 1.5, 0, 0, 0, 0])
+    assert ha.first_contact_s(T, ratio) == pytest.approx(0.4)  # r > r_c first at t = 0.4 s (1.0 is not > 1)
+    assert ha.first_contact_s(T, np.zeros(11)) is None
+    omega = 10.0
+    speed = np.full(11, omega)
+    assert ha.bit_speed_settled_s(T, speed, omega) == 0.0
+    speed[:4] = [0.0, 5.0, 12.0, 10.6]  # last sample outside +-5 % at t = 0.3 s
+    assert ha.bit_speed_settled_s(T, speed, omega) == pytest.approx(0.4)
+    speed[-1] = 11.0
+    assert ha.bit_speed_settled_s(T, speed, omega) is None
+
+
+def test_model_differences_of_two_hand_made_runs():
+    a = _run(np.full(11, 0.01), np.full(11, 6.0))
+    radial_b = np.full(11, 0.01)
+    radial_b[6:] = [0.01005, 0.012, 0.011, 0.01, 0.01]  # 1 % of r_c = 0.1 mm is passed at t = 0.7 s
+    bit_b = np.full(11, 6.0)
+    bit_b[2] = 4.5
+    b = _run(radial_b, bit_b)
+    d = ha.model_differences(T, a, b, clearance=0.01, omega=6.0, detail=True)
+    assert d["max_radial_difference_mm"] == pytest.approx(2.0)
+    assert d["max_radial_difference_over_clearance"] == pytest.approx(0.2)
+    assert d["rms_radial_difference_mm"] == pytest.approx(np.sqrt((0.05**2 + 2**2 + 1**2) / 11))
+    assert d["max_bit_speed_difference_rad_s"] == pytest.approx(1.5)
+    assert d["max_bit_speed_difference_over_omega"] == pytest.approx(0.25)
+    assert d["max_bit_speed_difference_at_s"] == pytest.approx(0.2)
+    assert d["radial_onset_s"] == pytest.approx(0.7)
+    # the zoom: the dissertation's window where the run reaches it, else centred on the largest difference
+    assert ha.zoom_window(T, a, b, 1.0, preferred=(0.2, 0.4)) == (0.2, 0.4)
+    start, end = ha.zoom_window(T, a, b, 1.0)
+    assert end - start == pytest.approx(2.0) and start == 0.0  # 20 output steps, kept inside the run
+    short = dataclasses.replace(a, t=T[:6])
+    span, t = ha.common_span(a, short)
+    assert span == pytest.approx(0.5) and t.size == 6
+
+
+def test_reduction_indicators_on_the_common_window():
+    speed = np.linspace(4.0, 8.0, 11)  # over the last 20 % of 1 s: 7.2 .. 8.0 rad/s
+    run = _run(np.zeros(11), speed, regime={"severity_index": 0.3, "whirl_frequency_hz": -1.0, "contact": False,
+                                            "max_radial_over_clearance": 0.5})
+    ind = ha.reduction_indicators({"r": run}, {"r": ha.Signals(run.radial, run.bit_speed)}, T, 1.0, omega=6.0)["r"]
+    assert ind["severity_index"] == 0.3
+    assert ind["severity_index_common_window"] == pytest.approx((8.0 - 7.2) / (2 * 6.0))
+    assert ind["first_contact_any_node_s"] is None
+
+
+def test_lateral_damping_ratios_below_the_threshold():
+    omega = 2 * np.pi * np.array([0.5, 2.0, 4.9, 6.0])
+    ratios = ha.lateral_damping_ratios(load_model(), omega, threshold_hz=5.0)
+    assert set(ratios) == {"rayleigh", "adapted", "polynomial"}
+    assert all(xi.size == 3 for xi in ratios.values())
+
+
+def test_damping_summary_against_the_rayleigh_run():
+    regime = {"severity_index": 0.1, "severe": False, "whirl_frequency_hz": 1.0, "backward_whirl": False,
+              "contact": False, "max_radial_over_clearance": 0.3, "diverged": False}
+    runs = {"rayleigh": _run(np.full(11, 0.002), np.full(11, 6.0), regime=regime),
+            "adapted": _run(np.linspace(0.0, 0.01, 11), np.full(11, 5.0), regime=regime)}
+    s = ha.damping_summary(runs, ha.steady_window(T, 1.0, 0.2))
+    assert s["rayleigh"]["max_radial_difference_to_rayleigh_mm"] == 0.0
+    assert s["adapted"]["steady_radial_mean_mm"] == pytest.approx(9.0)  # 8, 9, 10 mm
+    assert s["adapted"]["steady_radial_max_mm"] == pytest.approx(10.0)
+    assert s["adapted"]["max_radial_difference_to_rayleigh_mm"] == pytest.approx(8.0)
+    assert s["adapted"]["max_bit_speed_difference_to_rayleigh_rad_s"] == pytest.approx(1.0)
