@@ -111,6 +111,7 @@ MEM_MB = {
     "identification": 300,
     "lever_arm_comparison": 800,
     "site": 600,
+    "modes": 600,
 }
 BENCH = f"logs/{SIZE}/benchmarks"
 
@@ -124,6 +125,24 @@ P_GRID = _pgrid(PROFILE)
 # the identification study of this checkout (not of whichever checkout the package was installed from)
 ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
+
+# The modes of each (mesh, W_ob) are solved once, by the rule modes, and read by every job, figure
+# and the manuscript that builds that string (drillstring.modal.ModeStore checks each file against
+# the string it is read for). What each reader needs:
+from drillstring.workflow import CASES as _CASES  # noqa: E402
+
+SIM_MESH = PROFILE["mesh.simulation"]
+WOB_REF = float(PROFILE["wob_reference"])
+_CONVERGENCE_MESHES = list(dict.fromkeys([*PROFILE["mesh.convergence"], PROFILE["mesh.mac_reference"]]))
+MODES = {
+    "convergence": [f for m in _CONVERGENCE_MESHES for f in modes_files(m, [WOB_REF])],
+    "reference": modes_files(SIM_MESH, [WOB_REF]),
+    "cases": modes_files(SIM_MESH, [wob for wob, _ in _CASES.values()]),
+    "case": lambda wc: modes_files(SIM_MESH, [_CASES[wc.case][0]]),
+    "map_shard": lambda wc: modes_files(SIM_MESH, MAP_GRID.shard_wobs(int(wc.shard))),
+    "probability_shard": lambda wc: modes_files(SIM_MESH, P_GRID.shard_wobs(int(wc.shard))),
+    "manuscript": modes_files(SIM_MESH, [220.0]),  # the stability limits of the report
+}
 
 # What each notebook shows (number, chapter, caption) and, for a family figure, its family,
 # member and prose: notebooks/index.yaml.
@@ -146,19 +165,22 @@ FIGURES = {
     "fig_4_1_damping_fits": {"linear_model": f"{RES}/linear_model.json"},
     "fig_5_10_damping_ratios": {"linear_model": f"{RES}/linear_model.json"},
     "fig_5_2_natural_frequencies": {"modal_convergence": f"{RES}/modal_convergence.npz"},
-    "fig_5_4_mac": {"modal_convergence": f"{RES}/modal_convergence.npz"},
+    "fig_5_4_mac": {"modal_convergence": f"{RES}/modal_convergence.npz", **modes_roles(MODES["convergence"])},
     "fig_5_8_bit_speed_cases": {"reduced": f"{RES}/time_histories_reduced.npz"},
-    "fig_5_9_whirl_cases": {"reduced": f"{RES}/time_histories_reduced.npz"},
+    "fig_5_9_whirl_cases": {"reduced": f"{RES}/time_histories_reduced.npz",
+                            **modes_roles(modes_files(SIM_MESH, [_CASES[c][0] for c in ("c100_80", "c160_105")]))},
     "fig_5_17_dispersion_error": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_5_18_dispersion_ratios": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_mc_convergence": {f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
 }
 FAMILY_INPUTS = {
     # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map
+    # and the modes of the lightest and heaviest W_ob of the grid
     "map": lambda m: {"map": f"{RES}/maps/map_{m['damping']}.nc",
-                      **({"reference": f"{RES}/maps/map_{m['reference']}.nc"} if m.get("reference") else {})},
+                      **({"reference": f"{RES}/maps/map_{m['reference']}.nc"} if m.get("reference") else {}),
+                      **modes_roles(modes_files(SIM_MESH, sorted({min(MAP_GRID.wob), max(MAP_GRID.wob)})))},
     # Figs. 5.19-5.21: one file holds the bands of every law
-    "frf_band": lambda m: {"frf_bands": f"{RES}/frf_bands.npz"},
+    "frf_band": lambda m: {"frf_bands": f"{RES}/frf_bands.npz", **modes_roles(MODES["reference"])},
     # Figs. 5.22-5.24
     "probability_map": lambda m: {"pmap": f"{RES}/probability/pmap_{m['damping']}.nc"},
     # Figs. 5.5-5.7: the two full runs of the member's case, not those of the other cases
@@ -167,7 +189,8 @@ FAMILY_INPUTS = {
     "full_vs_reduced": lambda m: {**{k: f"{RES}/full/{m['case']}_{k}.npz" for k in ("complete", "simplified")},
                                   "reduced": f"{RES}/time_histories_reduced.npz"},
     # Figs. 5.11-5.13
-    "damping_models": lambda m: {"reduced": f"{RES}/time_histories_reduced.npz"},
+    "damping_models": lambda m: {"reduced": f"{RES}/time_histories_reduced.npz",
+                                 **modes_roles(modes_files(SIM_MESH, [_CASES[m["case"]][0]]))},
 }
 
 

@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt
 
 from drillstring import figures
 from drillstring.fem import DrillString, mesh_multiplier
-from drillstring.modal import lateral_shapes_at, mac, modal_analysis
+from drillstring.modal import lateral_shapes_at, mac
 from drillstring.provenance import read_npz
 
 figures.style()
@@ -46,7 +46,7 @@ diagonal = {m: arrays[f"mac/{m}"] for m in meshes}
 if f"lateral_hz/{reference}" in arrays:
     reference_hz = arrays[f"lateral_hz/{reference}"]
 else:  # the workflow stores frequencies only for the meshes of mesh.convergence
-    reference_hz = modal_analysis(DrillString(ctx.params, reference, meta["wob_N"])).lateral_hz
+    reference_hz = ctx.modal(DrillString(ctx.params, reference, meta["wob_N"])).lateral_hz
 modes_below_threshold = int(np.sum(reference_hz < threshold_hz))
 print(f"profile {ctx.profile_name}: reference mesh {reference}, MAC of the first {n_modes} lateral modes; "
       f"the reference mesh has {modes_below_threshold} lateral modes below {threshold_hz:g} Hz; "
@@ -84,12 +84,12 @@ for m in meshes:
 
 # %%
 wob = meta["wob_N"]
-reference_result = modal_analysis(DrillString(ctx.params, reference, wob))
+reference_result = ctx.modal(DrillString(ctx.params, reference, wob))
 nodes = reference_result.model.mesh.nodes
 reference_shapes = lateral_shapes_at(reference_result, nodes, n_modes)
 shapes = {}
 for m in meshes:
-    shapes[m] = lateral_shapes_at(modal_analysis(DrillString(ctx.params, m, wob)), nodes, n_modes)
+    shapes[m] = lateral_shapes_at(ctx.modal(DrillString(ctx.params, m, wob)), nodes, n_modes)
     check = np.max(np.abs(np.diag(mac(shapes[m], reference_shapes)) - diagonal[m]))
     print(f"mesh {m:>2s}: recomputed MAC diagonal differs from the stored one by {check:.1e}")
 

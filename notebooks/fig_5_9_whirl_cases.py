@@ -36,7 +36,6 @@ import matplotlib.pyplot as plt
 from drillstring import figures
 from drillstring.damping import damping_model
 from drillstring.fem import DrillString
-from drillstring.modal import modal_analysis
 from drillstring.plots import timehistory
 from drillstring.regimes import whirl_spectrum
 
@@ -167,7 +166,7 @@ for case in CASES:
 # %%
 for case in CASES:
     s = summary[case]
-    modes = modal_analysis(DrillString(ctx.params, ctx.profile["mesh.simulation"], s["wob_kN"] * 1e3))
+    modes = ctx.modal(DrillString(ctx.params, ctx.profile["mesh.simulation"], s["wob_kN"] * 1e3))
     omega_lat = modes.families["y"].omega
     law = damping_model(ctx.params, DAMPING, float(omega_lat[0]))
     j = int(np.argmin(np.abs(omega_lat / (2 * np.pi) - abs(s["whirl_frequency_hz"]))))

@@ -9,6 +9,7 @@ import sys
 from functools import lru_cache
 from pathlib import Path
 
+from drillstring.modal import modes_name
 from drillstring.provenance import code_files
 
 
@@ -64,3 +65,13 @@ def figure_caption(wildcards):
     member = ", ".join(f"{k} = {v}" for k, v in entry.get("member", {}).items())
     where = f"notebook ``{notebook_of(wildcards.fig)}``" + (f", member {member}" if member else "")
     return f"**{entry['number']}** {entry['caption']} ({where})"
+
+
+def modes_files(mesh, wobs_kN):
+    """The modes files (rule modes) of ``mesh`` at each weight on bit (kN), each once, in order."""
+    return [f"{RES}/modes/{modes_name(mesh, w * 1e3)}.npz" for w in dict.fromkeys(float(w) for w in wobs_kN)]
+
+
+def modes_roles(files):
+    """A figure's modes inputs by role ``modes/<mesh>_<W>kN`` (drillstring.figures.FigureContext.modal)."""
+    return {f"modes/{Path(f).stem}": f for f in files}

@@ -4,6 +4,7 @@
 rule map_shard:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["map_shard"],
         code=code("drillstring.maps"),
     output:
         f"{RES}/maps/{{damping}}/shard_{{shard}}.nc",
@@ -24,7 +25,7 @@ rule map_shard:
         f"logs/{SIZE}/maps/{{damping}}_shard_{{shard}}.log",
     shell:
         "{params.job[py]} -m drillstring.workflow map_shard --profile {params.job[profile]} "
-        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule map_gather:

@@ -11,6 +11,7 @@ rule manuscript:
         f"{RES}/modal_convergence.npz",
         f"{RES}/identification.json",
         f"{RES}/lever_arm.json",
+        MODES["manuscript"],
         model=MODEL_INPUTS,
         code=code_files("drillstring.manuscript"),
     output:

@@ -2,10 +2,36 @@
 # reduced-model time histories and the full-model runs (one job per case and model).
 # Included from the Snakefile, which defines RES, JOB, MODEL, PROFILE, MEM_MB, BENCH and code().
 
+# The modes of one (mesh, W_ob), solved once and read by every job, figure and the manuscript
+# that builds that string (MODES in the Snakefile says which files each reads).
+rule modes:
+    input:
+        model=MODEL_INPUTS,
+        code=code("drillstring.modal"),
+    output:
+        f"{RES}/modes/{{mesh}}_{{wob}}kN.npz",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+    wildcard_constraints:
+        mesh="[0-9]*n",
+        wob="[0-9]+(\\.[0-9]+)?",
+    benchmark:
+        f"{BENCH}/modes/{{mesh}}_{{wob}}kN.tsv"
+    resources:
+        mem_mb=MEM_MB["modes"],
+    log:
+        f"logs/{SIZE}/modes/{{mesh}}_{{wob}}kN.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow modes --profile {params.job[profile]} "
+        "--config {params.job[model]} --mesh {wildcards.mesh} --wob {wildcards.wob} --out {output} 2> {log}"
+
+
 # Each job logs to stderr, which the shell sends to its log file: one writer per log.
 rule modal_convergence:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["convergence"],
         code=code(),
     output:
         f"{RES}/modal_convergence.npz",
@@ -22,12 +48,13 @@ rule modal_convergence:
         f"logs/{SIZE}/modal_convergence.log",
     shell:
         "{params.job[py]} -m drillstring.workflow modal_convergence --profile {params.job[profile]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule linear_model:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["reference"],
         code=code(),
     output:
         f"{RES}/linear_model.json",
@@ -44,12 +71,13 @@ rule linear_model:
         f"logs/{SIZE}/linear_model.log",
     shell:
         "{params.job[py]} -m drillstring.workflow linear_model --profile {params.job[profile]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule time_histories_reduced:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["cases"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/time_histories_reduced.npz",
@@ -66,12 +94,13 @@ rule time_histories_reduced:
         f"logs/{SIZE}/time_histories_reduced.log",
     shell:
         "{params.job[py]} -m drillstring.workflow time_histories_reduced --profile {params.job[profile]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule time_history_full:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["case"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/full/{{case}}_{{model}}.npz",
@@ -91,4 +120,4 @@ rule time_history_full:
         f"logs/{SIZE}/full_{{case}}_{{model}}.log",
     shell:
         "{params.job[py]} -m drillstring.workflow time_history_full --profile {params.job[profile]} "
-        "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --out {output} 2> {log}"
+        "--config {params.job[model]} --case {wildcards.case} --model {wildcards.model} --modes {input.modes} --out {output} 2> {log}"

@@ -5,6 +5,7 @@
 rule dispersion:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["reference"],
         code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
         f"{RES}/dispersion.npz",
@@ -20,12 +21,13 @@ rule dispersion:
         f"logs/{SIZE}/dispersion.log",
     shell:
         "{params.job[py]} -m drillstring.workflow dispersion --profile {params.job[profile]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule frf_bands:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["reference"],
         code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
         f"{RES}/frf_bands.npz",
@@ -42,12 +44,13 @@ rule frf_bands:
         f"logs/{SIZE}/frf_bands.log",
     shell:
         "{params.job[py]} -m drillstring.workflow frf_bands --profile {params.job[profile]} "
-        "--config {params.job[model]} --out {output} 2> {log}"
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule probability_shard:
     input:
         model=MODEL_INPUTS,
+        modes=MODES["probability_shard"],
         code=code("drillstring.maps"),
     output:
         f"{RES}/probability/{{damping}}/shard_{{shard}}.nc",
@@ -68,7 +71,7 @@ rule probability_shard:
         f"logs/{SIZE}/probability/{{damping}}_shard_{{shard}}.log",
     shell:
         "{params.job[py]} -m drillstring.workflow probability_shard --profile {params.job[profile]} "
-        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --out {output} 2> {log}"
+        "--config {params.job[model]} --damping {wildcards.damping} --shard {wildcards.shard} --modes {input.modes} --out {output} 2> {log}"
 
 
 rule probability_gather:

@@ -164,6 +164,39 @@ def test_touching_a_family_notebook_reruns_exactly_its_members(built, family):
     assert _figures(proc) == FAMILIES[family] and _jobs(proc)["figure"] == 3, _jobs(proc)
 
 
+def test_touching_the_modal_analysis_resolves_the_modes_once_per_mesh_and_wob(built):
+    """The modes are a workflow output: each (mesh, W_ob) is solved by one job, whose file every
+    reader of that string takes (quick: meshes n, 2n, 3n at 220 kN; 4n at 100, 160 and 220 kN)."""
+    jobs = _dry_run_after_touching(built, "src/drillstring/modal.py")
+    assert jobs["modes"] == 6, jobs
+
+
+def test_a_modes_file_reruns_exactly_its_readers(built):
+    proc = _dry_run(built, "results/quick/modes/4n_100kN.npz")
+    jobs = _jobs(proc)
+    # the map and Monte Carlo shards of the 100 kN row, and the full runs of the 100 kN case
+    assert jobs["map_shard"] == 3 and jobs["probability_shard"] == 3, jobs
+    assert jobs["time_history_full"] == 2 and jobs["time_histories_reduced"] == 1, jobs
+    assert "modal_convergence" not in jobs and "linear_model" not in jobs and "frf_bands" not in jobs, jobs
+
+
+def test_each_shard_is_given_the_modes_of_its_own_rows(repo):
+    proc = _snakemake(repo, "--config", "size=quick", "-n", "-p", "-f", "results/quick/maps/rayleigh/shard_001.nc",
+                      "results/quick/probability/rayleigh/shard_000.nc")
+    assert proc.returncode == 0, proc.stderr
+    commands = [line for line in (proc.stdout + proc.stderr).splitlines() if " map_shard " in line or
+                " probability_shard " in line]
+    assert len(commands) == 2, commands
+    given = {}
+    for command in commands:
+        args = shlex.split(command.split(" 2> ")[0])
+        step = "map_shard" if "map_shard" in args else "probability_shard"
+        given[step] = args[args.index("--modes") + 1: args.index("--out")]
+    # quick: one W_ob row per shard, rows 100 and 220 kN
+    assert given == {"map_shard": ["results/quick/modes/4n_220kN.npz"],
+                     "probability_shard": ["results/quick/modes/4n_100kN.npz"]}, given
+
+
 def test_a_full_run_reruns_only_the_figures_of_its_case(built):
     """Figs. 5.5-5.7 and D.1-D.3 each read the runs of one case, not all six."""
     proc = _dry_run(built, "results/quick/full/c220_40_complete.npz")
@@ -182,7 +215,10 @@ def test_each_figure_job_declares_exactly_its_files(repo):
     job = _job_of(repo, "fig_5_15_map_adapted")
     assert job["family"] == "map" and job["member"] == {"damping": "adapted", "reference": "rayleigh"}
     assert job["inputs"] == {"map": "results/quick/maps/map_adapted.nc",
-                             "reference": "results/quick/maps/map_rayleigh.nc"}
+                             "reference": "results/quick/maps/map_rayleigh.nc",
+                             # the lateral modes at the lightest and heaviest W_ob of the grid
+                             "modes/4n_100kN": "results/quick/modes/4n_100kN.npz",
+                             "modes/4n_220kN": "results/quick/modes/4n_220kN.npz"}
     assert job["outputs"] == {"png": "figures/quick/fig_5_15_map_adapted.png",
                               "data": "figures/quick/fig_5_15_map_adapted.json"}
     assert job["text"]["title"].startswith("Fig. 5.15") and job["size"] == "quick"
@@ -190,6 +226,9 @@ def test_each_figure_job_declares_exactly_its_files(repo):
     assert job["inputs"] == {"complete": "results/quick/full/c100_80_complete.npz",
                              "simplified": "results/quick/full/c100_80_simplified.npz",
                              "reduced": "results/quick/time_histories_reduced.npz"}
+    job = _job_of(repo, "fig_5_12_damping_models_220kN_40rpm")
+    assert job["inputs"] == {"reduced": "results/quick/time_histories_reduced.npz",
+                             "modes/4n_220kN": "results/quick/modes/4n_220kN.npz"}
     job = _job_of(repo, "fig_5_2_natural_frequencies")
     assert "family" not in job and job["inputs"] == {"modal_convergence": "results/quick/modal_convergence.npz"}
 

@@ -161,6 +161,20 @@ class FigureContext:
             path = self.results / default
         return self._record(role, path, default or path.name)
 
+    def modal(self, string):
+        """The modes of ``string`` (a :class:`~drillstring.fem.DrillString`), from the workflow's modes file.
+
+        With a job: the declared input ``modes/<mesh>_<W_ob>kN`` (rule ``modes``), checked against the
+        string (:func:`drillstring.modal.load_modes`). Without one: ``<results>/modes/<...>.npz`` when it
+        exists, else the modes are solved here.
+        """
+        from .modal import load_modes, modal_analysis, modes_name
+
+        name = modes_name(string.mesh.name, string.wob)
+        if self.declared is None and not (self.results / "modes" / f"{name}.npz").exists():
+            return modal_analysis(string)
+        return load_modes(self.input(f"modes/{name}", f"modes/{name}.npz"), string)
+
     def result(self, filename: str) -> Path:
         """Path of the result file ``filename`` (relative to the results folder), provenance recorded.
 

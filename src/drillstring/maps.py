@@ -118,8 +118,10 @@ def _attrs(params: ModelParameters, profile: Profile, **extra) -> dict:
 
 
 def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: int, out: Path | None = None,
-              wob_per_shard: int | None = None, progress: bool = True):
-    """Simulate every point of one shard for one damping model; return (and write) an xarray Dataset."""
+              wob_per_shard: int | None = None, progress: bool = True, modes=None):
+    """Simulate every point of one shard for one damping model; return (and write) an xarray Dataset.
+
+    ``modes`` (a :class:`~drillstring.modal.ModeStore`) gives the modes of each W_ob; solved here when None."""
     import xarray as xr
 
     from .regimes import identify
@@ -138,7 +140,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
         bar = _progress_bar(wobs.size * int(round(duration / params.analysis["time_step_reduced"])),
                             f"map {damping} shard {shard}", "step")
     for i, wob in enumerate(wobs):
-        model = TimeDomainModel(params, mesh, wob * 1e3, kind="reduced")
+        model = TimeDomainModel(params, mesh, wob * 1e3, kind="reduced", modal=modes)
         last = [0]
 
         def report(n, total):
@@ -259,7 +261,7 @@ def pgrid(profile: Profile) -> MapGrid:
 
 
 def run_probability_shard(params: ModelParameters, profile: Profile, damping: str, shard: int, out: Path | None = None,
-                          progress: bool = True, wob_per_shard: int | None = None):
+                          progress: bool = True, wob_per_shard: int | None = None, modes=None):
     """Monte Carlo over random non-proportional damping for the points of one shard (Sec. 5.4.3).
 
     Every (W_ob, Omega, sample) member gets its own germ from the stream
@@ -292,7 +294,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
         bar = _progress_bar(wobs.size * len(blocks), f"probability map {damping} shard {shard}", "batch")
     for i, wob in enumerate(wobs):
         iw = first + i
-        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=modes)
         c_det = model.lateral_modal_damping(damping)
         m = c_det.size
         for block in blocks:

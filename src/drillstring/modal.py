@@ -10,13 +10,16 @@ frequencies apart (no arbitrary mixing of degenerate modes).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg
 
+from .config import ConfigError
 from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString, hermite_displacement
 
-__all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "lateral_shapes_at"]
+__all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "lateral_shapes_at",
+           "modes_name", "save_modes", "load_modes", "ModeStore"]
 
 FAMILIES = ("y", "z", "torsion")
 
@@ -110,6 +113,84 @@ def _solve_families(model, families, res):
         idx = np.argmax(np.abs(vec), axis=0)
         vec *= np.sign(vec[idx, np.arange(vec.shape[1])])
         res.families[fam] = FamilyModes(fam, omega, vec, model.families[fam])
+
+
+# ------------------------------------------------------------------ the modes as a workflow output
+def modes_name(mesh: str, wob_N: float) -> str:
+    """File stem of the modes of one (mesh, W_ob): ``'4n_220kN'``."""
+    return f"{mesh}_{wob_N / 1e3:g}kN"
+
+
+def _identity(string: DrillString) -> dict:
+    """What the modes of ``string`` depend on: the parameters, the mesh, W_ob and the stabilizers."""
+    return {"parameter_hash": string.params.hash, "mesh": string.mesh.name, "wob_N": float(string.wob),
+            "stabilizers": bool(string.with_stabilizers), "n_dof": int(string.n_dof)}
+
+
+def save_modes(result: ModalResult, path: str | Path) -> Path:
+    """Write every family's frequencies, mass-normalised shapes and DOF to ``path`` (``.npz``, atomic),
+    stamped with the parameters, mesh, W_ob and stabilizers they belong to (:func:`load_modes` checks them)."""
+    from .provenance import stamp, write_npz
+
+    arrays = {}
+    for f, fm in result.families.items():
+        arrays[f"{f}/omega"], arrays[f"{f}/shapes"], arrays[f"{f}/dof"] = fm.omega, fm.shapes, fm.dof
+    return write_npz(path, metadata=stamp(result.model.params, **_identity(result.model),
+                                          families=list(result.families)), **arrays)
+
+
+def load_modes(path: str | Path, string: DrillString) -> ModalResult:
+    """The modes of ``string`` read from a file of :func:`save_modes`.
+
+    Raises :class:`~drillstring.config.ConfigError` when the file was written for other parameters,
+    another mesh, W_ob or stabilizer setting, so stale modes are never used silently.
+    """
+    from .provenance import read_npz
+
+    arrays, meta = read_npz(path)
+    need = _identity(string)
+    found = {k: meta.get(k) for k in need}
+    if found != need:
+        diff = ", ".join(f"{k} = {found[k]!r} (this model: {need[k]!r})" for k in need if found[k] != need[k])
+        raise ConfigError(f"modes file {path}: written for another model: {diff}; "
+                          f"rebuild it (the workflow's rule 'modes') or leave it out")
+    res = ModalResult(model=string)
+    for f in meta["families"]:
+        dof = arrays[f"{f}/dof"]
+        if not np.array_equal(dof, string.families[f]):
+            raise ConfigError(f"modes file {path}: the DOF of family {f!r} differ from this model's")
+        res.families[f] = FamilyModes(f, arrays[f"{f}/omega"], arrays[f"{f}/shapes"], dof)
+    return res
+
+
+class ModeStore:
+    """The modes of each (mesh, W_ob), read from the workflow's modes files.
+
+    ``files`` are paths written by :func:`save_modes`, named by :func:`modes_name`. ``modal(string)``
+    returns the stored modes of that string (checked by :func:`load_modes`); a string that no file
+    covers is solved here, unless ``required``, when that is an error (a workflow job must have been
+    given every modes file it reads). Results are kept, so each file is read once.
+    """
+
+    def __init__(self, files=(), required: bool = False):
+        self.files = {Path(f).name.removesuffix(".npz"): Path(f) for f in files}
+        self.required = required
+        self._cache: dict[str, ModalResult] = {}
+
+    def modal(self, string: DrillString) -> ModalResult:
+        key = modes_name(string.mesh.name, string.wob)
+        cached = self._cache.get(key)
+        if cached is not None and _identity(cached.model) == _identity(string):
+            return cached
+        if key in self.files:
+            res = load_modes(self.files[key], string)
+        elif self.required:
+            raise ConfigError(f"modes of mesh {string.mesh.name}, W_ob {string.wob / 1e3:g} kN: no modes file "
+                              f"{key}.npz among the {len(self.files)} given ({sorted(self.files)})")
+        else:
+            res = modal_analysis(string)
+        self._cache[key] = res
+        return res
 
 
 def mac(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:

@@ -226,11 +226,13 @@ def collect(profile_name: str, model=None) -> dict:
 
     # time steps of Sec. 5 and App. D against our stability limits
     try:
+        from .modal import ModeStore
         from .timedomain import TimeDomainModel
 
         mesh = profile["mesh.simulation"]
-        red = TimeDomainModel(params, mesh, 220e3, kind="reduced").stability_limit()
-        full = TimeDomainModel(params, mesh, 220e3, kind="full").stability_limit()
+        modes = ModeStore(sorted((res / "modes").glob("*.npz")))  # the workflow's modes, where it wrote them
+        red = TimeDomainModel(params, mesh, 220e3, kind="reduced", modal=modes).stability_limit()
+        full = TimeDomainModel(params, mesh, 220e3, kind="full", modal=modes).stability_limit()
         out["stability"] = {"reduced_limit_s": red, "full_limit_s": full}
         row("Time step of the full model", "2.5e-4 s (converged)", f"stability limit {full:.3g} s",
             "stable" if 2.5e-4 < full else "unstable", "Sec. 5, App. D")

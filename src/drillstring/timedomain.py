@@ -56,7 +56,7 @@ from .config import ConfigError, ModelParameters
 from .damping import MODELS, damping_model, lateral_damping_matrix, torsional_damping_matrix
 from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString
 from .forces import bit_torque, wall_contact
-from .modal import ModalResult, modal_analysis
+from .modal import ModalResult, ModeStore, modal_analysis
 from .shape import element_rows
 
 __all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "simulate", "rpm_to_rad_s"]
@@ -204,10 +204,13 @@ class TimeDomainModel:
     geometric : bool
         Add the geometric nonlinear forces f_K, f_G, f_M ("complete model", Sec. 5.2).
         Without them this is the "simplified model"; unbalance is always kept.
+    modal : ModalResult or ModeStore, optional
+        The string's modes, or a store of the workflow's modes files to take them from (checked
+        against this string); solved here when omitted.
     """
 
     def __init__(self, params: ModelParameters, mesh: str = "4n", wob: float = 220e3, kind: str = "reduced",
-                 n_modes: int | None = None, geometric: bool = False, modal: ModalResult | None = None):
+                 n_modes: int | None = None, geometric: bool = False, modal: ModalResult | ModeStore | None = None):
         if kind not in ("reduced", "full"):
             raise ConfigError(f"model kind = {kind!r}: allowed are 'reduced' and 'full'")
         self.params = params
@@ -215,6 +218,8 @@ class TimeDomainModel:
         self.geometric_enabled = bool(geometric)
         self.string = DrillString(params, mesh, wob)
         self.wob = float(wob)
+        if isinstance(modal, ModeStore):  # the workflow's modes files
+            modal = modal.modal(self.string)
         self.modal = modal if modal is not None else modal_analysis(self.string)
         self.omega_1 = float(self.modal.families["y"].omega[0])
         ds = self.string

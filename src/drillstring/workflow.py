@@ -34,8 +34,28 @@ def step(fn):
     return fn
 
 
+def _store(files):
+    """The modes files a job was given (``--modes``): every model the job builds must find its file."""
+    from .modal import ModeStore
+
+    return ModeStore(files or (), required=files is not None)
+
+
 @step
-def modal_convergence(params, profile, out: Path) -> None:
+def modes(params, profile, out: Path, mesh: str = "", wob: float | None = None) -> None:
+    """Modes of one (mesh, W_ob) (Sec. 3.4), the input every later step and figure reads them from."""
+    from .modal import save_modes
+
+    if not mesh or wob is None:
+        raise ConfigError(f"modes: --mesh and --wob are required (mesh = {mesh!r}, wob = {wob!r})")
+    t0 = time.perf_counter()
+    res = modal_analysis(DrillString(params, mesh, float(wob) * 1e3))
+    save_modes(res, out)
+    log.info("modes of mesh %s at %g kN: %d DOF, %.2f s", mesh, wob, res.model.n_dof, time.perf_counter() - t0)
+
+
+@step
+def modal_convergence(params, profile, out: Path, modes=None) -> None:
     """Natural frequencies of every convergence mesh and the MAC against the reference (Sec. 5.1)."""
     wob = profile["wob_reference"] * 1e3
     meshes = list(profile["mesh.convergence"])
@@ -45,7 +65,7 @@ def modal_convergence(params, profile, out: Path) -> None:
     for name in dict.fromkeys(meshes + [ref_name]):
         t0 = time.perf_counter()
         model = DrillString(params, name, wob)
-        results[name] = (model, modal_analysis(model))
+        results[name] = (model, _store(modes).modal(model))
         log.info("mesh %s: %d DOF, modal analysis %.2f s", name, model.n_dof, time.perf_counter() - t0)
     ref_model, ref_res = results[ref_name]
     # Compare shapes point by point on the reference mesh's nodes (Hermite interpolation).
@@ -64,11 +84,11 @@ def modal_convergence(params, profile, out: Path) -> None:
 
 
 @step
-def linear_model(params, profile, out: Path) -> None:
+def linear_model(params, profile, out: Path, modes=None) -> None:
     """Modes of the simulation mesh at the reference W_ob, damping fits and their dimensional form."""
     wob = profile["wob_reference"] * 1e3
     model = DrillString(params, profile["mesh.simulation"], wob)
-    res = modal_analysis(model)
+    res = _store(modes).modal(model)
     omega_1 = float(res.families["y"].omega[0])
     wstar, xi = reference_points(params)
     fits = fit_all(params)
@@ -134,7 +154,7 @@ def _progress_logger(label):
 
 
 @step
-def time_histories_reduced(params, profile, out: Path) -> None:
+def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
     """Reduced-model runs of every case: Rayleigh for all cases, the three damping models for Figs. 5.11-5.13.
 
     Members with the same W_ob share a modal basis and run as one batch.
@@ -151,7 +171,7 @@ def time_histories_reduced(params, profile, out: Path) -> None:
             jobs.setdefault(wob, []).append((name, rpm, dm))
     arrays, cases_meta = {}, {}
     for wob, members in jobs.items():
-        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
         rpm = [m[1] for m in members]
         damping = [m[2] for m in members]
         t0 = time.perf_counter()
@@ -169,7 +189,8 @@ def time_histories_reduced(params, profile, out: Path) -> None:
 
 
 @step
-def time_history_full(params, profile, out: Path, case: str = "c220_40", model_kind: str = "simplified") -> None:
+def time_history_full(params, profile, out: Path, case: str = "c220_40", model_kind: str = "simplified",
+                      modes=None) -> None:
     """One full-DOF run (simplified or complete model, Rayleigh damping) of a case (Figs. 5.5-5.7, D.1-D.3)."""
     from .regimes import identify
     from .timedomain import TimeDomainModel, simulate
@@ -177,7 +198,7 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
     wob, rpm = CASES[case]
     duration = profile["time_histories.full_duration"]
     model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="full",
-                            geometric=(model_kind == "complete"))
+                            geometric=(model_kind == "complete"), modal=_store(modes))
     t0 = time.perf_counter()
     res = simulate(model, [rpm], "rayleigh", duration=duration, output_dt=profile["time_histories.output_interval"],
                    progress=_progress_logger(f"{case} {model_kind}"))
@@ -190,23 +211,23 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
 
 
 @step
-def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0) -> None:
+def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0, modes=None) -> None:
     """One shard of a dynamic map (Sec. 5.3.3): whole W_ob rows, every top speed, one damping model."""
     from .maps import run_shard
 
-    run_shard(params, profile, damping, int(shard), out=out)
+    run_shard(params, profile, damping, int(shard), out=out, modes=_store(modes))
 
 
 @step
-def probability_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0) -> None:
+def probability_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0, modes=None) -> None:
     """One shard of a Monte Carlo probability map (Sec. 5.4.3)."""
     from .maps import run_probability_shard
 
-    run_probability_shard(params, profile, damping, int(shard), out=out)
+    run_probability_shard(params, profile, damping, int(shard), out=out, modes=_store(modes))
 
 
 @step
-def dispersion(params, profile, out: Path) -> None:
+def dispersion(params, profile, out: Path, modes=None) -> None:
     """Damping ratios read from the diagonal of random modal damping matrices (Sec. 5.4.1, Figs. 5.17-5.18).
 
     For each damping model and dispersion: ``xi_rnd_ik = C_hat_ii / (2 omega_i)`` for the kept lateral
@@ -220,7 +241,7 @@ def dispersion(params, profile, out: Path) -> None:
     deltas = [float(d) for d in st["dispersions"]["value"]]
     N = int(profile["stochastic.dispersion_samples"])
     wob = profile["wob_reference"]
-    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
     om = model.families["y"].omega
     m = om.size
     arrays = {"omega": om}
@@ -247,7 +268,7 @@ def dispersion(params, profile, out: Path) -> None:
 
 
 @step
-def frf_bands(params, profile, out: Path) -> None:
+def frf_bands(params, profile, out: Path, modes=None) -> None:
     """FRF envelopes of the lateral plane under unbalance at constant rotation (Sec. 5.4.2, Figs. 5.19-5.21).
 
     One plane (v, theta_z), no torsion, no impact; excitation = the BHA unbalance at speed w,
@@ -265,7 +286,7 @@ def frf_bands(params, profile, out: Path) -> None:
     f0, f1 = (float(v) for v in st["frf_frequency_range"]["value"])
     N = int(profile["stochastic.frf_samples"])
     wob = profile["wob_reference"]
-    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced")
+    model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
     fam = model.families["y"]
     om = fam.omega
     # an even grid plus every natural frequency in the band: the lightly damped peaks
@@ -376,6 +397,11 @@ def main(argv=None) -> int:
     ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
     ap.add_argument("--candidate", default=None, help="stabilizer candidate (identification_candidate)")
     ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification)")
+    ap.add_argument("--modes", nargs="+", default=None,
+                    help="modes files (rule 'modes') of every (mesh, W_ob) the step builds; without it the step "
+                         "solves the modes itself")
+    ap.add_argument("--mesh", default=None, help="mesh of the modes step (n, 2n, ...)")
+    ap.add_argument("--wob", type=float, default=None, help="weight on bit of the modes step (kN)")
     ap.add_argument("--study", default=None,
                     help="identification study file (default config/identification.yaml; identification steps)")
     args = ap.parse_args(argv)
@@ -405,6 +431,17 @@ def main(argv=None) -> int:
         kwargs["candidate"] = args.candidate
     if args.inputs:
         kwargs["inputs"] = args.inputs
+    if args.mesh is not None or args.wob is not None:
+        if args.step != "modes":
+            print(f"drillstring.workflow: error: --mesh and --wob apply to the modes step, not {args.step}",
+                  file=sys.stderr)
+            return 2
+        kwargs.update(mesh=args.mesh or "", wob=args.wob)
+    if args.modes is not None:
+        if args.step in ("modes",) or args.step.startswith(("identification", "lever_arm")):
+            print(f"drillstring.workflow: error: --modes does not apply to {args.step}", file=sys.stderr)
+            return 2
+        kwargs["modes"] = args.modes
     if args.study is not None:
         if not args.step.startswith(("identification", "lever_arm")):
             print(f"drillstring.workflow: error: --study applies to the identification steps, not {args.step}",

@@ -26,12 +26,10 @@ from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
-from threadpoolctl import threadpool_limits
 
 from .. import figures
 from ..damping import damping_model
 from ..fem import DrillString
-from ..modal import modal_analysis
 from ..provenance import read_npz
 from .maps import DAMPING_LABELS
 
@@ -245,9 +243,7 @@ def modes_in_band(ctx: figures.FigureContext, bands: FrfBands) -> ModesInBand:
     ModesInBand
     """
     f = bands.frequency_hz
-    with threadpool_limits(limits=1, user_api="blas"):  # dense eigh is far slower with threads on a busy machine
-        omega = modal_analysis(DrillString(ctx.params, ctx.profile["mesh.simulation"], bands.wob_kN * 1e3),
-                               families=("y",)).families["y"].omega
+    omega = ctx.modal(DrillString(ctx.params, ctx.profile["mesh.simulation"], bands.wob_kN * 1e3)).families["y"].omega
     f_n = omega / (2 * np.pi)
     in_band = (f_n >= f[0]) & (f_n <= f[-1])
     xi = damping_model(ctx.params, bands.damping, float(omega[0])).ratio(omega[in_band])

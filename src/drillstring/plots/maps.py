@@ -36,13 +36,11 @@ import xarray as xr
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
-from threadpoolctl import threadpool_limits
 
 from .. import figures
 from ..damping import MODELS, damping_model
 from ..fem import DrillString
 from ..indicators import fraction, map_statistics, stick_slip_corner
-from ..modal import modal_analysis
 from ..stochastic import wilson_interval
 
 __all__ = ["DAMPING_LABELS", "FLAGS", "COMPARED_KEYS", "fraction", "percent", "listed", "no_nan",
@@ -454,10 +452,8 @@ def lateral_modes_in_band(ctx: figures.FigureContext, the_map: DynamicMap) -> La
     wob, rpm = the_map.wob, the_map.rpm
     band_hz = (rpm.min() / 60.0, max(rpm.max() / 60.0, max(the_map.rolling_ratio.values()) * rpm.max() / 60.0))
     lateral = {}
-    with threadpool_limits(limits=1, user_api="blas"):  # dense eigh is far slower with threads on a busy machine
-        for w in sorted({float(wob.min()), float(wob.max())}):
-            lateral[w] = modal_analysis(DrillString(ctx.params, ctx.profile["mesh.simulation"], w * 1e3),
-                                        families=("y",)).families["y"].omega
+    for w in sorted({float(wob.min()), float(wob.max())}):
+        lateral[w] = ctx.modal(DrillString(ctx.params, ctx.profile["mesh.simulation"], w * 1e3)).families["y"].omega
     light, heavy = min(lateral), max(lateral)
     in_band = {w: (om / (2 * np.pi) >= band_hz[0]) & (om / (2 * np.pi) <= band_hz[1]) for w, om in lateral.items()}
     shift = lateral[heavy][in_band[light]] / lateral[light][in_band[light]] - 1.0

@@ -37,7 +37,6 @@ import numpy as np
 from .. import figures
 from ..damping import MODELS, damping_model
 from ..fem import DrillString
-from ..modal import modal_analysis
 from ..provenance import read_npz
 from ..regimes import rolling_whirl_frequency, severity_index
 
@@ -526,7 +525,7 @@ def lateral_damping_ratios(ctx: figures.FigureContext, string: DrillString) -> d
     lateral frequency :math:`\\omega_1`, as in the simulation (Eqs. 4.5, 4.9, 4.13).
     """
     threshold_hz = ctx.params.analysis["frequency_threshold"]
-    omega_lat = modal_analysis(string).families["y"].omega
+    omega_lat = ctx.modal(string).families["y"].omega
     inside = omega_lat[omega_lat / (2 * np.pi) <= threshold_hz]
     return {m: damping_model(ctx.params, m, float(omega_lat[0])).ratio(inside) for m in MODELS}
 
