@@ -75,11 +75,12 @@ print(point)
 # frequency $\omega_1$ as in the simulation.
 
 # %%
-ratios = timehistory.lateral_damping_ratios(ctx, point.string)
+threshold_hz = ctx.params.analysis["frequency_threshold"]
+ratios = history_analysis.lateral_damping_ratios(ctx.params, ctx.modal(point.string).families["y"].omega, threshold_hz)
 for law, xi in ratios.items():
     rel = xi / ratios["rayleigh"]
     print(f"{law:10s} xi = {100 * xi.min():.3f}..{100 * xi.max():.3f} % over {xi.size} modes "
-          f"below {ctx.params.analysis['frequency_threshold']:g} Hz; relative to Rayleigh {rel.min():.3f}..{rel.max():.3f}")
+          f"below {threshold_hz:g} Hz; relative to Rayleigh {rel.min():.3f}..{rel.max():.3f}")
 
 # %% [markdown]
 # ## Indicators and differences

@@ -53,6 +53,7 @@ import numpy as np
 from IPython.display import display
 
 from drillstring import figures, frf_analysis
+from drillstring.fem import DrillString
 from drillstring.plots import DAMPING_LABELS, frf
 
 figures.style()
@@ -101,7 +102,8 @@ for delta, v in summary.items():
 # with the distance from each natural frequency to the nearest point of the grid.
 
 # %%
-modes = frf.modes_in_band(ctx, bands)  # modal analysis, then frf_analysis.modes_in_band
+omega_y = ctx.modal(DrillString(ctx.params, ctx.profile["mesh.simulation"], bands.wob_kN * 1e3)).families["y"].omega
+modes = frf_analysis.modes_in_band(ctx.params, bands.damping, omega_y, bands.frequency_hz)
 resolution = frf_analysis.grid_resolution(bands, modes)
 r = resolution  # a short name for the lines below
 print(f"highest sampled peak {r['highest_sampled_peak_hz']:.4f} Hz, {r['its_distance_in_half_bandwidths']:.1f} "

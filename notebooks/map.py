@@ -42,6 +42,7 @@ import numpy as np
 from IPython.display import display
 
 from drillstring import figures, map_analysis
+from drillstring.fem import DrillString
 from drillstring.map_analysis import percent
 from drillstring.plots import DAMPING_LABELS, maps
 
@@ -149,7 +150,10 @@ for i in range(wob.size - 1, -1, -1):  # map_analysis.dynamic_text_map, heaviest
 # modes says how strongly each law damps them (relative to Rayleigh, $C_{L_1}$).
 
 # %%
-lateral = maps.lateral_modes_in_band(ctx, the_map)  # modal analysis, then map_analysis.lateral_modes
+mesh = ctx.profile["mesh.simulation"]
+omega_y = {w: ctx.modal(DrillString(ctx.params, mesh, w * 1e3)).families["y"].omega  # the workflow's modes files
+           for w in sorted({float(the_map.wob.min()), float(the_map.wob.max())})}
+lateral = map_analysis.lateral_modes(ctx.params, omega_y, map_analysis.lateral_band_hz(the_map.rpm, the_map.rolling_ratio))
 light, heavy, in_band, shift = lateral.light, lateral.heavy, lateral.in_band, lateral.shift
 print(f"lateral modes (one plane) between {lateral.band_hz[0]:.2f} and {lateral.band_hz[1]:.2f} Hz: "
       f"{int(in_band[light].sum())} at {light:g} kN, {int(in_band[heavy].sum())} at {heavy:g} kN; "

@@ -2,8 +2,7 @@
 
 The family notebook ``notebooks/frf_band.py`` (one member per law) reads and analyses the stored
 bands with :mod:`drillstring.frf_analysis` and draws them here (:func:`draw_frf_bands`).
-:func:`modes_in_band` runs the modal analysis at the bands' W_ob and hands the frequencies to
-:func:`drillstring.frf_analysis.modes_in_band`.  Frequencies are in Hz, amplitudes in m.
+Frequencies are in Hz, amplitudes in m.
 """
 
 from __future__ import annotations
@@ -12,37 +11,14 @@ from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
-from threadpoolctl import threadpool_limits
 
-from .. import figures, frf_analysis
-from ..fem import DrillString
+from .. import figures
 from ..frf_analysis import KINDS, FrfBands, ModesInBand
-from ..modal import modal_analysis
 from . import DAMPING_LABELS
 
-__all__ = ["COLOURS", "modes_in_band", "draw_frf_bands"]
+__all__ = ["COLOURS", "draw_frf_bands"]
 
 COLOURS = {"prop": "k", "nonprop": "C0", "nonprop_bellos_inman": "C4"}
-
-
-def modes_in_band(ctx: figures.FigureContext, bands: FrfBands) -> ModesInBand:
-    """:func:`drillstring.frf_analysis.modes_in_band` of the lateral family ``y`` at the W_ob of the bands.
-
-    Parameters
-    ----------
-    ctx : FigureContext
-        The figure's context (parameters, simulation mesh of the profile).
-    bands : FrfBands
-
-    Returns
-    -------
-    ModesInBand
-    """
-    f = bands.frequency_hz
-    with threadpool_limits(limits=1, user_api="blas"):  # dense eigh is far slower with threads on a busy machine
-        omega = modal_analysis(DrillString(ctx.params, ctx.profile["mesh.simulation"], bands.wob_kN * 1e3),
-                               families=("y",)).families["y"].omega
-    return frf_analysis.modes_in_band(ctx.params, bands.damping, omega, f)
 
 
 def draw_frf_bands(bands: FrfBands, modes: ModesInBand, summary: dict[str, dict[str, Any]]):

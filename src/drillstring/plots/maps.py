@@ -3,8 +3,6 @@
 The family notebooks (``notebooks/map.py``, ``notebooks/probability_map.py``; one member per
 lateral damping law) read and analyse a map with :mod:`drillstring.map_analysis` and draw it
 here: :func:`draw_dynamic_map` (Sec. 5.3.3) and :func:`draw_probability_map` (Sec. 5.4.3).
-:func:`lateral_modes_in_band` runs the modal analysis at the lightest and heaviest W_ob of a map
-and hands the frequencies to :func:`drillstring.map_analysis.lateral_modes`.
 Frequencies are in Hz, weights on bit in kN, top speeds in rpm.
 """
 
@@ -15,15 +13,12 @@ import numpy as np
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
-from threadpoolctl import threadpool_limits
 
 from .. import figures
-from ..fem import DrillString
-from ..map_analysis import DynamicMap, LateralModes, ProbabilityMap, lateral_band_hz, lateral_modes, rolling_hz, synchronous_hz
-from ..modal import modal_analysis
+from ..map_analysis import DynamicMap, ProbabilityMap, rolling_hz, synchronous_hz
 from . import DAMPING_LABELS
 
-__all__ = ["lateral_modes_in_band", "draw_dynamic_map", "draw_probability_map"]
+__all__ = ["draw_dynamic_map", "draw_probability_map"]
 
 
 def _cell_edges(x, default_step: float) -> np.ndarray:
@@ -38,29 +33,6 @@ def _cell_edges(x, default_step: float) -> np.ndarray:
 def _masked(a) -> np.ma.MaskedArray:
     """A NaN-aware copy for plotting."""
     return np.ma.masked_invalid(np.asarray(a, dtype=float))
-
-
-def lateral_modes_in_band(ctx: figures.FigureContext, the_map: DynamicMap) -> LateralModes:
-    """:func:`drillstring.map_analysis.lateral_modes` of the lateral family ``y`` at the lightest and
-    heaviest W_ob of ``the_map``, in the band :func:`drillstring.map_analysis.lateral_band_hz`.
-
-    Parameters
-    ----------
-    ctx : FigureContext
-        The figure's context (parameters, simulation mesh of the profile).
-    the_map : DynamicMap
-
-    Returns
-    -------
-    LateralModes
-    """
-    wob, rpm = the_map.wob, the_map.rpm
-    lateral = {}
-    with threadpool_limits(limits=1, user_api="blas"):  # dense eigh is far slower with threads on a busy machine
-        for w in sorted({float(wob.min()), float(wob.max())}):
-            lateral[w] = modal_analysis(DrillString(ctx.params, ctx.profile["mesh.simulation"], w * 1e3),
-                                        families=("y",)).families["y"].omega
-    return lateral_modes(ctx.params, lateral, lateral_band_hz(rpm, the_map.rolling_ratio))
 
 
 def draw_dynamic_map(the_map: DynamicMap):

@@ -4,9 +4,7 @@ The family notebooks (``notebooks/complete_vs_simplified.py``, Figs. 5.5-5.7;
 ``notebooks/full_vs_reduced.py``, Figs. D.1-D.3; ``notebooks/damping_models.py``, Figs. 5.11-5.13)
 read and compare the runs with :mod:`drillstring.history_analysis` and draw them here:
 :func:`comparison_figure` (two runs of one condition) and :func:`damping_figure` (the three
-lateral damping laws, with :func:`draw_whirl_spectra`).  :func:`lateral_damping_ratios` runs the
-modal analysis of a string and hands its lateral frequencies to
-:func:`drillstring.history_analysis.lateral_damping_ratios`.
+lateral damping laws, with :func:`draw_whirl_spectra`).
 
 Units: time in s, displacements in m (mm in figures), speeds in rad/s, frequencies in Hz.
 """
@@ -18,12 +16,10 @@ from typing import Any, Mapping
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .. import figures, history_analysis
-from ..fem import DrillString
+from .. import figures
 from ..history_analysis import Run
-from ..modal import modal_analysis
 
-__all__ = ["DAMPING_LABELS", "DAMPING_STYLES", "comparison_figure", "lateral_damping_ratios", "draw_whirl_spectra",
+__all__ = ["DAMPING_LABELS", "DAMPING_STYLES", "comparison_figure", "draw_whirl_spectra",
            "damping_figure"]
 
 # How the figures name and draw the three lateral damping laws of chapter 4.
@@ -101,15 +97,6 @@ def comparison_figure(t: np.ndarray, runs: Mapping[str, Any], labels: Mapping[st
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return fig
-
-
-def lateral_damping_ratios(ctx: figures.FigureContext, string: DrillString) -> dict[str, np.ndarray]:
-    """:func:`drillstring.history_analysis.lateral_damping_ratios` at the lateral modes of ``string``
-    (one plane) below ``analysis.frequency_threshold`` (5 Hz)."""
-    threshold_hz = ctx.params.analysis["frequency_threshold"]
-    omega_lat = modal_analysis(string).families["y"].omega
-    return history_analysis.lateral_damping_ratios(ctx.params, omega_lat, threshold_hz)
-
 
 def draw_whirl_spectra(ax, spectra: Mapping[str, tuple], summary: Mapping[str, dict], *, omega: float,
                        rolling_hz: float, f_max: float) -> None:
