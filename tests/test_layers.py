@@ -1,0 +1,55 @@
+"""The library's layers (README, "Repository layout"): a module imports only from its own layer, the
+layers below it, and the io layer. Read from the import statements, so a new upward import fails here."""
+
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "src" / "drillstring"
+
+LAYERS = [
+    ("model", {"config", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric", "geometric",
+               "forces"}),
+    ("analysis", {"modal", "damping", "stochastic", "indicators"}),
+    ("simulation", {"timedomain", "regimes"}),
+    ("studies", {"maps", "identification"}),
+    ("results", {"map_analysis", "frf_analysis", "history_analysis", "figures"}),
+    ("drawing", {"plots"}),
+    ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),
+]
+IO = {"provenance"}  # stamps, atomic writes, code files: used by every layer
+RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
+
+
+def _imports(path: Path, module: str):
+    """The package modules ``path`` imports (relative imports, at any depth of the file)."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            inside_plots = module == "plots"
+            if inside_plots and node.level == 1:
+                continue  # plots/ importing its own modules
+            target = (node.module or "").split(".")[0]
+            yield from ([target] if target else [a.name for a in node.names])
+
+
+def test_every_module_has_a_layer():
+    modules = {p.stem for p in PACKAGE.glob("*.py")} | {"plots"}
+    assert modules <= set(RANK) | IO, sorted(modules - set(RANK) - IO)
+
+
+def test_no_module_imports_from_a_layer_above_it():
+    upward = []
+    for path in [*PACKAGE.glob("*.py"), *PACKAGE.glob("plots/*.py")]:
+        module = "plots" if path.parent.name == "plots" else path.stem
+        for target in _imports(path, module):
+            if target in IO or target not in RANK or module in IO:
+                continue
+            if RANK[target] > RANK[module]:
+                upward.append(f"{path.relative_to(PACKAGE)} ({LAYERS[RANK[module]][0]}) imports {target} "
+                              f"({LAYERS[RANK[target]][0]})")
+    assert not upward, upward
+
+
+def test_the_io_layer_imports_only_the_model_layer():
+    for name in IO:
+        for target in _imports(PACKAGE / f"{name}.py", name):
+            assert target in IO or RANK.get(target, 0) == 0 or target == "__init__", (name, target)
