@@ -59,7 +59,8 @@ from .forces import bit_torque, wall_contact
 from .modal import ModalResult, modal_analysis
 from .shape import element_rows
 
-__all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "simulate", "rpm_to_rad_s"]
+__all__ = ["StabilityError", "DivergenceError", "TimeDomainModel", "SimulationResult", "CentralDifference", "simulate",
+           "rpm_to_rad_s"]
 
 FAMILIES = ("y", "z", "torsion")
 INITIAL_STATES = ("rest", "rigid_rotation")
@@ -397,12 +398,18 @@ class TimeDomainModel:
         phidd = S["phi"] @ qddT
         vdd = S["v"] @ qddT
         wdd = S["w"] @ qddT
+        fv, fw, fp = self._unbalance_at_gauss_points(psi, phid, phidd, vdd, wdd)
+        out += (S["vT"] @ fv + S["wT"] @ fw + S["phiT"] @ fp).T
+
+    def _unbalance_at_gauss_points(self, psi, phid, phidd, vdd, wdd):
+        """The unbalance force densities times the quadrature weights at the Gauss points of the eccentric
+        elements, ``(f_v, f_w, f_phi)``, each (n_gauss, B) like the inputs (one formula for every kernel)."""
         c, s = np.cos(psi), np.sin(psi)
         scale = self._gauss_scale[:, None]
         fv = scale * (phid**2 * c + phidd * s)
         fw = scale * (phid**2 * s - phidd * c)
         fp = -scale * (wdd * c - vdd * s)
-        out += (S["vT"] @ fv + S["wT"] @ fw + S["phiT"] @ fp).T
+        return fv, fw, fp
 
     def nonlinear_forces(self, q_all, qd_all, qdd_all, theta, Omega, include_bit=False):
         """All nonlinear generalised forces on every DOF, shape (B, n_all).
@@ -506,62 +513,57 @@ class TimeDomainModel:
         return -np.outer(Omega, Ct1[1:])
 
 
-def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_threads: int | None = 1, **kwargs) -> SimulationResult:
+KERNELS = ("auto", "restricted", "general", "reference")
+
+
+def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_threads: int | None = 1,
+             kernel: str = "auto", **kwargs) -> SimulationResult:
     """Integrate a batch of drilling conditions with central differences (see :func:`_simulate`).
 
     ``blas_threads`` caps the BLAS threads during the run (default 1): the step's
     matrix products are small, and threads only contend with the other jobs of a
     workflow (measured: a (32 x 800) x (800 x 243) product takes 0.3 ms on one
     thread and 8-30 ms on two busy cores).  ``None`` leaves BLAS alone.
+
+    ``kernel`` picks the implementation: ``'auto'`` (default) is :class:`CentralDifference` with the
+    restricted projections for a reduced model without geometric terms (``'restricted'``) and the
+    full state vectors otherwise (``'general'``); ``'reference'`` is the kernel before issue 11
+    (:func:`_simulate_reference`), kept for comparison.
     """
+    if kernel not in KERNELS:
+        raise ConfigError(f"kernel = {kernel!r}: allowed are {list(KERNELS)}")
+    if kernel == "reference":
+        def run():
+            return _simulate_reference(model, rpm, damping, *args, **kwargs)
+    else:
+        def run():
+            return _simulate(model, rpm, damping, *args, kernel=kernel, **kwargs)
     if blas_threads is None:
-        return _simulate(model, rpm, damping, *args, **kwargs)
+        return run()
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(limits=blas_threads, user_api="blas"):
-        return _simulate(model, rpm, damping, *args, **kwargs)
+        return run()
 
 
-def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
-             output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
-             on_divergence: str = "raise", progress=None, check_every: int = 100,
-             initial_state: str | None = None, initial_displacement: dict | None = None,
-             initial_velocity: dict | None = None) -> SimulationResult:
-    """Integrate a batch of drilling conditions with central differences.
+@dataclass
+class _RunSettings:
+    """Checked run parameters shared by the kernels."""
 
-    Parameters
-    ----------
-    model : TimeDomainModel
-        Mesh, weight on bit and reduction.
-    rpm : array_like (B,)
-        Top-drive speeds Omega in rpm.
-    damping : str or list of str
-        Lateral damping model per member (``'rayleigh'``, ``'adapted'``, ``'polynomial'``).
-    duration : float
-        Simulated time (s).
-    dt : float, optional
-        Time step (s); default ``analysis.time_step_reduced`` or ``time_step_full``.
-    output_dt : float
-        Interval of the recorded signals (s); rounded to a multiple of ``dt``.
-    steady_fraction : float, optional
-        Last fraction of the run used for the indices (default 0.2).
-    lateral_modal_damping : array (B, m, m), optional
-        Full modal damping matrices of the kept lateral modes (reduced model), the
-        same for y and z (Sec. 4.2); overrides ``damping``.
-    on_divergence : {'raise', 'flag'}
-        Raise :class:`DivergenceError`, or freeze the diverged member, mark it and go on.
-    initial_state : {'rest', 'rigid_rotation'}, optional
-        Default ``analysis.initial_state``.  ``'rest'``: every DOF at rest in the absolute
-        formulation (zero initial conditions of Eqs. 3.48-3.49) while the top drive turns at
-        Omega from t = 0, i.e. ``phi = 0`` and ``phi_dot = -Omega`` in the relative torsion
-        coordinates.  ``'rigid_rotation'``: the string turning rigidly at Omega, geometric
-        centres at rest (every eccentric mass centre then starts at ``e Omega``).
-    initial_displacement, initial_velocity : dict, optional
-        Generalised coordinates ``{family: (B, n_f)}`` added to the named initial state,
-        e.g. to start on a known steady orbit (relative torsion coordinates).
-    """
+    rpm: np.ndarray
+    Omega: np.ndarray
+    B: int
+    dt: float
+    n_steps: int
+    every: int
+    steady_start_step: int
+    initial_state: str
+    duration: float
+
+
+def _run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_fraction, initial_state) -> _RunSettings:
+    """Validate the run parameters of :func:`simulate` (the stability limit included)."""
     p = model.params
-    t_wall = time.perf_counter()
     rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
     if np.any(~np.isfinite(rpm)) or np.any(rpm <= 0):
         raise ConfigError(f"rpm = {rpm.tolist()}: top speeds must be finite and > 0 rpm")
@@ -597,6 +599,534 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
     n_steps = int(round(duration / dt))
     every = max(1, int(round(output_dt / dt)))
     steady_start_step = int(np.floor((1.0 - steady_fraction) * n_steps))
+    return _RunSettings(rpm, Omega, B, float(dt), n_steps, every, steady_start_step, initial_state, float(duration))
+
+
+# ------------------------------------------------------------------ the integrator (issues 11 and 13)
+class _FullVectorForces:
+    """Nonlinear forces from the full physical state (every DOF): any model, geometric terms included.
+
+    The state is projected onto all ``n_all`` DOF each step and :meth:`TimeDomainModel.nonlinear_forces`
+    evaluated there, as the reference kernel does.
+    """
+
+    def __init__(self, model: TimeDomainModel, Omega, dt: float):
+        self.model, self.Omega, self.dt = model, Omega, dt
+        self.nodes = np.arange(model.string.mesh.n_nodes)
+
+    def _physical(self, xs):
+        m = self.model
+        q = np.zeros((self.Omega.size, m.n_all))
+        for f, fam in m.families.items():
+            q[:, m.family_all[f]] = fam.to_physical(xs[f])
+        return q
+
+    def start(self, x, x_prev):
+        self.q, self.q_prev = self._physical(x), self._physical(x_prev)
+        self.a_prev = np.zeros_like(self.q)
+
+    def evaluate(self, n: int, x, x_prev, theta):
+        m, q = self.model, self.q
+        F = m.nonlinear_forces(q, (q - self.q_prev) / self.dt, self.a_prev, theta, self.Omega)
+        G = {f: fam.to_generalised(F[:, m.family_all[f]]) for f, fam in m.families.items()}
+        r = np.hypot(q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE])
+        obs = m.obs_node
+        self.ratio = np.max(r / m.r_c, axis=1)
+        self.r_obs = r[:, obs] / m.r_c[obs]
+        self.touch_nodes, self.touch = self.nodes, r > m.r_c
+        self.v_obs = q[:, DOF_PER_NODE * obs + V]
+        self.w_obs = q[:, DOF_PER_NODE * obs + W]
+        return G
+
+    def advance(self, x_new):
+        q_new = self._physical(x_new)
+        self.a_prev = (q_new - 2 * self.q + self.q_prev) / self.dt**2
+        self.q_prev, self.q = self.q, q_new
+
+    def freeze(self, mask):
+        for a in (self.q, self.q_prev, self.a_prev):
+            a[mask] = 0.0
+
+
+class _RestrictedForces:
+    """Nonlinear forces of a reduced model without geometric terms from the rows of the modes they need.
+
+    * wall contact: ``v`` and ``w`` at the nodes (the family's v (w) rows of ``P``, not the slopes);
+      the forces, and ``phi``, ``phi_dot`` of the contact torque, only at the nodes where some member
+      touches (``r > r_c``); none touching, no contact work at all;
+    * unbalance: the rows of the DOF of the eccentric elements only (``v``, ``theta_z`` of y; ``w``,
+      ``theta_y`` of z), the previous step's acceleration from the last three projections of those
+      rows; the torsion angle at the Gauss points from the (small) torsion family directly.
+
+    The force formulas are those of the model: :func:`drillstring.forces.wall_contact` on the gathered
+    nodes and :meth:`TimeDomainModel._unbalance_at_gauss_points` with the sparse interpolation
+    ``TimeDomainModel._S`` (built from the shape-function rows ``_Nv, _Nw, _Nphi``) restricted to the
+    rows above.  Gauss-point arrays are laid out (n_gauss, B) like :meth:`TimeDomainModel._unbalance`.
+    """
+
+    THRESHOLD = 1.0 - 1e-9  # gather nodes with (r / r_c)^2 above this: a superset of r > r_c
+
+    def __init__(self, model: TimeDomainModel, Omega, dt: float):
+        import scipy.sparse as sps
+
+        self.model, self.Omega, self.dt = model, Omega, dt
+        p = model.params
+        fams, fa = model.families, model.family_all
+        self.mass_centre = p.contact_lever_arm == "mass_centre"
+        self.contact_args = (p.contact_stiffness, p.friction_coefficient, p.friction_regularisation)
+        inv = {}
+        for f in fams:
+            inv[f] = np.full(model.n_all, -1)
+            inv[f][fa[f]] = np.arange(fa[f].size)
+        yv = np.flatnonzero(fa["y"] % DOF_PER_NODE == V)
+        zw = np.flatnonzero(fa["z"] % DOF_PER_NODE == W)
+        nodes = fa["y"][yv] // DOF_PER_NODE
+        if not np.array_equal(nodes, fa["z"][zw] // DOF_PER_NODE):
+            raise AssertionError("the restricted kernel needs v and w free at the same nodes")
+        self.nodes = nodes
+        nl = self.n_lat = nodes.size
+        self.rc, self.Ro = model.r_c[nodes], model.R_o[nodes]
+        self.inv_rc2 = 1.0 / self.rc**2
+        self.node_e, self.node_phase = model.node_e[nodes], model.node_phase[nodes]
+        pos = np.flatnonzero(nodes == model.obs_node)
+        self.obs = int(pos[0]) if pos.size else None
+        P = {f: fams[f].P for f in fams}
+        self.P_nodal = {"y": np.ascontiguousarray(P["y"][yv]), "z": np.ascontiguousarray(P["z"][zw])}
+        tpos = inv["torsion"][DOF_PER_NODE * nodes + PHI]
+        self.Pt_nodal = np.zeros((nl, fams["torsion"].n))
+        self.Pt_nodal[tpos >= 0] = P["torsion"][tpos[tpos >= 0]]
+        # unbalance rows
+        self.ecc = model.ecc_elements.size > 0
+        fwd_rows = {"y": yv, "z": zw}
+        if self.ecc:
+            S = model._S
+            self.S, self.ST, self.P_back, self.window = {}, {}, {}, {}
+            for f, k in (("y", "v"), ("z", "w")):
+                Sk = S[k].tocoo()
+                keep = inv[f][Sk.col] >= 0  # entries on constrained DOF multiply zero
+                fpos = inv[f][Sk.col[keep]]  # row of the family's P
+                back = np.unique(fpos)
+                extra = np.setdiff1d(back, fwd_rows[f])
+                fwd_rows[f] = np.concatenate([fwd_rows[f], extra])
+                col_of = np.full(fa[f].size, -1)
+                col_of[fwd_rows[f]] = np.arange(fwd_rows[f].size)
+                c = col_of[fpos]
+                lo, hi = int(c.min()), int(c.max()) + 1
+                self.window[f] = slice(lo, hi)
+                n_g = Sk.shape[0]
+                self.S[f] = sps.csr_matrix((Sk.data[keep], (Sk.row[keep], c - lo)), shape=(n_g, hi - lo))
+                bcol = np.searchsorted(back, fpos)
+                self.ST[f] = sps.csr_matrix((Sk.data[keep], (bcol, Sk.row[keep])), shape=(back.size, n_g))
+                self.P_back[f] = np.ascontiguousarray(P[f][back])
+            Sp = S["phi"]
+            self.E_phi = np.ascontiguousarray(np.asarray(Sp[:, fa["torsion"]] @ P["torsion"]))
+            self.Omega_rs = np.asarray(Sp.sum(axis=1)).reshape(-1, 1) * Omega[None, :]
+            self.gauss_phase = model._gauss_phase[:, None]
+        self.PT_fwd = {f: np.ascontiguousarray(P[f][fwd_rows[f]].T) for f in ("y", "z")}
+
+    def _project(self, x, x_t):
+        U = {f: x[f] @ self.PT_fwd[f] for f in ("y", "z")}
+        g = self.E_phi @ x_t.T if self.ecc else None
+        return U, g
+
+    def start(self, x, x_prev):
+        self.U, self.g = None, None
+        self.U1, self.g1 = self._project(x_prev, x_prev["torsion"])
+        self.U2 = self.g2 = None
+
+    def evaluate(self, n: int, x, x_prev, theta):
+        dt, Omega, nl = self.dt, self.Omega, self.n_lat
+        U, g = self.U, self.g = self._project(x, x["torsion"])
+        U1 = self.U1
+        vN, wN = U["y"][:, :nl], U["z"][:, :nl]
+        q2 = (vN * vN + wN * wN) * self.inv_rc2
+        m2 = np.max(q2, axis=1)
+        self.ratio = np.sqrt(m2)
+        if self.obs is not None:
+            self.r_obs = np.sqrt(q2[:, self.obs])
+            self.v_obs, self.w_obs = vN[:, self.obs], wN[:, self.obs]
+        else:
+            self.r_obs = self.v_obs = self.w_obs = np.zeros(Omega.size)
+        # unbalance (Eqs. 3.40-3.41, 3.44)
+        if self.ecc:
+            psi = g + (theta[None, :] + self.gauss_phase)
+            phid = (g - self.g1) / dt + self.Omega_rs
+            if self.U2 is None:  # first step: no previous acceleration
+                phidd = vdd = wdd = 0.0
+            else:
+                dt2 = dt**2
+                phidd = (g - 2 * self.g1 + self.g2) / dt2
+                acc = {}
+                for f in ("y", "z"):
+                    w = self.window[f]
+                    a = (U[f][:, w] - 2 * U1[f][:, w] + self.U2[f][:, w]) / dt2
+                    acc[f] = self.S[f] @ np.ascontiguousarray(a.T)
+                vdd, wdd = acc["y"], acc["z"]
+            fv, fw, fp = self.model._unbalance_at_gauss_points(psi, phid, phidd, vdd, wdd)
+            G = {"y": (self.ST["y"] @ fv).T @ self.P_back["y"],
+                 "z": (self.ST["z"] @ fw).T @ self.P_back["z"],
+                 "torsion": fp.T @ self.E_phi}
+        else:
+            G = {f: np.zeros((Omega.size, fam.n)) for f, fam in self.model.families.items()}
+        # wall contact at the nodes where some member may touch
+        self.touch_nodes = self.touch = None
+        if np.fmax.reduce(m2) > self.THRESHOLD:
+            cols = np.flatnonzero((q2 > self.THRESHOLD).any(axis=0))
+            v, w = vN[:, cols], wN[:, cols]
+            vd = (v - U1["y"][:, cols]) / dt
+            wd = (w - U1["z"][:, cols]) / dt
+            Pt = self.Pt_nodal[cols]
+            phi = x["torsion"] @ Pt.T
+            phid_abs = (phi - x_prev["torsion"] @ Pt.T) / dt + Omega[:, None]
+            if self.mass_centre:  # b = R_0 - e (Eq. 3.61)
+                psi_n = (phi + theta[:, None]) + self.node_phase[cols][None, :]
+                e = self.node_e[cols]
+                ey, ez = e * np.cos(psi_n), e * np.sin(psi_n)
+            else:
+                ey = ez = 0.0
+            rc = self.rc[cols]
+            fy, fz, tq = wall_contact(v, w, vd, wd, phid_abs, rc, self.Ro[cols], *self.contact_args, ey, ez)
+            G["y"] = G["y"] + fy @ self.P_nodal["y"][cols]
+            G["z"] = G["z"] + fz @ self.P_nodal["z"][cols]
+            G["torsion"] = G["torsion"] + tq @ Pt
+            self.touch_nodes, self.touch = self.nodes[cols], np.hypot(v, w) > rc
+        return G
+
+    def advance(self, x_new):
+        self.U2, self.U1, self.g2, self.g1 = self.U1, self.U, self.g1, self.g
+
+    def freeze(self, mask):
+        for U in (self.U1, self.U2):
+            if U is not None:
+                for a in U.values():
+                    a[mask] = 0.0
+        for g in (self.g1, self.g2):
+            if g is not None:
+                g[:, mask] = 0.0
+
+
+class _Indicators:
+    """The recorded signals and regime indicators of a batch (filled step by step)."""
+
+    def __init__(self, B: int, n_out: int, n_nodes: int, steady_start_step: int, every: int):
+        self.steady_start_step, self.every, self.n_out, self.ir = steady_start_step, every, n_out, 0
+        self.bit, self.v, self.w, self.r = (np.full((B, n_out), np.nan) for _ in range(4))
+        self.s_max = np.full(B, -np.inf)
+        self.s_min = np.full(B, np.inf)
+        self.r_steady = np.zeros(B)
+        self.contact_any = np.zeros(B, bool)
+        self.contact_steady = np.zeros(B, bool)
+        self.first_contact = np.full(B, np.nan)
+        self.contact_nodes = np.zeros((B, n_nodes), bool)
+        self.r_obs_steady = np.zeros(B)
+
+    def record(self, n: int, tn: float, wbit, forces):
+        """Indicators at step ``n`` from the centred bit speed and the state the forces were evaluated on."""
+        touch = forces.touch
+        touching = None
+        if touch is not None:
+            touching = np.any(touch, axis=1)
+            self.first_contact[touching & np.isnan(self.first_contact)] = tn
+            self.contact_any |= touching
+        if n >= self.steady_start_step:
+            np.maximum(self.s_max, wbit, out=self.s_max)
+            np.minimum(self.s_min, wbit, out=self.s_min)
+            np.maximum(self.r_steady, forces.ratio, out=self.r_steady)
+            if touching is not None:
+                self.contact_steady |= touching
+                self.contact_nodes[:, forces.touch_nodes] |= touch
+            np.maximum(self.r_obs_steady, forces.r_obs, out=self.r_obs_steady)
+        if n % self.every == 0 and self.ir < self.n_out:
+            ir = self.ir
+            self.bit[:, ir] = wbit
+            self.v[:, ir] = forces.v_obs
+            self.w[:, ir] = forces.w_obs
+            self.r[:, ir] = forces.ratio
+            self.ir += 1
+
+
+class CentralDifference:
+    """Central-difference integration of one batch: ``setup`` / ``step`` / ``record`` (issue 13).
+
+    The integrator holds its own operators (:class:`_StepOperators`), state and indicators and never
+    mutates the model.  The scheme is the module's (see its docstring): centred damping with one
+    product with ``A^-1 = (M + dt/2 C)^-1`` per family and step, the bit torque implicit at the
+    centred bit speed.  Where y and z share one per-member ``A^-1`` (random modal damping, Monte
+    Carlo) both families are advanced in one batched product, so each member's matrix is read
+    once per step.
+
+    ``forces``: ``'restricted'`` (:class:`_RestrictedForces`, a reduced model without geometric
+    terms), ``'general'`` (:class:`_FullVectorForces`, any model) or ``'auto'``.
+    """
+
+    def __init__(self, model: TimeDomainModel, settings: _RunSettings, damping="rayleigh",
+                 lateral_modal_damping=None, forces: str = "auto", initial_displacement: dict | None = None,
+                 initial_velocity: dict | None = None):
+        fast_ok = model.kind == "reduced" and model._geometric is None
+        if forces == "auto":
+            forces = "restricted" if fast_ok else "general"
+        if forces == "restricted" and not fast_ok:
+            raise ConfigError("kernel = 'restricted' needs a reduced model without geometric terms")
+        if forces not in ("restricted", "general"):
+            raise ConfigError(f"forces = {forces!r}: allowed are 'auto', 'restricted' and 'general'")
+        self.model, self.cfg, self.forces_kind = model, settings, forces
+        self.names, self.Cops = model._damping_ops(damping, settings.B, lateral_modal_damping)
+        self.initial_displacement, self.initial_velocity = initial_displacement, initial_velocity
+
+    # ------------------------------------------------------------------ setup
+    def setup(self):
+        """Operators, the rank-one data of the implicit bit torque, the initial state and the forces."""
+        model, cfg = self.model, self.cfg
+        B, dt, Omega = cfg.B, cfg.dt, cfg.Omega
+        fams, Cops = model.families, self.Cops
+        if model.kind == "reduced":
+            ops = {f: _StepOperators(_Op("identity", None), _Op("diag", fam.omega**2)) for f, fam in fams.items()}
+        else:
+            ds = model.string
+            ops = {f: _StepOperators(_Op("sparse", ds.M[fam.dof][:, fam.dof]), _Op("sparse", ds.K[fam.dof][:, fam.dof]),
+                                     M_dense=ds.block(ds.M, f))
+                   for f, fam in fams.items()}
+        shared = {}
+        for f, fam in fams.items():
+            C = Cops[f]
+            if model.kind == "reduced" and id(C) in shared:  # same C (and M = I) as another family
+                ops[f].Ainv = shared[id(C)]
+            elif model.kind == "reduced" and C.kind == "diag":
+                ops[f].Ainv = _Op("diag", 1.0 / (1.0 + 0.5 * dt * C.data))
+            else:
+                Mmat = np.eye(fam.n) if model.kind == "reduced" else ops[f].M_dense
+                if C.kind == "dense_batch":
+                    ops[f].Ainv = _Op("dense_batch", np.linalg.inv(Mmat[None] + 0.5 * dt * C.data))
+                else:
+                    Cm = np.diag(C.data) if C.kind == "diag" else C.data
+                    ops[f].Ainv = _Op("dense", np.linalg.inv(Mmat + 0.5 * dt * Cm))
+            shared[id(C)] = ops[f].Ainv
+        self.ops = ops
+        # y and z advanced in one product with a shared per-member A^-1 (each matrix read once a step)
+        self.stack_lateral = ops["y"].Ainv is ops["z"].Ainv and ops["y"].Ainv.kind == "dense_batch"
+
+        tors = fams["torsion"]
+        self.e_bit = tors.P[model.bit_row].copy() if tors.P is not None else np.eye(tors.n)[model.bit_row]
+        self.g_bit = ops["torsion"].Ainv(np.broadcast_to(self.e_bit, (B, tors.n)).copy())
+        self.gamma = self.g_bit @ self.e_bit
+        self.f_top = tors.to_generalised(model.topdrive_force(Omega))
+
+        # initial state (as the reference kernel): x_{-1} = x_0 - dt xd_0 + dt^2/2 a_0
+        x = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
+        xd0 = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
+        if cfg.initial_state == "rest":
+            ud_t = -np.outer(Omega, np.ones(tors.dof.size))
+            if model.kind == "reduced":
+                ds = model.string
+                xd0["torsion"] = (ud_t @ ds.block(ds.M, "torsion")) @ tors.P
+            else:
+                xd0["torsion"] = ud_t
+        for given, target in ((self.initial_displacement, x), (self.initial_velocity, xd0)):
+            for f, value in (given or {}).items():
+                if f not in fams:
+                    raise ConfigError(f"initial state: unknown family {f!r}; allowed are {list(fams)}")
+                value = np.broadcast_to(np.asarray(value, dtype=float), (B, fams[f].n))
+                target[f] = target[f] + value
+        q_all0 = np.zeros((B, model.n_all))
+        qd_all0 = np.zeros((B, model.n_all))
+        for f, fam in fams.items():
+            q_all0[:, model.family_all[f]] = fam.to_physical(x[f])
+            qd_all0[:, model.family_all[f]] = fam.to_physical(xd0[f])
+        F0 = model.nonlinear_forces(q_all0, qd_all0, np.zeros_like(q_all0), np.zeros(B), Omega, include_bit=True)
+        x_prev = {}
+        for f, fam in fams.items():
+            G = fam.to_generalised(F0[:, model.family_all[f]]) - Cops[f](xd0[f]) - ops[f].K(x[f])
+            if f == "torsion":
+                G = G + self.f_top
+            a0 = G if model.kind == "reduced" else np.linalg.solve(ops[f].M_dense, G.T).T
+            x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
+        self.x, self.x_prev, self.x_new = x, x_prev, None
+        self.forces = (_RestrictedForces if self.forces_kind == "restricted" else _FullVectorForces)(model, Omega, dt)
+        self.forces.start(x, x_prev)
+        self.indicators = _Indicators(B, cfg.n_steps // cfg.every + 1, model.string.mesh.n_nodes,
+                                      cfg.steady_start_step, cfg.every)
+        return self
+
+    # ------------------------------------------------------------------ one step
+    def step(self, n: int):
+        """Forces at ``t_n``, then ``x_{n+1}``; returns the centred bit speed at ``t_n`` (B,)."""
+        cfg, ops, model = self.cfg, self.ops, self.model
+        dt, Omega = cfg.dt, cfg.Omega
+        x, x_prev = self.x, self.x_prev
+        G = self.forces.evaluate(n, x, x_prev, Omega * (n * dt))
+        G["torsion"] = G["torsion"] + self.f_top
+        # (M + dt/2 C) x_{n+1} = dt^2 (F - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}, with M - dt/2 C = 2 M - A
+        rhs = {f: dt**2 * (G[f] - ops[f].K(x[f])) + 2.0 * ops[f].M(x[f] - x_prev[f]) for f in G}
+        x_new = {}
+        if self.stack_lateral:
+            both = np.matmul(ops["y"].Ainv.data, np.stack((rhs["y"], rhs["z"]), axis=-1))
+            x_new["y"] = x_prev["y"] + both[..., 0]
+            x_new["z"] = x_prev["z"] + both[..., 1]
+            x_new["torsion"] = x_prev["torsion"] + ops["torsion"].Ainv(rhs["torsion"])
+        else:
+            for f in rhs:
+                x_new[f] = x_prev[f] + ops[f].Ainv(rhs[f])
+        # implicit bit torque at the centred bit speed: s = s* - dt^2 gamma T((s - s_prev)/(2 dt) + Omega)
+        br = model.params.bit_rock
+        law = (br["a0"], br["a1"], br["a2"], br["a3"])
+        xt = x_new["torsion"]
+        s_star = xt @ self.e_bit
+        s_prev = x_prev["torsion"] @ self.e_bit
+        dt2g = dt**2 * self.gamma
+        B = s_star.size
+        s = s_star.copy()
+        for _ in range(6):
+            wbit = (s - s_prev) / (2 * dt) + Omega
+            h = 1e-6 * np.maximum(1.0, np.abs(wbit))
+            TT = bit_torque(model.wob, np.concatenate((wbit, wbit + h)), *law)  # T and T(w + h) in one call
+            T = TT[:B]
+            dT = (TT[B:] - T) / h
+            res = s - s_star + dt2g * T
+            s = s - res / (1.0 + dt2g * dT / (2 * dt))
+        wbit = (s - s_prev) / (2 * dt) + Omega
+        T = bit_torque(model.wob, wbit, *law)
+        x_new["torsion"] = xt - (dt**2 * T)[:, None] * self.g_bit
+        self.x_new = x_new
+        return wbit
+
+    def record(self, n: int, wbit):
+        """Indicators at step ``n`` (the state of :meth:`step` ``n`` and its centred bit speed)."""
+        self.indicators.record(n, n * self.cfg.dt, wbit, self.forces)
+
+    def advance(self):
+        """Make ``x_{n+1}`` the current state."""
+        self.forces.advance(self.x_new)
+        self.x_prev, self.x, self.x_new = self.x, self.x_new, None
+
+    def blown_up(self):
+        """Members whose physical state is non-finite or beyond 1 km (every DOF, as the reference)."""
+        bad = np.zeros(self.cfg.B, bool)
+        for f, fam in self.model.families.items():
+            q = fam.to_physical(self.x[f])
+            bad |= ~np.isfinite(q).all(axis=1) | (np.abs(q).max(axis=1, initial=0.0) > 1e3)
+        return bad
+
+    def freeze(self, mask):
+        """Hold diverged members at zero so they cannot poison the batch."""
+        for f in self.x:
+            self.x[f][mask] = 0.0
+            self.x_prev[f][mask] = 0.0
+        self.forces.freeze(mask)
+
+
+def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
+              output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
+              on_divergence: str = "raise", progress=None, check_every: int = 100,
+              initial_state: str | None = None, initial_displacement: dict | None = None,
+              initial_velocity: dict | None = None, kernel: str = "auto") -> SimulationResult:
+    """Integrate a batch of drilling conditions with central differences.
+
+    Parameters
+    ----------
+    model : TimeDomainModel
+        Mesh, weight on bit and reduction.
+    rpm : array_like (B,)
+        Top-drive speeds Omega in rpm.
+    damping : str or list of str
+        Lateral damping model per member (``'rayleigh'``, ``'adapted'``, ``'polynomial'``).
+    duration : float
+        Simulated time (s).
+    dt : float, optional
+        Time step (s); default ``analysis.time_step_reduced`` or ``time_step_full``.
+    output_dt : float
+        Interval of the recorded signals (s); rounded to a multiple of ``dt``.
+    steady_fraction : float, optional
+        Last fraction of the run used for the indices (default 0.2).
+    lateral_modal_damping : array (B, m, m), optional
+        Full modal damping matrices of the kept lateral modes (reduced model), the
+        same for y and z (Sec. 4.2); overrides ``damping``.
+    on_divergence : {'raise', 'flag'}
+        Raise :class:`DivergenceError`, or freeze the diverged member, mark it and go on.
+    initial_state : {'rest', 'rigid_rotation'}, optional
+        Default ``analysis.initial_state``.  ``'rest'``: every DOF at rest in the absolute
+        formulation (zero initial conditions of Eqs. 3.48-3.49) while the top drive turns at
+        Omega from t = 0, i.e. ``phi = 0`` and ``phi_dot = -Omega`` in the relative torsion
+        coordinates.  ``'rigid_rotation'``: the string turning rigidly at Omega, geometric
+        centres at rest (every eccentric mass centre then starts at ``e Omega``).
+    initial_displacement, initial_velocity : dict, optional
+        Generalised coordinates ``{family: (B, n_f)}`` added to the named initial state,
+        e.g. to start on a known steady orbit (relative torsion coordinates).
+    kernel : {'auto', 'restricted', 'general'}
+        Forces of :class:`CentralDifference` (see :func:`simulate`).
+    """
+    t_wall = time.perf_counter()
+    cfg = _run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
+    rpm, B, dt, n_steps = cfg.rpm, cfg.B, cfg.dt, cfg.n_steps
+    integ = CentralDifference(model, cfg, damping, lateral_modal_damping, forces=kernel,
+                              initial_displacement=initial_displacement, initial_velocity=initial_velocity).setup()
+    names = integ.names
+    diverged = np.zeros(B, bool)
+    diverged_t = np.full(B, np.nan)
+
+    def mark_diverged(bad, when: str, t_mark: float):
+        """Raise for the first newly diverged member, or flag the new ones (on_divergence='flag')."""
+        new = bad & ~diverged
+        if not new.any():
+            return
+        if on_divergence == "raise":
+            i = int(np.flatnonzero(new)[0])
+            raise DivergenceError(
+                f"simulation diverged: case {i} (W_ob = {model.wob / 1e3:g} kN, {rpm[i]:g} rpm, damping "
+                f"{names[i]!r}, {model.kind} model) became non-finite or exceeded 1 km {when} (dt = {dt:g} s)")
+        diverged[new] = True
+        diverged_t[new] = t_mark
+
+    for n in range(n_steps + 1):
+        wbit = integ.step(n)
+        integ.record(n, wbit)
+        if n == n_steps:
+            break
+        integ.advance()
+        if n % check_every == 0:
+            tn = n * dt
+            mark_diverged(integ.blown_up(), f"at t = {tn:.4g} s", tn)
+            if diverged.any():
+                integ.freeze(diverged)
+        if progress is not None and n % 1000 == 0:
+            progress(n, n_steps)
+
+    ind = integ.indicators
+    # a member that blew up after the last periodic check, or whose indicators are not finite
+    mark_diverged(integ.blown_up() | ~np.isfinite(ind.s_max) | ~np.isfinite(ind.s_min) | ~np.isfinite(ind.r_steady),
+                  f"by t = {duration:.4g} s", duration)
+    for arr in (ind.bit, ind.v, ind.w, ind.r):
+        arr[diverged] = np.nan
+    for arr in (ind.r_steady, ind.r_obs_steady, ind.first_contact, ind.s_max, ind.s_min):
+        arr[diverged] = np.nan
+    obs = model.obs_node
+    return SimulationResult(
+        t=np.arange(ind.n_out) * cfg.every * dt, bit_speed=ind.bit, v_obs=ind.v, w_obs=ind.w, radial_ratio_max=ind.r,
+        rpm=rpm, wob=model.wob, damping=names, kind=model.kind, geometric=model.geometric_enabled, dt=dt,
+        steady_bit_speed_max=ind.s_max, steady_bit_speed_min=ind.s_min, steady_radial_ratio_max=ind.r_steady,
+        contact_any=ind.contact_any, contact_steady=ind.contact_steady, diverged=diverged, diverged_time=diverged_t,
+        wall_time_s=time.perf_counter() - t_wall, steady_start=cfg.steady_start_step * dt,
+        observation_clearance=float(model.r_c[obs]),
+        first_contact_time=ind.first_contact, contact_nodes_steady=ind.contact_nodes,
+        contact_observation=ind.contact_nodes[:, obs].copy(), steady_radial_ratio_obs=ind.r_obs_steady,
+        node_x=model.string.mesh.nodes.copy(), initial_state=cfg.initial_state,
+        metadata={"kernel": integ.forces_kind},
+    )
+
+def _simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
+                        output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
+                        on_divergence: str = "raise", progress=None, check_every: int = 100,
+                        initial_state: str | None = None, initial_displacement: dict | None = None,
+                        initial_velocity: dict | None = None) -> SimulationResult:
+    """The kernel as it was before issue 11, kept as the reference of the fast kernel (``kernel='reference'``).
+
+    Every step builds the full physical state vectors (all ``n_all`` DOF) and evaluates the
+    forces of :meth:`TimeDomainModel.nonlinear_forces` on them.  Same arguments as :func:`simulate`.
+    """
+    t_wall = time.perf_counter()
+    cfg = _run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
+    p = model.params
+    rpm, B, Omega, dt, initial_state = cfg.rpm, cfg.B, cfg.Omega, cfg.dt, cfg.initial_state
+    n_steps, every, steady_start_step = cfg.n_steps, cfg.every, cfg.steady_start_step
     names, Cops = model._damping_ops(damping, B, lateral_modal_damping)
 
     fams = model.families
