@@ -1,0 +1,130 @@
+"""Benchmark of the central-difference kernel (issue 11): the new kernel against the reference, in one run.
+
+Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the default
+``analysis.reduced_modes``), W_ob = 160 kN:
+
+* simulated seconds per wall second per core of the reference kernel (``simulate(kernel='reference')``)
+  and of the new one (``kernel='auto'``), for B = 1, 21 (the top speeds of one map row), 63 (three
+  damping models) and a Monte Carlo block of 60 members (3 top speeds x 20 samples of the random
+  non-proportional damping of Sec. 5.4.3, built as :func:`drillstring.maps.run_probability_shard` does);
+* the "essential BLAS" time at the same batch and step count: the two lateral families'
+  modal <-> nodal products timed as plain matrix products, in two forms,
+  ``full`` (``X @ P.T`` and ``G @ P`` with every physical row of ``P``, what the reference kernel
+  does each step) and ``nodal`` (the same with the rows of v (w) at the nodes only, ``P_v``: the least
+  a kernel with wall contact at every node needs);
+* the ratios ``kernel / essential`` and ``reference / new``.
+
+Kernels and the essential products are interleaved (``--repeats`` rounds, best of each kept) so
+that both see the same machine load.  Writes ``benchmarks/results/kernel.json``::
+
+    python benchmarks/bench_kernel.py [--duration 5] [--repeats 1] [--out PATH]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from drillstring.config import load_model
+from drillstring.fem import DOF_PER_NODE, V, W
+from drillstring.provenance import stamp, write_json
+from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
+from drillstring.timedomain import TimeDomainModel, simulate
+
+OUT = Path(__file__).with_name("results") / "kernel.json"
+
+
+def monte_carlo_block(params, model, damping="rayleigh", rpm=(40.0, 60.0, 80.0), samples=20, wob_index=3):
+    """The first block of a probability-map row: members (Omega, sample), one germ each (Sec. 5.4.3)."""
+    delta = float(params.document["stochastic"]["map_dispersion"]["value"])
+    seed = int(params.document["stochastic"]["seed"]["value"])
+    c_det = model.lateral_modal_damping(damping)
+    m = c_det.size
+    members = [(ir, k) for ir in range(len(rpm)) for k in range(samples)]
+    G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], wob_index, ir, k))
+                  for ir, k in members])
+    return np.array([rpm[ir] for ir, _ in members]), random_modal_damping(c_det, G)
+
+
+def essential_blas(model, B: int, steps: int, rows: str) -> float:
+    """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B."""
+    rng = np.random.default_rng(0)
+    mats = []
+    for f, comp in (("y", V), ("z", W)):
+        P = model.families[f].P
+        if rows == "nodal":
+            P = P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)]
+        P = np.ascontiguousarray(P)
+        mats.append((P, np.ascontiguousarray(P.T), rng.standard_normal((B, P.shape[1])),
+                     rng.standard_normal((B, P.shape[0]))))
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        for P, PT, X, G in mats:
+            X @ PT
+            G @ P
+    return time.perf_counter() - t0
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--duration", type=float, default=5.0, help="simulated time per run (s)")
+    ap.add_argument("--repeats", type=int, default=1, help="interleaved rounds (the best of each is kept)")
+    ap.add_argument("--out", type=Path, default=OUT)
+    args = ap.parse_args(argv)
+    params = load_model()
+    model = TimeDomainModel(params, "4n", 160e3, kind="reduced")
+    dt = params.analysis["time_step_reduced"]
+    steps = int(round(args.duration / dt)) + 1
+    rpm21 = np.arange(40, 141, 5.0)
+    rpm_mc, C_hat = monte_carlo_block(params, model)
+    cases = {
+        "one_at_a_time": dict(rpm=rpm21[:1], damping="rayleigh"),
+        "batch_21": dict(rpm=rpm21, damping="rayleigh"),
+        "batch_63": dict(rpm=np.repeat(rpm21, 3), damping=["rayleigh", "adapted", "polynomial"] * 21),
+        "monte_carlo_60": dict(rpm=rpm_mc, damping="rayleigh", lateral_modal_damping=C_hat, on_divergence="flag"),
+    }
+    best = {name: {} for name in cases}
+    with threadpool_limits(limits=1, user_api="blas"):
+        for _ in range(args.repeats):
+            for name, kw in cases.items():
+                B = len(kw["rpm"])
+                for kernel in ("reference", "auto"):
+                    t0 = time.perf_counter()
+                    simulate(model, kw["rpm"], kw["damping"], duration=args.duration, kernel=kernel,
+                             lateral_modal_damping=kw.get("lateral_modal_damping"),
+                             on_divergence=kw.get("on_divergence", "raise"))
+                    wall = time.perf_counter() - t0
+                    best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
+                for rows in ("full", "nodal"):
+                    key = f"essential_{rows}"
+                    best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
+    res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
+           "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1}
+    for name, kw in cases.items():
+        B = len(kw["rpm"])
+        b = best[name]
+        res[name] = {
+            "batch": B,
+            "wall_s": {"reference": b["reference"], "new": b["auto"], "essential_full": b["essential_full"],
+                       "essential_nodal": b["essential_nodal"]},
+            "simulated_s_per_wall_s_per_core": {"reference": B * args.duration / b["reference"],
+                                                "new": B * args.duration / b["auto"]},
+            "speedup_new_vs_reference": b["reference"] / b["auto"],
+            "new_over_essential_full": b["auto"] / b["essential_full"],
+            "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
+            "reference_over_essential_full": b["reference"] / b["essential_full"],
+        }
+    meta = stamp(params, None, cpus=os.cpu_count())
+    meta["parameter_file"] = os.path.relpath(meta["parameter_file"])  # no path of this machine in the JSON
+    write_json(args.out, res, meta)
+    print(json.dumps(res, indent=1))
+
+
+if __name__ == "__main__":
+    main()

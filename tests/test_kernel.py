@@ -1,0 +1,153 @@
+"""The central-difference kernel of issue 11 against the reference kernel it replaces.
+
+:class:`drillstring.timedomain.CentralDifference` evaluates the forces of a reduced model without
+geometric terms from the rows of the mode matrices they need ('restricted'), and any model from
+the full state vectors ('general').  ``simulate(kernel='reference')`` is the kernel before issue 11
+(full physical vectors every step).  The two compute the same sums in a different order, so:
+
+* without wall contact, the signals agree to round-off: 1e-10 of the signal maximum;
+* with wall contact, the impact stiffness amplifies round-off along the trajectory (measured on
+  mesh n, 60 modes, 5 s: 1e-12 relative; on mesh 4n: 2e-7), so the contact flags and first-contact
+  times must be identical and the signals agree to 1e-6 of their maximum.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from drillstring import load_model
+from drillstring.timedomain import CentralDifference, TimeDomainModel, _run_settings, simulate
+
+WOB = 160.0e3
+SIGNALS = ("bit_speed", "v_obs", "w_obs", "radial_ratio_max")
+INDICES = ("steady_bit_speed_max", "steady_bit_speed_min", "steady_radial_ratio_max", "steady_radial_ratio_obs")
+FLAGS = ("contact_any", "contact_steady", "contact_nodes_steady", "contact_observation", "diverged")
+
+pytestmark = pytest.mark.usefixtures("one_blas_thread")
+
+
+@pytest.fixture(scope="module")
+def params():
+    return load_model()
+
+
+def _random_lateral_damping(model, B, seed=0):
+    """Dense per-member modal damping as in the Monte Carlo (Sec. 4.2): sqrt(c) G sqrt(c), G SPD near I."""
+    from drillstring.stochastic import germ, random_modal_damping
+
+    c = model.lateral_modal_damping("rayleigh")
+    rng = np.random.default_rng(seed)
+    return random_modal_damping(c, np.stack([germ(c.size, 0.3, rng) for _ in range(B)]))
+
+
+def assert_same(new, ref, rel, flags=True):
+    for name in SIGNALS + INDICES:
+        a, b = getattr(new, name), getattr(ref, name)
+        scale = np.nanmax(np.abs(b))
+        np.testing.assert_allclose(a, b, rtol=0, atol=rel * scale, err_msg=name)
+    if flags:
+        for name in FLAGS:
+            np.testing.assert_array_equal(getattr(new, name), getattr(ref, name), err_msg=name)
+        np.testing.assert_array_equal(new.first_contact_time, ref.first_contact_time)
+
+
+@pytest.mark.parametrize("mesh", ["n", "4n"])
+def test_restricted_kernel_equals_reference_without_contact(params, mesh):
+    """Wide hole: the restricted projections give the reference signals to 1e-10 (diagonal damping models
+    mixed in one batch, and the dense per-member damping of the Monte Carlo with y and z advanced together)."""
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, mesh, WOB, kind="reduced", n_modes=40)
+    rpm = np.array([40.0, 80.0, 120.0, 60.0])
+    damping = ["rayleigh", "adapted", "polynomial", "rayleigh"]
+    kw = dict(duration=3.0, output_dt=0.01)
+    for extra in ({}, {"lateral_modal_damping": _random_lateral_damping(model, rpm.size)}):
+        new = simulate(model, rpm, damping, kernel="auto", **kw, **extra)
+        ref = simulate(model, rpm, damping, kernel="reference", **kw, **extra)
+        assert new.metadata["kernel"] == "restricted"
+        assert np.abs(ref.v_obs).max() > 0 and not ref.contact_any.any()
+        assert_same(new, ref, 1e-10)
+
+
+def test_restricted_kernel_from_rigid_rotation(params):
+    """The other initial state, with a given initial displacement (the code path of a steady-orbit start)."""
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
+    x0 = {"y": 1e-4 * np.ones(model.families["y"].n)}
+    kw = dict(duration=2.0, initial_state="rigid_rotation", initial_displacement=x0)
+    new = simulate(model, [50.0, 100.0], "adapted", **kw)
+    ref = simulate(model, [50.0, 100.0], "adapted", kernel="reference", **kw)
+    assert_same(new, ref, 1e-10)
+
+
+def test_restricted_kernel_with_contact(params):
+    """Narrow hole (0.30 m): every member hits the wall; same flags and first contact, signals to 1e-6."""
+    p = params.replace_value("borehole.diameter", 0.30)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=60)
+    rpm = np.array([40.0, 80.0, 105.0, 140.0])
+    damping = ["rayleigh", "adapted", "polynomial", "rayleigh"]
+    new = simulate(model, rpm, damping, duration=5.0)
+    ref = simulate(model, rpm, damping, duration=5.0, kernel="reference")
+    assert ref.contact_any.all() and ref.contact_steady.any()
+    assert_same(new, ref, 1e-6)
+
+
+@pytest.mark.parametrize("case", ["geometric", "full"])
+def test_general_kernel_equals_reference(params, case):
+    """The general path (full state vectors) of CentralDifference: the complete reduced model and a full model."""
+    p = params.replace_value("borehole.diameter", 0.30)
+    if case == "geometric":
+        model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40, geometric=True)
+        kw = dict(duration=2.0)
+    else:
+        model = TimeDomainModel(p, "n", WOB, kind="full")
+        kw = dict(duration=0.05, output_dt=2.5e-4)
+    rpm = [60.0, 120.0]
+    new = simulate(model, rpm, ["rayleigh", "polynomial"], **kw)
+    ref = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="reference", **kw)
+    assert new.metadata["kernel"] == "general"
+    assert_same(new, ref, 1e-10)
+
+
+def test_restricted_equals_general_kernel_with_contact(params):
+    """The two force paths of CentralDifference share the integrator: same flags, signals to 1e-6 with contact."""
+    p = params.replace_value("borehole.diameter", 0.30)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
+    kw = dict(duration=4.0, lateral_modal_damping=_random_lateral_damping(model, 2))
+    a = simulate(model, [60.0, 120.0], "rayleigh", kernel="restricted", **kw)
+    b = simulate(model, [60.0, 120.0], "rayleigh", kernel="general", **kw)
+    assert b.contact_any.all()
+    assert_same(a, b, 1e-6)
+
+
+def test_integrator_does_not_mutate_the_model(params):
+    """setup / step / record / advance by hand: the model's arrays are untouched; simulate's loop is this one."""
+    model = TimeDomainModel(params.replace_value("borehole.diameter", 0.30), "n", WOB, kind="reduced", n_modes=40)
+    before = {f: fam.P.copy() for f, fam in model.families.items()}
+    S_before = {k: S.copy() for k, S in model._S.items()}
+    cfg = _run_settings(model, [80.0], 0.5, None, 0.01, None, None)
+    integ = CentralDifference(model, cfg, "rayleigh").setup()
+    speeds = []
+    for n in range(cfg.n_steps + 1):
+        w = integ.step(n)
+        integ.record(n, w)
+        speeds.append(w[0])
+        if n < cfg.n_steps:
+            integ.advance()
+    np.testing.assert_array_equal(integ.indicators.bit[0], np.array(speeds))
+    np.testing.assert_array_equal(simulate(model, [80.0], duration=0.5).bit_speed[0], np.array(speeds))
+    for f, P in before.items():
+        np.testing.assert_array_equal(model.families[f].P, P)
+    for k, S in S_before.items():
+        assert (model._S[k] != S).nnz == 0
+
+
+def test_unknown_kernel(params):
+    from drillstring.config import ConfigError
+
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40)
+    with pytest.raises(ConfigError, match="kernel"):
+        simulate(model, [60.0], duration=0.1, kernel="fast")
+    full = TimeDomainModel(params, "n", WOB, kind="full")
+    with pytest.raises(ConfigError, match="restricted"):
+        simulate(full, [60.0], duration=0.001, kernel="restricted")
