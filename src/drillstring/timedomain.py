@@ -406,9 +406,16 @@ class TimeDomainModel:
         elements, ``(f_v, f_w, f_phi)``, each (n_gauss, B) like the inputs (one formula for every kernel)."""
         c, s = np.cos(psi), np.sin(psi)
         scale = self._gauss_scale[:, None]
-        fv = scale * (phid**2 * c + phidd * s)
-        fw = scale * (phid**2 * s - phidd * c)
-        fp = -scale * (wdd * c - vdd * s)
+        centrifugal = phid * phid
+        centrifugal *= scale  # rho A e phi_t^2 (times the weights)
+        tangential = phidd * scale  # rho A e phi_tt
+        fv = centrifugal * c
+        fv += tangential * s
+        fw = centrifugal * s
+        fw -= tangential * c
+        fp = vdd * s
+        fp -= wdd * c
+        fp *= scale
         return fv, fw, fp
 
     def nonlinear_forces(self, q_all, qd_all, qdd_all, theta, Omega, include_bit=False):
@@ -732,7 +739,7 @@ class _RestrictedForces:
     def start(self, x, x_prev):
         self.U, self.g = None, None
         self.U1, self.g1 = self._project(x_prev, x_prev["torsion"])
-        self.U2 = self.g2 = None
+        self.dU = self.dg = self.dU1 = self.dg1 = None
 
     def evaluate(self, n: int, x, x_prev, theta):
         dt, Omega, nl = self.dt, self.Omega, self.n_lat
@@ -750,17 +757,19 @@ class _RestrictedForces:
         # unbalance (Eqs. 3.40-3.41, 3.44)
         if self.ecc:
             psi = g + (theta[None, :] + self.gauss_phase)
-            phid = (g - self.g1) / dt + self.Omega_rs
-            if self.U2 is None:  # first step: no previous acceleration
+            dg = self.dg = g - self.g1  # increments: velocity now, acceleration with the previous one
+            phid = dg / dt
+            phid += self.Omega_rs
+            dU = self.dU = {f: U[f][:, self.window[f]] - U1[f][:, self.window[f]] for f in ("y", "z")}
+            if self.dg1 is None:  # first step: no previous acceleration
                 phidd = vdd = wdd = 0.0
             else:
                 dt2 = dt**2
-                phidd = (g - 2 * self.g1 + self.g2) / dt2
+                phidd = (dg - self.dg1) / dt2
                 acc = {}
                 for f in ("y", "z"):
-                    w = self.window[f]
-                    a = (U[f][:, w] - 2 * U1[f][:, w] + self.U2[f][:, w]) / dt2
-                    acc[f] = self.S[f] @ np.ascontiguousarray(a.T)
+                    a = np.divide((dU[f] - self.dU1[f]).T, dt2, order="C")  # (window, B) for the sparse product
+                    acc[f] = self.S[f] @ a
                 vdd, wdd = acc["y"], acc["z"]
             fv, fw, fp = self.model._unbalance_at_gauss_points(psi, phid, phidd, vdd, wdd)
             G = {"y": (self.ST["y"] @ fv).T @ self.P_back["y"],
@@ -793,14 +802,16 @@ class _RestrictedForces:
         return G
 
     def advance(self, x_new):
-        self.U2, self.U1, self.g2, self.g1 = self.U1, self.U, self.g1, self.g
+        self.U1, self.g1, self.dU1, self.dg1 = self.U, self.g, self.dU, self.dg
 
     def freeze(self, mask):
-        for U in (self.U1, self.U2):
-            if U is not None:
-                for a in U.values():
-                    a[mask] = 0.0
-        for g in (self.g1, self.g2):
+        """Diverged members restart from zero: zero previous state and increments (zero velocity and
+        acceleration at the next step, as the reference's zeroed q, q_prev and a_prev)."""
+        for a in self.U1.values():
+            a[mask] = 0.0
+        for d in (self.dU1 or {}).values():
+            d[mask] = 0.0
+        for g in (self.g1, self.dg1):
             if g is not None:
                 g[:, mask] = 0.0
 
@@ -982,7 +993,10 @@ class CentralDifference:
             T = TT[:B]
             dT = (TT[B:] - T) / h
             res = s - s_star + dt2g * T
-            s = s - res / (1.0 + dt2g * dT / (2 * dt))
+            update = res / (1.0 + dt2g * dT / (2 * dt))
+            s = s - update
+            if not update.any():  # converged exactly: the remaining iterations would repeat this one
+                break
         wbit = (s - s_prev) / (2 * dt) + Omega
         T = bit_torque(model.wob, wbit, *law)
         x_new["torsion"] = xt - (dt**2 * T)[:, None] * self.g_bit
