@@ -23,8 +23,13 @@ and a map ``u_f = P_f x_f`` to its physical DOF:
   ``C_f = diag(2 xi omega)`` (or a full modal damping matrix per batch member).
 
 Nonlinear forces (bit torque, wall contact, unbalance and, for the complete
-model, the geometric terms) are evaluated in physical coordinates on the full
-DOF vector and projected back with ``P_f^T`` (App. D).
+model, the geometric terms) are evaluated in physical coordinates and projected
+back with ``P_f^T`` (App. D).  The forces are local, so the kernel of a reduced
+model without geometric terms (:class:`_RestrictedForces`) projects only the rows
+they need: v and w at the nodes, the DOF of the eccentric elements, and the contact
+quantities at the nodes that touch.  The complete and the full models evaluate
+them on the full DOF vector (:class:`_FullVectorForces`); ``simulate(kernel=
+'reference')`` is the former kernel, which always does.
 
 Integrator
 ----------
