@@ -664,28 +664,32 @@ class _RestrictedForces:
     """Nonlinear forces of a reduced model without geometric terms from the rows of the modes they need.
 
     * wall contact: ``v`` and ``w`` at the nodes (the family's v (w) rows of ``P``, not the slopes);
-      the forces, and ``phi``, ``phi_dot`` of the contact torque, only at the nodes where some member
-      touches (``r > r_c``); none touching, no contact work at all;
-    * unbalance: the rows of the DOF of the eccentric elements only (``v``, ``theta_z`` of y; ``w``,
-      ``theta_y`` of z), the previous step's acceleration from the last three projections of those
-      rows; the torsion angle at the Gauss points from the (small) torsion family directly.
+      the forces only at the nodes where some member touches (``r > r_c``); none touching, no contact
+      work at all;
+    * unbalance: the slope rows (``theta_z`` of y, ``theta_y`` of z) of the eccentric elements' nodes
+      besides their v (w) rows, the previous step's acceleration from the last three projections of
+      those rows; the torsion angle at the nodes (the torsion family is small).
 
-    The force formulas are those of the model: :func:`drillstring.forces.wall_contact` on the gathered
-    nodes and :meth:`TimeDomainModel._unbalance_at_gauss_points` with the sparse interpolation
-    ``TimeDomainModel._S`` (built from the shape-function rows ``_Nv, _Nw, _Nphi``) restricted to the
-    rows above.  Gauss-point arrays are laid out (n_gauss, B) like :meth:`TimeDomainModel._unbalance`.
+    One GEMM per family forward, ``U_f = P_f[rows] @ x_f^T`` (rows: v (w) at every node, then the
+    slopes of the eccentric nodes), one back, ``G_f = F_f^T @ P_f[rows]`` over the rows that carry a
+    force (the eccentric nodes' rows, and down to the first touching node).  The elementwise work of a
+    step is compiled (:mod:`drillstring._kernels`): one pass over the nodes (radial ratio, who may
+    touch), one over the Gauss points of the eccentric elements (unbalance), one over the touching
+    nodes (contact).  The formulas are those of :meth:`TimeDomainModel._unbalance_at_gauss_points` and
+    :func:`drillstring.forces.wall_contact`, with the shape-function rows ``_Nv, _Nw, _Nphi`` of the
+    model.  Nodal arrays are (rows, B).
     """
 
     THRESHOLD = 1.0 - 1e-9  # gather nodes with (r / r_c)^2 above this: a superset of r > r_c
 
     def __init__(self, model: TimeDomainModel, Omega, dt: float):
-        import scipy.sparse as sps
-
-        self.model, self.Omega, self.dt = model, Omega, dt
+        self.model, self.Omega, self.dt = model, np.ascontiguousarray(Omega, dtype=float), dt
         p = model.params
         fams, fa = model.families, model.family_all
+        B = Omega.size
         self.mass_centre = p.contact_lever_arm == "mass_centre"
-        self.contact_args = (p.contact_stiffness, p.friction_coefficient, p.friction_regularisation)
+        self.contact_args = (float(p.contact_stiffness), float(p.friction_coefficient),
+                             float(p.friction_regularisation))
         inv = {}
         for f in fams:
             inv[f] = np.full(model.n_all, -1)
@@ -697,128 +701,130 @@ class _RestrictedForces:
             raise AssertionError("the restricted kernel needs v and w free at the same nodes")
         self.nodes = nodes
         nl = self.n_lat = nodes.size
-        self.rc, self.Ro = model.r_c[nodes], model.R_o[nodes]
+        self.rc, self.Ro = (np.ascontiguousarray(a, dtype=float) for a in (model.r_c[nodes], model.R_o[nodes]))
         self.inv_rc2 = 1.0 / self.rc**2
-        self.node_e, self.node_phase = model.node_e[nodes], model.node_phase[nodes]
+        self.node_e = np.ascontiguousarray(model.node_e[nodes], dtype=float)
+        self.node_phase = np.ascontiguousarray(model.node_phase[nodes], dtype=float)
         pos = np.flatnonzero(nodes == model.obs_node)
         self.obs = int(pos[0]) if pos.size else None
         P = {f: fams[f].P for f in fams}
-        self.P_nodal = {"y": np.ascontiguousarray(P["y"][yv]), "z": np.ascontiguousarray(P["z"][zw])}
-        tpos = inv["torsion"][DOF_PER_NODE * nodes + PHI]
-        self.Pt_nodal = np.zeros((nl, fams["torsion"].n))
-        self.Pt_nodal[tpos >= 0] = P["torsion"][tpos[tpos >= 0]]
-        # unbalance rows
+        n_nodes = self.n_nodes = model.string.mesh.n_nodes
+        tpos = inv["torsion"][DOF_PER_NODE * np.arange(n_nodes) + PHI]
+        self.Pphi = np.zeros((n_nodes, fams["torsion"].n))  # phi at every node (zero rows: constrained)
+        self.Pphi[tpos >= 0] = P["torsion"][tpos[tpos >= 0]]
+        rows = {"y": yv, "z": zw}
         self.ecc = model.ecc_elements.size > 0
-        fwd_rows = {"y": yv, "z": zw}
+        self.lo = nl  # first row that carries an unbalance force
         if self.ecc:
-            S = model._S
-            self.S, self.ST, self.P_back, self.window = {}, {}, {}, {}
-            for f, k in (("y", "v"), ("z", "w")):
-                Sk = S[k].tocoo()
-                keep = inv[f][Sk.col] >= 0  # entries on constrained DOF multiply zero
-                fpos = inv[f][Sk.col[keep]]  # row of the family's P
-                back = np.unique(fpos)
-                extra = np.setdiff1d(back, fwd_rows[f])
-                fwd_rows[f] = np.concatenate([fwd_rows[f], extra])
+            ecc = model.ecc_elements
+            Nphi = model._Nphi
+            used = np.flatnonzero(np.any(Nphi != 0, axis=(0, 1)))
+            if not np.array_equal(used, [PHI, DOF_PER_NODE + PHI]):
+                raise AssertionError("the restricted kernel needs the torsion angle interpolated from the two nodes")
+            self.na, self.nb = (np.ascontiguousarray(Nphi[:, :, c]) for c in used)
+            if np.abs(self.na + self.nb - 1.0).max() > 1e-12:  # psi_g = psi_a + N_b (phi_b - phi_a)
+                raise AssertionError("the restricted kernel needs a linear torsion interpolation")
+            self.el_a, self.el_b = ecc, ecc + 1  # rows of the nodal torsion angle
+            self.cont = np.concatenate([[False], ecc[1:] == ecc[:-1] + 1])
+            n_el, n_g = Nphi.shape[:2]
+            self.scale = np.ascontiguousarray(model._gauss_scale.reshape(n_el, n_g))
+            self.cph, self.sph = np.cos(model._ecc_phase), np.sin(model._ecc_phase)
+            self.lat_idx, self.lat_coef = {}, {}
+            for f, N in (("y", model._Nv), ("z", model._Nw)):
+                used = np.flatnonzero(np.any(N != 0, axis=(0, 1)))  # local DOF of the element's v (w) field
+                frow = inv[f][model._ecc_dofs[:, used]]  # family rows (-1: constrained or not of this family)
+                extra = np.setdiff1d(np.unique(frow[frow >= 0]), rows[f])
+                rows[f] = np.concatenate([rows[f], extra])
                 col_of = np.full(fa[f].size, -1)
-                col_of[fwd_rows[f]] = np.arange(fwd_rows[f].size)
-                c = col_of[fpos]
-                lo, hi = int(c.min()), int(c.max()) + 1
-                self.window[f] = slice(lo, hi)
-                n_g = Sk.shape[0]
-                self.S[f] = sps.csr_matrix((Sk.data[keep], (Sk.row[keep], c - lo)), shape=(n_g, hi - lo))
-                bcol = np.searchsorted(back, fpos)
-                self.ST[f] = sps.csr_matrix((Sk.data[keep], (bcol, Sk.row[keep])), shape=(back.size, n_g))
-                self.P_back[f] = np.ascontiguousarray(P[f][back])
-            Sp = S["phi"]
-            self.E_phi = np.ascontiguousarray(np.asarray(Sp[:, fa["torsion"]] @ P["torsion"]))
-            self.Omega_rs = np.asarray(Sp.sum(axis=1)).reshape(-1, 1) * Omega[None, :]
-            self.gauss_phase = model._gauss_phase[:, None]
-        self.PT_fwd = {f: np.ascontiguousarray(P[f][fwd_rows[f]].T) for f in ("y", "z")}
+                col_of[rows[f]] = np.arange(rows[f].size)
+                idx = np.where(frow >= 0, col_of[np.maximum(frow, 0)], rows[f].size)  # constrained: the zero row
+                self.lat_idx[f] = np.ascontiguousarray(idx)
+                self.lat_coef[f] = np.ascontiguousarray(N[:, :, used])
+                self.lo = min(self.lo, int(idx[idx < rows[f].size].min()))
+        if rows["y"].size != rows["z"].size:
+            raise AssertionError("the restricted kernel needs the same rows in y and z")
+        nr = self.n_rows = rows["y"].size
+        self.PF = {f: np.ascontiguousarray(P[f][rows[f]]) for f in ("y", "z")}
+        # state of the projections: (rows + 1, B), the last row a zero row for constrained DOF
+        z = lambda n: np.zeros((n + 1, B))  # noqa: E731
+        self.U, self.U1, self.dU, self.dU1, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(5))
+        self.Ph, self.Ph1, self.dPh, self.dPh1 = (z(n_nodes) for _ in range(4))
+        self.F = {"y": z(nr), "z": z(nr), "torsion": z(n_nodes)}
+        self.G = {"y": np.zeros((B, fams["y"].n)), "z": np.zeros((B, fams["z"].n)),
+                  "torsion": np.zeros((B, fams["torsion"].n))}
+        self.m2 = np.zeros(B)
+        self.near = np.zeros(nl, bool)
+        self.scratch = tuple(np.zeros(B) for _ in range(3))
 
-    def _project(self, x, x_t):
-        U = {f: x[f] @ self.PT_fwd[f] for f in ("y", "z")}
-        g = self.E_phi @ x_t.T if self.ecc else None
-        return U, g
+    def _project(self, x, U, Ph):
+        nr = self.n_rows
+        for f in ("y", "z"):
+            np.matmul(self.PF[f], x[f].T, out=U[f][:nr])
+        np.matmul(self.Pphi, x["torsion"].T, out=Ph[:self.n_nodes])
 
     def start(self, x, x_prev):
-        self.U, self.g = None, None
-        self.U1, self.g1 = self._project(x_prev, x_prev["torsion"])
-        self.dU = self.dg = self.dU1 = self.dg1 = None
+        self._project(x_prev, self.U1, self.Ph1)
+        self.first = True
 
     def evaluate(self, n: int, x, x_prev, theta):
-        dt, Omega, nl = self.dt, self.Omega, self.n_lat
-        U, g = self.U, self.g = self._project(x, x["torsion"])
-        U1 = self.U1
-        vN, wN = U["y"][:, :nl], U["z"][:, :nl]
-        q2 = (vN * vN + wN * wN) * self.inv_rc2
-        m2 = np.max(q2, axis=1)
-        self.ratio = np.sqrt(m2)
+        from . import _kernels as K
+
+        dt, Omega, nl, nr = self.dt, self.Omega, self.n_lat, self.n_rows
+        U, U1, Ph, Ph1, F = self.U, self.U1, self.Ph, self.Ph1, self.F
+        self._project(x, U, Ph)
+        any_near = K.scan_nodes(U["y"], U["z"], nl, self.inv_rc2, self.THRESHOLD, self.m2, self.near)
+        self.ratio = np.sqrt(self.m2)
         if self.obs is not None:
-            self.r_obs = np.sqrt(q2[:, self.obs])
-            self.v_obs, self.w_obs = vN[:, self.obs], wN[:, self.obs]
+            o = self.obs
+            self.v_obs, self.w_obs = U["y"][o].copy(), U["z"][o].copy()
+            self.r_obs = np.sqrt((self.v_obs * self.v_obs + self.w_obs * self.w_obs) * self.inv_rc2[o])
         else:
             self.r_obs = self.v_obs = self.w_obs = np.zeros(Omega.size)
-        # unbalance (Eqs. 3.40-3.41, 3.44)
+        theta = np.ascontiguousarray(theta, dtype=float)
+        lo = self.lo
         if self.ecc:
-            psi = g + (theta[None, :] + self.gauss_phase)
-            dg = self.dg = g - self.g1  # increments: velocity now, acceleration with the previous one
-            phid = dg / dt
-            phid += self.Omega_rs
-            dU = self.dU = {f: U[f][:, self.window[f]] - U1[f][:, self.window[f]] for f in ("y", "z")}
-            if self.dg1 is None:  # first step: no previous acceleration
-                phidd = vdd = wdd = 0.0
-            else:
-                dt2 = dt**2
-                phidd = (dg - self.dg1) / dt2
-                acc = {}
-                for f in ("y", "z"):
-                    a = np.divide((dU[f] - self.dU1[f]).T, dt2, order="C")  # (window, B) for the sparse product
-                    acc[f] = self.S[f] @ a
-                vdd, wdd = acc["y"], acc["z"]
-            fv, fw, fp = self.model._unbalance_at_gauss_points(psi, phid, phidd, vdd, wdd)
-            G = {"y": (self.ST["y"] @ fv).T @ self.P_back["y"],
-                 "z": (self.ST["z"] @ fw).T @ self.P_back["z"],
-                 "torsion": fp.T @ self.E_phi}
+            K.unbalance(self.first, dt, theta, Omega, lo, U["y"], U1["y"], self.dU1["y"], self.dU["y"], self.A["y"],
+                        U["z"], U1["z"], self.dU1["z"], self.dU["z"], self.A["z"],
+                        Ph, Ph1, self.dPh1, self.dPh, self.el_a, self.el_b, self.cont, self.na, self.nb,
+                        self.lat_idx["y"], self.lat_coef["y"], self.lat_idx["z"], self.lat_coef["z"],
+                        self.scale, self.cph, self.sph, F["y"], F["z"], F["torsion"], *self.scratch)
         else:
-            G = {f: np.zeros((Omega.size, fam.n)) for f, fam in self.model.families.items()}
+            for a in F.values():
+                a.fill(0.0)
         # wall contact at the nodes where some member may touch
         self.touch_nodes = self.touch = None
-        if np.fmax.reduce(m2) > self.THRESHOLD:
-            cols = np.flatnonzero((q2 > self.THRESHOLD).any(axis=0))
-            v, w = vN[:, cols], wN[:, cols]
-            vd = (v - U1["y"][:, cols]) / dt
-            wd = (w - U1["z"][:, cols]) / dt
-            Pt = self.Pt_nodal[cols]
-            phi = x["torsion"] @ Pt.T
-            phid_abs = (phi - x_prev["torsion"] @ Pt.T) / dt + Omega[:, None]
-            if self.mass_centre:  # b = R_0 - e (Eq. 3.61)
-                psi_n = (phi + theta[:, None]) + self.node_phase[cols][None, :]
-                e = self.node_e[cols]
-                ey, ez = e * np.cos(psi_n), e * np.sin(psi_n)
+        if any_near:
+            cols = np.flatnonzero(self.near)
+            touch = np.empty((Omega.size, cols.size), bool)
+            if cols[0] < lo:
+                for f in ("y", "z"):
+                    F[f][cols[0]:lo] = 0.0
+                lo = int(cols[0])
+            K.contact(cols, self.nodes[cols], U["y"], U1["y"], U["z"], U1["z"], Ph, Ph1, dt, theta, Omega, self.rc, self.Ro,
+                      self.node_e, self.node_phase, self.mass_centre, *self.contact_args,
+                      F["y"], F["z"], F["torsion"], touch)
+            self.touch_nodes, self.touch = self.nodes[cols], touch
+        G = self.G
+        for f in ("y", "z"):
+            if lo < nr:
+                np.matmul(F[f][lo:nr].T, self.PF[f][lo:nr], out=G[f])
             else:
-                ey = ez = 0.0
-            rc = self.rc[cols]
-            fy, fz, tq = wall_contact(v, w, vd, wd, phid_abs, rc, self.Ro[cols], *self.contact_args, ey, ez)
-            G["y"] = G["y"] + fy @ self.P_nodal["y"][cols]
-            G["z"] = G["z"] + fz @ self.P_nodal["z"][cols]
-            G["torsion"] = G["torsion"] + tq @ Pt
-            self.touch_nodes, self.touch = self.nodes[cols], np.hypot(v, w) > rc
+                G[f].fill(0.0)
+        np.matmul(F["torsion"][:self.n_nodes].T, self.Pphi, out=G["torsion"])
         return G
 
     def advance(self, x_new):
-        self.U1, self.g1, self.dU1, self.dg1 = self.U, self.g, self.dU, self.dg
+        self.U1, self.U = self.U, self.U1
+        self.dU1, self.dU = self.dU, self.dU1
+        self.Ph1, self.Ph = self.Ph, self.Ph1
+        self.dPh1, self.dPh = self.dPh, self.dPh1
+        self.first = False
 
     def freeze(self, mask):
-        """Diverged members restart from zero: zero previous state and increments (zero velocity and
+        """Diverged members restart from zero: zero previous projections and increments (zero velocity and
         acceleration at the next step, as the reference's zeroed q, q_prev and a_prev)."""
-        for a in self.U1.values():
-            a[mask] = 0.0
-        for d in (self.dU1 or {}).values():
-            d[mask] = 0.0
-        for g in (self.g1, self.dg1):
-            if g is not None:
-                g[:, mask] = 0.0
+        for a in (*self.U1.values(), *self.dU1.values(), self.Ph1, self.dPh1):
+            a[:, mask] = 0.0
 
 
 class _Indicators:
@@ -958,14 +964,61 @@ class CentralDifference:
             x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
         self.x, self.x_prev, self.x_new = x, x_prev, None
         self.forces = (_RestrictedForces if self.forces_kind == "restricted" else _FullVectorForces)(model, Omega, dt)
+        self.compiled = self._compiled_plan() if self.forces_kind == "restricted" else None
         self.forces.start(x, x_prev)
         self.indicators = _Indicators(B, cfg.n_steps // cfg.every + 1, model.string.mesh.n_nodes,
                                       cfg.steady_start_step, cfg.every)
         return self
 
+    def _compiled_plan(self):
+        """The operands of the compiled update (:mod:`drillstring._kernels`) of a reduced model (M = I,
+        diagonal K): ``A^-1`` diagonal per family, or one per-member dense ``A^-1`` shared by y and z."""
+        B, ops, fams = self.cfg.B, self.ops, self.model.families
+        if ops["torsion"].Ainv.kind != "diag" or not (self.stack_lateral or ops["y"].Ainv.kind == ops["z"].Ainv.kind == "diag"):
+            return None
+        plan = {"om2": {f: np.ascontiguousarray(fam.omega**2) for f, fam in fams.items()}, "ainv": {}}
+        for f in fams:
+            if ops[f].Ainv.kind == "diag":
+                plan["ainv"][f] = np.ascontiguousarray(np.broadcast_to(ops[f].Ainv.data, (B, fams[f].n)))
+        br = self.model.params.bit_rock
+        plan["law"] = (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"]))
+        plan["g_bit"] = np.ascontiguousarray(self.g_bit)
+        plan["gamma"] = np.ascontiguousarray(self.gamma, dtype=float)
+        return plan
+
+    def _step_compiled(self, n: int):
+        """:meth:`step` with the compiled update: the same operations, fused per family."""
+        from . import _kernels as K
+
+        cfg, plan = self.cfg, self.compiled
+        dt, Omega, B = cfg.dt, cfg.Omega, cfg.B
+        x, x_prev = self.x, self.x_prev
+        G = self.forces.evaluate(n, x, x_prev, Omega * (n * dt))
+        G["torsion"] += self.f_top
+        om2, ainv = plan["om2"], plan["ainv"]
+        x_new = {}
+        if self.stack_lateral:
+            n_l = x["y"].shape[1]
+            R = np.empty((B, n_l, 2))
+            K.rhs_pair(x["y"], x_prev["y"], G["y"], om2["y"], dt, R, 0)
+            K.rhs_pair(x["z"], x_prev["z"], G["z"], om2["z"], dt, R, 1)
+            both = np.matmul(self.ops["y"].Ainv.data, R)
+            x_new["y"] = x_prev["y"] + both[..., 0]
+            x_new["z"] = x_prev["z"] + both[..., 1]
+        for f in ainv:
+            x_new[f] = np.empty_like(x[f])
+            K.update_diag(x[f], x_prev[f], G[f], om2[f], ainv[f], dt, x_new[f])
+        wbit = np.empty(B)
+        K.bit_newton(x_new["torsion"], x_prev["torsion"], self.e_bit, plan["g_bit"], plan["gamma"], Omega, dt,
+                     *plan["law"], wbit)
+        self.x_new = x_new
+        return wbit
+
     # ------------------------------------------------------------------ one step
     def step(self, n: int):
         """Forces at ``t_n``, then ``x_{n+1}``; returns the centred bit speed at ``t_n`` (B,)."""
+        if self.compiled is not None:
+            return self._step_compiled(n)
         cfg, ops, model = self.cfg, self.ops, self.model
         dt, Omega = cfg.dt, cfg.Omega
         x, x_prev = self.x, self.x_prev

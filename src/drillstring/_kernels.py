@@ -1,0 +1,271 @@
+"""Compiled per-step loops of the restricted central-difference kernel (issue 11).
+
+numba (``@njit(cache=True)``, IEEE arithmetic: no ``fastmath``) fuses the elementwise work of one
+step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
+:class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
+passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
+:func:`drillstring.forces.wall_contact`, :func:`drillstring.forces.bit_torque`); only the order of
+the floating-point operations differs (round-off, 1e-16 relative).
+
+Layout: nodal and Gauss-point arrays are ``(rows, B)``, the batch axis last and contiguous, so
+the inner loops run over the members (SIMD) and the projections are plain GEMMs
+(``P_rows @ x.T`` forward, ``F.T @ P_rows`` back).
+
+cos and sin at the Gauss points: the torsion angle is linear across an element (``N_phi``), so
+``psi_g = psi_a + N_b(g) (phi_b - phi_a)``.  ``(cos, sin)`` of the first node of a run of adjacent
+eccentric elements comes from libm, every other point by rotating it by the small increment
+``N_b(g) (phi_b - phi_a)``, whose cos and sin are Taylor polynomials exact to round-off for
+``|y| <= SMALL_ANGLE`` (the neglected terms are below 3e-18); an element with a larger twist for
+some member falls back to libm for that element.  The rotations add round-off along the BHA
+(at most ~1e-14 after 200 elements), far below the tests' 1e-10.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+SMALL_ANGLE = 0.25
+
+_S3, _S5, _S7, _S9, _S11 = -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0, -1.0 / 39916800.0
+_C2, _C4, _C6, _C8, _C10, _C12 = -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0
+
+
+@njit(cache=True, inline="always")
+def _sin_small(y):
+    y2 = y * y
+    return y + y * y2 * (_S3 + y2 * (_S5 + y2 * (_S7 + y2 * (_S9 + y2 * _S11))))
+
+
+@njit(cache=True, inline="always")
+def _cos_small(y):
+    y2 = y * y
+    return 1.0 + y2 * (_C2 + y2 * (_C4 + y2 * (_C6 + y2 * (_C8 + y2 * (_C10 + y2 * _C12)))))
+
+
+@njit(cache=True)
+def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
+    """``m2[b] = max_i (v^2 + w^2) / r_c^2`` over the nodes (NaN propagates, as ``np.max``);
+    ``near[i]``: some member has ``(r / r_c)^2 > threshold`` at node ``i``.  Returns whether any node is near."""
+    B = Uy.shape[1]
+    for b in range(B):
+        m2[b] = -np.inf
+    any_near = False
+    for i in range(n_lat):
+        k = inv_rc2[i]
+        hit = False
+        for b in range(B):
+            v = Uy[i, b]
+            w = Uz[i, b]
+            q = (v * v + w * w) * k
+            mb = m2[b]
+            m2[b] = q if (q > mb or q != q or mb != mb) else mb
+            hit |= q > threshold
+        near[i] = hit
+        any_near |= hit
+    return any_near
+
+
+@njit(cache=True)
+def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
+              Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
+              Fy, Fz, Fph, ca, sa, dd):
+    """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
+
+    ``U*`` (rows + 1, B): projections of this step and the previous one (the last row is a zero row
+    standing for constrained DOF); ``dU*1`` the previous increments; ``dU*`` receives this step's
+    increments and ``A*`` the accelerations (rows ``lo`` on).  ``Ph*`` the same for the torsion
+    angle at every node (the last row: zero).  Element ``k``: nodes ``el_a[k]``, ``el_b[k]`` (rows of ``Ph``), torsion weights
+    ``na[k, g]``, ``nb[k, g]`` at its Gauss points, lateral shape-function rows ``iy[k, j]`` with
+    coefficients ``cy[k, g, j]`` (``iz``, ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase
+    ``(cos, sin)(alpha_0)`` in ``cph``, ``sph``; ``cont[k]``: node a is node b of element ``k - 1``.
+    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``: (B,) scratch.
+    """
+    nr, B = Uy.shape
+    dt2 = dt * dt
+    for r in range(lo, nr):
+        for b in range(B):
+            d = Uy[r, b] - Uy1[r, b]
+            Ay[r, b] = 0.0 if first else (d - dUy1[r, b]) / dt2
+            dUy[r, b] = d
+            d = Uz[r, b] - Uz1[r, b]
+            Az[r, b] = 0.0 if first else (d - dUz1[r, b]) / dt2
+            dUz[r, b] = d
+            Fy[r, b] = 0.0
+            Fz[r, b] = 0.0
+    for r in range(Ph.shape[0]):
+        for b in range(B):
+            dPh[r, b] = Ph[r, b] - Ph1[r, b]
+            Fph[r, b] = 0.0
+    n_el, n_g = na.shape
+    n_y, n_z = iy.shape[1], iz.shape[1]
+    for k in range(n_el):
+        a = el_a[k]
+        e = el_b[k]
+        small = True
+        for b in range(B):
+            d = Ph[e, b] - Ph[a, b]
+            dd[b] = d
+            small &= abs(d) <= SMALL_ANGLE  # False for NaN
+        if not cont[k]:
+            for b in range(B):
+                x = Ph[a, b] + theta[b]
+                ca[b] = math.cos(x)
+                sa[b] = math.sin(x)
+        cp, sp = cph[k], sph[k]
+        for g in range(n_g):
+            wa, wb, w = na[k, g], nb[k, g], scale[k, g]
+            for b in range(B):
+                y = wb * dd[b]
+                if small:
+                    sy = _sin_small(y)
+                    cyy = _cos_small(y)
+                else:
+                    sy = math.sin(y)
+                    cyy = math.cos(y)
+                c0 = ca[b] * cyy - sa[b] * sy
+                s0 = sa[b] * cyy + ca[b] * sy
+                c = c0 * cp - s0 * sp
+                s = s0 * cp + c0 * sp
+                phid = (wa * dPh[a, b] + wb * dPh[e, b]) / dt + Omega[b] * (wa + wb)
+                if first:
+                    phidd = 0.0
+                else:
+                    phidd = (wa * (dPh[a, b] - dPh1[a, b]) + wb * (dPh[e, b] - dPh1[e, b])) / dt2
+                vdd = 0.0
+                for j in range(n_y):
+                    vdd += cy[k, g, j] * Ay[iy[k, j], b]
+                wdd = 0.0
+                for j in range(n_z):
+                    wdd += cz[k, g, j] * Az[iz[k, j], b]
+                cen = phid * phid * w
+                tan = phidd * w
+                fv = cen * c + tan * s
+                fw = cen * s - tan * c
+                fp = (vdd * s - wdd * c) * w
+                for j in range(n_y):
+                    Fy[iy[k, j], b] += cy[k, g, j] * fv
+                for j in range(n_z):
+                    Fz[iz[k, j], b] += cz[k, g, j] * fw
+                Fph[a, b] += wa * fp
+                Fph[e, b] += wb * fp
+        # (cos, sin) at node b: the start of the next element
+        if k + 1 < n_el and cont[k + 1]:
+            for b in range(B):
+                if small:
+                    sy = _sin_small(dd[b])
+                    cyy = _cos_small(dd[b])
+                    c0 = ca[b] * cyy - sa[b] * sy
+                    s0 = sa[b] * cyy + ca[b] * sy
+                    ca[b] = c0
+                    sa[b] = s0
+                else:
+                    x = Ph[e, b] + theta[b]
+                    ca[b] = math.cos(x)
+                    sa[b] = math.sin(x)
+
+
+@njit(cache=True)
+def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, node_e, node_phase, mass_centre,
+            stiffness, friction, regularisation, Fy, Fz, Fph, touch):
+    """Wall contact at the nodal rows ``cols`` (torsion rows ``tcols``) (Eqs. 3.55-3.63, :func:`drillstring.forces.wall_contact`),
+    added to the nodal rows ``Fy``, ``Fz``, ``Fph``; ``touch[b, j]``: member ``b`` touches at ``cols[j]``."""
+    B = Uy.shape[1]
+    for j in range(cols.size):
+        i = cols[j]
+        it = tcols[j]
+        r_c, R = rc[i], Ro[i]
+        for b in range(B):
+            v = Uy[i, b]
+            w = Uz[i, b]
+            r = math.hypot(v, w)
+            t = r > r_c
+            touch[b, j] = t
+            if not t:
+                continue
+            vd = (v - Uy1[i, b]) / dt
+            wd = (w - Uz1[i, b]) / dt
+            phi = Ph[it, b]
+            phid = (phi - Ph1[it, b]) / dt + Omega[b]
+            normal = stiffness * (r - r_c)
+            ny = v / r
+            nz = w / r
+            r_thetadot = (v * wd - w * vd) / r
+            slip = R * phid + r_thetadot
+            mu_n = friction * normal * math.tanh(regularisation * slip)
+            fy = -normal * ny + mu_n * nz
+            fz = -normal * nz - mu_n * ny
+            if mass_centre:
+                psi = (phi + theta[b]) + node_phase[i]
+                ey = node_e[i] * math.cos(psi)
+                ez = node_e[i] * math.sin(psi)
+            else:
+                ey = 0.0
+                ez = 0.0
+            by = R * ny - ey
+            bz = R * nz - ez
+            Fy[i, b] += fy
+            Fz[i, b] += fz
+            Fph[it, b] += by * fz - bz * fy
+
+
+@njit(cache=True)
+def update_diag(x, x_prev, G, om2, ainv, dt, out):
+    """``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` with diagonal ``K`` (``om2``, (n,)) and
+    ``A^-1`` (``ainv``, (B, n)): the step of :meth:`CentralDifference.step` for M = I."""
+    B, n = x.shape
+    dt2 = dt * dt
+    for b in range(B):
+        for i in range(n):
+            xi = x[b, i]
+            xp = x_prev[b, i]
+            out[b, i] = xp + (dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - xp)) * ainv[b, i]
+
+
+@njit(cache=True)
+def rhs_pair(x, x_prev, G, om2, dt, out, slot):
+    """``out[b, :, slot] = dt^2 (G - K x) + 2 (x - x_prev)`` (the stacked right-hand side of y and z)."""
+    B, n = x.shape
+    dt2 = dt * dt
+    for b in range(B):
+        for i in range(n):
+            xi = x[b, i]
+            out[b, i, slot] = dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - x_prev[b, i])
+
+
+@njit(cache=True, inline="always")
+def _bit_torque(wob_a0, w, a1, a2, a3):
+    return wob_a0 * (math.tanh(a1 * w) + a2 * w / (1.0 + a3 * w * w))
+
+
+@njit(cache=True)
+def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, wbit):
+    """Implicit bit torque at the centred bit speed (scalar Newton per member, as
+    :meth:`CentralDifference.step`): corrects ``xt`` (x_{n+1} of torsion) in place, writes ``wbit``."""
+    B, n = xt.shape
+    for b in range(B):
+        s_star = 0.0
+        s_prev = 0.0
+        for i in range(n):
+            s_star += xt[b, i] * e_bit[i]
+            s_prev += xt_prev[b, i] * e_bit[i]
+        dt2g = dt * dt * gamma[b]
+        s = s_star
+        for _ in range(6):
+            w = (s - s_prev) / (2 * dt) + Omega[b]
+            h = 1e-6 * max(1.0, abs(w))
+            T = _bit_torque(wob_a0, w, a1, a2, a3)
+            dT = (_bit_torque(wob_a0, w + h, a1, a2, a3) - T) / h
+            res = s - s_star + dt2g * T
+            update = res / (1.0 + dt2g * dT / (2 * dt))
+            s = s - update
+            if update == 0.0:  # converged exactly: further iterations repeat this one
+                break
+        w = (s - s_prev) / (2 * dt) + Omega[b]
+        wbit[b] = w
+        T = _bit_torque(wob_a0, w, a1, a2, a3)
+        c = dt * dt * T
+        for i in range(n):
+            xt[b, i] = xt[b, i] - c * g_bit[b, i]
