@@ -1,6 +1,6 @@
 """Compiled per-step loops of the restricted central-difference kernel (issue 11).
 
-numba (``@njit(cache=True)``, IEEE arithmetic: no ``fastmath``) fuses the elementwise work of one
+numba (``@njit(cache=_CACHE)``, IEEE arithmetic: no ``fastmath``) fuses the elementwise work of one
 step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
 :class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
 passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
@@ -23,29 +23,33 @@ some member falls back to libm for that element.  The rotations add round-off al
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 from numba import njit
 
+# DRILLSTRING_NUMBA_CACHE=0: compile afresh instead of loading the cache (e.g. to inspect the assembly)
+
 SMALL_ANGLE = 0.25
+_CACHE = os.environ.get("DRILLSTRING_NUMBA_CACHE", "1") != "0"
 
 _S3, _S5, _S7, _S9, _S11 = -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0, -1.0 / 39916800.0
 _C2, _C4, _C6, _C8, _C10, _C12 = -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _sin_small(y):
     y2 = y * y
     return y + y * y2 * (_S3 + y2 * (_S5 + y2 * (_S7 + y2 * (_S9 + y2 * _S11))))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _cos_small(y):
     y2 = y * y
     return 1.0 + y2 * (_C2 + y2 * (_C4 + y2 * (_C6 + y2 * (_C8 + y2 * (_C10 + y2 * _C12)))))
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     """``m2[b] = max_i (v^2 + w^2) / r_c^2`` over the nodes (NaN propagates, as ``np.max``);
     ``near[i]``: some member has ``(r / r_c)^2 > threshold`` at node ``i``.  Returns whether any node is near."""
@@ -68,10 +72,10 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     return any_near
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
               Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
-              Fy, Fz, Fph, ca, sa, dd):
+              Fy, Fz, Fph, ca, sa, dd, work, FV, FW, FP):
     """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
 
     ``U*`` (rows + 1, B): projections of this step and the previous one (the last row is a zero row
@@ -81,7 +85,7 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
     ``na[k, g]``, ``nb[k, g]`` at its Gauss points, lateral shape-function rows ``iy[k, j]`` with
     coefficients ``cy[k, g, j]`` (``iz``, ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase
     ``(cos, sin)(alpha_0)`` in ``cph``, ``sph``; ``cont[k]``: node a is node b of element ``k - 1``.
-    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``: (B,) scratch.
+    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``: (B,) scratch; ``work`` (4, B), ``FV``, ``FW``, ``FP`` (n_g, B) scratch.
     """
     nr, B = Uy.shape
     dt2 = dt * dt
@@ -101,73 +105,105 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
             Fph[r, b] = 0.0
     n_el, n_g = na.shape
     n_y, n_z = iy.shape[1], iz.shape[1]
+    live = 0.0 if first else 1.0  # no previous acceleration at the first step
+    cg, sg = work[0], work[1]
     for k in range(n_el):
         a = el_a[k]
         e = el_b[k]
+        pa, pe = Ph[a], Ph[e]
         small = True
         for b in range(B):
-            d = Ph[e, b] - Ph[a, b]
+            d = pe[b] - pa[b]
             dd[b] = d
             small &= abs(d) <= SMALL_ANGLE  # False for NaN
         if not cont[k]:
             for b in range(B):
-                x = Ph[a, b] + theta[b]
+                x = pa[b] + theta[b]
                 ca[b] = math.cos(x)
                 sa[b] = math.sin(x)
         cp, sp = cph[k], sph[k]
+        da, de, da1, de1 = dPh[a], dPh[e], dPh1[a], dPh1[e]
         for g in range(n_g):
             wa, wb, w = na[k, g], nb[k, g], scale[k, g]
-            for b in range(B):
-                y = wb * dd[b]
-                if small:
+            if small:
+                for b in range(B):
+                    y = wb * dd[b]
                     sy = _sin_small(y)
                     cyy = _cos_small(y)
-                else:
+                    c0 = ca[b] * cyy - sa[b] * sy
+                    s0 = sa[b] * cyy + ca[b] * sy
+                    cg[b] = c0 * cp - s0 * sp
+                    sg[b] = s0 * cp + c0 * sp
+            else:
+                for b in range(B):
+                    y = wb * dd[b]
                     sy = math.sin(y)
                     cyy = math.cos(y)
-                c0 = ca[b] * cyy - sa[b] * sy
-                s0 = sa[b] * cyy + ca[b] * sy
-                c = c0 * cp - s0 * sp
-                s = s0 * cp + c0 * sp
-                phid = (wa * dPh[a, b] + wb * dPh[e, b]) / dt + Omega[b] * (wa + wb)
-                if first:
-                    phidd = 0.0
-                else:
-                    phidd = (wa * (dPh[a, b] - dPh1[a, b]) + wb * (dPh[e, b] - dPh1[e, b])) / dt2
-                vdd = 0.0
-                for j in range(n_y):
-                    vdd += cy[k, g, j] * Ay[iy[k, j], b]
-                wdd = 0.0
-                for j in range(n_z):
-                    wdd += cz[k, g, j] * Az[iz[k, j], b]
+                    c0 = ca[b] * cyy - sa[b] * sy
+                    s0 = sa[b] * cyy + ca[b] * sy
+                    cg[b] = c0 * cp - s0 * sp
+                    sg[b] = s0 * cp + c0 * sp
+            vdd = work[2]
+            wdd = work[3]
+            vdd[:] = 0.0
+            wdd[:] = 0.0
+            for j in range(n_y):
+                c_, row = cy[k, g, j], Ay[iy[k, j]]
+                for b in range(B):
+                    vdd[b] += c_ * row[b]
+            for j in range(n_z):
+                c_, row = cz[k, g, j], Az[iz[k, j]]
+                for b in range(B):
+                    wdd[b] += c_ * row[b]
+            fv, fw, fp = FV[g], FW[g], FP[g]
+            wab = wa + wb
+            for b in range(B):
+                c = cg[b]
+                s = sg[b]
+                phid = (wa * da[b] + wb * de[b]) / dt + Omega[b] * wab
+                phidd = (wa * (da[b] - da1[b]) + wb * (de[b] - de1[b])) / dt2 * live
                 cen = phid * phid * w
                 tan = phidd * w
-                fv = cen * c + tan * s
-                fw = cen * s - tan * c
-                fp = (vdd * s - wdd * c) * w
-                for j in range(n_y):
-                    Fy[iy[k, j], b] += cy[k, g, j] * fv
-                for j in range(n_z):
-                    Fz[iz[k, j], b] += cz[k, g, j] * fw
-                Fph[a, b] += wa * fp
-                Fph[e, b] += wb * fp
+                fv[b] = cen * c + tan * s
+                fw[b] = cen * s - tan * c
+                fp[b] = (vdd[b] * s - wdd[b] * c) * w
+        for j in range(n_y):
+            row = Fy[iy[k, j]]
+            for g in range(n_g):
+                c_, f = cy[k, g, j], FV[g]
+                for b in range(B):
+                    row[b] += c_ * f[b]
+        for j in range(n_z):
+            row = Fz[iz[k, j]]
+            for g in range(n_g):
+                c_, f = cz[k, g, j], FW[g]
+                for b in range(B):
+                    row[b] += c_ * f[b]
+        ra, re_ = Fph[a], Fph[e]
+        for g in range(n_g):
+            wa, wb, f = na[k, g], nb[k, g], FP[g]
+            for b in range(B):
+                ra[b] += wa * f[b]
+            for b in range(B):
+                re_[b] += wb * f[b]
         # (cos, sin) at node b: the start of the next element
         if k + 1 < n_el and cont[k + 1]:
-            for b in range(B):
-                if small:
+            if small:
+                for b in range(B):
                     sy = _sin_small(dd[b])
                     cyy = _cos_small(dd[b])
                     c0 = ca[b] * cyy - sa[b] * sy
                     s0 = sa[b] * cyy + ca[b] * sy
                     ca[b] = c0
                     sa[b] = s0
-                else:
-                    x = Ph[e, b] + theta[b]
+            else:
+                for b in range(B):
+                    x = pe[b] + theta[b]
                     ca[b] = math.cos(x)
                     sa[b] = math.sin(x)
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, node_e, node_phase, mass_centre,
             stiffness, friction, regularisation, Fy, Fz, Fph, touch):
     """Wall contact at the nodal rows ``cols`` (torsion rows ``tcols``) (Eqs. 3.55-3.63, :func:`drillstring.forces.wall_contact`),
@@ -211,7 +247,7 @@ def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, no
             Fph[it, b] += by * fz - bz * fy
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def update_diag(x, x_prev, G, om2, ainv, dt, out):
     """``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` with diagonal ``K`` (``om2``, (n,)) and
     ``A^-1`` (``ainv``, (B, n)): the step of :meth:`CentralDifference.step` for M = I."""
@@ -224,7 +260,7 @@ def update_diag(x, x_prev, G, om2, ainv, dt, out):
             out[b, i] = xp + (dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - xp)) * ainv[b, i]
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def rhs_pair(x, x_prev, G, om2, dt, out, slot):
     """``out[b, :, slot] = dt^2 (G - K x) + 2 (x - x_prev)`` (the stacked right-hand side of y and z)."""
     B, n = x.shape
@@ -235,12 +271,12 @@ def rhs_pair(x, x_prev, G, om2, dt, out, slot):
             out[b, i, slot] = dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - x_prev[b, i])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=_CACHE, inline="always")
 def _bit_torque(wob_a0, w, a1, a2, a3):
     return wob_a0 * (math.tanh(a1 * w) + a2 * w / (1.0 + a3 * w * w))
 
 
-@njit(cache=True)
+@njit(cache=_CACHE)
 def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, wbit):
     """Implicit bit torque at the centred bit speed (scalar Newton per member, as
     :meth:`CentralDifference.step`): corrects ``xt`` (x_{n+1} of torsion) in place, writes ``wbit``."""
@@ -269,3 +305,40 @@ def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, 
         c = dt * dt * T
         for i in range(n):
             xt[b, i] = xt[b, i] - c * g_bit[b, i]
+
+
+@njit(cache=_CACHE)
+def update_dense_pair(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, AinvT, dt, out_y, out_z, ry, rz, oy, oz):
+    """y and z sharing a per-member dense ``A^-1`` (random modal damping, M = I, diagonal K):
+    ``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` for both families, reading each member's
+    matrix once.  ``AinvT[b]`` is ``A^-1`` of member ``b`` transposed (C order), so ``A^-1 r`` is a sum
+    of its rows scaled by the entries of ``r`` (vectorisable axpys, four rows at a time).
+    ``ry, rz, oy, oz``: (n,) scratch."""
+    B, n = xy.shape
+    dt2 = dt * dt
+    for b in range(B):
+        for i in range(n):
+            ry[i] = dt2 * (Gy[b, i] - xy[b, i] * om2[i]) + 2.0 * (xy[b, i] - xy_prev[b, i])
+            rz[i] = dt2 * (Gz[b, i] - xz[b, i] * om2[i]) + 2.0 * (xz[b, i] - xz_prev[b, i])
+            oy[i] = 0.0
+            oz[i] = 0.0
+        A = AinvT[b]
+        i = 0
+        while i + 4 <= n:
+            a0, a1, a2, a3 = A[i], A[i + 1], A[i + 2], A[i + 3]
+            y0, y1, y2, y3 = ry[i], ry[i + 1], ry[i + 2], ry[i + 3]
+            z0, z1, z2, z3 = rz[i], rz[i + 1], rz[i + 2], rz[i + 3]
+            for j in range(n):
+                oy[j] += ((a0[j] * y0 + a1[j] * y1) + (a2[j] * y2 + a3[j] * y3))
+                oz[j] += ((a0[j] * z0 + a1[j] * z1) + (a2[j] * z2 + a3[j] * z3))
+            i += 4
+        while i < n:
+            ai = A[i]
+            yi, zi = ry[i], rz[i]
+            for j in range(n):
+                oy[j] += ai[j] * yi
+                oz[j] += ai[j] * zi
+            i += 1
+        for j in range(n):
+            out_y[b, j] = xy_prev[b, j] + oy[j]
+            out_z[b, j] = xz_prev[b, j] + oz[j]

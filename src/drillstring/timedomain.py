@@ -745,6 +745,8 @@ class _RestrictedForces:
             raise AssertionError("the restricted kernel needs the same rows in y and z")
         nr = self.n_rows = rows["y"].size
         self.PF = {f: np.ascontiguousarray(P[f][rows[f]]) for f in ("y", "z")}
+        self.PFT = {f: np.ascontiguousarray(self.PF[f].T) for f in ("y", "z")}
+        self.UB = np.zeros((B, nr))
         # state of the projections: (rows + 1, B), the last row a zero row for constrained DOF
         z = lambda n: np.zeros((n + 1, B))  # noqa: E731
         self.U, self.U1, self.dU, self.dU1, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(5))
@@ -754,12 +756,16 @@ class _RestrictedForces:
                   "torsion": np.zeros((B, fams["torsion"].n))}
         self.m2 = np.zeros(B)
         self.near = np.zeros(nl, bool)
-        self.scratch = tuple(np.zeros(B) for _ in range(3))
+        n_g = model._Nphi.shape[1] if self.ecc else 1
+        self.scratch = (*(np.zeros(B) for _ in range(3)), np.zeros((4, B)), *(np.zeros((n_g, B)) for _ in range(3)))
 
     def _project(self, x, U, Ph):
         nr = self.n_rows
         for f in ("y", "z"):
-            np.matmul(self.PF[f], x[f].T, out=U[f][:nr])
+            # (B, rows) = x @ P^T is the faster GEMM shape (measured: 0.38 ms against 0.66 ms for
+            # P @ x^T at B = 63); the transposed copy to (rows, B) costs a tenth of that
+            np.matmul(x[f], self.PFT[f], out=self.UB)
+            U[f][:nr] = self.UB.T
         np.matmul(self.Pphi, x["torsion"].T, out=Ph[:self.n_nodes])
 
     def start(self, x, x_prev):
@@ -980,6 +986,11 @@ class CentralDifference:
         for f in fams:
             if ops[f].Ainv.kind == "diag":
                 plan["ainv"][f] = np.ascontiguousarray(np.broadcast_to(ops[f].Ainv.data, (B, fams[f].n)))
+        if self.stack_lateral:
+            if not np.array_equal(plan["om2"]["y"], plan["om2"]["z"]):
+                return None
+            plan["AinvT"] = np.ascontiguousarray(ops["y"].Ainv.data.transpose(0, 2, 1))
+            plan["scratch"] = tuple(np.empty(fams["y"].n) for _ in range(4))
         br = self.model.params.bit_rock
         plan["law"] = (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"]))
         plan["g_bit"] = np.ascontiguousarray(self.g_bit)
@@ -998,13 +1009,9 @@ class CentralDifference:
         om2, ainv = plan["om2"], plan["ainv"]
         x_new = {}
         if self.stack_lateral:
-            n_l = x["y"].shape[1]
-            R = np.empty((B, n_l, 2))
-            K.rhs_pair(x["y"], x_prev["y"], G["y"], om2["y"], dt, R, 0)
-            K.rhs_pair(x["z"], x_prev["z"], G["z"], om2["z"], dt, R, 1)
-            both = np.matmul(self.ops["y"].Ainv.data, R)
-            x_new["y"] = x_prev["y"] + both[..., 0]
-            x_new["z"] = x_prev["z"] + both[..., 1]
+            x_new["y"], x_new["z"] = np.empty_like(x["y"]), np.empty_like(x["z"])
+            K.update_dense_pair(x["y"], x_prev["y"], G["y"], x["z"], x_prev["z"], G["z"], om2["y"], plan["AinvT"], dt,
+                                x_new["y"], x_new["z"], *plan["scratch"])
         for f in ainv:
             x_new[f] = np.empty_like(x[f])
             K.update_diag(x[f], x_prev[f], G[f], om2[f], ainv[f], dt, x_new[f])
