@@ -12,7 +12,15 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   ``full`` (``X @ P.T`` and ``G @ P`` with every physical row of ``P``, what the reference kernel
   does each step) and ``nodal`` (the same with the rows of v (w) at the nodes only, ``P_v``: the least
   a kernel with wall contact at every node needs);
-* the ratios ``kernel / essential`` and ``reference / new``.
+* the ratios ``kernel / essential`` and ``reference / new``; the kernel's own time (the step loop of
+  :class:`~drillstring.timedomain.CentralDifference`, without the run's set-up: stability limit,
+  ``(I + dt/2 C)^-1`` per member) over the essential products as well (``loop_over_essential_*``);
+* the time of the first (compiling, or cache-loading) call of the numba kernels, kept out of the
+  timed runs by a warm-up;
+* the projected wall time of the maps of each profile (``config/profiles/``): deterministic maps
+  (W_ob x rpm x damping models, runs of ``maps.duration``) at the B = 63 rate, probability maps
+  (W_ob x rpm x samples x damping models) at the Monte Carlo rate, on 2 and on 100 cores (perfect
+  scaling over shards assumed; other workflow steps not counted).
 
 Kernels and the essential products are interleaved (``--repeats`` rounds, best of each kept) so
 that both see the same machine load.  Writes ``benchmarks/results/kernel.json``::
@@ -31,11 +39,11 @@ from pathlib import Path
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from drillstring.config import load_model
+from drillstring.config import load_model, load_profile
 from drillstring.fem import DOF_PER_NODE, V, W
 from drillstring.provenance import stamp, write_json
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
-from drillstring.timedomain import TimeDomainModel, simulate
+from drillstring.timedomain import CentralDifference, TimeDomainModel, _run_settings, simulate
 
 OUT = Path(__file__).with_name("results") / "kernel.json"
 
@@ -71,6 +79,50 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
     return time.perf_counter() - t0
 
 
+def step_loop(model, kw, duration) -> float:
+    """Wall time (s) of the step loop alone (set-up excluded) of the new kernel."""
+    cfg = _run_settings(model, kw["rpm"], duration, None, 0.01, None, None)
+    integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
+    t0 = time.perf_counter()
+    for n in range(cfg.n_steps + 1):
+        w = integ.step(n)
+        integ.record(n, w)
+        if n == cfg.n_steps:
+            break
+        integ.advance()
+    return time.perf_counter() - t0
+
+
+def profile_projection(rates: dict) -> dict:
+    """Projected wall time (h) of each profile's maps on 2 and 100 cores from the measured rates."""
+    out = {}
+    for name in ("quick", "paper", "full"):
+        prof = load_profile(name)
+        m, pm = prof["maps"], prof["probability_maps"]
+        det = len(m["wob"]) * len(m["rpm"]) * len(m["damping_models"]) * m["duration"]
+        prob = len(pm["wob"]) * len(pm["rpm"]) * pm["samples"] * len(pm["damping_models"]) * pm["duration"]
+        row = {"deterministic_simulated_s": det, "probability_simulated_s": prob}
+        for kernel in ("reference", "new"):
+            core_s = det / rates["batch_63"][kernel] + prob / rates["monte_carlo_60"][kernel]
+            row[kernel] = {"core_h": core_s / 3600, "wall_h_2_cores": core_s / 2 / 3600,
+                           "wall_h_100_cores": core_s / 100 / 3600}
+        out[name] = row
+    return out
+
+
+def numba_warmup(model) -> dict:
+    """First calls of the compiled kernels (compilation, or loading the cache), outside the timed runs."""
+    import drillstring._kernels as K
+
+    t0 = time.perf_counter()
+    simulate(model, [60.0, 80.0], duration=0.05)
+    C = np.broadcast_to(np.diag(model.lateral_modal_damping("rayleigh")), (2,) + (model.families["y"].n,) * 2)
+    simulate(model, [60.0, 80.0], duration=0.05, lateral_modal_damping=np.array(C))
+    hits = sum(sum(f.stats.cache_hits.values()) for f in vars(K).values() if hasattr(f, "stats"))
+    misses = sum(sum(f.stats.cache_misses.values()) for f in vars(K).values() if hasattr(f, "stats"))
+    return {"first_calls_s": time.perf_counter() - t0, "cache_hits": hits, "cache_misses": misses}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--duration", type=float, default=5.0, help="simulated time per run (s)")
@@ -91,6 +143,7 @@ def main(argv=None):
     }
     best = {name: {} for name in cases}
     with threadpool_limits(limits=1, user_api="blas"):
+        warm = numba_warmup(model)
         for _ in range(args.repeats):
             for name, kw in cases.items():
                 B = len(kw["rpm"])
@@ -101,25 +154,30 @@ def main(argv=None):
                              on_divergence=kw.get("on_divergence", "raise"))
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
+                best[name]["loop"] = min(best[name].get("loop", np.inf), step_loop(model, kw, args.duration))
                 for rows in ("full", "nodal"):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
-           "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1}
+           "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1, "numba_warmup": warm}
+    rates = {}
     for name, kw in cases.items():
         B = len(kw["rpm"])
         b = best[name]
+        rates[name] = {"reference": B * args.duration / b["reference"], "new": B * args.duration / b["auto"]}
         res[name] = {
             "batch": B,
-            "wall_s": {"reference": b["reference"], "new": b["auto"], "essential_full": b["essential_full"],
-                       "essential_nodal": b["essential_nodal"]},
-            "simulated_s_per_wall_s_per_core": {"reference": B * args.duration / b["reference"],
-                                                "new": B * args.duration / b["auto"]},
+            "wall_s": {"reference": b["reference"], "new": b["auto"], "new_step_loop": b["loop"],
+                       "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"]},
+            "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
-            "new_over_essential_full": b["auto"] / b["essential_full"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
+            "new_over_essential_full": b["auto"] / b["essential_full"],
+            "loop_over_essential_nodal": b["loop"] / b["essential_nodal"],
+            "loop_over_essential_full": b["loop"] / b["essential_full"],
             "reference_over_essential_full": b["reference"] / b["essential_full"],
         }
+    res["projected_maps"] = profile_projection(rates)
     meta = stamp(params, None, cpus=os.cpu_count())
     meta["parameter_file"] = os.path.relpath(meta["parameter_file"])  # no path of this machine in the JSON
     write_json(args.out, res, meta)

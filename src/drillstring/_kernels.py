@@ -16,7 +16,8 @@ cos and sin at the Gauss points: the torsion angle is linear across an element (
 eccentric elements comes from libm, every other point by rotating it by the small increment
 ``N_b(g) (phi_b - phi_a)``, whose cos and sin are Taylor polynomials exact to round-off for
 ``|y| <= SMALL_ANGLE`` (the neglected terms are below 3e-18); an element with a larger twist for
-some member falls back to libm for that element.  The rotations add round-off along the BHA
+a member falls back to libm for that member and element
+(per member: no member's numbers depend on another's).  The rotations add round-off along the BHA
 (at most ~1e-14 after 200 elements), far below the tests' 1e-10.
 """
 
@@ -75,7 +76,7 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
 @njit(cache=_CACHE)
 def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
               Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
-              Fy, Fz, Fph, ca, sa, dd, work, FV, FW, FP):
+              Fy, Fz, Fph, ca, sa, dd, big, work, FV, FW, FP):
     """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
 
     ``U*`` (rows + 1, B): projections of this step and the previous one (the last row is a zero row
@@ -85,7 +86,7 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
     ``na[k, g]``, ``nb[k, g]`` at its Gauss points, lateral shape-function rows ``iy[k, j]`` with
     coefficients ``cy[k, g, j]`` (``iz``, ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase
     ``(cos, sin)(alpha_0)`` in ``cph``, ``sph``; ``cont[k]``: node a is node b of element ``k - 1``.
-    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``: (B,) scratch; ``work`` (4, B), ``FV``, ``FW``, ``FP`` (n_g, B) scratch.
+    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``, ``big``: (B,) scratch; ``work`` (4, B), ``FV``, ``FW``, ``FP`` (n_g, B) scratch.
     """
     nr, B = Uy.shape
     dt2 = dt * dt
@@ -111,11 +112,12 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
         a = el_a[k]
         e = el_b[k]
         pa, pe = Ph[a], Ph[e]
-        small = True
+        n_big = 0  # members whose twist across the element is beyond the polynomials (or NaN)
         for b in range(B):
             d = pe[b] - pa[b]
             dd[b] = d
-            small &= abs(d) <= SMALL_ANGLE  # False for NaN
+            big[b] = not (abs(d) <= SMALL_ANGLE)
+            n_big += big[b]
         if not cont[k]:
             for b in range(B):
                 x = pa[b] + theta[b]
@@ -125,17 +127,16 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
         da, de, da1, de1 = dPh[a], dPh[e], dPh1[a], dPh1[e]
         for g in range(n_g):
             wa, wb, w = na[k, g], nb[k, g], scale[k, g]
-            if small:
-                for b in range(B):
-                    y = wb * dd[b]
-                    sy = _sin_small(y)
-                    cyy = _cos_small(y)
-                    c0 = ca[b] * cyy - sa[b] * sy
-                    s0 = sa[b] * cyy + ca[b] * sy
-                    cg[b] = c0 * cp - s0 * sp
-                    sg[b] = s0 * cp + c0 * sp
-            else:
-                for b in range(B):
+            for b in range(B):
+                y = wb * dd[b]
+                sy = _sin_small(y)
+                cyy = _cos_small(y)
+                c0 = ca[b] * cyy - sa[b] * sy
+                s0 = sa[b] * cyy + ca[b] * sy
+                cg[b] = c0 * cp - s0 * sp
+                sg[b] = s0 * cp + c0 * sp
+            for b in range(B if n_big else 0):  # per member, so no member depends on another
+                if big[b]:
                     y = wb * dd[b]
                     sy = math.sin(y)
                     cyy = math.cos(y)
@@ -188,16 +189,15 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
                 re_[b] += wb * f[b]
         # (cos, sin) at node b: the start of the next element
         if k + 1 < n_el and cont[k + 1]:
-            if small:
-                for b in range(B):
-                    sy = _sin_small(dd[b])
-                    cyy = _cos_small(dd[b])
-                    c0 = ca[b] * cyy - sa[b] * sy
-                    s0 = sa[b] * cyy + ca[b] * sy
-                    ca[b] = c0
-                    sa[b] = s0
-            else:
-                for b in range(B):
+            for b in range(B):
+                sy = _sin_small(dd[b])
+                cyy = _cos_small(dd[b])
+                c0 = ca[b] * cyy - sa[b] * sy
+                s0 = sa[b] * cyy + ca[b] * sy
+                ca[b] = c0
+                sa[b] = s0
+            for b in range(B if n_big else 0):
+                if big[b]:
                     x = pe[b] + theta[b]
                     ca[b] = math.cos(x)
                     sa[b] = math.sin(x)

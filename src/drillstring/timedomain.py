@@ -757,7 +757,7 @@ class _RestrictedForces:
         self.m2 = np.zeros(B)
         self.near = np.zeros(nl, bool)
         n_g = model._Nphi.shape[1] if self.ecc else 1
-        self.scratch = (*(np.zeros(B) for _ in range(3)), np.zeros((4, B)), *(np.zeros((n_g, B)) for _ in range(3)))
+        self.scratch = (*(np.zeros(B) for _ in range(3)), np.zeros(B, bool), np.zeros((4, B)), *(np.zeros((n_g, B)) for _ in range(3)))
 
     def _project(self, x, U, Ph):
         nr = self.n_rows
@@ -802,20 +802,23 @@ class _RestrictedForces:
         if any_near:
             cols = np.flatnonzero(self.near)
             touch = np.empty((Omega.size, cols.size), bool)
-            if cols[0] < lo:
-                for f in ("y", "z"):
-                    F[f][cols[0]:lo] = 0.0
-                lo = int(cols[0])
+            low = cols[cols < lo]  # touching nodes above the eccentric rows
+            for f in ("y", "z"):
+                F[f][low] = 0.0
             K.contact(cols, self.nodes[cols], U["y"], U1["y"], U["z"], U1["z"], Ph, Ph1, dt, theta, Omega, self.rc, self.Ro,
                       self.node_e, self.node_phase, self.mass_centre, *self.contact_args,
                       F["y"], F["z"], F["torsion"], touch)
             self.touch_nodes, self.touch = self.nodes[cols], touch
         G = self.G
+        # the GEMM over the eccentric rows has a fixed shape and the rows above it are added by a second
+        # one (exact zeros for a member that does not touch): no member's numbers depend on another's
         for f in ("y", "z"):
             if lo < nr:
                 np.matmul(F[f][lo:nr].T, self.PF[f][lo:nr], out=G[f])
             else:
                 G[f].fill(0.0)
+            if any_near and low.size:
+                G[f] += F[f][low].T @ self.PF[f][low]
         np.matmul(F["torsion"][:self.n_nodes].T, self.Pphi, out=G["torsion"])
         return G
 
