@@ -260,17 +260,6 @@ def update_diag(x, x_prev, G, om2, ainv, dt, out):
             out[b, i] = xp + (dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - xp)) * ainv[b, i]
 
 
-@njit(cache=_CACHE)
-def rhs_pair(x, x_prev, G, om2, dt, out, slot):
-    """``out[b, :, slot] = dt^2 (G - K x) + 2 (x - x_prev)`` (the stacked right-hand side of y and z)."""
-    B, n = x.shape
-    dt2 = dt * dt
-    for b in range(B):
-        for i in range(n):
-            xi = x[b, i]
-            out[b, i, slot] = dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - x_prev[b, i])
-
-
 @njit(cache=_CACHE, inline="always")
 def _bit_torque(wob_a0, w, a1, a2, a3):
     return wob_a0 * (math.tanh(a1 * w) + a2 * w / (1.0 + a3 * w * w))

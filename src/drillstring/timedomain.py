@@ -27,7 +27,8 @@ model, the geometric terms) are evaluated in physical coordinates and projected
 back with ``P_f^T`` (App. D).  The forces are local, so the kernel of a reduced
 model without geometric terms (:class:`_RestrictedForces`) projects only the rows
 they need: v and w at the nodes, the DOF of the eccentric elements, and the contact
-quantities at the nodes that touch.  The complete and the full models evaluate
+quantities at the nodes that touch; its elementwise work is compiled (numba,
+:mod:`drillstring._kernels`).  The complete and the full models evaluate
 them on the full DOF vector (:class:`_FullVectorForces`); ``simulate(kernel=
 'reference')`` is the former kernel, which always does.
 
