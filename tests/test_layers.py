@@ -10,7 +10,7 @@ LAYERS = [
     ("model", {"config", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric", "geometric",
                "forces"}),
     ("analysis", {"modal", "damping", "stochastic", "indicators"}),
-    ("simulation", {"timedomain", "regimes"}),
+    ("simulation", {"timedomain", "_kernels", "regimes"}),
     ("studies", {"maps", "identification"}),
     ("results", {"map_analysis", "frf_analysis", "history_analysis", "figures"}),
     ("drawing", {"plots"}),
