@@ -151,3 +151,15 @@ def test_unknown_kernel(params):
     full = TimeDomainModel(params, "n", WOB, kind="full")
     with pytest.raises(ConfigError, match="restricted"):
         simulate(full, [60.0], duration=0.001, kernel="restricted")
+
+
+def test_small_angle_polynomials_are_sin_and_cos_to_round_off():
+    """The Gauss-point cos/sin are carried by rotation with the kernel's small-angle polynomials:
+    over |y| <= SMALL_ANGLE they must equal libm's sin and cos to a couple of ulp."""
+    from drillstring import _kernels
+
+    y = np.linspace(-_kernels.SMALL_ANGLE, _kernels.SMALL_ANGLE, 20001)
+    s = np.array([_kernels._sin_small(v) for v in y])
+    c = np.array([_kernels._cos_small(v) for v in y])
+    assert np.max(np.abs(s - np.sin(y))) <= 2 * np.spacing(np.sin(_kernels.SMALL_ANGLE))
+    assert np.max(np.abs(c - np.cos(y))) <= 2 * np.spacing(1.0)
