@@ -38,21 +38,25 @@ def _maps_summary(path: Path) -> dict | None:
 
 
 def _pmaps_summary(path: Path) -> dict | None:
+    """The probability map's classes and intervals, by :mod:`drillstring.map_analysis` (the figures' definitions)."""
     if not path.exists():
         return None
     import xarray as xr
+
+    from .map_analysis import probability_classes, wilson_half_width
 
     with xr.open_dataset(path, engine="h5netcdf") as d:
         ps, pb = d.p_severe.values[0], d.p_backward.values[0]
         lo, hi = d.p_severe_low.values[0], d.p_severe_high.values[0]
         n = d.valid_count.values[0]
+    severe = probability_classes(ps, n > 0)
     return {
         "points": int(ps.size),
         "samples": int(np.max(n)),
-        "always_severe_fraction": float(np.mean(ps == 1.0)),
-        "never_severe_fraction": float(np.mean(ps == 0.0)),
+        "always_severe_fraction": severe["always"] / ps.size,
+        "never_severe_fraction": severe["never"] / ps.size,
         "mean_p_backward": float(np.nanmean(pb)),
-        "max_wilson_half_width": float(np.nanmax((hi - lo) / 2)),
+        "max_wilson_half_width": float(np.nanmax(wilson_half_width(lo, hi))),
     }
 
 
@@ -226,11 +230,13 @@ def collect(profile_name: str, model=None) -> dict:
 
     # time steps of Sec. 5 and App. D against our stability limits
     try:
+        from .modal import ModeStore
         from .timedomain import TimeDomainModel
 
         mesh = profile["mesh.simulation"]
-        red = TimeDomainModel(params, mesh, 220e3, kind="reduced").stability_limit()
-        full = TimeDomainModel(params, mesh, 220e3, kind="full").stability_limit()
+        modes = ModeStore(sorted((res / "modes").glob("*.npz")))  # the workflow's modes, where it wrote them
+        red = TimeDomainModel(params, mesh, 220e3, kind="reduced", modal=modes).stability_limit()
+        full = TimeDomainModel(params, mesh, 220e3, kind="full", modal=modes).stability_limit()
         out["stability"] = {"reduced_limit_s": red, "full_limit_s": full}
         row("Time step of the full model", "2.5e-4 s (converged)", f"stability limit {full:.3g} s",
             "stable" if 2.5e-4 < full else "unstable", "Sec. 5, App. D")
