@@ -133,11 +133,10 @@ ctx.save(fig, {
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# - *Run length.* The dissertation integrates 100 s. A full-DOF run is expensive (the
-#   wall times are printed above), so this repository's `paper` profile integrates the
-#   full model for a shorter time and the `quick` profile for a fraction of a second; the
-#   simulated time is printed at the top and in the figure title. The "last 20 %" of a
-#   shorter run is not the dissertation's steady state, so the severity indices above
+# - *Run length.* The dissertation integrates 100 s, and so do the `paper` and `full`
+#   profiles; the `quick` profile (CI) integrates a fraction of a second. The simulated
+#   time is printed at the top and in the figure title. When it is shorter than 100 s, the
+#   "last 20 %" is not the dissertation's steady state and the severity indices above
 #   describe the start-up, not the limit cycle.
 
 # %%

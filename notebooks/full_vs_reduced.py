@@ -72,7 +72,7 @@ print(point)
 # %% [markdown]
 # ## The common time span and the differences over it
 #
-# The full run is usually the shorter one. Both store samples on the same output grid;
+# With the `quick` profile the full run is the shorter one. Both store samples on the same output grid;
 # the reduced signals are taken at the full run's output instants. Besides the
 # comparison of the figure (reduced vs complete, as in the dissertation), the reduced
 # model is also compared with the simplified full model, the model it is built from, to
@@ -141,8 +141,8 @@ ctx.save(fig, {
 # ## Comparison with the dissertation
 #
 # - *Span.* The dissertation compares 100 s; we compare over the common span printed
-#   above, which is the full run's length (shorter than 100 s for cost; a fraction of a
-#   second with the `quick` profile). The zoom shows the dissertation's window where the
+#   above: 100 s with the `paper` and `full` profiles, a fraction of a second with the
+#   `quick` profile. The zoom shows the dissertation's window where the
 #   member gives one (`zoom_s`; Fig. D.1: 50–60 s) and the span reaches it; otherwise it is
 #   centred on the largest difference.
 # - *Start-up.* The bit torque acts from $t = 0$ on a bit that turns at the top speed,

@@ -1,4 +1,4 @@
-# Workflow sizes of the default profile: the dissertation's resolution.
+# Workflow sizes of the default profile: the dissertation's resolution except the probability maps' grid and samples.
 profile: paper
 mesh:
   simulation: {value: 4n, unit: "-", source: "Sec. 5.1: mesh 4n is the converged choice"}
@@ -8,7 +8,7 @@ mesh:
 wob_reference: {value: 220.0, unit: kN, source: "Sec. 5.1: convergence shown for W_ob = 220 kN"}
 time_histories:
   reduced_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2: 100 s, indices over the last 20 %"}
-  full_duration: {value: 20.0, unit: s, source: "project default: a full-DOF run costs ~9 s (simplified) per simulated second on 2 cores; 100 s runs belong to the full profile"}
+  full_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2: 100 s, as the reduced runs (the compiled reduced-model kernel left room for it within 2 h on 2 cores)"}
   output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}
 maps:
   wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "docs/model_notes.md §2: 20-220 kN step 10"}

@@ -30,11 +30,12 @@ def _maps_summary(path: Path) -> dict | None:
     import xarray as xr
 
     from .indicators import map_statistics
+    from .map_analysis import no_nan
 
     with xr.open_dataset(path, engine="h5netcdf") as d:
         flags = {k: d[k].values[0].astype(int) for k in ("severe", "backward_whirl", "contact", "diverged")}
         stats = map_statistics(d.wob.values, d.rpm.values, **flags)
-    return {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in stats.items()}  # valid JSON
+    return no_nan(stats)  # valid JSON, as the figures write it
 
 
 def _pmaps_summary(path: Path) -> dict | None:
