@@ -1,11 +1,18 @@
 """Compiled per-step loops of the restricted central-difference kernel (issue 11).
 
-numba (``@njit(cache=_CACHE)``, IEEE arithmetic: no ``fastmath``) fuses the elementwise work of one
-step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
+numba (``@njit(cache=_CACHE, error_model="numpy")``, IEEE arithmetic: no ``fastmath``) fuses the
+elementwise work of one step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
 :class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
 passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
 :func:`drillstring.forces.wall_contact`, :func:`drillstring.forces.bit_torque`); only the order of
 the floating-point operations differs (round-off, 1e-16 relative).
+
+``error_model="numpy"``: a division by zero gives IEEE inf or NaN, as in numpy, instead of raising
+``ZeroDivisionError``.  The check that numba's default (``"python"``) model puts in front of every
+division is a branch inside the loops over the members, which keeps LLVM from vectorising them:
+with the numpy model the unbalance pass at B = 63 takes half the time (0.48 against 0.96 ms a step,
+measured on this machine).  The divisors (``dt``, ``dt^2``, ``r > r_c``, ``1 + a3 w^2``, ``h``) are
+never zero; a NaN from a diverging member still reaches :meth:`CentralDifference.blown_up`.
 
 Layout: nodal and Gauss-point arrays are ``(rows, B)``, the batch axis last and contiguous, so
 the inner loops run over the members (SIMD) and the projections are plain GEMMs
@@ -38,19 +45,19 @@ _S3, _S5, _S7, _S9, _S11 = -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.
 _C2, _C4, _C6, _C8, _C10, _C12 = -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0
 
 
-@njit(cache=_CACHE, inline="always")
+@njit(cache=_CACHE, error_model="numpy", inline="always")
 def _sin_small(y):
     y2 = y * y
     return y + y * y2 * (_S3 + y2 * (_S5 + y2 * (_S7 + y2 * (_S9 + y2 * _S11))))
 
 
-@njit(cache=_CACHE, inline="always")
+@njit(cache=_CACHE, error_model="numpy", inline="always")
 def _cos_small(y):
     y2 = y * y
     return 1.0 + y2 * (_C2 + y2 * (_C4 + y2 * (_C6 + y2 * (_C8 + y2 * (_C10 + y2 * _C12)))))
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     """``m2[b] = max_i (v^2 + w^2) / r_c^2`` over the nodes (NaN propagates, as ``np.max``);
     ``near[i]``: some member has ``(r / r_c)^2 > threshold`` at node ``i``.  Returns whether any node is near."""
@@ -73,7 +80,7 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     return any_near
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
               Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
               Fy, Fz, Fph, ca, sa, dd, big, work, FV, FW, FP):
@@ -203,7 +210,7 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
                     sa[b] = math.sin(x)
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, node_e, node_phase, mass_centre,
             stiffness, friction, regularisation, Fy, Fz, Fph, touch):
     """Wall contact at the nodal rows ``cols`` (torsion rows ``tcols``) (Eqs. 3.55-3.63, :func:`drillstring.forces.wall_contact`),
@@ -247,7 +254,7 @@ def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, no
             Fph[it, b] += by * fz - bz * fy
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def update_diag(x, x_prev, G, om2, ainv, dt, out):
     """``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` with diagonal ``K`` (``om2``, (n,)) and
     ``A^-1`` (``ainv``, (B, n)): the step of :meth:`CentralDifference.step` for M = I."""
@@ -260,12 +267,12 @@ def update_diag(x, x_prev, G, om2, ainv, dt, out):
             out[b, i] = xp + (dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - xp)) * ainv[b, i]
 
 
-@njit(cache=_CACHE, inline="always")
+@njit(cache=_CACHE, error_model="numpy", inline="always")
 def _bit_torque(wob_a0, w, a1, a2, a3):
     return wob_a0 * (math.tanh(a1 * w) + a2 * w / (1.0 + a3 * w * w))
 
 
-@njit(cache=_CACHE)
+@njit(cache=_CACHE, error_model="numpy")
 def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, wbit):
     """Implicit bit torque at the centred bit speed (scalar Newton per member, as
     :meth:`CentralDifference.step`): corrects ``xt`` (x_{n+1} of torsion) in place, writes ``wbit``."""
@@ -296,38 +303,24 @@ def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, 
             xt[b, i] = xt[b, i] - c * g_bit[b, i]
 
 
-@njit(cache=_CACHE)
-def update_dense_pair(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, AinvT, dt, out_y, out_z, ry, rz, oy, oz):
-    """y and z sharing a per-member dense ``A^-1`` (random modal damping, M = I, diagonal K):
-    ``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` for both families, reading each member's
-    matrix once.  ``AinvT[b]`` is ``A^-1`` of member ``b`` transposed (C order), so ``A^-1 r`` is a sum
-    of its rows scaled by the entries of ``r`` (vectorisable axpys, four rows at a time).
-    ``ry, rz, oy, oz``: (n,) scratch."""
+@njit(cache=_CACHE, error_model="numpy")
+def pair_rhs(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, dt, R):
+    """Right-hand sides of y and z sharing a per-member dense ``A^-1`` (random modal damping, M = I,
+    diagonal K): ``R[b, 0] = dt^2 (G_y - K x_y) + 2 (x_y - x_y,prev)``, ``R[b, 1]`` the same for z.
+    ``R`` is (B, 2, n), so that ``R @ A^-T`` is one small GEMM per member (:meth:`CentralDifference.step`)."""
     B, n = xy.shape
     dt2 = dt * dt
     for b in range(B):
         for i in range(n):
-            ry[i] = dt2 * (Gy[b, i] - xy[b, i] * om2[i]) + 2.0 * (xy[b, i] - xy_prev[b, i])
-            rz[i] = dt2 * (Gz[b, i] - xz[b, i] * om2[i]) + 2.0 * (xz[b, i] - xz_prev[b, i])
-            oy[i] = 0.0
-            oz[i] = 0.0
-        A = AinvT[b]
-        i = 0
-        while i + 4 <= n:
-            a0, a1, a2, a3 = A[i], A[i + 1], A[i + 2], A[i + 3]
-            y0, y1, y2, y3 = ry[i], ry[i + 1], ry[i + 2], ry[i + 3]
-            z0, z1, z2, z3 = rz[i], rz[i + 1], rz[i + 2], rz[i + 3]
-            for j in range(n):
-                oy[j] += ((a0[j] * y0 + a1[j] * y1) + (a2[j] * y2 + a3[j] * y3))
-                oz[j] += ((a0[j] * z0 + a1[j] * z1) + (a2[j] * z2 + a3[j] * z3))
-            i += 4
-        while i < n:
-            ai = A[i]
-            yi, zi = ry[i], rz[i]
-            for j in range(n):
-                oy[j] += ai[j] * yi
-                oz[j] += ai[j] * zi
-            i += 1
-        for j in range(n):
-            out_y[b, j] = xy_prev[b, j] + oy[j]
-            out_z[b, j] = xz_prev[b, j] + oz[j]
+            R[b, 0, i] = dt2 * (Gy[b, i] - xy[b, i] * om2[i]) + 2.0 * (xy[b, i] - xy_prev[b, i])
+            R[b, 1, i] = dt2 * (Gz[b, i] - xz[b, i] * om2[i]) + 2.0 * (xz[b, i] - xz_prev[b, i])
+
+
+@njit(cache=_CACHE, error_model="numpy")
+def pair_finish(xy_prev, xz_prev, D, out_y, out_z):
+    """``out = x_prev + D``, ``D`` (B, 2, n) the products ``(A^-1 R)^T`` of y and z."""
+    B, n = xy_prev.shape
+    for b in range(B):
+        for i in range(n):
+            out_y[b, i] = xy_prev[b, i] + D[b, 0, i]
+            out_z[b, i] = xz_prev[b, i] + D[b, 1, i]

@@ -998,8 +998,10 @@ class CentralDifference:
         if self.stack_lateral:
             if not np.array_equal(plan["om2"]["y"], plan["om2"]["z"]):
                 return None
-            plan["AinvT"] = np.ascontiguousarray(ops["y"].Ainv.data.transpose(0, 2, 1))
-            plan["scratch"] = tuple(np.empty(fams["y"].n) for _ in range(4))
+            # (B, 2, n) @ A^-T: one GEMM with two right-hand sides per member, each matrix read once a
+            # step (OpenBLAS: 1.07 ms against 1.39 ms of a numba loop over the rows, 60 members, one core)
+            plan["AinvT"] = ops["y"].Ainv.data.transpose(0, 2, 1)
+            plan["R"], plan["D"] = (np.empty((B, 2, fams["y"].n)) for _ in range(2))
         br = self.model.params.bit_rock
         plan["law"] = (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"]))
         plan["g_bit"] = np.ascontiguousarray(self.g_bit)
@@ -1019,8 +1021,9 @@ class CentralDifference:
         x_new = {}
         if self.stack_lateral:
             x_new["y"], x_new["z"] = np.empty_like(x["y"]), np.empty_like(x["z"])
-            K.update_dense_pair(x["y"], x_prev["y"], G["y"], x["z"], x_prev["z"], G["z"], om2["y"], plan["AinvT"], dt,
-                                x_new["y"], x_new["z"], *plan["scratch"])
+            K.pair_rhs(x["y"], x_prev["y"], G["y"], x["z"], x_prev["z"], G["z"], om2["y"], dt, plan["R"])
+            np.matmul(plan["R"], plan["AinvT"], out=plan["D"])
+            K.pair_finish(x_prev["y"], x_prev["z"], plan["D"], x_new["y"], x_new["z"])
         for f in ainv:
             x_new[f] = np.empty_like(x[f])
             K.update_diag(x[f], x_prev[f], G[f], om2[f], ainv[f], dt, x_new[f])
