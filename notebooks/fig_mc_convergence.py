@@ -163,7 +163,7 @@ ctx.save(fig, data)
 #
 # - *What the dissertation says.* Only that the quadratic-mean criterion on the radial
 #   displacement was used; it gives neither a tolerance nor the number of runs it led to.
-#   docs/model_notes.md §2 sets 50 runs per point; the `paper` profile uses 20 for its budget, and
+#   docs/model_notes.md §2 sets 50 runs per point, which the `paper` and `full` profiles use, and
 #   the workflow runs a fixed number of runs per point rather than stopping on the
 #   criterion. The 1 % line is therefore a reference for the eye, not a rule applied.
 # - *What the curves show.* The runs at one point differ only through the random lateral

@@ -530,9 +530,10 @@ fig_5_22_probability_rayleigh:
       run), and the spread of $S$ between the runs of a point is of order $10^{-4}$ to
       $10^{-3}$: in such short runs the random lateral damping does not change the regime.
       With 4 runs, a share of 0 or 1 still has a 95 % interval about 0.49 wide (printed), so
-      no cell can be told from 0.5 with confidence. The `paper` profile (6 x 6 points, 20 runs
-      of 100 s) is needed for a comparison; even there the half-widths (up to about 0.2 at
-      mixed points) are as large as most of the differences the text describes.
+      no cell can be told from 0.5 with confidence. The `paper` profile (6 x 6 points, 50 runs
+      of 100 s, the dissertation's number of runs) is needed for a comparison; even there a
+      share near 0.5 keeps a half-width of about 0.13, as large as some of the differences
+      the text describes.
 fig_5_23_probability_adapted:
   number: "Fig. 5.23"
   chapter: "Chapter 5: results"

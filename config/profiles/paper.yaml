@@ -1,4 +1,4 @@
-# Workflow sizes of the default profile: the dissertation's resolution except the probability maps' grid and samples.
+# Workflow sizes of the default profile: the dissertation's resolution except the probability maps' grid (6 x 6 of 21 x 21).
 profile: paper
 mesh:
   simulation: {value: 4n, unit: "-", source: "Sec. 5.1: mesh 4n is the converged choice"}
@@ -26,7 +26,7 @@ probability_maps:
   rpm: {value: [40, 60, 80, 100, 120, 140], unit: rpm, source: "project default: step 20 rpm (see wob)"}
   duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
-  samples: {value: 20, unit: "-", source: "project default: 20 of the dissertation's 50 per point; the Wilson intervals show the resulting uncertainty"}
+  samples: {value: 50, unit: "-", source: "Sec. 5.4 / docs/model_notes.md §2: 50 samples per point, as the dissertation (the compiled Monte Carlo kernel left room for them within 2 h on 2 cores)"}
   batch_size: {value: 60, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
