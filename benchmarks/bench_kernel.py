@@ -8,11 +8,15 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   damping models) and a Monte Carlo block of 60 members (3 top speeds x 20 samples of the random
   non-proportional damping of Sec. 5.4.3, built as :func:`drillstring.maps.run_probability_shard` does);
 * the "essential BLAS" time at the same batch and step count: the two lateral families'
-  modal <-> nodal products timed as plain matrix products, in two forms,
+  mode-matrix products timed as plain matrix products, in three forms of the rows
+  (keys ``essential_full``, ``essential_nodal``, ``essential_kernel_rows``),
   ``full`` (``X @ P.T`` and ``G @ P`` with every physical row of ``P``, what the reference kernel
-  does each step) and ``nodal`` (the same with the rows of v (w) at the nodes only, ``P_v``: the least
-  a kernel with wall contact at every node needs);
-* the ratios ``kernel / essential`` and ``reference / new``; the kernel's own time (the step loop of
+  does each step), ``nodal`` (the same with the rows of v (w) at the nodes only, ``P_v``: the least
+  a kernel with wall contact at every node needs) and ``kernel`` (the rows the restricted kernel's
+  products use: forward v (w) at the nodes and the slopes of the eccentric elements' nodes, which the
+  unbalance needs for the lateral acceleration at its Gauss points; back the rows that carry an
+  unbalance force, :class:`~drillstring.timedomain._RestrictedForces`);
+* the ratios ``new / essential_*`` and ``reference / new``; the kernel's own time (the step loop of
   :class:`~drillstring.timedomain.CentralDifference`, without the run's set-up: stability limit,
   ``(I + dt/2 C)^-1`` per member) over the essential products as well (``loop_over_essential_*``);
 * the time of the first (compiling, or cache-loading) call of the numba kernels, kept out of the
@@ -43,7 +47,7 @@ from drillstring.config import load_model, load_profile
 from drillstring.fem import DOF_PER_NODE, V, W
 from drillstring.provenance import stamp, write_json
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
-from drillstring.timedomain import CentralDifference, TimeDomainModel, _run_settings, simulate
+from drillstring.timedomain import CentralDifference, TimeDomainModel, _RestrictedForces, _run_settings, simulate
 
 OUT = Path(__file__).with_name("results") / "kernel.json"
 
@@ -64,13 +68,19 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
     """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B."""
     rng = np.random.default_rng(0)
     mats = []
+    restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows == "kernel" else None
     for f, comp in (("y", V), ("z", W)):
         P = model.families[f].P
         if rows == "nodal":
             P = P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)]
+        if rows == "kernel":
+            P = restricted.PF[f]
+            back = np.ascontiguousarray(P[restricted.lo:])
         P = np.ascontiguousarray(P)
-        mats.append((P, np.ascontiguousarray(P.T), rng.standard_normal((B, P.shape[1])),
-                     rng.standard_normal((B, P.shape[0]))))
+        if rows != "kernel":
+            back = P
+        mats.append((back, np.ascontiguousarray(P.T), rng.standard_normal((B, P.shape[1])),
+                     rng.standard_normal((B, back.shape[0]))))
     t0 = time.perf_counter()
     for _ in range(steps):
         for P, PT, X, G in mats:
@@ -155,7 +165,7 @@ def main(argv=None):
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
                 best[name]["loop"] = min(best[name].get("loop", np.inf), step_loop(model, kw, args.duration))
-                for rows in ("full", "nodal"):
+                for rows in ("full", "nodal", "kernel"):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
@@ -168,11 +178,14 @@ def main(argv=None):
         res[name] = {
             "batch": B,
             "wall_s": {"reference": b["reference"], "new": b["auto"], "new_step_loop": b["loop"],
-                       "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"]},
+                       "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"],
+                       "essential_kernel_rows": b["essential_kernel"]},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
             "new_over_essential_full": b["auto"] / b["essential_full"],
+            "new_over_essential_kernel_rows": b["auto"] / b["essential_kernel"],
+            "loop_over_essential_kernel_rows": b["loop"] / b["essential_kernel"],
             "loop_over_essential_nodal": b["loop"] / b["essential_nodal"],
             "loop_over_essential_full": b["loop"] / b["essential_full"],
             "reference_over_essential_full": b["reference"] / b["essential_full"],

@@ -11,8 +11,9 @@ the floating-point operations differs (round-off, 1e-16 relative).
 ``ZeroDivisionError``.  The check that numba's default (``"python"``) model puts in front of every
 division is a branch inside the loops over the members, which keeps LLVM from vectorising them:
 with the numpy model the unbalance pass at B = 63 takes half the time (0.48 against 0.96 ms a step,
-measured on this machine).  The divisors (``dt``, ``dt^2``, ``r > r_c``, ``1 + a3 w^2``, ``h``) are
-never zero; a NaN from a diverging member still reaches :meth:`CentralDifference.blown_up`.
+measured on this machine).  The divisors (``dt``, ``dt^2``, ``r`` where ``r > r_c``, ``1 + a3 w^2``,
+``h``) are never zero, the Newton denominator of :func:`bit_newton` only by accident; an inf or NaN
+then reaches :meth:`CentralDifference.blown_up`, as in the numpy reference path.
 
 Layout: nodal and Gauss-point arrays are ``(rows, B)``, the batch axis last and contiguous, so
 the inner loops run over the members (SIMD) and the projections are plain GEMMs
@@ -318,7 +319,7 @@ def pair_rhs(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, dt, R):
 
 @njit(cache=_CACHE, error_model="numpy")
 def pair_finish(xy_prev, xz_prev, D, out_y, out_z):
-    """``out = x_prev + D``, ``D`` (B, 2, n) the products ``(A^-1 R)^T`` of y and z."""
+    """``out = x_prev + D``, ``D`` (B, 2, n) the products ``R A^-T = (A^-1 R^T)^T`` of y and z, per member."""
     B, n = xy_prev.shape
     for b in range(B):
         for i in range(n):
