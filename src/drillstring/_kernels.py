@@ -1,6 +1,6 @@
 """Compiled per-step loops of the restricted central-difference kernel (issue 11).
 
-numba (``@njit(cache=_CACHE, error_model="numpy")``, IEEE arithmetic: no ``fastmath``) fuses the
+numba (``_jit``: ``njit(cache=_CACHE, error_model="numpy")``, IEEE arithmetic: no ``fastmath``) fuses the
 elementwise work of one step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
 :class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
 passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
@@ -31,6 +31,7 @@ a member falls back to libm for that member and element
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 
@@ -41,24 +42,25 @@ from numba import njit
 
 SMALL_ANGLE = 0.25
 _CACHE = os.environ.get("DRILLSTRING_NUMBA_CACHE", "1") != "0"
+_jit = functools.partial(njit, cache=_CACHE, error_model="numpy")  # the options of every kernel (module docstring)
 
 _S3, _S5, _S7, _S9, _S11 = -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0, -1.0 / 39916800.0
 _C2, _C4, _C6, _C8, _C10, _C12 = -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0
 
 
-@njit(cache=_CACHE, error_model="numpy", inline="always")
+@_jit(inline="always")
 def _sin_small(y):
     y2 = y * y
     return y + y * y2 * (_S3 + y2 * (_S5 + y2 * (_S7 + y2 * (_S9 + y2 * _S11))))
 
 
-@njit(cache=_CACHE, error_model="numpy", inline="always")
+@_jit(inline="always")
 def _cos_small(y):
     y2 = y * y
     return 1.0 + y2 * (_C2 + y2 * (_C4 + y2 * (_C6 + y2 * (_C8 + y2 * (_C10 + y2 * _C12)))))
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     """``m2[b] = max_i (v^2 + w^2) / r_c^2`` over the nodes (NaN propagates, as ``np.max``);
     ``near[i]``: some member has ``(r / r_c)^2 > threshold`` at node ``i``.  Returns whether any node is near."""
@@ -81,7 +83,7 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     return any_near
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
               Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
               Fy, Fz, Fph, ca, sa, dd, big, work, FV, FW, FP):
@@ -211,7 +213,7 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
                     sa[b] = math.sin(x)
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, node_e, node_phase, mass_centre,
             stiffness, friction, regularisation, Fy, Fz, Fph, touch):
     """Wall contact at the nodal rows ``cols`` (torsion rows ``tcols``) (Eqs. 3.55-3.63, :func:`drillstring.forces.wall_contact`),
@@ -255,7 +257,7 @@ def contact(cols, tcols, Uy, Uy1, Uz, Uz1, Ph, Ph1, dt, theta, Omega, rc, Ro, no
             Fph[it, b] += by * fz - bz * fy
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def update_diag(x, x_prev, G, om2, ainv, dt, out):
     """``out = x_prev + A^-1 (dt^2 (G - K x) + 2 (x - x_prev))`` with diagonal ``K`` (``om2``, (n,)) and
     ``A^-1`` (``ainv``, (B, n)): the step of :meth:`CentralDifference.step` for M = I."""
@@ -268,12 +270,12 @@ def update_diag(x, x_prev, G, om2, ainv, dt, out):
             out[b, i] = xp + (dt2 * (G[b, i] - xi * om2[i]) + 2.0 * (xi - xp)) * ainv[b, i]
 
 
-@njit(cache=_CACHE, error_model="numpy", inline="always")
+@_jit(inline="always")
 def _bit_torque(wob_a0, w, a1, a2, a3):
     return wob_a0 * (math.tanh(a1 * w) + a2 * w / (1.0 + a3 * w * w))
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, wbit):
     """Implicit bit torque at the centred bit speed (scalar Newton per member, as
     :meth:`CentralDifference.step`): corrects ``xt`` (x_{n+1} of torsion) in place, writes ``wbit``."""
@@ -304,7 +306,7 @@ def bit_newton(xt, xt_prev, e_bit, g_bit, gamma, Omega, dt, wob_a0, a1, a2, a3, 
             xt[b, i] = xt[b, i] - c * g_bit[b, i]
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def pair_rhs(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, dt, R):
     """Right-hand sides of y and z sharing a per-member dense ``A^-1`` (random modal damping, M = I,
     diagonal K): ``R[b, 0] = dt^2 (G_y - K x_y) + 2 (x_y - x_y,prev)``, ``R[b, 1]`` the same for z.
@@ -317,7 +319,7 @@ def pair_rhs(xy, xy_prev, Gy, xz, xz_prev, Gz, om2, dt, R):
             R[b, 1, i] = dt2 * (Gz[b, i] - xz[b, i] * om2[i]) + 2.0 * (xz[b, i] - xz_prev[b, i])
 
 
-@njit(cache=_CACHE, error_model="numpy")
+@_jit()
 def pair_finish(xy_prev, xz_prev, D, out_y, out_z):
     """``out = x_prev + D``, ``D`` (B, 2, n) the products ``R A^-T = (A^-1 R^T)^T`` of y and z, per member."""
     B, n = xy_prev.shape
