@@ -70,16 +70,13 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
     mats = []
     restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows == "kernel" else None
     for f, comp in (("y", V), ("z", W)):
-        P = model.families[f].P
-        if rows == "nodal":
-            P = P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)]
-        if rows == "kernel":
-            P = restricted.PF[f]
-            back = np.ascontiguousarray(P[restricted.lo:])
-        P = np.ascontiguousarray(P)
-        if rows != "kernel":
-            back = P
-        mats.append((back, np.ascontiguousarray(P.T), rng.standard_normal((B, P.shape[1])),
+        if rows == "kernel":  # forward over the rows it projects, back over the rows that carry a force
+            fwd, back = restricted.PF[f], restricted.PF[f][restricted.lo:]
+        else:
+            P = model.families[f].P
+            fwd = back = P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)] if rows == "nodal" else P
+        back = np.ascontiguousarray(back)
+        mats.append((back, np.ascontiguousarray(fwd.T), rng.standard_normal((B, fwd.shape[1])),
                      rng.standard_normal((B, back.shape[0]))))
     t0 = time.perf_counter()
     for _ in range(steps):
