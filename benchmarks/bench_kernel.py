@@ -9,7 +9,9 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   non-proportional damping of Sec. 5.4.3, built as :func:`drillstring.maps.run_probability_shard` does);
 * the "essential BLAS" time at the same batch and step count: the two lateral families'
   mode-matrix products timed as plain matrix products, in three forms of the rows
-  (keys ``essential_full``, ``essential_nodal``, ``essential_kernel_rows``),
+  (keys ``essential_full``, ``essential_nodal``, ``essential_kernel_rows``) and the nodal form with
+  y and z in one product each way (``essential_nodal_stacked``: (2B, n) operands, as the kernel
+  multiplies them where the two families' rows differ by sign only),
   ``full`` (``X @ P.T`` and ``G @ P`` with every physical row of ``P``, what the reference kernel
   does each step), ``nodal`` (the same with the rows of v (w) at the nodes only, ``P_v``: the least
   a kernel with wall contact at every node needs) and ``kernel`` (the rows the restricted kernel's
@@ -65,19 +67,22 @@ def monte_carlo_block(params, model, damping="rayleigh", rpm=(40.0, 60.0, 80.0),
 
 
 def essential_blas(model, B: int, steps: int, rows: str) -> float:
-    """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B."""
+    """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B
+    (``nodal_stacked``: one product each way with both families' 2B rows, P of y)."""
     rng = np.random.default_rng(0)
     mats = []
     restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows == "kernel" else None
-    for f, comp in (("y", V), ("z", W)):
+    families = (("y", V),) if rows == "nodal_stacked" else (("y", V), ("z", W))
+    n_b = 2 * B if rows == "nodal_stacked" else B
+    for f, comp in families:
         if rows == "kernel":  # forward over the rows it projects, back over the rows that carry a force
             fwd, back = restricted.PF[f], restricted.PF[f][restricted.lo:]
         else:
             P = model.families[f].P
-            fwd = back = P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)] if rows == "nodal" else P
+            fwd = back = P if rows == "full" else P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)]
         back = np.ascontiguousarray(back)
-        mats.append((back, np.ascontiguousarray(fwd.T), rng.standard_normal((B, fwd.shape[1])),
-                     rng.standard_normal((B, back.shape[0]))))
+        mats.append((back, np.ascontiguousarray(fwd.T), rng.standard_normal((n_b, fwd.shape[1])),
+                     rng.standard_normal((n_b, back.shape[0]))))
     t0 = time.perf_counter()
     for _ in range(steps):
         for P, PT, X, G in mats:
@@ -162,7 +167,7 @@ def main(argv=None):
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
                 best[name]["loop"] = min(best[name].get("loop", np.inf), step_loop(model, kw, args.duration))
-                for rows in ("full", "nodal", "kernel"):
+                for rows in ("full", "nodal", "nodal_stacked", "kernel"):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
@@ -176,10 +181,12 @@ def main(argv=None):
             "batch": B,
             "wall_s": {"reference": b["reference"], "new": b["auto"], "new_step_loop": b["loop"],
                        "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"],
-                       "essential_kernel_rows": b["essential_kernel"]},
+                       "essential_kernel_rows": b["essential_kernel"],
+                       "essential_nodal_stacked": b["essential_nodal_stacked"]},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
+            "new_over_essential_nodal_stacked": b["auto"] / b["essential_nodal_stacked"],
             "new_over_essential_full": b["auto"] / b["essential_full"],
             "new_over_essential_kernel_rows": b["auto"] / b["essential_kernel"],
             "loop_over_essential_kernel_rows": b["loop"] / b["essential_kernel"],

@@ -84,15 +84,16 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
 
 
 @_jit()
-def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1, dUz, Az,
+def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, Uy2, Ay, Uz, Uz1, Uz2, Az,
               Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
               Fy, Fz, Fph, ca, sa, dd, big, work, FV, FW, FP):
     """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
 
-    ``U*`` (rows + 1, B): projections of this step and the previous one (the last row is a zero row
-    standing for constrained DOF); ``dU*1`` the previous increments; ``dU*`` receives this step's
-    increments and ``A*`` the accelerations (rows ``lo`` on).  ``Ph*`` the same for the torsion
-    angle at every node (the last row: zero).  Element ``k``: nodes ``el_a[k]``, ``el_b[k]`` (rows of ``Ph``), torsion weights
+    ``U*``, ``U*1``, ``U*2`` (rows + 1, B): projections of this step and the two before (the last row is a
+    zero row standing for constrained DOF); ``A*`` receives the accelerations
+    ``((U - U1) - (U1 - U2)) / dt^2`` (rows ``lo`` on).  ``Ph*`` the torsion angle at every node (the
+    last row: zero), ``dPh1`` its previous increments; ``dPh`` receives this step's increments (the
+    rows ``el_a[0]`` to ``el_b[-1]``).  Element ``k``: nodes ``el_a[k]``, ``el_b[k]`` (rows of ``Ph``), torsion weights
     ``na[k, g]``, ``nb[k, g]`` at its Gauss points, lateral shape-function rows ``iy[k, j]`` with
     coefficients ``cy[k, g, j]`` (``iz``, ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase
     ``(cos, sin)(alpha_0)`` in ``cph``, ``sph``; ``cont[k]``: node a is node b of element ``k - 1``.
@@ -100,20 +101,16 @@ def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, dUy1, dUy, Ay, Uz, Uz1, dUz1
     """
     nr, B = Uy.shape
     dt2 = dt * dt
-    for r in range(lo, nr):
-        for b in range(B):
-            d = Uy[r, b] - Uy1[r, b]
-            Ay[r, b] = 0.0 if first else (d - dUy1[r, b]) / dt2
-            dUy[r, b] = d
-            d = Uz[r, b] - Uz1[r, b]
-            Az[r, b] = 0.0 if first else (d - dUz1[r, b]) / dt2
-            dUz[r, b] = d
-            Fy[r, b] = 0.0
-            Fz[r, b] = 0.0
-    for r in range(Ph.shape[0]):
+    for U, U1, U2, A, F in ((Uy, Uy1, Uy2, Ay, Fy), (Uz, Uz1, Uz2, Az, Fz)):  # one family a loop: vectorised
+        for r in range(lo, nr):
+            u, u1, u2, acc, f = U[r], U1[r], U2[r], A[r], F[r]
+            for b in range(B):
+                acc[b] = 0.0 if first else ((u[b] - u1[b]) - (u1[b] - u2[b])) / dt2
+                f[b] = 0.0
+    Fph[:] = 0.0
+    for r in range(el_a[0], el_b[-1] + 1):
         for b in range(B):
             dPh[r, b] = Ph[r, b] - Ph1[r, b]
-            Fph[r, b] = 0.0
     n_el, n_g = na.shape
     n_y, n_z = iy.shape[1], iz.shape[1]
     live = 0.0 if first else 1.0  # no previous acceleration at the first step

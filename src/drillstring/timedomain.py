@@ -674,11 +674,14 @@ class _RestrictedForces:
       work at all;
     * unbalance: the slope rows (``theta_z`` of y, ``theta_y`` of z) of the eccentric elements' nodes
       besides their v (w) rows, the previous step's acceleration from the last three projections of
-      those rows; the torsion angle at the nodes (the torsion family is small).
+      those rows (kept as three buffers, so no increments are stored); the torsion angle at the nodes
+      (the torsion family is small).
 
-    One GEMM per family forward, ``U_f = P_f[rows] @ x_f^T`` (rows: v (w) at every node, then the
-    slopes of the eccentric nodes), one back, ``G_f = F_f^T @ P_f[rows]`` over the rows that carry a
-    force (the eccentric nodes' rows, and down to the first touching node).  The elementwise work of a
+    One GEMM forward, ``U_f = P_f[rows] @ x_f^T`` (rows: v (w) at every node, then the slopes of the
+    eccentric nodes), one back, ``G_f = F_f^T @ P_f[rows]`` over the rows that carry a force (the
+    eccentric nodes' rows; a second product for touching nodes above them).  Where the rows of z are
+    those of y up to sign (``stacked``, the mode shapes of a round string) y and z share the two
+    products with 2B rows, z carried with the signs of y's rows.  The elementwise work of a
     step is compiled (:mod:`drillstring._kernels`): one pass over the nodes (radial ratio, who may
     touch), one over the Gauss points of the eccentric elements (unbalance), one over the touching
     nodes (contact).  The formulas are those of :meth:`TimeDomainModel._unbalance_at_gauss_points` and
@@ -751,27 +754,45 @@ class _RestrictedForces:
             raise AssertionError("the restricted kernel needs the same rows in y and z")
         nr = self.n_rows = rows["y"].size
         self.PF = {f: np.ascontiguousarray(P[f][rows[f]]) for f in ("y", "z")}
-        self.PFT = {f: np.ascontiguousarray(self.PF[f].T) for f in ("y", "z")}
-        self.UB = np.zeros((B, nr))
+        # y and z in one GEMM each way where their rows differ by sign only (v = w at the nodes, the slopes
+        # theta_z = v' and theta_y = -w' opposite): z is then carried as S P_y x_z with S = diag(+-1), and the
+        # coefficients of its shape-function rows take the same signs, so every product is the same up to
+        # exact sign flips.  One (2B, n) x (n, rows) product is faster than two of B rows (issue 11)
+        sign = np.where(np.all(self.PF["z"] == self.PF["y"], axis=1), 1.0, -1.0)
+        self.stacked = bool(np.array_equal(self.PF["z"], sign[:, None] * self.PF["y"]))
+        if self.stacked and self.ecc:
+            self.lat_coef["z"] = np.ascontiguousarray(self.lat_coef["z"] * np.append(sign, 1.0)[self.lat_idx["z"]][:, None, :])
+        fwd = ("y",) if self.stacked else ("y", "z")
+        self.PFT = {f: np.ascontiguousarray(self.PF[f].T) for f in fwd}
+        self.PB = {f: np.ascontiguousarray(self.PF[f][self.lo:]) for f in fwd}  # the rows that carry a force
+        n_b = 2 * B if self.stacked else B
+        self.XB, self.UB, self.FB = np.zeros((n_b, fams["y"].n)), np.zeros((n_b, nr)), np.zeros((n_b, nr - self.lo))
         # state of the projections: (rows + 1, B), the last row a zero row for constrained DOF
         z = lambda n: np.zeros((n + 1, B))  # noqa: E731
-        self.U, self.U1, self.dU, self.dU1, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(5))
+        self.U, self.U1, self.U2, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(4))
         self.Ph, self.Ph1, self.dPh, self.dPh1 = (z(n_nodes) for _ in range(4))
         self.F = {"y": z(nr), "z": z(nr), "torsion": z(n_nodes)}
-        self.G = {"y": np.zeros((B, fams["y"].n)), "z": np.zeros((B, fams["z"].n)),
-                  "torsion": np.zeros((B, fams["torsion"].n))}
+        self.GB = np.zeros((2 * B, fams["y"].n))
+        lat = (self.GB[:B], self.GB[B:]) if self.stacked else (np.zeros((B, fams["y"].n)), np.zeros((B, fams["z"].n)))
+        self.G = {"y": lat[0], "z": lat[1], "torsion": np.zeros((B, fams["torsion"].n))}
         self.m2 = np.zeros(B)
         self.near = np.zeros(nl, bool)
         n_g = model._Nphi.shape[1] if self.ecc else 1
         self.scratch = (*(np.zeros(B) for _ in range(3)), np.zeros(B, bool), np.zeros((4, B)), *(np.zeros((n_g, B)) for _ in range(3)))
 
     def _project(self, x, U, Ph):
-        nr = self.n_rows
-        for f in ("y", "z"):
-            # (B, rows) = x @ P^T is the faster GEMM shape (measured: 0.38 ms against 0.66 ms for
-            # P @ x^T at B = 63); the transposed copy to (rows, B) costs a tenth of that
-            np.matmul(x[f], self.PFT[f], out=self.UB)
-            U[f][:nr] = self.UB.T
+        # (B, rows) = x @ P^T is the faster GEMM shape (measured: 0.38 ms against 0.66 ms for P @ x^T at
+        # B = 63); the transposed copies to (rows, B) cost a tenth of that
+        nr, XB, UB = self.n_rows, self.XB, self.UB
+        if self.stacked:
+            B = x["y"].shape[0]
+            XB[:B], XB[B:] = x["y"], x["z"]
+            np.matmul(XB, self.PFT["y"], out=UB)
+            U["y"][:nr], U["z"][:nr] = UB[:B].T, UB[B:].T
+        else:
+            for f in ("y", "z"):
+                np.matmul(x[f], self.PFT[f], out=UB)
+                U[f][:nr] = UB.T
         np.matmul(self.Pphi, x["torsion"].T, out=Ph[:self.n_nodes])
 
     def start(self, x, x_prev):
@@ -795,8 +816,9 @@ class _RestrictedForces:
         theta = np.ascontiguousarray(theta, dtype=float)
         lo = self.lo
         if self.ecc:
-            K.unbalance(self.first, dt, theta, Omega, lo, U["y"], U1["y"], self.dU1["y"], self.dU["y"], self.A["y"],
-                        U["z"], U1["z"], self.dU1["z"], self.dU["z"], self.A["z"],
+            U2 = self.U2
+            K.unbalance(self.first, dt, theta, Omega, lo, U["y"], U1["y"], U2["y"], self.A["y"],
+                        U["z"], U1["z"], U2["z"], self.A["z"],
                         Ph, Ph1, self.dPh1, self.dPh, self.el_a, self.el_b, self.cont, self.na, self.nb,
                         self.lat_idx["y"], self.lat_coef["y"], self.lat_idx["z"], self.lat_coef["z"],
                         self.scale, self.cph, self.sph, F["y"], F["z"], F["torsion"], *self.scratch)
@@ -818,19 +840,24 @@ class _RestrictedForces:
         G = self.G
         # the GEMM over the eccentric rows has a fixed shape and the rows above it are added by a second
         # one (exact zeros for a member that does not touch): no member's numbers depend on another's
-        for f in ("y", "z"):
-            if lo < nr:
-                np.matmul(F[f][lo:nr].T, self.PF[f][lo:nr], out=G[f])
-            else:
+        if lo == nr:
+            for f in ("y", "z"):
                 G[f].fill(0.0)
-            if any_near and low.size:
+        elif self.stacked:
+            B, FB, GB = Omega.size, self.FB, self.GB
+            FB[:B], FB[B:] = F["y"][lo:nr].T, F["z"][lo:nr].T
+            np.matmul(FB, self.PB["y"], out=GB)
+        else:
+            for f in ("y", "z"):
+                np.matmul(F[f][lo:nr].T, self.PB[f], out=G[f])
+        if any_near and low.size:
+            for f in ("y", "z"):
                 G[f] += F[f][low].T @ self.PF[f][low]
         np.matmul(F["torsion"][:self.n_nodes].T, self.Pphi, out=G["torsion"])
         return G
 
     def advance(self, x_new):
-        self.U1, self.U = self.U, self.U1
-        self.dU1, self.dU = self.dU, self.dU1
+        self.U2, self.U1, self.U = self.U1, self.U, self.U2
         self.Ph1, self.Ph = self.Ph, self.Ph1
         self.dPh1, self.dPh = self.dPh, self.dPh1
         self.first = False
@@ -838,7 +865,7 @@ class _RestrictedForces:
     def freeze(self, mask):
         """Diverged members restart from zero: zero previous projections and increments (zero velocity and
         acceleration at the next step, as the reference's zeroed q, q_prev and a_prev)."""
-        for a in (*self.U1.values(), *self.dU1.values(), self.Ph1, self.dPh1):
+        for a in (*self.U1.values(), *self.U2.values(), self.Ph1, self.dPh1):
             a[:, mask] = 0.0
 
 
