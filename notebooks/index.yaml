@@ -530,7 +530,7 @@ fig_5_22_probability_rayleigh:
       run), and the spread of $S$ between the runs of a point is of order $10^{-4}$ to
       $10^{-3}$: in such short runs the random lateral damping does not change the regime.
       With 4 runs, a share of 0 or 1 still has a 95 % interval about 0.49 wide (printed), so
-      no cell can be told from 0.5 with confidence. The `paper` profile (6 x 6 points, 50 runs
+      no cell can be told from 0.5 with confidence. The `paper` profile (6 W_ob x 11 speeds, 50 runs
       of 100 s, the dissertation's number of runs) is needed for a comparison; even there a
       share near 0.5 keeps a half-width of about 0.13, as large as some of the differences
       the text describes.

@@ -1,4 +1,4 @@
-# Workflow sizes of the default profile: the dissertation's resolution except the probability maps' grid (6 x 6 of 21 x 21).
+# Workflow sizes of the default profile: the dissertation's resolution except the probability maps' grid (6 x 11 of 21 x 21).
 profile: paper
 mesh:
   simulation: {value: 4n, unit: "-", source: "Sec. 5.1: mesh 4n is the converged choice"}
@@ -23,7 +23,7 @@ stochastic:
   frf_frequencies: {value: 296, unit: "-", source: "project default: 0.01 Hz spacing over 0.05-3 Hz"}
 probability_maps:
   wob: {value: [20, 60, 100, 140, 180, 220], unit: kN, source: "project default: a coarser grid than the maps (step 40 kN) keeps the default run within 2 h on 2 cores; the full profile has the dissertation's 21 x 21"}
-  rpm: {value: [40, 60, 80, 100, 120, 140], unit: rpm, source: "project default: step 20 rpm (see wob)"}
+  rpm: {value: [40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140], unit: rpm, source: "project default: step 10 rpm, finer than W_ob because the deterministic maps change class mostly along the speed (resonance bands 5-10 rpm wide; 139 class changes along the speed against 42 along W_ob for backward whirl in Fig. 5.14)"}
   duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
   samples: {value: 50, unit: "-", source: "Sec. 5.4 / docs/model_notes.md §2: 50 samples per point, as the dissertation (the compiled Monte Carlo kernel left room for them within 2 h on 2 cores)"}
