@@ -194,8 +194,10 @@ def draw_probability_map(pmap: ProbabilityMap):
                         ax.text(rpm[j], wob[i], f"±{h[i, j]:.2f}", ha="center", va="center", fontsize=7,
                                 color="w" if h[i, j] > 0.3 else "k")
         ax.set_title(f"Wilson 95 % half-width of {title}", fontsize=8)
-        ax.set_xticks(rpm)
-        ax.set_yticks(wob)
+        for values, set_ticks, set_labels in ((rpm, ax.set_xticks, ax.set_xticklabels), (wob, ax.set_yticks, ax.set_yticklabels)):
+            every = -(-values.size // 6)  # the small panels label at most 6 ticks an axis (every tick is drawn)
+            set_ticks(values)
+            set_labels([f"{v:g}" if k % every == 0 else "" for k, v in enumerate(values)])
         ax.tick_params(labelsize=7)
         ax.set_ylabel("$W_{ob}$ (kN)", fontsize=8)
         ax.grid(False)
