@@ -69,6 +69,27 @@ def test_restricted_kernel_equals_reference_without_contact(params, mesh):
         assert_same(new, ref, 1e-10)
 
 
+@pytest.mark.parametrize("stack", [True, False])
+def test_stacked_and_separate_lateral_products_equal_reference(params, monkeypatch, stack):
+    """y and z in one product each way (z carried with the signs of y's rows, the default where the rows
+    allow it) and one product per family give the reference signals to 1e-10, with the unbalance (the slope
+    rows, whose signs differ between y and z) and the dense Monte Carlo damping."""
+    from drillstring.timedomain import _RestrictedForces
+
+    monkeypatch.setattr(_RestrictedForces, "STACK", stack)
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
+    forces = _RestrictedForces(model, np.array([60.0]), 1e-3)
+    assert forces.stacked is stack and forces.ecc and forces.n_rows > forces.n_lat  # slope rows present
+    rpm = np.array([40.0, 90.0, 130.0])
+    kw = dict(duration=2.0, output_dt=0.01)
+    for extra in ({}, {"lateral_modal_damping": _random_lateral_damping(model, rpm.size, seed=3)}):
+        new = simulate(model, rpm, "adapted", kernel="auto", **kw, **extra)
+        ref = simulate(model, rpm, "adapted", kernel="reference", **kw, **extra)
+        assert np.abs(ref.v_obs).max() > 0 and np.abs(ref.w_obs).max() > 0 and not ref.contact_any.any()
+        assert_same(new, ref, 1e-10)
+
+
 def test_restricted_kernel_from_rigid_rotation(params):
     """The other initial state, with a given initial displacement (the code path of a steady-orbit start)."""
     p = params.replace_value("borehole.diameter", 100.0)

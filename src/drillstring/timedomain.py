@@ -690,6 +690,7 @@ class _RestrictedForces:
     """
 
     THRESHOLD = 1.0 - 1e-9  # gather nodes with (r / r_c)^2 above this: a superset of r > r_c
+    STACK = True  # y and z in one product each way where their rows allow it (False: one product per family)
 
     def __init__(self, model: TimeDomainModel, Omega, dt: float):
         self.model, self.Omega, self.dt = model, np.ascontiguousarray(Omega, dtype=float), dt
@@ -759,7 +760,7 @@ class _RestrictedForces:
         # coefficients of its shape-function rows take the same signs, so every product is the same up to
         # exact sign flips.  One (2B, n) x (n, rows) product is faster than two of B rows (issue 11)
         sign = np.where(np.all(self.PF["z"] == self.PF["y"], axis=1), 1.0, -1.0)
-        self.stacked = bool(np.array_equal(self.PF["z"], sign[:, None] * self.PF["y"]))
+        self.stacked = self.STACK and bool(np.array_equal(self.PF["z"], sign[:, None] * self.PF["y"]))
         if self.stacked and self.ecc:
             self.lat_coef["z"] = np.ascontiguousarray(self.lat_coef["z"] * np.append(sign, 1.0)[self.lat_idx["z"]][:, None, :])
         fwd = ("y",) if self.stacked else ("y", "z")
@@ -772,8 +773,8 @@ class _RestrictedForces:
         self.U, self.U1, self.U2, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(4))
         self.Ph, self.Ph1, self.dPh, self.dPh1 = (z(n_nodes) for _ in range(4))
         self.F = {"y": z(nr), "z": z(nr), "torsion": z(n_nodes)}
-        self.GB = np.zeros((2 * B, fams["y"].n))
-        lat = (self.GB[:B], self.GB[B:]) if self.stacked else (np.zeros((B, fams["y"].n)), np.zeros((B, fams["z"].n)))
+        self.GB = np.zeros((n_b, fams["y"].n))
+        lat = (self.GB[:B], self.GB[B:]) if self.stacked else (self.GB, np.zeros((B, fams["z"].n)))
         self.G = {"y": lat[0], "z": lat[1], "torsion": np.zeros((B, fams["torsion"].n))}
         self.m2 = np.zeros(B)
         self.near = np.zeros(nl, bool)
