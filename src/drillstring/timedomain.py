@@ -767,7 +767,9 @@ class _RestrictedForces:
         self.PFT = {f: np.ascontiguousarray(self.PF[f].T) for f in fwd}
         self.PB = {f: np.ascontiguousarray(self.PF[f][self.lo:]) for f in fwd}  # the rows that carry a force
         n_b = 2 * B if self.stacked else B
-        self.XB, self.UB, self.FB = np.zeros((n_b, fams["y"].n)), np.zeros((n_b, nr)), np.zeros((n_b, nr - self.lo))
+        self.UB = np.zeros((n_b, nr))
+        # the stacked operands of the two products (the separate path multiplies the families' own arrays)
+        self.XB, self.FB = (np.zeros((n_b, fams["y"].n)), np.zeros((n_b, nr - self.lo))) if self.stacked else (None, None)
         # state of the projections: (rows + 1, B), the last row a zero row for constrained DOF
         z = lambda n: np.zeros((n + 1, B))  # noqa: E731
         self.U, self.U1, self.U2, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(4))
