@@ -21,6 +21,13 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
 * the ratios ``new / essential_*`` and ``reference / new``; the kernel's own time (the step loop of
   :class:`~drillstring.timedomain.CentralDifference`, without the run's set-up: stability limit,
   ``(I + dt/2 C)^-1`` per member) over the essential products as well (``loop_over_essential_*``);
+* the part of the step the model's forces fix, timed at the same batch and step count
+  (``required_products``: the lateral products exactly as the kernel forms them, over its rows and
+  stacked as it stacks them; ``unbalance_pass``: the compiled Gauss-point pass of the unbalance on a
+  state of the run) and its ratio to the essential products (``floor_over_essential_*``): no kernel
+  of this model's forces gets below it, whatever it does with the rest of the step (the modal
+  update, the bit torque, the torsion family, the indicators); ``loop_over_floor`` is how far the
+  kernel's step loop is above it;
 * the time of the first (compiling, or cache-loading) call of the numba kernels, kept out of the
   timed runs by a warm-up;
 * the projected wall time of the maps of each profile (``config/profiles/``): deterministic maps
@@ -88,6 +95,57 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
         for P, PT, X, G in mats:
             X @ PT
             G @ P
+    return time.perf_counter() - t0
+
+
+def required_products(model, B: int, steps: int) -> float:
+    """Wall time (s) of ``steps`` rounds of the lateral products exactly as the restricted kernel forms
+    them at batch B: forward over the rows it projects (v, w at the nodes and the eccentric nodes'
+    slopes), back over the rows that carry an unbalance force, y and z stacked into (2B, n) operands
+    where their rows allow it (:class:`~drillstring.timedomain._RestrictedForces`).  With the
+    unbalance pass, the part of the step that the model's forces fix (``floor``)."""
+    rng = np.random.default_rng(1)
+    forces = _RestrictedForces(model, np.zeros(B), 1e-4)
+    fams = ("y",) if forces.stacked else ("y", "z")
+    n_b = 2 * B if forces.stacked else B
+    mats = [(rng.standard_normal((n_b, forces.PFT[f].shape[0])), forces.PFT[f],
+             rng.standard_normal((n_b, forces.PB[f].shape[0])), forces.PB[f]) for f in fams]
+    outs = [(np.empty((n_b, PT.shape[1])), np.empty((n_b, PB.shape[1]))) for _, PT, _, PB in mats]
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        for (X, PT, F, PB), (U, G) in zip(mats, outs):
+            np.matmul(X, PT, out=U)
+            np.matmul(F, PB, out=G)
+    return time.perf_counter() - t0
+
+
+def unbalance_pass(model, kw, steps: int, warm_steps: int = 200) -> float:
+    """Wall time (s) of ``steps`` calls of the compiled unbalance pass (Gauss points of the eccentric
+    elements: forces, moments and the torque of the lateral acceleration) on the state of a run of
+    ``kw`` after ``warm_steps`` steps, with the arguments of the kernel's own last call (the pass
+    overwrites its outputs only, so every call does the same work)."""
+    import drillstring._kernels as K
+
+    captured = {}
+    original = K.unbalance
+
+    def capture(*args):
+        captured["args"] = args
+        return original(*args)
+
+    cfg = _run_settings(model, kw["rpm"], warm_steps * model.params.analysis["time_step_reduced"], None, 0.01, None, None)
+    integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
+    K.unbalance = capture
+    try:
+        for n in range(cfg.n_steps):
+            integ.step(n)
+            integ.advance()
+    finally:
+        K.unbalance = original
+    args = captured["args"]
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        original(*args)
     return time.perf_counter() - t0
 
 
@@ -170,6 +228,8 @@ def main(argv=None):
                 for rows in ("full", "nodal", "nodal_stacked", "kernel"):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
+                best[name]["required"] = min(best[name].get("required", np.inf), required_products(model, B, steps))
+                best[name]["unbalance"] = min(best[name].get("unbalance", np.inf), unbalance_pass(model, kw, steps))
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
            "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1, "numba_warmup": warm}
     rates = {}
@@ -182,7 +242,8 @@ def main(argv=None):
             "wall_s": {"reference": b["reference"], "new": b["auto"], "new_step_loop": b["loop"],
                        "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"],
                        "essential_kernel_rows": b["essential_kernel"],
-                       "essential_nodal_stacked": b["essential_nodal_stacked"]},
+                       "essential_nodal_stacked": b["essential_nodal_stacked"],
+                       "required_products": b["required"], "unbalance_pass": b["unbalance"]},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
@@ -193,6 +254,10 @@ def main(argv=None):
             "loop_over_essential_nodal": b["loop"] / b["essential_nodal"],
             "loop_over_essential_full": b["loop"] / b["essential_full"],
             "reference_over_essential_full": b["reference"] / b["essential_full"],
+            # what the model's forces fix: the kernel's own products plus the unbalance pass
+            "floor_over_essential_nodal": (b["required"] + b["unbalance"]) / b["essential_nodal"],
+            "floor_over_essential_nodal_stacked": (b["required"] + b["unbalance"]) / b["essential_nodal_stacked"],
+            "loop_over_floor": b["loop"] / (b["required"] + b["unbalance"]),
         }
     res["projected_maps"] = profile_projection(rates)
     meta = stamp(params, None, cpus=os.cpu_count())
