@@ -24,10 +24,10 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
 * the part of the step the model's forces fix, timed at the same batch and step count
   (``required_products``: the lateral products exactly as the kernel forms them, over its rows and
   stacked as it stacks them; ``unbalance_pass``: the compiled Gauss-point pass of the unbalance on a
-  state of the run) and its ratio to the essential products (``floor_over_essential_*``): no kernel
-  of this model's forces gets below it, whatever it does with the rest of the step (the modal
-  update, the bit torque, the torsion family, the indicators); ``loop_over_floor`` is how far the
-  kernel's step loop is above it;
+  state of the run) and its ratio to the essential products (``floor_over_essential_*``): a kernel
+  that forms these products and this pass gets no lower, whatever it does with the rest of the step
+  (the modal update, the bit torque, the torsion family, the indicators); only fewer product rows or
+  a cheaper unbalance pass would.  ``loop_over_floor``: how far the kernel's step loop is above it;
 * the time of the first (compiling, or cache-loading) call of the numba kernels, kept out of the
   timed runs by a warm-up;
 * the projected wall time of the maps of each profile (``config/profiles/``): deterministic maps
