@@ -75,14 +75,18 @@ def monte_carlo_block(params, model, damping="rayleigh", rpm=(40.0, 60.0, 80.0),
 
 def essential_blas(model, B: int, steps: int, rows: str) -> float:
     """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B
-    (``nodal_stacked``: one product each way with both families' 2B rows, P of y)."""
+    (``nodal_stacked``: one product each way with both families' 2B rows, P of y; ``required``: the
+    products exactly as the restricted kernel forms them, the ``kernel`` rows stacked the same way
+    where :class:`~drillstring.timedomain._RestrictedForces` stacks them; with the unbalance pass, the
+    part of the step that the model's forces fix, ``floor``)."""
     rng = np.random.default_rng(0)
     mats = []
-    restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows == "kernel" else None
-    families = (("y", V),) if rows == "nodal_stacked" else (("y", V), ("z", W))
-    n_b = 2 * B if rows == "nodal_stacked" else B
+    restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows in ("kernel", "required") else None
+    stacked = rows == "nodal_stacked" or (rows == "required" and restricted.stacked)
+    families = (("y", V),) if stacked else (("y", V), ("z", W))
+    n_b = 2 * B if stacked else B
     for f, comp in families:
-        if rows == "kernel":  # forward over the rows it projects, back over the rows that carry a force
+        if restricted is not None:  # forward over the rows it projects, back over the rows that carry a force
             fwd, back = restricted.PF[f], restricted.PF[f][restricted.lo:]
         else:
             P = model.families[f].P
@@ -95,27 +99,6 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
         for P, PT, X, G in mats:
             X @ PT
             G @ P
-    return time.perf_counter() - t0
-
-
-def required_products(model, B: int, steps: int) -> float:
-    """Wall time (s) of ``steps`` rounds of the lateral products exactly as the restricted kernel forms
-    them at batch B: forward over the rows it projects (v, w at the nodes and the eccentric nodes'
-    slopes), back over the rows that carry an unbalance force, y and z stacked into (2B, n) operands
-    where their rows allow it (:class:`~drillstring.timedomain._RestrictedForces`).  With the
-    unbalance pass, the part of the step that the model's forces fix (``floor``)."""
-    rng = np.random.default_rng(1)
-    forces = _RestrictedForces(model, np.zeros(B), 1e-4)
-    fams = ("y",) if forces.stacked else ("y", "z")
-    n_b = 2 * B if forces.stacked else B
-    mats = [(rng.standard_normal((n_b, forces.PFT[f].shape[0])), forces.PFT[f],
-             rng.standard_normal((n_b, forces.PB[f].shape[0])), forces.PB[f]) for f in fams]
-    outs = [(np.empty((n_b, PT.shape[1])), np.empty((n_b, PB.shape[1]))) for _, PT, _, PB in mats]
-    t0 = time.perf_counter()
-    for _ in range(steps):
-        for (X, PT, F, PB), (U, G) in zip(mats, outs):
-            np.matmul(X, PT, out=U)
-            np.matmul(F, PB, out=G)
     return time.perf_counter() - t0
 
 
@@ -225,10 +208,9 @@ def main(argv=None):
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
                 best[name]["loop"] = min(best[name].get("loop", np.inf), step_loop(model, kw, args.duration))
-                for rows in ("full", "nodal", "nodal_stacked", "kernel"):
+                for rows in ("full", "nodal", "nodal_stacked", "kernel", "required"):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
-                best[name]["required"] = min(best[name].get("required", np.inf), required_products(model, B, steps))
                 best[name]["unbalance"] = min(best[name].get("unbalance", np.inf), unbalance_pass(model, kw, steps))
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
            "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1, "numba_warmup": warm}
@@ -236,6 +218,7 @@ def main(argv=None):
     for name, kw in cases.items():
         B = len(kw["rpm"])
         b = best[name]
+        floor = b["essential_required"] + b["unbalance"]  # what the model's forces fix
         rates[name] = {"reference": B * args.duration / b["reference"], "new": B * args.duration / b["auto"]}
         res[name] = {
             "batch": B,
@@ -243,7 +226,7 @@ def main(argv=None):
                        "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"],
                        "essential_kernel_rows": b["essential_kernel"],
                        "essential_nodal_stacked": b["essential_nodal_stacked"],
-                       "required_products": b["required"], "unbalance_pass": b["unbalance"]},
+                       "required_products": b["essential_required"], "unbalance_pass": b["unbalance"]},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
@@ -254,10 +237,9 @@ def main(argv=None):
             "loop_over_essential_nodal": b["loop"] / b["essential_nodal"],
             "loop_over_essential_full": b["loop"] / b["essential_full"],
             "reference_over_essential_full": b["reference"] / b["essential_full"],
-            # what the model's forces fix: the kernel's own products plus the unbalance pass
-            "floor_over_essential_nodal": (b["required"] + b["unbalance"]) / b["essential_nodal"],
-            "floor_over_essential_nodal_stacked": (b["required"] + b["unbalance"]) / b["essential_nodal_stacked"],
-            "loop_over_floor": b["loop"] / (b["required"] + b["unbalance"]),
+            "floor_over_essential_nodal": floor / b["essential_nodal"],
+            "floor_over_essential_nodal_stacked": floor / b["essential_nodal_stacked"],
+            "loop_over_floor": b["loop"] / floor,
         }
     res["projected_maps"] = profile_projection(rates)
     meta = stamp(params, None, cpus=os.cpu_count())
