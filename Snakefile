@@ -125,6 +125,8 @@ P_GRID = _pgrid(PROFILE)
 # the identification study of this checkout (not of whichever checkout the package was installed from)
 ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
+# The claims registry: the cases, the claims and their rules (drillstring.claims)
+CLAIMS_FILE = "config/claims.yaml"
 
 # The modes of each (mesh, W_ob) are solved once, by the rule modes, and read by every job, figure
 # and the manuscript that builds that string (drillstring.modal.ModeStore checks each file against
@@ -164,7 +166,8 @@ FIGURES = {
     "fig_a_2_axial_force": {},
     "fig_4_1_damping_fits": {"linear_model": f"{RES}/linear_model.json"},
     "fig_5_10_damping_ratios": {"linear_model": f"{RES}/linear_model.json"},
-    "fig_5_2_natural_frequencies": {"modal_convergence": f"{RES}/modal_convergence.npz"},
+    "fig_5_2_natural_frequencies": {"modal_convergence": f"{RES}/modal_convergence.npz",
+                                    "linear_model": f"{RES}/linear_model.json"},
     "fig_5_4_mac": {"modal_convergence": f"{RES}/modal_convergence.npz", **modes_roles(MODES["convergence"])},
     "fig_5_8_bit_speed_cases": {"reduced": f"{RES}/time_histories_reduced.npz"},
     "fig_5_9_whirl_cases": {"reduced": f"{RES}/time_histories_reduced.npz",

@@ -108,20 +108,25 @@ Fitted damping laws (dimensionless, then with $omega_1$ = #fmt(n.linear_model.om
 The dissertation gives neither the positions nor the wall stiffness $k_"bw"$ of its stabilizers. A fixed
 set of #n.identification.candidates candidates (three layouts: the four section junctions; the junctions plus
 stabilizers at most 30 m apart in BHA 3–4; the same along the whole BHA; each with $k_"bw"$ = $10^6$ to
-$10^9$ N/m) was run through the drilling conditions the dissertation documents and a coarse Rayleigh map
-(reduced model, start from rest) and scored claim by claim. The best candidate, #raw(n.identification.best),
-passes #n.identification.best_passed of #n.identification.claims claims
-#if n.identification.failed_by_best.len() > 0 [(it fails #n.identification.failed_by_best.map(c => raw(c)).join(", "))]
+$10^9$ N/m) was run through the drilling conditions the dissertation documents, each as a seeded ensemble,
+and a coarse Rayleigh map (reduced model, start from rest), and judged on the #n.identification.claims claims
+of the registry marked "used to identify" (@comparison). The best candidates agree with
+#n.identification.best_agrees of them in kind and value and with #n.identification.best_in_kind in kind.
+#{
+  let tied = n.identification.tied
+  if tied.len() > 1 [The claims cannot tell #tied.len() candidates apart: #tied.map(c => raw(c)).join(", ").
+    The rule fixed before the run (#raw(n.identification.tie_break)) picks #raw(n.identification.best); the
+    data support the layout and stiffness of the tied set, not one value.]
+  else [One candidate, #raw(n.identification.best), is ahead of all others.]
+}
+#if n.identification.not_agreeing_by_best.len() > 0 [Claims that #raw(n.identification.best) does not fully reproduce: #n.identification.not_agreeing_by_best.map(c => raw(c)).join(", ").]
 (#n.identification.best_positions_m.len() stabilizers of #n.identification.best_stiffness N/m).
 #{
   let held = n.identification.model_default
   if held == n.identification.best [It is the default of `config/model.yaml` and the stabilizers of every result in this report.]
   else if held == none [*The model file of this report holds stabilizers that are not a candidate of this run of the study* (the `quick` profile runs only two candidates).]
-  else [*The model file of this report holds candidate #raw(held), not the best one.*]
+  else [*The model file of this report holds candidate #raw(held), not the one the rule picks.*]
 }
-The results are sensitive to this choice: over the candidates the severity index spans
-#fmt(n.identification.severity_spread.c220_40.at(0), d: 2)–#fmt(n.identification.severity_spread.c220_40.at(1), d: 2) at 220 kN / 40 rpm and
-#fmt(n.identification.severity_spread.c160_105.at(0), d: 2)–#fmt(n.identification.severity_spread.c160_105.at(1), d: 2) at 160 kN / 105 rpm.
 #fig("identification", [Claims passed by each stabilizer candidate (green), best on top, and the severity index at the two conditions whose values the dissertation prints.])
 
 = Time histories
@@ -149,7 +154,20 @@ Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 
 }
 
 = Comparison with the dissertation <comparison>
-#table(columns: (2.2fr, 1.6fr, 2fr, 1.2fr), stroke: 0.4pt, inset: 3pt,
-  [*claim*], [*dissertation*], [*ours*], [*verdict*],
-  ..n.rows.map(r => ([#r.claim (#r.where)], [#r.dissertation], [#r.ours], [#r.verdict])).flatten(),
+Every claim comes from the registry `config/claims.yaml`, with the rule that judges it, written before
+the run; single-point claims of a drilling case are judged on a seeded ensemble of
+#{if "ensemble" in n and n.ensemble != none [#n.ensemble.size]} runs (median and range shown).
+Of the #n.counts.independent claims of the dissertation that the stabilizer study did not use,
+#n.counts.independent_agree agree in kind and value and #n.counts.independent_agree_in_kind at least in kind.
+Claims marked "yes" in the last column were used to choose the stabilizers and are not independent.
+#table(columns: (1.9fr, 1.3fr, 2fr, 1.3fr, 0.6fr), stroke: 0.4pt, inset: 3pt,
+  [*claim*], [*dissertation*], [*ours*], [*verdict*], [*used to identify*],
+  ..n.rows.map(r => ([#raw(r.claim) (#r.where)], [#r.dissertation], [#r.ours], [#r.verdict \ #text(size: 7pt, r.reason)],
+    [#if r.used_for == "identification" [yes] else [no]])).flatten(),
+)
+
+Other numbers of the reproduction (not claims of the text):
+#table(columns: (2.5fr, 2.5fr, 1fr), stroke: 0.4pt, inset: 3pt,
+  [*topic*], [*ours*], [*where*],
+  ..n.notes.map(r => ([#r.topic], [#r.ours], [#r.where])).flatten(),
 )

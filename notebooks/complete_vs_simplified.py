@@ -147,3 +147,13 @@ display(ctx.markdown("claims"))
 #   expensive; the printed wall-time ratio quantifies that for our implementation
 #   (it is the wall time recorded by each run, so other jobs sharing the machine at the
 #   time distort it).
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(**{f"full/{CASE}_{m}": ctx.input(m, f"full/{CASE}_{m}.npz") for m in runs})

@@ -225,3 +225,13 @@ ctx.save(fig, {
 
 # %%
 display(ctx.markdown("claims"))
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))

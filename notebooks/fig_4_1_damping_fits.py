@@ -142,3 +142,13 @@ ctx.save(fig, {
 #   fit. The text therefore seems to have used signed coefficients, contrary to its own
 #   statement that $c_n \in \mathbb{R}_+$. Which of the two the reproduction should use
 #   is a modelling decision for `config/model.yaml`, not for this figure.
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))

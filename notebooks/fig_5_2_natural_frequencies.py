@@ -137,8 +137,18 @@ ctx.save(fig, {
 #   ones.* The printed counts of the refined meshes agree with this for the `paper`
 #   profile.
 #
-# The first torsional frequency can also be checked against docs/model_notes.md §3 (about
-# 0.156 Hz for mesh `4n`, string fixed at the top with the BHA inertia at the bottom): see
-# the printed first torsional frequencies. With the `quick` profile the finest mesh is
+# The first torsional frequency can also be checked against the project's estimate of
+# docs/model_notes.md §3 (a shaft fixed at the top carrying the BHA as a rigid end inertia; the
+# text prints no value): the registry's claim `torsional_frequency_4n` below compares them. With the `quick` profile the finest mesh is
 # `3n`, so the "largest difference to the finest mesh" is measured against a coarser
 # reference than in the dissertation.
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))

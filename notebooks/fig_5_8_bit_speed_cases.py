@@ -16,14 +16,17 @@
 # window (the last 20 % of a run); a run is *severe* when $S > 0.8$. Fig. 5.8 shows the
 # bit speed of three conditions that span the possibilities:
 #
-# | case | $W_{ob}$ | top speed | dissertation |
+# | case | $W_{ob}$ | top speed | dissertation (claim of `config/claims.yaml`) |
 # |---|---|---|---|
-# | 1 | 100 kN | 80 rpm (1.33 Hz) | $S \approx 0$ (the caption prints $S > 0.008$) |
-# | 2 | 220 kN | 40 rpm (0.67 Hz) | $S = 1.328$, severe stick-slip from the bit–rock torque |
-# | 3 | 160 kN | 105 rpm (1.75 Hz) | $S = 0.634$, moderate, caused by wall contact |
+# | 1 | 100 kN | 80 rpm (1.33 Hz) | `c100_80`: $S \approx 0$, forward whirl (the caption prints $S > 0.008$) |
+# | 2 | 220 kN | 40 rpm (0.67 Hz) | `c220_40`: severe stick-slip from the bit–rock torque |
+# | 3 | 160 kN | 105 rpm (1.75 Hz) | `c160_105`: moderate, caused by permanent wall contact |
 #
+# The printed indices are the registry's; the verdicts below come from its declared rules.
 # All three are runs of the reduced model (500 modes, Rayleigh damping), the model the
-# dissertation uses from Sec. 5.3 on.
+# dissertation uses from Sec. 5.3 on. Each case also runs as a seeded ensemble: the same
+# condition started from lateral displacements of about a nanometre in random directions,
+# whose range shows how far round-off moves a chaotic indicator.
 #
 # Input: `time_histories_reduced.npz` of the workflow step `time_histories_reduced`.
 
@@ -31,18 +34,15 @@
 import numpy as np
 import matplotlib.pyplot as plt
 
-from drillstring import figures, history_analysis
+from drillstring import claims, figures, history_analysis
 from drillstring.regimes import severity_index
 
 figures.style()
 ctx = figures.context("fig_5_8_bit_speed_cases")
 reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
 meta = reduced.meta
-CASES = {  # case -> the dissertation's severity index (Fig. 5.8 caption; case 1 is "close to zero")
-    "c100_80": 0.0,
-    "c220_40": 1.328,
-    "c160_105": 0.634,
-}
+# case -> the dissertation's severity index (the registry's value of the case's claim)
+CASES = {case: claims.text_value(case) for case in ("c100_80", "c220_40", "c160_105")}
 DAMPING = "rayleigh"
 duration = meta["duration"]
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
@@ -98,6 +98,16 @@ for case, dissertation_S in CASES.items():
           f"rad/s (Omega = {omega:.2f}), torsional period ~ {s['torsional_period_s']:.2f} s, "
           f"contact in the steady window: {info['contact']}")
 
+# %% [markdown]
+# ## The claims, judged on the ensembles
+#
+# Each claim of the registry for this figure, as the report shows it: the text's statement,
+# our value (for a case: the median and range of its ensemble) and the verdict of the rule
+# written in `config/claims.yaml` before the run.
+
+# %%
+verdicts = ctx.claims(reduced=ctx.input("reduced"))
+
 # %%
 titles = {"c100_80": "case 1", "c220_40": "case 2", "c160_105": "case 3"}
 fig, axes = plt.subplots(3, 1, figsize=(10.0, 8.0), sharex=True)
@@ -139,7 +149,7 @@ ctx.save(fig, {
 #   (e.g. a short run of the `quick` profile), the window catches only part of a
 #   stick-slip cycle and $S$ underestimates the oscillation; the index over the last
 #   half of the run shows how much.
-# - *Values.* The dissertation's indices are 1.328 (case 2) and 0.634 (case 3). A stick
+# - *Values.* The text's indices of cases 2 and 3 are printed above with our ensembles. A stick
 #   phase — the bit speed resting near zero, as in case 2 — pins the minimum at zero, so
 #   $S$ of a stick-slip cycle is set by the peak speed: $S \approx \dot\phi_{max} / (2\Omega)$.
 #   Case 3 owes its torsional oscillation to wall contact (the printed contact flag),

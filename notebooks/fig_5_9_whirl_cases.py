@@ -254,3 +254,13 @@ ctx.save(fig, data)
 #   can be checked directly in panel (b) and the printed mean $r/r_c$; note that another
 #   node (the drill pipe or a BHA section) may touch the wall while the observation node
 #   does not — see the "any node touches" flag.
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))

@@ -17,23 +17,21 @@
 # so where the resonance lines of the dynamic maps fall. We do not tune them point by point.
 # Instead a fixed set of candidates, written down in `config/identification.yaml` before any run,
 # is integrated through the drilling conditions whose regimes the dissertation describes, and
-# every candidate is scored claim by claim:
-#
-# | claim | condition | what the dissertation reports |
-# |---|---|---|
-# | `c100_80` | 100 kN, 80 rpm | $S \approx 0$, forward whirl, the observation node away from the wall |
-# | `c220_40` | 220 kN, 40 rpm | severe stick-slip, $S = 1.328$ (we accept 20 %) |
-# | `c220_40_forward` | 220 kN, 40 rpm | forward whirl |
-# | `c160_105` | 160 kN, 105 rpm | $S = 0.634$ (moderate), backward whirl, permanent contact |
-# | `c220_60` | 220 kN, 60 rpm | stick-slip with impact and backward whirl |
-# | `map_contact` | coarse Rayleigh map | contact at a minority of points (we accept up to 40 %) |
-# | `map_severe_zone` | coarse Rayleigh map | severe points only in the heavy-$W_{ob}$ / slow-speed quarter |
+# every candidate is judged on the claims of the registry `config/claims.yaml` marked
+# `used_for: identification`, with the registry's own rules: the four drilling cases of
+# Secs. 5.2-5.3.1 (each as a seeded ensemble, so that a chaotic index is judged on its range) and
+# the two claims of the model-1 map (Sec. 5.3.3) on a coarse Rayleigh map.
 #
 # Every run is the reduced model (500 modes, Rayleigh damping) started from rest, the start the
-# rest of the workflow uses. The candidate that passes most claims wins; a tie goes to the
-# smaller summed relative error of the two severity indices the text prints.
+# rest of the workflow uses. Candidates are ranked by the claims that agree in kind and value,
+# then by those that agree in kind. Candidates with equal counts are *tied*: the claims cannot tell
+# them apart. The rule `tie_break` of the study file, fixed before the run, picks the model default
+# among them; the report names the whole tied set.
 #
-# Input: `identification.json` of the workflow step `identification`.
+# Because these claims chose the stabilizers, the report does not count them as independent
+# agreement.
+#
+# Input: `identification.json` of the workflow step `identification`, and `lever_arm.json`.
 
 # %%
 import json
@@ -41,8 +39,10 @@ import json
 import matplotlib.pyplot as plt
 import numpy as np
 
-from drillstring import figures
-from drillstring.identification import CLAIMS
+from drillstring import claims, figures
+from drillstring.identification import identification_claims
+
+CLAIMS = identification_claims()
 
 figures.style()
 ctx = figures.context("identification")
@@ -68,25 +68,18 @@ for c, r in runs.items():
     print(f"{c:>14}: {len(r['positions']):2d} stabilizers, k = {r['stiffness']:.0e} N/m, status {r['status']}")
 
 # %% [markdown]
-# ## Scores
+# ## Verdicts
 #
-# One row per candidate, best first: which claims pass, and the numbers behind them.
+# One block per candidate, best first: the verdict of every claim the study uses, with the
+# reason and our value (for a case: the median and range of its ensemble).
 
 # %%
-def fmt(v):
-    return "yes" if v is True else "no" if v is False else f"{v:.3g}" if isinstance(v, float) else str(v)
-
-
 for row in ranking:
-    cl = row["claims"]
-    print(f"{row['candidate']:>14}  passed {row['passed']}/{len(CLAIMS)}  "
-          f"S(220,40) = {fmt(cl['c220_40'].get('S'))}  S(160,105) = {fmt(cl['c160_105'].get('S'))}  "
-          f"S(100,80) = {fmt(cl['c100_80'].get('S'))}  S(220,60) = {fmt(cl['c220_60'].get('S'))}  "
-          f"map contact {fmt(cl['map_contact'].get('contact_fraction'))}")
+    print(f"{row['candidate']:>14}  agrees {row['agrees']}/{len(CLAIMS)}, in kind {row['in_kind']}/{len(CLAIMS)}"
+          f"{'  (tied at the top)' if row['candidate'] in study['tied'] else ''}")
     for name in CLAIMS:
-        c = cl[name]
-        detail = ", ".join(f"{k} = {fmt(v)}" for k, v in c.items() if k != "pass")
-        print(f"{'':>16}{name:<17} {'pass' if c['pass'] else 'fail'}   {detail}")
+        c = row["claims"][name]
+        print(f"{'':>16}{name:<20} {c['verdict']:<34} {c.get('ours', '')}  [{c['reason']}]")
 
 # %% [markdown]
 # ## A linear check of the contact
@@ -107,46 +100,61 @@ for c, r in runs.items():
           f"{lin.sum():2d}; contact without a linear reason at {int((sim & ~lin).sum()):2d}")
 
 # %%
+SCORE = {claims.AGREES: 1.0, claims.KIND_ONLY: 0.5, claims.DIFFERS: 0.0, claims.NOT_COMPUTED: np.nan}
 names = [r["candidate"] for r in ranking]
-grid = np.array([[r["claims"][c]["pass"] for c in CLAIMS] for r in ranking], dtype=float)
-S_4 = np.array([r["claims"]["c220_40"].get("S", np.nan) for r in ranking], dtype=float)
-S_3 = np.array([r["claims"]["c160_105"].get("S", np.nan) for r in ranking], dtype=float)
+grid = np.array([[SCORE[r["claims"][c]["verdict"]] for c in CLAIMS] for r in ranking], dtype=float)
+
+
+def ensemble_range(row, case):
+    """[min, median, max] of S over the candidate's ensemble at ``case`` (NaN when not run)."""
+    value = row["claims"][case].get("value") or {}
+    return [value.get(k, np.nan) for k in ("min", "median", "max")]
+
+
+S = {case: np.array([ensemble_range(r, case) for r in ranking], dtype=float) for case in ("c220_40", "c160_105")}
 
 fig, (ax, bx) = plt.subplots(1, 2, figsize=(11.0, 0.35 * len(names) + 2.2), gridspec_kw={"width_ratios": [1.4, 1]})
 ax.imshow(grid, cmap="RdYlGn", vmin=0, vmax=1, aspect="auto")
 ax.set_xticks(range(len(CLAIMS)), CLAIMS, rotation=35, ha="right")
-ax.set_yticks(range(len(names)), [f"{n} ({int(g.sum())})" for n, g in zip(names, grid)])
+ax.set_yticks(range(len(names)), [f"{n} ({r['agrees']}/{r['in_kind']}){' =' if n in study['tied'] else ''}"
+                                  for n, r in zip(names, ranking)])
 ax.grid(False)
-ax.set_title("claims passed (green), best candidate on top")
+ax.set_title("green: agrees; yellow: in kind only; red: differs\n(agree / in kind); '=' tied at the top")
 y = np.arange(len(names))
-bx.axvline(1.328, color="C0", ls="--", lw=1)
-bx.axvline(0.634, color="C1", ls="--", lw=1)
-bx.axvline(0.8, color="k", lw=0.8, alpha=0.5)
-bx.plot(S_4, y, "o", color="C0", label="220 kN, 40 rpm (text: 1.328)")
-bx.plot(S_3, y, "s", color="C1", label="160 kN, 105 rpm (text: 0.634)")
+bx.axvline(ctx.params.analysis["severity_threshold"], color="k", lw=0.8, alpha=0.5)
+for k, (case, marker) in enumerate((("c220_40", "o"), ("c160_105", "s"))):
+    text = claims.text_value(case)
+    lo, med, hi = S[case].T
+    bx.axvline(text, color=f"C{k}", ls="--", lw=1)
+    bx.errorbar(med, y + 0.15 * (k - 0.5), xerr=[med - lo, hi - med], fmt=marker, color=f"C{k}", capsize=2,
+                label=f"{case}: ensemble median and range (text: {text:g})")
 bx.set_yticks(y, [""] * len(y))
 bx.set_ylim(len(y) - 0.5, -0.5)
 bx.set_xlabel("severity index S")
-bx.legend(loc="lower right")
+bx.legend(loc="lower right", fontsize=8)
 figures.label_panels([ax, bx])
 fig.tight_layout()
 
 # %% [markdown]
 # ## The choice
 #
-# The best candidate of this study is the default of `config/model.yaml` (its source note names
-# this study); the former default, the four junctions at $k_{bw}$ = 1e6 N/m, stays runnable as
-# `config/variants/stabilizers_k1e6.yaml`. The cell below says whether the model file still
-# holds the winner, so a change of the study or of the model that moves the winner is visible.
+# The candidate the rule picks is the default of `config/model.yaml` (its source note names this
+# study); the other tied candidates are equally supported by the claims, and the former default,
+# the four junctions at $k_{bw}$ = 1e6 N/m, stays runnable as `config/variants/stabilizers_k1e6.yaml`.
+# The cell below says whether the model file still holds the chosen candidate, so a change of the
+# study or of the model that moves the choice is visible.
 
 # %%
 best = study["best"]
-print(f"best candidate: {best} ({ranking[0]['passed']}/{len(CLAIMS)} claims)")
+top = next(r for r in ranking if r["candidate"] == best)
+print(f"tied at the top ({top['agrees']} agree, {top['in_kind']} in kind of {len(CLAIMS)}): "
+      f"{', '.join(study['tied'])}")
+print(f"rule {study['tie_break']} picks: {best}")
 print(f"config/model.yaml holds: {study['model_default'] or 'no candidate of this study'}")
 if study["model_default"] != best:
-    print("NOTE: the model file's stabilizers are not the best candidate of this run of the study")
-failed = [c for c in CLAIMS if not ranking[0]["claims"][c]["pass"]]
-print("claims the best candidate does not reproduce:", ", ".join(failed) if failed else "none")
+    print("NOTE: the model file's stabilizers are not the candidate the rule picks in this run of the study")
+failed = [c for c in CLAIMS if top["claims"][c]["verdict"] != claims.AGREES]
+print("claims the chosen candidate does not fully reproduce:", ", ".join(failed) if failed else "none")
 
 # %% [markdown]
 # ## Lever arm of the contact torque
@@ -168,20 +176,24 @@ for key in next(iter(arms["runs"].values()))["points"]:
     print(f"{key:>9} kN/rpm: S {a['severity_index']:.3f} -> {b['severity_index']:.3f}; backward whirl "
           f"{a['backward_whirl']} -> {b['backward_whirl']}; contact {a['contact']} -> {b['contact']}")
 for arm, sc in arms["scores"].items():
-    print(f"{arm}: {sc['passed']}/{len(CLAIMS)} claims")
-changed = sum(1 for v in lever.values() if (v[2] != v[3]) or (v[4] != v[5]) or ((v[0] > 0.8) != (v[1] > 0.8)))
+    print(f"{arm}: {sc['agrees']}/{len(CLAIMS)} claims agree, {sc['in_kind']} in kind")
+threshold = ctx.params.analysis["severity_threshold"]
+changed = sum(1 for v in lever.values()
+              if (v[2] != v[3]) or (v[4] != v[5]) or ((v[0] > threshold) != (v[1] > threshold)))
 print(f"points whose regime (severe, whirl direction or contact) changes with the lever arm: {changed} of {len(lever)}")
 
 # %%
 ctx.save(fig, {
     "candidates": names,
     "claims": list(CLAIMS),
-    "passed": grid.sum(axis=1).tolist(),
-    "pass_matrix": grid.tolist(),
-    "severity_220kN_40rpm": S_4.tolist(),
-    "severity_160kN_105rpm": S_3.tolist(),
+    "agrees": [r["agrees"] for r in ranking],
+    "in_kind": [r["in_kind"] for r in ranking],
+    "verdict_matrix": grid.tolist(),
+    "severity_220kN_40rpm_min_median_max": S["c220_40"].tolist(),
+    "severity_160kN_105rpm_min_median_max": S["c160_105"].tolist(),
+    "tied": study["tied"],
     "best": best,
     "model_default": study["model_default"],
-    "lever_arm_passed": {arm: sc["passed"] for arm, sc in arms["scores"].items()},
+    "lever_arm_agrees": {arm: sc["agrees"] for arm, sc in arms["scores"].items()},
     "lever_arm_regime_changes": changed,
 })

@@ -216,3 +216,13 @@ display(ctx.markdown("claims"))
 #   above can only be tested with the `paper` profile (21 x 21 points, 100 s, 0.05 Hz
 #   bin). Note also that the rolling lines of `bha_3` and `bha_4` nearly coincide
 #   ($R_o/r_c$ = 1.38 and 1.39): they cannot be told apart at any resolution of the map.
+
+
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(**{f"map_{DAMPING}": ctx.input("map", f"maps/map_{DAMPING}.nc")})

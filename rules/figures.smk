@@ -13,6 +13,7 @@ rule figure:
     input:
         notebook=lambda wc: notebook_of(wc.fig),
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         data=lambda wc: list(FIGURES[wc.fig].values()),
         code=lambda wc: notebook_code_files(notebook_of(wc.fig)),
     output:
@@ -50,6 +51,7 @@ rule identification_figure:
     input:
         notebook="notebooks/identification.py",
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         data=list(IDENTIFICATION_INPUTS.values()),
         code=notebook_code_files("notebooks/identification.py"),
     output:
@@ -85,6 +87,7 @@ rule tables:
     input:
         notebook="notebooks/tables.py",
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=notebook_code_files("notebooks/tables.py"),
     output:
         expand(f"{FIG}/{{table}}.csv", table=TABLES),

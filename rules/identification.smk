@@ -7,6 +7,7 @@ rule identification_candidate:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
     output:
         f"{RES}/identification/{{candidate}}.json",
@@ -33,6 +34,7 @@ rule identification:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
         runs=expand(f"{RES}/identification/{{candidate}}.json", candidate=ID_CANDIDATES),
     output:
@@ -55,6 +57,7 @@ rule lever_arm_comparison:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
     output:
         f"{RES}/lever_arm.json",

@@ -13,6 +13,7 @@ rule manuscript:
         f"{RES}/lever_arm.json",
         MODES["manuscript"],
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=code_files("drillstring.manuscript"),
     output:
         pdf=report(f"manuscript/build/{SIZE}/reproduction.pdf", category="Manuscript"),

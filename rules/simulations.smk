@@ -77,6 +77,7 @@ rule linear_model:
 rule time_histories_reduced:
     input:
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         modes=MODES["cases"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
@@ -100,6 +101,7 @@ rule time_histories_reduced:
 rule time_history_full:
     input:
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         modes=MODES["case"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:

@@ -9,7 +9,9 @@ import pytest
 
 from drillstring import load_model, load_profile
 from drillstring.config import ConfigError
-from drillstring.identification import CLAIMS, candidates, layout_positions, rank, score
+from drillstring.identification import candidates, layout_positions, rank
+
+from test_claims import USED, faithful_run
 from drillstring.indicators import stick_slip_corner
 
 # section lengths of Table 5.1 (m), top to bit
@@ -53,76 +55,35 @@ def test_stick_slip_corner():
     assert q.tolist() == [[False, False, False], [True, True, False], [True, True, False]]
 
 
-def _run(**override):
-    """A synthetic candidate run in which every claim holds."""
-    base = {"severity_index": 0.0, "severe": False, "whirl_frequency_hz": 1.0, "backward_whirl": False,
-            "contact": False, "contact_observation": False}
-    pts = {
-        "100/80": dict(base, severity_index=0.02),
-        "220/40": dict(base, severity_index=1.30, severe=True, whirl_frequency_hz=0.5),
-        "160/105": dict(base, severity_index=0.60, backward_whirl=True, whirl_frequency_hz=-2.0, contact=True,
-                        contact_observation=True),
-        "220/60": dict(base, severity_index=0.9, severe=True, backward_whirl=True, whirl_frequency_hz=-1.3,
-                       contact=True),
-    }
-    wob, rpm = [60.0, 140.0, 220.0], [40.0, 70.0, 100.0, 130.0]
-    for w in wob:
-        for r in rpm:
-            key = f"{w:g}/{r:g}"
-            if key not in pts:
-                pts[key] = dict(base)
-    pts["220/40"]["contact"] = False
-    run = {"candidate": "x", "status": "ok", "points": pts, "map_wob": wob, "map_rpm": rpm}
-    for key, changes in override.items():
-        pts[key.replace("_", "/")].update(changes)
-    return run
+def test_rank_orders_by_agreement_and_states_the_tie(params):
+    """Candidates with the same counts tie; the study's rule (least stiff) picks among them."""
+    good = dict(faithful_run(), candidate="junctions-k8", stiffness=1e8)
+    twin = dict(copy.deepcopy(good), candidate="junctions-k7", stiffness=1e7)
+    kind_only = copy.deepcopy(good)
+    kind_only.update(candidate="junctions-k6", stiffness=1e6)
+    for m in kind_only["ensembles"]["c220_40"]:
+        m["severity_index"] = 2.0  # severe and forward, but 50 % above the text's value
+    failing = copy.deepcopy(good)
+    failing.update(candidate="bha-k6", stiffness=1e6)
+    for m in failing["ensembles"]["c100_80"]:
+        m["backward_whirl"] = True
+    broken = dict(good, candidate="bha-k9", stiffness=1e9, status="buckles at 220 kN")
+    out = rank([failing, broken, kind_only, good, twin], params)
+    order = [c for c, _ in out["ranking"]]
+    assert order[:2] == ["junctions-k7", "junctions-k8"]  # the study file's order among equals
+    assert order[2:] == ["junctions-k6", "bha-k6", "bha-k9"]
+    assert out["tied"] == ["junctions-k7", "junctions-k8"] and out["best"] == "junctions-k7"
+    scores = dict(out["ranking"])
+    assert scores["junctions-k6"]["agrees"] == len(USED) - 1 and scores["junctions-k6"]["in_kind"] == len(USED)
+    assert scores["bha-k9"]["agrees"] == 0
+    assert scores["junctions-k8"]["claims"]["c220_40"]["verdict"] == "agrees"
 
 
-def test_score_passes_every_claim_of_a_faithful_run():
-    s = score(_run())
-    assert s["passed"] == len(CLAIMS), {k: v for k, v in s["claims"].items() if not v["pass"]}
-    assert s["severity_error"] == pytest.approx(abs(1.30 - 1.328) / 1.328 + abs(0.60 - 0.634) / 0.634)
-
-
-@pytest.mark.parametrize("point, change, claim", [
-    ("100_80", {"contact_observation": True}, "c100_80"),
-    ("100_80", {"backward_whirl": True}, "c100_80"),
-    ("220_40", {"severity_index": 1.70}, "c220_40"),  # 28 % above 1.328
-    ("220_40", {"backward_whirl": True}, "c220_40_forward"),
-    ("160_105", {"contact_observation": False}, "c160_105"),
-    ("160_105", {"severity_index": 0.85}, "c160_105"),
-    ("220_60", {"backward_whirl": False}, "c220_60"),
-    ("60_130", {"severity_index": 0.9, "severe": True}, "map_severe_zone"),  # severe outside the quarter
-])
-def test_score_fails_the_claim_that_is_broken(point, change, claim):
-    s = score(_run(**{point: change}))
-    assert not s["claims"][claim]["pass"]
-    assert s["passed"] == len(CLAIMS) - 1
-
-
-def test_map_contact_bound_is_40_percent():
-    run = _run()
-    keys = [k for k in run["points"] if k not in ("100/80", "160/105", "220/60", "220/40")]
-    grid = [f"{w:g}/{r:g}" for w in run["map_wob"] for r in run["map_rpm"]]
-    for k in grid[:5]:  # 5 of 12 = 42 %
-        run["points"][k]["contact"] = True
-    assert not score(run)["claims"]["map_contact"]["pass"]
-    run["points"][grid[0]]["contact"] = False  # 4 of 12 = 33 %
-    assert score(run)["claims"]["map_contact"]["pass"]
-    assert keys
-
-
-def test_rank_orders_by_claims_then_severity_error():
-    good = _run()
-    worse_s = copy.deepcopy(good)
-    worse_s["candidate"] = "y"
-    worse_s["points"]["220/40"]["severity_index"] = 1.1
-    failing = _run(**{"100_80": {"backward_whirl": True}})
-    failing["candidate"] = "z"
-    good["candidate"] = "x"
-    assert [c for c, _ in rank([failing, worse_s, good])] == ["x", "y", "z"]
-    broken = dict(good, candidate="b", status="buckles at 220 kN")
-    assert rank([broken, good])[-1][0] == "b"
+def test_the_least_stiff_rule_breaks_a_tie_across_layouts(params):
+    a = dict(faithful_run(), candidate="bha-k7", stiffness=1e7)
+    b = dict(faithful_run(), candidate="junctions-k9", stiffness=1e9)
+    out = rank([b, a], params)
+    assert out["tied"] == ["junctions-k9", "bha-k7"] and out["best"] == "bha-k7"
 
 
 def test_study_file_refuses_nan_in_one_line(tmp_path):
@@ -132,10 +93,23 @@ def test_study_file_refuses_nan_in_one_line(tmp_path):
     from drillstring.identification import _study
 
     doc = yaml.safe_load((config_dir() / "identification.yaml").read_text())
-    claim = next(iter(doc["claims"]))
-    doc["claims"][claim]["wob"] = float("nan")
+    doc["layouts"]["bha"]["spacing"]["value"] = float("nan")
     path = tmp_path / "study.yaml"
     path.write_text(yaml.safe_dump(doc))
     with pytest.raises(ConfigError) as info:
         _study(path)
-    assert str(info.value) == f"{path}: claims.{claim}.wob = nan: must be a finite number"
+    assert str(info.value) == f"{path}: layouts.bha.spacing.value = nan: must be a finite number"
+
+
+def test_study_file_refuses_an_unknown_tie_break(tmp_path):
+    import yaml
+
+    from drillstring.config import ConfigError, config_dir
+    from drillstring.identification import _study
+
+    doc = yaml.safe_load((config_dir() / "identification.yaml").read_text())
+    doc["tie_break"]["value"] = "closest"
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ConfigError, match="tie_break = 'closest': allowed are"):
+        _study(path)

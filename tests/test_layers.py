@@ -11,7 +11,7 @@ LAYERS = [
                "forces"}),
     ("analysis", {"modal", "damping", "stochastic", "indicators"}),
     ("simulation", {"timedomain", "_kernels", "regimes"}),
-    ("studies", {"maps", "identification"}),
+    ("studies", {"claims", "maps", "identification"}),
     ("results", {"map_analysis", "frf_analysis", "history_analysis", "figures"}),
     ("drawing", {"plots"}),
     ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),

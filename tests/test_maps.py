@@ -301,7 +301,9 @@ def test_map_file_opens_with_plain_xarray(params, profile, sharded_map):
     proc = subprocess.run([sys.executable, "-c", script, str(path)], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)
-    assert set(out["dims"]) == set(VARIABLES) | {"contact_node"}
+    assert set(out["dims"]) == set(VARIABLES) | {"contact_node", "linear_radial_over_clearance"}
+    assert out["dtypes"].pop("linear_radial_over_clearance") == "float64"
+    assert out["dims"].pop("linear_radial_over_clearance") == ["damping", "wob", "rpm"]
     assert out["dims"].pop("contact_node") == ["damping", "wob", "rpm", "x"]
     assert out["dtypes"]["contact_node"] == "int8"
     for k, dims in out["dims"].items():

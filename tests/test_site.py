@@ -64,10 +64,16 @@ def fake_run(tmp_path_factory):
     (figures / "table_4_1.csv").write_text("a,b\n1,2\n")
     build_dir = root / "manuscript" / "build" / "demo"
     build_dir.mkdir(parents=True)
-    rows = [{"claim": "Severity index at 220 kN, 40 rpm", "dissertation": "1.328", "ours": "1.33",
-             "verdict": "agrees", "where": "Sec. 5.3.1, Fig. 5.8"},
-            {"claim": "Regime at 220 kN, 60 rpm", "dissertation": "severe", "ours": "not severe",
-             "verdict": "differs", "where": "Sec. 5.2, Figs. 5.7, 5.13"}]
+    rows = [{"claim": "c220_40", "dissertation": "S = 1.328 (severe), forward whirl", "ours": "1.33",
+             "verdict": "agrees", "reason": "every part holds", "where": "Sec. 5.3.1",
+             "figures": ["fig_5_8_bit_speed_cases"], "used_for": "identification"},
+            {"claim": "c220_60", "dissertation": "stick-slip, then impact", "ours": "not severe",
+             "verdict": "differs", "reason": "fails: severe before the first impact", "where": "Secs. 5.2, 5.3.2",
+             "figures": ["fig_5_7_complete_vs_simplified_220kN_60rpm", "fig_5_13_damping_models_220kN_60rpm"],
+             "used_for": None},
+            {"claim": "c160_105", "dissertation": "S = 0.634", "ours": "0.06", "verdict": "agrees in kind, differs in value",
+             "reason": "value outside [0.5072, 0.7608]", "where": "Sec. 5.3.1",
+             "figures": ["fig_5_8_bit_speed_cases"], "used_for": None}]
     (build_dir / "numbers.json").write_text(json.dumps({"metadata": {"code_version": "abc"}, "rows": rows}))
     (build_dir / "reproduction.pdf").write_bytes(b"%PDF-1.4\n")
     return root, index
@@ -94,10 +100,15 @@ def test_verdicts_come_from_the_report_rows(fake_run):
     root, index = fake_run
     html = (build("demo", root / "site" / "v", root=root) / "index.html").read_text()
     card_58 = html.split('id="fig_5_8_bit_speed_cases"')[1].split('class="card"')[0]
-    assert "Severity index at 220 kN, 40 rpm: <b>agrees</b>" in card_58
+    assert '<p class="verdict agrees">c220_40: <b>agrees</b>' in card_58
+    assert '<p class="verdict kind">c160_105: <b>agrees in kind, differs in value</b>' in card_58
+    assert "value outside [0.5072, 0.7608]" in card_58  # the reason of the verdict
     for name in ("fig_5_7_complete_vs_simplified_220kN_60rpm", "fig_5_13_damping_models_220kN_60rpm"):
         card = html.split(f'id="{name}"')[1].split('class="card"')[0]
-        assert "<b>differs</b>" in card
+        assert "<b>differs</b>" in card and "fails: severe before the first impact" in card
+    if "identification" in index:  # the claims used to choose the stabilizers show on the study's card
+        card = html.split('id="identification"')[1].split('class="card"')[0]
+        assert "c220_40: <b>agrees</b>" in card and "c160_105" not in card
     card_54 = html.split('id="fig_5_4_mac"')[1].split('class="card"')[0]
     assert "verdict" not in card_54
 
@@ -107,9 +118,12 @@ def test_figure_numbers_of_a_report_row():
     assert figure_numbers("Sec. 5.2, Figs. 5.7, 5.13") == ["5.7", "5.13"]
     assert figure_numbers("Figs. 5.14–5.16") == ["5.14", "5.15", "5.16"]
     assert figure_numbers("Sec. 5.4") == [] and figure_numbers("Fig. D.1") == ["D.1"]
-    rows = [{"where": "Sec. 5.1, Fig. 5.4", "claim": "c", "verdict": "v"}]
-    assert list(verdicts_by_figure(rows, {"fig_5_4_mac": {"number": "Fig. 5.4"},
-                                          "fig_mc_convergence": {"number": "Sec. 5.4"}})) == ["fig_5_4_mac"]
+    rows = [{"where": "Sec. 5.1", "claim": "c", "verdict": "v", "figures": ["fig_5_4_mac", "fig_not_built"]},
+            {"where": "Sec. 5.3.1", "claim": "d", "verdict": "v", "figures": [], "used_for": "identification"}]
+    index = {"fig_5_4_mac": {"number": "Fig. 5.4"}, "fig_mc_convergence": {"number": "Sec. 5.4"}}
+    assert verdicts_by_figure(rows, index) == {"fig_5_4_mac": [rows[0]]}
+    index["identification"] = {"number": "identification"}
+    assert verdicts_by_figure(rows, index)["identification"] == [rows[1]]
 
 
 def test_missing_notebook_leaves_no_half_written_site(fake_run, tmp_path):

@@ -230,7 +230,8 @@ def test_each_figure_job_declares_exactly_its_files(repo):
     assert job["inputs"] == {"reduced": "results/quick/time_histories_reduced.npz",
                              "modes/4n_220kN": "results/quick/modes/4n_220kN.npz"}
     job = _job_of(repo, "fig_5_2_natural_frequencies")
-    assert "family" not in job and job["inputs"] == {"modal_convergence": "results/quick/modal_convergence.npz"}
+    assert "family" not in job and job["inputs"] == {"modal_convergence": "results/quick/modal_convergence.npz",
+                                                     "linear_model": "results/quick/linear_model.json"}
 
 
 # ------------------------------------------------------------------ the model file of a run

@@ -10,6 +10,9 @@ time_histories:
   reduced_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2: 100 s, indices over the last 20 %"}
   full_duration: {value: 100.0, unit: s, source: "docs/model_notes.md §2"}
   output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}
+  ensemble_size: {value: 8, unit: "-", source: "project default: runs per single-point claim, each started from a lateral displacement of the first mode in a seeded random direction (a chaotic indicator is judged on their range, not on one run)"}
+  ensemble_amplitude: {value: 1.0e-9, unit: m, source: "project default: a perturbation of the order of round-off in the lateral displacement, far below the clearance"}
+  ensemble_seed: {value: 20261219, unit: "-", source: "project default: the seed of the ensemble's directions (the same directions for every case and candidate)"}
 maps:
   wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "docs/model_notes.md §2: 20-220 kN step 10"}
   rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "docs/model_notes.md §2: 40-140 rpm step 5"}

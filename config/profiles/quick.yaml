@@ -10,6 +10,9 @@ time_histories:
   reduced_duration: {value: 20.0, unit: s, source: "project default: CI"}
   full_duration: {value: 0.5, unit: s, source: "project default: CI (exercises the full and complete models)"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
+  ensemble_size: {value: 8, unit: "-", source: "project default: runs per single-point claim, each started from a lateral displacement of the first mode in a seeded random direction (a chaotic indicator is judged on their range, not on one run)"}
+  ensemble_amplitude: {value: 1.0e-9, unit: m, source: "project default: a perturbation of the order of round-off in the lateral displacement, far below the clearance"}
+  ensemble_seed: {value: 20261219, unit: "-", source: "project default: the seed of the ensemble's directions (the same directions for every case and candidate)"}
 maps:
   wob: {value: [100, 220], unit: kN, source: "project default: CI"}
   rpm: {value: [40, 80, 120], unit: rpm, source: "project default: CI"}

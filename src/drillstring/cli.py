@@ -48,7 +48,7 @@ MODEL_KINDS = {"reduced": ("reduced", False), "simplified": ("full", False), "co
 
 
 def _simulate(args) -> int:
-    from .regimes import identify
+
     from .timedomain import TimeDomainModel, simulate
 
     params = load_model(args.config)
@@ -59,7 +59,7 @@ def _simulate(args) -> int:
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
     res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
-    reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+    reg = model.regime(res)
     out = {
         "wob_kN": args.wob,
         "rpm": args.rpm,

@@ -204,6 +204,20 @@ class FigureContext:
                               f"the figure may not match the parameters (rerun the workflow step)", stacklevel=3)
         return path
 
+    def claims(self, **files) -> dict:
+        """Judge and print the registry's claims that name this figure (:func:`drillstring.claims.evaluate`).
+
+        ``files`` maps the claims' result roles (``reduced``, ``linear_model``, ``map_rayleigh``, ...;
+        see :class:`drillstring.claims.ResultFiles`) to the paths this notebook declared.  Returns
+        claim id -> verdict, the same verdicts the report shows.
+        """
+        from . import claims
+
+        ids = [c for c, d in claims.registry()["claims"].items() if self.name in d["figures"]]
+        verdicts = claims.evaluate(claims.ResultFiles(self.params, files), ids=ids, params=self.params)
+        claims.print_verdicts(verdicts)
+        return verdicts
+
     def output(self, role: str, default: str | None = None) -> Path:
         """Where the output ``role`` goes: the job's path, else ``<figures>/<default>``."""
         if self.outputs is not None:

@@ -3,22 +3,16 @@
 The dissertation's stabilizers are lateral springs of a "wall stiffness" ``k_bw`` whose positions and
 stiffness it does not give.  :func:`candidates` expands ``config/identification.yaml`` into a fixed set
 of layouts x stiffnesses; :func:`run_candidate` integrates, for one candidate, the drilling conditions
-whose regimes the dissertation documents plus a coarse Rayleigh map (reduced model, start from rest,
-the profile's duration) and :func:`score` checks every documented claim:
+of the claims marked ``used_for: identification`` in the claims registry (``config/claims.yaml``),
+each as its seeded ensemble, plus a coarse Rayleigh map (reduced model, start from rest, the profile's
+duration), and :func:`score` judges those claims with the registry's own rules
+(:func:`drillstring.claims.evaluate` on a :class:`drillstring.claims.CandidateRun`).
 
-========  ==============================================================================
-claim      passes when
-========  ==============================================================================
-c100_80    S < 0.1, forward whirl, the observation node does not touch the wall
-c220_40    severe (S > 0.8) with S within 20 % of 1.328; forward whirl is scored apart
-c160_105   backward whirl, the observation node touches the wall, S < 0.8
-c220_60    severe, wall contact, backward whirl
-map        contact at no more than 40 % of the coarse map; every severe point in the heavy-W_ob /
-           slow-speed quarter (:func:`drillstring.indicators.stick_slip_corner`) and at least one there
-========  ==============================================================================
-
-The candidate that passes most claims is best; ties go to the smaller summed relative error of the
-two severity indices the dissertation prints (1.328 and 0.634).
+:func:`rank` orders the candidates by the claims that agree (kind and value), then by those that
+agree in kind.  Candidates with the same two counts cannot be told apart by the claims: the verdicts
+already compare the text's values with the ensembles' ranges, so a difference inside the spread of
+the chaotic indicators moves no count.  Among tied candidates the study file's ``tie_break`` rule,
+written before any run, chooses; the others stay listed as tied.
 
 Every point also records the linear check of :meth:`TimeDomainModel.steady_unbalance_radius`: the
 largest r / r_c of the steady unbalance orbit without wall, bit torque or start-up.  A point in wall
@@ -36,14 +30,20 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from . import claims
 from .config import ConfigError, ModelParameters, Profile, config_dir
-from .indicators import stick_slip_corner
 
 log = logging.getLogger("drillstring.identification")
 
-__all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank", "CLAIMS"]
+__all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank",
+           "identification_claims", "TIE_BREAKS"]
 
-CLAIMS = ("c100_80", "c220_40", "c220_40_forward", "c160_105", "c220_60", "map_contact", "map_severe_zone")
+TIE_BREAKS = ("least_stiff",)
+
+
+def identification_claims(path=None) -> list[str]:
+    """Ids of the registry's claims that the study scores (``used_for: identification``)."""
+    return [cid for cid, c in claims.registry(path)["claims"].items() if c.get("used_for") == "identification"]
 
 
 def _study(path: str | Path | None = None) -> dict:
@@ -55,9 +55,11 @@ def _study(path: str | Path | None = None) -> dict:
         doc = yaml.safe_load(path.read_text())
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise ConfigError(f"{path}: cannot read the identification study: {str(exc).splitlines()[0]}") from None
-    for key in ("layouts", "stiffness", "claims"):
+    for key in ("layouts", "stiffness", "tie_break"):
         if not isinstance(doc, dict) or key not in doc:
-            raise ConfigError(f"{path}: missing key {key!r} (needs layouts, stiffness, claims)")
+            raise ConfigError(f"{path}: missing key {key!r} (needs layouts, stiffness, tie_break)")
+    if doc["tie_break"].get("value") not in TIE_BREAKS:
+        raise ConfigError(f"{path}: tie_break = {doc['tie_break'].get('value')!r}: allowed are {list(TIE_BREAKS)}")
     bad = _non_finite(doc)
     if bad:
         where, value = bad[0]
@@ -107,40 +109,47 @@ def candidates(params: ModelParameters, profile: Profile | None = None, path=Non
     return out
 
 
-def _points(profile: Profile, claims: dict) -> dict[float, list[float]]:
+def _claimed_cases() -> dict[str, tuple[float, float]]:
+    """Case id -> (W_ob kN, rpm) of the cases whose claims the study scores."""
+    reg = claims.registry()
+    used = {reg["claims"][c]["case"] for c in identification_claims() if "case" in reg["claims"][c]}
+    return {k: v for k, v in claims.cases().items() if k in used}
+
+
+def _points(profile: Profile) -> dict[float, list[float]]:
     """W_ob (kN) -> sorted top speeds (rpm) to run: the claimed cases and the coarse map."""
     pts: dict[float, set] = {}
-    for name, c in claims.items():
-        if name != "map":
-            pts.setdefault(float(c["wob"]), set()).add(float(c["rpm"]))
+    for wob, rpm in _claimed_cases().values():
+        pts.setdefault(wob, set()).add(rpm)
     for w in profile["identification.map_wob"]:
         for r in profile["identification.map_rpm"]:
             pts.setdefault(float(w), set()).add(float(r))
     return {w: sorted(r) for w, r in sorted(pts.items())}
 
 
-def run_points(p: ModelParameters, profile: Profile, label: str = "", study=None) -> dict:
-    """Regimes of the model ``p`` at every claimed case and on the coarse map (reduced model, Rayleigh)."""
+def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
+    """Regimes of the model ``p`` at every claimed case (and its seeded ensemble) and on the coarse map
+    (reduced model, Rayleigh)."""
     from .fem import BucklingError
-    from .regimes import identify
+    from .regimes import ensemble_settings, run_ensemble
     from .timedomain import TimeDomainModel, simulate
 
-    study = _study(study)
     duration = float(profile["identification.duration"])
+    out_dt = profile["identification.output_interval"]
     mesh = profile["mesh.simulation"]
-    points = {}
+    claimed = _claimed_cases()
+    points, ensembles = {}, {}
     t0 = time.perf_counter()
     status = "ok"
-    for wob, rpms in _points(profile, study["claims"]).items():
+    for wob, rpms in _points(profile).items():
         try:
             model = TimeDomainModel(p, mesh, wob * 1e3, kind="reduced")
         except BucklingError as exc:
             status = f"buckles at {wob:g} kN: {exc}"
             log.warning("%s: %s", label, status)
             break
-        res = simulate(model, rpms, "rayleigh", duration=duration, output_dt=profile["identification.output_interval"],
-                       on_divergence="flag")
-        reg = identify(res, p.analysis["severity_threshold"], model.R_o[model.obs_node])
+        res = simulate(model, rpms, "rayleigh", duration=duration, output_dt=out_dt, on_divergence="flag")
+        reg = model.regime(res)
         # the linear check: the steady unbalance orbit without wall, bit torque or start-up transient
         linear = model.steady_unbalance_radius(rpms) / model.r_c[None, :]
         for i, rpm in enumerate(rpms):
@@ -149,8 +158,13 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "", study=None
             m["linear_max_radial_over_clearance"] = float(linear[i].max())
             m["linear_radial_over_clearance_observation"] = float(linear[i, model.obs_node])
             points[f"{wob:g}/{rpm:g}"] = m
+        names = [name for name, (w, _) in claimed.items() if w == wob]
+        if names:
+            runs = run_ensemble(model, [claimed[n][1] for n in names], "rayleigh", **ensemble_settings(profile),
+                                duration=duration, output_dt=out_dt, on_divergence="flag")
+            ensembles.update(zip(names, runs))
         log.info("%s: W_ob %g kN, %d speeds, %.0f s wall", label, wob, len(rpms), time.perf_counter() - t0)
-    return {"status": status, "duration_s": duration, "points": points,
+    return {"status": status, "duration_s": duration, "points": points, "ensembles": ensembles,
             "map_wob": list(profile["identification.map_wob"]), "map_rpm": list(profile["identification.map_rpm"]),
             "wall_time_s": time.perf_counter() - t0}
 
@@ -163,63 +177,49 @@ def run_candidate(params: ModelParameters, profile: Profile, candidate: str, stu
     cand = known[candidate]
     p = params.replace_value("stabilizers.positions", cand["positions"]).replace_value(
         "stabilizers.stiffness", cand["stiffness"])
-    return {"candidate": candidate, **cand, **run_points(p, profile, candidate, study)}
+    return {"candidate": candidate, **cand, **run_points(p, profile, candidate)}
 
 
-def run_lever_arms(params: ModelParameters, profile: Profile, study=None) -> dict:
+def run_lever_arms(params: ModelParameters, profile: Profile) -> dict:
     """:func:`run_points` with both lever arms of the contact torque (the model file's stabilizers)."""
     out = {}
     for arm in ("mass_centre", "geometric_centre"):
-        out[arm] = run_points(params.replace_value("contact.lever_arm", arm), profile, f"lever arm {arm}", study)
+        out[arm] = run_points(params.replace_value("contact.lever_arm", arm), profile, f"lever arm {arm}")
     return out
 
 
-def score(run: dict, claims: dict | None = None, study=None) -> dict:
-    """Pass/fail and the numbers of every claim of :data:`CLAIMS` for one candidate's run."""
-    claims = claims if claims is not None else _study(study)["claims"]
+def score(run: dict, params: ModelParameters) -> dict:
+    """The verdicts of the study's claims on one candidate's run, and how many agree.
+
+    Returns ``agrees`` (claims that agree in kind and value), ``in_kind`` (claims that agree at
+    least in kind) and ``claims``: claim id -> the verdict row of :class:`drillstring.claims.Verdict`.
+    A run that could not be made (a string that buckles) agrees with nothing.
+    """
+    ids = identification_claims()
     if run["status"] != "ok":
-        return {"passed": 0, "claims": {c: {"pass": False, "why": run["status"]} for c in CLAIMS},
-                "severity_error": math.inf}
-
-    def pt(name):
-        c = claims[name]
-        return run["points"][f"{float(c['wob']):g}/{float(c['rpm']):g}"]
-
-    out = {}
-    a = pt("c100_80")
-    out["c100_80"] = {"pass": a["severity_index"] < 0.1 and not a["backward_whirl"] and not a["contact_observation"],
-                      "S": a["severity_index"], "whirl_hz": a["whirl_frequency_hz"],
-                      "contact_observation": a["contact_observation"]}
-    b = pt("c220_40")
-    s_ref = float(claims["c220_40"]["severity"])
-    out["c220_40"] = {"pass": b["severe"] and abs(b["severity_index"] - s_ref) <= 0.2 * s_ref,
-                      "S": b["severity_index"], "S_dissertation": s_ref}
-    out["c220_40_forward"] = {"pass": not b["backward_whirl"], "whirl_hz": b["whirl_frequency_hz"]}
-    c = pt("c160_105")
-    out["c160_105"] = {"pass": c["backward_whirl"] and c["contact_observation"] and c["severity_index"] < 0.8,
-                       "S": c["severity_index"], "S_dissertation": float(claims["c160_105"]["severity"]),
-                       "whirl_hz": c["whirl_frequency_hz"], "contact_observation": c["contact_observation"]}
-    d = pt("c220_60")
-    out["c220_60"] = {"pass": d["severe"] and d["contact"] and d["backward_whirl"], "S": d["severity_index"],
-                      "whirl_hz": d["whirl_frequency_hz"], "contact": d["contact"]}
-    wob, rpm = np.asarray(run["map_wob"], float), np.asarray(run["map_rpm"], float)
-    S = np.array([[run["points"][f"{w:g}/{r:g}"]["severity_index"] for r in rpm] for w in wob])
-    contact = np.array([[run["points"][f"{w:g}/{r:g}"]["contact"] for r in rpm] for w in wob])
-    quarter = stick_slip_corner(wob, rpm)
-    severe = S > 0.8
-    out["map_contact"] = {"pass": bool(contact.mean() <= 0.4), "contact_fraction": float(contact.mean())}
-    out["map_severe_zone"] = {"pass": bool(severe[quarter].any() and not severe[~quarter].any()),
-                              "severe_in_quarter": int(severe[quarter].sum()),
-                              "severe_elsewhere": int(severe[~quarter].sum())}
-    for v in out.values():
-        v["pass"] = bool(v["pass"])
-    err = abs(b["severity_index"] - s_ref) / s_ref + abs(c["severity_index"] - out["c160_105"]["S_dissertation"]) \
-        / out["c160_105"]["S_dissertation"]
-    return {"passed": int(sum(v["pass"] for v in out.values())), "claims": out, "severity_error": float(err)}
+        rows = {c: {"claim": c, "verdict": claims.NOT_COMPUTED, "reason": run["status"]} for c in ids}
+        return {"agrees": 0, "in_kind": 0, "claims": rows}
+    verdicts = claims.evaluate(claims.CandidateRun(params, run), ids=ids, params=params)
+    rows = {c: v.row() for c, v in verdicts.items()}
+    agrees = sum(v.verdict == claims.AGREES for v in verdicts.values())
+    in_kind = agrees + sum(v.verdict == claims.KIND_ONLY for v in verdicts.values())
+    return {"agrees": int(agrees), "in_kind": int(in_kind), "claims": rows}
 
 
-def rank(runs: list[dict], study=None) -> list[tuple[str, dict]]:
-    """(candidate, score) best first: most claims passed, then the smaller severity error."""
-    claims = _study(study)["claims"]
-    scored = [(r["candidate"], score(r, claims)) for r in runs]
-    return sorted(scored, key=lambda cs: (-cs[1]["passed"], cs[1]["severity_error"]))
+def rank(runs: list[dict], params: ModelParameters, study=None) -> dict:
+    """Candidates best first by (claims that agree, claims that agree in kind), with the tie at the top.
+
+    Returns ``ranking`` ([(candidate, score)], best first), ``tied`` (the candidates that share the
+    best counts, in the study's order) and ``best`` (the one of them the study's ``tie_break`` picks:
+    ``least_stiff``, the smallest k_bw, then the first layout in the study file).
+    """
+    rule = _study(study)["tie_break"]["value"]
+    order = list(candidates(params, path=study))
+    scored = [(r["candidate"], score(r, params), r) for r in runs]
+    scored.sort(key=lambda cs: (-cs[1]["agrees"], -cs[1]["in_kind"], order.index(cs[0])))
+    top = (scored[0][1]["agrees"], scored[0][1]["in_kind"])
+    tied = [c for c, s, _ in scored if (s["agrees"], s["in_kind"]) == top]
+    stiffness = {c: r["stiffness"] for c, _, r in scored}
+    if rule == "least_stiff":
+        best = min(tied, key=lambda c: (stiffness[c], order.index(c)))
+    return {"ranking": [(c, s) for c, s, _ in scored], "tied": tied, "best": best, "tie_break": rule}

@@ -8,9 +8,11 @@ here, so one claim has one number wherever it is reported.
 
 from __future__ import annotations
 
+from typing import Any, Mapping
+
 import numpy as np
 
-__all__ = ["stick_slip_corner", "fraction", "map_statistics"]
+__all__ = ["stick_slip_corner", "fraction", "map_statistics", "severe_onset", "onset_trend"]
 
 
 def stick_slip_corner(wob, rpm) -> np.ndarray:
@@ -53,3 +55,25 @@ def map_statistics(wob, rpm, severe, backward_whirl, contact, diverged) -> dict[
         "severe_fraction_outside_corner": fraction(is_severe, ~corner & valid),
         "share_of_severe_points_in_corner": fraction(corner, is_severe),
     }
+
+
+def severe_onset(wob, rpm, severe) -> dict[float, float | None]:
+    """For each top speed (rpm), the lightest weight on bit (kN) with a severe point (flag 1), None if none."""
+    wob, severe = np.asarray(wob), np.asarray(severe)
+    onset = {}
+    for j, r in enumerate(rpm):
+        rows = np.flatnonzero(severe[:, j] == 1)
+        onset[float(r)] = float(wob[rows[0]]) if rows.size else None
+    return onset
+
+
+def onset_trend(onset: Mapping[float, float | None]) -> dict[str, Any] | None:
+    """Whether the onset W_ob of :func:`severe_onset` never falls as the top speed grows.
+
+    Returns None with fewer than two speeds that have an onset; otherwise ``rising`` (bool) and
+    the first and last ``(rpm, W_ob)`` with an onset.
+    """
+    found = [(r, w) for r, w in onset.items() if w is not None]
+    if len(found) < 2:
+        return None
+    return {"rising": all(b[1] >= a[1] for a, b in zip(found, found[1:])), "first": found[0], "last": found[-1]}

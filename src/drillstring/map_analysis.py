@@ -42,7 +42,7 @@ import numpy as np
 import xarray as xr
 
 from .damping import MODELS, damping_model
-from .indicators import fraction, map_statistics, stick_slip_corner
+from .indicators import fraction, map_statistics, stick_slip_corner, onset_trend, severe_onset
 from .stochastic import wilson_interval
 
 __all__ = ["FLAGS", "COMPARED_KEYS", "Z95", "percent", "listed", "no_nan", "corner_grid",
@@ -197,28 +197,6 @@ def dynamic_map_indicators(wob, rpm, severity_index, whirl_hz, flags: Mapping[st
     }
     fields = {"S": S, "f": f, **flag, "corner": corner, "synchronous": synchronous, "rolling": rolling}
     return MapIndicators(summary=summary, fields=fields)
-
-
-def severe_onset(wob, rpm, severe) -> dict[float, float | None]:
-    """For each top speed (rpm), the lightest weight on bit (kN) with a severe point (flag 1), None if none."""
-    wob, severe = np.asarray(wob), np.asarray(severe)
-    onset = {}
-    for j, r in enumerate(rpm):
-        rows = np.flatnonzero(severe[:, j] == 1)
-        onset[float(r)] = float(wob[rows[0]]) if rows.size else None
-    return onset
-
-
-def onset_trend(onset: Mapping[float, float | None]) -> dict[str, Any] | None:
-    """Whether the onset W_ob of :func:`severe_onset` never falls as the top speed grows.
-
-    Returns None with fewer than two speeds that have an onset; otherwise ``rising`` (bool) and
-    the first and last ``(rpm, W_ob)`` with an onset.
-    """
-    found = [(r, w) for r, w in onset.items() if w is not None]
-    if len(found) < 2:
-        return None
-    return {"rising": all(b[1] >= a[1] for a, b in zip(found, found[1:])), "first": found[0], "last": found[-1]}
 
 
 def point_character(diverged: int, severe: int, backward_whirl: int, contact: int) -> str:

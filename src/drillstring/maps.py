@@ -124,7 +124,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     ``modes`` (a :class:`~drillstring.modal.ModeStore`) gives the modes of each W_ob; solved here when None."""
     import xarray as xr
 
-    from .regimes import identify
+
     from .timedomain import TimeDomainModel, simulate
 
     g = grid(profile, wob_per_shard)
@@ -134,6 +134,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     mesh = profile["mesh.simulation"]
     data = {k: np.full((1, wobs.size, g.rpm.size), np.nan) for k in VARIABLES}
     contact_nodes = None  # (1, n_wob, n_rpm, n_nodes): where the steady window touches
+    linear = np.full((1, wobs.size, g.rpm.size), np.nan)
     t0 = time.perf_counter()
     bar = None
     if progress:
@@ -152,7 +153,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
                        on_divergence="flag", progress=report)
         if bar is not None:
             bar.update(int(round(duration / res.dt)) - last[0])
-        reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+        reg = model.regime(res)
         for k in VARIABLES:
             value = getattr(reg, k).astype(float)
             if VARIABLES[k][0] == "int8" and k != "diverged":
@@ -162,6 +163,8 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
             node_x = res.node_x
             contact_nodes = np.zeros((1, wobs.size, g.rpm.size, node_x.size), np.int8)
         contact_nodes[0, i] = np.where(reg.diverged[:, None], -1, res.contact_nodes_steady)
+        # the linear check of the resonance lines: the steady unbalance orbit without wall or bit torque
+        linear[0, i] = (model.steady_unbalance_radius(g.rpm, damping) / model.r_c[None, :]).max(axis=1)
         log.info("W_ob %g kN: %d top speeds, %d diverged, %.1f s wall", wob, g.rpm.size, int(reg.diverged.sum()),
                  time.perf_counter() - t0)
     if bar is not None:
@@ -171,6 +174,10 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     variables["contact_node"] = (("damping", "wob", "rpm", "x"), contact_nodes,
                                  {"description": "1 where the node at x touches the wall in the last 20 % "
                                                  "(contact_positions_m); -1 where the run diverged"})
+    variables["linear_radial_over_clearance"] = (
+        ("damping", "wob", "rpm"), linear,
+        {"description": "largest r / r_c along the string of the linear steady unbalance orbit of this damping "
+                        "model (no wall, no bit torque; TimeDomainModel.steady_unbalance_radius)"})
     ds = xr.Dataset(
         variables,
         coords={"damping": [damping], "wob": ("wob", wobs, {"units": "kN", "long_name": "weight on bit"}),
@@ -271,7 +278,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
     """
     import xarray as xr
 
-    from .regimes import identify
+
     from .stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng, wilson_interval
     from .timedomain import TimeDomainModel, simulate
 
@@ -304,7 +311,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
             rpm = np.array([g.rpm[ir] for ir, _ in block])
             res = simulate(model, rpm, damping, duration=duration, output_dt=pm["output_interval"],
                            lateral_modal_damping=C_hat, on_divergence="flag")
-            reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+            reg = model.regime(res)
             steady = res.t >= res.steady_start - 1e-12
             rms = np.sqrt(np.nanmean(res.v_obs[:, steady] ** 2 + res.w_obs[:, steady] ** 2, axis=1))
             for j, (ir, k) in enumerate(block):

@@ -13,7 +13,9 @@ from .config import ConfigError
 
 from .timedomain import SimulationResult
 
-__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "rolling_whirl_frequency", "Regime", "identify"]
+__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "rolling_whirl_frequency", "contact_share",
+           "severity_before_contact", "Regime", "identify", "ensemble_directions", "run_ensemble",
+           "ensemble_settings"]
 
 
 def severity_index(bit_speed_max, bit_speed_min, omega):
@@ -48,6 +50,30 @@ def rolling_whirl_frequency(omega, outer_radius, clearance):
     return -np.asarray(omega) * outer_radius / clearance
 
 
+def contact_share(v, w, clearance):
+    """Share of the recorded samples in which the section at ``(v, w)`` (m, shape (B, n)) touches the wall:
+    ``r > r_c``, the contact condition of :func:`drillstring.forces.wall_contact`."""
+    r = np.hypot(np.asarray(v), np.asarray(w))
+    return np.mean(r > clearance, axis=-1)
+
+
+def severity_before_contact(t, bit_speed, omega, first_contact_s, start_fraction: float = 0.5):
+    """Severity index (Eq. 5.2) of the recorded bit speed in the window before the first wall contact.
+
+    The window is ``[start_fraction * t_c, t_c)`` for a first contact at ``t_c``: it leaves out the
+    start-up and ends at the impact.  NaN for a member that never touches, or whose window holds
+    fewer than :data:`MIN_STEADY_SAMPLES` samples.
+    """
+    t, bit_speed = np.asarray(t), np.asarray(bit_speed)
+    out = np.full(bit_speed.shape[0], np.nan)
+    for i, tc in enumerate(np.asarray(first_contact_s, float)):
+        window = (t >= start_fraction * tc) & (t < tc) if np.isfinite(tc) else np.zeros(t.size, bool)
+        if np.count_nonzero(window) >= MIN_STEADY_SAMPLES:
+            s = bit_speed[i, window]
+            out[i] = severity_index(s.max(), s.min(), np.asarray(omega)[i])
+    return out
+
+
 @dataclass
 class Regime:
     """Regime indicators of each member of a batch."""
@@ -64,6 +90,9 @@ class Regime:
     contact_observation: np.ndarray  # the observation node touches in the steady window
     max_radial_over_clearance_observation: np.ndarray  # steady window, observation node (what Fig. 5.9 reads)
     contact_positions_m: list  # per member: positions x (m) of the nodes touching in the steady window
+    contact_share_observation: np.ndarray  # share of the steady window's samples with the observation node touching
+    severity_before_contact: np.ndarray  # S of the recorded bit speed before the first contact; NaN: no contact
+    steady_start_s: float  # start of the steady window (s)
 
     def member(self, i: int) -> dict:
         first = float(self.first_contact_s[i])
@@ -80,7 +109,14 @@ class Regime:
             "contact_positions_m": [float(x) for x in self.contact_positions_m[i]],
             "contact_observation": bool(self.contact_observation[i]),
             "max_radial_over_clearance_observation": float(self.max_radial_over_clearance_observation[i]),
+            "contact_share_observation": float(self.contact_share_observation[i]),
+            "severity_before_contact": _none_if_nan(self.severity_before_contact[i]),
+            "steady_start_s": float(self.steady_start_s),
         }
+
+
+def _none_if_nan(x) -> float | None:
+    return None if np.isnan(x) else float(x)
 
 
 # Fewest recorded samples in the steady window from which a whirl frequency is read: with two, the
@@ -120,6 +156,9 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
         max_radial_over_clearance=result.steady_radial_ratio_max.copy(),
         diverged=result.diverged.copy(),
         rolling_whirl_hz=rolling,
+        steady_start_s=float(result.steady_start),
+        contact_share_observation=np.where(result.diverged, np.nan,
+                                           contact_share(v, w, result.observation_clearance)),
         **_contact_diagnostics(result),
     )
 
@@ -130,10 +169,52 @@ def _contact_diagnostics(result: SimulationResult) -> dict:
     if result.contact_nodes_steady is None:
         return {"first_contact_s": np.full(B, np.nan), "contact_observation": np.zeros(B, bool),
                 "max_radial_over_clearance_observation": np.full(B, np.nan),
-                "contact_positions_m": [np.zeros(0)] * B}
+                "contact_positions_m": [np.zeros(0)] * B, "severity_before_contact": np.full(B, np.nan)}
+    before = severity_before_contact(result.t, result.bit_speed, result.omega, result.first_contact_time)
     return {
+        "severity_before_contact": np.where(result.diverged, np.nan, before),
         "first_contact_s": result.first_contact_time.copy(),
         "contact_observation": result.contact_observation & ~result.diverged,
         "max_radial_over_clearance_observation": result.steady_radial_ratio_obs.copy(),
         "contact_positions_m": [result.node_x[row] for row in result.contact_nodes_steady],
     }
+
+
+def ensemble_directions(size: int, seed: int) -> np.ndarray:
+    """Directions (rad) of the ensemble's initial lateral displacements: member ``k`` gets the ``k``-th
+    draw of one seeded stream, so a member's start depends on neither the case nor the batch."""
+    return np.random.default_rng(int(seed)).uniform(0.0, 2.0 * np.pi, int(size))
+
+
+def run_ensemble(model, rpm, damping: str, *, size: int, amplitude: float, seed: int,
+                 **simulate_kwargs) -> list[list[dict]]:
+    """The regimes of ``size`` runs per top speed, each started from a perturbed lateral state.
+
+    Every speed of ``rpm`` runs ``size`` times, member ``k`` displaced by ``amplitude`` (m) along
+    the first lateral mode in the direction ``ensemble_directions(size, seed)[k]``
+    (:meth:`TimeDomainModel.lateral_perturbation`), all in one batched call kept apart from the
+    unperturbed runs (so those keep their round-off).  Returns ``[speed][member]`` regime dicts
+    (:meth:`Regime.member`, without the contact positions).
+    """
+    from .timedomain import simulate
+
+    rpm = [float(r) for r in np.atleast_1d(rpm)]
+    directions = np.tile(ensemble_directions(size, seed), len(rpm))
+    speeds = np.repeat(rpm, int(size))
+    res = simulate(model, speeds, damping, initial_displacement=model.lateral_perturbation(directions, amplitude),
+                   **simulate_kwargs)
+    reg = model.regime(res)
+    members = []
+    for i in range(speeds.size):
+        m = reg.member(i)
+        m.pop("contact_positions_m")
+        members.append(m)
+    return [members[j * int(size):(j + 1) * int(size)] for j in range(len(rpm))]
+
+
+def ensemble_settings(profile) -> dict:
+    """The ensemble of every single-point claim (the profile's size, amplitude and seed): the keywords of
+    :func:`drillstring.regimes.run_ensemble`."""
+    return {"size": int(profile["time_histories.ensemble_size"]),
+            "amplitude": float(profile["time_histories.ensemble_amplitude"]),
+            "seed": int(profile["time_histories.ensemble_seed"])}

@@ -36,7 +36,7 @@ h1{font-size:1.5rem} h2{font-size:1.15rem;margin-top:2rem;border-bottom:1px soli
 .card img{width:100%;height:auto;border:1px solid #eee}
 .num{font-weight:600} .cap{font-size:.92rem;margin:.3rem 0}
 .verdict{font-size:.85rem;margin:.2rem 0;padding:.15rem .35rem;border-radius:3px;background:#f3f3f3}
-.agrees{background:#e6f4e6} .differs{background:#fbeaea}
+.agrees{background:#e6f4e6} .kind{background:#fdf5dc} .differs{background:#fbeaea}
 .links a{font-size:.85rem;margin-right:.8rem}
 pre{white-space:pre-wrap} .jp-InputPrompt,.jp-OutputPrompt{display:none}
 """
@@ -54,15 +54,12 @@ def figure_numbers(where: str) -> list[str]:
 
 
 def verdicts_by_figure(rows, index: dict) -> dict[str, list[dict]]:
-    """The report rows (claim, verdict) that name each notebook's dissertation figure."""
-    by_number: dict[str, list[str]] = {}
-    for name, entry in index.items():
-        for n in figure_numbers(str(entry.get("number", ""))):
-            by_number.setdefault(n, []).append(name)
+    """The claim rows (:func:`drillstring.report.claim_table`) of each figure of ``index``: those that name
+    it among their ``figures``, and every claim the stabilizer study used for its ``identification`` card."""
     out: dict[str, list[dict]] = {}
     for row in rows:
-        names = {name for n in figure_numbers(str(row.get("where", ""))) for name in by_number.get(n, [])}
-        if "identification" in str(row.get("where", "")):
+        names = {name for name in row.get("figures", ()) if name in index}
+        if row.get("used_for") == "identification" and "identification" in index:
             names.add("identification")
         for name in sorted(names):
             out.setdefault(name, []).append(row)
@@ -87,8 +84,9 @@ def _notebook_html(path: Path, title: str) -> str:
 
 
 def _verdict_class(verdict: str) -> str:
-    v = verdict.lower()
-    return "agrees" if v.startswith("agree") else ("differs" if v.startswith("differ") else "")
+    from .claims import AGREES, DIFFERS, KIND_ONLY
+
+    return {AGREES: "agrees", KIND_ONLY: "kind", DIFFERS: "differs"}.get(verdict, "")
 
 
 def build(size: str, out: Path, root: Path | None = None) -> Path:
@@ -131,7 +129,7 @@ def build(size: str, out: Path, root: Path | None = None) -> Path:
             rows = "".join(
                 f"<p class=\"verdict {_verdict_class(r['verdict'])}\">{html.escape(r['claim'])}: "
                 f"<b>{html.escape(r['verdict'])}</b> (dissertation {html.escape(str(r['dissertation']))}; "
-                f"ours {html.escape(str(r['ours']))})</p>"
+                f"ours {html.escape(str(r['ours']))}; {html.escape(str(r.get('reason', '')))})</p>"
                 for r in verdicts.get(name, []))
             card = (f"<div class=\"card\" id=\"{name}\">{img}<p class=\"num\">{html.escape(entry['number'])}</p>"
                     f"<p class=\"cap\">{html.escape(entry['caption'])}</p>{rows}"

@@ -515,6 +515,35 @@ class TimeDomainModel:
         Vn, Wn = self.steady_unbalance_orbit(rpm, damping)
         return np.sqrt(0.5 * (np.abs(Vn) ** 2 + np.abs(Wn) ** 2 + np.abs(Vn**2 + Wn**2)))
 
+    def regime(self, result: "SimulationResult"):
+        """The regime indicators of a batch this model simulated (:func:`drillstring.regimes.identify` with
+        the model's severity threshold and the outer radius at the observation node)."""
+        from .regimes import identify
+
+        return identify(result, self.params.analysis["severity_threshold"], self.R_o[self.obs_node])
+
+    def lateral_perturbation(self, directions, amplitude: float) -> dict:
+        """Initial lateral displacements along the first lateral mode, one member per direction.
+
+        The mode's largest nodal translation is ``amplitude`` (m); member ``k`` displaces it in the
+        direction ``directions[k]`` (rad) of the cross-section plane (``cos`` into y, ``sin`` into z).
+        Returns the ``initial_displacement`` of :func:`simulate` for a reduced model: generalised
+        coordinates ``{"y": (B, n_y), "z": (B, n_z)}``.
+        """
+        if self.kind != "reduced":
+            raise ConfigError(f"lateral_perturbation needs a reduced model (kind = {self.kind!r})")
+        if not (np.isfinite(amplitude) and amplitude > 0):
+            raise ConfigError(f"perturbation amplitude = {amplitude!r}: must be a finite length > 0 m")
+        directions = np.atleast_1d(np.asarray(directions, float))
+        out = {}
+        for f, comp, trig in (("y", V, np.cos), ("z", W, np.sin)):
+            fam = self.families[f]
+            shape = fam.to_physical(np.eye(fam.n)[:1])[0]  # first mode, physical DOF of the family
+            translation = self.family_all[f] % DOF_PER_NODE == comp
+            scale = amplitude / np.max(np.abs(shape[translation]))
+            out[f] = np.outer(trig(directions) * scale, np.eye(fam.n)[0])
+        return out
+
     def topdrive_force(self, Omega) -> np.ndarray:
         """Constant generalised force of the top drive in relative coordinates, (B, n_torsion_phys).
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .claims import cases as claims_cases
 from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS, damping_model, fit_all, reference_points
 from .fem import DrillString
@@ -123,13 +124,8 @@ def linear_model(params, profile, out: Path, modes=None) -> None:
     write_json(out, data, stamp(params, profile))
 
 
-# Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm)
-CASES = {
-    "c220_40": (220.0, 40.0),  # severe stick-slip (Figs. 5.5, 5.8, 5.12, D.2)
-    "c100_80": (100.0, 80.0),  # no stick-slip, forward whirl in the text (Figs. 5.6, 5.8, 5.9, 5.11, D.1)
-    "c220_60": (220.0, 60.0),  # stick-slip then impact (Figs. 5.7, 5.13, D.3)
-    "c160_105": (160.0, 105.0),  # impact, backward whirl (Figs. 5.8, 5.9)
-}
+# Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm), from the claims registry
+CASES = claims_cases()
 DAMPED_CASES = ("c100_80", "c220_40", "c220_60")  # Figs. 5.11-5.13
 
 
@@ -159,7 +155,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
 
     Members with the same W_ob share a modal basis and run as one batch.
     """
-    from .regimes import identify
+    from .regimes import ensemble_settings, run_ensemble
     from .timedomain import TimeDomainModel, simulate
 
     duration = profile["time_histories.reduced_duration"]
@@ -169,7 +165,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
         models = MODELS if name in DAMPED_CASES else ("rayleigh",)
         for dm in models:
             jobs.setdefault(wob, []).append((name, rpm, dm))
-    arrays, cases_meta = {}, {}
+    arrays, cases_meta, ensembles, stability = {}, {}, {}, {}
     for wob, members in jobs.items():
         model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
         rpm = [m[1] for m in members]
@@ -178,13 +174,23 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
         res = simulate(model, rpm, damping, duration=duration, output_dt=out_dt,
                        progress=_progress_logger(f"W_ob {wob:g} kN"))
         log.info("W_ob %g kN: %d members, %.1f s wall for %g s simulated", wob, len(members), time.perf_counter() - t0, duration)
-        reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+        reg = model.regime(res)
         for i, (name, r, dm) in enumerate(members):
             arrays.update(_signals(res, reg, i, f"{name}/{dm}"))
             cases_meta[f"{name}/{dm}"] = {"wob_kN": wob, "rpm": r, "damping": dm, **reg.member(i)}
         arrays[f"modes/{wob:g}"] = np.array([model.families[f].n for f in ("y", "z", "torsion")])
+        stability[f"{wob:g}"] = model.stability_limit()
+        # the seeded ensemble of every case (Rayleigh), in its own batch: the spread of the chaotic indicators
+        names = [name for name, (w, _) in CASES.items() if w == wob]
+        t0 = time.perf_counter()
+        runs = run_ensemble(model, [CASES[n][1] for n in names], "rayleigh", **ensemble_settings(profile),
+                            duration=duration, output_dt=out_dt)
+        ensembles.update(zip(names, runs))
+        log.info("W_ob %g kN: ensemble of %d x %d runs, %.1f s wall", wob, len(names), len(runs[0]),
+                 time.perf_counter() - t0)
     meta = stamp(params, profile, kind="reduced", n_modes=int(params.analysis["reduced_modes"]),
-                 dt=params.analysis["time_step_reduced"], duration=duration, cases=cases_meta)
+                 dt=params.analysis["time_step_reduced"], duration=duration, cases=cases_meta, stability_limit_s=stability,
+                 ensemble={"settings": ensemble_settings(profile), "members": ensembles})
     write_npz(out, metadata=meta, **arrays)
 
 
@@ -192,7 +198,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
 def time_history_full(params, profile, out: Path, case: str = "c220_40", model_kind: str = "simplified",
                       modes=None) -> None:
     """One full-DOF run (simplified or complete model, Rayleigh damping) of a case (Figs. 5.5-5.7, D.1-D.3)."""
-    from .regimes import identify
+
     from .timedomain import TimeDomainModel, simulate
 
     wob, rpm = CASES[case]
@@ -203,10 +209,11 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
     res = simulate(model, [rpm], "rayleigh", duration=duration, output_dt=profile["time_histories.output_interval"],
                    progress=_progress_logger(f"{case} {model_kind}"))
     wall = time.perf_counter() - t0
-    reg = identify(res, params.analysis["severity_threshold"], model.R_o[model.obs_node])
+    reg = model.regime(res)
     arrays = _signals(res, reg, 0, f"{case}/{model_kind}")
     meta = stamp(params, profile, kind="full", model=model_kind, case=case, wob_kN=wob, rpm=rpm, dt=res.dt,
-                 duration=duration, wall_time_s=wall, dof=model.string.n_dof, regime=reg.member(0))
+                 duration=duration, wall_time_s=wall, dof=model.string.n_dof, regime=reg.member(0),
+                 stability_limit_s=model.stability_limit())
     write_npz(out, metadata=meta, **arrays)
 
 
@@ -304,8 +311,8 @@ def lever_arm_comparison(params, profile, out: Path, study=None) -> None:
     """The documented cases and the coarse map with both lever arms of the contact torque (Eq. 3.61 vs R_0 x f)."""
     from .identification import run_lever_arms, score
 
-    runs = run_lever_arms(params, profile, study)
-    scores = {arm: score(r, study=study) for arm, r in runs.items()}
+    runs = run_lever_arms(params, profile)
+    scores = {arm: score(r, params) for arm, r in runs.items()}
     write_json(out, {"runs": runs, "scores": scores}, metadata=stamp(params, profile))
 
 
@@ -324,11 +331,12 @@ def identification(params, profile, out: Path, inputs=(), study=None) -> None:
         if r["metadata"]["parameter_hash"] != params.hash:
             raise ConfigError(f"--inputs: {f} was computed with other parameters "
                               f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
-    ranking = rank(runs, study)
+    ranked = rank(runs, params, study)
     current = {"positions": [float(x) for x in params.stabilizer_positions], "stiffness": params.stabilizer_stiffness}
     default = next((r["candidate"] for r in runs if r["positions"] == current["positions"]
                     and r["stiffness"] == current["stiffness"]), None)
-    write_json(out, {"ranking": [{"candidate": c, **s} for c, s in ranking], "runs": runs, "best": ranking[0][0],
+    write_json(out, {"ranking": [{"candidate": c, **s} for c, s in ranked["ranking"]], "runs": runs,
+                     "best": ranked["best"], "tied": ranked["tied"], "tie_break": ranked["tie_break"],
                      "model_default": default, "model_stabilizers": current},
                metadata=stamp(params, profile))
 

@@ -1,0 +1,535 @@
+"""The claims registry and its one evaluator: the dissertation's claims judged by declared rules.
+
+``config/claims.yaml`` holds every claim: the text's statement and numbers, the quantity we compute
+for it and the rule that makes a verdict of our value.  :func:`evaluate` judges every claim on one
+*source* of results and returns one :class:`Verdict` per claim.  Two sources exist:
+
+* :class:`ResultFiles`: the result files of a workflow size (what the report, the manuscript, the
+  site and the notebooks show);
+* :class:`CandidateRun`: one candidate of the stabilizer study (``drillstring.identification``),
+  scored with the same claim definitions on its own runs.
+
+A quantity is a named function of a source (:data:`QUANTITIES`); for a single-point claim of a
+drilling case it is a key of the regime records (:meth:`drillstring.regimes.Regime.member`) of
+that case's seeded ensemble.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+import numpy as np
+import yaml
+
+from .config import ConfigError, config_dir
+
+__all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
+           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "QUANTITIES", "text_value"]
+
+AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED = "agrees", "agrees in kind, differs in value", "differs", "not computed"
+VOCABULARY = (AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED)
+_TESTS = ("equals", "at_least", "at_most", "above", "below", "exists", "within", "rel", "abs")
+
+
+# ---------------------------------------------------------------- the registry
+def registry(path: str | Path | None = None) -> dict:
+    """The claims registry (default ``config/claims.yaml``), checked: vocabulary, parts, tests, quantities."""
+    path = Path(path) if path is not None else config_dir() / "claims.yaml"
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
+        raise ConfigError(f"{path}: cannot read the claims registry: {str(exc).splitlines()[0]}") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), dict):
+        raise ConfigError(f"{path}: needs a mapping 'claims' (claim id -> definition)")
+    if tuple(doc.get("vocabulary", ())) != VOCABULARY:
+        raise ConfigError(f"{path}: vocabulary = {doc.get('vocabulary')!r}: must be exactly {list(VOCABULARY)}")
+    known_cases = doc.get("cases", {})
+    for cid, c in doc["claims"].items():
+        where = f"{path}: claim {cid!r}"
+        for key in ("figures", "section", "statement", "text", "provenance"):
+            if key not in c:
+                raise ConfigError(f"{where}: missing key {key!r}")
+        if c["provenance"] not in ("dissertation", "project"):
+            raise ConfigError(f"{where}: provenance = {c['provenance']!r}: allowed are 'dissertation', 'project'")
+        if c.get("used_for") not in (None, "identification"):
+            raise ConfigError(f"{where}: used_for = {c['used_for']!r}: allowed is 'identification' (or none)")
+        if "case" in c and c["case"] not in known_cases:
+            raise ConfigError(f"{where}: case = {c['case']!r}: unknown; cases are {list(known_cases)}")
+        parts = list(c.get("kind", [])) + ([c["value"]] if "value" in c else [])
+        if not parts:
+            raise ConfigError(f"{where}: needs a 'kind' list or a 'value' part")
+        for part in parts:
+            tests = [t for t in part if t in _TESTS]
+            if len(tests) != 1:
+                raise ConfigError(f"{where}: part {part!r} needs exactly one test of {list(_TESTS)}")
+            q = part.get("quantity")
+            if "case" not in c and q not in QUANTITIES:
+                raise ConfigError(f"{where}: quantity = {q!r}: unknown; quantities are {sorted(QUANTITIES)}")
+    return doc
+
+
+def cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]:
+    """The drilling conditions of Secs. 5.2-5.3: case id -> (W_ob kN, top speed rpm)."""
+    return {k: (float(v["wob"]), float(v["rpm"])) for k, v in registry(path)["cases"].items()}
+
+
+def text_value(claim_id: str, path: str | Path | None = None):
+    """The number the text prints for a claim (its value part's ``text``), for a figure to draw."""
+    return registry(path)["claims"][claim_id]["value"]["text"]
+
+
+# ---------------------------------------------------------------- verdicts
+@dataclass
+class Verdict:
+    """One claim judged: our value (a number, a [min, median, max] ensemble summary or a list), the verdict
+    and the reason naming the parts that failed."""
+
+    claim: str
+    verdict: str
+    ours: Any
+    reason: str
+    text: str
+    figures: list
+    section: str
+    statement: str
+    provenance: str
+    used_for: str | None
+    parts: dict = field(default_factory=dict)  # part name -> True/False/None
+
+    def row(self) -> dict:
+        return {"claim": self.claim, "dissertation": self.text, "ours": _show(self.ours), "verdict": self.verdict,
+                "reason": self.reason, "where": self.section, "figures": self.figures, "statement": self.statement,
+                "provenance": self.provenance, "used_for": self.used_for, "parts": self.parts,
+                "value": _plain(self.ours)}
+
+
+def _plain(x):
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in x]
+    if isinstance(x, (np.floating, np.integer, np.bool_)):
+        return x.item()
+    return x
+
+
+def _fmt(x) -> str:
+    if x is None:
+        return "none"
+    if isinstance(x, (bool, np.bool_)):
+        return "yes" if x else "no"
+    x = float(x)
+    return f"{x:.4g}" if x == 0 or 1e-3 <= abs(x) < 1e5 else f"{x:.3g}"
+
+
+def _show(ours) -> str:
+    if ours is None:
+        return "not computed"
+    if isinstance(ours, dict) and "median" in ours:
+        return (f"{_fmt(ours['median'])} (range {_fmt(ours['min'])}-{_fmt(ours['max'])}, "
+                f"{ours['members']} runs)")
+    if isinstance(ours, dict):
+        return "; ".join(f"{k} {_fmt(v)}" for k, v in ours.items())
+    if isinstance(ours, (list, tuple)):
+        return ", ".join(_fmt(v) for v in ours)
+    return _fmt(ours)
+
+
+def _bound(x, params) -> float:
+    """A test's bound: a number, or the dotted name of a model parameter (``analysis.severity_threshold``)."""
+    if isinstance(x, str):
+        group, _, key = x.partition(".")
+        try:
+            return float(getattr(params, group)[key])
+        except (AttributeError, KeyError, TypeError):
+            raise ConfigError(f"claims: bound {x!r} names no model parameter") from None
+    return float(x)
+
+
+def _holds(part: Mapping, x, params) -> bool | None:
+    """Whether one value ``x`` passes the part's test; None when ``x`` is unknown."""
+    if "exists" in part:
+        return (x is not None and not (isinstance(x, float) and math.isnan(x))) == bool(part["exists"])
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return None
+    if "equals" in part:
+        return bool(x == part["equals"]) if isinstance(part["equals"], bool) else float(x) == float(part["equals"])
+    x = float(x)
+    if "at_least" in part:
+        return x >= _bound(part["at_least"], params)
+    if "at_most" in part:
+        return x <= _bound(part["at_most"], params)
+    if "above" in part:
+        return x > _bound(part["above"], params)
+    if "below" in part:
+        return x < _bound(part["below"], params)
+    low, high = _interval(part)
+    return low <= x <= high
+
+
+def _interval(part: Mapping) -> tuple[float, float]:
+    """The values a value part accepts: ``within``, or the text's value with its ``rel`` / ``abs`` tolerance."""
+    if "within" in part:
+        return float(part["within"][0]), float(part["within"][1])
+    t = float(part["text"])
+    tol = float(part["rel"]) * abs(t) if "rel" in part else float(part["abs"])
+    return t - tol, t + tol
+
+
+def _judge_scalar(part, x, params):
+    """(holds, ours) of a part on one value or on a list (every entry must hold)."""
+    if isinstance(x, (list, tuple)):
+        each = [_holds(part, v, params) for v in x]
+        return (None if any(e is None for e in each) or not each else all(each)), list(x)
+    return _holds(part, x, params), x
+
+
+def _judge_ensemble(part, members: list[dict], params, quorum: float, is_value: bool):
+    """(holds, summary) of a part on a case's ensemble: kind by quorum, value by range overlap."""
+    xs = [m.get(part["quantity"]) for m in members]
+    if part["quantity"] == "impact_before_steady_window":
+        xs = [_impact_before_steady(m) for m in members]
+    if is_value and ("rel" in part or "abs" in part or "within" in part):
+        known = np.array([float(x) for x in xs if x is not None and not math.isnan(float(x))])
+        if known.size == 0:
+            return None, None
+        low, high = _interval(part)
+        summary = {"median": float(np.median(known)), "min": float(known.min()), "max": float(known.max()),
+                   "members": int(known.size)}
+        return bool(known.min() <= high and known.max() >= low), summary
+    each = [_holds(part, x, params) for x in xs]
+    known = [e for e in each if e is not None]
+    if not known:
+        return None, None
+    share = sum(known) / len(known)
+    return share > quorum, {"share": share, "members": len(known)}
+
+
+def _impact_before_steady(m: Mapping):
+    tc, start = m.get("first_contact_s"), m.get("steady_start_s")
+    if start is None:
+        return None
+    return tc is not None and not math.isnan(float(tc)) and float(tc) < float(start)
+
+
+def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> dict[str, Verdict]:
+    """Judge every claim (or those of ``ids``) on ``source``; claim id -> :class:`Verdict`.
+
+    ``source`` gives :meth:`members` (a case's ensemble records) and :meth:`quantity` (a named
+    quantity of the results).  ``params`` (the model) resolves bounds named after parameters.
+    """
+    reg = registry(path)
+    quorum = float(reg.get("ensemble", {}).get("quorum", 0.5))
+    params = params if params is not None else getattr(source, "params", None)
+    out = {}
+    for cid, c in reg["claims"].items():
+        if ids is not None and cid not in ids:
+            continue
+        members = source.members(c["case"]) if "case" in c else None
+        parts, failed, unknown, ours = {}, [], [], {}
+        for is_value, part in [(False, p) for p in c.get("kind", [])] + ([(True, c["value"])] if "value" in c else []):
+            name = part.get("part", "value")
+            if "case" in c:
+                holds, got = (None, None) if not members else _judge_ensemble(part, members, params, quorum, is_value)
+            else:
+                x = source.quantity(part["quantity"], c)
+                holds, got = (None, None) if x is None else _judge_scalar(part, x, params)
+            parts[name] = holds
+            if is_value or "case" not in c:
+                ours[name] = got
+            if holds is None:
+                unknown.append(name)
+            elif not holds:
+                failed.append(name)
+        kind_names = [p.get("part") for p in c.get("kind", [])]
+        value_ok = parts.get("value")
+        if unknown:
+            verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
+        elif any(n in failed for n in kind_names):
+            verdict = DIFFERS
+            reason = "fails: " + ", ".join(failed)
+        elif "value" in c and not value_ok:
+            verdict = KIND_ONLY if kind_names else DIFFERS
+            reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if kind_names else "")
+        else:
+            verdict, reason = AGREES, "every part holds"
+        shown = ours.get("value") if "value" in c else (ours if len(ours) > 1 else next(iter(ours.values()), None))
+        if "case" in c and members:
+            shown = _case_summary(c, members, parts, ours)
+        out[cid] = Verdict(cid, verdict, shown, reason, c["text"], list(c["figures"]), c["section"],
+                           " ".join(str(c["statement"]).split()), c["provenance"], c.get("used_for"), parts)
+    return out
+
+
+def _accepts(part: Mapping) -> str:
+    if any(k in part for k in ("within", "rel", "abs")):
+        low, high = _interval(part)
+        return f"[{_fmt(low)}, {_fmt(high)}]"
+    test = next(t for t in part if t in _TESTS)
+    return f"{test} {part[test]}"
+
+
+def _case_summary(c, members, parts, ours) -> dict:
+    """What a case claim shows: S's ensemble summary, whirl and contact of the members."""
+    S = np.array([m["severity_index"] for m in members], float)
+    S = S[np.isfinite(S)]
+    summary = {"median": float(np.median(S)), "min": float(S.min()), "max": float(S.max()),
+               "members": int(S.size)} if S.size else None
+    out = dict(summary or {})
+    out["backward_whirl_share"] = float(np.mean([bool(m["backward_whirl"]) for m in members]))
+    share = [m.get("contact_share_observation") for m in members]
+    share = [float(s) for s in share if s is not None and not math.isnan(float(s))]
+    out["contact_share_observation_median"] = float(np.median(share)) if share else None
+    return out
+
+
+# ---------------------------------------------------------------- quantities
+QUANTITIES: dict[str, Callable] = {}
+
+
+def quantity(fn):
+    QUANTITIES[fn.__name__] = fn
+    return fn
+
+
+@dataclass
+class MapFields:
+    """A dynamic map's flags on its (W_ob, rpm) grid, shape ``(len(wob), len(rpm))``; 1 yes, 0 no, -1 unknown."""
+
+    wob: np.ndarray
+    rpm: np.ndarray
+    severe: np.ndarray
+    backward_whirl: np.ndarray
+    contact: np.ndarray
+    linear_ratio: np.ndarray | None  # largest r / r_c of the linear steady unbalance orbit; None: not stored
+
+
+@quantity
+def first_torsional_hz(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else lm["torsional_hz"][0]
+
+
+@quantity
+def lateral_modes_below_threshold(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else int(lm["modes_below_threshold"]["y"])
+
+
+@quantity
+def mac_first_divergent_mode(src, claim):
+    """First lateral mode (1-based) of ``claim['mesh']`` whose MAC falls below ``analysis.mac_converged``;
+    one past the last compared mode when none does."""
+    mc = src.modal_convergence()
+    if mc is None or claim["mesh"] not in mc["meshes"]:
+        return None
+    mac = mc["mac"][claim["mesh"]]
+    bad = np.flatnonzero(mac < float(src.params.analysis["mac_converged"]))
+    return int(bad[0]) + 1 if bad.size else int(mac.size) + 1
+
+
+@quantity
+def polynomial_max_residual(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else float(lm["damping"]["polynomial"]["max_abs_residual_used"])
+
+
+@quantity
+def stability_limit_full_s(src, claim):
+    """Smallest stability limit of the full-DOF runs given (each run's own model, Sec. 5.2 / App. D)."""
+    limits = [m["stability_limit_s"] for m in src.full_runs() if "stability_limit_s" in m]
+    return min(limits) if limits else None
+
+
+@quantity
+def stability_limit_reduced_s(src, claim):
+    """Smallest stability limit of the reduced models of the time histories (one per W_ob)."""
+    meta = src.reduced()
+    limits = list((meta or {}).get("stability_limit_s", {}).values())
+    return min(limits) if limits else None
+
+
+@quantity
+def dispersion_median_error_range(src, claim):
+    """Per damping model, the median over the used modes of the maximum relative error at ``claim['delta']``."""
+    summary = src.dispersion()
+    if summary is None:
+        return None
+    vals = [float(v["median_max_error"]) for k, v in sorted(summary.items()) if k.endswith(f"/{claim['delta']:g}")]
+    return vals or None
+
+
+def _map(src, claim) -> MapFields | None:
+    return src.map_fields(claim.get("damping", "rayleigh"))
+
+
+def _share(mask, where) -> float | None:
+    where = np.asarray(where, bool)
+    return float(np.asarray(mask, bool)[where].mean()) if where.any() else None
+
+
+@quantity
+def map_onset_rising(src, claim):
+    """Whether the lightest severe W_ob never falls with speed (:func:`drillstring.indicators.onset_trend`);
+    None with fewer than two speeds that have a severe point."""
+    from .indicators import onset_trend, severe_onset
+
+    m = _map(src, claim)
+    if m is None:
+        return None
+    trend = onset_trend(severe_onset(m.wob, m.rpm, m.severe))
+    return None if trend is None else bool(trend["rising"])
+
+
+@quantity
+def map_contact_fraction(src, claim):
+    m = _map(src, claim)
+    return None if m is None else _share(m.contact == 1, m.contact >= 0)
+
+
+@quantity
+def map_backward_fraction(src, claim):
+    m = _map(src, claim)
+    return None if m is None else _share(m.backward_whirl == 1, m.backward_whirl >= 0)
+
+
+def _resonance(m: MapFields):
+    known = m.contact >= 0
+    return known, m.linear_ratio >= 1.0
+
+
+@quantity
+def map_contact_on_resonance_share(src, claim):
+    """Share of the contact points whose linear steady unbalance orbit reaches the clearance."""
+    m = _map(src, claim)
+    if m is None or m.linear_ratio is None:
+        return None
+    known, on = _resonance(m)
+    return _share(on, known & (m.contact == 1))
+
+
+@quantity
+def map_contact_rate_on_minus_off(src, claim):
+    """P(contact | linear orbit reaches the clearance) - P(contact | it does not); None where a set is empty."""
+    m = _map(src, claim)
+    if m is None or m.linear_ratio is None:
+        return None
+    known, on = _resonance(m)
+    a, b = _share(m.contact == 1, known & on), _share(m.contact == 1, known & ~on)
+    return None if a is None or b is None else a - b
+
+
+# ---------------------------------------------------------------- sources
+class ResultFiles:
+    """The results of one workflow size, read from the files named in ``files`` (role -> path).
+
+    Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their
+    ensembles), ``full/<case>_<model>`` (full-DOF runs), ``dispersion``, ``map_<damping>``.  A role not given reads as missing ("not computed").
+    """
+
+    def __init__(self, params, files: Mapping[str, str | Path]):
+        self.params = params
+        self.files = {k: Path(v) for k, v in files.items()}
+        self._cache: dict[str, Any] = {}
+
+    def _read(self, role, reader):
+        if role not in self._cache:
+            path = self.files.get(role)
+            self._cache[role] = reader(path) if path is not None else None
+        return self._cache[role]
+
+    def linear_model(self):
+        import json
+
+        return self._read("linear_model", lambda p: json.loads(p.read_text()))
+
+    def modal_convergence(self):
+        from .provenance import read_npz
+
+        def read(p):
+            a, meta = read_npz(p)
+            return {"meshes": meta["meshes"], "mac": {m: a[f"mac/{m}"] for m in meta["meshes"]}}
+        return self._read("modal_convergence", read)
+
+    def reduced(self):
+        from .provenance import read_npz
+
+        return self._read("reduced", lambda p: read_npz(p)[1])
+
+    def members(self, case: str):
+        meta = self.reduced()
+        if meta is None:
+            return None
+        return meta.get("ensemble", {}).get("members", {}).get(case)
+
+    def dispersion(self):
+        from .provenance import read_npz
+
+        return self._read("dispersion", lambda p: read_npz(p)[1]["summary"])
+
+    def full_runs(self) -> list[dict]:
+        """Metadata of every full-DOF run given (roles ``full/<case>_<model>``)."""
+        from .provenance import read_npz
+
+        return [self._read(role, lambda p: read_npz(p)[1]) for role in sorted(self.files) if role.startswith("full/")]
+
+    def map_fields(self, damping: str):
+        def read(p):
+            import xarray as xr
+
+            with xr.open_dataset(p, engine="h5netcdf") as d:
+                lin = d["linear_radial_over_clearance"].values[0] if "linear_radial_over_clearance" in d else None
+                return MapFields(d.wob.values, d.rpm.values, *(d[k].values[0].astype(int) for k in
+                                 ("severe", "backward_whirl", "contact")), lin)
+        return self._read(f"map_{damping}", read)
+
+    def quantity(self, name: str, claim: Mapping):
+        return QUANTITIES[name](self, claim)
+
+
+class CandidateRun:
+    """One run of the stabilizer study (:func:`drillstring.identification.run_points`) as a claims source:
+    its ensembles at the claimed cases and its coarse Rayleigh map."""
+
+    def __init__(self, params, run: Mapping):
+        self.params, self.run = params, run
+
+    def members(self, case: str):
+        return self.run.get("ensembles", {}).get(case)
+
+    def map_fields(self, damping: str):
+        if damping != "rayleigh":
+            return None
+        wob, rpm = np.asarray(self.run["map_wob"], float), np.asarray(self.run["map_rpm"], float)
+        pts = [[self.run["points"][f"{w:g}/{r:g}"] for r in rpm] for w in wob]
+        flag = lambda k: np.array([[-1 if p["diverged"] else int(p[k]) for p in row] for row in pts])  # noqa: E731
+        lin = np.array([[p["linear_max_radial_over_clearance"] for p in row] for row in pts])
+        return MapFields(wob, rpm, flag("severe"), flag("backward_whirl"), flag("contact"), lin)
+
+    def linear_model(self):
+        return None
+
+    def full_runs(self):
+        return []
+
+    def reduced(self):
+        return None
+
+    def modal_convergence(self):
+        return None
+
+    def dispersion(self):
+        return None
+
+    def quantity(self, name: str, claim: Mapping):
+        return QUANTITIES[name](self, claim)
+
+
+def print_verdicts(verdicts: Mapping[str, Verdict]) -> None:
+    """Print each verdict as "claim: text / ours / verdict (reason)", the form every notebook shows."""
+    for v in verdicts.values():
+        print(f"{v.claim} ({v.section}{', used to identify the stabilizers' if v.used_for else ''})\n"
+              f"    text:    {v.text}\n    ours:    {_show(v.ours)}\n    verdict: {v.verdict} ({v.reason})")

@@ -1,0 +1,284 @@
+"""The claims registry and its evaluator: every rule passes a faithful result and fails a broken one."""
+
+from __future__ import annotations
+
+import copy
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from drillstring import claims, load_model
+from drillstring.claims import AGREES, DIFFERS, KIND_ONLY, NOT_COMPUTED, VOCABULARY
+from drillstring.config import ConfigError, config_dir
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def params():
+    return load_model()
+
+
+def _member(**kw):
+    base = {"severity_index": 0.02, "severe": False, "backward_whirl": False, "whirl_frequency_hz": 1.0,
+            "contact": False, "contact_observation": False, "contact_share_observation": 0.0,
+            "severity_before_contact": None, "first_contact_s": None, "steady_start_s": 80.0, "diverged": False}
+    return dict(base, **kw)
+
+
+FAITHFUL = {
+    "c100_80": _member(),
+    "c220_40": _member(severity_index=1.30, severe=True),
+    "c160_105": _member(severity_index=0.60, backward_whirl=True, contact=True, contact_observation=True,
+                        contact_share_observation=1.0, first_contact_s=10.0),
+    "c220_60": _member(severity_index=0.3, backward_whirl=True, contact=True, severity_before_contact=1.2,
+                       first_contact_s=30.0),
+}
+
+
+def faithful_run(size: int = 8) -> dict:
+    """A candidate run in which every claim the study uses holds: ensembles at the cases and a 3 x 4 map."""
+    wob, rpm = [60.0, 140.0, 220.0], [40.0, 70.0, 100.0, 130.0]
+    point = {"severe": False, "backward_whirl": False, "contact": False, "diverged": False,
+             "linear_max_radial_over_clearance": 0.5}
+    pts = {f"{w:g}/{r:g}": dict(point) for w in wob for r in rpm}
+    for key in ("140/40", "220/40", "220/70"):  # the onset W_ob rises with speed: 140 kN at 40 rpm, 220 at 70
+        pts[key]["severe"] = True
+    pts["60/100"].update(contact=True, backward_whirl=True, linear_max_radial_over_clearance=1.2)  # a resonance
+    ens = {case: [copy.deepcopy(m) for _ in range(size)] for case, m in FAITHFUL.items()}
+    return {"candidate": "x", "status": "ok", "points": pts, "ensembles": ens, "map_wob": wob, "map_rpm": rpm,
+            "stiffness": 1e7}
+
+
+def judge(run, params, cid):
+    return claims.evaluate(claims.CandidateRun(params, run), ids=[cid], params=params)[cid]
+
+
+USED = ["c100_80", "c220_40", "c160_105", "c220_60", "map_severe_zone", "map_resonance_lines"]
+
+
+def test_the_vocabulary_is_fixed():
+    assert VOCABULARY == ("agrees", "agrees in kind, differs in value", "differs", "not computed")
+    assert tuple(claims.registry()["vocabulary"]) == VOCABULARY
+
+
+def test_registry_refuses_another_vocabulary_and_unknown_quantities(tmp_path):
+    doc = yaml.safe_load((config_dir() / "claims.yaml").read_text())
+    bad = copy.deepcopy(doc)
+    bad["vocabulary"] = ["agrees", "roughly", "differs", "not computed"]
+    (tmp_path / "v.yaml").write_text(yaml.safe_dump(bad))
+    with pytest.raises(ConfigError, match="vocabulary"):
+        claims.registry(tmp_path / "v.yaml")
+    bad = copy.deepcopy(doc)
+    bad["claims"]["torsional_frequency_4n"]["value"]["quantity"] = "first_torsional_frequency"
+    (tmp_path / "q.yaml").write_text(yaml.safe_dump(bad))
+    with pytest.raises(ConfigError, match="quantity = 'first_torsional_frequency': unknown"):
+        claims.registry(tmp_path / "q.yaml")
+    bad = copy.deepcopy(doc)
+    bad["claims"]["c220_40"]["value"]["abs"] = 0.1  # two tests in one part
+    (tmp_path / "t.yaml").write_text(yaml.safe_dump(bad))
+    with pytest.raises(ConfigError, match="exactly one test"):
+        claims.registry(tmp_path / "t.yaml")
+
+
+def test_the_study_scores_the_claims_marked_for_identification():
+    from drillstring.identification import identification_claims
+
+    assert identification_claims() == USED
+
+
+def test_a_faithful_run_agrees_with_every_claim_of_the_study(params):
+    v = claims.evaluate(claims.CandidateRun(params, faithful_run()), ids=USED, params=params)
+    assert {c: x.verdict for c, x in v.items()} == {c: AGREES for c in USED}, {c: x.reason for c, x in v.items()}
+
+
+@pytest.mark.parametrize("case, change, part", [
+    ("c100_80", {"backward_whirl": True}, "forward whirl"),
+    ("c100_80", {"contact_share_observation": 0.05}, "no contact at the observation node"),
+    ("c220_40", {"severe": False}, "severe"),
+    ("c220_40", {"backward_whirl": True}, "forward whirl"),
+    ("c160_105", {"backward_whirl": False}, "backward whirl"),
+    ("c160_105", {"contact_share_observation": 0.85}, "permanent contact"),  # touching, but not permanently
+    ("c160_105", {"severe": True}, "not severe"),
+    ("c220_60", {"severity_before_contact": 0.7}, "severe before the first impact"),  # below the 0.8 threshold
+    ("c220_60", {"first_contact_s": None}, "impact before the steady window"),
+    ("c220_60", {"first_contact_s": 85.0}, "impact before the steady window"),  # the impact falls in the window
+    ("c220_60", {"backward_whirl": False}, "backward whirl after the impact"),
+])
+def test_a_broken_kind_part_makes_the_claim_differ_and_is_named(params, case, change, part):
+    run = faithful_run()
+    for m in run["ensembles"][case]:
+        m.update(change)
+    v = judge(run, params, case)
+    assert v.verdict == DIFFERS
+    assert part in v.reason and v.parts[part] is False
+
+
+def test_a_kind_part_holds_on_more_than_the_quorum_of_the_ensemble(params):
+    run = faithful_run(size=8)
+    for m in run["ensembles"]["c160_105"][:4]:  # 4 of 8: not more than half
+        m["backward_whirl"] = False
+    assert judge(run, params, "c160_105").verdict == DIFFERS
+    run["ensembles"]["c160_105"][3]["backward_whirl"] = True  # 5 of 8
+    assert judge(run, params, "c160_105").verdict == AGREES
+
+
+def test_the_value_is_judged_on_the_ensemble_range(params):
+    run = faithful_run(size=8)
+    for k, m in enumerate(run["ensembles"]["c160_105"]):  # S from 0.05 to 0.085, as a contact case of ours
+        m["severity_index"] = 0.05 + 0.005 * k
+    v = judge(run, params, "c160_105")
+    assert v.verdict == KIND_ONLY and "value outside" in v.reason
+    assert v.ours["min"] == pytest.approx(0.05) and v.ours["max"] == pytest.approx(0.085)
+    assert v.ours["median"] == pytest.approx(np.median(0.05 + 0.005 * np.arange(8)))
+    run["ensembles"]["c160_105"][-1]["severity_index"] = 0.52  # the range now reaches 0.634 - 20 %
+    assert judge(run, params, "c160_105").verdict == AGREES
+
+
+def test_the_c220_40_value_tolerance_is_two_sided(params):
+    for s, verdict in ((1.59, AGREES), (1.60, KIND_ONLY), (1.07, AGREES), (1.06, KIND_ONLY)):
+        run = faithful_run(size=1)
+        run["ensembles"]["c220_40"][0]["severity_index"] = s
+        assert judge(run, params, "c220_40").verdict == verdict, s
+
+
+def test_a_missing_ensemble_is_not_computed(params):
+    run = faithful_run()
+    del run["ensembles"]["c220_60"]
+    v = judge(run, params, "c220_60")
+    assert v.verdict == NOT_COMPUTED
+
+
+def test_the_severe_zone_must_grow_with_wob_and_fall_with_speed(params):
+    run = faithful_run()
+    run["points"]["60/70"]["severe"] = True  # onset 140 kN at 40 rpm, then 60 kN at 70 rpm: it falls
+    v = judge(run, params, "map_severe_zone")
+    assert v.verdict == DIFFERS and "onset" in v.reason
+    run = faithful_run()
+    for p in run["points"].values():
+        p["severe"] = False
+    assert judge(run, params, "map_severe_zone").verdict == NOT_COMPUTED  # no trend without an onset
+
+
+def test_contact_off_the_resonances_fails_the_resonance_lines(params):
+    run = faithful_run()
+    run["points"]["220/130"]["contact"] = True  # off resonance: 1 of 2 contact points on one
+    v = judge(run, params, "map_resonance_lines")
+    assert v.verdict == DIFFERS and "most contact points on a resonance" in v.reason
+    run = faithful_run()
+    for p in run["points"].values():  # contact everywhere: not a minority, and no likelier on a resonance
+        p["contact"] = True
+    v = judge(run, params, "map_resonance_lines")
+    assert v.verdict == DIFFERS
+    assert v.parts["contact at a minority of points"] is False
+    assert v.parts["contact likelier on a resonance than off it"] is False
+
+
+class FakeFiles(claims.ResultFiles):
+    """ResultFiles with in-memory contents for the readers of the claims."""
+
+    def __init__(self, params, **contents):
+        super().__init__(params, {})
+        self._cache.update(contents)
+
+
+def test_dispersion_bands_are_two_sided(params):
+    def verdict(medians):
+        summary = {f"{m}/0.3": {"median_max_error": x} for m, x in zip(("adapted", "polynomial", "rayleigh"), medians)}
+        src = FakeFiles(params, dispersion=summary)
+        return claims.evaluate(src, ids=["dispersion_error_0.3"], params=params)["dispersion_error_0.3"].verdict
+    assert verdict([0.06, 0.07, 0.09]) == AGREES
+    assert verdict([0.0, 0.07, 0.09]) == DIFFERS  # a median of 0 is not "5-10 %"
+    assert verdict([0.06, 0.07, 0.11]) == DIFFERS  # every model must lie in the band
+
+
+def test_the_mac_index_is_computed_from_the_mac(params):
+    def first(mac):
+        src = FakeFiles(params, modal_convergence={"meshes": ["3n"], "mac": {"3n": np.asarray(mac)}})
+        v = claims.evaluate(src, ids=["mac_mesh_3n"], params=params)["mac_mesh_3n"]
+        return v.ours, v.verdict
+    mac = np.ones(200)
+    mac[129:] = 0.5  # mode 130 is the first below the limit: within 15 % of 140
+    assert first(mac) == (130, AGREES)
+    mac[:] = 1.0
+    mac[59] = 0.9
+    assert first(mac) == (60, DIFFERS)
+    assert first(np.ones(200)) == (201, DIFFERS)  # never diverges: past the last compared mode
+
+
+def test_the_polynomial_claim_needs_an_exact_interpolation(params):
+    def verdict(residual):
+        src = FakeFiles(params, linear_model={"damping": {"polynomial": {"max_abs_residual_used": residual}}})
+        return claims.evaluate(src, ids=["polynomial_interpolates"], params=params)["polynomial_interpolates"].verdict
+    assert verdict(3e-12) == AGREES
+    assert verdict(2e-3) == DIFFERS
+
+
+def test_bounds_named_after_parameters_follow_the_model(params):
+    src = FakeFiles(params, reduced={"stability_limit_s": {"100": 0.02, "220": 0.015}})
+    v = claims.evaluate(src, ids=["time_step_reduced"], params=params)["time_step_reduced"]
+    assert v.ours == 0.015 and v.verdict == AGREES
+    src = FakeFiles(params, reduced={"stability_limit_s": {"220": 0.5 * params.analysis["time_step_reduced"]}})
+    assert claims.evaluate(src, ids=["time_step_reduced"], params=params)["time_step_reduced"].verdict == DIFFERS
+
+
+def test_every_claim_names_figures_of_the_workflow_and_every_case_figure_has_its_claims():
+    index = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
+    reg = claims.registry()
+    for cid, c in reg["claims"].items():
+        assert c["figures"], cid
+        for fig in c["figures"]:
+            assert fig in index, (cid, fig)
+    named = {f for c in reg["claims"].values() for f in c["figures"]}
+    for fig in ("fig_5_2_natural_frequencies", "fig_5_4_mac", "fig_5_8_bit_speed_cases", "fig_5_14_map_rayleigh",
+                "fig_5_17_dispersion_error", "fig_4_1_damping_fits"):
+        assert fig in named, fig
+
+
+def test_no_claim_number_is_typed_outside_the_registry():
+    """The text's values with a fraction (1.328, 0.634, ...) appear in no module and no notebook."""
+    reg = claims.registry()
+    numbers = {str(c["value"]["text"]) for c in reg["claims"].values()
+               if "value" in c and isinstance(c["value"]["text"], float) and c["value"]["text"] % 1
+               and len(str(c["value"]["text"])) >= 5}
+    assert {"1.328", "0.634", "0.156"} <= numbers
+    files = list((ROOT / "src" / "drillstring").glob("*.py")) + list((ROOT / "notebooks").glob("*.py")) \
+        + [ROOT / "notebooks" / "index.yaml"]
+    for f in files:
+        text = f.read_text()
+        for n in numbers:
+            assert not re.search(rf"(?<![\d.]){re.escape(n)}(?!\d)", text), (f.name, n)
+
+
+def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
+    from drillstring.provenance import write_npz
+    from drillstring.report import claim_table, result_files
+
+    (tmp_path / "linear_model.json").write_text(json.dumps({
+        "torsional_hz": [0.150], "modes_below_threshold": {"y": 160},
+        "damping": {"polynomial": {"max_abs_residual_used": 0.004}}}))
+    members = {case: [dict(m) for _ in range(3)] for case, m in FAITHFUL.items()}
+    members["c160_105"] = [dict(FAITHFUL["c160_105"], severity_index=s) for s in (0.05, 0.06, 0.07)]
+    write_npz(tmp_path / "time_histories_reduced.npz", metadata={
+        "ensemble": {"members": members}, "stability_limit_s": {"220": 0.05}}, dummy=np.zeros(1))
+    table = claim_table(params, result_files(tmp_path))
+    rows = {r["claim"]: r for r in table["rows"]}
+    assert rows["torsional_frequency_4n"]["verdict"] == DIFFERS  # 0.150 is 3.8 % below 0.156
+    assert rows["lateral_modes_below_threshold"]["verdict"] == AGREES
+    assert rows["polynomial_interpolates"]["verdict"] == DIFFERS
+    assert rows["c160_105"]["verdict"] == KIND_ONLY
+    assert "0.06 (range 0.05-0.07, 3 runs)" in rows["c160_105"]["ours"]
+    assert rows["c220_40"]["verdict"] == AGREES
+    assert rows["map_severe_zone"]["verdict"] == NOT_COMPUTED
+    assert rows["time_step_reduced"]["verdict"] == AGREES
+    assert rows["mac_mesh_3n"]["verdict"] == NOT_COMPUTED
+    c = table["counts"]
+    independent = [r for r in rows.values() if r["provenance"] == "dissertation" and r["used_for"] is None]
+    assert c["independent"] == len(independent)
+    assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 2
+    assert c["used_for_identification"] == len(USED)
+    assert sum(c["by_verdict"].values()) == len(rows)
