@@ -125,8 +125,15 @@ P_GRID = _pgrid(PROFILE)
 # the identification study of this checkout (not of whichever checkout the package was installed from)
 ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
-# The claims registry: the cases, the claims and their rules (drillstring.claims)
+# The claims registry: the cases, the claims and their rules (drillstring.claims).  The simulation
+# rules take only its drilling cases (and which of them the stabilizer study scores) as params, so a
+# change of a claim's rule reruns the verdicts (ranking, figures, report), not the simulations.
 CLAIMS_FILE = "config/claims.yaml"
+from drillstring.claims import cases as _claims_cases  # noqa: E402
+from drillstring.identification import identification_claims as _identification_claims  # noqa: E402
+
+CLAIMED_CASES = {"cases": {k: list(v) for k, v in _claims_cases(ROOT / CLAIMS_FILE).items()},
+                 "identification": _identification_claims(ROOT / CLAIMS_FILE)}
 
 # The modes of each (mesh, W_ob) are solved once, by the rule modes, and read by every job, figure
 # and the manuscript that builds that string (drillstring.modal.ModeStore checks each file against

@@ -2,14 +2,14 @@
 # each with the quantity we compute for it and the rule that turns our value into a verdict.
 #
 # The rules below were written before the paper run they judge and are not changed after it
-# (docs/claims.md explains the format).  drillstring.claims evaluates them; the report, the
+# (README, "Claims and verdicts", explains the format).  drillstring.claims evaluates them; the report, the
 # manuscript, the site, the notebooks and the identification study take their verdicts from it.
 #
 # Verdicts: see `vocabulary`.  A claim has `kind` parts (what happens: whirl direction, contact,
 # severity, a trend) and at most one `value` part (the number the text prints).  All kind parts
 # hold and the value agrees -> "agrees"; the kind parts hold and the value differs -> "agrees in
-# kind, differs in value"; a kind part fails -> "differs"; a quantity missing from the results ->
-# "not computed".
+# kind, differs in value"; a kind part fails -> "differs" (whatever else is missing); otherwise a
+# quantity missing from the results -> "not computed".
 #
 # Tests of a part (kind or value):  equals, at_least, at_most, above, below (a number, or the
 # dotted name of a model parameter such as analysis.severity_threshold), exists (true: the
@@ -178,6 +178,7 @@ claims:
       steady unbalance orbit (no wall, no bit torque) reaching the clearance somewhere along the string.
     text: "backward whirl and impact along a few resonance lines"
     kind:
+      - {part: contact at some points, quantity: map_contact_fraction, above: 0.0}
       - {part: contact at a minority of points, quantity: map_contact_fraction, below: 0.5}
       - {part: backward whirl at a minority of points, quantity: map_backward_fraction, below: 0.5}
       - {part: most contact points on a resonance, quantity: map_contact_on_resonance_share, above: 0.5}

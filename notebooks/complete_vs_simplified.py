@@ -122,6 +122,15 @@ fig = timehistory.comparison_figure(
     time_range=(t[0], t[-1]),
     title=f"Complete vs simplified full model, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm ({duration:g} s simulated)")
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(**{f"full/{CASE}_{m}": ctx.input(m, f"full/{CASE}_{m}.npz") for m in runs})
+
 # %%
 ctx.save(fig, {
     "case": CASE, "wob_kN": wob_kN, "rpm": rpm, "duration_s": duration,
@@ -133,8 +142,8 @@ ctx.save(fig, {
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# - *Run length.* The dissertation integrates 100 s, and so do the `paper` and `full`
-#   profiles; the `quick` profile (CI) integrates a fraction of a second. The simulated
+# - *Run length.* The text gives no run length; the `paper` and `full` profiles integrate
+#   100 s, the `quick` profile (CI) a fraction of a second. The simulated
 #   time is printed at the top and in the figure title. When it is shorter than 100 s, the
 #   "last 20 %" is not the dissertation's steady state and the severity indices above
 #   describe the start-up, not the limit cycle.
@@ -147,13 +156,3 @@ display(ctx.markdown("claims"))
 #   expensive; the printed wall-time ratio quantifies that for our implementation
 #   (it is the wall time recorded by each run, so other jobs sharing the machine at the
 #   time distort it).
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(**{f"full/{CASE}_{m}": ctx.input(m, f"full/{CASE}_{m}.npz") for m in runs})

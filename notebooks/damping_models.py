@@ -205,6 +205,15 @@ fig = timehistory.damping_figure(
     title=f"Damping models, $W_{{ob}}$ = {wob_kN:g} kN, {rpm:g} rpm (reduced model, {reduced.meta['n_modes']} modes)",
     **panel_c)
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))
+
 # %%
 spectrum_data = {
     **{f"spectrum_hz/{m}": history_analysis.spectrum_band(*spectra[m], F_MAX)[0] for m in MODELS},
@@ -225,13 +234,3 @@ ctx.save(fig, {
 
 # %%
 display(ctx.markdown("claims"))
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))

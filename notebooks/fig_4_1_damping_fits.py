@@ -112,6 +112,15 @@ print("adapted law above the Rayleigh law between w* =", np.array2string(crossin
 for w in (1.0, wstar[-1]):
     print(f"at w* = {w:.2f}: " + ", ".join(f"{m} {100 * fits[m].ratio(w):.3f} %" for m in MODELS))
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))
+
 # %%
 ctx.save(fig, {
     "reference_wstar": wstar,
@@ -142,13 +151,3 @@ ctx.save(fig, {
 #   fit. The text therefore seems to have used signed coefficients, contrary to its own
 #   statement that $c_n \in \mathbb{R}_+$. Which of the two the reproduction should use
 #   is a modelling decision for `config/model.yaml`, not for this figure.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))

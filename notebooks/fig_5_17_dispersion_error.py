@@ -187,6 +187,15 @@ fig.suptitle(f"W$_{{ob}}$ = {meta['wob_kN']:g} kN, m = {m} modes, N = {N} sample
              f"strips right of the modes: ranges read in the dissertation", fontsize=10)
 fig.tight_layout()
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(dispersion=ctx.input("dispersion", "dispersion.npz"))
+
 # %%
 ctx.save(fig, {
     "wob_kN": meta["wob_kN"], "m": m, "samples": N, "dispersions": deltas,
@@ -221,13 +230,3 @@ ctx.save(fig, {
 #   like the $1-1/(2N)$ quantile of $|G_{ii}-1|$) and fall like $1/\sqrt{m+1}$ with the
 #   size of the basis, so they are not a property of $\delta$ alone and would change with
 #   another reduction.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(dispersion=ctx.input("dispersion", "dispersion.npz"))

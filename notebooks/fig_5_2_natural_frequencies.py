@@ -112,6 +112,15 @@ zoom.set_title(f"lateral modes {k[0]}-{k[-1]}", fontsize=8)
 zoom.tick_params(labelsize=7)
 fig
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))
+
 # %%
 ctx.save(fig, {
     "meshes": meshes,
@@ -142,13 +151,3 @@ ctx.save(fig, {
 # text prints no value): the registry's claim `torsional_frequency_4n` below compares them. With the `quick` profile the finest mesh is
 # `3n`, so the "largest difference to the finest mesh" is measured against a coarser
 # reference than in the dissertation.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))

@@ -172,6 +172,15 @@ ax_zoom.legend(loc="lower left", fontsize=8, frameon=True, framealpha=0.9, edgec
 figures.label_panels([ax_full, ax_zoom])
 fig.tight_layout()
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(modal_convergence=ctx.input("modal_convergence", "modal_convergence.npz"))
+
 # %%
 ctx.save(fig, {
     "reference_mesh": reference,
@@ -223,13 +232,3 @@ else:
 # most likely the same mixed pairs. Setting them aside, the first unexplained drop of
 # `3n` lies on the side of the threshold printed above, and `4n` has none in the modes
 # compared, consistent with the text's choice of `4n` as the safe mesh.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(modal_convergence=ctx.input("modal_convergence", "modal_convergence.npz"))

@@ -48,7 +48,7 @@ duration = meta["duration"]
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
 threshold = ctx.params.analysis["severity_threshold"]
 print(f"profile {ctx.profile_name}: reduced model, {meta['n_modes']} modes, dt = {meta['dt']:g} s, "
-      f"{duration:g} s simulated (the dissertation: 100 s), steady window = last {100 * steady_fraction:g} %")
+      f"{duration:g} s simulated (the text gives no duration; the paper profile runs 100 s), steady window = last {100 * steady_fraction:g} %")
 
 runs = {case: reduced.run(case, DAMPING) for case in CASES}
 

@@ -46,7 +46,7 @@ CASES = {"c100_80": "forward", "c160_105": "backward"}  # case -> whirl directio
 DAMPING = "rayleigh"
 duration = meta["duration"]
 steady_fraction = ctx.params.analysis["steady_state_fraction"]
-print(f"profile {ctx.profile_name}: {duration:g} s simulated (the dissertation: 100 s), "
+print(f"profile {ctx.profile_name}: {duration:g} s simulated (the text gives no duration; the paper profile runs 100 s), "
       f"steady window = last {100 * steady_fraction:g} % = {steady_fraction * duration:g} s")
 
 # %% [markdown]
@@ -214,6 +214,15 @@ for col, case in enumerate(CASES):
 figures.label_panels([axes[0, 0], axes[1, 0]])
 fig.tight_layout()
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))
+
 # %%
 k = history_analysis.stride(runs["c100_80"]["t"].size)
 data = {"duration_s": duration, "steady_fraction": steady_fraction, "clearance_m": clearance,
@@ -254,13 +263,3 @@ ctx.save(fig, data)
 #   can be checked directly in panel (b) and the printed mean $r/r_c$; note that another
 #   node (the drill pipe or a BHA section) may touch the wall while the observation node
 #   does not — see the "any node touches" flag.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))

@@ -140,7 +140,7 @@ ctx.save(fig, {
 # %% [markdown]
 # ## Comparison with the dissertation
 #
-# - *Span.* The dissertation compares 100 s; we compare over the common span printed
+# - *Span.* The text gives no run length; we compare over the common span printed
 #   above: 100 s with the `paper` and `full` profiles, a fraction of a second with the
 #   `quick` profile. The zoom shows the dissertation's window where the
 #   member gives one (`zoom_s`; Fig. D.1: 50–60 s) and the span reaches it; otherwise it is

@@ -51,7 +51,7 @@ runs = {r["candidate"]: r for r in study["runs"]}
 ranking = study["ranking"]
 duration = next(iter(runs.values()))["duration_s"]
 print(f"profile {ctx.profile_name}: {len(runs)} candidates, runs of {duration:g} s "
-      f"(the dissertation: 100 s); coarse map {runs[ranking[0]['candidate']]['map_wob']} kN x "
+      f"(the text gives no duration; the paper profile runs 100 s); coarse map {runs[ranking[0]['candidate']]['map_wob']} kN x "
       f"{runs[ranking[0]['candidate']]['map_rpm']} rpm")
 
 # %% [markdown]

@@ -522,17 +522,12 @@ fig_5_22_probability_rayleigh:
         $\delta$ = 0.3 the diagonal of the modal damping moves by only about 3 % per mode
         (Fig. 5.17), so points far from a regime boundary stay at 0 or 1.
 
-      *What the quick profile shows.* Its 2 x 2 grid, 4 runs per point and 5 s per run
-      cannot test these statements: the steady window (1 s) is shorter than one torsional
-      period (about 6 s), so no run is severe, not even at 220 kN and 40 rpm (the 10 s
-      deterministic map of the same profile reaches $S \approx$ 0.80 there). Every point is
-      either never or always backward (only 220 kN, 80 rpm, with wall contact in every
-      run), and the spread of $S$ between the runs of a point is of order $10^{-4}$ to
-      $10^{-3}$: in such short runs the random lateral damping does not change the regime.
-      With 4 runs, a share of 0 or 1 still has a 95 % interval about 0.49 wide (printed), so
-      no cell can be told from 0.5 with confidence. The `paper` profile (6 W_ob x 11 speeds, 50 runs
-      of 100 s, the dissertation's number of runs) is needed for a comparison; even there a
-      share near 0.5 keeps a half-width of about 0.13, as large as some of the differences
+      *Which profile can test this.* A run whose steady window is shorter than one torsional
+      period (the `quick` profile) cannot be severe, and its random damping hardly moves the
+      regime: the printed spread of $S$ and the printed interval widths say so for the run at
+      hand. With few runs per point a share of 0 or 1 keeps a wide 95 % interval (printed), so
+      only the `paper` and `full` profiles (50 runs a point) allow a comparison; even there a
+      share near 0.5 keeps the half-width printed above, as large as some of the differences
       the text describes.
 fig_5_23_probability_adapted:
   number: "Fig. 5.23"

@@ -57,7 +57,7 @@ display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 the_map = map_analysis.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
 wob, rpm, duration = the_map.wob, the_map.rpm, the_map.duration
 print(f"profile {ctx.profile_name}: {the_map.grid_text} = {wob.size * rpm.size} points; {duration:g} s per point "
-      f"(the dissertation: 100 s), steady window {the_map.steady_fraction * duration:g} s, "
+      f"(the text gives no duration; the paper profile runs 100 s), steady window {the_map.steady_fraction * duration:g} s, "
       f"whirl bin {the_map.bin_hz:.3f} Hz")
 
 # %% [markdown]
@@ -199,6 +199,15 @@ else:
 # %%
 fig = maps.draw_dynamic_map(the_map)
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(**{f"map_{DAMPING}": ctx.input("map", f"maps/map_{DAMPING}.nc")})
+
 # %%
 ctx.save(fig, map_analysis.dynamic_map_data(the_map, lateral, reference, changes))
 
@@ -216,13 +225,3 @@ display(ctx.markdown("claims"))
 #   above can only be tested with the `paper` profile (21 x 21 points, 100 s, 0.05 Hz
 #   bin). Note also that the rolling lines of `bha_3` and `bha_4` nearly coincide
 #   ($R_o/r_c$ = 1.38 and 1.39): they cannot be told apart at any resolution of the map.
-
-
-# %% [markdown]
-# ## The registry's verdicts
-#
-# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
-# before the run: the text, our value and the verdict, as the report shows them.
-
-# %%
-verdicts = ctx.claims(**{f"map_{DAMPING}": ctx.input("map", f"maps/map_{DAMPING}.nc")})

@@ -55,7 +55,7 @@ display(ctx.markdown("title", heading=2))
 pmap = map_analysis.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
 wob, rpm, N = pmap.wob, pmap.rpm, pmap.samples
 print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, delta = {pmap.dispersion:g}, {pmap.grid_text}, "
-      f"N = {N} samples per point (docs/model_notes.md: 50), {pmap.duration:g} s per run (the dissertation: 100 s); "
+      f"N = {N} samples per point (the paper profile: 50, the number of the authors' code), {pmap.duration:g} s per run (the text gives no duration; the paper profile runs 100 s); "
       f"{int(pmap.diverged.sum())} of {int(N * wob.size * rpm.size)} runs diverged")
 
 # %% [markdown]

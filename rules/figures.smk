@@ -87,7 +87,6 @@ rule tables:
     input:
         notebook="notebooks/tables.py",
         model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
         code=notebook_code_files("notebooks/tables.py"),
     output:
         expand(f"{FIG}/{{table}}.csv", table=TABLES),

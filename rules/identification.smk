@@ -7,11 +7,11 @@ rule identification_candidate:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
     output:
         f"{RES}/identification/{{candidate}}.json",
     params:
+        cases=CLAIMED_CASES,
         job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["identification"],
@@ -57,11 +57,11 @@ rule lever_arm_comparison:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
     output:
         f"{RES}/lever_arm.json",
     params:
+        cases=CLAIMED_CASES,
         job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["identification"],

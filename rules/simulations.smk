@@ -77,12 +77,12 @@ rule linear_model:
 rule time_histories_reduced:
     input:
         model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
         modes=MODES["cases"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/time_histories_reduced.npz",
     params:
+        cases=CLAIMED_CASES,
         job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["time_histories"],
@@ -101,12 +101,12 @@ rule time_histories_reduced:
 rule time_history_full:
     input:
         model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
         modes=MODES["case"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
         f"{RES}/full/{{case}}_{{model}}.npz",
     params:
+        cases=CLAIMED_CASES,
         job=JOB,
         model_hash=MODEL.hash,
         sizes=PROFILE.values["time_histories"],

@@ -176,6 +176,11 @@ def test_contact_off_the_resonances_fails_the_resonance_lines(params):
     assert v.verdict == DIFFERS
     assert v.parts["contact at a minority of points"] is False
     assert v.parts["contact likelier on a resonance than off it"] is False
+    for p in run["points"].values():  # no contact at all: no resonance lines either
+        p["contact"] = False
+    v = judge(run, params, "map_resonance_lines")
+    assert v.verdict == DIFFERS and v.reason.startswith("fails: contact at some points")
+    assert v.reason.endswith("no result for: most contact points on a resonance")  # no contact point to share
 
 
 class FakeFiles(claims.ResultFiles):
@@ -282,3 +287,27 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 2
     assert c["used_for_identification"] == len(USED)
     assert sum(c["by_verdict"].values()) == len(rows)
+
+
+def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, monkeypatch, params):
+    """report.collect on a results folder with only a stabilizer study: the tie, the rule and the counts."""
+    from drillstring import report
+    from drillstring.identification import rank
+
+    res = tmp_path / "results" / "quick"
+    res.mkdir(parents=True)
+    runs = [dict(faithful_run(), candidate=c, stiffness=k, positions=[2000.0]) for c, k in
+            (("junctions-k8", 1e8), ("junctions-k7", 1e7))]
+    ranked = rank(runs, params)
+    (res / "identification.json").write_text(json.dumps({
+        "ranking": [{"candidate": c, **s} for c, s in ranked["ranking"]], "runs": runs, "best": ranked["best"],
+        "tied": ranked["tied"], "tie_break": ranked["tie_break"], "model_default": "junctions-k7"}))
+    monkeypatch.setattr(report, "ROOT", tmp_path)
+    out = report.collect("quick")
+    ident = out["identification"]
+    assert ident["tied"] == ["junctions-k7", "junctions-k8"] and ident["best"] == "junctions-k7"
+    assert ident["best_agrees"] == len(USED) and ident["not_agreeing_by_best"] == []
+    assert any("2 candidates tie (junctions-k7, junctions-k8)" in n["ours"] for n in out["notes"])
+    # no result file of the claims: every claim is "not computed", none counted as agreeing
+    assert {r["verdict"] for r in out["rows"]} == {NOT_COMPUTED}
+    assert out["counts"]["independent_agree"] == 0

@@ -140,8 +140,8 @@ fig_5_22/5_23/5_24 probability maps               map_statistics (p_*, valid/div
 fig_mc_convergence                                map_statistics (run_rms_mm, quadratic_mean_mm);
                                                   indicator (relative changes, CV); count; fraction;
                                                   tight (settings, points)
-identification                                    class (pass matrix, passes, best candidate, lever-arm
-                                                  checks); severity (S of the documented cases);
+identification                                    class (verdict matrix, counts, tie, chosen candidate,
+                                                  lever-arm checks); severity (ensemble S of the cases);
                                                   exact (names)
 ================================================  ==========================================================
 
@@ -353,8 +353,8 @@ POLICY: list[Rule] = [
     Rule(_MC, r"[^/]+/\w+/summary\.p_(severe|backward)", "fraction",
          "probability at one point (one run of four changing class is 0.25)", {"atol": 0.3}),
     # ------------------------------------------------------------ identification of the stabilizers
-    Rule(_ID, r"passed|pass_matrix|best|lever_arm_passed\.\w+|lever_arm_regime_changes", "class",
-         "documented regime claims passed per candidate: each pass / fail is a class"),
+    Rule(_ID, r"agrees|in_kind|verdict_matrix|best|tied|lever_arm_agrees\.\w+|lever_arm_regime_changes", "class",
+         "verdicts of the claims used for the identification, per candidate: each verdict is a class"),
     Rule(_ID, r"severity_\w+", "severity", "severity index of the documented cases", {"atol": S_ATOL}),
 ]
 DEFAULT_RULE = Rule(r".*", r".*", "tight", "not listed: linear and deterministic by default")

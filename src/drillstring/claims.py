@@ -246,11 +246,11 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
                 failed.append(name)
         kind_names = [p.get("part") for p in c.get("kind", [])]
         value_ok = parts.get("value")
-        if unknown:
-            verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
-        elif any(n in failed for n in kind_names):
+        if any(n in failed for n in kind_names):  # a failed kind part decides, whatever else is unknown
             verdict = DIFFERS
-            reason = "fails: " + ", ".join(failed)
+            reason = "fails: " + ", ".join(failed) + ("; no result for: " + ", ".join(unknown) if unknown else "")
+        elif unknown:
+            verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
         elif "value" in c and not value_ok:
             verdict = KIND_ONLY if kind_names else DIFFERS
             reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if kind_names else "")

@@ -11,7 +11,7 @@ Dynamic maps (one run per point of the W_ob x Omega grid):
   spectral bin of the steady window and the reference whirl lines (Eq. 5.4);
 * :func:`dynamic_map_indicators`: the shares of :func:`drillstring.indicators.map_statistics` and
   the whirl classification (synchronous forward, rolling backward) as a :class:`MapIndicators`;
-* :func:`severe_onset`, :func:`onset_trend`: the lightest severe W_ob per top speed;
+* :func:`severe_onset`, :func:`onset_trend` (from :mod:`drillstring.indicators`): the lightest severe W_ob per top speed;
 * :func:`dynamic_text_map`: the map as characters;
 * :func:`compare_maps`: where the flags of two maps differ;
 * :func:`lateral_modes`: the lateral modes in the band of the map and the damping laws there.
