@@ -60,9 +60,10 @@ borehole:
 
 stabilizers:
   # Not given by the dissertation: identified by the study of notebooks/identification.py
-  # (config/identification.yaml; candidate junctions-k7, 6 of 7 documented claims).
+  # (config/identification.yaml): candidate junctions-k7, the one its tie-break rule picks among the
+  # candidates that the claims of config/claims.yaml cannot tell apart (the report names them).
   positions: {value: [2000.00, 2273.11, 2388.66, 2552.29], unit: m, source: "identification study (notebooks/identification.py): the four section junctions, candidate junctions-k7"}
-  stiffness: {value: 1.0e+7, unit: N/m, source: "identification study (notebooks/identification.py): k_bw of candidate junctions-k7, both lateral directions"}
+  stiffness: {value: 1.0e+7, unit: N/m, source: "identification study (notebooks/identification.py): k_bw of candidate junctions-k7 (the softest of the tied candidates), both lateral directions"}
 
 contact:
   stiffness: {value: 1.0e+6, unit: N/m, source: "Table 5.1, k_s (Eq. 3.55)"}

@@ -162,9 +162,14 @@ Of the #n.counts.independent claims of the dissertation that the stabilizer stud
 Claims marked "yes" in the last column were used to choose the stabilizers and are not independent.
 #table(columns: (1.9fr, 1.3fr, 2fr, 1.3fr, 0.6fr), stroke: 0.4pt, inset: 3pt,
   [*claim*], [*dissertation*], [*ours*], [*verdict*], [*used to identify*],
-  ..n.rows.map(r => ([#raw(r.claim) (#r.where)], [#r.dissertation], [#r.ours], [#r.verdict \ #text(size: 7pt, r.reason)],
-    [#if r.used_for == "identification" [yes] else [no]])).flatten(),
+  ..n.rows.map(r => ([#text(size: 8pt, r.claim.replace("_", "_\u{200b}")) (#r.where)], [#r.dissertation], [#r.ours],
+    [#r.verdict \ #text(size: 7pt, r.reason)], [#if r.used_for == "identification" [yes] else [no]])).flatten(),
 )
+
+The claims in full, as the registry states them (the rule of each is in `config/claims.yaml`):
+#for r in n.rows [
+  - #text(size: 8pt, r.claim.replace("_", "_\u{200b}")) (#r.provenance): #r.statement
+]
 
 Other numbers of the reproduction (not claims of the text):
 #table(columns: (2.5fr, 2.5fr, 1fr), stroke: 0.4pt, inset: 3pt,

@@ -276,7 +276,8 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     assert rows["lateral_modes_below_threshold"]["verdict"] == AGREES
     assert rows["polynomial_interpolates"]["verdict"] == DIFFERS
     assert rows["c160_105"]["verdict"] == KIND_ONLY
-    assert "0.06 (range 0.05-0.07, 3 runs)" in rows["c160_105"]["ours"]
+    assert rows["c160_105"]["ours"] == ("S 0.06 (range 0.05-0.07, 3 runs); backward whirl in 100 % of the runs; "
+                                        "observation node in contact 100 % of the steady window (median)")
     assert rows["c220_40"]["verdict"] == AGREES
     assert rows["map_severe_zone"]["verdict"] == NOT_COMPUTED
     assert rows["time_step_reduced"]["verdict"] == AGREES

@@ -1,6 +1,6 @@
 # The former project default of the stabilizers: the four section junctions at k_bw = 1e6 N/m
-# (the contact stiffness k_s of Table 5.1).  Candidate junctions-k6 of the identification study;
-# it reproduces 3 of its 7 documented claims.  Run with
+# (the contact stiffness k_s of Table 5.1).  Candidate junctions-k6 of the identification study
+# (its verdicts: notebooks/identification.py).  Run with
 #   snakemake --cores 2 --config model=config/variants/stabilizers_k1e6.yaml
 extends: ../model.yaml
 overrides:

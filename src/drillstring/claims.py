@@ -125,12 +125,20 @@ def _fmt(x) -> str:
     return f"{x:.4g}" if x == 0 or 1e-3 <= abs(x) < 1e5 else f"{x:.3g}"
 
 
+def _percent(x) -> str:
+    return "n/a" if x is None else f"{100 * x:.0f} %"
+
+
 def _show(ours) -> str:
     if ours is None:
         return "not computed"
     if isinstance(ours, dict) and "median" in ours:
-        return (f"{_fmt(ours['median'])} (range {_fmt(ours['min'])}-{_fmt(ours['max'])}, "
-                f"{ours['members']} runs)")
+        out = f"{_fmt(ours['median'])} (range {_fmt(ours['min'])}-{_fmt(ours['max'])}, {ours['members']} runs)"
+        if "backward_whirl_share" in ours:  # a case: S, then whirl and contact over the ensemble
+            out = (f"S {out}; backward whirl in {100 * ours['backward_whirl_share']:.0f} % of the runs; "
+                   f"observation node in contact {_percent(ours['contact_share_observation_median'])} of the "
+                   f"steady window (median)")
+        return out
     if isinstance(ours, dict):
         return "; ".join(f"{k} {_fmt(v)}" for k, v in ours.items())
     if isinstance(ours, (list, tuple)):

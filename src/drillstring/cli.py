@@ -184,7 +184,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true",
                    help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
                         "max_radial_over_clearance, first_contact_s, contact_positions_m, contact_observation, "
-                        "max_radial_over_clearance_observation, wall_time_s")
+                        "max_radial_over_clearance_observation, contact_share_observation, "
+                        "severity_before_contact, steady_start_s, wall_time_s")
     s.set_defaults(func=_simulate)
 
     mp = sub.add_parser("map", help="dynamic map over W_ob x top speed",
