@@ -18,11 +18,12 @@
 #
 # Single-point claims of a chaotic regime (`case:`) are judged on the seeded ensemble of that
 # case (time_histories.ensemble_* of the profile): a kind part holds when it holds in more than
-# `ensemble.quorum` of the members; a value part agrees when the interval of the text's value
-# with its tolerance meets the ensemble's range [min, max].
+# `ensemble.quorum` of the members that did not diverge (a member whose value is unknown does not
+# hold); with `sequence: true` the kind parts must hold together in the same member; a value part
+# agrees when the interval of the text's value with its tolerance meets the ensemble's range.
 #
-# provenance: dissertation (the text states it) or project (a check of ours; not counted as a
-# reproduced claim).  used_for: identification marks the claims that the stabilizer study
+# provenance: dissertation (the text states it) or project (a check or an estimate of ours; not
+# counted as a reproduced claim).  used_for: identification marks the claims that the stabilizer study
 # (config/identification.yaml) scored to choose the open values; the report counts the others
 # as the independent ones.
 vocabulary: [agrees, "agrees in kind, differs in value", differs, "not computed"]
@@ -101,7 +102,7 @@ claims:
     text: "S about 0, forward whirl, no contact"
     kind:
       - {part: forward whirl, quantity: backward_whirl, equals: false}
-      - {part: no contact at the observation node, quantity: contact_share_observation, equals: 0.0}
+      - {part: no contact at the observation node, quantity: contact_observation, equals: false}
       - {part: not severe, quantity: severe, equals: false}
     value: {quantity: severity_index, text: 0.0, abs: 0.1, unit: "-"}
 
@@ -143,10 +144,12 @@ claims:
     case: c220_60
     statement: >-
       At 220 kN and 60 rpm a severe stick-slip comes first; then the string hits the wall and the
-      dynamics change, with backward whirl. Judged as three checks: severe before the first impact
-      (S of the bit speed from half the time of the first contact to it), the impact before the
-      steady window, and backward whirl in the steady window after it.
+      dynamics change, with backward whirl. Judged as three checks that must hold in the same run:
+      severe before the first impact (S of the bit speed from the end of the start-up, when the bit
+      first reaches the top speed, to the first contact), the impact before the steady window, and
+      backward whirl in the steady window after it.
     text: "stick-slip, then impact and backward whirl"
+    sequence: true
     kind:
       - {part: severe before the first impact, quantity: severity_before_contact, above: analysis.severity_threshold}
       - {part: impact before the steady window, quantity: impact_before_steady_window, equals: true}
@@ -160,11 +163,11 @@ claims:
     damping: rayleigh
     statement: >-
       On the model-1 map the severe zone grows with the weight on bit and shrinks with the speed: the
-      lightest W_ob with a severe point (the onset) never falls as the speed rises
-      (drillstring.map_analysis.onset_trend), over at least two speeds with an onset.
+      lightest W_ob with a severe point (the onset; above the grid at a speed without one) never falls
+      as the speed rises and rises at least once (drillstring.indicators.severe_zone_recedes).
     text: "severe zone grows with W_ob, falls with speed"
     kind:
-      - {part: onset W_ob never falls with speed, quantity: map_onset_rising, equals: true}
+      - {part: severe zone recedes with speed, quantity: map_severe_zone_recedes, equals: true}
 
   map_resonance_lines:
     figures: [fig_5_14_map_rayleigh]
@@ -217,15 +220,20 @@ claims:
     figures: [fig_5_5_complete_vs_simplified_220kN_40rpm, fig_5_6_complete_vs_simplified_100kN_80rpm,
               fig_5_7_complete_vs_simplified_220kN_60rpm]
     section: Sec. 5, App. D
-    provenance: dissertation
-    statement: The full model is integrated with dt = 2.5e-4 s; the step must lie below the central-difference stability limit.
+    provenance: project
+    statement: >-
+      The full model is integrated with the text's dt = 2.5e-4 s; the step lies below the
+      central-difference stability limit of the run's model. A consistency check of ours, not a claim
+      of the text: the integrator refuses a step above the limit, so a run that exists passes it.
     text: "dt = 2.5e-4 s (converged)"
     value: {quantity: stability_limit_full_s, text: 2.5e-4, above: analysis.time_step_full, unit: s}
 
   time_step_reduced:
     figures: [fig_5_8_bit_speed_cases]
     section: Sec. 5, App. D
-    provenance: dissertation
-    statement: The reduced model (500 modes) is integrated with dt = 1e-2 s; the step must lie below its stability limit.
+    provenance: project
+    statement: >-
+      The reduced model (500 modes) is integrated with the text's dt = 1e-2 s, below its stability
+      limit (the margin is printed). A consistency check of ours, as for the full model.
     text: "dt = 1e-2 s (converged)"
     value: {quantity: stability_limit_reduced_s, text: 1.0e-2, above: analysis.time_step_reduced, unit: s}

@@ -98,7 +98,7 @@ def test_a_faithful_run_agrees_with_every_claim_of_the_study(params):
 
 @pytest.mark.parametrize("case, change, part", [
     ("c100_80", {"backward_whirl": True}, "forward whirl"),
-    ("c100_80", {"contact_share_observation": 0.05}, "no contact at the observation node"),
+    ("c100_80", {"contact_observation": True}, "no contact at the observation node"),
     ("c220_40", {"severe": False}, "severe"),
     ("c220_40", {"backward_whirl": True}, "forward whirl"),
     ("c160_105", {"backward_whirl": False}, "backward whirl"),
@@ -116,6 +116,36 @@ def test_a_broken_kind_part_makes_the_claim_differ_and_is_named(params, case, ch
     v = judge(run, params, case)
     assert v.verdict == DIFFERS
     assert part in v.reason and v.parts[part] is False
+
+
+def test_the_sequence_must_hold_within_one_run(params):
+    """c220_60: stick-slip before the impact in some runs and backward whirl in others is no sequence."""
+    run = faithful_run(size=8)
+    for k, m in enumerate(run["ensembles"]["c220_60"]):
+        if k < 3:
+            m["backward_whirl"] = False  # 5 of 8 whirl backward
+        elif k < 6:
+            m["severity_before_contact"] = 0.5  # 5 of 8 severe before the impact
+    v = judge(run, params, "c220_60")
+    assert v.parts["backward whirl after the impact"] and v.parts["severe before the first impact"]
+    assert v.verdict == DIFFERS and "the sequence in one run (25 % of the runs)" in v.reason
+
+
+def test_diverged_and_unknown_runs_do_not_count_for_a_kind_part(params):
+    run = faithful_run(size=8)
+    for m in run["ensembles"]["c100_80"][:5]:  # five diverged runs read as forward whirl and not severe
+        m.update(diverged=True, severity_index=float("nan"))
+    for m in run["ensembles"]["c100_80"][5:]:
+        m["backward_whirl"] = True
+    assert judge(run, params, "c100_80").verdict == DIFFERS  # the three runs that count whirl backward
+    run = faithful_run(size=8)
+    for m in run["ensembles"]["c220_60"][:4]:  # no regime before the impact in half of the runs
+        m["severity_before_contact"] = None
+    v = judge(run, params, "c220_60")
+    assert v.verdict == DIFFERS and v.parts["severe before the first impact"] is False
+    for m in run["ensembles"]["c220_60"]:
+        m["diverged"] = True
+    assert judge(run, params, "c220_60").verdict == NOT_COMPUTED
 
 
 def test_a_kind_part_holds_on_more_than_the_quorum_of_the_ensemble(params):
@@ -157,7 +187,12 @@ def test_the_severe_zone_must_grow_with_wob_and_fall_with_speed(params):
     run = faithful_run()
     run["points"]["60/70"]["severe"] = True  # onset 140 kN at 40 rpm, then 60 kN at 70 rpm: it falls
     v = judge(run, params, "map_severe_zone")
-    assert v.verdict == DIFFERS and "onset" in v.reason
+    assert v.verdict == DIFFERS and "severe zone recedes with speed" in v.reason
+    run = faithful_run()
+    for key in ("220/100", "220/130"):  # severe at every speed from 220 kN (and from 140 at 40 rpm)
+        run["points"][key]["severe"] = True
+    run["points"]["140/40"]["severe"] = False
+    assert judge(run, params, "map_severe_zone").verdict == DIFFERS  # a zone that does not shrink
     run = faithful_run()
     for p in run["points"].values():
         p["severe"] = False
@@ -212,7 +247,10 @@ def test_the_mac_index_is_computed_from_the_mac(params):
     mac[:] = 1.0
     mac[59] = 0.9
     assert first(mac) == (60, DIFFERS)
-    assert first(np.ones(200)) == (201, DIFFERS)  # never diverges: past the last compared mode
+    assert first(np.ones(200)) == (201, DIFFERS)  # never diverges: past the last compared mode, beyond 161
+    src = FakeFiles(params, modal_convergence={"meshes": ["4n"], "mac": {"4n": np.ones(200)}})
+    v = claims.evaluate(src, ids=["mac_mesh_4n"], params=params)["mac_mesh_4n"]
+    assert v.verdict == NOT_COMPUTED  # "close to mode 200" accepts up to 230: 200 compared modes cannot tell
 
 
 def test_the_polynomial_claim_needs_an_exact_interpolation(params):
@@ -285,7 +323,8 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     c = table["counts"]
     independent = [r for r in rows.values() if r["provenance"] == "dissertation" and r["used_for"] is None]
     assert c["independent"] == len(independent)
-    assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 2
+    assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 1
+    assert rows["time_step_reduced"]["provenance"] == "project"  # a consistency check, not counted
     assert c["used_for_identification"] == len(USED)
     assert sum(c["by_verdict"].values()) == len(rows)
 
@@ -312,3 +351,51 @@ def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, monkey
     # no result file of the claims: every claim is "not computed", none counted as agreeing
     assert {r["verdict"] for r in out["rows"]} == {NOT_COMPUTED}
     assert out["counts"]["independent_agree"] == 0
+
+
+def test_the_severe_zone_recedes_only_when_its_onset_rises():
+    from drillstring.indicators import severe_zone_recedes
+
+    assert severe_zone_recedes({40.0: 100.0, 70.0: 160.0, 100.0: None}) is True
+    assert severe_zone_recedes({40.0: 100.0, 70.0: 100.0}) is False  # flat: severe at every speed alike
+    assert severe_zone_recedes({40.0: None, 70.0: None, 100.0: 120.0}) is False  # severe only when fast
+    assert severe_zone_recedes({40.0: 160.0, 70.0: 100.0}) is False
+    assert severe_zone_recedes({100.0: None, 40.0: 100.0}) is True  # read in the order of speed
+    assert severe_zone_recedes({40.0: None, 70.0: None}) is None
+
+
+def test_severity_before_contact_starts_when_the_bit_reaches_the_top_speed():
+    """A bit at rest winds up to Omega in 5 s (S of that ramp would be 0.5), then oscillates by +-0.3 Omega
+    until the contact at 20 s: S before the contact is 0.3, measured after the start-up only."""
+    from drillstring.regimes import contact_share, severity_before_contact
+
+    t = np.arange(0.0, 30.0, 0.01)
+    omega = 2.0
+    speed = np.where(t < 5.0, omega * t / 5.0, omega * (1.0 + 0.3 * np.sin(2 * np.pi * (t - 5.0) / 3.0)))
+    got = severity_before_contact(t, np.vstack([speed, speed, speed]), omega, [20.0, np.nan, 4.0])
+    assert got[0] == pytest.approx(0.3, rel=1e-3)
+    assert np.isnan(got[1]) and np.isnan(got[2])  # no contact; contact during the start-up
+    v, w = np.array([[0.0, 0.5, 1.2, 0.9]]), np.array([[0.0, 0.0, 0.0, 0.5]])
+    assert contact_share(v, w, 1.0).tolist() == [0.5]  # r = 1.2 and 1.03 touch, 0 and 0.5 do not
+
+
+def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_direction(params):
+    """The perturbation is the first lateral mode, its largest nodal translation the amplitude, turned by
+    the member's direction; the directions come from one seeded stream, whatever the batch."""
+    from drillstring.fem import DOF_PER_NODE, V, W
+    from drillstring.regimes import ensemble_directions
+    from drillstring.timedomain import TimeDomainModel
+
+    model = TimeDomainModel(params, "n", 220e3, kind="reduced", n_modes=20)
+    alpha = ensemble_directions(8, 7)
+    assert np.array_equal(alpha[:3], ensemble_directions(3, 7))  # member k's draw is the same in any size
+    assert np.all((alpha >= 0) & (alpha < 2 * np.pi)) and np.unique(alpha).size == 8
+    start = model.lateral_perturbation(alpha, 1e-9)
+    for f, comp, trig in (("y", V, np.cos), ("z", W, np.sin)):
+        fam = model.families[f]
+        phys = fam.to_physical(start[f])  # (B, family DOF)
+        translation = phys[:, model.family_all[f] % DOF_PER_NODE == comp]
+        np.testing.assert_allclose(np.abs(translation).max(axis=1), 1e-9 * np.abs(trig(alpha)), rtol=1e-12)
+        assert np.count_nonzero(start[f][:, 1:]) == 0  # only the first mode
+    with pytest.raises(ConfigError, match="perturbation amplitude"):
+        model.lateral_perturbation(alpha, 0.0)

@@ -113,3 +113,22 @@ def test_study_file_refuses_an_unknown_tie_break(tmp_path):
     path.write_text(yaml.safe_dump(doc))
     with pytest.raises(ConfigError, match="tie_break = 'closest': allowed are"):
         _study(path)
+
+
+def test_a_failed_run_is_never_tied_or_picked(params):
+    """Runs that agree with nothing tie with a string that buckles only if the failed run is ranked."""
+    nothing = faithful_run()
+    nothing.update(candidate="junctions-k8", stiffness=1e8)
+    for ms in nothing["ensembles"].values():
+        for m in ms:
+            m.update(severe=True, backward_whirl=True, contact_observation=True, severity_before_contact=None)
+    for p in nothing["points"].values():
+        p["severe"] = True
+    broken = dict(faithful_run(), candidate="junctions-k6", stiffness=1e6, status="buckles at 220 kN")
+    out = rank([broken, nothing], params)
+    assert out["best"] == "junctions-k8" and out["tied"] == ["junctions-k8"]
+    assert [c for c, _ in out["ranking"]] == ["junctions-k8", "junctions-k6"]
+    with pytest.raises(ConfigError, match="no candidate run could be made"):
+        rank([broken], params)
+    with pytest.raises(ConfigError, match=r"candidates \['x-k1'\] are not in the study file"):
+        rank([dict(nothing, candidate="x-k1")], params)

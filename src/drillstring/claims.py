@@ -24,7 +24,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 import yaml
 
-from .config import ConfigError, config_dir
+from .config import ConfigError, config_dir, load_cases
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
            "evaluate", "ResultFiles", "CandidateRun", "MapFields", "QUANTITIES", "text_value"]
@@ -61,6 +61,11 @@ def registry(path: str | Path | None = None) -> dict:
         parts = list(c.get("kind", [])) + ([c["value"]] if "value" in c else [])
         if not parts:
             raise ConfigError(f"{where}: needs a 'kind' list or a 'value' part")
+        names = [p.get("part") for p in c.get("kind", [])]
+        if any(not n or n == "value" for n in names) or len(set(names)) != len(names):
+            raise ConfigError(f"{where}: every kind part needs its own name (not 'value'); got {names}")
+        if c.get("sequence") and "case" not in c:
+            raise ConfigError(f"{where}: sequence: true needs a case (its parts are combined run by run)")
         for part in parts:
             tests = [t for t in part if t in _TESTS]
             if len(tests) != 1:
@@ -72,8 +77,9 @@ def registry(path: str | Path | None = None) -> dict:
 
 
 def cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]:
-    """The drilling conditions of Secs. 5.2-5.3: case id -> (W_ob kN, top speed rpm)."""
-    return {k: (float(v["wob"]), float(v["rpm"])) for k, v in registry(path)["cases"].items()}
+    """The drilling conditions of Secs. 5.2-5.3: case id -> (W_ob kN, top speed rpm)
+    (:func:`drillstring.config.load_cases`)."""
+    return load_cases(path)
 
 
 def text_value(claim_id: str, path: str | Path | None = None):
@@ -157,11 +163,15 @@ def _bound(x, params) -> float:
     return float(x)
 
 
+def _missing(x) -> bool:
+    return x is None or (isinstance(x, (float, np.floating)) and math.isnan(x))
+
+
 def _holds(part: Mapping, x, params) -> bool | None:
     """Whether one value ``x`` passes the part's test; None when ``x`` is unknown."""
     if "exists" in part:
-        return (x is not None and not (isinstance(x, float) and math.isnan(x))) == bool(part["exists"])
-    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return (not _missing(x)) == bool(part["exists"])
+    if _missing(x):
         return None
     if "equals" in part:
         return bool(x == part["equals"]) if isinstance(part["equals"], bool) else float(x) == float(part["equals"])
@@ -195,13 +205,22 @@ def _judge_scalar(part, x, params):
     return _holds(part, x, params), x
 
 
-def _judge_ensemble(part, members: list[dict], params, quorum: float, is_value: bool):
-    """(holds, summary) of a part on a case's ensemble: kind by quorum, value by range overlap."""
-    xs = [m.get(part["quantity"]) for m in members]
+def _member_values(part, members: list[dict]) -> list:
     if part["quantity"] == "impact_before_steady_window":
-        xs = [_impact_before_steady(m) for m in members]
+        return [_impact_before_steady(m) for m in members]
+    return [m.get(part["quantity"]) for m in members]
+
+
+def _judge_ensemble(part, members: list[dict], params, quorum: float, is_value: bool):
+    """(holds, summary) of a part on a case's ensemble (its members that did not diverge).
+
+    A kind part holds when it holds in more than ``quorum`` of those members (a member whose value
+    is unknown does not count as holding); a value part agrees when the interval of the text's value
+    meets the ensemble's range.
+    """
+    xs = _member_values(part, members)
     if is_value and ("rel" in part or "abs" in part or "within" in part):
-        known = np.array([float(x) for x in xs if x is not None and not math.isnan(float(x))])
+        known = np.array([float(x) for x in xs if not _missing(x)])
         if known.size == 0:
             return None, None
         low, high = _interval(part)
@@ -209,11 +228,16 @@ def _judge_ensemble(part, members: list[dict], params, quorum: float, is_value: 
                    "members": int(known.size)}
         return bool(known.min() <= high and known.max() >= low), summary
     each = [_holds(part, x, params) for x in xs]
-    known = [e for e in each if e is not None]
-    if not known:
-        return None, None
-    share = sum(known) / len(known)
-    return share > quorum, {"share": share, "members": len(known)}
+    share = sum(e is True for e in each) / len(each)
+    return share > quorum, {"share": share, "members": len(each)}
+
+
+def _judge_sequence(kind: list, members: list[dict], params, quorum: float) -> tuple[bool, float]:
+    """Whether every kind part holds *in the same run* for more than ``quorum`` of the runs."""
+    per_part = [[_holds(p, x, params) for x in _member_values(p, members)] for p in kind]
+    together = [all(e is True for e in row) for row in zip(*per_part)]
+    share = sum(together) / len(together)
+    return share > quorum, share
 
 
 def _impact_before_steady(m: Mapping):
@@ -237,7 +261,10 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
         if ids is not None and cid not in ids:
             continue
         members = source.members(c["case"]) if "case" in c else None
+        if members is not None:  # a diverged run has no regime to judge
+            members = [m for m in members if not m.get("diverged")] or None
         parts, failed, unknown, ours = {}, [], [], {}
+        kind_failed = False
         for is_value, part in [(False, p) for p in c.get("kind", [])] + ([(True, c["value"])] if "value" in c else []):
             name = part.get("part", "value")
             if "case" in c:
@@ -252,16 +279,21 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
                 unknown.append(name)
             elif not holds:
                 failed.append(name)
-        kind_names = [p.get("part") for p in c.get("kind", [])]
-        value_ok = parts.get("value")
-        if any(n in failed for n in kind_names):  # a failed kind part decides, whatever else is unknown
+                kind_failed |= not is_value
+        if c.get("sequence") and members:  # the kind parts must hold together, run by run
+            holds, share = _judge_sequence(c["kind"], members, params, quorum)
+            parts["the sequence in one run"] = holds
+            if not holds:
+                failed.append(f"the sequence in one run ({100 * share:.0f} % of the runs)")
+                kind_failed = True
+        if kind_failed:  # a failed kind part decides, whatever else is unknown
             verdict = DIFFERS
             reason = "fails: " + ", ".join(failed) + ("; no result for: " + ", ".join(unknown) if unknown else "")
         elif unknown:
             verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
-        elif "value" in c and not value_ok:
-            verdict = KIND_ONLY if kind_names else DIFFERS
-            reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if kind_names else "")
+        elif "value" in c and not parts["value"]:
+            verdict = KIND_ONLY if c.get("kind") else DIFFERS
+            reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if c.get("kind") else "")
         else:
             verdict, reason = AGREES, "every part holds"
         shown = ours.get("value") if "value" in c else (ours if len(ours) > 1 else next(iter(ours.values()), None))
@@ -329,14 +361,20 @@ def lateral_modes_below_threshold(src, claim):
 
 @quantity
 def mac_first_divergent_mode(src, claim):
-    """First lateral mode (1-based) of ``claim['mesh']`` whose MAC falls below ``analysis.mac_converged``;
-    one past the last compared mode when none does."""
+    """First lateral mode (1-based) of ``claim['mesh']`` whose MAC falls below ``analysis.mac_converged``.
+
+    When none of the compared modes does: one past the last of them if they reach beyond the
+    interval the claim accepts (the mesh diverges later than the text says), else None (the
+    compared modes cannot tell)."""
     mc = src.modal_convergence()
     if mc is None or claim["mesh"] not in mc["meshes"]:
         return None
     mac = mc["mac"][claim["mesh"]]
     bad = np.flatnonzero(mac < float(src.params.analysis["mac_converged"]))
-    return int(bad[0]) + 1 if bad.size else int(mac.size) + 1
+    if bad.size:
+        return int(bad[0]) + 1
+    # none below among the compared modes: a verdict only where they reach past the accepted interval
+    return int(mac.size) + 1 if mac.size > _interval(claim["value"])[1] else None
 
 
 @quantity
@@ -380,16 +418,13 @@ def _share(mask, where) -> float | None:
 
 
 @quantity
-def map_onset_rising(src, claim):
-    """Whether the lightest severe W_ob never falls with speed (:func:`drillstring.indicators.onset_trend`);
-    None with fewer than two speeds that have a severe point."""
-    from .indicators import onset_trend, severe_onset
+def map_severe_zone_recedes(src, claim):
+    """Whether the severe zone shrinks with speed (:func:`drillstring.indicators.severe_zone_recedes` of the
+    map's :func:`~drillstring.indicators.severe_onset`); None without a severe point."""
+    from .indicators import severe_onset, severe_zone_recedes
 
     m = _map(src, claim)
-    if m is None:
-        return None
-    trend = onset_trend(severe_onset(m.wob, m.rpm, m.severe))
-    return None if trend is None else bool(trend["rising"])
+    return None if m is None else severe_zone_recedes(severe_onset(m.wob, m.rpm, m.severe))
 
 
 @quantity

@@ -67,6 +67,21 @@ def config_dir() -> Path:
     return Path(str(importlib.resources.files("drillstring.defaults")))
 
 
+def load_cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]:
+    """The drilling conditions of Secs. 5.2-5.3 and App. D: case id -> (W_ob kN, top speed rpm).
+
+    Read from the ``cases`` block of the claims registry (default ``config/claims.yaml``), the one
+    place the text's conditions are written; the simulations need only this block, not the claims.
+    """
+    path = Path(path) if path is not None else config_dir() / "claims.yaml"
+    try:
+        block = yaml.safe_load(path.read_text())["cases"]
+        return {str(k): (float(v["wob"]), float(v["rpm"])) for k, v in block.items()}
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+        raise ConfigError(f"{path}: cannot read the drilling cases (cases: {{id: {{wob, rpm}}}}): "
+                          f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+
+
 def _problems(lines: list[str]) -> ConfigError:
     """One line per problem: a single problem is the whole message, several follow a count."""
     if len(lines) == 1:

@@ -209,17 +209,25 @@ def score(run: dict, params: ModelParameters) -> dict:
 def rank(runs: list[dict], params: ModelParameters, study=None) -> dict:
     """Candidates best first by (claims that agree, claims that agree in kind), with the tie at the top.
 
-    Returns ``ranking`` ([(candidate, score)], best first), ``tied`` (the candidates that share the
-    best counts, in the study's order) and ``best`` (the one of them the study's ``tie_break`` picks:
-    ``least_stiff``, the smallest k_bw, then the first layout in the study file).
+    Returns ``ranking`` ([(candidate, score)], best first; runs that could not be made, such as a
+    string that buckles, last), ``tied`` (the runs that share the best counts, in the study's order)
+    and ``best`` (the one of them the study's ``tie_break`` picks: ``least_stiff``, the smallest k_bw,
+    then the first layout in the study file).  A failed run is never tied or picked.
     """
     rule = _study(study)["tie_break"]["value"]
     order = list(candidates(params, path=study))
-    scored = [(r["candidate"], score(r, params), r) for r in runs]
+    unknown = sorted({r["candidate"] for r in runs} - set(order))
+    if unknown:
+        raise ConfigError(f"rank: candidates {unknown} are not in the study file; candidates are {order}")
+    ok = [r for r in runs if r["status"] == "ok"]
+    if not ok:
+        raise ConfigError(f"rank: no candidate run could be made ({', '.join(r['candidate'] for r in runs) or 'none'})")
+    scored = [(r["candidate"], score(r, params), r) for r in ok]
     scored.sort(key=lambda cs: (-cs[1]["agrees"], -cs[1]["in_kind"], order.index(cs[0])))
     top = (scored[0][1]["agrees"], scored[0][1]["in_kind"])
     tied = [c for c, s, _ in scored if (s["agrees"], s["in_kind"]) == top]
     stiffness = {c: r["stiffness"] for c, _, r in scored}
     if rule == "least_stiff":
         best = min(tied, key=lambda c: (stiffness[c], order.index(c)))
-    return {"ranking": [(c, s) for c, s, _ in scored], "tied": tied, "best": best, "tie_break": rule}
+    failed = [(r["candidate"], score(r, params)) for r in runs if r["status"] != "ok"]
+    return {"ranking": [(c, s) for c, s, _ in scored] + failed, "tied": tied, "best": best, "tie_break": rule}

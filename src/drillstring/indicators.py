@@ -8,11 +8,12 @@ here, so one claim has one number wherever it is reported.
 
 from __future__ import annotations
 
+import math
 from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["stick_slip_corner", "fraction", "map_statistics", "severe_onset", "onset_trend"]
+__all__ = ["stick_slip_corner", "fraction", "map_statistics", "severe_onset", "onset_trend", "severe_zone_recedes"]
 
 
 def stick_slip_corner(wob, rpm) -> np.ndarray:
@@ -77,3 +78,17 @@ def onset_trend(onset: Mapping[float, float | None]) -> dict[str, Any] | None:
     if len(found) < 2:
         return None
     return {"rising": all(b[1] >= a[1] for a, b in zip(found, found[1:])), "first": found[0], "last": found[-1]}
+
+
+def severe_zone_recedes(onset: Mapping[float, float | None]) -> bool | None:
+    """Whether the severe zone shrinks as the top speed rises (Sec. 5.3.3), from :func:`severe_onset`.
+
+    A speed without a severe point has its onset above the grid (+inf).  True when the onset, taken
+    in the order of increasing speed, never falls and rises at least once; a zone that is severe at
+    every speed from the same W_ob does not shrink.  None when no point of the map is severe.
+    """
+    values = [math.inf if w is None else float(w) for _, w in sorted(onset.items())]
+    if not values or all(math.isinf(v) for v in values):
+        return None
+    steps = list(zip(values, values[1:]))
+    return all(b >= a for a, b in steps) and any(b > a for a, b in steps)

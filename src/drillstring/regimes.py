@@ -57,20 +57,26 @@ def contact_share(v, w, clearance):
     return np.mean(r > clearance, axis=-1)
 
 
-def severity_before_contact(t, bit_speed, omega, first_contact_s, start_fraction: float = 0.5):
-    """Severity index (Eq. 5.2) of the recorded bit speed in the window before the first wall contact.
+def severity_before_contact(t, bit_speed, omega, first_contact_s):
+    """Severity index (Eq. 5.2) of the recorded bit speed between the end of the start-up and the first
+    wall contact.
 
-    The window is ``[start_fraction * t_c, t_c)`` for a first contact at ``t_c``: it leaves out the
-    start-up and ends at the impact.  NaN for a member that never touches, or whose window holds
-    fewer than :data:`MIN_STEADY_SAMPLES` samples.
+    The start-up of a string at rest ends when the bit first reaches the top speed ``omega``; the
+    window is ``[t_omega, t_c)`` for a first contact at ``t_c``.  NaN for a member that never touches,
+    whose bit never reaches the top speed before the contact, or whose window holds fewer than
+    :data:`MIN_STEADY_SAMPLES` samples: it has no regime before the impact to judge.
     """
     t, bit_speed = np.asarray(t), np.asarray(bit_speed)
+    omega = np.broadcast_to(np.asarray(omega, float), (bit_speed.shape[0],))
     out = np.full(bit_speed.shape[0], np.nan)
     for i, tc in enumerate(np.asarray(first_contact_s, float)):
-        window = (t >= start_fraction * tc) & (t < tc) if np.isfinite(tc) else np.zeros(t.size, bool)
+        reached = np.flatnonzero(bit_speed[i] >= omega[i])
+        if not np.isfinite(tc) or reached.size == 0:
+            continue
+        window = (t >= t[reached[0]]) & (t < tc)
         if np.count_nonzero(window) >= MIN_STEADY_SAMPLES:
             s = bit_speed[i, window]
-            out[i] = severity_index(s.max(), s.min(), np.asarray(omega)[i])
+            out[i] = severity_index(s.max(), s.min(), omega[i])
     return out
 
 
@@ -91,7 +97,7 @@ class Regime:
     max_radial_over_clearance_observation: np.ndarray  # steady window, observation node (what Fig. 5.9 reads)
     contact_positions_m: list  # per member: positions x (m) of the nodes touching in the steady window
     contact_share_observation: np.ndarray  # share of the steady window's samples with the observation node touching
-    severity_before_contact: np.ndarray  # S of the recorded bit speed before the first contact; NaN: no contact
+    severity_before_contact: np.ndarray  # S of the bit speed from the end of the start-up to the first contact
     steady_start_s: float  # start of the steady window (s)
 
     def member(self, i: int) -> dict:
@@ -109,7 +115,7 @@ class Regime:
             "contact_positions_m": [float(x) for x in self.contact_positions_m[i]],
             "contact_observation": bool(self.contact_observation[i]),
             "max_radial_over_clearance_observation": float(self.max_radial_over_clearance_observation[i]),
-            "contact_share_observation": float(self.contact_share_observation[i]),
+            "contact_share_observation": _none_if_nan(self.contact_share_observation[i]),
             "severity_before_contact": _none_if_nan(self.severity_before_contact[i]),
             "steady_start_s": float(self.steady_start_s),
         }

@@ -110,16 +110,6 @@ def collect(profile_name: str, model=None) -> dict:
         out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
         out["damping"] = lm["damping"]
 
-    mc_path = res / "modal_convergence.npz"
-    if mc_path.exists():
-        a, meta = read_npz(mc_path)
-        limit = float(params.analysis["mac_converged"])
-        first = {}
-        for mesh in meta["meshes"]:
-            bad = np.flatnonzero(a[f"mac/{mesh}"] < limit)
-            first[mesh] = int(bad[0]) + 1 if bad.size else None  # None: all compared modes correlate
-        out["mac_first_below_limit"] = first
-
     th_path = res / "time_histories_reduced.npz"
     if th_path.exists():
         _, meta = read_npz(th_path)

@@ -18,8 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .claims import cases as claims_cases
-from .config import ConfigError, OneLineParser, load_model, load_profile
+from .config import ConfigError, OneLineParser, load_cases, load_model, load_profile
 from .damping import MODELS, damping_model, fit_all, reference_points
 from .fem import DrillString
 from .modal import lateral_shapes_at, mac_diagonal, modal_analysis
@@ -125,7 +124,7 @@ def linear_model(params, profile, out: Path, modes=None) -> None:
 
 
 # Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm), from the claims registry
-CASES = claims_cases()
+CASES = load_cases()
 DAMPED_CASES = ("c100_80", "c220_40", "c220_60")  # Figs. 5.11-5.13
 
 
