@@ -262,8 +262,9 @@ def test_no_nonlinear_quantity_falls_to_a_tight_rule_by_accident(baselines):
     ("fig_5_22_probability_rayleigh", "summary.severe.always", "count"),
     ("fig_mc_convergence", "220kN_40rpm/rayleigh/run_rms_mm", "map_statistics"),
     ("fig_mc_convergence", "220kN_40rpm/rayleigh/summary.p_severe", "fraction"),
-    ("identification", "pass_matrix", "class"),
-    ("identification", "severity_220kN_40rpm", "severity"),
+    ("identification", "verdict_matrix", "class"),
+    ("identification", "tied[0]", "class"),
+    ("identification", "severity_220kN_40rpm_min_median_max", "severity"),
 ])
 def test_named_quantities_get_the_expected_kind(name, key, kind):
     assert checks.policy_for(name, key).kind == kind

@@ -353,7 +353,7 @@ POLICY: list[Rule] = [
     Rule(_MC, r"[^/]+/\w+/summary\.p_(severe|backward)", "fraction",
          "probability at one point (one run of four changing class is 0.25)", {"atol": 0.3}),
     # ------------------------------------------------------------ identification of the stabilizers
-    Rule(_ID, r"agrees|in_kind|verdict_matrix|best|tied|lever_arm_agrees\.\w+|lever_arm_regime_changes", "class",
+    Rule(_ID, r"agrees|in_kind|verdict_matrix|best|tied\[\d+\]|lever_arm_agrees\.\w+|lever_arm_regime_changes", "class",
          "verdicts of the claims used for the identification, per candidate: each verdict is a class"),
     Rule(_ID, r"severity_\w+", "severity", "severity index of the documented cases", {"atol": S_ATOL}),
 ]
