@@ -439,28 +439,32 @@ def map_backward_fraction(src, claim):
     return None if m is None else _share(m.backward_whirl == 1, m.backward_whirl >= 0)
 
 
-def _resonance(m: MapFields):
-    known = m.contact >= 0
-    return known, m.linear_ratio >= 1.0
+def _resonance(src, claim):
+    """(map, known points, points whose linear steady unbalance orbit reaches the clearance); None without
+    a map or without its linear orbit."""
+    m = _map(src, claim)
+    if m is None or m.linear_ratio is None:
+        return None
+    return m, m.contact >= 0, m.linear_ratio >= 1.0
 
 
 @quantity
 def map_contact_on_resonance_share(src, claim):
     """Share of the contact points whose linear steady unbalance orbit reaches the clearance."""
-    m = _map(src, claim)
-    if m is None or m.linear_ratio is None:
+    r = _resonance(src, claim)
+    if r is None:
         return None
-    known, on = _resonance(m)
+    m, known, on = r
     return _share(on, known & (m.contact == 1))
 
 
 @quantity
 def map_contact_rate_on_minus_off(src, claim):
     """P(contact | linear orbit reaches the clearance) - P(contact | it does not); None where a set is empty."""
-    m = _map(src, claim)
-    if m is None or m.linear_ratio is None:
+    r = _resonance(src, claim)
+    if r is None:
         return None
-    known, on = _resonance(m)
+    m, known, on = r
     a, b = _share(m.contact == 1, known & on), _share(m.contact == 1, known & ~on)
     return None if a is None or b is None else a - b
 
