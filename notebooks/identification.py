@@ -131,7 +131,7 @@ for k, (case, marker) in enumerate((("c220_40", "o"), ("c160_105", "s"))):
 bx.set_yticks(y, [""] * len(y))
 bx.set_ylim(len(y) - 0.5, -0.5)
 bx.set_xlabel("severity index S")
-bx.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), fontsize=8)
+bx.legend(loc="lower center", bbox_to_anchor=(0.5, 1.01), fontsize=8)
 figures.label_panels([ax, bx])
 fig.tight_layout()
 
