@@ -22,9 +22,8 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 import numpy as np
-import yaml
 
-from .config import ConfigError, config_dir, load_cases
+from .config import ConfigError, _read, config_dir, load_cases
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
            "evaluate", "ResultFiles", "CandidateRun", "MapFields", "QUANTITIES", "text_value"]
@@ -38,10 +37,7 @@ _TESTS = ("equals", "at_least", "at_most", "above", "below", "exists", "within",
 def registry(path: str | Path | None = None) -> dict:
     """The claims registry (default ``config/claims.yaml``), checked: vocabulary, parts, tests, quantities."""
     path = Path(path) if path is not None else config_dir() / "claims.yaml"
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
-        raise ConfigError(f"{path}: cannot read the claims registry: {str(exc).splitlines()[0]}") from None
+    doc, _ = _read(path)  # the parameter files' reader: missing file, not text, invalid YAML
     if not isinstance(doc, dict) or not isinstance(doc.get("claims"), dict):
         raise ConfigError(f"{path}: needs a mapping 'claims' (claim id -> definition)")
     if tuple(doc.get("vocabulary", ())) != VOCABULARY:

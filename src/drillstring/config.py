@@ -74,10 +74,10 @@ def load_cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]
     place the text's conditions are written; the simulations need only this block, not the claims.
     """
     path = Path(path) if path is not None else config_dir() / "claims.yaml"
+    doc, _ = _read(path)
     try:
-        block = yaml.safe_load(path.read_text())["cases"]
-        return {str(k): (float(v["wob"]), float(v["rpm"])) for k, v in block.items()}
-    except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+        return {str(k): (float(v["wob"]), float(v["rpm"])) for k, v in doc["cases"].items()}
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise ConfigError(f"{path}: cannot read the drilling cases (cases: {{id: {{wob, rpm}}}}): "
                           f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
 
