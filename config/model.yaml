@@ -87,6 +87,10 @@ damping:
   reference_frequency: {value: [6.78, 26.93, 60.46, 106.59, 166.46, 242.49], unit: Hz, source: "Table 4.1, omega"}
   polynomial_order: {value: 3, unit: "-", source: "Sec. 4.1 model 3 (Eq. 4.12): k = 3 gives 4 coefficients for the 4 points kept"}
   polynomial_dropped_points: {value: [2, 3], unit: "1-based index", source: "Sec. 4.1: model 3 does not use the second and third points"}
+  # interpolate: the exact interpolation of the kept points (Sec. 4.1, "interpolated"; signed coefficients, c_n in R
+  # "assuming a finite range of damped frequencies"); nonnegative: a least-squares fit with c_n >= 0, the former
+  # project default (config/variants/polynomial_nonnegative.yaml).
+  polynomial_fit: {value: interpolate, unit: "-", source: "Sec. 4.1 model 3: the curve is interpolated through the kept points (docs/model_notes.md section 4)"}
 
 analysis:
   frequency_threshold: {value: 5.0, unit: Hz, source: "docs/model_notes.md §2 (Sec. 5.1)"}

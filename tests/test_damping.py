@@ -74,7 +74,7 @@ def test_adapted_law_fits_better_than_rayleigh(params):
 def test_polynomial_interpolation_of_points_1_4_5_6_needs_a_negative_coefficient():
     """Four odd powers through four points interpolate exactly, but only with c2* < 0.
 
-    So the non-negative fit (c_n >= 0, Sec. 4.1) cannot pass through the kept points
+    So the non-negative fit (c_n >= 0, the variant polynomial_nonnegative) cannot pass through the kept points
     and its residual is > 0: any c1 w + c2 w^3 + c3 w^5 with c >= 0 grows at least
     linearly from the origin, while the data stay flat between w* = 15.7 and 35.8.
     """
@@ -85,9 +85,10 @@ def test_polynomial_interpolation_of_points_1_4_5_6_needs_a_negative_coefficient
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_fit_coefficients_non_negative_and_kkt(params, model):
-    """NNLS optimality (KKT): c >= 0, gradient = 0 on free, >= 0 on active coefficients."""
-    fit = fit_damping(params, model)
+def test_fit_coefficients_non_negative_and_kkt(params, params_nonnegative, model):
+    """NNLS optimality (KKT): c >= 0, gradient = 0 on free, >= 0 on active coefficients (model 3: its
+    non-negative variant)."""
+    fit = fit_damping(params_nonnegative if model == "polynomial" else params, model)
     c = fit.coefficients
     assert np.all(c >= 0)
     A = design(model, WSTAR[USED[model]])
@@ -102,9 +103,9 @@ def test_fit_coefficients_non_negative_and_kkt(params, model):
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_fit_agrees_with_bounded_lsq(params, model):
-    """Independent solver: scipy.optimize.lsq_linear with bounds (0, inf)."""
-    fit = fit_damping(params, model)
+def test_fit_agrees_with_bounded_lsq(params, params_nonnegative, model):
+    """Independent solver: scipy.optimize.lsq_linear with bounds (0, inf) (model 3: its non-negative variant)."""
+    fit = fit_damping(params_nonnegative if model == "polynomial" else params, model)
     A = design(model, WSTAR[USED[model]])
     s = np.abs(A).max(axis=0)
     ref = scipy.optimize.lsq_linear(A / s, XI[USED[model]], bounds=(0, np.inf), method="bvls", tol=1e-14)
@@ -223,3 +224,96 @@ def test_torsional_rayleigh_damping(params, model_n, modes_n):
     # Eq. 4.2 with Table 5.1: b1 = 0.35 1/s, b2 = 0.06 s, 2 xi w = b1 + b2 w^2
     np.testing.assert_allclose(np.diag(modal), 0.35 + 0.06 * fm.omega**2, rtol=1e-8)
     assert np.abs(modal - np.diag(np.diag(modal))).max() < 1e-8 * np.abs(np.diag(modal)).max()
+
+
+# ------------------------------------------------------------------ model 3 as printed: the interpolant
+def exact_interpolant():
+    """Eq. 4.12 through points 1, 4, 5, 6 of Table 4.1 solved in exact rational arithmetic (sympy)."""
+    import sympy as sp
+
+    f = [sp.Rational(str(x)) for x in FREQ_HZ_TABLE]
+    xi = [sp.Rational(str(x)) / 100 for x in XI_PERCENT_TABLE]
+    rows = [[(f[j] / f[0]) ** (2 * n - 1) for n in range(4)] for j in USED["polynomial"]]
+    sol = sp.Matrix(rows).LUsolve(sp.Matrix([xi[j] for j in USED["polynomial"]]))
+    return np.array([float(v) for v in sol])
+
+
+def test_polynomial_is_the_exact_interpolant(params):
+    """Sec. 4.1: model 3 is *interpolated* through the kept points: exact there (to 1e-10), signed
+    coefficients equal to an exact rational solution, c* = [3.704e-3, 2.959e-4, -3.140e-7, 1.381e-10]."""
+    fit = fit_damping(params, "polynomial")
+    used = USED["polynomial"]
+    assert np.max(np.abs(fit.ratio(WSTAR[used]) - XI[used])) < 1e-10
+    assert np.max(np.abs(law("polynomial", fit.coefficients, WSTAR[used]) - XI[used])) < 1e-10
+    np.testing.assert_allclose(fit.coefficients, exact_interpolant(), rtol=1e-9)
+    np.testing.assert_allclose(fit.coefficients, [3.704e-3, 2.959e-4, -3.140e-7, 1.381e-10], rtol=1e-3)
+    assert fit.residual_norm < 1e-12
+
+
+def test_polynomial_interpolant_positive_for_every_frequency(params):
+    """xi = c0/w + w (c1 + c2 w^2 + c3 w^4): with c0, c1, c3 > 0 and c2^2 < 4 c1 c3 the quadratic in w^2
+    has no real root, so xi > 0 for every w* > 0 (not only on a sampled range).  Its minimum, 0.21 % near
+    w* = 3.6, and the over-damping above the data (1.9 % at w* = 50, 14.5 % at 70, 110 % at 100)."""
+    c = fit_damping(params, "polynomial").coefficients
+    assert c[0] > 0 and c[1] > 0 and c[3] > 0
+    assert c[2] ** 2 < 4 * c[1] * c[3]
+    w = np.geomspace(0.01, 1e4, 200001)
+    xi = law("polynomial", c, w)
+    assert xi.min() > 0
+    assert xi.min() == pytest.approx(0.00208, rel=0.01) and w[np.argmin(xi)] == pytest.approx(3.6, rel=0.01)
+    for wstar, expected in ((50, 0.0188), (70, 0.145), (100, 1.096)):
+        assert law("polynomial", c, wstar) == pytest.approx(expected, rel=0.01)
+
+
+@pytest.fixture(scope="module")
+def params_nonnegative():
+    from drillstring.config import config_dir
+
+    return load_model(config_dir() / "variants" / "polynomial_nonnegative.yaml")
+
+
+def test_nonnegative_variant_is_the_former_rayleigh_like_fit(params_nonnegative):
+    """The variant keeps the former default: c_n >= 0 drives c2* and c3* to zero (a Rayleigh law)."""
+    fit = fit_damping(params_nonnegative, "polynomial")
+    assert fit.coefficients[2] == 0 and fit.coefficients[3] == 0
+    assert fit.residual_norm > 1e-4  # it cannot pass through the points
+
+
+def test_interpolation_needs_as_many_points_as_coefficients(document):
+    doc = {**document, "damping": {k: dict(v) for k, v in document["damping"].items()}}
+    doc["damping"]["polynomial_dropped_points"]["value"] = [2]
+    with pytest.raises(ConfigError, match=r"damping.polynomial_order = 3 with 5 kept points .* needs order \+ 1 = 4"):
+        fit_damping(load_model(doc), "polynomial")
+
+
+def test_models_1_and_2_are_the_unconstrained_least_squares_fits(params):
+    """Sec. 4.1 fits models 1 and 2 by least squares to all six points with positive constants: on
+    Table 4.1 the bound is not active, so the non-negative fit equals the plain least-squares one."""
+    for model in ("rayleigh", "adapted"):
+        A = design(model, WSTAR)
+        ref, *_ = np.linalg.lstsq(A, XI, rcond=None)
+        assert np.all(ref > 0)
+        np.testing.assert_allclose(fit_damping(params, model).coefficients, ref, rtol=1e-8)
+
+
+def test_a_law_that_turns_negative_is_refused_on_the_modes_it_would_damp(document, params):
+    """A signed interpolant is admissible only on a finite range of frequencies (Sec. 4.1): a law negative
+    on some kept modes raises an error naming the law and the frequency range; nothing is clipped."""
+    doc = {**document, "damping": {k: dict(v) for k, v in document["damping"].items()}}
+    xi = list(document["damping"]["reference_damping_ratio"]["value"])
+    xi[5] = 0.05  # the last point low: c3* < 0 and the law falls below zero above the data
+    doc["damping"]["reference_damping_ratio"]["value"] = xi
+    bad = load_model(doc)
+    assert fit_damping(bad, "polynomial").coefficients[3] < 0
+    omega_1 = 2 * np.pi * 0.05
+    dm = damping_model(bad, "polynomial", omega_1)
+    omega = omega_1 * np.geomspace(1, 200, 60)
+    assert np.any(dm.ratio(omega) <= 0)
+    with pytest.raises(ConfigError, match=r"damping = 'polynomial': the damping ratio is not positive on \d+ of the "
+                                          r"60 modes of the test, between [\d.]+ and [\d.]+ Hz"):
+        dm.modal_damping(omega, "the test")
+    # the same law on the modes below its root is accepted
+    ok = omega[dm.ratio(omega) > 0][:5]
+    np.testing.assert_allclose(dm.modal_damping(ok), 2 * dm.ratio(ok) * ok)
+    # and the default law passes on the same modes
+    damping_model(params, "polynomial", omega_1).modal_damping(omega)

@@ -70,3 +70,23 @@ def test_element_rows_reproduce_a_cubic_exactly():
     np.testing.assert_allclose(Nv @ q, v(Le * t), atol=1e-12)
     np.testing.assert_allclose(Nw @ q, w(Le * t), atol=1e-12)
     np.testing.assert_allclose(Nphi @ q, phi(Le * t), atol=1e-12)
+
+
+def test_whirl_extent_and_radial_low_frequency_share_of_a_known_orbit():
+    """Closed forms: an orbit whose whirl spectrum has lines at +1.0 Hz (amplitude 1) and -3.5 Hz (0.05, above
+    the 1 % level) and -6 Hz (0.005, below it) reaches |f| = 3.5 Hz; a radius r = 1 + a cos(2 pi 0.2 t) +
+    b cos(2 pi 2 t) with a top speed of 1 Hz has the share a^2 / (a^2 + b^2) below half the top speed."""
+    from drillstring.regimes import radial_low_frequency_share, whirl_extent
+
+    dt, n = 0.01, 4000  # 40 s: every line falls on a bin
+    t = np.arange(n) * dt
+    z = np.exp(2j * np.pi * 1.0 * t) + 0.05 * np.exp(-2j * np.pi * 3.5 * t) + 0.005 * np.exp(-2j * np.pi * 6 * t)
+    assert whirl_extent(z.real, z.imag, dt)[0] == pytest.approx(3.5)
+    assert whirl_extent(z.real, z.imag, dt, level=0.001)[0] == pytest.approx(6.0)
+    a, b = 0.03, 0.04
+    r = 1 + a * np.cos(2 * np.pi * 0.2 * t) + b * np.cos(2 * np.pi * 2.0 * t)
+    theta = 2 * np.pi * 1.0 * t
+    share = radial_low_frequency_share(r * np.cos(theta), r * np.sin(theta), dt, 2 * np.pi * 1.0)
+    assert share[0] == pytest.approx(a**2 / (a**2 + b**2), rel=1e-9)
+    # a circular orbit has no radial variance: no share
+    assert np.isnan(radial_low_frequency_share(np.cos(theta), np.sin(theta), dt, 2 * np.pi)[0])

@@ -718,3 +718,25 @@ def test_cli_unstable_dt_fails_with_message():
     assert proc.returncode != 0
     assert "unstable" in proc.stderr
     assert proc.stdout == ""
+
+
+def test_model3_overdamped_modes_add_no_step_error(params):
+    """Damping model 3 gives xi > 1 to about 40 % of the reduced model's lateral modes (xi ~ 25 at the
+    last, w* = 180).  Centred damping keeps them stable, but their fast root turns into a slowly
+    decaying alternating one at dt = 1e-2 s.  Second computation at dt / 4: the change of the radial
+    indicators with the step is no larger for model 3 than for Rayleigh damping (no mode above
+    xi = 0.05), i.e. the over-damped modes add nothing to the step's own error (100 kN, 80 rpm, 30 s;
+    benchmarks/overdamped_step.py runs every case for 100 s)."""
+    from drillstring.damping import damping_model
+
+    p = load_model()  # the default start (at rest)
+    model = TimeDomainModel(p, "4n", 100e3, kind="reduced")
+    xi = damping_model(p, "polynomial", model.omega_1).ratio(model.families["y"].omega)
+    assert np.mean(xi > 1) > 0.3 and xi.max() > 10
+    dt = p.analysis["time_step_reduced"]
+    regimes = [model.regime(simulate(model, [80.0, 80.0], ["rayleigh", "polynomial"], duration=30.0, dt=step,
+                                     output_dt=dt)) for step in (dt, dt / 4)]
+    for key in ("max_radial_over_clearance_observation", "mean_radial_over_clearance_observation"):
+        coarse, fine = (getattr(r, key) for r in regimes)
+        change = np.abs(coarse / fine - 1.0)
+        assert change[1] <= 1.25 * change[0] + 0.005, (key, change)

@@ -3,12 +3,22 @@
 ``C = C_T + C_L`` (Eq. 4.1).  The torsional part is Rayleigh damping
 ``C_T = b1 M_T + b2 K_T`` (Eq. 4.2, Table 5.1).  The lateral part follows one of
 three damping-ratio laws fitted to Table 4.1 in dimensionless frequency
-``w* = w / w_1`` (Eq. 4.3) by non-negative least squares:
+``w* = w / w_1`` (Eq. 4.3):
 
 1. ``rayleigh``:   xi = (b1*/w* + b2* w*) / 2                 (Eq. 4.4)
 2. ``adapted``:    xi = (beta1*/w* + beta2* sqrt(w*)) / 2     (Eq. 4.8)
-3. ``polynomial``: xi = sum_{n=0}^{k} c_n* w*^(2n-1)          (Eq. 4.12), fitted without
-   the second and third points of Table 4.1 (Sec. 4.1).
+3. ``polynomial``: xi = sum_{n=0}^{k} c_n* w*^(2n-1)          (Eq. 4.12), without the second and
+   third points of Table 4.1 (Sec. 4.1).
+
+Models 1 and 2 are least-squares fits to all six points with positive constants (Sec. 4.1:
+b_L, beta in R+), solved as non-negative least squares; on Table 4.1 the constraint is not active,
+so they equal the unconstrained fits.  Model 3 is *interpolated* through the kept points
+(``damping.polynomial_fit: interpolate``, the default): k + 1 coefficients for k + 1 points, signed,
+which the text allows "assuming a finite range of damped frequencies".  Because a signed law can
+turn negative, every consumer that builds damping for a set of modes goes through
+:meth:`DampingModel.modal_damping`, which refuses a law that is not positive on all of them.
+``polynomial_fit: nonnegative`` keeps the former non-negative least-squares fit (c2* = c3* = 0 on
+Table 4.1, a Rayleigh law; ``config/variants/polynomial_nonnegative.yaml``).
 
 The laws are made dimensional with the first lateral natural frequency of this
 model (Eqs. 4.5, 4.9, 4.13) and turned into matrices spectrally (docs/model_notes.md
@@ -25,7 +35,7 @@ import scipy.optimize
 
 from .config import ConfigError, ModelParameters
 
-__all__ = ["MODELS", "DampingFit", "fit_damping", "fit_all", "DampingModel", "damping_model", "lateral_damping_matrix",
+__all__ = ["MODELS", "POLYNOMIAL_FITS", "DampingFit", "fit_damping", "fit_all", "DampingModel", "damping_model", "lateral_damping_matrix",
            "torsional_damping_matrix", "modal_damping"]
 
 MODELS = ("rayleigh", "adapted", "polynomial")
@@ -81,19 +91,34 @@ def reference_points(params: ModelParameters) -> tuple[np.ndarray, np.ndarray]:
     return f / f[0], xi
 
 
+POLYNOMIAL_FITS = ("interpolate", "nonnegative")
+
+
 def fit_damping(params: ModelParameters, model: str) -> DampingFit:
-    """Non-negative least-squares fit of one law to Table 4.1 (dimensionless)."""
+    """Fit one law to Table 4.1 (dimensionless): see the module docstring for each model's rule."""
     wstar, xi = reference_points(params)
     order = int(params.damping["polynomial_order"])
     used = np.arange(wstar.size)
+    method = "nonnegative"
     if model == "polynomial":
         dropped = np.asarray(params.damping["polynomial_dropped_points"], dtype=int) - 1
         used = np.setdiff1d(used, dropped)
+        method = params.damping["polynomial_fit"]
+        if method not in POLYNOMIAL_FITS:
+            raise ConfigError(f"damping.polynomial_fit = {method!r}: unknown; allowed are {list(POLYNOMIAL_FITS)}")
+        if method == "interpolate" and used.size != order + 1:
+            raise ConfigError(
+                f"damping.polynomial_order = {order} with {used.size} kept points of Table 4.1: an interpolation "
+                f"needs order + 1 = {order + 1} points (drop points with damping.polynomial_dropped_points, or use "
+                f"damping.polynomial_fit = 'nonnegative')")
     A, names, exps = _design(model, wstar[used], order)
-    # Scale columns so the NNLS problem is well conditioned (w*^5 reaches 6e7).
+    # Scale columns so the problem is well conditioned (w*^5 reaches 6e7).
     scale = np.max(np.abs(A), axis=0)
-    c_scaled, rnorm = scipy.optimize.nnls(A / scale, xi[used])
-    c = c_scaled / scale
+    if method == "interpolate":
+        c = np.linalg.solve(A / scale, xi[used]) / scale
+    else:
+        c_scaled, _ = scipy.optimize.nnls(A / scale, xi[used])
+        c = c_scaled / scale
     factor = 0.5 if model in ("rayleigh", "adapted") else 1.0
     return DampingFit(model, tuple(names), c, exps, factor, used, float(np.linalg.norm(A @ c - xi[used])))
 
@@ -116,6 +141,24 @@ class DampingModel:
     def ratio(self, omega) -> np.ndarray:
         """xi(omega) with omega in rad/s."""
         return self.fit.ratio(np.asarray(omega, dtype=float) / self.omega_1)
+
+    def modal_damping(self, omega, where: str = "the model") -> np.ndarray:
+        """``2 xi(w_i) w_i`` (1/s) of the modes ``omega`` (rad/s), refusing a law not positive on all of them.
+
+        A signed law (model 3 interpolated) is only admissible on a finite range of frequencies
+        (Sec. 4.1); this is the check that the range covers every mode a model keeps.  Nothing is clipped.
+        """
+        om = np.asarray(omega, dtype=float)
+        xi = self.ratio(om)
+        bad = ~(xi > 0)
+        if np.any(bad):
+            f = om[bad] / (2 * np.pi)
+            raise ConfigError(
+                f"damping = {self.name!r}: the damping ratio is not positive on {int(bad.sum())} of the {om.size} "
+                f"modes of {where}, between {f.min():.4g} and {f.max():.4g} Hz (w* = {f.min() * 2 * np.pi / self.omega_1:.4g}"
+                f" to {f.max() * 2 * np.pi / self.omega_1:.4g}; smallest xi = {xi[bad].min():.3g}); a law must be "
+                f"positive on every mode it damps: change damping.polynomial_* or keep fewer modes")
+        return modal_damping(om, xi)
 
     @property
     def dimensional_coefficients(self) -> dict[str, float]:
@@ -149,7 +192,7 @@ def lateral_damping_matrix(M: np.ndarray, shapes: np.ndarray, omega: np.ndarray,
     ``shapes`` must hold all modes of the family, mass normalised on ``M``.
     """
     MPhi = M @ shapes
-    return (MPhi * modal_damping(omega, model.ratio(omega))) @ MPhi.T
+    return (MPhi * model.modal_damping(omega, "a lateral family of the full model")) @ MPhi.T
 
 
 def torsional_damping_matrix(M_T, K_T, params: ModelParameters):

@@ -13,7 +13,7 @@ from .config import ConfigError
 
 from .timedomain import SimulationResult
 
-__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "rolling_whirl_frequency", "contact_share",
+__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "whirl_extent", "radial_low_frequency_share", "ensemble_key", "rolling_whirl_frequency", "contact_share",
            "severity_before_contact", "Regime", "identify", "ensemble_directions", "run_ensemble",
            "ensemble_settings"]
 
@@ -99,6 +99,10 @@ class Regime:
     contact_share_observation: np.ndarray  # share of the steady window's samples with the observation node touching
     severity_before_contact: np.ndarray  # S of the bit speed from the end of the start-up to the first contact
     steady_start_s: float  # start of the steady window (s)
+    # the damping models' comparison (Sec. 5.3.2): read at the observation node in the steady window
+    whirl_extent_hz: np.ndarray | None = None  # largest |f| of the whirl spectrum reaching 1 % of its peak
+    radial_low_frequency_share: np.ndarray | None = None  # share of r's variance below half the top speed
+    mean_radial_over_clearance_observation: np.ndarray | None = None  # mean r / r_c
 
     def member(self, i: int) -> dict:
         first = float(self.first_contact_s[i])
@@ -118,11 +122,42 @@ class Regime:
             "contact_share_observation": _none_if_nan(self.contact_share_observation[i]),
             "severity_before_contact": _none_if_nan(self.severity_before_contact[i]),
             "steady_start_s": float(self.steady_start_s),
+            **{k: _none_if_nan(getattr(self, k)[i]) for k in COMPARISON_FIELDS if getattr(self, k) is not None},
         }
 
 
 def _none_if_nan(x) -> float | None:
     return None if np.isnan(x) else float(x)
+
+
+COMPARISON_FIELDS = ("whirl_extent_hz", "radial_low_frequency_share", "mean_radial_over_clearance_observation")
+# The level of the whirl spectrum's extent, relative to its own largest peak: the spectrum has no window, so
+# leakage sets a floor not far below 1 % of the peak (a lower level would measure the floor).
+WHIRL_EXTENT_LEVEL = 0.01
+
+
+def whirl_extent(v, w, dt: float, level: float = WHIRL_EXTENT_LEVEL):
+    """Largest |f| (Hz) at which the whirl spectrum (:func:`whirl_spectrum`) reaches ``level`` times its peak."""
+    f, amp = whirl_spectrum(v, w, dt)
+    amp = np.atleast_2d(amp)
+    reach = amp >= level * amp.max(axis=-1, keepdims=True)
+    return np.where(reach, np.abs(f), 0.0).max(axis=-1)
+
+
+def radial_low_frequency_share(v, w, dt: float, omega):
+    """Share of the variance of the radial displacement ``r = |v + j w|`` at frequencies below half the top
+    speed (``omega`` in rad/s): the slow modulation of the orbit ("a secondary low frequency", Sec. 5.3.2).
+    NaN for a constant ``r``."""
+    r = np.hypot(np.atleast_2d(v), np.atleast_2d(w))
+    mean = r.mean(axis=-1, keepdims=True)
+    r = r - mean
+    power = np.abs(np.fft.rfft(r, axis=-1)) ** 2
+    f = np.fft.rfftfreq(r.shape[-1], dt)
+    low = f[None, :] < 0.5 * np.asarray(omega, float).reshape(-1, 1) / (2 * np.pi)
+    total = power[:, 1:].sum(axis=-1)
+    constant = r.std(axis=-1) <= 1e-9 * np.abs(mean[:, 0])  # round-off of a circular orbit
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(constant | ~(total > 0), np.nan, (power * low)[:, 1:].sum(axis=-1) / total)
 
 
 # Fewest recorded samples in the steady window from which a whirl frequency is read: with two, the
@@ -150,7 +185,9 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
             f"must be >= {need:.3g} s"
         )
     v, w = result.v_obs[:, steady], result.w_obs[:, steady]
-    whirl = np.where(result.diverged, np.nan, dominant_whirl(np.nan_to_num(v), np.nan_to_num(w), dt_out))
+    v0, w0 = np.nan_to_num(v), np.nan_to_num(w)
+    whirl = np.where(result.diverged, np.nan, dominant_whirl(v0, w0, dt_out))
+    gone = lambda x: np.where(result.diverged, np.nan, x)  # noqa: E731
     r_o = outer_radius if outer_radius is not None else np.nan
     rolling = rolling_whirl_frequency(result.omega, r_o, result.observation_clearance) / (2 * np.pi)
     return Regime(
@@ -165,6 +202,9 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
         steady_start_s=float(result.steady_start),
         contact_share_observation=np.where(result.diverged, np.nan,
                                            contact_share(v, w, result.observation_clearance)),
+        whirl_extent_hz=gone(whirl_extent(v0, w0, dt_out)),
+        radial_low_frequency_share=gone(radial_low_frequency_share(v0, w0, dt_out, result.omega)),
+        mean_radial_over_clearance_observation=gone(np.hypot(v0, w0).mean(axis=-1) / result.observation_clearance),
         **_contact_diagnostics(result),
     )
 
@@ -192,9 +232,16 @@ def ensemble_directions(size: int, seed: int) -> np.ndarray:
     return np.random.default_rng(int(seed)).uniform(0.0, 2.0 * np.pi, int(size))
 
 
-def run_ensemble(model, rpm, damping: str, *, size: int, amplitude: float, seed: int,
+def ensemble_key(case: str, damping: str = "rayleigh") -> str:
+    """Key of a case's ensemble in a result file: the case for Rayleigh damping, else ``<case>/<damping>``."""
+    return case if damping == "rayleigh" else f"{case}/{damping}"
+
+
+def run_ensemble(model, rpm, damping, *, size: int, amplitude: float, seed: int,
                  **simulate_kwargs) -> list[list[dict]]:
     """The regimes of ``size`` runs per top speed, each started from a perturbed lateral state.
+
+    ``damping`` is one law for every speed or one per speed.
 
     Every speed of ``rpm`` runs ``size`` times, member ``k`` displaced by ``amplitude`` (m) along
     the first lateral mode in the direction ``ensemble_directions(size, seed)[k]``
@@ -207,6 +254,8 @@ def run_ensemble(model, rpm, damping: str, *, size: int, amplitude: float, seed:
     rpm = [float(r) for r in np.atleast_1d(rpm)]
     directions = np.tile(ensemble_directions(size, seed), len(rpm))
     speeds = np.repeat(rpm, int(size))
+    if not isinstance(damping, str):  # one law per speed
+        damping = [str(d) for d in np.repeat(np.asarray(damping, object), int(size))]
     res = simulate(model, speeds, damping, initial_displacement=model.lateral_perturbation(directions, amplitude),
                    **simulate_kwargs)
     reg = model.regime(res)

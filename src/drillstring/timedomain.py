@@ -314,8 +314,8 @@ class TimeDomainModel:
     def lateral_modal_damping(self, name: str, family: str = "y") -> np.ndarray:
         """Diagonal modal damping 2 xi omega of the kept lateral modes of ``family`` (reduced model)."""
         dm = damping_model(self.params, name, self.omega_1)
-        om = self.families[family].omega
-        return 2.0 * dm.ratio(om) * om
+        fam = self.families[family]
+        return dm.modal_damping(fam.omega, f"the {self.kind} model's {family} family ({fam.n} modes)")
 
     def _damping_ops(self, damping, B: int, lateral_modal=None):
         """Per-family damping operators for the batch."""
@@ -496,7 +496,7 @@ class TimeDomainModel:
             fam = self.families[f]
             P = fam.P if fam.P is not None else self.modal.families[f].shapes
             om = fam.omega
-            c = 2.0 * damping_model(self.params, damping, self.omega_1).ratio(om) * om
+            c = damping_model(self.params, damping, self.omega_1).modal_damping(om, f"the {f} family")
             modal_f = P.T @ loads[f][self.family_all[f]]
             eta = Omega[:, None] ** 2 * modal_f / (om**2 - Omega[:, None] ** 2 + 1j * Omega[:, None] * c)
             phys = eta @ P.T  # (B, n_family_dof)

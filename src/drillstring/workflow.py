@@ -154,7 +154,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
 
     Members with the same W_ob share a modal basis and run as one batch.
     """
-    from .regimes import ensemble_settings, run_ensemble
+    from .regimes import ensemble_key, ensemble_settings, run_ensemble
     from .timedomain import TimeDomainModel, simulate
 
     duration = profile["time_histories.reduced_duration"]
@@ -179,13 +179,12 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
             cases_meta[f"{name}/{dm}"] = {"wob_kN": wob, "rpm": r, "damping": dm, **reg.member(i)}
         arrays[f"modes/{wob:g}"] = np.array([model.families[f].n for f in ("y", "z", "torsion")])
         stability[f"{wob:g}"] = model.stability_limit()
-        # the seeded ensemble of every case (Rayleigh), in its own batch: the spread of the chaotic indicators
-        names = [name for name, (w, _) in CASES.items() if w == wob]
+        # the seeded ensemble of every run above, in its own batch: the spread of the chaotic indicators.
+        # Keyed by the case for Rayleigh damping, "<case>/<damping>" for the other laws (ensemble_key).
         t0 = time.perf_counter()
-        runs = run_ensemble(model, [CASES[n][1] for n in names], "rayleigh", **ensemble_settings(profile),
-                            duration=duration, output_dt=out_dt)
-        ensembles.update(zip(names, runs))
-        log.info("W_ob %g kN: ensemble of %d x %d runs, %.1f s wall", wob, len(names), len(runs[0]),
+        runs = run_ensemble(model, rpm, damping, **ensemble_settings(profile), duration=duration, output_dt=out_dt)
+        ensembles.update({ensemble_key(name, dm): r for (name, _, dm), r in zip(members, runs)})
+        log.info("W_ob %g kN: ensemble of %d x %d runs, %.1f s wall", wob, len(members), len(runs[0]),
                  time.perf_counter() - t0)
     meta = stamp(params, profile, kind="reduced", n_modes=int(params.analysis["reduced_modes"]),
                  dt=params.analysis["time_step_reduced"], duration=duration, cases=cases_meta, stability_limit_s=stability,
