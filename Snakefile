@@ -186,13 +186,22 @@ FIGURES = {
 FAMILY_INPUTS = {
     # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map
     # and the modes of the lightest and heaviest W_ob of the grid
+    # and the modes of the lightest and heaviest W_ob of the grid; every law's map (map_<law>) for the
+    # claims that compare the laws
     "map": lambda m: {"map": f"{RES}/maps/map_{m['damping']}.nc",
                       **({"reference": f"{RES}/maps/map_{m['reference']}.nc"} if m.get("reference") else {}),
+                      **{f"map_{d}": f"{RES}/maps/map_{d}.nc" for d in MAP_GRID.damping},
                       **modes_roles(modes_files(SIM_MESH, sorted({min(MAP_GRID.wob), max(MAP_GRID.wob)})))},
     # Figs. 5.19-5.21: one file holds the bands of every law
     "frf_band": lambda m: {"frf_bands": f"{RES}/frf_bands.npz", **modes_roles(MODES["reference"])},
-    # Figs. 5.22-5.24
-    "probability_map": lambda m: {"pmap": f"{RES}/probability/pmap_{m['damping']}.nc"},
+    # Figs. 5.22-5.24: the member's map and, for 5.23 and 5.24, the Rayleigh one; every law's probability
+    # map and dynamic map (its linear orbit marks the resonances) for the claims
+    "probability_map": lambda m: {"pmap": f"{RES}/probability/pmap_{m['damping']}.nc",
+                                  **({"reference": f"{RES}/probability/pmap_{m['reference']}.nc"}
+                                     if m.get("reference") else {}),
+                                  **{f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
+                                  **{f"map_{d}": f"{RES}/maps/map_{d}.nc" for d in P_GRID.damping
+                                     if d in MAP_GRID.damping}},
     # Figs. 5.5-5.7: the two full runs of the member's case, not those of the other cases
     "complete_vs_simplified": lambda m: {k: f"{RES}/full/{m['case']}_{k}.npz" for k in ("simplified", "complete")},
     # Figs. D.1-D.3: the two full runs of the case and the reduced runs

@@ -20,10 +20,14 @@
 # 3. polynomial, $\xi = \sum_{n=0}^{3} c_n^*\,\omega^{*\,2n-1}$ (Eq. 4.12), fitted without
 #    the second and third points.
 #
-# All coefficients are required to be non-negative, so that $\xi > 0$ at every frequency
-# (Sec. 4.1); the library fits them by non-negative least squares. This notebook draws
-# the three curves over the data, as Fig. 4.1 does, and checks the coefficients against
-# the `linear_model` result of the workflow.
+# Laws 1 and 2 are least-squares fits to all six points with positive constants (Sec. 4.1);
+# the library solves them as non-negative least squares, and on these data the bound is not
+# active. Law 3 is *interpolated* through the four points it keeps (Sec. 4.1): four
+# coefficients for four points, signed, which the text admits on a finite range of frequencies
+# (`damping.polynomial_fit: interpolate`). This notebook draws the three curves over the data,
+# as Fig. 4.1 does, checks the coefficients against the `linear_model` result of the workflow,
+# and shows the former non-negative fit of law 3 (the variant `polynomial_nonnegative`) for
+# comparison.
 
 # %%
 import json
@@ -32,7 +36,8 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 from drillstring import figures
-from drillstring.damping import MODELS, fit_all, reference_points
+from drillstring.config import config_dir, load_model
+from drillstring.damping import MODELS, fit_all, fit_damping, reference_points
 
 figures.style()
 ctx = figures.context("fig_4_1_damping_fits")
@@ -65,33 +70,45 @@ for m in MODELS:
     print(f"{m:10s} residuals (%): {np.array2string(residuals[m], precision=3)}   points used: {used.tolist()}")
 
 # %% [markdown]
-# The polynomial law has four coefficients for the four points it keeps, so without the
-# sign constraint it would pass through them exactly. For comparison we solve that
-# square system too; the library does not use this curve.
+# ## Law 3: the interpolant, its sign and the former non-negative fit
+#
+# Law 3 passes through the four kept points (residuals above). One of its coefficients is
+# negative; the law is still positive for every frequency, because $\xi = c_0^*/\omega^* +
+# \omega^*(c_1^* + c_2^*\omega^{*2} + c_3^*\omega^{*4})$ and the bracket, a quadratic in
+# $\omega^{*2}$, has no real root when $c_2^{*2} < 4 c_1^* c_3^*$. The non-negative
+# least-squares fit, the former default, sets $c_2^* = c_3^* = 0$.
 
 # %%
 polynomial = fits["polynomial"]
 kept = polynomial.used_points
-interpolant = np.linalg.solve(wstar[kept, None] ** polynomial.exponents, xi[kept])
+c = polynomial.coefficients
 scientific = {"float_kind": lambda v: f"{v:.4e}"}
-print("exact interpolant c_n* =", np.array2string(interpolant, formatter=scientific))
-print("negative coefficients:", [polynomial.names[i] for i in np.flatnonzero(interpolant < 0)])
-print("non-negative fit c_n* =", np.array2string(polynomial.coefficients, formatter=scientific))
+print("interpolant c_n* =", np.array2string(c, formatter=scientific),
+      "| negative:", [polynomial.names[i] for i in np.flatnonzero(c < 0)])
+print(f"c2*^2 = {c[2] ** 2:.3e} < 4 c1* c3* = {4 * c[1] * c[3]:.3e}: positive for every w* > 0 -> "
+      f"{c[2] ** 2 < 4 * c[1] * c[3]}")
+dense = np.geomspace(0.1, 1000.0, 100001)
+print(f"smallest ratio {100 * polynomial.ratio(dense).min():.3f} % at w* = {dense[np.argmin(polynomial.ratio(dense))]:.2f}; "
+      + ", ".join(f"{100 * polynomial.ratio(w):.3g} % at w* = {w:g}" for w in (50, 70, 100, 180)))
+nonnegative = fit_damping(load_model(config_dir() / "variants" / "polynomial_nonnegative.yaml"), "polynomial")
+print("non-negative fit (variant polynomial_nonnegative) c_n* =",
+      np.array2string(nonnegative.coefficients, formatter=scientific),
+      f"| its largest residual at the kept points {100 * nonnegative.max_abs_residual(wstar[kept], xi[kept]):.3f} %")
 
 # %%
 curve_wstar = np.linspace(0.8, 40.0, 400)
 curves = {m: fits[m].ratio(curve_wstar) for m in MODELS}
-interpolant_curve = np.sum(interpolant * curve_wstar[:, None] ** polynomial.exponents, axis=1)
+nonnegative_curve = nonnegative.ratio(curve_wstar)
 labels = {"rayleigh": "1: Rayleigh (Eq. 4.4)", "adapted": "2: adapted Rayleigh (Eq. 4.8)",
-          "polynomial": "3: polynomial, non-negative (Eq. 4.12)"}
+          "polynomial": "3: polynomial, interpolated (Eq. 4.12)"}
 styles = {"rayleigh": "-", "adapted": "--", "polynomial": "-."}
 dropped = np.setdiff1d(np.arange(wstar.size), kept)
 
 fig, ax = plt.subplots(figsize=(6.5, 5.0))
 for m in MODELS:
     ax.plot(curve_wstar, 100 * curves[m], ls=styles[m], label=labels[m])
-ax.plot(curve_wstar, 100 * interpolant_curve, color="0.55", ls=":", lw=1.2,
-        label="exact interpolant of points 1, 4, 5, 6 (not used)")
+ax.plot(curve_wstar, 100 * nonnegative_curve, color="0.55", ls=":", lw=1.2,
+        label="3, non-negative fit (variant, not used)")
 ax.plot(wstar[kept], 100 * xi[kept], "ko", ms=5, label="Table 4.1")
 ax.plot(wstar[dropped], 100 * xi[dropped], "o", ms=5, mfc="white", mec="k",
         label="Table 4.1, not used by law 3")
@@ -129,7 +146,7 @@ ctx.save(fig, {
     "curve_wstar": curve_wstar[::4],
     **{f"xi_{m}": curves[m][::4] for m in MODELS},
     "coefficients": {m: dict(zip(fits[m].names, fits[m].coefficients)) for m in MODELS},
-    "exact_interpolant_coefficients": interpolant,
+    "nonnegative_fit_coefficients": nonnegative.coefficients,
     "residuals_percent": residuals,
 })
 
@@ -140,14 +157,12 @@ ctx.save(fig, {
 #   the first.* Ours does so above the upper crossing printed above and between the two
 #   crossings; very close to $\omega^* = 1$, though, the adapted law lies a little
 #   *below* the Rayleigh law, as the values printed at $\omega^* = 1$ show.
-# - *Dropping the second and third points does not spoil the polynomial fit.* This is
-#   where we differ. The exact interpolant of the four kept points has a negative
-#   coefficient (printed above), so the non-negative fit cannot reach it: it sets the
-#   higher coefficients to zero and law 3 reduces to a two-term, Rayleigh-like law
-#   ($c_0^*/\omega^* + c_1^*\omega^*$) that misses even the kept points by the residuals
-#   printed above. Chapter 5 describes law 3 as exact at the known points and as
-#   over-damping high frequencies; that matches the signed interpolant (dotted grey),
-#   whose $\omega^{*5}$ term makes it grow fast beyond the data, not the non-negative
-#   fit. The text therefore seems to have used signed coefficients, contrary to its own
-#   statement that $c_n \in \mathbb{R}_+$. Which of the two the reproduction should use
-#   is a modelling decision for `config/model.yaml`, not for this figure.
+# - *Dropping the second and third points does not spoil the polynomial fit.* Law 3 is exact
+#   at the four points it keeps (residuals printed above, zero to round-off) and misses the two
+#   dropped ones by the residuals printed for points 2 and 3; on the plotted range the curve
+#   stays close to the data, as the text says. Beyond the data the $\omega^{*5}$ term takes
+#   over: the ratio grows to the values printed above, the over-damping of the high frequencies
+#   that Sec. 5.3.3 invokes for Fig. 5.16. The text also states $c_n \in \mathbb{R}_+$ as the
+#   safe choice; the interpolant needs a negative $c_2^*$, which it allows "assuming a finite
+#   range of damped frequencies". Our interpolant is in fact positive at every frequency (the
+#   discriminant check above), and every model checks it on the modes it keeps.

@@ -82,7 +82,7 @@ for i, m in enumerate(MODELS):
     ax.plot(mode_hz, 100 * ratio_at_modes[m], markers[m], color=f"C{i}", ms=3, mfc="none", label=labels[m])
 ax.axvline(threshold_hz, color="k", ls="--", lw=0.9, label=f"threshold {threshold_hz:g} Hz")
 ax.set_xlim(0.0, threshold_hz * 1.03)
-ax.set_ylim(0.0, None)
+ax.set_yscale("log")  # law 3 spans three decades over the band
 ax.set_xlabel("lateral natural frequency (Hz)")
 ax.set_ylabel(r"damping ratio $\xi$ (%)")
 ax.set_title(f"Lateral damping ratios, mesh {linear_model['mesh']}, $W_{{ob}}$ = {linear_model['wob_N'] / 1e3:g} kN")
@@ -101,17 +101,16 @@ polynomial_to_rayleigh = ratio_at_modes["polynomial"] / ratio_at_modes["rayleigh
 print(f"polynomial / Rayleigh over the band: {polynomial_to_rayleigh.min():.3f} .. {polynomial_to_rayleigh.max():.3f}")
 
 # %% [markdown]
-# For the discussion below: the signed, exact interpolant of the polynomial law (see the
-# Fig. 4.1 notebook) evaluated at the last mode below the threshold.
+# For the discussion below: the ratio of each law at the last mode below the threshold and the
+# number of modes below the threshold that law 3 over-damps ($\xi > 1$).
 
 # %%
-polynomial = models["polynomial"].fit
-kept = polynomial.used_points
-wstar_all, xi_all = reference_points(ctx.params)
-interpolant = np.linalg.solve(wstar_all[kept, None] ** polynomial.exponents, xi_all[kept])
 last_wstar = 2 * np.pi * mode_hz[-1] / omega_1
-print(f"signed interpolant at the last mode (w* = {last_wstar:.0f}): "
-      f"xi = {100 * np.sum(interpolant * last_wstar ** polynomial.exponents):.0f} %")
+print(f"at the last mode below the threshold (w* = {last_wstar:.0f}): "
+      + ", ".join(f"{m} {100 * models[m].fit.ratio(last_wstar):.3g} %" for m in MODELS))
+xi_poly = ratio_at_modes["polynomial"]
+print(f"law 3 over-damps (xi > 1) {int(np.sum(xi_poly > 1))} of the {mode_hz.size} lateral modes below the threshold"
+      + (f", from {mode_hz[xi_poly > 1].min():.2f} Hz up" if np.any(xi_poly > 1) else ""))
 
 # %%
 ctx.save(fig, {
@@ -132,13 +131,11 @@ ctx.save(fig, {
 # to explain why model 3 confines the response to low frequencies (Sec. 5.3.3, Figs. 5.13
 # and 5.16).
 #
-# The first property holds here: at the last mode the adapted ratio is clearly the
-# smallest of the three (values printed above). The second does not: with non-negative
-# coefficients the polynomial law has lost its higher terms (Fig. 4.1 notebook) and stays
-# within the printed band of ratios to the Rayleigh law, i.e. slightly *below* it, over
-# the whole band. The signed interpolant would instead give the enormous ratio printed
-# above at the last mode, a strongly over-damped high band, as the text describes.
-# Whichever form is chosen, every law is an extrapolation here: Table 4.1 covers only the
-# shaded band, below the printed limit, and the remaining modes printed above lie beyond
-# it. Keep this in mind when the later maps (Figs. 5.14–5.16) are compared with the
-# dissertation.
+# Both hold here. At the last mode below the threshold the adapted ratio is the smallest of the
+# three and the polynomial one far above the others (values printed above): law 3, interpolated
+# through the kept points of Table 4.1, grows with $\omega^{*5}$ beyond the data and over-damps the
+# upper part of the band (10 % near 3 Hz, above 100 % from about 4.6 Hz); below it (the speeds of the drilling cases and the
+# first lateral modes), the three laws stay within the printed band of ratios to the Rayleigh
+# law. Every law is an extrapolation here: Table 4.1 covers only the shaded band, below the
+# printed limit, and the remaining modes lie beyond it. Keep this in mind when the later maps
+# (Figs. 5.14-5.16) are compared with the dissertation.

@@ -157,6 +157,15 @@ if DAMPING != "rayleigh":
 # %%
 fig = frf.draw_frf_bands(bands, modes, summary)
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
+# %%
+verdicts = ctx.claims(frf_bands=ctx.input("frf_bands", "frf_bands.npz"))
+
 # %%
 ctx.save(fig, frf_analysis.frf_band_data(bands, modes, summary, resolution, where))
 

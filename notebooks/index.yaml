@@ -9,7 +9,7 @@
 #           complete_vs_simplified (5.5-5.7), full_vs_reduced (D.1-D.3), damping_models (5.11-5.13);
 #   member  the values the notebook draws the figure for (ctx.member):
 #             damping  lateral damping law (map, frf_band, probability_map);
-#             reference  the map compared with (map; absent for the Rayleigh map itself);
+#             reference  the map compared with (map, probability_map; absent for the Rayleigh map itself);
 #             case  drilling condition c<W_ob kN>_<rpm> (complete_vs_simplified, full_vs_reduced,
 #                   damping_models);
 #             zoom_s  the dissertation's zoom window in s, null where it gives none (full_vs_reduced);
@@ -534,7 +534,7 @@ fig_5_23_probability_adapted:
   chapter: "Chapter 5: results"
   caption: "Probability maps with the adapted Rayleigh mean damping."
   family: probability_map
-  member: {damping: adapted}
+  member: {damping: adapted, reference: rayleigh}
   text:
     title: "Fig. 5.23 — probability maps with the random adapted Rayleigh lateral damping ($C_{L_2}$)"
     claims: |-
@@ -566,7 +566,7 @@ fig_5_24_probability_polynomial:
   chapter: "Chapter 5: results"
   caption: "Probability maps with the polynomial mean damping."
   family: probability_map
-  member: {damping: polynomial}
+  member: {damping: polynomial, reference: rayleigh}
   text:
     title: "Fig. 5.24 — probability maps with the random polynomial lateral damping ($C_{L_3}$)"
     claims: |-

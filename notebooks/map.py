@@ -187,6 +187,23 @@ else:
     print(f"{DAMPING}: no reference map")
 
 # %% [markdown]
+# ## The laws per speed band
+#
+# The shares of the points of each law's map, per speed band (40-70, 75-105, 110-140 rpm), that are
+# severe, whirl backward, touch the wall, show impact-induced torsion (contact with $S \ge 0.4$) or lie
+# on a linear resonance (the linear steady unbalance orbit of that law reaches the clearance). The
+# last row is the mechanism check of the comparison claims: if a law's over-damping of the high
+# frequencies were to remove contact, its linear orbit would reach the clearance at fewer points.
+
+# %%
+claim_files = {f"map_{d}": ctx.input(f"map_{d}", f"maps/map_{d}.nc") for d in ctx.roles("map_", "maps/map_{}.nc")}
+band_shares = map_analysis.map_band_shares(claim_files, ctx.params, [d.removeprefix("map_") for d in claim_files])
+print(f"{'share of points':24s} " + " ".join(f"{a:g}-{b:g} rpm".rjust(12) for a, b in map_analysis.SPEED_BANDS))
+for flag, rows in band_shares.items():
+    for law, vals in rows.items():
+        print(f"{flag + ' ' + law:24s} " + " ".join("n/a".rjust(12) if v is None else f"{v:12.3f}" for v in vals))
+
+# %% [markdown]
 # ## The figure
 #
 # Panel (a): the severity index with the $S$ = 0.8 contour. Panel (b): the dominant
@@ -206,10 +223,10 @@ fig = maps.draw_dynamic_map(the_map)
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(**{f"map_{DAMPING}": ctx.input("map", f"maps/map_{DAMPING}.nc")})
+verdicts = ctx.claims(**claim_files)
 
 # %%
-ctx.save(fig, map_analysis.dynamic_map_data(the_map, lateral, reference, changes))
+ctx.save(fig, {**map_analysis.dynamic_map_data(the_map, lateral, reference, changes), "band_shares": band_shares})
 
 # %% [markdown]
 # ## Comparison with the dissertation

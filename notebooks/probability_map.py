@@ -117,13 +117,53 @@ for i in range(wob.size - 1, -1, -1):  # map_analysis.probability_text_map, heav
     print(f"{wob[i]:9g} | {pmap.text_map[i]}")
 
 # %% [markdown]
+# ## Against the Rayleigh map (Figs. 5.23 and 5.24)
+#
+# For a member with a `reference` (the Rayleigh map of Fig. 5.22): the never / always / mixed
+# counts of both laws, and the mean probabilities per speed band (40-70, 75-105 and 110-140 rpm) of
+# severe torsion, of backward whirl and of severe torsion *with* wall contact in the same run (the
+# impact-driven severe torsion the text describes), as the registry's claims read them
+# (`drillstring.claims.pmap_stat`). Fig. 5.22 is the reference itself and skips this section.
+
+# %%
+REFERENCE = ctx.member.get("reference")
+BANDS = ((40, 70), (75, 105), (110, 140))
+LAWS = [d for d in (DAMPING, REFERENCE) if d]
+claim_files = {**{f"pmap_{d}": ctx.input(f"pmap_{d}", f"probability/pmap_{d}.nc")
+                  for d in ctx.roles("pmap_", "probability/pmap_{}.nc")},
+               **{f"map_{d}": ctx.input(f"map_{d}", f"maps/map_{d}.nc") for d in ctx.roles("map_", "maps/map_{}.nc")}}
+comparison = {}
+if REFERENCE is not None:
+    reference = map_analysis.read_probability_map(ctx, REFERENCE, ctx.input("reference",
+                                                                           f"probability/pmap_{REFERENCE}.nc"))
+    for q in ("severe", "backward"):
+        print(f"P({q}): " + "; ".join(f"{law} never {m.summary[q]['never']}, always {m.summary[q]['always']}, "
+                                       f"mixed {m.summary[q]['mixed']}" for law, m in ((DAMPING, pmap),
+                                                                                       (REFERENCE, reference))))
+    comparison = map_analysis.probability_band_means(claim_files, ctx.params, LAWS, BANDS)
+    for field, rows in comparison.items():
+        print(f"mean {field} per speed band: " + "; ".join(
+            f"{law} " + ", ".join("n/a" if v is None else f"{v:.3f}" for v in rows[law]) for law in LAWS))
+else:
+    print(f"{DAMPING}: the reference map itself")
+
+# %% [markdown]
 # ## The figure
 
 # %%
 fig = maps.draw_probability_map(pmap)
 
+# %% [markdown]
+# ## The registry's verdicts
+#
+# The claims of `config/claims.yaml` that name this figure, judged by the rules declared there
+# before the run: the text, our value and the verdict, as the report shows them.
+
 # %%
-ctx.save(fig, pmap.figure_data())
+verdicts = ctx.claims(**claim_files)
+
+# %%
+ctx.save(fig, {**pmap.figure_data(), "band_means": comparison})
 
 # %% [markdown]
 # ## Comparison with the dissertation

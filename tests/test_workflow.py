@@ -216,12 +216,22 @@ def test_each_figure_job_declares_exactly_its_files(repo):
     assert job["family"] == "map" and job["member"] == {"damping": "adapted", "reference": "rayleigh"}
     assert job["inputs"] == {"map": "results/quick/maps/map_adapted.nc",
                              "reference": "results/quick/maps/map_rayleigh.nc",
+                             # every law's map, for the claims that compare the laws
+                             **{f"map_{d}": f"results/quick/maps/map_{d}.nc" for d in ("rayleigh", "adapted",
+                                                                                      "polynomial")},
                              # the lateral modes at the lightest and heaviest W_ob of the grid
                              "modes/4n_100kN": "results/quick/modes/4n_100kN.npz",
                              "modes/4n_220kN": "results/quick/modes/4n_220kN.npz"}
     assert job["outputs"] == {"png": "figures/quick/fig_5_15_map_adapted.png",
                               "data": "figures/quick/fig_5_15_map_adapted.json"}
     assert job["text"]["title"].startswith("Fig. 5.15") and job["size"] == "quick"
+    job = _job_of(repo, "fig_5_24_probability_polynomial")
+    laws = ("rayleigh", "adapted", "polynomial")
+    assert job["member"] == {"damping": "polynomial", "reference": "rayleigh"}
+    assert job["inputs"] == {"pmap": "results/quick/probability/pmap_polynomial.nc",
+                             "reference": "results/quick/probability/pmap_rayleigh.nc",
+                             **{f"pmap_{d}": f"results/quick/probability/pmap_{d}.nc" for d in laws},
+                             **{f"map_{d}": f"results/quick/maps/map_{d}.nc" for d in laws}}
     job = _job_of(repo, "fig_d_1_full_vs_reduced_100kN_80rpm")
     assert job["inputs"] == {"complete": "results/quick/full/c100_80_complete.npz",
                              "simplified": "results/quick/full/c100_80_simplified.npz",

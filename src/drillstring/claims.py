@@ -26,11 +26,13 @@ import numpy as np
 from .config import ConfigError, _read, config_dir, load_cases
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
-           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "QUANTITIES", "text_value"]
+           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value"]
 
 AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED = "agrees", "agrees in kind, differs in value", "differs", "not computed"
 VOCABULARY = (AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED)
-_TESTS = ("equals", "at_least", "at_most", "above", "below", "exists", "within", "rel", "abs")
+_TESTS = ("equals", "at_least", "at_most", "above", "below", "exists", "within", "rel", "abs", "lowest", "highest",
+          "increasing")
+_ORDER_TESTS = ("lowest", "highest", "increasing")  # tests of a comparison across damping models
 
 
 # ---------------------------------------------------------------- the registry
@@ -142,10 +144,19 @@ def _show(ours) -> str:
                    f"steady window (median)")
         return out
     if isinstance(ours, dict):
-        return "; ".join(f"{k} {_fmt(v)}" for k, v in ours.items())
+        return "; ".join(f"{k} {_show_one(v)}" for k, v in ours.items())
     if isinstance(ours, (list, tuple)):
         return ", ".join(_fmt(v) for v in ours)
     return _fmt(ours)
+
+
+def _show_one(v) -> str:
+    """One entry of a shown dict: a number, or a comparison across models ("rayleigh 0.1, adapted 0.2")."""
+    if isinstance(v, dict):
+        return "(" + ", ".join(f"{k} {_fmt(x)}" for k, x in v.items()) + ")"
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_fmt(x) for x in v)
+    return _fmt(v)
 
 
 def _bound(x, params) -> float:
@@ -163,8 +174,31 @@ def _missing(x) -> bool:
     return x is None or (isinstance(x, (float, np.floating)) and math.isnan(x))
 
 
+def _holds_order(part: Mapping, x) -> bool | None:
+    """A comparison across damping models: ``x`` maps each model to its value.
+
+    ``lowest`` / ``highest``: the named model's value is strictly below / above every other one;
+    ``increasing``: the values strictly increase in the listed order.  None when a value is unknown.
+    """
+    if not isinstance(x, Mapping) or any(_missing(v) for v in x.values()):
+        return None
+    if "increasing" in part:
+        vals = [float(x[m]) for m in part["increasing"]]
+        return all(a < b for a, b in zip(vals, vals[1:]))
+    model = part.get("lowest", part.get("highest"))
+    others = [float(v) for k, v in x.items() if k != model]
+    if "lowest" in part:
+        return all(float(x[model]) < v for v in others)
+    return all(float(x[model]) > v for v in others)
+
+
 def _holds(part: Mapping, x, params) -> bool | None:
     """Whether one value ``x`` passes the part's test; None when ``x`` is unknown."""
+    if any(t in part for t in _ORDER_TESTS):
+        return _holds_order(part, x)
+    if isinstance(x, Mapping):  # one value per damping model: each must pass
+        each = [_holds(part, v, params) for v in x.values()]
+        return None if not each or any(e is None for e in each) else all(each)
     if "exists" in part:
         return (not _missing(x)) == bool(part["exists"])
     if _missing(x):
@@ -266,7 +300,7 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
             if "case" in c:
                 holds, got = (None, None) if not members else _judge_ensemble(part, members, params, quorum, is_value)
             else:
-                x = source.quantity(part["quantity"], c)
+                x = source.quantity(part["quantity"], {**c, **part})  # the part's keys select what it reads
                 holds, got = (None, None) if x is None else _judge_scalar(part, x, params)
             parts[name] = holds
             if is_value or "case" not in c:
@@ -341,6 +375,42 @@ class MapFields:
     backward_whirl: np.ndarray
     contact: np.ndarray
     linear_ratio: np.ndarray | None  # largest r / r_c of the linear steady unbalance orbit; None: not stored
+    severity_index: np.ndarray | None = None  # S per point (NaN unknown); None: not given
+
+    def select(self, band=None, wob_band=None) -> np.ndarray:
+        """Points of the grid inside the speed band and the W_ob band (each [low, high], inclusive; None: all)."""
+        return _grid_select(self.wob, self.rpm, band, wob_band)
+
+
+@dataclass
+class ProbabilityFields:
+    """A Monte Carlo probability map on its (W_ob, rpm) grid, shape ``(len(wob), len(rpm))`` (NaN unknown), and
+    the per-sample flags behind it, shape ``(len(wob), len(rpm), samples)`` (1 yes, 0 no, NaN diverged)."""
+
+    wob: np.ndarray
+    rpm: np.ndarray
+    p_severe: np.ndarray
+    p_backward: np.ndarray
+    severe: np.ndarray
+    backward_whirl: np.ndarray
+    contact: np.ndarray
+
+    def probability(self, field: str) -> np.ndarray:
+        """``p_severe``, ``p_backward``, ``p_contact`` or ``p_severe_contact`` (severe and in contact in the
+        same sample: the impact-driven severe torsion) per point, over its valid samples."""
+        if field in ("p_severe", "p_backward"):
+            return getattr(self, field)
+        flags = {"p_contact": self.contact, "p_severe_contact": self.severe * self.contact}[field]
+        with np.errstate(invalid="ignore"):
+            return np.nanmean(flags, axis=-1)
+
+    def select(self, band=None, wob_band=None) -> np.ndarray:
+        return _grid_select(self.wob, self.rpm, band, wob_band)
+
+
+def _grid_select(wob, rpm, band, wob_band) -> np.ndarray:
+    inside = lambda x, b: np.ones(x.size, bool) if b is None else (x >= b[0] - 1e-9) & (x <= b[1] + 1e-9)  # noqa: E731
+    return inside(np.asarray(wob, float), wob_band)[:, None] & inside(np.asarray(rpm, float), band)[None, :]
 
 
 @quantity
@@ -465,12 +535,238 @@ def map_contact_rate_on_minus_off(src, claim):
     return None if a is None or b is None else a - b
 
 
+# ---------------------------------------------------------------- comparisons of the damping models
+# Every quantity below reads the keys of its part (merged over the claim's): ``models`` (default: the
+# three laws) or one ``model`` / ``damping``; it returns one value per model (a dict, which the order
+# tests compare) or, with ``model``, one number.
+DAMPING_MODELS = ("rayleigh", "adapted", "polynomial")
+
+
+def _per_model(claim, fn):
+    """``{model: fn(model)}`` over the claim's models, one value for ``model:``; None if any is unknown."""
+    if "model" in claim:
+        return fn(claim["model"])
+    out = {m: fn(m) for m in claim.get("models", claim.get("increasing", DAMPING_MODELS))}
+    return None if any(v is None for v in out.values()) else out
+
+
+def _ensemble_values(src, claim, model) -> np.ndarray | None:
+    from .regimes import ensemble_key
+
+    members = src.members(ensemble_key(claim["at"], model))
+    if not members:
+        return None
+    vals = [m.get(claim["field"]) for m in members if not m.get("diverged")]
+    vals = np.array([np.nan if v is None else float(v) for v in vals], float)
+    return vals[np.isfinite(vals)] if np.isfinite(vals).any() else None
+
+
+@quantity
+def ensemble_median(src, claim):
+    """Median over the seeded ensemble of case ``at`` of the regime record ``field`` (members that did not diverge)."""
+    return _per_model(claim, lambda m: None if (v := _ensemble_values(src, claim, m)) is None else float(np.median(v)))
+
+
+@quantity
+def ensemble_share(src, claim):
+    """Share of the ensemble's members (case ``at``) whose record ``field`` equals ``is``."""
+    from .regimes import ensemble_key
+
+    def share(model):
+        members = [m for m in (src.members(ensemble_key(claim["at"], model)) or []) if not m.get("diverged")]
+        return float(np.mean([m.get(claim["field"]) == claim["is"] for m in members])) if members else None
+    return _per_model(claim, share)
+
+
+@quantity
+def ensemble_relative_spread(src, claim):
+    """(largest - smallest) / mean of the models' ensemble medians of ``field`` at case ``at``: how far the laws differ."""
+    med = ensemble_median(src, {k: v for k, v in claim.items() if k != "model"})
+    if med is None:
+        return None
+    vals = np.array(list(med.values()), float)
+    return float((vals.max() - vals.min()) / abs(vals.mean())) if vals.mean() != 0 else None
+
+
+def _map_flag(m: MapFields, flag: str, torsion_level: float | None):
+    """(flag per point, known points) of a dynamic map: severe, backward_whirl, contact, or impact_torsion
+    (contact with S >= ``torsion_level``, the torsional vibration an impact induces)."""
+    if flag == "resonance":  # the linear steady unbalance orbit reaches the clearance
+        if m.linear_ratio is None:
+            return None, None
+        return m.linear_ratio >= 1.0, np.isfinite(m.linear_ratio)
+    if flag == "impact_torsion":
+        if m.severity_index is None:
+            return None, None
+        with np.errstate(invalid="ignore"):
+            return (m.contact == 1) & (m.severity_index >= float(torsion_level)), (m.contact >= 0) & np.isfinite(m.severity_index)
+    a = getattr(m, flag)
+    return a == 1, a >= 0
+
+
+@quantity
+def map_band_share(src, claim):
+    """Share of a dynamic map's known points in the speed ``band`` (rpm, inclusive; default all) and ``wob_band``
+    showing ``flag`` (severe, backward_whirl, contact, impact_torsion with ``torsion_level``)."""
+    def share(model):
+        m = src.map_fields(model)
+        if m is None:
+            return None
+        flag, known = _map_flag(m, claim["flag"], claim.get("torsion_level"))
+        return None if flag is None else _share(flag, known & m.select(claim.get("band"), claim.get("wob_band")))
+    return _per_model(claim, share)
+
+
+@quantity
+def map_band_share_ratio(src, claim):
+    """``map_band_share`` of model ``numerator`` over that of ``denominator`` (None where the denominator is 0)."""
+    base = {k: v for k, v in claim.items() if k not in ("model", "models")}
+    a = map_band_share(src, {**base, "model": claim["numerator"]})
+    b = map_band_share(src, {**base, "model": claim["denominator"]})
+    return None if a is None or not b else a / b
+
+
+@quantity
+def map_flag_share_in_band(src, claim):
+    """Share of the points showing ``flag`` that lie in the speed ``band``: where on the map the flag sits."""
+    def share(model):
+        m = src.map_fields(model)
+        if m is None:
+            return None
+        flag, known = _map_flag(m, claim["flag"], claim.get("torsion_level"))
+        return None if flag is None else _share(m.select(claim.get("band"), claim.get("wob_band")), known & flag)
+    return _per_model(claim, share)
+
+
+def _frf_measure(src, claim, model):
+    """One FRF band measure of ``model`` at dispersion ``delta`` over the frequencies of ``window`` (Hz, [low, high);
+    ``outside: true`` for the frequencies outside it), reduced by ``reduce`` (mean or max):
+    ``width_prop`` / ``width_nonprop`` (relative band width, max / min - 1), ``gap`` (the non-prop edges'
+    relative distance from the prop ones, drillstring.frf_analysis.FrfBands.gap)."""
+    frf = src.frf()
+    if frf is None or model not in frf["models"]:
+        return None
+    f = frf["frequency_hz"]
+    lo, hi = claim.get("window", [f.min(), f.max() + 1.0])
+    sel = (f >= lo) & (f < hi)
+    if claim.get("outside"):
+        sel = ~sel
+    key = f"{model}/{float(claim['delta']):g}"
+    p_lo, p_hi = frf["bands"][f"{key}/prop"]
+    n_lo, n_hi = frf["bands"][f"{key}/nonprop"]
+    values = {"width_prop": p_hi / p_lo - 1.0, "width_nonprop": n_hi / n_lo - 1.0,
+              "gap": np.maximum(np.abs(n_hi - p_hi) / p_hi, np.abs(n_lo - p_lo) / p_lo)}[claim["measure"]]
+    if not sel.any():
+        return 0.0 if claim.get("reduce", "mean") == "max" else None
+    return float(getattr(np, claim.get("reduce", "mean"))(values[sel]))
+
+
+@quantity
+def frf_band_measure(src, claim):
+    """A measure of the FRF bands (see :func:`_frf_measure`) per damping model."""
+    return _per_model(claim, lambda m: _frf_measure(src, claim, m))
+
+
+@quantity
+def frf_width_ratio(src, claim):
+    """Mean non-prop over mean prop relative band width of a model in ``window`` at ``delta``: how much the
+    off-diagonal terms of the random damping widen the band."""
+    def ratio(model):
+        a = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean"}, model)
+        b = _frf_measure(src, {**claim, "measure": "width_prop", "reduce": "mean"}, model)
+        return None if a is None or not b else a / b
+    return _per_model(claim, ratio)
+
+
+@quantity
+def frf_width_end_over_start(src, claim):
+    """Mean non-prop relative band width in ``window`` over that in ``start`` (Hz) at ``delta``."""
+    def ratio(model):
+        a = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean"}, model)
+        b = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean", "window": claim["start"]}, model)
+        return None if a is None or not b else a / b
+    return _per_model(claim, ratio)
+
+
+def _pmap_points(src, claim, model):
+    """(probability map, selected points) of ``model``: speed ``band``, ``wob_band`` and, with ``resonance``
+    true / false, the points whose linear steady unbalance orbit of the same law's dynamic map reaches /
+    does not reach the clearance (the probability grid must lie on the map's)."""
+    pm = src.pmap_fields(model)
+    if pm is None:
+        return None, None
+    sel = pm.select(claim.get("band"), claim.get("wob_band"))
+    if "resonance" in claim:
+        m = src.map_fields(model)
+        if m is None or m.linear_ratio is None:
+            return None, None
+        iw = [np.flatnonzero(np.isclose(m.wob, w)) for w in pm.wob]
+        ir = [np.flatnonzero(np.isclose(m.rpm, r)) for r in pm.rpm]
+        if any(i.size == 0 for i in iw + ir):
+            return None, None
+        on = m.linear_ratio[np.ix_([i[0] for i in iw], [i[0] for i in ir])] >= 1.0
+        sel = sel & (on if claim["resonance"] else ~on)
+    return pm, sel
+
+
+@quantity
+def pmap_stat(src, claim):
+    """A statistic of a probability map over the selected points (:func:`_pmap_points`) of ``field``
+    (``p_severe``, ``p_backward``, ``p_contact``, ``p_severe_contact``): ``reduce`` = mean, max, mixed
+    (count of points with 0 < P < 1), mixed_share, never, always, or small (count with 0 < P <= 0.5)."""
+    def stat(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        p = pm.probability(claim["field"])[sel]
+        p = p[np.isfinite(p)]
+        how = claim.get("reduce", "mean")
+        if how in ("mean", "max"):
+            return float(getattr(np, how)(p)) if p.size else None
+        counts = {"mixed": (p > 0) & (p < 1), "never": p == 0, "always": p == 1, "small": (p > 0) & (p <= 0.5)}
+        if how == "mixed_share":
+            return float(np.mean(counts["mixed"])) if p.size else None
+        return int(np.sum(counts[how]))
+    return _per_model(claim, stat)
+
+
+@quantity
+def pmap_mean_difference(src, claim):
+    """Mean of ``field`` over the points selected by ``first`` minus that over ``second`` (each a selection of
+    :func:`_pmap_points`: band, wob_band, resonance)."""
+    def diff(model):
+        means = []
+        for key in ("first", "second"):
+            sub = {k: v for k, v in claim.items() if k not in ("first", "second", "band", "wob_band", "resonance")}
+            means.append(pmap_stat(src, {**sub, **claim[key], "model": model, "reduce": "mean"}))
+        return None if None in means else means[0] - means[1]
+    return _per_model(claim, diff)
+
+
+@quantity
+def pmap_severe_given_contact_minus_without(src, claim):
+    """P(severe | contact) - P(severe | no contact), pooled over the samples of the selected points: whether the
+    impact raises (> 0) or lowers (< 0) the chance of severe torsion there."""
+    def diff(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        sev, con = pm.severe[sel].ravel(), pm.contact[sel].ravel()
+        ok = np.isfinite(sev) & np.isfinite(con)
+        sev, con = sev[ok], con[ok] == 1
+        if not con.any() or con.all():
+            return None
+        return float(sev[con].mean() - sev[~con].mean())
+    return _per_model(claim, diff)
+
+
 # ---------------------------------------------------------------- sources
 class ResultFiles:
     """The results of one workflow size, read from the files named in ``files`` (role -> path).
 
     Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their
-    ensembles), ``full/<case>_<model>`` (full-DOF runs), ``dispersion``, ``map_<damping>``.  A role not given reads as missing ("not computed").
+    ensembles), ``full/<case>_<model>`` (full-DOF runs), ``dispersion``, ``map_<damping>``, ``pmap_<damping>``
+    (probability maps), ``frf_bands``.  A role not given reads as missing ("not computed").
     """
 
     def __init__(self, params, files: Mapping[str, str | Path]):
@@ -525,9 +821,33 @@ class ResultFiles:
 
             with xr.open_dataset(p, engine="h5netcdf") as d:
                 lin = d["linear_radial_over_clearance"].values[0] if "linear_radial_over_clearance" in d else None
+                S = np.where(d["diverged"].values[0] == 1, np.nan, d["severity_index"].values[0])
                 return MapFields(d.wob.values, d.rpm.values, *(d[k].values[0].astype(int) for k in
-                                 ("severe", "backward_whirl", "contact")), lin)
+                                 ("severe", "backward_whirl", "contact")), lin, S)
         return self._read(f"map_{damping}", read)
+
+    def pmap_fields(self, damping: str):
+        """The Monte Carlo probability map of ``damping`` (role ``pmap_<damping>``)."""
+        def read(p):
+            import xarray as xr
+
+            with xr.open_dataset(p, engine="h5netcdf") as d:
+                gone = d["sample_diverged"].values[0] == 1
+                flag = lambda k: np.where(gone, np.nan, d[k].values[0].astype(float))  # noqa: E731
+                return ProbabilityFields(d.wob.values, d.rpm.values, d["p_severe"].values[0], d["p_backward"].values[0],
+                                         flag("sample_severe"), flag("sample_backward_whirl"), flag("sample_contact"))
+        return self._read(f"pmap_{damping}", read)
+
+    def frf(self):
+        """The FRF bands of every law (role ``frf_bands``): frequencies, laws and (min, max) per law, delta, kind."""
+        from .provenance import read_npz
+
+        def read(p):
+            a, meta = read_npz(p)
+            models = [m for m in DAMPING_MODELS if f"{m}/deterministic" in a]
+            bands = {k[: -len("/min")]: (a[k], a[k[: -len("/min")] + "/max"]) for k in a if k.endswith("/min")}
+            return {"frequency_hz": a["frequency_hz"], "models": models, "bands": bands, "meta": meta}
+        return self._read("frf_bands", read)
 
     def quantity(self, name: str, claim: Mapping):
         return QUANTITIES[name](self, claim)
@@ -553,6 +873,12 @@ class CandidateRun:
         return MapFields(wob, rpm, flag("severe"), flag("backward_whirl"), flag("contact"), lin)
 
     def linear_model(self):
+        return None
+
+    def pmap_fields(self, damping: str):
+        return None
+
+    def frf(self):
         return None
 
     def full_runs(self):

@@ -204,6 +204,15 @@ class FigureContext:
                               f"the figure may not match the parameters (rerun the workflow step)", stacklevel=3)
         return path
 
+    def roles(self, prefix: str, default: str | None = None) -> list[str]:
+        """The laws ``d`` whose role ``<prefix><d>`` this figure reads: those its job declares; without a job, the
+        laws whose default file ``default.format(d)`` exists under the results (every law without ``default``)."""
+        from .damping import MODELS
+
+        if self.declared is not None:
+            return [d for d in MODELS if f"{prefix}{d}" in self.declared]
+        return [d for d in MODELS if default is None or (self.results / default.format(d)).exists()]
+
     def claims(self, **files) -> dict:
         """Judge and print the registry's claims that name this figure (:func:`drillstring.claims.evaluate`).
 

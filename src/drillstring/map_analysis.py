@@ -50,7 +50,8 @@ __all__ = ["FLAGS", "COMPARED_KEYS", "Z95", "percent", "listed", "no_nan", "corn
            "severe_onset", "onset_trend", "point_character", "dynamic_text_map", "compare_maps", "LateralModes",
            "lateral_band_hz", "lateral_modes", "wilson_half_width", "interval_checks", "wilson_limits",
            "probability_classes", "probability_map_statistics", "probability_text_map", "load_map", "GridMap",
-           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "ProbabilityMap", "read_probability_map"]
+           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "ProbabilityMap", "read_probability_map", "SPEED_BANDS",
+           "map_band_shares", "probability_band_means"]
 
 # The 0/1 flags of a dynamic map (-1 where the run diverged and the flag is unknown).
 FLAGS = ("severe", "backward_whirl", "contact", "diverged")
@@ -748,3 +749,33 @@ def read_probability_map(ctx, damping: str, path: Path) -> ProbabilityMap:
     print(f"{path.name}: code {pmap.attrs.get('code_version')}, created {pmap.attrs.get('created')}")
     return ProbabilityMap(damping=damping, dataset=pmap, threshold=ctx.params.analysis["severity_threshold"],
                           profile_name=ctx.profile_name)
+
+
+# ---------------------------------------------------------------- the laws compared per speed band
+SPEED_BANDS = ((40, 70), (75, 105), (110, 140))  # rpm: the bands of the damping models' claims
+
+
+def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
+    """Per flag (severe, backward_whirl, contact, impact_torsion, and ``resonance``: the linear steady unbalance
+    orbit reaching the clearance) and law, the share of the dynamic map's points in each speed band, read with
+    the registry's quantity (:func:`drillstring.claims.map_band_share`); ``files`` maps ``map_<law>`` to paths."""
+    from . import claims
+
+    src = claims.ResultFiles(params, files)
+    q = claims.QUANTITIES["map_band_share"]
+    out = {}
+    for flag in ("severe", "backward_whirl", "contact", "impact_torsion", "resonance"):
+        out[flag] = {law: [q(src, {"flag": flag, "band": list(b), "model": law, "torsion_level": 0.4}) for b in bands]
+                     for law in laws}
+    return out
+
+
+def probability_band_means(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
+    """Per probability (``p_severe``, ``p_backward``, ``p_severe_contact``) and law, its mean over the probability
+    map's points in each speed band (:func:`drillstring.claims.pmap_stat`); ``files`` maps ``pmap_<law>`` to paths."""
+    from . import claims
+
+    src = claims.ResultFiles(params, files)
+    q = claims.QUANTITIES["pmap_stat"]
+    return {field: {law: [q(src, {"field": field, "band": list(b), "model": law, "reduce": "mean"}) for b in bands]
+                    for law in laws} for field in ("p_severe", "p_backward", "p_severe_contact")}

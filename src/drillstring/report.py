@@ -62,6 +62,8 @@ def result_files(res: Path) -> dict[str, Path]:
     roles = {"linear_model": res / "linear_model.json", "modal_convergence": res / "modal_convergence.npz",
              "reduced": res / "time_histories_reduced.npz", "dispersion": res / "dispersion.npz",
              **{f"map_{d}": res / "maps" / f"map_{d}.nc" for d in ("rayleigh", "adapted", "polynomial")},
+             **{f"pmap_{d}": res / "probability" / f"pmap_{d}.nc" for d in ("rayleigh", "adapted", "polynomial")},
+             "frf_bands": res / "frf_bands.npz",
              **{f"full/{p.stem}": p for p in sorted((res / "full").glob("*.npz"))}}
     return {k: v for k, v in roles.items() if v.exists()}
 
