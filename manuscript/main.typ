@@ -146,11 +146,38 @@ Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 
     #if s != none [Severe at #fmt(100 * s.severe_fraction, d: 1) % of #s.points points, backward whirl at #fmt(100 * s.backward_whirl_fraction, d: 1) %, contact at #fmt(100 * s.contact_fraction, d: 1) %, #s.diverged diverged.]])
 }
 
+The three laws side by side, per speed band (share of each law's map points; the claims that compare the
+laws are in @comparison):
+#{
+  let lb = n.at("laws_by_speed_band", default: none)
+  if lb != none and lb.map_shares.len() > 0 {
+    let bands = lb.bands_rpm.map(b => str(b.at(0)) + "–" + str(b.at(1)) + " rpm")
+    table(columns: 2 + bands.len(), stroke: 0.4pt, inset: 3pt,
+      [*share of points*], [*law*], ..bands.map(b => [*#b*]),
+      ..("severe", "backward_whirl", "contact", "impact_torsion", "resonance").map(flag =>
+        lb.map_shares.at(flag).pairs().map(p => ([#flag.replace("_", " ")], [#p.at(0)],
+          ..p.at(1).map(v => [#fmt(v, d: 3)])))).flatten())
+  }
+}
+Impact torsion: contact with $S >= 0.4$; resonance: the law's linear steady unbalance orbit reaches the
+clearance somewhere along the string.
+
 = Stochastic damping
 #for name in ("fig_5_17_dispersion_error", "fig_5_18_dispersion_ratios", "fig_5_19_frf_rayleigh",
   "fig_5_20_frf_adapted", "fig_5_21_frf_polynomial", "fig_5_22_probability_rayleigh",
   "fig_5_23_probability_adapted", "fig_5_24_probability_polynomial", "fig_mc_convergence") {
   fig(name, [Figure #raw(name).])
+}
+
+Never / always / mixed points of the probability maps (0 < P < 1 is mixed):
+#{
+  let lb = n.at("laws_by_speed_band", default: none)
+  if lb != none and lb.probability_classes.len() > 0 {
+    table(columns: 7, stroke: 0.4pt, inset: 3pt,
+      [*law*], [*severe never*], [*always*], [*mixed*], [*backward never*], [*always*], [*mixed*],
+      ..lb.probability_classes.pairs().map(p => ([#p.at(0)],
+        ..("severe", "backward").map(q => ("never", "always", "mixed").map(c => [#p.at(1).at(q + "_" + c)])).flatten())).flatten())
+  }
 }
 
 = Comparison with the dissertation <comparison>

@@ -399,3 +399,229 @@ def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_d
         assert np.count_nonzero(start[f][:, 1:]) == 0  # only the first mode
     with pytest.raises(ConfigError, match="perturbation amplitude"):
         model.lateral_perturbation(alpha, 0.0)
+
+
+# ------------------------------------------------------------------ the damping models compared
+class Comparison:
+    """A claims source with only what the comparison claims read: ensembles per law, dynamic maps, probability
+    maps and FRF bands, each given by the test."""
+
+    def __init__(self, params, ensembles=None, maps=None, pmaps=None, frf=None):
+        self.params, self.ensembles, self.maps, self.pmaps, self._frf = params, ensembles or {}, maps or {}, \
+            pmaps or {}, frf
+
+    def members(self, key):
+        return self.ensembles.get(key)
+
+    def map_fields(self, damping):
+        return self.maps.get(damping)
+
+    def pmap_fields(self, damping):
+        return self.pmaps.get(damping)
+
+    def frf(self):
+        return self._frf
+
+    def quantity(self, name, claim):
+        return claims.QUANTITIES[name](self, claim)
+
+
+def ensembles_of(case, per_law: dict, size=4):
+    """``per_law``: law -> record overrides; the ensemble keys of drillstring.regimes.ensemble_key."""
+    from drillstring.regimes import ensemble_key
+
+    return {ensemble_key(case, law): [_member(**kw) for _ in range(size)] for law, kw in per_law.items()}
+
+
+C100 = {"rayleigh": dict(max_radial_over_clearance_observation=0.70, radial_low_frequency_share=0.10),
+        "adapted": dict(max_radial_over_clearance_observation=0.72, radial_low_frequency_share=0.12),
+        "polynomial": dict(max_radial_over_clearance_observation=0.60, radial_low_frequency_share=0.40)}
+
+
+def verdict_of(src, params, cid):
+    return claims.evaluate(src, ids=[cid], params=params)[cid]
+
+
+def test_a_comparison_across_laws_agrees_only_when_the_named_law_is_strictly_first(params):
+    v = verdict_of(Comparison(params, ensembles_of("c100_80", C100)), params, "models_c100_80")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["model 3 has the lowest radial amplitude"] == {"rayleigh": 0.70, "adapted": 0.72, "polynomial": 0.60}
+    tied = copy.deepcopy(C100)
+    tied["polynomial"]["max_radial_over_clearance_observation"] = 0.70  # a tie is not "lowest"
+    v = verdict_of(Comparison(params, ensembles_of("c100_80", tied)), params, "models_c100_80")
+    assert v.verdict == DIFFERS and "model 3 has the lowest radial amplitude" in v.reason
+    severe = copy.deepcopy(C100)
+    severe["adapted"].update(severe=True)
+    v = verdict_of(Comparison(params, ensembles_of("c100_80", severe)), params, "models_c100_80")
+    assert v.verdict == DIFFERS and "every law converges to the top speed" in v.reason
+    # a law without its ensemble: not computed
+    partial = ensembles_of("c100_80", {k: C100[k] for k in ("rayleigh", "adapted")})
+    assert verdict_of(Comparison(params, partial), params, "models_c100_80").verdict == NOT_COMPUTED
+
+
+def test_the_c220_60_comparison_reads_spreads_and_the_order_of_the_extents(params):
+    laws = {"rayleigh": dict(severity_index=0.5, mean_radial_over_clearance_observation=1.00, whirl_extent_hz=4.0,
+                             max_radial_over_clearance_observation=1.01),
+            "adapted": dict(severity_index=1.2, mean_radial_over_clearance_observation=1.02, whirl_extent_hz=7.0,
+                            max_radial_over_clearance_observation=1.01),
+            "polynomial": dict(severity_index=0.2, mean_radial_over_clearance_observation=0.99, whirl_extent_hz=2.2,
+                               max_radial_over_clearance_observation=1.03)}
+    src = Comparison(params, ensembles_of("c220_60", laws))
+    v = verdict_of(src, params, "models_c220_60")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["torsional speeds differ strongly"] == pytest.approx((1.2 - 0.2) / np.mean([0.5, 1.2, 0.2]))
+    assert v.ours["radial responses alike"] == pytest.approx(0.03 / np.mean([1.0, 1.02, 0.99]))
+    for law, cid in (("rayleigh", "whirl_extent_model1"), ("adapted", "whirl_extent_model2"),
+                     ("polynomial", "whirl_extent_model3")):
+        assert verdict_of(src, params, cid).verdict == AGREES
+    laws["adapted"]["whirl_extent_hz"] = 3.0  # narrower than model 1: the order fails, the value too
+    src = Comparison(params, ensembles_of("c220_60", laws))
+    assert "whirl spectrum widens from model 3 to 1 to 2" in verdict_of(src, params, "models_c220_60").reason
+    assert verdict_of(src, params, "whirl_extent_model2").verdict == DIFFERS
+
+
+def _map(rpm_flags: dict, severity=None, linear=None):
+    """A 2 x 7 map over 40..140 rpm (steps of ~17 rpm, two points per band); ``rpm_flags``: flag -> (2, 7) array."""
+    wob, rpm = np.array([100.0, 200.0]), np.array([40.0, 60.0, 80.0, 100.0, 115.0, 130.0, 140.0])
+    zero = np.zeros((2, 7), int)
+    get = lambda k: np.asarray(rpm_flags.get(k, zero), int)  # noqa: E731
+    S = np.full((2, 7), 0.05) if severity is None else np.asarray(severity, float)
+    return claims.MapFields(wob, rpm, get("severe"), get("backward_whirl"), get("contact"),
+                            None if linear is None else np.asarray(linear, float), S)
+
+
+def test_map_comparisons_count_shares_per_speed_band(params):
+    high = np.zeros((2, 7), int)
+    high[:, 4:] = 1  # every point at 115-140 rpm
+    some_high = np.zeros((2, 7), int)
+    some_high[0, 4:] = 1
+    maps = {"rayleigh": _map({"backward_whirl": some_high, "contact": some_high}),
+            "adapted": _map({"backward_whirl": high, "contact": high})}
+    v = verdict_of(Comparison(params, maps=maps), params, "map_model2_high_speed")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["more contact at 110-140 rpm"] == {"rayleigh": 0.5, "adapted": 1.0}
+    maps["adapted"] = maps["rayleigh"]  # the same share: not more
+    assert verdict_of(Comparison(params, maps=maps), params, "map_model2_high_speed").verdict == DIFFERS
+    # model 3: ordering 3 < 1 < 2 and at most 3/4 of model 1
+    one = np.zeros((2, 7), int)
+    one[0, 6] = 1
+    three = some_high
+    four = high
+    maps = {"polynomial": _map({"backward_whirl": np.zeros((2, 7), int)}), "rayleigh": _map({"backward_whirl": three}),
+            "adapted": _map({"backward_whirl": four})}
+    assert verdict_of(Comparison(params, maps=maps), params, "map_model3_backward").verdict == AGREES
+    maps["polynomial"] = _map({"backward_whirl": three - one})  # 2 of model 1's 3 points: below three quarters
+    v = verdict_of(Comparison(params, maps=maps), params, "map_model3_backward")
+    assert v.ours["model 3 at most 3/4 of model 1"] == pytest.approx(2 / 3) and v.verdict == AGREES
+    maps["polynomial"] = _map({"backward_whirl": three})
+    v = verdict_of(Comparison(params, maps=maps), params, "map_model3_backward")
+    assert v.verdict == DIFFERS and "model 3 at most 3/4 of model 1" in v.reason
+
+
+def test_impact_induced_torsion_needs_contact_and_s_above_the_level(params):
+    severe_low = np.zeros((2, 7), int)
+    severe_low[1, :2] = 1  # 40 and 60 rpm at 200 kN
+    contact = np.zeros((2, 7), int)
+    contact[0, 3] = 1
+    S = np.full((2, 7), 0.05)
+    S[1, :2] = 1.5
+    S[0, 3] = 0.5  # contact with S >= 0.4: impact-induced torsion in model 1
+    maps = {"polynomial": _map({"severe": severe_low, "contact": contact}),
+            "rayleigh": _map({"severe": severe_low, "contact": contact}, severity=S)}
+    assert verdict_of(Comparison(params, maps=maps), params, "map_model3_low_speed").verdict == AGREES
+    S3 = S.copy()
+    maps["polynomial"] = _map({"severe": severe_low, "contact": contact}, severity=S3)  # as much as model 1
+    v = verdict_of(Comparison(params, maps=maps), params, "map_model3_low_speed")
+    assert v.verdict == DIFFERS and "fewer impact-induced torsion points than model 1" in v.reason
+    severe_high = severe_low.copy()
+    severe_high[0, 6] = 1  # a severe point at 140 rpm: 2 of 3 at low speed
+    maps["polynomial"] = _map({"severe": severe_high})
+    v = verdict_of(Comparison(params, maps=maps), params, "map_model3_low_speed")
+    assert v.ours["severe points at 40-70 rpm"] == pytest.approx(2 / 3) and "severe points at 40-70 rpm" in v.reason
+
+
+def _frf(gap_at=None, delta_gap=0.5, widths=None):
+    """FRF bands of two laws on 0.05-3 Hz: prop bands +-1 %; the non-prop ones equal to them except a 20 % gap
+    near ``gap_at`` Hz at ``delta_gap``; ``widths``: law -> (relative non-prop width below 1.8 Hz, at 2.6-3 Hz)."""
+    f = np.linspace(0.05, 3.0, 300)
+    bands = {}
+    for law in ("rayleigh", "polynomial"):
+        for d in (0.1, 0.3, 0.5):
+            lo, hi = np.full(f.size, 0.99), np.full(f.size, 1.01)
+            bands[f"{law}/{d:g}/prop"] = (lo, hi)
+            n_lo, n_hi = lo.copy(), hi.copy()
+            if gap_at is not None and d == delta_gap:
+                near = np.abs(f - gap_at) < 0.1
+                n_hi = np.where(near, 1.25, n_hi)
+            if widths and law in widths and d == 0.5:
+                start, end = widths[law]
+                n_hi = np.where(f < 1.8, 0.99 * (1 + start), np.where(f >= 2.6, 0.99 * (1 + end), n_hi))
+            bands[f"{law}/{d:g}/nonprop"] = (n_lo, n_hi)
+    return {"frequency_hz": f, "models": ["rayleigh", "polynomial"], "bands": bands, "meta": {}}
+
+
+def test_the_frf_gap_must_sit_near_2_hz_and_only_at_the_largest_dispersion(params):
+    assert verdict_of(Comparison(params, frf=_frf(gap_at=2.0)), params, "frf_gap_near_2hz").verdict == AGREES
+    v = verdict_of(Comparison(params, frf=_frf(gap_at=1.0)), params, "frf_gap_near_2hz")
+    assert v.verdict == DIFFERS and "a visible gap near 2 Hz at delta 0.5" in v.reason
+    assert "no visible gap elsewhere at delta 0.5" in v.reason
+    v = verdict_of(Comparison(params, frf=_frf(gap_at=2.0, delta_gap=0.3)), params, "frf_gap_near_2hz")
+    assert "no visible gap at delta 0.3" in v.reason
+    assert verdict_of(Comparison(params), params, "frf_gap_near_2hz").verdict == NOT_COMPUTED
+
+
+def test_model3_frf_band_widens_at_the_end_of_the_interval(params):
+    ok = _frf(widths={"polynomial": (0.02, 0.10), "rayleigh": (0.02, 0.02)})
+    v = verdict_of(Comparison(params, frf=ok), params, "frf_model3_end_of_interval")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["off-diagonal terms widen the band"] == pytest.approx(0.10 / (1.01 / 0.99 - 1), rel=1e-9)
+    flat = _frf(widths={"polynomial": (0.10, 0.10), "rayleigh": (0.02, 0.02)})
+    v = verdict_of(Comparison(params, frf=flat), params, "frf_model3_end_of_interval")
+    assert v.verdict == DIFFERS and "wider at the end than below 1.8 Hz" in v.reason
+
+
+def _pmap(p_severe, p_backward, severe, contact, backward=None):
+    wob, rpm = np.array([100.0, 200.0]), np.array([40.0, 60.0, 80.0, 100.0, 115.0, 130.0, 140.0])
+    sev = np.asarray(severe, float)
+    return claims.ProbabilityFields(wob, rpm, np.asarray(p_severe, float), np.asarray(p_backward, float), sev,
+                                    np.zeros_like(sev) if backward is None else np.asarray(backward, float),
+                                    np.asarray(contact, float))
+
+
+def test_probability_map_claims_read_resonances_from_the_same_laws_map(params):
+    n = 10
+    severe = np.zeros((2, 7, n))
+    severe[1, :2] = 1  # always severe at 200 kN, 40-60 rpm
+    severe[0, 3, :3] = 1  # 0.3 at 100 kN / 100 rpm, a resonance point
+    contact = np.zeros((2, 7, n))
+    contact[0, 3, :5] = 1
+    p_sev = severe.mean(axis=-1)
+    p_bw = np.zeros((2, 7))
+    p_bw[0, 3] = 0.6
+    linear = np.full((2, 7), 0.5)
+    linear[0, 3] = 1.3
+    src = Comparison(params, pmaps={"rayleigh": _pmap(p_sev, p_bw, severe, contact)},
+                     maps={"rayleigh": _map({}, linear=linear)})
+    v = verdict_of(src, params, "pmap_two_zones")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["few mixed points"] == pytest.approx(1 / 14)
+    assert verdict_of(src, params, "pmap_severe_near_resonance").verdict == AGREES
+    v = verdict_of(src, params, "pmap_backward_resonance")
+    assert v.ours["backward whirl on the resonances"] == pytest.approx(0.6)
+    # a grid that does not lie on the map's: the resonance parts are not computed
+    src.maps["rayleigh"] = claims.MapFields(np.array([90.0, 210.0]), src.pmaps["rayleigh"].rpm, *(np.zeros((2, 7), int),) * 3,
+                                            linear, None)
+    assert verdict_of(src, params, "pmap_severe_near_resonance").verdict == NOT_COMPUTED
+
+
+def test_impact_lowers_the_chance_of_severe_torsion_read_from_the_samples(params):
+    n = 10
+    severe = np.zeros((2, 7, n))
+    contact = np.zeros((2, 7, n))
+    severe[1, 0, 4:] = 1  # at 200 kN / 40 rpm the 6 runs without contact are severe, the 4 with contact not
+    contact[1, 0, :4] = 1
+    contact[0, 0, :2] = severe[0, 0, :2] = 1  # impact-driven severe torsion at low speed (100 kN / 40 rpm)
+    pm = _pmap(severe.mean(-1), np.zeros((2, 7)), severe, contact)
+    v = verdict_of(Comparison(params, pmaps={"rayleigh": pm}), params, "pmap_impact_severe")
+    assert v.verdict == AGREES, v.reason
+    assert v.ours["impact lowers P(severe) at high W_ob"] == pytest.approx(0.0 - 6 / 66)

@@ -57,6 +57,23 @@ def _pmaps_summary(path: Path) -> dict | None:
     }
 
 
+def _laws_by_speed_band(params, files) -> dict:
+    """The damping laws side by side (Sec. 5.3.3, 5.4.3): per speed band of
+    :data:`drillstring.map_analysis.SPEED_BANDS`, each law's shares of severe, backward-whirl and contact
+    points on its dynamic map, and the never / always / mixed counts of its probability maps."""
+    from . import claims
+    from .map_analysis import SPEED_BANDS, map_band_shares
+
+    laws = [d for d in ("rayleigh", "adapted", "polynomial") if f"map_{d}" in files]
+    shares = map_band_shares(files, params, laws) if laws else {}
+    src = claims.ResultFiles(params, files)
+    stat = claims.QUANTITIES["pmap_stat"]
+    classes = {d: {f"{q}_{c}": stat(src, {"model": d, "field": f"p_{q}", "reduce": c})
+                   for q in ("severe", "backward") for c in ("never", "always", "mixed")}
+               for d in ("rayleigh", "adapted", "polynomial") if f"pmap_{d}" in files}
+    return {"bands_rpm": [list(b) for b in SPEED_BANDS], "map_shares": shares, "probability_classes": classes}
+
+
 def result_files(res: Path) -> dict[str, Path]:
     """Role -> path of the result files of one size folder that the claims read (those that exist)."""
     roles = {"linear_model": res / "linear_model.json", "modal_convergence": res / "modal_convergence.npz",
@@ -172,6 +189,7 @@ def collect(profile_name: str, model=None) -> dict:
         s = _pmaps_summary(res / "probability" / f"pmap_{d}.nc")
         if s:
             out["probability_maps"][d] = s
+    out["laws_by_speed_band"] = _laws_by_speed_band(params, result_files(res))
     out["metadata"] = stamp(params, profile)
     return out
 
