@@ -40,7 +40,7 @@ import numpy as np
 from IPython.display import Markdown, display
 
 from drillstring import figures, history_analysis
-from drillstring.damping import MODELS
+from drillstring.damping import MODELS, damping_model
 from drillstring.plots import timehistory
 from drillstring.regimes import whirl_spectrum
 
@@ -81,6 +81,21 @@ for law, xi in ratios.items():
     rel = xi / ratios["rayleigh"]
     print(f"{law:10s} xi = {100 * xi.min():.3f}..{100 * xi.max():.3f} % over {xi.size} modes "
           f"below {threshold_hz:g} Hz; relative to Rayleigh {rel.min():.3f}..{rel.max():.3f}")
+
+# %% [markdown]
+# The laws at the frequencies that drive this case, a linear check of how far they can differ
+# here: the top speed (the unbalance drives a synchronous whirl), the rolling backward whirl of
+# Eq. 5.4 at the observation node, and 2, 4.5 and 7.5 Hz (the whirl-spectrum extents the text
+# gives for Fig. 5.13). Model 3 over-damps only above about 2 Hz; below, the three laws are alike.
+
+# %%
+omega_1 = float(ctx.modal(point.string).families["y"].omega[0])
+drive_hz = {"top speed": omega / (2 * np.pi), "rolling backward whirl": abs(point.rolling_whirl_hz(omega)),
+            "2 Hz": 2.0, "4.5 Hz": 4.5, "7.5 Hz": 7.5}
+xi_at_drive = {law: {k: float(damping_model(ctx.params, law, omega_1).ratio(2 * np.pi * f)) for k, f in drive_hz.items()}
+               for law in MODELS}
+for law, row in xi_at_drive.items():
+    print(f"{law:10s} " + ", ".join(f"xi({k}, {drive_hz[k]:.2f} Hz) = {100 * v:.3g} %" for k, v in row.items()))
 
 # %% [markdown]
 # ## Indicators and differences
@@ -227,6 +242,7 @@ ctx.save(fig, {
     **{f"damping_ratio_range/{m}": [float(ratios[m].min()), float(ratios[m].max())] for m in MODELS},
     **spectrum_data,
     "summary": summary,
+    "damping_ratio_at_drive": xi_at_drive,
 })
 
 # %% [markdown]

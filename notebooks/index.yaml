@@ -124,13 +124,15 @@ fig_5_11_damping_models_100kN_80rpm:
         differences. Compare the printed steady-window means and the largest differences to
         the Rayleigh run with the clearance.
       - *The polynomial law.* The text attributes a secondary low-frequency component and the
-        smallest amplitude to model 3, and elsewhere explains model 3 by its over-damping of
-        the high frequencies. That law is not what this repository's polynomial fit gives:
-        with non-negative coefficients (Fig. 4.1 and Fig. 5.10 notebooks) it stays close to,
-        and slightly below, the Rayleigh law at every mode below the threshold — see the
-        printed ratios relative to Rayleigh. Our model 3 should therefore behave almost like
-        model 1, and whether it has the smallest amplitude is printed above rather than
-        expected.
+        smallest amplitude to model 3. Our model 3 is the interpolant of Sec. 4.1 (Fig. 4.1
+        notebook), which over-damps the modes above about 2 Hz; at the frequencies that drive
+        this case (printed: the top speed, 1.33 Hz, and the rolling whirl) the three laws damp
+        alike, within 0.4-0.5 %. The registry's claim `models_c100_80` (verdict printed
+        above) judges both points on the seeded ensembles of the three laws: in the paper run
+        model 3 has the lowest largest radial displacement (0.49 of the clearance against
+        0.58 and 0.52) and the largest share of the radial variance below half the top speed
+        (0.88 against 0.84 and 0.86), so it agrees, though the low-frequency shares differ by
+        a few hundredths only.
       - *Whirl.* The printed whirl frequencies use the same criterion as Fig. 5.9; see that
         notebook for why the sign of the largest peak of this case may not be meaningful
         while the start-up lateral vibration has not died out.
@@ -163,15 +165,15 @@ fig_5_12_damping_models_220kN_40rpm:
         the largest differences to the Rayleigh run with the clearance, and note whether
         any node reaches the wall (the contact flag): the text describes this case as
         forward whirl without impact.
-      - *The polynomial law.* The text's low-frequency component of model 3 comes with an
-        over-damped high band. This repository's polynomial fit (non-negative coefficients,
-        Fig. 4.1 and Fig. 5.10 notebooks) stays within a few per cent below the Rayleigh law
-        at every mode below the threshold (printed ratios). Its linear response is therefore
-        close to model 1's, and any larger difference printed above is not a property of
-        the law but the sensitivity of this response: each slip phase spins the BHA up and
-        kicks the lateral motion (the bursts of panel (a)), and a small change of damping
-        shifts the later bursts in phase and amplitude. Panel (b) shows that the torsional
-        cycle itself hardly depends on the lateral law.
+      - *The polynomial law.* The text sees low-frequency lateral vibration with model 3. We do
+        not (claim `models_c220_40`, verdict printed above): in the paper run the share of the
+        radial variance below half the top speed is the *smallest* with model 3 (0.24 against
+        0.31 for model 1 and 0.26 for model 2, ensemble medians). The linear check says why the
+        law cannot add it: below 1 Hz the three laws damp alike (printed ratios at the drive
+        frequencies, 0.24-0.37 % at the top speed of 0.67 Hz), and model 3's over-damping sets in
+        only above about 2 Hz, where it removes high-frequency content rather than adding low.
+        Each slip phase spins the BHA up and kicks the lateral motion (the bursts of panel (a));
+        panel (b) shows that the torsional cycle itself hardly depends on the lateral law.
 fig_5_13_damping_models_220kN_60rpm:
   number: "Fig. 5.13"
   chapter: "Chapter 5: results"
@@ -205,19 +207,23 @@ fig_5_13_damping_models_220kN_60rpm:
         cent) with the printed largest bit-speed differences to the Rayleigh run.
       - *Model 3 penetrates more.* The text sees a slightly deeper penetration with the
         polynomial law, which it attributes to that law's over-damping of high frequencies.
-        Our polynomial fit does not over-damp (printed ratios to Rayleigh, a few per cent
-        below one at every mode), so the printed mean $r/r_c$ decides this point without an
-        expectation from the law.
+        Claim `models_c220_60` judges it on the ensembles: in the paper run the largest radial
+        displacement over the clearance is 1.127 with model 3 against 1.116 and 1.117, so this
+        part agrees.
       - *Spectral extent.* The text orders the laws by the width of their whirl spectrum:
         model 3 narrowest ($|\dot\theta| < 2$), model 1 in between ($< 4.5$), model 2
-        widest ($< 7.5$), read here as Hz. The adapted law damps the high modes least
-        (printed ratios: down to about half the Rayleigh value), so a wider spectrum for
-        model 2 is what the laws predict, and our printed ordering can be checked against
-        it. The narrow band of model 3 follows from an over-damped high band that our
-        polynomial fit does not have, so we do not expect to reproduce it: our models 1 and
-        3 should have similar extents. The extents depend on the threshold chosen (1 % and
-        10 % printed); the text does not say how it read them off its plot, so only the
-        ordering and the rough size are comparable.
+        widest ($< 7.5$), read here as Hz. We do not reproduce the order (claims
+        `models_c220_60`, `whirl_extent_model1..3`): in the paper run the extents at 1 % of the
+        peak are 3.57, 3.55 and 3.60 Hz for models 1, 2 and 3 (ensemble medians), so model 1
+        agrees with its bound of 4.5 Hz and models 2 and 3 differ. The mechanism is linear: the
+        whirl is a backward rolling at about -1.3 Hz, and 90 % of the spectrum lies within
+        1.5 Hz for every law, where the three laws damp alike (0.39-0.45 % at the rolling
+        frequency, printed). The tail beyond 2 Hz is the response above the resonances, set by
+        mass and stiffness, not by damping, so even the large ratios of model 3 there do not
+        narrow it. *Torsional speeds differ strongly* does not hold either: S differs by 6 %
+        between the laws (the torsional damping is the same for all three, and the lateral law
+        reaches the bit only through the contact torque). The extents depend on the threshold
+        (1 % and 10 % printed); the text does not say how it read them off its plot.
 fig_d_1_full_vs_reduced_100kN_80rpm:
   number: "Fig. D.1"
   chapter: "Appendix D: modal reduction"
@@ -381,14 +387,20 @@ fig_5_16_map_polynomial:
         clear stick-slip zone but finds severe vibration only in a low-frequency range and few
         points where impacts cause torsional vibration; its closing remark is that strong
         damping at high frequency shrinks the backward-whirl region a lot.
-      - *This repository's fit.* The printed damping ratios in the band of the top speeds and
-        rolling whirls are the test: this project's polynomial fit (non-negative
-        coefficients, see the Fig. 4.1 and 5.10 notebooks) stays close to the Rayleigh law
-        there instead of rising above it. Where the ratio to Rayleigh is close to one, the
-        map should stay close to Fig. 5.14, and the comparison table and the count of changed
-        flags measure how close. A smaller backward-whirl fraction and fewer impact-driven
-        severe points than for Rayleigh would reproduce the text; equal ones would say that
-        the text's difference comes from its steeper fit, not from the map procedure.
+      - *Ours.* Claims `map_model3_low_speed` and `map_model3_backward` (verdicts printed
+        above, shares per speed band in the table "The laws per speed band"). In the paper
+        run every severe point of model 3 lies at 40-70 rpm and it has fewer points of
+        impact-induced torsion than model 1 (1.8 % against 2.3 %): that claim agrees. Backward
+        whirl orders 3 < 1 < 2 (27.9, 28.3, 29.0 % of the points) and model 3 has less of it at
+        110-140 rpm (4.1 % against 5.4 %), but the reduction is 1.6 %, not "significant" (the
+        rule asks for at most three quarters of model 1), so that claim differs. The linear
+        check gives the mechanism: the interpolated law over-damps only above about 2 Hz
+        (printed ratios in the band of the top speeds and rolling whirls), while the map's top
+        speeds are 0.67-2.33 Hz and its backward whirls roll at -1 to -2 Hz. At those
+        frequencies the three laws damp alike, and the linear steady unbalance orbit reaches
+        the clearance at almost the same share of points for each law (the "resonance" rows:
+        20-21 %, 8-9 % and 3 % per band), so the maps can only differ at the high-speed end,
+        where they do.
       - *What stays.* The stick-slip corner (shared bit-rock law and torsional damping) and
         the reference lines of panel (c) (geometry) do not depend on the lateral law. The
         lean of the resonance lines follows the printed shift of the lateral frequencies with
@@ -412,8 +424,9 @@ fig_5_19_frf_rayleigh:
         is wider than the Prop one and the gap grows with $\delta$ (printed; quick profile
         about 0.8, 2.0 and 3.2 % for $\delta$ = 0.1, 0.3, 0.5).
       - *Where the gap is.* The text sees a small gap only at the largest dispersion near
-        2 Hz. We do not find it there: between 1.8 and 2.2 Hz the gap stays below 1 % for every
-        $\delta$ (printed), because above about 1.5 Hz neighbouring modes overlap (spacing of
+        2 Hz. We do not find it there (claim `frf_gap_near_2hz`): at $\delta$ = 0.5 the gap
+        between 1.5 and 2.5 Hz reaches 2.8 % in the paper run, below the 10 % the rule calls
+        visible, and a few per cent for every $\delta$ (printed), because above about 1.5 Hz neighbouring modes overlap (spacing of
         about one half-power bandwidth or less, printed counts) and the unbalance response at the
         BHA flattens to a mass line near 0.018 m that hardly depends on damping. Our largest
         relative gap lies at an anti-resonance near 0.64 Hz, where $|v|$ is small and a
@@ -475,17 +488,14 @@ fig_5_21_frf_polynomial:
         the off-diagonal terms widen it visibly more, which the text relates to the size of
         the damping terms. (The caption of Fig. 5.21 in the text names the second model; the
         text and the figure order show it is the third.)
-      - *Ours: not reproduced.* Between 2.6 and 3 Hz our bands are a fraction of a per cent
-        wide and the gap stays below about 0.5 % for every $\delta$ (printed), no more than with
-        $C_{L_1}$; the largest gap is again the anti-resonance near 0.64 Hz (quick profile
-        about 0.3, 0.8 and 3.9 % for $\delta$ = 0.1, 0.3, 0.5). The cause is visible in the
-        damping itself: over 0.05-3 Hz our $C_{L_3}$ gives 0.96-0.97 times the Rayleigh ratios
-        (printed), so Fig. 5.21 is nearly a copy of Fig. 5.19. The dissertation built
-        $C_{L_3}$ with explicit powers of $\mathbf M^{-1}\mathbf K$ (Eq. 4.14, printed with a
-        spurious $\mathbf M^{-1}$, docs/model_notes.md row 5) and itself warns that these powers lose
-        accuracy; we build it spectrally, which is exact. Large or inaccurate high-frequency
-        terms of its matrix would make the end of the interval sensitive, as it reports. This
-        is an explanation we cannot check without its matrices, not a finding.
+      - *Ours.* Claim `frf_model3_end_of_interval` (verdict printed above). With the
+        interpolated law the end of the interval is where the laws part: near 3 Hz model 3
+        damps about ten times more than model 1 (8.6 % against 0.95 %, printed ratios), and the
+        off-diagonal terms of its random damping, $\hat C_{ij} = \sqrt{c_i c_j}\,G_{ij}$, grow
+        with those large diagonal terms. In the paper run at $\delta$ = 0.5 the non-proportional
+        band at 2.6-3 Hz is 3.8 % wide on average against 2.7 % for model 1, 3.3 times its own
+        proportional band and slightly wider than below 1.8 Hz, so the claim agrees. The band is
+        still only a few per cent wide: on the logarithmic scale of the upper row it stays thin.
       - *Bellos-Inman* stays within 0.4 % of the exact response (printed).
       - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
         dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
