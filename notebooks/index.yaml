@@ -357,6 +357,9 @@ fig_5_15_map_adapted:
         say how much lighter $C_{L_2}$ is there than $C_{L_1}$ in this model. The comparison
         table gives the answer of the maps: more contact and backward whirl than for
         Rayleigh, and flags that change mainly at the high top speeds, would match the text.
+        Claim `map_model2_high_speed` (verdict printed above) agrees in the paper run: at
+        110-140 rpm 8.2 % of the points touch the wall and 7.5 % whirl backward, against 5.4 %
+        and 5.4 % with $C_{L_1}$; at 40-70 rpm the two laws are within two points of each other.
       - *What stays.* The stick-slip zone is set by the bit-rock law and the torsional
         damping, which all three laws share, so its corner should look as in Fig. 5.14
         (printed corner fractions and onset $W_{ob}$). The synchronous and rolling whirl lines
