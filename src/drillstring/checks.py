@@ -237,6 +237,7 @@ POLICY: list[Rule] = [
          "tight", "run settings and output instants: inputs, deterministic"),
     Rule(_TH, rf"{_P}dissertation_\w+", "tight", "values typed from the dissertation"),
     Rule(_TH, r"damping_ratio_range/\w+", "tight", "range of the modal damping ratios: linear"),
+    Rule(_TH, r"damping_ratio_at_drive\.\w+\.[\w. ]+", "tight", "each law's damping ratio at the drive frequencies: linear"),
     Rule(_TH, rf"spectrum_hz/\w+|{_P}(rolling_whirl_hz(_stored)?|frequency_resolution_hz|synchronous_frequency_hz"
               r"|windows\[\d+\]\.start_s)",
          "tight", "frequency grids, the rolling-whirl and synchronous frequencies (geometry and speed), window starts"),
