@@ -514,8 +514,20 @@ fig_5_22_probability_rayleigh:
   text:
     title: "Fig. 5.22 — probability maps with the random Rayleigh lateral damping ($C_{L_1}$)"
     claims: |-
-      The dissertation reads four features from Fig. 5.22; the printed statistics test each
-      of them on whatever grid the profile runs.
+      The dissertation reads four features from Fig. 5.22; the registry judges each (claims
+      `pmap_two_zones`, `pmap_severe_near_resonance`, `pmap_impact_severe`,
+      `pmap_backward_resonance`, verdicts printed above), and the printed statistics add detail.
+      In the paper run of the interpolated model 3 (6 x 11 points, 50 runs each) the two zones
+      agree: 63 points never severe, 3 always, none mixed. The other three differ, each with a
+      mechanism in the deterministic map: no point has a small chance of severe torsion, because
+      the random damping (the modal ratios move by a median 6.7 % at delta = 0.3, Fig. 5.17)
+      moves no point across S = 0.8 on this grid; backward whirl is likeliest at 40-70 rpm (mean
+      P 0.68 against 0.15 and 0.13 in the faster bands), where the stick-slip drives the string
+      into the wall (contact at 67 % of the deterministic map's points there, while the linear
+      orbit reaches the clearance at only 21 %); and at 180-220 kN contact comes with the
+      stick-slip, so P(severe | contact) exceeds P(severe | no contact) by 0.07 instead of
+      falling below it. On the resonance points P(backward) is 0.73, far above the rest, as the
+      text says.
 
       - *Two well-defined zones, one always and one never severe.* Expected: many points
         with P(severe) = 0 or 1 and few mixed ones, the always-severe points in the
@@ -564,9 +576,11 @@ fig_5_23_probability_adapted:
         the notebook of Fig. 5.22: "larger scale" means larger values here.
       - *Backward whirl and severity together.* P(backward | severe) against
         P(backward | not severe): the text's explanation needs the first to be substantial.
-      - A side-by-side comparison with the Rayleigh map would need `pmap_rayleigh.nc` as an
-        input of this figure, which the workflow does not declare; compare the printed
-        numbers of the two notebooks instead.
+      - *Against Fig. 5.22.* This figure reads the Rayleigh map too (section "Against the
+        Rayleigh map"): both laws' never / always / mixed counts and their mean probabilities
+        per speed band. Claim `pmap_model2_larger` (verdict printed above) asks for more
+        backward whirl, more mixed points and more contact-driven severe torsion at 40-70 rpm
+        than with $C_{L_1}$.
 
       *What the quick profile shows.* The same as for Fig. 5.22, to the digit of the text map:
       no severe run (the 1 s steady window is shorter than one torsional period), backward
