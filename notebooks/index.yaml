@@ -609,14 +609,19 @@ fig_5_24_probability_polynomial:
         slightly more frequent at low speeds.* Read from panel (b) and the text map along the
         rows.
 
-      Two remarks on our model. First, our $C_{L_3}$ is within about 4 % of the Rayleigh law over
-      the whole frequency range that matters (see the notebooks of Figs. 5.18 and 5.21), so we
-      expect this map to be close to Fig. 5.22, not a distinct picture; the dissertation's
-      $C_{L_3}$, built with explicit matrix powers (Eq. 4.14, docs/model_notes.md row 5), damped its
-      high modes more, which is how the text explains the rarer backward whirl at high speeds.
-      Second, the random damping perturbs each law by the same relative amount (the diagonal
-      moves by $G_{ii}$, Fig. 5.17), so differences between Figs. 5.22-5.24 come from the
-      deterministic laws, not from the randomness.
+      Claim `pmap_model3` judges the second and third features against Fig. 5.22 (verdict
+      printed above; section "Against the Rayleigh map" prints both laws per speed band). In the
+      paper run of the interpolated law, backward whirl is likely somewhere (P = 1 at 17 points)
+      and less likely at 110-140 rpm than with $C_{L_1}$ (mean 0.08 against 0.13), slightly
+      more likely at 40-70 rpm (0.72 against 0.68), as the text says. The contact-driven severe
+      torsion is not smaller: the mean P(severe and contact) is 0.015 for both laws, so the claim
+      differs. The mechanism: the only severe points are the three always-severe stick-slip points
+      at 180-220 kN and 40 rpm, where every run of both laws touches the wall; that severity is
+      the bit-rock law's, shared by every lateral law, and the contact follows from it. Model 3
+      over-damps only above about 2 Hz (Fig. 5.10), above the top speeds of the grid, so it can
+      thin out the backward whirl at the fast end but not the stick-slip. The random damping
+      perturbs each law by the same relative amount (the diagonal moves by $G_{ii}$, Fig. 5.17), so
+      differences between Figs. 5.22-5.24 come from the deterministic laws, not from the randomness.
 
       *What the quick profile shows.* The same as for Figs. 5.22 and 5.23: no severe run in
       5 s runs (1 s steady window, shorter than a torsional period), backward whirl in every
