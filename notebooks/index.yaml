@@ -216,8 +216,8 @@ fig_5_13_damping_models_220kN_60rpm:
         `models_c220_60`, `whirl_extent_model1..3`): in the paper run the extents at 1 % of the
         peak are 3.57, 3.55 and 3.60 Hz for models 1, 2 and 3 (ensemble medians), so model 1
         agrees with its bound of 4.5 Hz and models 2 and 3 differ. The mechanism is linear: the
-        whirl is a backward rolling at about -1.3 Hz, and 90 % of the spectrum lies within
-        1.5 Hz for every law, where the three laws damp alike (0.39-0.45 % at the rolling
+        whirl is a backward rolling at about -1.3 Hz, and every line above 10 % of the peak lies
+        within 1.5 Hz for every law, where the three laws damp alike (0.39-0.45 % at the rolling
         frequency, printed). The tail beyond 2 Hz is the response above the resonances, set by
         mass and stiffness, not by damping, so even the large ratios of model 3 there do not
         narrow it. *Torsional speeds differ strongly* does not hold either: S differs by 6 %
