@@ -580,7 +580,11 @@ fig_5_23_probability_adapted:
         Rayleigh map"): both laws' never / always / mixed counts and their mean probabilities
         per speed band. Claim `pmap_model2_larger` (verdict printed above) asks for more
         backward whirl, more mixed points and more contact-driven severe torsion at 40-70 rpm
-        than with $C_{L_1}$.
+        than with $C_{L_1}$. In the paper run only the first holds (mean P(backward) 0.346
+        against 0.336): P(severe) has the same 63 never / 3 always / 0 mixed points and the same
+        contact-driven part (0.042 at 40-70 rpm) as Fig. 5.22, because at the grid's top speeds
+        (0.67-2.33 Hz) the adapted law damps within about 30 % of the Rayleigh law, and the severe
+        points are the bit-rock stick-slip that every lateral law shares. The claim differs.
 
       *What the quick profile shows.* The same as for Fig. 5.22, to the digit of the text map:
       no severe run (the 1 s steady window is shorter than one torsional period), backward
