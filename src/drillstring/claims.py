@@ -24,6 +24,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from .config import ConfigError, _read, config_dir, load_cases
+from .damping import MODELS as DAMPING_MODELS  # the three lateral laws, in the order of chapter 4
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
            "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value"]
@@ -539,7 +540,6 @@ def map_contact_rate_on_minus_off(src, claim):
 # Every quantity below reads the keys of its part (merged over the claim's): ``models`` (default: the
 # three laws) or one ``model`` / ``damping``; it returns one value per model (a dict, which the order
 # tests compare) or, with ``model``, one number.
-DAMPING_MODELS = ("rayleigh", "adapted", "polynomial")
 
 
 def _per_model(claim, fn):

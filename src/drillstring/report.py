@@ -64,13 +64,15 @@ def _laws_by_speed_band(params, files) -> dict:
     from . import claims
     from .map_analysis import SPEED_BANDS, map_band_shares
 
-    laws = [d for d in ("rayleigh", "adapted", "polynomial") if f"map_{d}" in files]
+    from .damping import MODELS
+
+    laws = [d for d in MODELS if f"map_{d}" in files]
     shares = map_band_shares(files, params, laws) if laws else {}
     src = claims.ResultFiles(params, files)
     stat = claims.QUANTITIES["pmap_stat"]
     classes = {d: {f"{q}_{c}": stat(src, {"model": d, "field": f"p_{q}", "reduce": c})
                    for q in ("severe", "backward") for c in ("never", "always", "mixed")}
-               for d in ("rayleigh", "adapted", "polynomial") if f"pmap_{d}" in files}
+               for d in MODELS if f"pmap_{d}" in files}
     return {"bands_rpm": [list(b) for b in SPEED_BANDS], "map_shares": shares, "probability_classes": classes}
 
 
