@@ -124,7 +124,8 @@ def test_general_kernel_equals_reference(params, case):
         model = TimeDomainModel(p, "n", WOB, kind="full")
         kw = dict(duration=0.05, output_dt=2.5e-4)
     rpm = [60.0, 120.0]
-    new = simulate(model, rpm, ["rayleigh", "polynomial"], **kw)
+    form = {"damping_form": "spectral"} if case == "full" else {}  # the reference's dense operators
+    new = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="general", **form, **kw)
     ref = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="reference", **kw)
     assert new.metadata["kernel"] == "general"
     assert_same(new, ref, 1e-10)
@@ -169,9 +170,11 @@ def test_unknown_kernel(params):
     model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40)
     with pytest.raises(ConfigError, match="kernel"):
         simulate(model, [60.0], duration=0.1, kernel="fast")
-    full = TimeDomainModel(params, "n", WOB, kind="full")
+    complete = TimeDomainModel(params, "n", WOB, kind="full", geometric=True)
     with pytest.raises(ConfigError, match="restricted"):
-        simulate(full, [60.0], duration=0.001, kernel="restricted")
+        simulate(complete, [60.0], duration=0.001, kernel="restricted")
+    with pytest.raises(ConfigError, match="damping form"):
+        simulate(model, [60.0], duration=0.1, damping_form="banded")
 
 
 def test_small_angle_polynomials_are_sin_and_cos_to_round_off():
@@ -184,3 +187,80 @@ def test_small_angle_polynomials_are_sin_and_cos_to_round_off():
     c = np.array([_kernels._cos_small(v) for v in y])
     assert np.max(np.abs(s - np.sin(y))) <= 2 * np.spacing(np.sin(_kernels.SMALL_ANGLE))
     assert np.max(np.abs(c - np.cos(y))) <= 2 * np.spacing(1.0)
+
+
+# ------------------------------------------------------------------ full model: banded operators (issue 24)
+@pytest.mark.parametrize("mesh", ["n", "4n"])
+def test_rayleigh_banded_damping_equals_spectral(params, mesh):
+    """Eq. 4.6, ``b_L1 M + b_L2 K``, is the spectral ``M Phi diag(2 xi w) Phi^T M`` of the Rayleigh law with
+    every mode kept (Phi^T M Phi = I, Phi^T K Phi = diag(w^2)): equal to 1e-10 of the largest entry."""
+    model = TimeDomainModel(params, mesh, 220e3, kind="full")
+    _, banded = model._damping_ops("rayleigh", 1)
+    _, spectral = model._damping_ops("rayleigh", 1, form="spectral")
+    for f in ("y", "z", "torsion"):
+        assert banded[f].kind == "sparse" and spectral[f].kind == "dense"
+        C = spectral[f].data
+        err = np.abs(banded[f].data.toarray() - C).max() / np.abs(C).max()
+        assert err < 1e-10, (f, err)
+    # the other laws are not b1 M + b2 K: they stay spectral (dense)
+    _, poly = model._damping_ops("polynomial", 1)
+    assert poly["y"].kind == "dense" and poly["torsion"].kind == "sparse"
+
+
+def test_banded_update_equals_dense_solve():
+    """The compiled banded step (right-hand side and the two triangular solves) against numpy's dense solve."""
+    import scipy.linalg
+    import scipy.sparse as sps
+
+    from drillstring import _kernels
+    from drillstring.timedomain import lower_band
+
+    rng = np.random.default_rng(4)
+    n, p, B, dt = 41, 3, 3, 2.5e-4
+
+    def banded_spd(shift):
+        R = sps.diags([rng.standard_normal(n - abs(k)) for k in range(-p, p + 1)], list(range(-p, p + 1)))
+        return (R @ R.T + shift * sps.eye(n)).tocsr()  # half-bandwidth 2p... trimmed below
+
+    Kd, Md = banded_spd(5.0), banded_spd(1.0)
+    Kd = sps.csr_matrix(np.triu(np.tril(Kd.toarray(), p), -p))  # symmetric, half-bandwidth p
+    Md = sps.csr_matrix(np.triu(np.tril(Md.toarray(), p), -p) + 2 * p * np.eye(n))
+    A = (Md + 0.5 * dt * (0.3 * Md + 1e-3 * Kd)).toarray()
+    L = scipy.linalg.cholesky_banded(lower_band(sps.csr_matrix(A)), lower=True)
+    x, xp, G = (rng.standard_normal((B, n)) for _ in range(3))
+    out = np.empty((B, n))
+    _kernels.update_banded(x, xp, G, lower_band(Kd), lower_band(Md), L, dt, np.empty(n), out)
+    rhs = dt**2 * (G - x @ Kd.toarray()) + 2.0 * (x - xp) @ Md.toarray()
+    expected = xp + np.linalg.solve(A, rhs.T).T
+    np.testing.assert_allclose(out, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+
+
+def test_full_model_banded_equals_spectral_without_contact(params):
+    """A full-DOF Rayleigh run with the banded operators and compiled step gives the history of the dense
+    spectral operators (and the general force path) to round-off: wide hole, no contact, mesh 4n."""
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, "4n", 220e3, kind="full")
+    kw = dict(duration=0.25, output_dt=2.5e-3, initial_state="rigid_rotation")  # the unbalance loads at once
+    new = simulate(model, [40.0, 120.0], "rayleigh", **kw)
+    old = simulate(model, [40.0, 120.0], "rayleigh", kernel="general", damping_form="spectral", **kw)
+    assert new.metadata["kernel"] == "restricted" and old.metadata["kernel"] == "general"
+    assert not old.contact_any.any() and np.abs(old.v_obs).max() > 1e-5  # a real lateral motion (m)
+    # the bit speed is Omega plus a relative speed near -Omega this early: round-off of Omega's size
+    Omega = 120.0 * np.pi / 30.0
+    for name in ("bit_speed", "steady_bit_speed_max", "steady_bit_speed_min"):
+        np.testing.assert_allclose(getattr(new, name), getattr(old, name), rtol=0, atol=1e-12 * Omega, err_msg=name)
+    for name in ("v_obs", "w_obs", "radial_ratio_max", "steady_radial_ratio_max", "steady_radial_ratio_obs"):
+        b = getattr(old, name)
+        np.testing.assert_allclose(getattr(new, name), b, rtol=0, atol=1e-10 * np.abs(b).max(), err_msg=name)
+
+
+def test_full_model_restricted_equals_general_with_contact(params):
+    """The gathered rows of a full model (P the identity) against the full-vector forces, on the banded
+    step: narrow hole, every member hits the wall; same flags and first contact, signals to 1e-6."""
+    p = params.replace_value("borehole.diameter", 0.30)
+    model = TimeDomainModel(p, "n", WOB, kind="full")
+    kw = dict(duration=1.0, output_dt=1e-3, initial_state="rigid_rotation")
+    a = simulate(model, [60.0, 120.0], "rayleigh", kernel="restricted", **kw)
+    b = simulate(model, [60.0, 120.0], "rayleigh", kernel="general", **kw)
+    assert b.contact_any.all()
+    assert_same(a, b, 1e-6)

@@ -324,3 +324,41 @@ def pair_finish(xy_prev, xz_prev, D, out_y, out_z):
         for i in range(n):
             out_y[b, i] = xy_prev[b, i] + D[b, 0, i]
             out_z[b, i] = xz_prev[b, i] + D[b, 1, i]
+
+
+@_jit()
+def update_banded(x, x_prev, G, Kb, Mb, Lb, dt, r, out):
+    """``out = x_prev + A^-1 (dt^2 (G - K x) + 2 M (x - x_prev))`` with symmetric banded ``K``, ``M``
+    and the Cholesky factor ``L`` of ``A = M + dt/2 C`` (proportional damping): the step of
+    :meth:`CentralDifference.step` for a full model, in one pass per member (right-hand side, then the
+    two triangular solves).  Storage: LAPACK's lower band, ``Kb[k, j] = K[j + k, j]`` (``k = 0..p``);
+    ``r`` is (n,) scratch."""
+    B, n = x.shape
+    p = Kb.shape[0] - 1
+    dt2 = dt * dt
+    for b in range(B):
+        for i in range(n):
+            kx = Kb[0, i] * x[b, i]
+            md = Mb[0, i] * (x[b, i] - x_prev[b, i])
+            for k in range(1, p + 1):
+                j = i - k
+                if j >= 0:  # K[i, i-k] = Kb[k, i-k]
+                    kx += Kb[k, j] * x[b, j]
+                    md += Mb[k, j] * (x[b, j] - x_prev[b, j])
+                j = i + k
+                if j < n:  # K[i, i+k] = Kb[k, i]
+                    kx += Kb[k, i] * x[b, j]
+                    md += Mb[k, i] * (x[b, j] - x_prev[b, j])
+            r[i] = dt2 * (G[b, i] - kx) + 2.0 * md
+        for i in range(n):  # L y = r
+            s = r[i]
+            for k in range(1, min(p, i) + 1):
+                s -= Lb[k, i - k] * r[i - k]
+            r[i] = s / Lb[0, i]
+        for i in range(n - 1, -1, -1):  # L^T d = y
+            s = r[i]
+            for k in range(1, min(p, n - 1 - i) + 1):
+                s -= Lb[k, i] * r[i + k]
+            r[i] = s / Lb[0, i]
+        for i in range(n):
+            out[b, i] = x_prev[b, i] + r[i]

@@ -195,6 +195,19 @@ def lateral_damping_matrix(M: np.ndarray, shapes: np.ndarray, omega: np.ndarray,
     return (MPhi * model.modal_damping(omega, "a lateral family of the full model")) @ MPhi.T
 
 
+def rayleigh_damping_matrix(M, K, model: DampingModel):
+    """``C_L = b_L1 M + b_L2 K`` (Eq. 4.6) of one lateral family, sparse when ``M`` and ``K`` are.
+
+    With every mode of the family kept this is :func:`lateral_damping_matrix` for the Rayleigh law
+    (``2 xi w = b_L1 + b_L2 w^2`` and ``Phi^T M Phi = I``), but banded instead of dense.
+    """
+    if model.name != "rayleigh":
+        raise ConfigError(f"damping = {model.name!r}: b_L1 M + b_L2 K is the Rayleigh law's matrix only; "
+                          f"the other laws are spectral (lateral_damping_matrix)")
+    c = model.dimensional_coefficients
+    return c["b_L1"] * M + c["b_L2"] * K
+
+
 def torsional_damping_matrix(M_T, K_T, params: ModelParameters):
     """``C_T = b1 M_T + b2 K_T`` (Eq. 4.2)."""
     return params.damping["torsional_b1"] * M_T + params.damping["torsional_b2"] * K_T

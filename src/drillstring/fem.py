@@ -319,9 +319,13 @@ class DrillString:
             "torsion": np.flatnonzero(comp == PHI),
         }
 
-    def block(self, A: sps.spmatrix, family: str) -> np.ndarray:
+    def family_matrix(self, A: sps.spmatrix, family: str) -> sps.csr_matrix:
+        """The sparse block of ``A`` (free DOF) on one family's DOF, in the family's (nodal) order."""
         idx = self.families[family]
-        return A[idx][:, idx].toarray()
+        return sps.csr_matrix(A[idx][:, idx])
+
+    def block(self, A: sps.spmatrix, family: str) -> np.ndarray:
+        return self.family_matrix(A, family).toarray()
 
     # ------------------------------------------------------------------ checks
     def lowest_stiffness_eigenvalue(self) -> tuple[float, str]:

@@ -59,7 +59,7 @@ import numpy as np
 import scipy.linalg
 
 from .config import ConfigError, ModelParameters
-from .damping import MODELS, damping_model, lateral_damping_matrix, torsional_damping_matrix
+from .damping import MODELS, damping_model, lateral_damping_matrix, rayleigh_damping_matrix, torsional_damping_matrix
 from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString
 from .forces import bit_torque, wall_contact
 from .modal import ModalResult, ModeStore, modal_analysis
@@ -104,6 +104,8 @@ class _Op:
             return np.matmul(A, X[..., None])[..., 0]
         if k == "sparse":
             return np.asarray((A @ X.T).T)
+        if k == "banded_solve":  # A: the lower Cholesky band of a symmetric positive definite matrix
+            return scipy.linalg.cho_solve_banded((A, True), X.T, check_finite=False).T
         raise AssertionError(k)
 
 
@@ -116,6 +118,31 @@ def _op_from_matrix(A, batch: bool = False) -> _Op:
     if A.ndim == 1 or (batch and A.ndim == 2):
         return _Op("diag", A)
     return _Op("dense_batch" if batch else "dense", A)
+
+
+def lower_band(A) -> np.ndarray:
+    """LAPACK's lower band storage ``ab[k, j] = A[j + k, j]`` (``k = 0..p``, ``p`` the half-bandwidth) of a
+    sparse symmetric matrix; raises if ``A`` is not symmetric."""
+    import scipy.sparse as sps
+
+    A = sps.csr_matrix(A)
+    A.sum_duplicates()
+    scale = abs(A).max() if A.nnz else 1.0
+    if A.shape[0] != A.shape[1] or (A.nnz and abs(A - A.T).max() > 1e-13 * scale):
+        raise AssertionError("lower_band needs a symmetric matrix")
+    L = sps.tril(A).tocoo()
+    p = int((L.row - L.col).max()) if L.nnz else 0
+    ab = np.zeros((p + 1, A.shape[0]))
+    np.add.at(ab, (L.row - L.col, L.col), L.data)
+    return ab
+
+
+def half_bandwidth(A) -> int:
+    """Largest ``|i - j|`` over the stored entries of a sparse matrix."""
+    import scipy.sparse as sps
+
+    A = sps.coo_matrix(A)
+    return int(np.abs(A.row - A.col).max()) if A.nnz else 0
 
 
 @dataclass
@@ -151,6 +178,7 @@ class _StepOperators:
     K: _Op
     Ainv: _Op = None
     M_dense: np.ndarray | None = None
+    bands: tuple | None = None  # (K, M) in lower band storage where A^-1 is a banded solve
 
 
 @dataclass
@@ -317,8 +345,16 @@ class TimeDomainModel:
         fam = self.families[family]
         return dm.modal_damping(fam.omega, f"the {self.kind} model's {family} family ({fam.n} modes)")
 
-    def _damping_ops(self, damping, B: int, lateral_modal=None):
-        """Per-family damping operators for the batch."""
+    def _damping_ops(self, damping, B: int, lateral_modal=None, form: str = "auto"):
+        """Per-family damping operators for the batch.
+
+        ``form`` (full model): ``'auto'`` builds the banded ``b1 M + b2 K`` of Eqs. 4.2 and 4.6 where the
+        law allows it (torsion always; lateral: Rayleigh for the whole batch) and the dense spectral
+        ``M Phi diag(2 xi w) Phi^T M`` for the other laws; ``'spectral'`` builds every family dense (torsion
+        ``b1 M + b2 K`` as a dense matrix, lateral spectral), the operators before issue 24.
+        """
+        if form not in DAMPING_FORMS:
+            raise ConfigError(f"damping form = {form!r}: allowed are {list(DAMPING_FORMS)}")
         p = self.params
         names = [damping] * B if isinstance(damping, str) else list(damping)
         if len(names) != B:
@@ -349,11 +385,17 @@ class TimeDomainModel:
                         ops[f] = _Op("diag", np.stack([uniq[nm] for nm in names]))
         else:
             ds = self.string
-            Mt, Kt = ds.block(ds.M, "torsion"), ds.block(ds.K, "torsion")
-            ops["torsion"] = _Op("dense", torsional_damping_matrix(Mt, Kt, p))
+            banded = form == "auto"
+            Mt, Kt = (ds.family_matrix(A, "torsion") for A in (ds.M, ds.K))
+            Ct = torsional_damping_matrix(Mt, Kt, p)
+            ops["torsion"] = _Op("sparse", Ct.tocsr()) if banded else _Op("dense", Ct.toarray())
             for f in ("y", "z"):
-                Mf = ds.block(ds.M, f)
                 fm = self.modal.families[f]
+                if banded and set(names) == {"rayleigh"}:
+                    Mf, Kf = (ds.family_matrix(A, f) for A in (ds.M, ds.K))
+                    ops[f] = _Op("sparse", rayleigh_damping_matrix(Mf, Kf, damping_model(p, "rayleigh", self.omega_1)).tocsr())
+                    continue
+                Mf = ds.block(ds.M, f)
                 mats = {nm: lateral_damping_matrix(Mf, fm.shapes, fm.omega, damping_model(p, nm, self.omega_1))
                         for nm in set(names)}
                 if len(mats) == 1:
@@ -561,6 +603,8 @@ class TimeDomainModel:
 
 
 KERNELS = ("auto", "restricted", "general", "reference")
+DAMPING_FORMS = ("auto", "spectral")
+BANDED_MAX_HALF_BANDWIDTH = 16  # a family's M, K couple the DOF of neighbouring nodes only (half-bandwidth 3 or 1)
 
 
 def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_threads: int | None = 1,
@@ -710,7 +754,8 @@ class _RestrictedForces:
     eccentric nodes), one back, ``G_f = F_f^T @ P_f[rows]`` over the rows that carry a force (the
     eccentric nodes' rows; a second product for touching nodes above them).  Where the rows of z are
     those of y up to sign (``stacked``, the mode shapes of a round string) y and z share the two
-    products with 2B rows, z carried with the signs of y's rows.  The elementwise work of a
+    products with 2B rows, z carried with the signs of y's rows.  A full model (``P`` the identity)
+    gathers the rows and scatters the forces instead (``gather``).  The elementwise work of a
     step is compiled (:mod:`drillstring._kernels`): one pass over the nodes (radial ratio, who may
     touch), one over the Gauss points of the eccentric elements (unbalance), one over the touching
     nodes (contact).  The formulas are those of :meth:`TimeDomainModel._unbalance_at_gauss_points` and
@@ -746,11 +791,17 @@ class _RestrictedForces:
         self.node_phase = np.ascontiguousarray(model.node_phase[nodes], dtype=float)
         pos = np.flatnonzero(nodes == model.obs_node)
         self.obs = int(pos[0]) if pos.size else None
-        P = {f: fams[f].P for f in fams}
+        # a full model (every DOF its own coordinate): the rows are gathered and the forces scattered
+        # instead of multiplied by rows of the identity
+        self.gather = model.kind == "full"
+        P = None if self.gather else {f: fams[f].P for f in fams}
         n_nodes = self.n_nodes = model.string.mesh.n_nodes
         tpos = inv["torsion"][DOF_PER_NODE * np.arange(n_nodes) + PHI]
-        self.Pphi = np.zeros((n_nodes, fams["torsion"].n))  # phi at every node (zero rows: constrained)
-        self.Pphi[tpos >= 0] = P["torsion"][tpos[tpos >= 0]]
+        if self.gather:
+            self.t_nodes, self.t_cols = np.flatnonzero(tpos >= 0), tpos[tpos >= 0]  # phi at the free nodes
+        else:
+            self.Pphi = np.zeros((n_nodes, fams["torsion"].n))  # phi at every node (zero rows: constrained)
+            self.Pphi[tpos >= 0] = P["torsion"][tpos[tpos >= 0]]
         rows = {"y": yv, "z": zw}
         self.ecc = model.ecc_elements.size > 0
         self.lo = nl  # first row that carries an unbalance force
@@ -783,6 +834,11 @@ class _RestrictedForces:
         if rows["y"].size != rows["z"].size:
             raise AssertionError("the restricted kernel needs the same rows in y and z")
         nr = self.n_rows = rows["y"].size
+        self.rows = rows
+        if self.gather:
+            self.stacked = False
+            self._init_state(B, nr, n_nodes, stacked=False)
+            return
         self.PF = {f: np.ascontiguousarray(P[f][rows[f]]) for f in ("y", "z")}
         # y and z in one GEMM each way where their rows differ by sign only (v = w at the nodes, the slopes
         # theta_z = v' and theta_y = -w' opposite): z is then carried as S P_y x_z with S = diag(+-1), and the
@@ -795,27 +851,36 @@ class _RestrictedForces:
         fwd = ("y",) if self.stacked else ("y", "z")
         self.PFT = {f: np.ascontiguousarray(self.PF[f].T) for f in fwd}
         self.PB = {f: np.ascontiguousarray(self.PF[f][self.lo:]) for f in fwd}  # the rows that carry a force
-        n_b = 2 * B if self.stacked else B
+        self._init_state(B, nr, n_nodes, self.stacked)
+
+    def _init_state(self, B: int, nr: int, n_nodes: int, stacked: bool):
+        fams = self.model.families
+        n_b = 2 * B if stacked else B
         self.UB = np.zeros((n_b, nr))
         # the stacked operands of the two products (the separate path multiplies the families' own arrays)
-        self.XB, self.FB = (np.zeros((n_b, fams["y"].n)), np.zeros((n_b, nr - self.lo))) if self.stacked else (None, None)
+        self.XB, self.FB = (np.zeros((n_b, fams["y"].n)), np.zeros((n_b, nr - self.lo))) if stacked else (None, None)
         # state of the projections: (rows + 1, B), the last row a zero row for constrained DOF
         z = lambda n: np.zeros((n + 1, B))  # noqa: E731
         self.U, self.U1, self.U2, self.A = ({f: z(nr) for f in ("y", "z")} for _ in range(4))
         self.Ph, self.Ph1, self.dPh, self.dPh1 = (z(n_nodes) for _ in range(4))
         self.F = {"y": z(nr), "z": z(nr), "torsion": z(n_nodes)}
         self.GB = np.zeros((n_b, fams["y"].n))
-        lat = (self.GB[:B], self.GB[B:]) if self.stacked else (self.GB, np.zeros((B, fams["z"].n)))
+        lat = (self.GB[:B], self.GB[B:]) if stacked else (self.GB, np.zeros((B, fams["z"].n)))
         self.G = {"y": lat[0], "z": lat[1], "torsion": np.zeros((B, fams["torsion"].n))}
         self.m2 = np.zeros(B)
-        self.near = np.zeros(nl, bool)
-        n_g = model._Nphi.shape[1] if self.ecc else 1
+        self.near = np.zeros(self.n_lat, bool)
+        n_g = self.model._Nphi.shape[1] if self.ecc else 1
         self.scratch = (*(np.zeros(B) for _ in range(3)), np.zeros(B, bool), np.zeros((4, B)), *(np.zeros((n_g, B)) for _ in range(3)))
 
     def _project(self, x, U, Ph):
         # (B, rows) = x @ P^T is the faster GEMM shape (measured: 0.38 ms against 0.66 ms for P @ x^T at
         # B = 63); the transposed copies to (rows, B) cost a tenth of that
         nr, XB, UB = self.n_rows, self.XB, self.UB
+        if self.gather:
+            for f in ("y", "z"):
+                U[f][:nr] = x[f][:, self.rows[f]].T
+            Ph[self.t_nodes] = x["torsion"][:, self.t_cols].T
+            return
         if self.stacked:
             B = x["y"].shape[0]
             XB[:B], XB[B:] = x["y"], x["z"]
@@ -870,6 +935,14 @@ class _RestrictedForces:
                       F["y"], F["z"], F["torsion"], touch)
             self.touch_nodes, self.touch = self.nodes[cols], touch
         G = self.G
+        if self.gather:  # scatter: every force row is its own coordinate
+            for f in ("y", "z"):
+                G[f].fill(0.0)
+                G[f][:, self.rows[f][lo:nr]] = F[f][lo:nr].T
+                if any_near and low.size:
+                    G[f][:, self.rows[f][low]] += F[f][low].T
+            G["torsion"][:, self.t_cols] = F["torsion"][self.t_nodes].T
+            return G
         # the GEMM over the eccentric rows has a fixed shape and the rows above it are added by a second
         # one (exact zeros for a member that does not touch): no member's numbers depend on another's
         if lo == nr:
@@ -957,16 +1030,16 @@ class CentralDifference:
 
     def __init__(self, model: TimeDomainModel, settings: _RunSettings, damping="rayleigh",
                  lateral_modal_damping=None, forces: str = "auto", initial_displacement: dict | None = None,
-                 initial_velocity: dict | None = None):
-        fast_ok = model.kind == "reduced" and model._geometric is None
+                 initial_velocity: dict | None = None, damping_form: str = "auto"):
+        fast_ok = model._geometric is None
         if forces == "auto":
             forces = "restricted" if fast_ok else "general"
         if forces == "restricted" and not fast_ok:
-            raise ConfigError("kernel = 'restricted' needs a reduced model without geometric terms")
+            raise ConfigError("kernel = 'restricted' needs a model without geometric terms")
         if forces not in ("restricted", "general"):
             raise ConfigError(f"forces = {forces!r}: allowed are 'auto', 'restricted' and 'general'")
         self.model, self.cfg, self.forces_kind = model, settings, forces
-        self.names, self.Cops = model._damping_ops(damping, settings.B, lateral_modal_damping)
+        self.names, self.Cops = model._damping_ops(damping, settings.B, lateral_modal_damping, damping_form)
         self.initial_displacement, self.initial_velocity = initial_displacement, initial_velocity
 
     # ------------------------------------------------------------------ setup
@@ -989,6 +1062,13 @@ class CentralDifference:
                 ops[f].Ainv = shared[id(C)]
             elif model.kind == "reduced" and C.kind == "diag":
                 ops[f].Ainv = _Op("diag", 1.0 / (1.0 + 0.5 * dt * C.data))
+            elif C.kind == "sparse":  # full model, b1 M + b2 K: A is banded, factorised once
+                A = ops[f].M.data + 0.5 * dt * C.data
+                p_band = half_bandwidth(A)
+                if p_band > BANDED_MAX_HALF_BANDWIDTH:
+                    raise AssertionError(f"{f}: half-bandwidth {p_band} of M + dt/2 C; the families are banded by node")
+                ops[f].Ainv = _Op("banded_solve", scipy.linalg.cholesky_banded(lower_band(A), lower=True))
+                ops[f].bands = (lower_band(ops[f].K.data), lower_band(ops[f].M.data))
             else:
                 Mmat = np.eye(fam.n) if model.kind == "reduced" else ops[f].M_dense
                 if C.kind == "dense_batch":
@@ -1038,7 +1118,10 @@ class CentralDifference:
             x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
         self.x, self.x_prev, self.x_new = x, x_prev, None
         self.forces = (_RestrictedForces if self.forces_kind == "restricted" else _FullVectorForces)(model, Omega, dt)
-        self.compiled = self._compiled_plan() if self.forces_kind == "restricted" else None
+        if model.kind == "full":
+            self.compiled = self._banded_plan()
+        else:
+            self.compiled = self._compiled_plan() if self.forces_kind == "restricted" else None
         self.forces.start(x, x_prev)
         self.indicators = _Indicators(B, cfg.n_steps // cfg.every + 1, model.string.mesh.n_nodes,
                                       cfg.steady_start_step, cfg.every)
@@ -1066,6 +1149,36 @@ class CentralDifference:
         plan["g_bit"] = np.ascontiguousarray(self.g_bit)
         plan["gamma"] = np.ascontiguousarray(self.gamma, dtype=float)
         return plan
+
+    def _banded_plan(self):
+        """The operands of the compiled update of a full model whose every family has a banded ``A``
+        (:func:`drillstring._kernels.update_banded`); None where a family is dense."""
+        if any(op.bands is None for op in self.ops.values()):
+            return None
+        br = self.model.params.bit_rock
+        return {"banded": True, "r": {f: np.empty(fam.n) for f, fam in self.model.families.items()},
+                "law": (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"])),
+                "g_bit": np.ascontiguousarray(self.g_bit), "gamma": np.ascontiguousarray(self.gamma, dtype=float)}
+
+    def _step_banded(self, n: int):
+        """:meth:`step` of a full model with banded operators: one compiled pass per family."""
+        from . import _kernels as K
+
+        cfg, plan, ops = self.cfg, self.compiled, self.ops
+        dt, Omega = cfg.dt, cfg.Omega
+        x, x_prev = self.x, self.x_prev
+        G = self.forces.evaluate(n, x, x_prev, Omega * (n * dt))
+        G["torsion"] = G["torsion"] + self.f_top
+        x_new = {}
+        for f in x:
+            x_new[f] = np.empty_like(x[f])
+            Kb, Mb = ops[f].bands
+            K.update_banded(x[f], x_prev[f], np.ascontiguousarray(G[f]), Kb, Mb, ops[f].Ainv.data, dt, plan["r"][f], x_new[f])
+        wbit = np.empty(cfg.B)
+        K.bit_newton(x_new["torsion"], x_prev["torsion"], self.e_bit, plan["g_bit"], plan["gamma"], Omega, dt,
+                     *plan["law"], wbit)
+        self.x_new = x_new
+        return wbit
 
     def _step_compiled(self, n: int):
         """:meth:`step` with the compiled update: the same operations, fused per family."""
@@ -1096,7 +1209,7 @@ class CentralDifference:
     def step(self, n: int):
         """Forces at ``t_n``, then ``x_{n+1}``; returns the centred bit speed at ``t_n`` (B,)."""
         if self.compiled is not None:
-            return self._step_compiled(n)
+            return self._step_banded(n) if "banded" in self.compiled else self._step_compiled(n)
         cfg, ops, model = self.cfg, self.ops, self.model
         dt, Omega = cfg.dt, cfg.Omega
         x, x_prev = self.x, self.x_prev
@@ -1168,7 +1281,7 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
               output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
               on_divergence: str = "raise", progress=None, check_every: int = 100,
               initial_state: str | None = None, initial_displacement: dict | None = None,
-              initial_velocity: dict | None = None, kernel: str = "auto") -> SimulationResult:
+              initial_velocity: dict | None = None, kernel: str = "auto", damping_form: str = "auto") -> SimulationResult:
     """Integrate a batch of drilling conditions with central differences.
 
     Parameters
@@ -1203,12 +1316,17 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         e.g. to start on a known steady orbit (relative torsion coordinates).
     kernel : {'auto', 'restricted', 'general'}
         Forces of :class:`CentralDifference` (see :func:`simulate`).
+    damping_form : {'auto', 'spectral'}
+        Full model: the banded ``b1 M + b2 K`` where the law allows it and a banded solve of the step
+        (``'auto'``), or every family's damping and ``A^-1`` dense (``'spectral'``, for comparison); see
+        :meth:`TimeDomainModel._damping_ops`.
     """
     t_wall = time.perf_counter()
     cfg = _run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
     rpm, B, dt, n_steps = cfg.rpm, cfg.B, cfg.dt, cfg.n_steps
     integ = CentralDifference(model, cfg, damping, lateral_modal_damping, forces=kernel,
-                              initial_displacement=initial_displacement, initial_velocity=initial_velocity).setup()
+                              initial_displacement=initial_displacement, initial_velocity=initial_velocity,
+                              damping_form=damping_form).setup()
     names = integ.names
     diverged = np.zeros(B, bool)
     diverged_t = np.full(B, np.nan)
@@ -1277,7 +1395,7 @@ def _simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duratio
     p = model.params
     rpm, B, Omega, dt, initial_state = cfg.rpm, cfg.B, cfg.Omega, cfg.dt, cfg.initial_state
     n_steps, every, steady_start_step = cfg.n_steps, cfg.every, cfg.steady_start_step
-    names, Cops = model._damping_ops(damping, B, lateral_modal_damping)
+    names, Cops = model._damping_ops(damping, B, lateral_modal_damping, "spectral")  # the dense operators it had
 
     fams = model.families
     if model.kind == "reduced":
