@@ -28,6 +28,18 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   that forms these products and this pass gets no lower, whatever it does with the rest of the step
   (the modal update, the bit torque, the torsion family, the indicators); only fewer product rows or
   a cheaper unbalance pass would.  ``loop_over_floor``: how far the kernel's step loop is above it;
+  For a batch with a per-member dense lateral damping (the Monte Carlo block) the floor also holds
+  the products with the members' ``A^-1 = (I + dt/2 C_i)^-1``: the random damping couples every pair of
+  modes, so each member's n x n matrix is read once a step whatever the kernel does.  They are timed
+  both ways on the kernel's operands (two right-hand sides, y and z, per member): one BLAS GEMM per
+  member with the full matrix (``ainv_products_blas_gemm``) and the compiled product from the packed
+  upper triangle (``ainv_products_packed``, half the memory traffic, the kernel's default); the floor
+  takes the cheaper.  ``new_step_loop_gemm``: the step loop with the GEMM instead;
+* the full-DOF model (mesh 4n, every DOF, Rayleigh damping, W_ob = 220 kN, 40 rpm; section
+  ``full_dof``): the step loop with the former operators (dense spectral damping, dense ``A^-1`` and
+  the full-vector forces, ``kernel='general', damping_form='spectral'``; the complete model with the
+  numpy evaluation of the geometric forces) and with the current ones (banded ``b1 M + b2 K``, a banded
+  Cholesky solve in a compiled step, gathered rows; the compiled geometric element loop), interleaved;
 * the time of the first (compiling, or cache-loading) call of the numba kernels, kept out of the
   timed runs by a warm-up;
 * the projected wall time of the maps of each profile (``config/profiles/``): deterministic maps
@@ -38,7 +50,7 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
 Kernels and the essential products are interleaved (``--repeats`` rounds, best of each kept) so
 that both see the same machine load.  Writes ``benchmarks/results/kernel.json``::
 
-    python benchmarks/bench_kernel.py [--duration 5] [--repeats 1] [--out PATH]
+    python benchmarks/bench_kernel.py [--duration 5] [--full-duration 1] [--repeats 1] [--out PATH]
 """
 
 from __future__ import annotations
@@ -132,10 +144,82 @@ def unbalance_pass(model, kw, steps: int, warm_steps: int = 200) -> float:
     return time.perf_counter() - t0
 
 
-def step_loop(model, kw, duration) -> float:
+def ainv_products(model, kw, steps: int) -> dict:
+    """Wall time (s) of ``steps`` products of the two lateral right-hand sides with each member's dense
+    ``A^-1``: one BLAS GEMM per member with the full matrix (``blas_gemm``, ``(B, 2, n) @ A^-T``) and the
+    compiled product from the packed upper triangle (``packed``, the kernel's default); zeros where the
+    lateral ``A^-1`` is diagonal."""
+    import drillstring._kernels as K
+
+    cfg = _run_settings(model, kw["rpm"], 0.05, None, 0.01, None, None)
+    integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
+    plan = integ.compiled
+    if plan is None or "R" not in plan:
+        return {"blas_gemm": 0.0, "packed": 0.0}
+    R, D = plan["R"], plan["D"]
+    R[...] = np.random.default_rng(0).standard_normal(R.shape)
+    Ainv = integ.ops["y"].Ainv.data
+    AT = Ainv.transpose(0, 2, 1)
+    iu = np.triu_indices(Ainv.shape[1])
+    Ap = np.ascontiguousarray(Ainv[:, iu[0], iu[1]])
+    out = {}
+    for name, fn in (("blas_gemm", lambda: np.matmul(R, AT, out=D)), ("packed", lambda: K.sym_pair_product(Ap, R, D))):
+        fn()
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            fn()
+        out[name] = time.perf_counter() - t0
+    return out
+
+
+class _NumpyGeometric:
+    """The complete model's geometric forces evaluated by numpy (the sum of ``forces()``), as before the
+    compiled element loop: the former operators of the ``full_dof`` section."""
+
+    def __enter__(self):
+        from drillstring.geometric import GeometricNonlinearity
+
+        self.cls, self.saved = GeometricNonlinearity, GeometricNonlinearity.total
+        GeometricNonlinearity.total = lambda self, q, qd, qdd: sum(self.forces(q, qd, qdd))
+        return self
+
+    def __exit__(self, *exc):
+        self.cls.total = self.saved
+
+
+def full_dof(params, duration: float, repeats: int) -> dict:
+    """Step loops of the full-DOF model, former operators against the current ones (module docstring)."""
+    forms = {"former": dict(forces="general", damping_form="spectral"), "new": dict(forces="auto", damping_form="auto")}
+    out = {}
+    for kind in ("simplified", "complete"):
+        model = TimeDomainModel(params, "4n", 220e3, kind="full", geometric=kind == "complete")
+        kw = dict(rpm=np.array([40.0]), damping="rayleigh")
+        best = {}
+        for _ in range(repeats):
+            for name, form in forms.items():
+                with (_NumpyGeometric() if name == "former" and kind == "complete" else _Nothing()):
+                    step_loop(model, kw, 0.01, **form)  # warm-up (compilation, caches)
+                    best[name] = min(best.get(name, np.inf), step_loop(model, kw, duration, **form))
+        dt = params.analysis["time_step_full"]
+        out[kind] = {"dof": model.string.n_dof, "dt_s": dt, "steps": int(round(duration / dt)) + 1,
+                     "wall_s": best, "wall_s_per_simulated_s": {k: v / duration for k, v in best.items()},
+                     "speedup_new_vs_former": best["former"] / best["new"]}
+    return out
+
+
+class _Nothing:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return None
+
+
+def step_loop(model, kw, duration, forces: str = "auto", damping_form: str = "auto") -> float:
     """Wall time (s) of the step loop alone (set-up excluded) of the new kernel."""
     cfg = _run_settings(model, kw["rpm"], duration, None, 0.01, None, None)
-    integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
+    integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping"), forces=forces,
+                              damping_form=damping_form).setup()
     t0 = time.perf_counter()
     for n in range(cfg.n_steps + 1):
         w = integ.step(n)
@@ -176,10 +260,30 @@ def numba_warmup(model) -> dict:
     return {"first_calls_s": time.perf_counter() - t0, "cache_hits": hits, "cache_misses": misses}
 
 
+def _blas_info() -> dict:
+    """The BLAS library and its kernel (OpenBLAS: the core type it picked), the CPU and the relevant
+    environment, so that a result names the machine it comes from."""
+    from threadpoolctl import threadpool_info
+
+    cpu = ""
+    try:
+        cpu = next(line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                   if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    blas = [{k: i.get(k) for k in ("internal_api", "version", "architecture", "num_threads")}
+            for i in threadpool_info() if i.get("user_api") == "blas"]
+    import numba
+
+    return {"cpu": cpu, "blas": blas, "numba_cpu": numba.config.CPU_NAME or "host",
+            "env": {k: os.environ.get(k) for k in ("OPENBLAS_CORETYPE", "NUMBA_CPU_NAME") if os.environ.get(k)}}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--duration", type=float, default=5.0, help="simulated time per run (s)")
     ap.add_argument("--repeats", type=int, default=1, help="interleaved rounds (the best of each is kept)")
+    ap.add_argument("--full-duration", type=float, default=1.0, help="simulated time of the full-DOF runs (s)")
     ap.add_argument("--out", type=Path, default=OUT)
     args = ap.parse_args(argv)
     params = load_model()
@@ -212,13 +316,26 @@ def main(argv=None):
                     key = f"essential_{rows}"
                     best[name][key] = min(best[name].get(key, np.inf), essential_blas(model, B, steps, rows))
                 best[name]["unbalance"] = min(best[name].get("unbalance", np.inf), unbalance_pass(model, kw, steps))
+                ai = ainv_products(model, kw, steps)
+                for k, v in ai.items():
+                    best[name][f"ainv_{k}"] = min(best[name].get(f"ainv_{k}", np.inf), v)
+                if "lateral_modal_damping" in kw:  # the step loop with a GEMM per member instead
+                    CentralDifference.PACKED_AINV = False
+                    try:
+                        best[name]["loop_gemm"] = min(best[name].get("loop_gemm", np.inf), step_loop(model, kw, args.duration))
+                    finally:
+                        CentralDifference.PACKED_AINV = True
+        full = full_dof(params, args.full_duration, args.repeats)
     res = {"duration_s": args.duration, "steps": steps, "repeats": args.repeats, "n_modes": model.n_modes,
            "lateral_modes": model.families["y"].n, "wob_kN": 160.0, "blas_threads": 1, "numba_warmup": warm}
     rates = {}
     for name, kw in cases.items():
         B = len(kw["rpm"])
         b = best[name]
-        floor = b["essential_required"] + b["unbalance"]  # what the model's forces fix
+        # what the model's forces and damping fix: the required products, the unbalance pass and (dense
+        # damping) each member's A^-1 read once, by the cheaper of the two ways of forming the product
+        ainv = min(b["ainv_blas_gemm"], b["ainv_packed"])
+        floor = b["essential_required"] + b["unbalance"] + ainv
         rates[name] = {"reference": B * args.duration / b["reference"], "new": B * args.duration / b["auto"]}
         res[name] = {
             "batch": B,
@@ -226,7 +343,9 @@ def main(argv=None):
                        "essential_full": b["essential_full"], "essential_nodal": b["essential_nodal"],
                        "essential_kernel_rows": b["essential_kernel"],
                        "essential_nodal_stacked": b["essential_nodal_stacked"],
-                       "required_products": b["essential_required"], "unbalance_pass": b["unbalance"]},
+                       "required_products": b["essential_required"], "unbalance_pass": b["unbalance"],
+                       "ainv_products_blas_gemm": b["ainv_blas_gemm"], "ainv_products_packed": b["ainv_packed"],
+                       "floor": floor, **({"new_step_loop_gemm": b["loop_gemm"]} if "loop_gemm" in b else {})},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
             "new_over_essential_nodal": b["auto"] / b["essential_nodal"],
@@ -240,8 +359,11 @@ def main(argv=None):
             "floor_over_essential_nodal": floor / b["essential_nodal"],
             "floor_over_essential_nodal_stacked": floor / b["essential_nodal_stacked"],
             "loop_over_floor": b["loop"] / floor,
+            **({"loop_gemm_over_loop": b["loop_gemm"] / b["loop"]} if "loop_gemm" in b else {}),
         }
     res["projected_maps"] = profile_projection(rates)
+    res["full_dof"] = full
+    res["blas"] = _blas_info()
     meta = stamp(params, None, cpus=os.cpu_count())
     meta["parameter_file"] = os.path.relpath(meta["parameter_file"])  # no path of this machine in the JSON
     write_json(args.out, res, meta)

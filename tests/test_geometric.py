@@ -294,7 +294,13 @@ def test_batch_and_single_state_agree(model, gnl):
         assert all(s.shape == (gnl.n_all,) for s in single)
         for s, b in zip(single, batch):
             np.testing.assert_allclose(s, b[i], rtol=0.0, atol=1e-12 * abs(b[i]).max())
-    np.testing.assert_array_equal(gnl.total(q, qd, qdd), batch[0] + batch[1] + batch[2])
+    # total(): the compiled element loop (densities summed per field first), the same sums to round-off;
+    # each member alone gives its row of the batch exactly (no member's numbers depend on another's)
+    total = gnl.total(q, qd, qdd)
+    summed = batch[0] + batch[1] + batch[2]
+    np.testing.assert_allclose(total, summed, rtol=0.0, atol=1e-13 * abs(summed).max())
+    for i in range(3):
+        np.testing.assert_array_equal(gnl.total(q[i], qd[i], qdd[i]), total[i])
     assert gnl.strain_energy(q).shape == (3,)
     assert gnl.kinetic_energy(q, qd).shape == (3,)
     assert np.ndim(gnl.strain_energy(q[0])) == 0

@@ -170,7 +170,7 @@ def test_unknown_kernel(params):
     model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40)
     with pytest.raises(ConfigError, match="kernel"):
         simulate(model, [60.0], duration=0.1, kernel="fast")
-    complete = TimeDomainModel(params, "n", WOB, kind="full", geometric=True)
+    complete = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40, geometric=True)
     with pytest.raises(ConfigError, match="restricted"):
         simulate(complete, [60.0], duration=0.001, kernel="restricted")
     with pytest.raises(ConfigError, match="damping form"):
@@ -254,13 +254,44 @@ def test_full_model_banded_equals_spectral_without_contact(params):
         np.testing.assert_allclose(getattr(new, name), b, rtol=0, atol=1e-10 * np.abs(b).max(), err_msg=name)
 
 
-def test_full_model_restricted_equals_general_with_contact(params):
-    """The gathered rows of a full model (P the identity) against the full-vector forces, on the banded
-    step: narrow hole, every member hits the wall; same flags and first contact, signals to 1e-6."""
+@pytest.mark.parametrize("geometric", [False, True])
+def test_full_model_restricted_equals_general_with_contact(params, geometric):
+    """The gathered rows of a full model (P the identity; the complete model adds the compiled geometric
+    forces on the full state) against the full-vector forces, on the banded step: narrow hole, every
+    member hits the wall; same flags and first contact, signals to 1e-6."""
     p = params.replace_value("borehole.diameter", 0.30)
-    model = TimeDomainModel(p, "n", WOB, kind="full")
+    model = TimeDomainModel(p, "n", WOB, kind="full", geometric=geometric)
     kw = dict(duration=1.0, output_dt=1e-3, initial_state="rigid_rotation")
     a = simulate(model, [60.0, 120.0], "rayleigh", kernel="restricted", **kw)
     b = simulate(model, [60.0, 120.0], "rayleigh", kernel="general", **kw)
     assert b.contact_any.all()
     assert_same(a, b, 1e-6)
+
+
+def test_packed_symmetric_product_equals_gemm():
+    """The Monte Carlo's A^-1 product from packed upper triangles against numpy's batched product."""
+    from drillstring import _kernels
+
+    rng = np.random.default_rng(2)
+    B, n = 3, 37
+    X = rng.standard_normal((B, n, n))
+    A = X @ X.transpose(0, 2, 1) / n + np.eye(n)
+    iu = np.triu_indices(n)
+    R = rng.standard_normal((B, 2, n))
+    D = np.empty_like(R)
+    _kernels.sym_pair_product(np.ascontiguousarray(A[:, iu[0], iu[1]]), R, D)
+    expected = np.matmul(R, A.transpose(0, 2, 1))
+    np.testing.assert_allclose(D, expected, rtol=0, atol=1e-13 * np.abs(expected).max())
+
+
+def test_packed_and_gemm_monte_carlo_steps_agree(params, monkeypatch):
+    """The two ways of applying each member's dense A^-1 give the same history to 1e-10 (no contact)."""
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
+    C = _random_lateral_damping(model, 3, seed=5)
+    kw = dict(duration=3.0, lateral_modal_damping=C)
+    packed = simulate(model, [50.0, 90.0, 130.0], "rayleigh", **kw)
+    monkeypatch.setattr(CentralDifference, "PACKED_AINV", False)
+    gemm = simulate(model, [50.0, 90.0, 130.0], "rayleigh", **kw)
+    assert not gemm.contact_any.any() and np.abs(gemm.v_obs).max() > 0
+    assert_same(packed, gemm, 1e-10)

@@ -5,6 +5,8 @@ Parameters (arrays over elements, SI): EI = E*I_xx, GI = G*I_xx, rhoJ = rho*I_p.
 Quantities: a field name (phi, v_x = v', w_xx = w'', ...) followed by t / tt for its first /
 second time derivative (phi_t, v_xt, v_xtt).  Angles in rad, lengths in m, time in s."""
 
+import math
+
 import numpy
 
 FIELDS = ('phi', 'v_x', 'w_x', 'phi_x', 'v_xx', 'w_xx')
@@ -110,3 +112,39 @@ def gyroscopic_densities(rhoJ, phi_t, v_xt, w_xt):
         "v_x": c0*phi_t,
         "w_x": -phi_t*rhoJ*v_xt,
     }
+
+
+def point_densities(EI, GI, rhoJ, F0, F1, F2, out):
+    """f_K + f_G + f_M densities of the fields in FIELDS at one point (scalars; math only).
+
+    F0, F1, F2: the fields (FIELDS order) and their first and second time derivatives there;
+    out[j] receives the density conjugate to FIELDS[j]; the force is -int N_f^T out_f dx.
+    """
+    phi = F0[0]
+    phi_t = F1[0]
+    phi_tt = F2[0]
+    phi_x = F0[3]
+    v_x = F0[1]
+    v_xt = F1[1]
+    v_xtt = F2[1]
+    v_xx = F0[4]
+    w_x = F0[2]
+    w_xt = F1[2]
+    w_xx = F0[5]
+    c0 = rhoJ*w_xt
+    c1 = rhoJ*w_x
+    c2 = v_x*v_xx + w_x*w_xx
+    c3 = math.cos(phi)
+    c4 = EI*c3
+    c5 = c4*phi_x
+    c6 = v_xx*w_x
+    c7 = -c6 + v_x*w_xx
+    c8 = EI*math.sin(phi)
+    c9 = c8*phi_x
+    c10 = GI*phi_x
+    out[0] = c0*v_xt + c1*v_xtt - c2*c5 + c7*c9
+    out[1] = c0*phi_t + c1*phi_tt + c10*w_xx - c5*w_xx - c9*v_xx
+    out[2] = EI*c3*phi_x*v_xx - c10*v_xx - c9*w_xx - phi_t*rhoJ*v_xt
+    out[3] = -EI*c3*c7 - GI*c6 + GI*v_x*w_xx - c2*c8
+    out[4] = phi_x*(EI*c3*w_x - GI*w_x - c8*v_x)
+    out[5] = phi_x*(GI*v_x - c4*v_x - c8*w_x)

@@ -38,6 +38,8 @@ import os
 import numpy as np
 from numba import njit
 
+from . import _generated_geometric as _gen
+
 # DRILLSTRING_NUMBA_CACHE=0: compile afresh instead of loading the cache (e.g. to inspect the assembly)
 
 SMALL_ANGLE = 0.25
@@ -362,3 +364,104 @@ def update_banded(x, x_prev, G, Kb, Mb, Lb, dt, r, out):
             r[i] = s / Lb[0, i]
         for i in range(n):
             out[b, i] = x_prev[b, i] + r[i]
+
+
+_point_densities = _jit(inline="always")(_gen.point_densities)
+
+
+@_jit()
+def geometric_total(q, qd, qdd, shape, local, weights, EI, GI, rhoJ, out):
+    """``out = f_K + f_G + f_M`` (Eqs. 3.42-3.44 as re-derived, :mod:`drillstring.geometric`) on every DOF.
+
+    ``q, qd, qdd``: (B, n_all) states with absolute torsion angles; ``shape``: (element, gauss, field, k)
+    the non-zero entries of the rows of the fields in ``_generated_geometric.FIELDS``, at the element's
+    local DOF ``local[field, :k]`` (0..9: node e, then e + 1); ``weights``: (element, gauss) ``w_g L / 2``.
+    One pass over the elements and Gauss points per member: the fields from the element's DOF, the
+    summed densities of :func:`drillstring._generated_geometric.point_densities`, and
+    ``-w N_f^T density_f`` added into the element's DOF."""
+    B, n_all = q.shape
+    n_el, n_g, nf, nk = shape.shape
+    F0 = np.empty(nf)
+    F1 = np.empty(nf)
+    F2 = np.empty(nf)
+    d = np.empty(nf)
+    for b in range(B):
+        for i in range(n_all):
+            out[b, i] = 0.0
+        for e in range(n_el):
+            base = 5 * e
+            for g in range(n_g):
+                for f in range(nf):
+                    s0 = 0.0
+                    s1 = 0.0
+                    s2 = 0.0
+                    for k in range(nk):
+                        N = shape[e, g, f, k]
+                        j = base + local[f, k]
+                        s0 += N * q[b, j]
+                        s1 += N * qd[b, j]
+                        s2 += N * qdd[b, j]
+                    F0[f] = s0
+                    F1[f] = s1
+                    F2[f] = s2
+                _point_densities(EI[e], GI[e], rhoJ[e], F0, F1, F2, d)
+                w = weights[e, g]
+                for f in range(nf):
+                    wd = w * d[f]
+                    for k in range(nk):
+                        out[b, base + local[f, k]] -= shape[e, g, f, k] * wd
+
+
+@_jit()
+def sym_pair_product(Ap, R, D):
+    """``D[b, k] = A_b R[b, k]`` (k = 0, 1: y and z) for symmetric ``A_b`` given by their upper triangles,
+    packed by rows (``Ap[b]``: row i holds ``A[i, i:]``): each member's matrix read once a step, half of
+    what a GEMM with the full matrix reads.  The dot products of the rows run in four partial sums
+    (a fixed order: the result does not depend on the batch or the machine's vector width)."""
+    B, K, n = R.shape
+    for b in range(B):
+        for i in range(n):
+            D[b, 0, i] = 0.0
+            D[b, 1, i] = 0.0
+        off = 0
+        for i in range(n):
+            r0 = R[b, 0, i]
+            r1 = R[b, 1, i]
+            a = Ap[b, off]
+            s0a = a * r0
+            s1a = a * r1
+            s0b = s1b = s0c = s1c = s0d = s1d = 0.0
+            j = i + 1
+            o = off - i
+            while j + 3 < n:
+                a0 = Ap[b, o + j]
+                a1 = Ap[b, o + j + 1]
+                a2 = Ap[b, o + j + 2]
+                a3 = Ap[b, o + j + 3]
+                s0a += a0 * R[b, 0, j]
+                s0b += a1 * R[b, 0, j + 1]
+                s0c += a2 * R[b, 0, j + 2]
+                s0d += a3 * R[b, 0, j + 3]
+                s1a += a0 * R[b, 1, j]
+                s1b += a1 * R[b, 1, j + 1]
+                s1c += a2 * R[b, 1, j + 2]
+                s1d += a3 * R[b, 1, j + 3]
+                D[b, 0, j] += a0 * r0
+                D[b, 0, j + 1] += a1 * r0
+                D[b, 0, j + 2] += a2 * r0
+                D[b, 0, j + 3] += a3 * r0
+                D[b, 1, j] += a0 * r1
+                D[b, 1, j + 1] += a1 * r1
+                D[b, 1, j + 2] += a2 * r1
+                D[b, 1, j + 3] += a3 * r1
+                j += 4
+            while j < n:
+                a0 = Ap[b, o + j]
+                s0a += a0 * R[b, 0, j]
+                s1a += a0 * R[b, 1, j]
+                D[b, 0, j] += a0 * r0
+                D[b, 1, j] += a0 * r1
+                j += 1
+            D[b, 0, i] += (s0a + s0b) + (s0c + s0d)
+            D[b, 1, i] += (s1a + s1b) + (s1c + s1d)
+            off += n - i

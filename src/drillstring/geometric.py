@@ -247,6 +247,35 @@ def _shape_source(rows, fields):
     return "\n".join(lines)
 
 
+def _point_source(d, fields, origin):
+    """Source of ``point_densities``: the summed densities of f_K + f_G + f_M per field at one point, in
+    scalars and :mod:`math` only, so that :mod:`drillstring._kernels` can compile it into its element loop."""
+    import sympy as sp
+    from sympy.printing.pycode import PythonCodePrinter
+
+    printer = PythonCodePrinter({"standard": "python3"})
+    groups = ("stiffness", "mass", "gyroscopic")
+    total = [sp.expand(sum((d[g].get(f, sp.Integer(0)) for g in groups), sp.Integer(0))) for f in fields]
+    replacements, reduced = sp.cse([_compact(e) for e in total], symbols=sp.numbered_symbols("c"))
+    used = sorted({s.name for e in total for s in e.free_symbols} - set(PARAMETERS))
+    lines = [
+        "def point_densities(EI, GI, rhoJ, F0, F1, F2, out):",
+        '    """f_K + f_G + f_M densities of the fields in FIELDS at one point (scalars; math only).',
+        "",
+        "    F0, F1, F2: the fields (FIELDS order) and their first and second time derivatives there;",
+        "    out[j] receives the density conjugate to FIELDS[j]; the force is -int N_f^T out_f dx.",
+        '    """',
+    ]
+    for name in used:
+        field, k = origin[name]
+        lines.append(f"    {name} = F{k}[{fields.index(field)}]")
+    for sym, sub in replacements:
+        lines.append(f"    {sym} = {printer.doprint(sub)}")
+    for j, e in enumerate(reduced):
+        lines.append(f"    out[{j}] = {printer.doprint(e)}")
+    return "\n".join(lines)
+
+
 def generated_source() -> str:
     """Python source of ``_generated_geometric.py`` (deterministic text)."""
     d = force_densities()
@@ -276,6 +305,7 @@ def generated_source() -> str:
         args = _arguments(list(exprs.values()) if as_dict else [exprs], fields)
         signatures[name] = tuple(args)
         bodies.append(_function_source(name, doc, exprs, args, as_dict))
+    bodies.append(_point_source(d, fields, origin))
 
     quantity_table = "\n".join(f'    "{n}": ("{origin[n][0]}", {origin[n][1]}),' for n in sorted(used))
     arg_table = "\n".join(f'    "{name}": {args!r},' for name, args in signatures.items())
@@ -285,7 +315,7 @@ def generated_source() -> str:
         "Parameters (arrays over elements, SI): EI = E*I_xx, GI = G*I_xx, rhoJ = rho*I_p.\n"
         "Quantities: a field name (phi, v_x = v', w_xx = w'', ...) followed by t / tt for its first /\n"
         'second time derivative (phi_t, v_xt, v_xtt).  Angles in rad, lengths in m, time in s."""\n\n'
-        "import numpy\n\n"
+        "import math\n\nimport numpy\n\n"
         f"FIELDS = {tuple(fields)!r}\n\n"
         "# quantity -> (field, order of the time derivative)\n"
         f"QUANTITIES = {{\n{quantity_table}\n}}\n\n"
@@ -452,10 +482,36 @@ class GeometricNonlinearity:
         )
         return tuple(f[0] for f in out) if single else out
 
+    def _compiled_operands(self):
+        """The shape rows by their non-zero local DOF (each field reads 2 or 4 of the element's 10),
+        the weights and the section parameters, as :func:`drillstring._kernels.geometric_total` takes them."""
+        nz = [np.flatnonzero(np.any(self.shape[:, :, f, :] != 0, axis=(0, 1))) for f in range(self.shape.shape[2])]
+        width = max(len(c) for c in nz)
+        local = np.zeros((len(nz), width), dtype=np.int64)
+        compact = np.zeros(self.shape.shape[:3] + (width,))
+        for f, cols in enumerate(nz):
+            local[f, :cols.size] = cols
+            compact[:, :, f, :cols.size] = self.shape[:, :, f, cols]  # padding: zero coefficients at DOF 0
+        par = {k: np.ascontiguousarray(v.reshape(-1)) for k, v in self.parameters.items()}
+        return compact, local, np.ascontiguousarray(self.weights), par["EI"], par["GI"], par["rhoJ"]
+
     def total(self, q, qd, qdd):
-        """``f_K + f_G + f_M`` (N, N m), same shapes as :meth:`forces`."""
-        f_K, f_G, f_M = self.forces(q, qd, qdd)
-        return f_K + f_G + f_M
+        """``f_K + f_G + f_M`` (N, N m), same shapes as :meth:`forces`, from the compiled element loop
+        (:func:`drillstring._kernels.geometric_total`: the same quadrature of the same generated densities,
+        summed per field before the product with ``N^T``; equal to the sum of :meth:`forces` to round-off)."""
+        from . import _kernels
+
+        q, single = self._batch(q, "q")
+        qd, _ = self._batch(qd, "qd")
+        qdd, _ = self._batch(qdd, "qdd")
+        if not q.shape == qd.shape == qdd.shape:
+            raise ValueError(f"q, qd, qdd must have the same shape (got {q.shape}, {qd.shape}, {qdd.shape})")
+        if not hasattr(self, "_compiled"):
+            self._compiled = self._compiled_operands()
+        out = np.empty_like(q)
+        _kernels.geometric_total(np.ascontiguousarray(q), np.ascontiguousarray(qd), np.ascontiguousarray(qdd),
+                                 *self._compiled, out)
+        return out[0] if single else out
 
     def strain_energy(self, q):
         """Nonlinear strain energy U_NL (J) of Eqs. 3.14-3.16 by Gauss quadrature.

@@ -838,7 +838,12 @@ class _RestrictedForces:
         if self.gather:
             self.stacked = False
             self._init_state(B, nr, n_nodes, stacked=False)
+            # the complete model's geometric forces need every DOF: the full state of the last three steps
+            self.geometric = model._geometric
+            if self.geometric is not None:
+                self.Q, self.Q1, self.Q2 = (np.zeros((B, model.n_all)) for _ in range(3))
             return
+        self.geometric = None
         self.PF = {f: np.ascontiguousarray(P[f][rows[f]]) for f in ("y", "z")}
         # y and z in one GEMM each way where their rows differ by sign only (v = w at the nodes, the slopes
         # theta_z = v' and theta_y = -w' opposite): z is then carried as S P_y x_z with S = diag(+-1), and the
@@ -894,7 +899,27 @@ class _RestrictedForces:
 
     def start(self, x, x_prev):
         self._project(x_prev, self.U1, self.Ph1)
+        if self.geometric is not None:
+            self._fill(x_prev, self.Q1)
         self.first = True
+
+    def _fill(self, x, Q):
+        for f, cols in self.model.family_all.items():
+            Q[:, cols] = x[f]
+
+    def _add_geometric(self, x, theta, G):
+        """f_K + f_G + f_M (complete model) from the full state: absolute angle and speed, the backward
+        velocity and the previous step's acceleration, as :class:`_FullVectorForces` gives them."""
+        m, dt, Q, Q1 = self.model, self.dt, self.Q, self.Q1
+        self._fill(x, Q)
+        qd = (Q - Q1) / dt
+        qd[:, PHI::DOF_PER_NODE] += self.Omega[:, None]
+        qa = Q.copy()
+        qa[:, PHI::DOF_PER_NODE] += theta[:, None]
+        qdd = np.zeros_like(Q) if self.first else (Q - 2.0 * Q1 + self.Q2) / dt**2
+        F = self.geometric.total(qa, qd, qdd)
+        for f, cols in m.family_all.items():
+            G[f] += F[:, cols]
 
     def evaluate(self, n: int, x, x_prev, theta):
         from . import _kernels as K
@@ -942,6 +967,8 @@ class _RestrictedForces:
                 if any_near and low.size:
                     G[f][:, self.rows[f][low]] += F[f][low].T
             G["torsion"][:, self.t_cols] = F["torsion"][self.t_nodes].T
+            if self.geometric is not None:
+                self._add_geometric(x, theta, G)
             return G
         # the GEMM over the eccentric rows has a fixed shape and the rows above it are added by a second
         # one (exact zeros for a member that does not touch): no member's numbers depend on another's
@@ -965,6 +992,8 @@ class _RestrictedForces:
         self.U2, self.U1, self.U = self.U1, self.U, self.U2
         self.Ph1, self.Ph = self.Ph, self.Ph1
         self.dPh1, self.dPh = self.dPh, self.dPh1
+        if self.geometric is not None:
+            self.Q2, self.Q1, self.Q = self.Q1, self.Q, self.Q2
         self.first = False
 
     def freeze(self, mask):
@@ -972,6 +1001,9 @@ class _RestrictedForces:
         acceleration at the next step, as the reference's zeroed q, q_prev and a_prev)."""
         for a in (*self.U1.values(), *self.U2.values(), self.Ph1, self.dPh1):
             a[:, mask] = 0.0
+        if self.geometric is not None:
+            self.Q1[mask] = 0.0
+            self.Q2[mask] = 0.0
 
 
 class _Indicators:
@@ -1024,18 +1056,25 @@ class CentralDifference:
     Carlo) both families are advanced in one batched product, so each member's matrix is read
     once per step.
 
-    ``forces``: ``'restricted'`` (:class:`_RestrictedForces`, a reduced model without geometric
-    terms), ``'general'`` (:class:`_FullVectorForces`, any model) or ``'auto'``.
+    ``forces``: ``'restricted'`` (:class:`_RestrictedForces`, a full model or a reduced model without
+    geometric terms), ``'general'`` (:class:`_FullVectorForces`, any model) or ``'auto'``.
+
+    A full model whose damping is ``b1 M + b2 K`` in every family (Rayleigh, Eqs. 4.2 and 4.6) factorises
+    the banded ``A`` once (LAPACK's banded Cholesky) and steps in one compiled pass per family
+    (:func:`drillstring._kernels.update_banded`); the other laws keep a dense ``A^-1``.
     """
+
+    #: per-member dense A^-1 (Monte Carlo) applied from its packed upper triangle (False: a GEMM per member)
+    PACKED_AINV = True
 
     def __init__(self, model: TimeDomainModel, settings: _RunSettings, damping="rayleigh",
                  lateral_modal_damping=None, forces: str = "auto", initial_displacement: dict | None = None,
                  initial_velocity: dict | None = None, damping_form: str = "auto"):
-        fast_ok = model._geometric is None
+        fast_ok = model._geometric is None or model.kind == "full"  # a full model gathers every DOF it needs
         if forces == "auto":
             forces = "restricted" if fast_ok else "general"
         if forces == "restricted" and not fast_ok:
-            raise ConfigError("kernel = 'restricted' needs a model without geometric terms")
+            raise ConfigError("kernel = 'restricted' needs a full model or a reduced model without geometric terms")
         if forces not in ("restricted", "general"):
             raise ConfigError(f"forces = {forces!r}: allowed are 'auto', 'restricted' and 'general'")
         self.model, self.cfg, self.forces_kind = model, settings, forces
@@ -1140,9 +1179,15 @@ class CentralDifference:
         if self.stack_lateral:
             if not np.array_equal(plan["om2"]["y"], plan["om2"]["z"]):
                 return None
-            # (B, 2, n) @ A^-T: one GEMM with two right-hand sides per member, each matrix read once a
-            # step (OpenBLAS: 1.4-2.5 times a numba loop over the rows, 60 Monte Carlo members, one core)
-            plan["AinvT"] = ops["y"].Ainv.data.transpose(0, 2, 1)
+            # two right-hand sides (y, z) per member, each member's matrix read once a step: by default
+            # from its packed upper triangle (half the memory traffic, sym_pair_product), else one GEMM
+            # per member with the full matrix ((B, 2, n) @ A^-T)
+            Ainv = ops["y"].Ainv.data
+            if self.PACKED_AINV:
+                iu = np.triu_indices(fams["y"].n)
+                plan["Ap"] = np.ascontiguousarray(0.5 * (Ainv + Ainv.transpose(0, 2, 1))[:, iu[0], iu[1]])
+            else:
+                plan["AinvT"] = Ainv.transpose(0, 2, 1)
             plan["R"], plan["D"] = (np.empty((B, 2, fams["y"].n)) for _ in range(2))
         br = self.model.params.bit_rock
         plan["law"] = (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"]))
@@ -1194,7 +1239,10 @@ class CentralDifference:
         if self.stack_lateral:
             x_new["y"], x_new["z"] = np.empty_like(x["y"]), np.empty_like(x["z"])
             K.pair_rhs(x["y"], x_prev["y"], G["y"], x["z"], x_prev["z"], G["z"], om2["y"], dt, plan["R"])
-            np.matmul(plan["R"], plan["AinvT"], out=plan["D"])
+            if "Ap" in plan:
+                K.sym_pair_product(plan["Ap"], plan["R"], plan["D"])
+            else:
+                np.matmul(plan["R"], plan["AinvT"], out=plan["D"])
             K.pair_finish(x_prev["y"], x_prev["z"], plan["D"], x_new["y"], x_new["z"])
         for f in ainv:
             x_new[f] = np.empty_like(x[f])
