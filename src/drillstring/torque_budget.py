@@ -1,0 +1,248 @@
+"""Torque budget of a run in its steady window, and a linear check of the torsional response to it.
+
+Where does the bit's speed fluctuation come from?  A run is integrated as usual, its state is kept at
+every step of the steady window (the last ``analysis.steady_state_fraction`` of the run), and from that
+state the torques on the torsion DOF are evaluated with the model's own force functions:
+
+* the wall contact (Eqs. 3.55-3.63), summed over the nodes, in three terms that add up to the torque
+  the integrator applied: Coulomb friction ``-mu N R_0 sign(u)``, the regularisation
+  ``-mu N R_0 (tanh(V_r u) - sign(u))`` of Eq. 3.60, and the eccentric part of the lever arm
+  ``b = R_0 - e`` (Eq. 3.61; zero with ``contact.lever_arm: geometric_centre``).  Each term is
+  :func:`drillstring.forces.wall_contact` evaluated with and without the part it measures, so no
+  contact formula is written twice;
+* the bit-rock torque (Eq. 3.52 corrected) at the centred bit speed the integrator used;
+* the unbalance torque of the eccentric BHA (Eq. 3.44, ``-rho A e (w_tt cos psi - v_tt sin psi)``),
+  summed over the torsion DOF.
+
+The **linear check** predicts the bit-speed fluctuation from these torques through the string's
+torsional transfer function: the torsion family of the model (its kept modes, modal damping
+``b1 + b2 w^2``, the top drive held at its speed as in the runs), with the bit-rock law linearised
+about the mean bit speed (a dashpot ``dT/dw`` at the bit, negative on the falling branch of the law).
+Each torque's fluctuation over the window is transformed, multiplied by the transfer function from its
+node to the bit speed, and summed; the result is compared with the simulated bit speed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .fem import DOF_PER_NODE, PHI, V, W
+from .forces import bit_torque, wall_contact
+from .regimes import severity_index
+from .timedomain import CentralDifference, TimeDomainModel, _run_settings
+
+__all__ = ["SteadyWindow", "record_window", "torque_budget", "linear_bit_response", "budget_summary"]
+
+COULOMB = 1e12  # V_r (s/m) standing in for sign(u): tanh(1e12 u) is sign(u) for |u| > 1e-10 m/s
+
+
+@dataclass
+class SteadyWindow:
+    """The state of one run at every step of its steady window (and the two steps before it)."""
+
+    t: np.ndarray  # (T,) s
+    x: dict  # family -> (T, n_f) generalised coordinates
+    bit_speed: np.ndarray  # (T,) centred bit speed of each step, rad/s
+    dt: float
+    Omega: float
+    start: int  # index of the first step of the window proper (2: two steps of history before it)
+
+
+def record_window(model: TimeDomainModel, rpm: float, damping: str = "rayleigh", duration: float = 100.0,
+                  steady_fraction: float | None = None, **kwargs) -> SteadyWindow:
+    """Integrate one run (the integrator of :func:`drillstring.timedomain.simulate`) and keep its state at
+    every step of the steady window.  ``kwargs``: ``initial_state``, ``initial_displacement``."""
+    initial_state = kwargs.pop("initial_state", None)
+    cfg = _run_settings(model, [float(rpm)], duration, None, 0.01, steady_fraction, initial_state)
+    integ = CentralDifference(model, cfg, damping, **kwargs).setup()
+    first = max(cfg.steady_start_step - 2, 0)
+    T = cfg.n_steps + 1 - first
+    x = {f: np.empty((T, fam.n)) for f, fam in model.families.items()}
+    wbit = np.empty(T)
+    for n in range(cfg.n_steps + 1):
+        w = integ.step(n)
+        if n >= first:
+            for f in x:
+                x[f][n - first] = integ.x[f][0]
+            wbit[n - first] = w[0]
+        if n == cfg.n_steps:
+            break
+        integ.advance()
+    t = (first + np.arange(T)) * cfg.dt
+    return SteadyWindow(t, x, wbit, cfg.dt, float(cfg.Omega[0]), cfg.steady_start_step - first)
+
+
+def _physical(model: TimeDomainModel, x: dict) -> np.ndarray:
+    q = np.zeros((next(iter(x.values())).shape[0], model.n_all))
+    for f, fam in model.families.items():
+        q[:, model.family_all[f]] = fam.to_physical(x[f])
+    return q
+
+
+def torque_budget(model: TimeDomainModel, win: SteadyWindow) -> dict:
+    """Torques (N m) at every step of the window proper, summed over the nodes, by term (module docstring).
+
+    Velocities are the backward differences and accelerations the lagged second differences of the
+    stored states, as the integrator evaluates its forces.  Returns ``{term: (T',)}`` with the keys
+    ``contact`` (total), ``coulomb``, ``regularisation``, ``eccentric_arm``, ``bit`` (the torque on the
+    bit, ``-T_bit``), ``unbalance``, and ``contact_nodes`` (T', n_nodes) per node, and ``t``.
+    """
+    p, dt, s = model.params, win.dt, win.start
+    q_all = _physical(model, win.x)
+    qd_all = np.zeros_like(q_all)
+    qd_all[1:] = (q_all[1:] - q_all[:-1]) / dt
+    qdd_all = np.zeros_like(q_all)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
+    qdd_all[2:] = (q_all[2:] - 2.0 * q_all[1:-1] + q_all[:-2]) / dt**2
+    q, qd, qdd = q_all[s:], qd_all[s:], qdd_all[s:]
+    t = win.t[s:]
+    theta = win.Omega * t
+    v, w = q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE]
+    vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
+    phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
+    phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
+    if p.contact_lever_arm == "mass_centre":
+        psi = phi_abs + model.node_phase[None, :]
+        ey, ez = model.node_e * np.cos(psi), model.node_e * np.sin(psi)
+    else:
+        ey = ez = np.zeros_like(v)
+    args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
+    total = wall_contact(*args, p.friction_regularisation, ey, ez)[2]
+    friction = wall_contact(*args, p.friction_regularisation)[2]  # lever arm R_0 alone
+    coulomb = wall_contact(*args, COULOMB)[2]
+    unb = np.zeros_like(q)
+    qd_abs = qd.copy()
+    qd_abs[:, PHI::DOF_PER_NODE] = phid_abs
+    model._unbalance(q, qd_abs, qdd, theta, unb)
+    br = p.bit_rock
+    return {
+        "t": t,
+        "contact": total.sum(axis=1),
+        "coulomb": coulomb.sum(axis=1),
+        "regularisation": (friction - coulomb).sum(axis=1),
+        "eccentric_arm": (total - friction).sum(axis=1),
+        "bit": -bit_torque(model.wob, win.bit_speed[s:], br["a0"], br["a1"], br["a2"], br["a3"]),
+        "unbalance": unb[:, PHI::DOF_PER_NODE].sum(axis=1),
+        "contact_nodes": total,
+        "unbalance_nodes": unb[:, PHI::DOF_PER_NODE],
+    }
+
+
+def _torsion_operators(model: TimeDomainModel):
+    """M, K, C of the torsion family in its own coordinates, the bit row and the physical-to-node map."""
+    fam = model.families["torsion"]
+    p = model.params
+    b1, b2 = p.damping["torsional_b1"], p.damping["torsional_b2"]
+    if fam.P is not None:  # reduced: mass-normalised modes
+        n = fam.n
+        M, K = np.eye(n), np.diag(fam.omega**2)
+        P = fam.P
+    else:
+        ds = model.string
+        M, K = ds.block(ds.M, "torsion"), ds.block(ds.K, "torsion")
+        P = np.eye(fam.n)
+    C = b1 * M + b2 * K
+    nodes = model.family_all["torsion"] // DOF_PER_NODE  # node of each physical torsion row
+    return M, K, C, P, P[model.bit_row], nodes
+
+
+def bit_torque_slope(model: TimeDomainModel, bit_speed: float) -> float:
+    """``dT_bit/dw`` (N m s) of the bit-rock law at ``bit_speed``: the dashpot of the linearised bit."""
+    br = model.params.bit_rock
+    h = 1e-6 * max(1.0, abs(bit_speed))
+    T = bit_torque(model.wob, np.array([bit_speed - h, bit_speed + h]), br["a0"], br["a1"], br["a2"], br["a3"])
+    return float((T[1] - T[0]) / (2 * h))
+
+
+def linear_bit_response(model: TimeDomainModel, nodal_torques: np.ndarray, dt: float, mean_bit_speed: float) -> np.ndarray:
+    """Bit-speed fluctuation (rad/s, (T,)) that the fluctuations of the nodal torques ``(T, n_nodes)`` drive
+    through the linear torsional string (module docstring), periodic over the window."""
+    M, K, C, P, p_bit, nodes = _torsion_operators(model)
+    Cb = C + bit_torque_slope(model, mean_bit_speed) * np.outer(p_bit, p_bit)
+    F = nodal_torques[:, nodes] - nodal_torques[:, nodes].mean(axis=0)
+    Fk = np.fft.rfft(F, axis=0) @ P  # (n_freq, n_modes): generalised forces per frequency
+    omega = 2 * np.pi * np.fft.rfftfreq(F.shape[0], dt)
+    out = np.zeros(omega.size, complex)
+    for k in range(1, omega.size):  # the mean (k = 0) is removed
+        Z = K - omega[k] ** 2 * M + 1j * omega[k] * Cb
+        out[k] = 1j * omega[k] * (p_bit @ np.linalg.solve(Z, Fk[k]))
+    return np.fft.irfft(out, n=F.shape[0])
+
+
+def _rms(a) -> float:
+    a = np.asarray(a, dtype=float)
+    return float(np.sqrt(np.mean((a - a.mean()) ** 2)))
+
+
+def _peak_hz(a, dt: float) -> float:
+    """Frequency (Hz) of the largest fluctuation component of a signal (mean removed)."""
+    spec = np.abs(np.fft.rfft(np.asarray(a) - np.mean(a)))
+    f = np.fft.rfftfreq(len(a), dt)
+    return float(f[1 + np.argmax(spec[1:])]) if len(a) > 2 else float("nan")
+
+
+def frequency_bands(model: TimeDomainModel, dt: float) -> dict[str, tuple[float, float]]:
+    """The bands (Hz) the budget is reported in: around the first torsional mode (up to twice its
+    frequency), the driven band up to 0.3 of the step's Nyquist frequency, and the step's own scale."""
+    f1 = float(model.families["torsion"].omega[0] / (2 * np.pi))
+    nyquist = 0.5 / dt
+    return {"first_torsional_mode": (0.0, 2.0 * f1), "driven": (2.0 * f1, 0.3 * nyquist),
+            "step_scale": (0.3 * nyquist, nyquist)}
+
+
+def band_rms(a, dt: float, bands: dict) -> dict[str, float]:
+    """RMS of the fluctuation of ``a`` in each band (Parseval over the one-sided spectrum; sums to the RMS)."""
+    a = np.asarray(a, dtype=float) - np.mean(a)
+    n = a.size
+    spec = np.fft.rfft(a)
+    power = np.abs(spec) ** 2 / n**2
+    power[1:] *= 2.0
+    if n % 2 == 0:
+        power[-1] /= 2.0  # the Nyquist line appears once
+    f = np.fft.rfftfreq(n, dt)
+    return {name: float(np.sqrt(power[(f > lo) & (f <= hi)].sum())) for name, (lo, hi) in bands.items()}
+
+
+def budget_summary(model: TimeDomainModel, win: SteadyWindow, target_severity: float | None = None) -> dict:
+    """Means, fluctuations (RMS, in all and per band of :func:`frequency_bands`) and dominant frequencies
+    of every term of :func:`torque_budget`, the linear check, and the contact-torque fluctuation that a
+    target severity index would need.
+
+    ``linear``: the bit-speed fluctuation predicted from the contact torque alone, from the unbalance
+    torque alone and from both, against the simulated one (RMS per band and the severity index S of
+    Eq. 5.2); ``needed``: the linear S scales with the contact torques' spectrum, so a target S needs
+    ``S_target / S_contact`` times today's contact fluctuation (the linear estimate of the excitation a
+    stick-slip that deep would need; the response itself is not linear there).
+    """
+    b = torque_budget(model, win)
+    s, dt, Omega = win.start, win.dt, win.Omega
+    bands = frequency_bands(model, dt)
+    wbit = win.bit_speed[s:]
+    terms = ("contact", "coulomb", "regularisation", "eccentric_arm", "bit", "unbalance")
+    out = {"window_s": float(b["t"][-1] - b["t"][0] + dt), "steps": int(b["t"].size), "bands_hz": bands,
+           "touching_share": float(np.mean(np.any(b["contact_nodes"] != 0, axis=1))),
+           "terms": {k: {"mean_Nm": float(np.mean(b[k])), "rms_fluctuation_Nm": _rms(b[k]),
+                         "band_rms_Nm": band_rms(b[k], dt, bands), "peak_frequency_hz": _peak_hz(b[k], dt)}
+                     for k in terms}}
+    mean_w = float(np.mean(wbit))
+    lin = {name: linear_bit_response(model, nodal, dt, mean_w)
+           for name, nodal in (("contact", b["contact_nodes"]), ("unbalance", b["unbalance_nodes"]),
+                               ("contact_and_unbalance", b["contact_nodes"] + b["unbalance_nodes"]))}
+    sim_bands = band_rms(wbit, dt, bands)
+    out["bit_speed"] = {"mean_rad_s": mean_w, "rms_fluctuation_rad_s": _rms(wbit), "band_rms_rad_s": sim_bands,
+                        "S": float(severity_index(wbit.max(), wbit.min(), Omega)), "peak_frequency_hz": _peak_hz(wbit, dt)}
+    out["bit_torque_slope_Nms"] = bit_torque_slope(model, mean_w)
+    out["linear"] = {}
+    for k, v in lin.items():
+        vb = band_rms(v, dt, bands)
+        out["linear"][k] = {"rms_fluctuation_rad_s": _rms(v), "band_rms_rad_s": vb, "S": float(np.ptp(v) / (2 * Omega)),
+                            "band_rms_over_simulated": {n: vb[n] / sim_bands[n] if sim_bands[n] > 0 else float("nan")
+                                                        for n in bands}}
+    if target_severity is not None:
+        S_c = out["linear"]["contact"]["S"]
+        k = target_severity / S_c if S_c > 0 else float("inf")
+        out["needed"] = {"target_S": float(target_severity), "scale_of_contact_torque": k,
+                         "contact_rms_fluctuation_Nm": k * out["terms"]["contact"]["rms_fluctuation_Nm"],
+                         "contact_band_rms_Nm": {n: k * v for n, v in out["terms"]["contact"]["band_rms_Nm"].items()}}
+    return out

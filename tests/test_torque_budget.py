@@ -1,0 +1,69 @@
+"""The torque budget of a run and the linear check of the torsional response (issue 25).
+
+* the budget's contact torque is the torque the integrator applied: a second evaluation of every
+  nonlinear force on the stored state (:meth:`TimeDomainModel.nonlinear_forces`, the general path)
+  gives the same torsional forces as contact + unbalance;
+* the linear check is a frequency-domain computation independent of the time integration: in the
+  band the torques drive (above the first torsional mode), it must reproduce the simulated bit-speed
+  fluctuation of a run with permanent contact;
+* the band RMS is Parseval's split of the RMS (a sinusoid's A / sqrt(2) falls in its band).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from drillstring import load_model
+from drillstring.fem import DOF_PER_NODE, PHI
+from drillstring.timedomain import TimeDomainModel
+from drillstring.torque_budget import (_physical, band_rms, budget_summary, record_window, torque_budget)
+
+pytestmark = pytest.mark.usefixtures("one_blas_thread")
+
+
+@pytest.fixture(scope="module")
+def contact_run():
+    """Narrow hole (0.30 m): permanent contact at (160 kN, 105 rpm), mesh n, 60 modes, 30 s."""
+    p = load_model().replace_value("borehole.diameter", 0.30)
+    model = TimeDomainModel(p, "n", 160e3, kind="reduced", n_modes=60)
+    return model, record_window(model, 105.0, "rayleigh", duration=30.0, steady_fraction=0.5)
+
+
+def test_budget_torques_are_the_applied_ones(contact_run):
+    model, win = contact_run
+    b = torque_budget(model, win)
+    s, dt = win.start, win.dt
+    q = _physical(model, win.x)
+    n = s + 7  # a step of the window proper
+    qd = (q[n] - q[n - 1]) / dt
+    qdd = (q[n] - 2 * q[n - 1] + q[n - 2]) / dt**2
+    f = model.nonlinear_forces(q[n][None], qd[None], qdd[None], np.array([win.Omega * win.t[n]]), np.array([win.Omega]))
+    applied = f[0, PHI::DOF_PER_NODE]
+    budget = b["contact_nodes"][n - s] + b["unbalance_nodes"][n - s]
+    np.testing.assert_allclose(budget, applied, rtol=0, atol=1e-9 * np.abs(applied).max())
+    assert np.abs(b["contact_nodes"][n - s]).max() > 0  # contact at that step
+    parts = b["coulomb"] + b["regularisation"] + b["eccentric_arm"]
+    np.testing.assert_allclose(parts, b["contact"], rtol=0, atol=1e-9 * np.abs(b["contact"]).max())
+
+
+def test_linear_check_reproduces_the_driven_band(contact_run):
+    """Measured on this run: 0.98 of the simulated RMS in the driven band (contact and unbalance)."""
+    model, win = contact_run
+    out = budget_summary(model, win)
+    assert out["touching_share"] == 1.0
+    ratio = out["linear"]["contact_and_unbalance"]["band_rms_over_simulated"]["driven"]
+    assert abs(ratio - 1.0) < 0.1, ratio
+    assert out["bit_speed"]["band_rms_rad_s"]["driven"] > 0.1  # a real driven fluctuation (rad/s)
+
+
+def test_band_rms_is_parseval():
+    dt, n = 0.01, 4000
+    t = np.arange(n) * dt
+    a = 3.0 * np.sin(2 * np.pi * 2.5 * t) + 0.5 * np.sin(2 * np.pi * 20.0 * t) + 7.0
+    bands = {"low": (0.0, 1.0), "mid": (1.0, 10.0), "high": (10.0, 50.0)}
+    r = band_rms(a, dt, bands)
+    assert r["low"] < 1e-12
+    assert r["mid"] == pytest.approx(3.0 / np.sqrt(2), rel=1e-12)
+    assert r["high"] == pytest.approx(0.5 / np.sqrt(2), rel=1e-12)
+    assert np.sqrt(sum(v**2 for v in r.values())) == pytest.approx(np.std(a), rel=1e-12)
