@@ -97,6 +97,9 @@ MEM_MB = {
     "modal_convergence": 1000,
     "linear_model": 800,
     "time_histories_reduced": 800,
+    "torque_budget": 800,
+    "sensitivity_candidate": 800,
+    "sensitivity": 400,
     "time_history_full": 1500,
     "map_shard": 800,
     "map_gather": 500,
@@ -125,6 +128,10 @@ P_GRID = _pgrid(PROFILE)
 # the identification study of this checkout (not of whichever checkout the package was installed from)
 ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
 STUDY = "config/identification.yaml"
+from drillstring.sensitivity import study as _sensitivity_study  # noqa: E402
+
+SENSITIVITY = "config/sensitivity.yaml"
+SENS_CANDIDATES = list(_sensitivity_study(ROOT / SENSITIVITY)["candidates"])
 # The claims registry: the cases, the claims and their rules (drillstring.claims).  The simulation
 # rules take only its drilling cases (and which of them the stabilizer study scores) as params, so a
 # change of a claim's rule reruns the verdicts (ranking, figures, report), not the simulations.
@@ -182,6 +189,7 @@ FIGURES = {
     "fig_5_17_dispersion_error": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_5_18_dispersion_ratios": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_mc_convergence": {f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
+    "torque_budget": {"torque_budget": f"{RES}/torque_budget.json", "sensitivity": f"{RES}/sensitivity.json"},
 }
 FAMILY_INPUTS = {
     # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map

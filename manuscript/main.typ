@@ -139,6 +139,30 @@ Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 
   fig(name, [Figure #raw(name) (dissertation figure #name.split("_").slice(1, 3).join(".")).])
 }
 
+== Contact-induced torsion <torque-budget>
+Two regimes of the text tie the torsion to the wall contact: at 160 kN and 105 rpm a torsional vibration
+"induced by the contact" ($S = 0.634$), and at 220 kN and 60 rpm a severe stick-slip that the impact changes.
+Ours have the contact but a small $S$. The rule `torque_budget` evaluates, at every step of the last
+#calc.round(n.torque_budget.c160_105.window_s) s of each run, the torques on the string with the model's own force functions,
+and drives a linear model of the torsional string (its modes, its damping, the bit-rock law linearised about the
+mean bit speed) with the contact and unbalance torques measured there.
+#for (case, c) in n.torque_budget [
+  - #raw(case) (#c.wob_kN kN, #c.rpm rpm; touching in #calc.round(100 * c.touching_share) % of the steps, $S$ =
+    #fmt(c.S, d: 3)): mean contact torque #calc.round(c.means_Nm.contact) N m against the bit's
+    #calc.round(c.means_Nm.bit) N m; its fluctuation is #calc.round(c.contact_band_rms_Nm.step_scale) N m (RMS) at the scale
+    of the time step, where friction on a rolling contact changes sign from step to step, and
+    #calc.round(c.contact_band_rms_Nm.first_torsional_mode) N m near the first torsional mode, where a stick-slip lives
+    (unbalance: #calc.round(c.unbalance_band_rms_Nm.first_torsional_mode) N m). In the driven band the linear model gives
+    #fmt(c.linear_driven_ratio.contact_and_unbalance, d: 2) of the simulated bit-speed fluctuation (contact alone
+    #fmt(c.linear_driven_ratio.contact, d: 2), unbalance alone #fmt(c.linear_driven_ratio.unbalance, d: 2)).
+    #if c.needed_scale != none [The text's $S$ = #c.target_S would need #fmt(c.needed_scale, d: 1) times today's contact
+    torque, #calc.round(c.needed_first_mode_Nm) N m near the first torsional mode (a linear estimate).]
+]
+Where the linear model reproduces the driven band, the string's response to the contact torque is understood: the gap
+to the text lies in the size of the excitation near the first torsional mode. The sensitivity of that excitation to the
+values the text leaves open (friction regularisation, wall stiffness, lever arm, bit boundary) is not yet studied.
+#fig("torque_budget", [Torque budget and linear check of the two contact cases (not in the dissertation).])
+
 = Dynamic maps
 #for (name, m) in (("fig_5_14_map_rayleigh", "rayleigh"), ("fig_5_15_map_adapted", "adapted"), ("fig_5_16_map_polynomial", "polynomial")) {
   let s = n.maps.at(m, default: none)

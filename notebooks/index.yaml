@@ -634,6 +634,7 @@ fig_5_24_probability_polynomial:
       half-width of about 0.25; the `paper` profile is needed for the comparison.
 fig_mc_convergence: {number: "Sec. 5.4", chapter: "Chapter 5: results", caption: "Convergence of the Monte Carlo statistics with the number of samples."}
 tables: {number: "Tables 4.1, 5.1, 5.2", chapter: "Tables", caption: "Reference damping ratios, the string's properties and the meshes."}
+torque_budget: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "Torque budget of the two contact cases (160 kN, 105 rpm; 220 kN, 60 rpm) and the linear check of the torsional response."}
 identification: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "Stabilizer layouts and stiffnesses scored against the dissertation's stated regimes."}
 # The figures the README shows (small copies of the paper profile in docs/figures/, made by the rule readme_figures).
 readme: [fig_5_2_natural_frequencies, fig_5_8_bit_speed_cases, fig_5_14_map_rayleigh, fig_5_19_frf_rayleigh, fig_5_22_probability_rayleigh, identification]

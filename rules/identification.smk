@@ -76,3 +76,56 @@ rule lever_arm_comparison:
     shell:
         "{params.job[py]} -m drillstring.workflow lever_arm_comparison --profile {params.job[profile]} "
         "--config {params.job[model]} --study {input.study} --out {output} 2> {log}"
+
+
+# The sensitivity of the contact-induced torsion to the values the text leaves open (config/sensitivity.yaml;
+# README, "Contact-induced torsion"): one job per candidate, then the table.
+rule sensitivity_candidate:
+    input:
+        study=SENSITIVITY,
+        model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
+        code=code("drillstring.sensitivity", "drillstring.identification", "drillstring.torque_budget"),
+    output:
+        f"{RES}/sensitivity/{{candidate}}.json",
+    params:
+        cases=CLAIMED_CASES,
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["identification"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    wildcard_constraints:
+        candidate="[a-z0-9_]+",
+    benchmark:
+        f"{BENCH}/sensitivity_candidate/{{candidate}}.tsv"
+    resources:
+        mem_mb=MEM_MB["sensitivity_candidate"],
+        runtime=30,
+    log:
+        f"logs/{SIZE}/sensitivity/{{candidate}}.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow sensitivity_candidate --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --candidate {wildcards.candidate} --out {output} 2> {log}"
+
+
+rule sensitivity:
+    input:
+        study=SENSITIVITY,
+        model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
+        code=code("drillstring.sensitivity", "drillstring.identification"),
+        runs=expand(f"{RES}/sensitivity/{{candidate}}.json", candidate=SENS_CANDIDATES),
+    output:
+        f"{RES}/sensitivity.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+    benchmark:
+        f"{BENCH}/sensitivity.tsv"
+    resources:
+        mem_mb=MEM_MB["sensitivity"],
+    log:
+        f"logs/{SIZE}/sensitivity/table.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow sensitivity --profile {params.job[profile]} "
+        "--config {params.job[model]} --study {input.study} --out {output} --inputs {input.runs} 2> {log}"

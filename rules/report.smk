@@ -11,6 +11,7 @@ rule manuscript:
         f"{RES}/modal_convergence.npz",
         f"{RES}/identification.json",
         f"{RES}/lever_arm.json",
+        f"{RES}/torque_budget.json",
         MODES["manuscript"],
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,

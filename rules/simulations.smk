@@ -98,6 +98,30 @@ rule time_histories_reduced:
         "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
 
 
+rule torque_budget:
+    input:
+        model=MODEL_INPUTS,
+        modes=modes_files(SIM_MESH, [_CASES[c][0] for c in ("c160_105", "c220_60")]),
+        claims=CLAIMS_FILE,
+        code=code("drillstring.torque_budget", "drillstring.claims"),
+    output:
+        f"{RES}/torque_budget.json",
+    params:
+        job=JOB,
+        model_hash=MODEL.hash,
+        sizes=PROFILE.values["time_histories"],
+        mesh=PROFILE.values["mesh"]["simulation"],
+    benchmark:
+        f"{BENCH}/torque_budget.tsv"
+    resources:
+        mem_mb=MEM_MB["torque_budget"],
+    log:
+        f"logs/{SIZE}/torque_budget.log",
+    shell:
+        "{params.job[py]} -m drillstring.workflow torque_budget --profile {params.job[profile]} "
+        "--config {params.job[model]} --modes {input.modes} --out {output} 2> {log}"
+
+
 rule time_history_full:
     input:
         model=MODEL_INPUTS,

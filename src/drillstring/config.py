@@ -282,11 +282,17 @@ class ModelParameters:
         doc = copy.deepcopy(self.document)
         node = doc
         parts = dotted_key.split(".")
-        for p in parts[:-1]:
-            node = node[int(p)] if isinstance(node, list) else node[p]
-        last = parts[-1]
-        target = node[int(last)] if isinstance(node, list) else node[last]
-        target["value"] = value
+        for depth, p in enumerate(parts):
+            try:
+                node = node[int(p)] if isinstance(node, list) else node[p]
+            except (KeyError, IndexError, ValueError, TypeError):
+                where = ".".join(parts[:depth]) or "the model file"
+                have = (f"keys {sorted(node)}" if isinstance(node, dict) else
+                        f"indices 0..{len(node) - 1}" if isinstance(node, list) else "no entries")
+                raise ConfigError(f"{dotted_key} = {value!r}: no entry {p!r} in {where} (it has {have})") from None
+        if not (isinstance(node, dict) and "value" in node):
+            raise ConfigError(f"{dotted_key} = {value!r}: not a quantity ({{value, unit, source}}) of the model file")
+        node["value"] = value
         return load_model(doc)
 
 

@@ -168,6 +168,23 @@ def collect(profile_name: str, model=None) -> dict:
         note("Lever arm of the contact torque: claims agreeing (kind and value / in kind), Eq. 3.61 vs R_0 x f",
              ", ".join(f"{arm}: {v['agrees']} / {v['in_kind']}" for arm, v in out["lever_arm"].items()), "Sec. 3.3")
 
+    budget = res / "torque_budget.json"
+    if budget.exists():
+        out["torque_budget"] = {}
+        for case, c in json.loads(budget.read_text())["cases"].items():
+            lin = c["linear"]
+            out["torque_budget"][case] = {
+                "wob_kN": c["wob_kN"], "rpm": c["rpm"], "window_s": c["window_s"], "touching_share": c["touching_share"],
+                "S": c["bit_speed"]["S"], "target_S": c["target_S"],
+                "means_Nm": {k: v["mean_Nm"] for k, v in c["terms"].items()},
+                "contact_band_rms_Nm": c["terms"]["contact"]["band_rms_Nm"],
+                "unbalance_band_rms_Nm": c["terms"]["unbalance"]["band_rms_Nm"],
+                "linear_driven_ratio": {k: v["band_rms_over_simulated"]["driven"] for k, v in lin.items()},
+                "linear_first_mode_ratio": lin["contact_and_unbalance"]["band_rms_over_simulated"]["first_torsional_mode"],
+                "needed_scale": c["needed"]["scale_of_contact_torque"],
+                "needed_first_mode_Nm": (c["needed"]["contact_band_rms_Nm"] or {}).get("first_torsional_mode"),
+            }
+
     disp = res / "dispersion.npz"
     if disp.exists():
         _, meta = read_npz(disp)

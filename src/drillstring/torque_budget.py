@@ -33,8 +33,12 @@ from .forces import bit_torque, wall_contact
 from .regimes import severity_index
 from .timedomain import CentralDifference, TimeDomainModel, _run_settings
 
-__all__ = ["SteadyWindow", "record_window", "torque_budget", "linear_bit_response", "budget_summary"]
+__all__ = ["LINEAR_CHECK_FRACTION", "SteadyWindow", "band_rms", "budget_summary", "frequency_bands", "linear_bit_response",
+           "record_window", "torque_budget"]
 
+#: share of the run the budget and the linear check use (its end): longer than the claims' steady 20 %
+#: so that the first torsional mode (0.15 Hz, period 6.5 s) has some eight periods in the window of a 100 s run
+LINEAR_CHECK_FRACTION = 0.5
 COULOMB = 1e12  # V_r (s/m) standing in for sign(u): tanh(1e12 u) is sign(u) for |u| > 1e-10 m/s
 
 
@@ -241,8 +245,12 @@ def budget_summary(model: TimeDomainModel, win: SteadyWindow, target_severity: f
                                                         for n in bands}}
     if target_severity is not None:
         S_c = out["linear"]["contact"]["S"]
-        k = target_severity / S_c if S_c > 0 else float("inf")
-        out["needed"] = {"target_S": float(target_severity), "scale_of_contact_torque": k,
-                         "contact_rms_fluctuation_Nm": k * out["terms"]["contact"]["rms_fluctuation_Nm"],
-                         "contact_band_rms_Nm": {n: k * v for n, v in out["terms"]["contact"]["band_rms_Nm"].items()}}
+        if S_c > 0:
+            k = target_severity / S_c
+            out["needed"] = {"target_S": float(target_severity), "scale_of_contact_torque": k,
+                             "contact_rms_fluctuation_Nm": k * out["terms"]["contact"]["rms_fluctuation_Nm"],
+                             "contact_band_rms_Nm": {n: k * v for n, v in out["terms"]["contact"]["band_rms_Nm"].items()}}
+        else:  # no contact in the window: no contact torque to scale
+            out["needed"] = {"target_S": float(target_severity), "scale_of_contact_torque": None,
+                             "contact_rms_fluctuation_Nm": None, "contact_band_rms_Nm": None}
     return out

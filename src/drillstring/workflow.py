@@ -216,6 +216,56 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
 
 
 @step
+def torque_budget(params, profile, out: Path, modes=None) -> None:
+    """Torque budget and linear check of the two cases whose torsion the text ties to the wall contact
+    (c160_105: S = 0.634 "induced by the contact"; c220_60: severe stick-slip, then impact), reduced model,
+    Rayleigh damping, over the last half of each run (:mod:`drillstring.torque_budget`)."""
+    from .claims import text_value
+    from .timedomain import TimeDomainModel
+    from .torque_budget import LINEAR_CHECK_FRACTION, budget_summary, record_window
+
+    duration = profile["time_histories.reduced_duration"]
+    targets = {"c160_105": float(text_value("c160_105")), "c220_60": float(params.analysis["severity_threshold"])}
+    cases = {}
+    for case, target in targets.items():
+        wob, rpm = CASES[case]
+        model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
+        t0 = time.perf_counter()
+        win = record_window(model, rpm, "rayleigh", duration=duration, steady_fraction=LINEAR_CHECK_FRACTION)
+        cases[case] = {"wob_kN": wob, "rpm": rpm, "target_S": target, **budget_summary(model, win, target)}
+        log.info("%s: torque budget over the last %g s in %.1f s", case, cases[case]["window_s"], time.perf_counter() - t0)
+    write_json(out, {"cases": cases}, metadata=stamp(params, profile, duration=duration,
+                                                     window_fraction=LINEAR_CHECK_FRACTION))
+
+
+@step
+def sensitivity_candidate(params, profile, out: Path, candidate: str | None = None, study=None) -> None:
+    """One candidate of the sensitivity study (config/sensitivity.yaml): the identification points and the
+    torque budget of the study's cases with the candidate's overrides."""
+    from .sensitivity import run_candidate
+
+    if candidate is None:
+        raise ConfigError("sensitivity_candidate needs --candidate")
+    write_json(out, run_candidate(params, profile, candidate, study), metadata=stamp(params, profile))
+
+
+@step
+def sensitivity(params, profile, out: Path, inputs=(), study=None) -> None:
+    """The sensitivity study's table: every candidate scored with the claims registry, with the ensemble
+    ranges of S at the study's cases."""
+    import json
+
+    from .sensitivity import table
+
+    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    for f, r in zip(inputs, runs):
+        if r["metadata"]["parameter_hash"] != params.hash:
+            raise ConfigError(f"--inputs: {f} was computed with other parameters "
+                              f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
+    write_json(out, {"table": table(runs, params, study)}, metadata=stamp(params, profile))
+
+
+@step
 def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0, modes=None) -> None:
     """One shard of a dynamic map (Sec. 5.3.3): whole W_ob rows, every top speed, one damping model."""
     from .maps import run_shard
@@ -354,15 +404,17 @@ def main(argv=None) -> int:
     ap.add_argument("--damping", default=None, choices=["rayleigh", "adapted", "polynomial"],
                     help="damping model (map_shard, probability_shard)")
     ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
-    ap.add_argument("--candidate", default=None, help="stabilizer candidate (identification_candidate)")
-    ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification)")
+    ap.add_argument("--candidate", default=None,
+                    help="candidate of the study file (identification_candidate, sensitivity_candidate)")
+    ap.add_argument("--inputs", nargs="+", default=None, help="candidate result files (identification, sensitivity)")
     ap.add_argument("--modes", nargs="+", default=None,
                     help="modes files (rule 'modes') of every (mesh, W_ob) the step builds; without it the step "
                          "solves the modes itself")
     ap.add_argument("--mesh", default=None, help="mesh of the modes step (n, 2n, ...)")
     ap.add_argument("--wob", type=float, default=None, help="weight on bit of the modes step (kN)")
     ap.add_argument("--study", default=None,
-                    help="identification study file (default config/identification.yaml; identification steps)")
+                    help="study file (identification steps: default config/identification.yaml; sensitivity steps: "
+                         "config/sensitivity.yaml)")
     args = ap.parse_args(argv)
     if args.log:
         Path(args.log).parent.mkdir(parents=True, exist_ok=True)
