@@ -159,8 +159,17 @@ mean bit speed) with the contact and unbalance torques measured there.
     torque, #calc.round(c.needed_first_mode_Nm) N m near the first torsional mode (a linear estimate).]
 ]
 Where the linear model reproduces the driven band, the string's response to the contact torque is understood: the gap
-to the text lies in the size of the excitation near the first torsional mode. The sensitivity of that excitation to the
-values the text leaves open (friction regularisation, wall stiffness, lever arm, bit boundary) is not yet studied.
+to the text lies in the size of the excitation near the first torsional mode. The values the text leaves open were
+varied by the candidates of `config/sensitivity.yaml`, fixed before the run (the wall stiffness and the pinned bit
+are given by the text): each is scored with the registry's claims on the seeded ensembles, and the range of $S$ over
+each ensemble shows whether a change exceeds the chaotic spread.
+#table(columns: 6, stroke: 0.4pt, inset: 3pt,
+  ..([candidate], [claims agreeing (kind)], [$S$ at 160 kN, 105 rpm], [$S$ at 220 kN, 60 rpm],
+     [contact torque near mode 1 (N m), 160 kN], [same, 220 kN]).map(h => text(size: 7.5pt, weight: "bold", h)),
+  ..n.sensitivity.map(r => (raw(r.candidate), [#r.agrees (#r.in_kind)],
+     [#fmt(r.S_c160_105.at(0), d: 3)–#fmt(r.S_c160_105.at(1), d: 3)], [#fmt(r.S_c220_60.at(0), d: 3)–#fmt(r.S_c220_60.at(1), d: 3)],
+     [#fmt(r.at("contact_mode1_Nm_c160_105", default: none), d: 0)],
+     [#fmt(r.at("contact_mode1_Nm_c220_60", default: none), d: 0)])).flatten().map(c => text(size: 7.5pt, c)))
 #fig("torque_budget", [Torque budget and linear check of the two contact cases (not in the dissertation).])
 
 = Dynamic maps

@@ -12,6 +12,7 @@ rule manuscript:
         f"{RES}/identification.json",
         f"{RES}/lever_arm.json",
         f"{RES}/torque_budget.json",
+        f"{RES}/sensitivity.json",
         MODES["manuscript"],
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,

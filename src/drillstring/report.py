@@ -185,6 +185,15 @@ def collect(profile_name: str, model=None) -> dict:
                 "needed_first_mode_Nm": (c["needed"]["contact_band_rms_Nm"] or {}).get("first_torsional_mode"),
             }
 
+    sens = res / "sensitivity.json"
+    if sens.exists():
+        out["sensitivity"] = [
+            {"candidate": r["candidate"], "agrees": r["agrees"], "in_kind": r["in_kind"],
+             **{f"S_{case}": [v["ensemble_min"], v["ensemble_max"]] for case, v in r["S_ensemble"].items()},
+             **{f"contact_mode1_Nm_{case}": b["contact_band_rms_Nm"]["first_torsional_mode"]
+                for case, b in r["budgets"].items()}}
+            for r in json.loads(sens.read_text())["table"]]
+
     disp = res / "dispersion.npz"
     if disp.exists():
         _, meta = read_npz(disp)

@@ -351,7 +351,7 @@ class TimeDomainModel:
         ``form`` (full model): ``'auto'`` builds the banded ``b1 M + b2 K`` of Eqs. 4.2 and 4.6 where the
         law allows it (torsion always; lateral: Rayleigh for the whole batch) and the dense spectral
         ``M Phi diag(2 xi w) Phi^T M`` for the other laws; ``'spectral'`` builds every family dense (torsion
-        ``b1 M + b2 K`` as a dense matrix, lateral spectral), the operators before issue 24.
+        ``b1 M + b2 K`` as a dense matrix, lateral spectral): the former operators, kept for comparison.
         """
         if form not in DAMPING_FORMS:
             raise ConfigError(f"damping form = {form!r}: allowed are {list(DAMPING_FORMS)}")
