@@ -12,8 +12,9 @@ core with one BLAS thread, the rates that the default run is made of, each on a 
 and projects every profile (``config/profiles/``): the maps at the batch rate, the probability maps at
 the Monte Carlo rate, six full-DOF runs of ``time_histories.full_duration`` (three cases x simplified
 and complete), and every other job (modes, FRF bands, identification, figures, manuscript) scaled
-from the reference run (``benchmarks/results/workflow_paper.json``) by the ratio of this machine's map
-rate to the reference machine's (``benchmarks/results/kernel.json``, ``batch_63``).  The wall time on N
+from the reference run (``benchmarks/results/workflow_paper.json``, plus the jobs added since,
+``ADDED_SINCE_REFERENCE_CORE_S``) by the ratio of this machine's map rate to the reference machine's
+(``REFERENCE_MAP_RATE``, measured beside it).  The wall time on N
 cores is the core time over N, but never below the longest single job.  Writes
 ``benchmarks/results/calibration.json`` (or ``--out``) and prints the projection::
 
@@ -45,6 +46,14 @@ RESULTS = Path(__file__).with_name("results")
 OUT = RESULTS / "calibration.json"
 FULL_RUNS = {"simplified": 3, "complete": 3}  # Figs. 5.5-5.7 and D.1-D.3: three cases, both models
 SIMULATION_FAMILIES = ("map_shard", "probability_shard", "time_history_full")
+#: the map-batch rate (simulated s per wall s per core, B = 63) of the reference machine, measured by
+#: bench_kernel.py on 2026-12-15 beside the reference run of workflow_paper.json (README, cost section)
+REFERENCE_MAP_RATE = 341.0
+#: core-seconds of the jobs added to the default run after the reference run of workflow_paper.json (2026-12-15),
+#: at the reference machine's speed: the claims' ensembles (identification candidates 1,048 s instead of 234 s,
+#: the lever-arm comparison 163 s instead of 35 s, the time histories 35 s more; README), the torque budget (34 s)
+#: and the sensitivity study (5 candidates of 91 s), measured 2026-12-19/20 on this machine with a second job
+ADDED_SINCE_REFERENCE_CORE_S = 814 + 128 + 35 + 34 + 5 * 91
 
 
 def measure(seconds: float) -> dict:
@@ -76,12 +85,11 @@ def measure(seconds: float) -> dict:
 
 def reference() -> dict:
     """The reference machine's map rate and the core time of the jobs that are not simulations."""
-    kernel = json.loads((RESULTS / "kernel.json").read_text())
     flow = json.loads((RESULTS / "workflow_paper.json").read_text())
     fam = flow["families"]
-    other = sum(v["wall_s_total"] for k, v in fam.items() if k not in SIMULATION_FAMILIES)
+    other = sum(v["wall_s_total"] for k, v in fam.items() if k not in SIMULATION_FAMILIES) + ADDED_SINCE_REFERENCE_CORE_S
     longest_other = max(v["wall_s_max"] for k, v in fam.items() if k not in SIMULATION_FAMILIES)
-    return {"map_rate": kernel["batch_63"]["simulated_s_per_wall_s_per_core"]["new"],
+    return {"map_rate": REFERENCE_MAP_RATE,
             "other_core_s": other, "longest_other_s": longest_other}
 
 

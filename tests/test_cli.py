@@ -174,7 +174,7 @@ def test_workflow_step_reports_a_bad_model_file_in_one_line(tmp_path):
     (["time_history_full", "--case", "bogus"], "argument --case: invalid choice: 'bogus'"),
     (["time_history_full", "--model", "bogus"], "argument --model: invalid choice: 'bogus'"),
     (["identification_candidate", "--candidate", "nope-k1"], "candidate = 'nope-k1': unknown; candidates are"),
-    (["linear_model", "--study", "config/identification.yaml"], "--study applies to the identification steps"),
+    (["linear_model", "--study", "config/identification.yaml"], "--study applies to the identification and sensitivity steps"),
 ])
 def test_workflow_step_options_are_checked(tmp_path, args, expected):
     proc = subprocess.run([sys.executable, "-m", "drillstring.workflow", *args, "--profile", "quick",

@@ -449,14 +449,14 @@ def main(argv=None) -> int:
             return 2
         kwargs.update(mesh=args.mesh or "", wob=args.wob)
     if args.modes is not None:
-        if args.step in ("modes",) or args.step.startswith(("identification", "lever_arm")):
+        if args.step in ("modes",) or args.step.startswith(("identification", "lever_arm", "sensitivity")):
             print(f"drillstring.workflow: error: --modes does not apply to {args.step}", file=sys.stderr)
             return 2
         kwargs["modes"] = args.modes
     if args.study is not None:
-        if not args.step.startswith(("identification", "lever_arm")):
-            print(f"drillstring.workflow: error: --study applies to the identification steps, not {args.step}",
-                  file=sys.stderr)
+        if not args.step.startswith(("identification", "lever_arm", "sensitivity")):
+            print(f"drillstring.workflow: error: --study applies to the identification and sensitivity steps, "
+                  f"not {args.step}", file=sys.stderr)
             return 2
         kwargs["study"] = args.study
     try:
