@@ -141,7 +141,7 @@ Reduced-model runs last #n.time_histories_duration_s s; indices use the last 20 
 
 == Contact-induced torsion <torque-budget>
 Two regimes of the text tie the torsion to the wall contact: at 160 kN and 105 rpm a torsional vibration
-"induced by the contact" ($S = 0.634$), and at 220 kN and 60 rpm a severe stick-slip that the impact changes.
+"induced by the contact" ($S$ = #n.torque_budget.c160_105.target_S), and at 220 kN and 60 rpm a severe stick-slip that the impact changes.
 Ours have the contact but a small $S$. The rule `torque_budget` evaluates, at every step of the last
 #calc.round(n.torque_budget.c160_105.window_s) s of each run, the torques on the string with the model's own force functions,
 and drives a linear model of the torsional string (its modes, its damping, the bit-rock law linearised about the

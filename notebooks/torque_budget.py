@@ -15,8 +15,8 @@
 # them in kind but not in size:
 #
 # - at 160 kN and 105 rpm (Secs. 5.3.1-5.3.2, Figs. 5.8-5.9) the text has backward whirl in permanent
-#   contact and a torsional vibration *induced by the contact*, $S = 0.634$; our run has the whirl and
-#   the contact with $S$ near 0.06;
+#   contact and a torsional vibration *induced by the contact*, with the $S$ of the registry's claim
+#   `c160_105` (the target printed below); our run has the whirl and the contact with a much smaller $S$;
 # - at 220 kN and 60 rpm (Figs. 5.7, 5.13) the text has a severe stick-slip before the impact and a
 #   dynamics that changes after it (and elsewhere: impacts "may cause severe torsional vibrations");
 #   our contact ends the stick-slip.

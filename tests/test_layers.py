@@ -8,10 +8,11 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "drillstring"
 
 LAYERS = [
     ("model", {"config", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric", "geometric",
+               "_geometric_kernel", "_numba",
                "forces"}),
     ("analysis", {"modal", "damping", "stochastic", "indicators"}),
     ("simulation", {"timedomain", "_kernels", "regimes"}),
-    ("studies", {"claims", "maps", "identification"}),
+    ("studies", {"claims", "maps", "identification", "torque_budget", "sensitivity"}),
     ("results", {"map_analysis", "frf_analysis", "history_analysis", "figures"}),
     ("drawing", {"plots"}),
     ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),

@@ -1,6 +1,6 @@
 """Compiled per-step loops of the restricted central-difference kernel (issue 11).
 
-numba (``_jit``: ``njit(cache=_CACHE, error_model="numpy")``, IEEE arithmetic: no ``fastmath``) fuses the
+numba (``_jit``, the options of :mod:`drillstring._numba`: ``error_model="numpy"``, IEEE arithmetic, no ``fastmath``) fuses the
 elementwise work of one step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
 :class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
 passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
@@ -31,20 +31,13 @@ a member falls back to libm for that member and element
 
 from __future__ import annotations
 
-import functools
 import math
-import os
 
 import numpy as np
-from numba import njit
 
-from . import _generated_geometric as _gen
-
-# DRILLSTRING_NUMBA_CACHE=0: compile afresh instead of loading the cache (e.g. to inspect the assembly)
+from ._numba import jit as _jit
 
 SMALL_ANGLE = 0.25
-_CACHE = os.environ.get("DRILLSTRING_NUMBA_CACHE", "1") != "0"
-_jit = functools.partial(njit, cache=_CACHE, error_model="numpy")  # the options of every kernel (module docstring)
 
 _S3, _S5, _S7, _S9, _S11 = -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0, -1.0 / 39916800.0
 _C2, _C4, _C6, _C8, _C10, _C12 = -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0
@@ -364,52 +357,6 @@ def update_banded(x, x_prev, G, Kb, Mb, Lb, dt, r, out):
             r[i] = s / Lb[0, i]
         for i in range(n):
             out[b, i] = x_prev[b, i] + r[i]
-
-
-_point_densities = _jit(inline="always")(_gen.point_densities)
-
-
-@_jit()
-def geometric_total(q, qd, qdd, shape, local, weights, EI, GI, rhoJ, out):
-    """``out = f_K + f_G + f_M`` (Eqs. 3.42-3.44 as re-derived, :mod:`drillstring.geometric`) on every DOF.
-
-    ``q, qd, qdd``: (B, n_all) states with absolute torsion angles; ``shape``: (element, gauss, field, k)
-    the non-zero entries of the rows of the fields in ``_generated_geometric.FIELDS``, at the element's
-    local DOF ``local[field, :k]`` (0..9: node e, then e + 1); ``weights``: (element, gauss) ``w_g L / 2``.
-    One pass over the elements and Gauss points per member: the fields from the element's DOF, the
-    summed densities of :func:`drillstring._generated_geometric.point_densities`, and
-    ``-w N_f^T density_f`` added into the element's DOF."""
-    B, n_all = q.shape
-    n_el, n_g, nf, nk = shape.shape
-    F0 = np.empty(nf)
-    F1 = np.empty(nf)
-    F2 = np.empty(nf)
-    d = np.empty(nf)
-    for b in range(B):
-        for i in range(n_all):
-            out[b, i] = 0.0
-        for e in range(n_el):
-            base = 5 * e
-            for g in range(n_g):
-                for f in range(nf):
-                    s0 = 0.0
-                    s1 = 0.0
-                    s2 = 0.0
-                    for k in range(nk):
-                        N = shape[e, g, f, k]
-                        j = base + local[f, k]
-                        s0 += N * q[b, j]
-                        s1 += N * qd[b, j]
-                        s2 += N * qdd[b, j]
-                    F0[f] = s0
-                    F1[f] = s1
-                    F2[f] = s2
-                _point_densities(EI[e], GI[e], rhoJ[e], F0, F1, F2, d)
-                w = weights[e, g]
-                for f in range(nf):
-                    wd = w * d[f]
-                    for k in range(nk):
-                        out[b, base + local[f, k]] -= shape[e, g, f, k] * wd
 
 
 @_jit()

@@ -143,6 +143,9 @@ fig_mc_convergence                                map_statistics (run_rms_mm, qu
 identification                                    class (verdict matrix, counts, tie, chosen candidate,
                                                   lever-arm checks); severity (ensemble S of the cases);
                                                   exact (names)
+torque_budget                                     class (linear-check verdicts, sensitivity counts and
+                                                  verdicts); severity (S of the cases); indicator (torques,
+                                                  band RMS, linear ratios, needed scale)
 ================================================  ==========================================================
 
 The baselines store the numbers only (and the tight default under
@@ -207,7 +210,8 @@ _MAPS = r"fig_5_1[4-6]_map_.*"
 _PMAPS = r"fig_5_2[2-4]_probability_.*"
 _MC = r"fig_mc_convergence"
 _ID = r"identification"
-_NONLINEAR = "|".join([_TH, _MAPS, _PMAPS, _MC, _ID])
+_TB = r"torque_budget"
+_NONLINEAR = "|".join([_TH, _MAPS, _PMAPS, _MC, _ID, _TB])
 _P = r"(.*\.)?"  # any prefix of nested keys
 
 _IND = {"rtol": INDICATOR_RTOL}
@@ -361,6 +365,12 @@ POLICY: list[Rule] = [
     Rule(_ID, r"agrees|in_kind|verdict_matrix|best|tied\[\d+\]|lever_arm_agrees\.\w+|lever_arm_regime_changes", "class",
          "verdicts of the claims used for the identification, per candidate: each verdict is a class"),
     Rule(_ID, r"severity_\w+", "severity", "severity index of the documented cases", {"atol": S_ATOL}),
+    # ------------------------------------------------------------ torque budget and sensitivity of the contact cases
+    Rule(_TB, r"verdicts\.\w+|sensitivity_(agrees|in_kind|reproduces)\.\w+", "class",
+         "verdicts of the linear check and of the sensitivity study, per case and candidate: each is a class"),
+    Rule(_TB, r"\w+_S", "severity", "severity index of a contact case over the budget's window", {"atol": S_ATOL}),
+    Rule(_TB, r"\w+_(band_rms_Nm|mean_Nm|bit_speed_band_rms|linear_band_ratio|needed_scale)", "indicator",
+         "torques and bit-speed fluctuations of a run with wall contact: chaotic indicators", {**_IND, "atol": 1e-6}),
 ]
 DEFAULT_RULE = Rule(r".*", r".*", "tight", "not listed: linear and deterministic by default")
 
@@ -393,9 +403,14 @@ def _leaves(node, prefix=""):
         yield prefix, node
 
 
+#: numbers files of a figures folder that are not a figure's (the tables notebook's CSV index)
+NOT_FIGURE_DATA = ("tables.json",)
+
+
 def _figure_data(figures_dir: Path) -> list[Path]:
-    """The numbers files of the figures: every ``fig_*.json`` and the identification study's."""
-    return sorted(list(figures_dir.glob("fig_*.json")) + list(figures_dir.glob("identification.json")))
+    """The numbers files of the figures: every ``*.json`` of the folder (``fig_*``, the identification study's,
+    the torque budget's) but :data:`NOT_FIGURE_DATA`."""
+    return sorted(p for p in figures_dir.glob("*.json") if p.name not in NOT_FIGURE_DATA)
 
 
 def tolerance(name: str) -> dict:
@@ -852,7 +867,7 @@ def update_baselines(profile: str, figures_dir: Path | None = None,
     out_dir = Path(baselines_dir or ROOT / "tests" / "baselines" / profile)
     produced = _figure_data(figures_dir) if figures_dir.is_dir() else []
     if not produced:
-        raise NothingToUpdate(f"nothing to update: no figure data (fig_*.json, identification.json) in {figures_dir}; "
+        raise NothingToUpdate(f"nothing to update: no figure data (fig_*.json, identification.json, ...) in {figures_dir}; "
                               f"run the workflow for profile {profile!r} first")
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []

@@ -249,7 +249,7 @@ def _shape_source(rows, fields):
 
 def _point_source(d, fields, origin):
     """Source of ``point_densities``: the summed densities of f_K + f_G + f_M per field at one point, in
-    scalars and :mod:`math` only, so that :mod:`drillstring._kernels` can compile it into its element loop."""
+    scalars and :mod:`math` only, so that :mod:`drillstring._geometric_kernel` can compile it into its element loop."""
     import sympy as sp
     from sympy.printing.pycode import PythonCodePrinter
 
@@ -484,7 +484,7 @@ class GeometricNonlinearity:
 
     def _compiled_operands(self):
         """The shape rows by their non-zero local DOF (each field reads 2 or 4 of the element's 10),
-        the weights and the section parameters, as :func:`drillstring._kernels.geometric_total` takes them."""
+        the weights and the section parameters, as :func:`drillstring._geometric_kernel.geometric_total` takes them."""
         nz = [np.flatnonzero(np.any(self.shape[:, :, f, :] != 0, axis=(0, 1))) for f in range(self.shape.shape[2])]
         width = max(len(c) for c in nz)
         local = np.zeros((len(nz), width), dtype=np.int64)
@@ -497,9 +497,9 @@ class GeometricNonlinearity:
 
     def total(self, q, qd, qdd):
         """``f_K + f_G + f_M`` (N, N m), same shapes as :meth:`forces`, from the compiled element loop
-        (:func:`drillstring._kernels.geometric_total`: the same quadrature of the same generated densities,
+        (:func:`drillstring._geometric_kernel.geometric_total`: the same quadrature of the same generated densities,
         summed per field before the product with ``N^T``; equal to the sum of :meth:`forces` to round-off)."""
-        from . import _kernels
+        from ._geometric_kernel import geometric_total
 
         q, single = self._batch(q, "q")
         qd, _ = self._batch(qd, "qd")
@@ -509,7 +509,7 @@ class GeometricNonlinearity:
         if not hasattr(self, "_compiled"):
             self._compiled = self._compiled_operands()
         out = np.empty_like(q)
-        _kernels.geometric_total(np.ascontiguousarray(q), np.ascontiguousarray(qd), np.ascontiguousarray(qdd),
+        geometric_total(np.ascontiguousarray(q), np.ascontiguousarray(qd), np.ascontiguousarray(qdd),
                                  *self._compiled, out)
         return out[0] if single else out
 

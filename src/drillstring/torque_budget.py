@@ -85,51 +85,70 @@ def _physical(model: TimeDomainModel, x: dict) -> np.ndarray:
     return q
 
 
-def torque_budget(model: TimeDomainModel, win: SteadyWindow) -> dict:
+#: steps evaluated at once by :func:`torque_budget` (bounds its memory: a few (chunk, n_all) arrays)
+CHUNK_STEPS = 500
+
+
+def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_STEPS) -> dict:
     """Torques (N m) at every step of the window proper, summed over the nodes, by term (module docstring).
 
     Velocities are the backward differences and accelerations the lagged second differences of the
     stored states, as the integrator evaluates its forces.  Returns ``{term: (T',)}`` with the keys
     ``contact`` (total), ``coulomb``, ``regularisation``, ``eccentric_arm``, ``bit`` (the torque on the
-    bit, ``-T_bit``), ``unbalance``, and ``contact_nodes`` (T', n_nodes) per node, and ``t``.
+    bit, ``-T_bit``), ``unbalance``, the per-node torques ``contact_nodes`` and ``unbalance_nodes``
+    (T', n_nodes), and ``t``.  The steps are taken ``chunk`` at a time, so the memory does not grow
+    with the window.
     """
     p, dt, s = model.params, win.dt, win.start
-    q_all = _physical(model, win.x)
-    qd_all = np.zeros_like(q_all)
-    qd_all[1:] = (q_all[1:] - q_all[:-1]) / dt
-    qdd_all = np.zeros_like(q_all)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
-    qdd_all[2:] = (q_all[2:] - 2.0 * q_all[1:-1] + q_all[:-2]) / dt**2
-    q, qd, qdd = q_all[s:], qd_all[s:], qdd_all[s:]
-    t = win.t[s:]
-    theta = win.Omega * t
-    v, w = q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE]
-    vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
-    phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
-    phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
-    if p.contact_lever_arm == "mass_centre":
-        psi = phi_abs + model.node_phase[None, :]
-        ey, ez = model.node_e * np.cos(psi), model.node_e * np.sin(psi)
-    else:
-        ey = ez = np.zeros_like(v)
-    args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
-    total = wall_contact(*args, p.friction_regularisation, ey, ez)[2]
-    friction = wall_contact(*args, p.friction_regularisation)[2]  # lever arm R_0 alone
-    coulomb = wall_contact(*args, COULOMB)[2]
-    unb = np.zeros_like(q)
-    qd_abs = qd.copy()
-    qd_abs[:, PHI::DOF_PER_NODE] = phid_abs
-    model._unbalance(q, qd_abs, qdd, theta, unb)
+    T = win.t.size
+    nodes = model.string.mesh.n_nodes
+    contact = np.zeros((T - s, nodes))
+    friction = np.zeros_like(contact)
+    coulomb = np.zeros_like(contact)
+    unbalance = np.zeros_like(contact)
+    for a in range(s, T, chunk):
+        b = min(a + chunk, T)
+        lo = max(a - 2, 0)
+        q_all = _physical(model, {f: x[lo:b] for f, x in win.x.items()})
+        k = a - lo  # rows of history before step a
+        q = q_all[k:]
+        qd = np.zeros_like(q)
+        prev = q_all[k - 1:-1] if k >= 1 else None
+        if prev is not None:
+            qd[:] = (q - prev) / dt
+        qdd = np.zeros_like(q)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
+        if k >= 2:
+            qdd[:] = (q - 2.0 * q_all[k - 1:-1] + q_all[k - 2:-2]) / dt**2
+        theta = win.Omega * win.t[a:b]
+        v, w = q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE]
+        vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
+        phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
+        phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
+        if p.contact_lever_arm == "mass_centre":
+            psi = phi_abs + model.node_phase[None, :]
+            ey, ez = model.node_e * np.cos(psi), model.node_e * np.sin(psi)
+        else:
+            ey = ez = np.zeros_like(v)
+        args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
+        rows = slice(a - s, b - s)
+        contact[rows] = wall_contact(*args, p.friction_regularisation, ey, ez)[2]
+        friction[rows] = wall_contact(*args, p.friction_regularisation)[2]  # lever arm R_0 alone
+        coulomb[rows] = wall_contact(*args, COULOMB)[2]
+        unb = np.zeros_like(q)
+        qd[:, PHI::DOF_PER_NODE] = phid_abs  # the unbalance needs the absolute speed
+        model._unbalance(q, qd, qdd, theta, unb)
+        unbalance[rows] = unb[:, PHI::DOF_PER_NODE]
     br = p.bit_rock
     return {
-        "t": t,
-        "contact": total.sum(axis=1),
+        "t": win.t[s:],
+        "contact": contact.sum(axis=1),
         "coulomb": coulomb.sum(axis=1),
         "regularisation": (friction - coulomb).sum(axis=1),
-        "eccentric_arm": (total - friction).sum(axis=1),
+        "eccentric_arm": (contact - friction).sum(axis=1),
         "bit": -bit_torque(model.wob, win.bit_speed[s:], br["a0"], br["a1"], br["a2"], br["a3"]),
-        "unbalance": unb[:, PHI::DOF_PER_NODE].sum(axis=1),
-        "contact_nodes": total,
-        "unbalance_nodes": unb[:, PHI::DOF_PER_NODE],
+        "unbalance": unbalance.sum(axis=1),
+        "contact_nodes": contact,
+        "unbalance_nodes": unbalance,
     }
 
 

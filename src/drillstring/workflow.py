@@ -218,8 +218,9 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
 @step
 def torque_budget(params, profile, out: Path, modes=None) -> None:
     """Torque budget and linear check of the two cases whose torsion the text ties to the wall contact
-    (c160_105: S = 0.634 "induced by the contact"; c220_60: severe stick-slip, then impact), reduced model,
-    Rayleigh damping, over the last half of each run (:mod:`drillstring.torque_budget`)."""
+    (c160_105: a torsional vibration "induced by the contact", the target S its claim's value; c220_60: severe
+    stick-slip, then impact, the target the severity threshold), reduced model, Rayleigh damping, over the
+    last half of each run (:mod:`drillstring.torque_budget`)."""
     from .claims import text_value
     from .timedomain import TimeDomainModel
     from .torque_budget import LINEAR_CHECK_FRACTION, budget_summary, record_window
