@@ -47,6 +47,14 @@ include: "rules/common.smk"
 
 # The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key
 # `profile` still works, with a warning: it reads like Snakemake's own --profile option.
+_CONFIG_KEYS = ("size", "model", "profile")  # profile: the deprecated spelling of size
+_unknown = sorted(set(config) - set(_CONFIG_KEYS))
+if _unknown:
+    _stop(f"--config {' '.join(f'{k}={config[k]}' for k in _unknown)}: unknown key(s) {_unknown}; the workflow reads "
+          f"size=<name of config/profiles/*.yaml> and model=<model file>")
+for _k in ("size", "model", "profile"):
+    if _k in config and (config[_k] is None or str(config[_k]).strip() == ""):
+        _stop(f"--config {_k}=: empty; give a value ({'a size of config/profiles/' if _k != 'model' else 'a model file'})")
 _key = "size"
 if "profile" in config:
     if "size" in config:

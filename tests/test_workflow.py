@@ -377,3 +377,12 @@ def test_the_run_reads_the_parameter_files_of_its_own_checkout(tmp_path):
     dry = _snakemake(_copy_repo(tmp_path / "b"), "--config", "size=quick", "-n", "-p", "-f",
                      "results/quick/identification/junctions-k6.json")
     assert "--profile config/profiles/quick.yaml" in dry.stdout and "--study config/identification.yaml" in dry.stdout
+
+
+@pytest.mark.parametrize("arg, message", [
+    ("modle=config/model.yaml", "--config modle=config/model.yaml: unknown key(s) ['modle']"),
+    ("size=", "--config size=: empty"),
+])
+def test_a_misspelt_or_empty_config_key_stops_the_workflow(repo, arg, message):
+    proc = _snakemake(repo, "-n", "--config", arg)
+    assert proc.returncode != 0 and message in proc.stderr + proc.stdout, proc.stderr[-2000:]

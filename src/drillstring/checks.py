@@ -819,7 +819,10 @@ def check(profile: str, figures_dir: Path | None = None, baselines_dir: Path | N
             problems.append(f"{produced.stem}: figure has no baseline in {baselines_dir}")
     for bpath in baselines:
         name = bpath.stem
-        baseline = json.loads(bpath.read_text())
+        baseline, why = _json_document(bpath, ("figure", "data"))
+        if why:
+            problems.append(f"{name}: baseline {_shown(bpath)} {why}; regenerate it with --update")
+            continue
         png, data_path = figures_dir / f"{name}.png", figures_dir / f"{name}.json"
         if not png.exists() or not data_path.exists():
             problems.append(f"{name}: figure or its data is missing in {figures_dir}")
@@ -831,9 +834,32 @@ def check(profile: str, figures_dir: Path | None = None, baselines_dir: Path | N
             continue
         if size != baseline.get("image_size"):
             problems.append(f"{name}: image size {size} px, baseline {baseline.get('image_size')}")
-        data = json.loads(data_path.read_text())
+        data, why = _json_document(data_path, ())
+        if why:
+            problems.append(f"{name}: figure data {_shown(data_path)} {why}; rerun its figure")
+            continue
         problems += compare(name, data, baseline, policy=policy)
     return problems
+
+
+def _json_document(path: Path, keys: tuple[str, ...]) -> tuple[dict | None, str | None]:
+    """A JSON object read from ``path`` with the given top-level keys, or ``(None, why not)``."""
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        return None, "is not text (a JSON file is expected)"
+    except json.JSONDecodeError as exc:
+        return None, f"is not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})"
+    except OSError as exc:
+        return None, f"cannot be read ({exc.strerror})"
+    if not isinstance(doc, dict):
+        return None, f"holds a JSON {type(doc).__name__}, not an object"
+    missing = [k for k in keys if k not in doc]
+    if missing:
+        return None, f"lacks the key(s) {missing}"
+    if "data" in keys and not isinstance(doc["data"], dict):
+        return None, "has a 'data' that is not an object"
+    return doc, None
 
 
 def image_size(path: Path) -> list[int]:

@@ -90,7 +90,10 @@ def _map(args) -> int:
     params = load_model(args.config)
     profile = load_profile(args.profile)
     g = grid(profile)
-    out = Path(args.out) if args.out else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
+    if args.out is not None and not args.out.strip():
+        raise ConfigError("--out = '': empty; give a file name, or leave --out out for "
+                          f"results/{profile.name}/maps/map_{args.damping}.nc")
+    out = Path(args.out) if args.out is not None else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
     _check_writable(out, "--out")
     shard_dir = out.parent / args.damping
     files = []
@@ -111,6 +114,9 @@ def _check_writable(path, option: str) -> None:
     path = Path(path)
     if path.exists() and path.is_dir():
         raise ConfigError(f"{option} = {str(path)!r}: is a directory; give a file name")
+    blocking = next((a for a in path.parents if a.exists() and not a.is_dir()), None)
+    if blocking is not None:
+        raise ConfigError(f"{option} = {str(path)!r}: {str(blocking)!r} is a file, not a folder")
     try:  # create the folder and a scratch file: os.access cannot tell for root or special file systems
         path.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=path.parent):
@@ -203,7 +209,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        return args.func(args)
+        rc = args.func(args)
+        sys.stdout.flush()  # a full disk shows here, not at exit as an ignored exception
+        return rc
     except BrokenPipeError:
         # the reader went away (``drillstring modal | head``): stop quietly, as the Python docs advise
         import os
@@ -214,6 +222,10 @@ def main(argv=None) -> int:
     except ConfigError as exc:
         print(f"drillstring: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # e.g. standard output on a full disk (> /dev/full)
+        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+        print(f"drillstring: error: cannot write the output{where}: {exc.strerror or exc}", file=sys.stderr)
+        return 4
     except (ValueError, RuntimeError) as exc:  # StabilityError, DivergenceError
         print(f"drillstring: error: {exc}", file=sys.stderr)
         return 3

@@ -127,7 +127,15 @@ def _describe(error: jsonschema.ValidationError) -> str:
     if v == "required":
         return error.message.replace("is a required property", "is missing (required)")
     if v == "type":
-        return f"must be of type {error.validator_value}"
+        hint = ""
+        if isinstance(error.instance, str) and "number" in str(error.validator_value):
+            try:
+                float(error.instance)
+                hint = (f" (YAML reads {error.instance} as text: write the mantissa with a point and the exponent "
+                        f"with a sign, e.g. 210.0e+9)")
+            except ValueError:
+                pass
+        return f"must be of type {error.validator_value}{hint}"
     if v == "pattern":
         return f"must match the pattern {error.validator_value!r}"
     if v == "minItems":
@@ -156,9 +164,40 @@ def _validate(document: Any, schema_name: str, origin: str) -> None:
         raise _problems(lines)
 
 
+class _StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, refusing a key given twice in one mapping (PyYAML keeps the last one silently)."""
+
+
+def _mapping_without_duplicates(loader: _StrictLoader, node, deep: bool = False):
+    first = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        try:
+            seen = first.get(key)
+        except TypeError:  # an unhashable key: PyYAML's own constructor reports it
+            break
+        if seen is not None:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"key {key!r} is given twice (first at line {seen}); give each key once",
+                key_node.start_mark)
+        first[key] = key_node.start_mark.line + 1
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping_without_duplicates)
+
+
+def load_yaml(text: str):
+    """Parse YAML as ``yaml.safe_load`` does, but refuse a key given twice in a mapping
+    (``yaml.constructor.ConstructorError``, a ``yaml.YAMLError`` with the line of the second key)."""
+    return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+
+
 def _read(source: str | Path | Mapping) -> tuple[dict, str]:
     if isinstance(source, Mapping):
         return copy.deepcopy(dict(source)), "<mapping>"
+    if not str(source).strip():
+        raise ConfigError("parameter file '': empty; give the path of a YAML file")
     path = Path(source)
     if not path.exists():
         raise ConfigError(f"parameter file {path} does not exist")
@@ -166,7 +205,7 @@ def _read(source: str | Path | Mapping) -> tuple[dict, str]:
         raise ConfigError(f"parameter file {path}: is not a file (a YAML file is expected)")
     try:
         text = path.read_text(encoding="utf-8")
-        data = yaml.safe_load(text)
+        data = load_yaml(text)
     except UnicodeDecodeError:
         raise ConfigError(f"parameter file {path}: is not text (a UTF-8 YAML file is expected)") from None
     except yaml.YAMLError as exc:
@@ -305,6 +344,9 @@ def _extend(doc: Mapping, folder: Path, origin: str) -> dict:
     unknown = sorted(set(doc) - {"extends", "overrides"})
     if unknown:
         raise ConfigError(f"{origin}: a variant file has only 'extends' and 'overrides' (got {unknown})")
+    if doc.get("extends") is None or not str(doc["extends"]).strip():
+        raise ConfigError(f"{origin}: extends is empty; name the model file this variant changes, "
+                          f"e.g. extends: ../model.yaml")
     overrides = doc.get("overrides") or {}
     if not isinstance(overrides, Mapping):
         raise ConfigError(f"{origin}: overrides = {type(overrides).__name__}: must be a mapping "
@@ -353,6 +395,9 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
         origin = str(source)
     if isinstance(doc, Mapping) and "extends" in doc:
         doc = _extend(doc, Path(origin).parent if isinstance(source, (str, Path)) else Path.cwd(), origin)
+    elif isinstance(doc, Mapping) and "overrides" in doc:
+        raise ConfigError(f"{origin}: has 'overrides' but no 'extends': a variant names the model file it changes "
+                          f"(extends: ../model.yaml); a complete model file has no 'overrides'")
     _validate(doc, "model.schema.json", origin)
 
     sections = []

@@ -31,7 +31,7 @@ import numpy as np
 import yaml
 
 from . import claims
-from .config import ConfigError, ModelParameters, Profile, config_dir
+from .config import ConfigError, ModelParameters, Profile, config_dir, load_yaml
 
 log = logging.getLogger("drillstring.identification")
 
@@ -52,7 +52,7 @@ def _study(path: str | Path | None = None) -> dict:
 
     path = Path(path) if path is not None else config_dir() / "identification.yaml"
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_yaml(path.read_text())
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise ConfigError(f"{path}: cannot read the identification study: {str(exc).splitlines()[0]}") from None
     for key in ("layouts", "stiffness", "tie_break"):

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import yaml
 
-from .config import ConfigError, ModelParameters, Profile, config_dir
+from .config import ConfigError, ModelParameters, Profile, config_dir, load_yaml
 
 __all__ = ["study", "candidates", "run_candidate", "table"]
 
@@ -25,7 +25,7 @@ def study(path: str | Path | None = None) -> dict:
     ``source``, and the cases of the table."""
     path = Path(path) if path is not None else config_dir() / "sensitivity.yaml"
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_yaml(path.read_text())
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise ConfigError(f"{path}: cannot read the sensitivity study: {str(exc).splitlines()[0]}") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("candidates"), dict) or not doc["candidates"]:

@@ -420,6 +420,8 @@ class TimeDomainModel:
             fam = self.families[f]
             comp = V if f == "y" else W
             rows = np.flatnonzero(self.family_all[f] % DOF_PER_NODE == comp)
+            if fam.n == 0:  # a reduced model that keeps no mode of this family
+                continue
             if self.kind == "reduced":
                 P = fam.P[rows]
                 Kc = np.diag(fam.omega**2) + ks * (P.T @ P)
@@ -429,7 +431,11 @@ class TimeDomainModel:
                 Kf[rows, rows] += ks
                 lam = scipy.linalg.eigvalsh(Kf, ds.block(ds.M, f), subset_by_index=[fam.n - 1, fam.n - 1])[0]
             om2 = max(om2, lam)
-        om2 = max(om2, float(self.families["torsion"].omega.max()) ** 2)
+        if self.families["torsion"].n:
+            om2 = max(om2, float(self.families["torsion"].omega.max()) ** 2)
+        if not om2 > 0:
+            raise ConfigError(f"n_modes = {self.n_modes_requested!r}: the model keeps no mode with a frequency, so it has "
+                              f"no stability limit; keep more modes")
         return 2.0 / np.sqrt(om2)
 
     # ------------------------------------------------------------------ nonlinear forces
@@ -603,6 +609,8 @@ class TimeDomainModel:
 
 
 KERNELS = ("auto", "restricted", "general", "reference")
+RECORDED_SIGNALS = 4  # bit speed, v and w at the observation node, r / r_c (float64 each, per sample and run)
+MAX_RECORDED_BYTES = 2 * 2**30  # the recorded signals of one call: far above every profile (maps: 20 MB)
 DAMPING_FORMS = ("auto", "spectral")
 BANDED_MAX_HALF_BANDWIDTH = 16  # a family's M, K couple the DOF of neighbouring nodes only (half-bandwidth 3 or 1)
 
@@ -688,7 +696,17 @@ def _run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_f
     if initial_state not in INITIAL_STATES:
         raise ConfigError(f"initial_state = {initial_state!r}: allowed are {list(INITIAL_STATES)}")
     n_steps = int(round(duration / dt))
+    if n_steps < 1:
+        raise ConfigError(f"duration = {duration!r} s: shorter than one time step (dt = {dt:g} s); a run needs at "
+                          f"least one step")
     every = max(1, int(round(output_dt / dt)))
+    n_out = n_steps // every + 1
+    recorded = RECORDED_SIGNALS * 8 * B * n_out
+    if recorded > MAX_RECORDED_BYTES:
+        raise ConfigError(
+            f"duration = {duration:g} s: {B} run(s) recording every {every * dt:g} s (output_dt) would keep "
+            f"{n_out:,} samples of {RECORDED_SIGNALS} signals, {recorded / 2**30:.3g} GiB; at most "
+            f"{MAX_RECORDED_BYTES / 2**30:g} GiB are allowed: shorten the run, record less often or run fewer at once")
     steady_start_step = int(np.floor((1.0 - steady_fraction) * n_steps))
     return _RunSettings(rpm, Omega, B, float(dt), n_steps, every, steady_start_step, initial_state, float(duration))
 
