@@ -172,7 +172,7 @@ def test_unknown_kernel(params):
         simulate(model, [60.0], duration=0.1, kernel="fast")
     complete = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40, geometric=True)
     with pytest.raises(ConfigError, match="restricted"):
-        simulate(complete, [60.0], duration=0.001, kernel="restricted")
+        simulate(complete, [60.0], duration=0.05, kernel="restricted")
     with pytest.raises(ConfigError, match="damping form"):
         simulate(model, [60.0], duration=0.1, damping_form="banded")
 
