@@ -137,14 +137,6 @@ def lower_band(A) -> np.ndarray:
     return ab
 
 
-def half_bandwidth(A) -> int:
-    """Largest ``|i - j|`` over the stored entries of a sparse matrix."""
-    import scipy.sparse as sps
-
-    A = sps.coo_matrix(A)
-    return int(np.abs(A.row - A.col).max()) if A.nnz else 0
-
-
 @dataclass
 class _Family:
     name: str
@@ -490,11 +482,7 @@ class TimeDomainModel:
         vd, wd = qd_all[:, V::DOF_PER_NODE], qd_all[:, W::DOF_PER_NODE]
         phi_abs = q_all[:, PHI::DOF_PER_NODE] + theta[:, None]
         phid_abs = qd_all[:, PHI::DOF_PER_NODE] + Omega[:, None]
-        if p.contact_lever_arm == "mass_centre":  # b = R_0 - e (Eq. 3.61)
-            psi = phi_abs + self.node_phase[None, :]
-            ey, ez = self.node_e * np.cos(psi), self.node_e * np.sin(psi)
-        else:  # 'geometric_centre': b = R_0, the torque about the axis phi turns about
-            ey = ez = 0.0
+        ey, ez = self.contact_eccentricity(phi_abs)
         fy, fz, tq = wall_contact(v, w, vd, wd, phid_abs, self.r_c, self.R_o, p.contact_stiffness,
                                   p.friction_coefficient, p.friction_regularisation, ey, ez)
         f[:, V::DOF_PER_NODE] += fy
@@ -509,10 +497,27 @@ class TimeDomainModel:
             f[:, DOF_PER_NODE * self.bit_node + PHI] -= bit_torque(self.wob, phid_abs[:, -1], br["a0"], br["a1"],
                                                                     br["a2"], br["a3"])
         if self._geometric is not None:
-            qa = q_all.copy()
-            qa[:, PHI::DOF_PER_NODE] = phi_abs
-            f += self._geometric.total(qa, qd_abs, qdd_all)
+            f += self.geometric_forces(q_all, qd_all, qdd_all, theta, Omega)
         return f
+
+    def contact_eccentricity(self, phi_abs):
+        """The eccentricity vector ``e`` of the contact torque's lever arm ``b = R_0 - e`` at the nodes,
+        ``(e_y, e_z)`` like ``phi_abs`` (absolute torsion angles, (..., n_nodes)): the mass centre's
+        (Eq. 3.61) by default, zero with ``contact.lever_arm: geometric_centre`` (b = R_0)."""
+        if self.params.contact_lever_arm == "mass_centre":
+            psi = phi_abs + self.node_phase
+            return self.node_e * np.cos(psi), self.node_e * np.sin(psi)
+        zero = np.zeros_like(phi_abs)
+        return zero, zero
+
+    def geometric_forces(self, q_all, qd_all, qdd_all, theta, Omega):
+        """f_K + f_G + f_M of the complete model (B, n_all) from the relative state: the absolute angle
+        ``phi + theta`` and speed ``phi_dot + Omega`` are what the energies of Eqs. 3.14-3.24 take."""
+        qa = q_all.copy()
+        qa[:, PHI::DOF_PER_NODE] += theta[:, None]
+        qd_abs = qd_all.copy()
+        qd_abs[:, PHI::DOF_PER_NODE] += Omega[:, None]
+        return self._geometric.total(qa, qd_abs, qdd_all)
 
     def unbalance_load(self) -> dict[str, np.ndarray]:
         """Complex amplitude of the linear unbalance load per unit ``Omega^2`` on every DOF.
@@ -930,12 +935,8 @@ class _RestrictedForces:
         velocity and the previous step's acceleration, as :class:`_FullVectorForces` gives them."""
         m, dt, Q, Q1 = self.model, self.dt, self.Q, self.Q1
         self._fill(x, Q)
-        qd = (Q - Q1) / dt
-        qd[:, PHI::DOF_PER_NODE] += self.Omega[:, None]
-        qa = Q.copy()
-        qa[:, PHI::DOF_PER_NODE] += theta[:, None]
         qdd = np.zeros_like(Q) if self.first else (Q - 2.0 * Q1 + self.Q2) / dt**2
-        F = self.geometric.total(qa, qd, qdd)
+        F = m.geometric_forces(Q, (Q - Q1) / dt, qdd, theta, self.Omega)
         for f, cols in m.family_all.items():
             G[f] += F[:, cols]
 
@@ -1120,11 +1121,11 @@ class CentralDifference:
             elif model.kind == "reduced" and C.kind == "diag":
                 ops[f].Ainv = _Op("diag", 1.0 / (1.0 + 0.5 * dt * C.data))
             elif C.kind == "sparse":  # full model, b1 M + b2 K: A is banded, factorised once
-                A = ops[f].M.data + 0.5 * dt * C.data
-                p_band = half_bandwidth(A)
-                if p_band > BANDED_MAX_HALF_BANDWIDTH:
-                    raise AssertionError(f"{f}: half-bandwidth {p_band} of M + dt/2 C; the families are banded by node")
-                ops[f].Ainv = _Op("banded_solve", scipy.linalg.cholesky_banded(lower_band(A), lower=True))
+                band = lower_band(ops[f].M.data + 0.5 * dt * C.data)
+                if band.shape[0] - 1 > BANDED_MAX_HALF_BANDWIDTH:
+                    raise AssertionError(f"{f}: half-bandwidth {band.shape[0] - 1} of M + dt/2 C; the families are "
+                                         f"banded by node")
+                ops[f].Ainv = _Op("banded_solve", scipy.linalg.cholesky_banded(band, lower=True))
                 ops[f].bands = (lower_band(ops[f].K.data), lower_band(ops[f].M.data))
             else:
                 Mmat = np.eye(fam.n) if model.kind == "reduced" else ops[f].M_dense
@@ -1207,21 +1208,21 @@ class CentralDifference:
             else:
                 plan["AinvT"] = Ainv.transpose(0, 2, 1)
             plan["R"], plan["D"] = (np.empty((B, 2, fams["y"].n)) for _ in range(2))
-        br = self.model.params.bit_rock
-        plan["law"] = (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"]))
-        plan["g_bit"] = np.ascontiguousarray(self.g_bit)
-        plan["gamma"] = np.ascontiguousarray(self.gamma, dtype=float)
+        plan.update(self._bit_plan())
         return plan
+
+    def _bit_plan(self) -> dict:
+        """The operands of the compiled implicit bit torque (:func:`drillstring._kernels.bit_newton`)."""
+        br = self.model.params.bit_rock
+        return {"law": (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"])),
+                "g_bit": np.ascontiguousarray(self.g_bit), "gamma": np.ascontiguousarray(self.gamma, dtype=float)}
 
     def _banded_plan(self):
         """The operands of the compiled update of a full model whose every family has a banded ``A``
         (:func:`drillstring._kernels.update_banded`); None where a family is dense."""
         if any(op.bands is None for op in self.ops.values()):
             return None
-        br = self.model.params.bit_rock
-        return {"banded": True, "r": {f: np.empty(fam.n) for f, fam in self.model.families.items()},
-                "law": (float(self.model.wob * br["a0"]), float(br["a1"]), float(br["a2"]), float(br["a3"])),
-                "g_bit": np.ascontiguousarray(self.g_bit), "gamma": np.ascontiguousarray(self.gamma, dtype=float)}
+        return {"banded": True, "r": {f: np.empty(fam.n) for f, fam in self.model.families.items()}, **self._bit_plan()}
 
     def _step_banded(self, n: int):
         """:meth:`step` of a full model with banded operators: one compiled pass per family."""

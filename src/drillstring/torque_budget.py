@@ -113,9 +113,8 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
         k = a - lo  # rows of history before step a
         q = q_all[k:]
         qd = np.zeros_like(q)
-        prev = q_all[k - 1:-1] if k >= 1 else None
-        if prev is not None:
-            qd[:] = (q - prev) / dt
+        if k >= 1:
+            qd[:] = (q - q_all[k - 1:-1]) / dt
         qdd = np.zeros_like(q)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
         if k >= 2:
             qdd[:] = (q - 2.0 * q_all[k - 1:-1] + q_all[k - 2:-2]) / dt**2
@@ -124,11 +123,7 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
         vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
         phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
         phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
-        if p.contact_lever_arm == "mass_centre":
-            psi = phi_abs + model.node_phase[None, :]
-            ey, ez = model.node_e * np.cos(psi), model.node_e * np.sin(psi)
-        else:
-            ey = ez = np.zeros_like(v)
+        ey, ez = model.contact_eccentricity(phi_abs)
         args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
         rows = slice(a - s, b - s)
         contact[rows] = wall_contact(*args, p.friction_regularisation, ey, ez)[2]
