@@ -78,6 +78,8 @@ if not (ROOT / PROFILE_FILE).is_file():
 try:
     PROFILE = load_profile(ROOT / PROFILE_FILE)
     MODEL = load_model(_model)
+    for _line in MODEL.implausible:  # a value outside its plausible range: one line, and the run goes on
+        print(f"warning: {_line}", file=sys.stderr)
     _model_files = model_files(_model)
 except ConfigError as exc:
     _stop(" | ".join(line.strip() for line in str(exc).splitlines()))

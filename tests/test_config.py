@@ -158,7 +158,7 @@ def test_negative_stabilizer_stiffness(document):
 
 def test_negative_contact_stiffness(document):
     document["contact"]["stiffness"]["value"] = -1.0
-    assert "contact.stiffness.value = -1.0: must be >= 0" in _error(document)
+    assert "contact.stiffness.value = -1.0: must be > 0 (a wall of zero stiffness" in _error(document)
 
 
 def test_negative_youngs_modulus(document):

@@ -33,8 +33,10 @@ def test_run_length_bounds():
     model = TimeDomainModel(load_model(), "n", 160e3, kind="reduced", n_modes=40)
     with pytest.raises(ConfigError, match=r"duration = 1e-09 s: shorter than one time step \(dt = 0.01 s\)"):
         simulate(model, [60.0], duration=1e-9)
-    with pytest.raises(ConfigError, match=r"duration = 1e\+13 s: .* GiB; at most 2 GiB are allowed"):
+    with pytest.raises(ConfigError, match=r"duration = 1e\+13 s: 1e\+15 steps; at most 1e\+08 steps a run"):
         simulate(model, [60.0], duration=1e13)
+    with pytest.raises(ConfigError, match=r"duration = 500000 s: 200 run\(s\) .* 298 GiB; at most 4 GiB are allowed"):
+        simulate(model, np.full(200, 60.0), duration=5e5, output_dt=0.01)
 
 
 def test_stability_limit_of_a_model_without_lateral_modes():

@@ -2,18 +2,21 @@
 
 from __future__ import annotations
 
+import base64
 import json
 import shutil
 import subprocess
 from html.parser import HTMLParser
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
 from drillstring.site import build, figure_numbers, thumbnail, verdicts_by_figure
 
 ROOT = Path(__file__).resolve().parents[1]
+MARK = (255, 0, 255)  # the axes colour of the fake figures
 
 
 class _Links(HTMLParser):
@@ -54,13 +57,17 @@ def fake_run(tmp_path_factory):
         nb = nbformat.v4.new_notebook()
         nb.cells = [nbformat.v4.new_markdown_cell(f"# {name}"), nbformat.v4.new_code_cell("1 + 1")]
         nb.cells[1].outputs = [nbformat.v4.new_output("execute_result", {"text/plain": "2"}, execution_count=1)]
-        nbformat.write(nb, rendered / f"{name}.ipynb")
         if name != "tables":
+            # the axes in a colour no page element has (MARK), so a browser test can find the figures
             fig, ax = plt.subplots(figsize=(4, 3))
+            ax.set_facecolor(np.array(MARK) / 255)
             ax.plot([0, 1], [0, 1])
             fig.savefig(figures / f"{name}.png")
             plt.close(fig)
             (figures / f"{name}.json").write_text("{}")
+            png = base64.b64encode((figures / f"{name}.png").read_bytes()).decode()
+            nb.cells[1].outputs.append(nbformat.v4.new_output("display_data", {"image/png": png}))
+        nbformat.write(nb, rendered / f"{name}.ipynb")
     (figures / "table_4_1.csv").write_text("a,b\n1,2\n")
     build_dir = root / "manuscript" / "build" / "demo"
     build_dir.mkdir(parents=True)
@@ -147,17 +154,48 @@ def test_thumbnail_is_small_and_keeps_the_aspect(fake_run, tmp_path):
         assert b.width == 200 and abs(b.height / b.width - a.height / a.width) < 0.01
 
 
-@pytest.mark.skipif(not any(shutil.which(c) for c in ("chromium", "chromium-browser")),
-                    reason="Debian's headless chromium is not installed")
-def test_index_renders_in_headless_chromium(fake_run, tmp_path):
+BROWSERS = ("chromium-headless-shell", "chromium", "chromium-browser")  # Debian's packages, headless first
+
+
+def _browser() -> str | None:
+    return next((shutil.which(c) for c in BROWSERS if shutil.which(c)), None)
+
+
+def _screenshot(exe: str, url: str, shot: Path) -> np.ndarray:
+    proc = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                           f"--screenshot={shot}", "--window-size=1200,900", url],
+                          capture_output=True, text=True, timeout=120)
+    assert shot.is_file(), f"{exe} wrote no screenshot (exit {proc.returncode}): {proc.stderr[-1500:]}"
     from PIL import Image
 
-    root, _ = fake_run
-    out = build("demo", root / "site" / "shot", root=root)
-    exe = shutil.which("chromium") or shutil.which("chromium-browser")
-    shot = tmp_path / "index.png"
-    subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", f"--screenshot={shot}",
-                    "--window-size=1200,900", (out / "index.html").as_uri()], capture_output=True, timeout=120)
     with Image.open(shot) as img:
-        colours = img.convert("L").getcolors(maxcolors=1 << 16)
-    assert colours is not None and len(colours) > 10  # text and figures drawn, not a blank page
+        return np.asarray(img.convert("RGB")).astype(int)
+
+
+def _figure_regions(pixels: np.ndarray) -> list[tuple[int, int]]:
+    """(width, height) in pixels of every connected region drawn in the fake figures' axes colour."""
+    import scipy.ndimage
+
+    r, g, b = (pixels[..., k] for k in range(3))
+    marked = (abs(r - MARK[0]) < 40) & (abs(g - MARK[1]) < 40) & (abs(b - MARK[2]) < 40)
+    labels, n = scipy.ndimage.label(marked)
+    boxes = scipy.ndimage.find_objects(labels)
+    return [(box[1].stop - box[1].start, box[0].stop - box[0].start) for box in boxes]
+
+
+@pytest.mark.skipif(_browser() is None,
+                    reason="no headless Chromium: install Debian's chromium-headless-shell (.ci/run does, as root)")
+def test_index_and_a_notebook_page_render_with_their_figures_in_headless_chromium(fake_run, tmp_path):
+    root, index = fake_run
+    out = build("demo", root / "site" / "shot", root=root)
+    exe = _browser()
+    pages = {"index": out / "index.html", "notebook": out / "notebooks" / f"{next(n for n in index if n != 'tables')}.html"}
+    for what, page in pages.items():
+        pixels = _screenshot(exe, page.as_uri(), tmp_path / f"{what}.png")
+        grey = pixels.mean(axis=2)
+        assert grey.std() > 5 and len(np.unique(grey)) > 10, f"{what}: a blank page"  # text and figures drawn
+        figures = [(w, h) for w, h in _figure_regions(pixels) if w >= 100 and h >= 60]
+        # a loaded figure shows its axes as a region of at least 100 x 60 px (a broken image shows none)
+        assert figures, f"{what}: no figure-sized region in the screenshot (regions: {_figure_regions(pixels)[:10]})"
+        if what == "index":
+            assert len(figures) >= 2, f"index: {len(figures)} figure(s) visible, the first row has more"

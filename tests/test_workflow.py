@@ -386,3 +386,43 @@ def test_the_run_reads_the_parameter_files_of_its_own_checkout(tmp_path):
 def test_a_misspelt_or_empty_config_key_stops_the_workflow(repo, arg, message):
     proc = _snakemake(repo, "-n", "--config", arg)
     assert proc.returncode != 0 and message in proc.stderr + proc.stdout, proc.stderr[-2000:]
+
+
+def test_an_implausible_value_is_one_warning_line_and_the_workflow_plans_on(repo, tmp_path):
+    variant = tmp_path / "stiff.yaml"
+    variant.write_text(f"extends: {repo / 'config' / 'model.yaml'}\noverrides:\n"
+                       "  material.youngs_modulus: {value: 1.0e+300, unit: Pa, source: probe}\n")
+    proc = _snakemake(repo, "-n", "--config", "size=quick", f"model={variant}")
+    warned = [line for line in proc.stderr.splitlines() if line.startswith("warning: ")]
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert len(warned) == 1 and "youngs_modulus.value = 1e+300 Pa: outside the plausible range" in warned[0]
+
+
+def test_a_unit_of_another_dimension_stops_the_workflow(repo, tmp_path):
+    variant = tmp_path / "furlongs.yaml"
+    variant.write_text(f"extends: {repo / 'config' / 'model.yaml'}\noverrides:\n"
+                       "  material.youngs_modulus: {value: 210, unit: furlongs, source: probe}\n")
+    proc = _snakemake(repo, "-n", "--config", "size=quick", f"model={variant}")
+    assert proc.returncode != 0
+    assert "material.youngs_modulus.unit = 'furlongs': has dimension [length]" in proc.stderr + proc.stdout
+
+
+def test_the_cluster_test_expects_the_jobs_of_the_dry_run_outside_localrules(tmp_path):
+    # the expectation of tests/cluster/run_cluster_test.sh, derived from the workflow (it was a typed count)
+    sys.path.insert(0, str(ROOT / "tests" / "cluster"))
+    import expected_jobs
+
+    repo = _copy_repo(tmp_path)
+    local = expected_jobs.local_rules((repo / "Snakefile").read_text())
+    assert {"all", "map_gather", "probability_gather"} <= local
+    assert "map_shard" not in local and "modes" not in local
+    proc = _snakemake(repo, "results/quick/maps/map_rayleigh.nc", "-n", "--quiet", "rules", "--config", "size=quick")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    counts = expected_jobs.job_counts(proc.stdout + proc.stderr)
+    from drillstring.config import load_profile
+    from drillstring.maps import grid
+
+    quick = load_profile("quick")
+    assert counts["map_shard"] == grid(quick).n_shards and counts["map_gather"] == 1
+    assert counts["modes"] == len(quick["maps.wob"])  # the modes of each W_ob row, mesh of the maps
+    assert "map_gather" in counts and "map_gather" in local  # counted by the dry run, left out by the test

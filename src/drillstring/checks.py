@@ -169,7 +169,19 @@ import numpy as np
 
 from .provenance import atomic_path
 
-ROOT = Path(__file__).resolve().parents[2]
+
+
+def checkout_root() -> Path | None:
+    """The checkout the baselines live in: the one whose ``src/drillstring`` this code is, else the working
+    directory when it is a checkout (it has ``tests/baselines``); None for an installed package run elsewhere."""
+    here = Path(__file__).resolve().parent
+    if here.parent.name == "src" and (here.parents[1] / "tests" / "baselines").is_dir():
+        return here.parents[1]
+    cwd = Path.cwd()
+    return cwd if (cwd / "tests" / "baselines").is_dir() else None
+
+
+ROOT = checkout_root() or Path.cwd()
 DEFAULT = {"rtol": 1e-6, "atol": 1e-9}
 # name prefix -> tight tolerance (first match wins); overrides DEFAULT for the rules of kind "tight"
 TOLERANCES: dict[str, dict] = {}
@@ -932,6 +944,12 @@ def main(argv=None) -> int:
     ap.add_argument("--figures-dir", type=Path, default=None, help="default: figures/<profile>")
     ap.add_argument("--baselines-dir", type=Path, default=None, help="default: tests/baselines/<profile>")
     args = ap.parse_args(argv)
+    if checkout_root() is None and args.baselines_dir is None:
+        print(f"drillstring.checks: the baselines live in a checkout of the repository (tests/baselines/"
+              f"{args.profile}/), and this drillstring is installed from a package ({Path(__file__).parent}) run "
+              f"outside one: run it from the checkout's root, or pass --baselines-dir <checkout>/tests/baselines/"
+              f"{args.profile} (and --figures-dir <checkout>/figures/{args.profile})", file=sys.stderr)
+        return 2
     figures_dir = args.figures_dir or ROOT / "figures" / args.profile
     baselines_dir = args.baselines_dir or ROOT / "tests" / "baselines" / args.profile
     if args.update:

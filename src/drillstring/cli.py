@@ -10,10 +10,11 @@ import argparse
 import json
 import sys
 import time
+import warnings
 
 import numpy as np
 
-from .config import ConfigError, OneLineParser, load_model
+from .config import ConfigError, OneLineParser, load_model, one_line_warning
 
 
 def _modal(args) -> int:
@@ -207,6 +208,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    warnings.formatwarning = one_line_warning
     args = build_parser().parse_args(argv)
     try:
         rc = args.func(args)

@@ -18,7 +18,9 @@ import hashlib
 import importlib.resources
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
+from decimal import Decimal
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -27,6 +29,7 @@ import yaml
 
 __all__ = [
     "ConfigError",
+    "ImplausibleValueWarning",
     "OneLineParser",
     "Section",
     "ModelParameters",
@@ -35,6 +38,7 @@ __all__ = [
     "load_model",
     "model_files",
     "load_profile",
+    "one_line_warning",
     "parameter_hash",
 ]
 
@@ -111,6 +115,12 @@ def _path(parts) -> str:
 
 def _describe(error: jsonschema.ValidationError) -> str:
     """Turn a jsonschema error into 'what is allowed', in words."""
+    why = error.schema.get("x-why") if isinstance(error.schema, Mapping) else None
+    text = _describe_rule(error)
+    return f"{text} ({why})" if why else text
+
+
+def _describe_rule(error: jsonschema.ValidationError) -> str:
     v = error.validator
     if v == "exclusiveMinimum":
         return f"must be > {error.validator_value}"
@@ -143,7 +153,8 @@ def _describe(error: jsonschema.ValidationError) -> str:
     return error.message
 
 
-def _validate(document: Any, schema_name: str, origin: str) -> None:
+def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
+    """Convert the units, validate; the lines of the values outside their plausible range (also warned)."""
     if not isinstance(document, Mapping):
         raise ConfigError(f"{origin}: must be a mapping of parameters (YAML keys), got {type(document).__name__} "
                           f"{str(document)[:60]!r}")
@@ -151,6 +162,7 @@ def _validate(document: Any, schema_name: str, origin: str) -> None:
     if bad:
         raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad])
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
+    _convert_units(document, schema, origin)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
     if errors:
@@ -162,6 +174,159 @@ def _validate(document: Any, schema_name: str, origin: str) -> None:
             else:
                 lines.append(f"{origin}: {where} = {e.instance!r}: {_describe(e)}")
         raise _problems(lines)
+    lines = _plausibility(document, schema, origin)
+    for line in lines:
+        warnings.warn(line, ImplausibleValueWarning, stacklevel=3)
+    return lines
+
+
+# ---------------------------------------------------------------------------------------------- units
+# Every quantity leaf of a schema declares the unit the code computes in (``"x-unit"`` on its
+# ``unit`` property; SI for the model, kN / rpm / s for the profiles).  A file may give another unit
+# of the same dimension: it is converted here, before validation, the cross-checks and the hash read
+# the value, so 210 GPa and 210.0e+9 Pa are one model with one parameter hash.  pint parses and
+# converts the units (README, Dependencies); it is imported only when a file uses a unit other than
+# the declared one, so loading the shipped files does not pay for it.
+
+_DIMENSIONLESS = {"-", "", "1", "dimensionless"}
+
+
+class ImplausibleValueWarning(UserWarning):
+    """A parameter lies outside the range the schema states as physically plausible (a warning, not a refusal)."""
+
+
+def one_line_warning(message, category, filename, lineno, line=None, _default=warnings.formatwarning):
+    """``warnings.formatwarning`` for the command line and the Snakefile: an implausible parameter in one line
+    (``drillstring: warning: ...``), every other warning as Python shows it."""
+    if issubclass(category, ImplausibleValueWarning):
+        return f"drillstring: warning: {message}\n"
+    return _default(message, category, filename, lineno, line)
+
+
+_UNITS = None
+
+
+def _unit_registry():
+    global _UNITS
+    if _UNITS is None:
+        import pint
+
+        _UNITS = pint.UnitRegistry()
+    return _UNITS
+
+
+def _parse_unit(text: str):
+    """A pint quantity of 1 in the unit ``text``; ``-`` (and '', '1') is dimensionless."""
+    ureg = _unit_registry()
+    return ureg.Quantity(1.0) if text.strip() in _DIMENSIONLESS else ureg.Quantity(1.0, text)
+
+
+def _angle_power(q) -> float:
+    """The power of the angle in a unit (rpm: 1, Hz: 0).  pint counts the radian as 1, so rpm and Hz would
+    convert into each other with a factor 2 pi off; a conversion must keep the angle's power."""
+    return float(dict(q.to_root_units().unit_items()).get("radian", 0.0))
+
+
+def _unit_factor(given: str, declared: str) -> float:
+    """The factor from ``given`` to ``declared``; raises ValueError with the reason in words."""
+    import pint
+
+    try:
+        qd = _parse_unit(declared)
+    except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError):  # a label like '1-based index'
+        raise ValueError(f"the only unit allowed is {declared!r}") from None
+    try:
+        qg = _parse_unit(given)
+    except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError, AssertionError):
+        raise ValueError(f"is not a unit pint knows; give {declared!r} or another unit of {qd.dimensionality}") from None
+    if qg.dimensionality != qd.dimensionality:
+        dim = "dimensionless" if qd.dimensionless else str(qd.dimensionality)
+        got = "dimensionless" if qg.dimensionless else str(qg.dimensionality)
+        raise ValueError(f"has dimension {got}; expected {dim}, the dimension of {declared!r}")
+    if _angle_power(qg) != _angle_power(qd):
+        raise ValueError(f"an angular unit and a plain one do not convert (1 rpm is 1/60 Hz but 2 pi/60 rad/s); "
+                         f"give {declared!r} or a unit of the same kind")
+    return float(qg.to(qd.units).magnitude)
+
+
+def _scaled(value, factors):
+    """``value`` times the factor (numbers, nested lists); several factors apply to the last axis."""
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        # the product of the two shortest decimals, rounded once: 149.2 mm is 0.1492 m (not 0.14920000000000003)
+        # and 180 deg is the float of pi, so a converted file has the hash of its SI twin
+        scaled = float(Decimal(repr(float(value))) * Decimal(repr(factors[0])))
+        return int(scaled) if isinstance(value, int) and scaled.is_integer() else scaled  # 100000 N: 100 kN
+    if isinstance(value, list):
+        if len(factors) > 1 and value and not any(isinstance(v, list) for v in value):
+            if len(value) != len(factors):
+                return value  # the schema reports the shape
+            return [_scaled(v, [f]) for v, f in zip(value, factors)]
+        return [_scaled(v, factors) for v in value]
+    return value
+
+
+def _quantity_schemas(schema, document, where=()):
+    """(key path, leaf of the document, its schema) for every quantity ``{value, unit, source}``."""
+    if isinstance(document, Mapping) and isinstance(schema, Mapping):
+        props = schema.get("properties", {})
+        if {"value", "unit", "source"} <= set(props):
+            yield where, document, props
+            return
+        for key, sub in document.items():
+            if key in props:
+                yield from _quantity_schemas(props[key], sub, where + (key,))
+    elif isinstance(document, list) and isinstance(schema, Mapping) and "items" in schema:
+        for i, sub in enumerate(document):
+            yield from _quantity_schemas(schema["items"], sub, where + (i,))
+
+
+def _convert_units(document: dict, schema: Mapping, origin: str) -> None:
+    """Convert every quantity given in another unit than its declared one, in place; one line per bad unit."""
+    problems = []
+    for where, leaf, props in _quantity_schemas(schema, document):
+        declared = props["unit"].get("x-unit")
+        if declared is None:
+            raise AssertionError(f"schema: {_path(where)} declares no unit (x-unit)")
+        given = leaf.get("unit")
+        if not isinstance(given, str) or "value" not in leaf or given == declared:
+            continue  # the same unit (the fast path), or a shape the validation reports
+        if given.strip() in _DIMENSIONLESS and declared.strip() in _DIMENSIONLESS:
+            leaf["unit"] = declared
+            continue
+        parts_given = [p.strip() for p in given.split(",")]
+        parts_declared = [p.strip() for p in declared.split(",")]
+        if len(parts_given) != len(parts_declared):
+            problems.append(f"{origin}: {_path(where)}.unit = {given!r}: must have {len(parts_declared)} "
+                            f"comma-separated unit(s), one per column, like {declared!r}")
+            continue
+        try:
+            factors = [_unit_factor(g, d) for g, d in zip(parts_given, parts_declared)]
+        except ValueError as exc:
+            problems.append(f"{origin}: {_path(where)}.unit = {given!r}: {exc}")
+            continue
+        leaf["value"] = _scaled(leaf["value"], factors)
+        leaf["unit"] = declared
+    if problems:
+        raise _problems(problems)
+
+
+def _plausibility(document: dict, schema: Mapping, origin: str) -> list[str]:
+    """A warning line for every number outside its leaf's stated plausible range (``x-plausible``)."""
+    lines = []
+    for where, leaf, props in _quantity_schemas(schema, document):
+        rule = props["value"].get("x-plausible")
+        if rule is None:
+            continue
+        lo, hi = rule["range"]
+        values = leaf["value"] if isinstance(leaf["value"], list) else [leaf["value"]]
+        for v in values:
+            if isinstance(v, (int, float)) and not isinstance(v, bool) and not lo <= v <= hi:
+                lines.append(f"{origin}: {_path(where)}.value = {v!r} {leaf['unit']}: outside the plausible range "
+                             f"[{lo:g}, {hi:g}] {leaf['unit']} ({rule['source']}); the run goes on")
+                break
+    return lines
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -221,15 +386,18 @@ def _value(node: Mapping) -> Any:
 
 
 def parameter_hash(document: Mapping) -> str:
-    """Short SHA-256 of the canonical JSON of a parameter document (values only)."""
+    """Short SHA-256 of the canonical JSON of a parameter document: the values only, in the declared units
+    (the loader has converted them), every number as a float, so ``100`` and ``100.0`` kN are one value."""
 
     def strip(node):
         if isinstance(node, Mapping):
             if set(node) >= {"value", "unit", "source"}:
-                return node["value"]
+                return strip(node["value"])
             return {k: strip(v) for k, v in sorted(node.items())}
         if isinstance(node, list):
             return [strip(v) for v in node]
+        if isinstance(node, (int, float)) and not isinstance(node, bool):
+            return float(node)
         return node
 
     canonical = json.dumps(strip(document), sort_keys=True, separators=(",", ":"))
@@ -294,6 +462,8 @@ class ModelParameters:
     contact_lever_arm: str  # 'mass_centre' (b = R_0 - e, Eq. 3.61) or 'geometric_centre' (b = R_0)
     document: dict = field(repr=False, compare=False)
     origin: str = field(default="<mapping>", compare=False)
+    #: one line per value outside the plausible range its schema leaf states (``x-plausible``; a warning)
+    implausible: tuple[str, ...] = field(default=(), compare=False)
 
     @property
     def shear_modulus(self) -> float:
@@ -398,7 +568,7 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     elif isinstance(doc, Mapping) and "overrides" in doc:
         raise ConfigError(f"{origin}: has 'overrides' but no 'extends': a variant names the model file it changes "
                           f"(extends: ../model.yaml); a complete model file has no 'overrides'")
-    _validate(doc, "model.schema.json", origin)
+    implausible = _validate(doc, "model.schema.json", origin)
 
     sections = []
     problems = []
@@ -490,6 +660,7 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
         contact_lever_arm=str(_value(doc["contact"]["lever_arm"])),
         document=doc,
         origin=origin,
+        implausible=tuple(implausible),
     )
 
 

@@ -13,6 +13,7 @@ The linear equations of motion are ``M q'' + C q' + K q = f`` with
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from functools import cached_property
@@ -103,11 +104,16 @@ def build_mesh(params: ModelParameters, mesh: str | int = "4n") -> Mesh:
     n_base = sum(s.elements for s in params.sections)
     need = dense_modal_bytes(k * n_base)
     if need > DENSE_MODAL_LIMIT_BYTES:
-        k_max = max(k_ for k_ in range(1, k) if dense_modal_bytes(k_ * n_base) <= DENSE_MODAL_LIMIT_BYTES)
-        raise ConfigError(
-            f"mesh = {mesh!r}: {k * n_base} elements; the dense modal analysis would need {need / 2**30:.3g} GiB, "
-            f"more than the {DENSE_MODAL_LIMIT_BYTES / 2**30:.0f} GiB allowed; allowed meshes are n ... {k_max}n"
-        )
+        fitting = [k_ for k_ in range(1, k) if dense_modal_bytes(k_ * n_base) <= DENSE_MODAL_LIMIT_BYTES]
+        what = f"mesh = {mesh!r}: {k * n_base} elements"
+        limit = f"more than the {DENSE_MODAL_LIMIT_BYTES / 2**30:.0f} GiB allowed"
+        if fitting:
+            raise ConfigError(f"{what}; the dense modal analysis would need {need / 2**30:.3g} GiB, {limit}; "
+                              f"allowed meshes are n ... {fitting[-1]}n")
+        n_max = int(math.isqrt(DENSE_MODAL_LIMIT_BYTES // 32) // 2 - 1)  # the largest count that fits, mesh n
+        raise ConfigError(f"{what} (sections.*.elements of {params.origin} sum to {n_base}); the dense modal analysis "
+                          f"would need {need / 2**30:.3g} GiB, {limit} even for mesh n; allowed are at most "
+                          f"{n_max} elements in all (sum of sections.*.elements x the mesh multiplier)")
     xs = [np.zeros(1)]
     sec_of_el, lengths = [], []
     x0 = 0.0
@@ -341,6 +347,12 @@ class DrillString:
         """Raise :class:`BucklingError` when K is not positive definite."""
         lam, fam = self.lowest_stiffness_eigenvalue()
         scale = abs(self.block(self.K, fam)).max()
+        if 0.0 < lam <= 1e-12 * scale:  # positive, yet below round-off of the largest entry
+            raise BucklingError(
+                f"the stiffness matrix is numerically singular (mesh {self.mesh.name}, wob = {self.wob / 1e3:g} kN): "
+                f"its lowest eigenvalue {lam:.4g} (lateral family {fam!r}) is below 1e-12 x its largest entry "
+                f"{scale:.4g}: W_ob is at the first buckling load, or the stiffnesses span more than 12 decades "
+                f"(check youngs_modulus and the stabilizer stiffness; the loader warns about implausible values)")
         if lam <= 1e-12 * scale:
             stab = "with" if self.with_stabilizers else "without"
             raise BucklingError(

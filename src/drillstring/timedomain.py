@@ -615,7 +615,8 @@ class TimeDomainModel:
 
 KERNELS = ("auto", "restricted", "general", "reference")
 RECORDED_SIGNALS = 4  # bit speed, v and w at the observation node, r / r_c (float64 each, per sample and run)
-MAX_RECORDED_BYTES = 2 * 2**30  # the recorded signals of one call: far above every profile (maps: 20 MB)
+MAX_RECORDED_BYTES = 4 * 2**30  # the recorded signals of one call (the bound every rule keeps); maps: 20 MB
+MAX_STEPS = 10**8  # steps of one run: 1e8 steps of the full model take days (dt = 2.5e-4 s: 25,000 s simulated)
 DAMPING_FORMS = ("auto", "spectral")
 BANDED_MAX_HALF_BANDWIDTH = 16  # a family's M, K couple the DOF of neighbouring nodes only (half-bandwidth 3 or 1)
 
@@ -704,6 +705,10 @@ def _run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_f
     if n_steps < 1:
         raise ConfigError(f"duration = {duration!r} s: shorter than one time step (dt = {dt:g} s); a run needs at "
                           f"least one step")
+    if n_steps > MAX_STEPS:
+        raise ConfigError(f"dt = {dt:g} s, duration = {duration:g} s: {n_steps:.3g} steps; at most {MAX_STEPS:.0e} "
+                          f"steps a run are allowed (a larger dt or a shorter run; the profiles' runs take at most "
+                          f"400,000)")
     every = max(1, int(round(output_dt / dt)))
     n_out = n_steps // every + 1
     recorded = RECORDED_SIGNALS * 8 * B * n_out

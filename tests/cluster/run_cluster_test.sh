@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Opt-in cluster test of profiles/slurm (not part of .ci/run; see tests/cluster/README.md).
+# Cluster test of profiles/slurm (.ci/run runs it as root where slurm-wlm and munge install; see tests/cluster/README.md).
 #
 #   sudo bash tests/cluster/run_cluster_test.sh
 #
@@ -9,8 +9,9 @@
 #    so the main checkout is not touched;
 # 3. builds the quick profile's map for one damping model locally (copy A) and with
 #    `snakemake --executor slurm --profile profiles/slurm` (copy B);
-# 4. checks that the shards and the gather ran as SLURM jobs and that the two maps are
-#    identical (compare_maps.py); prints PASS or FAIL and exits non-zero on failure.
+# 4. checks that every job of the target's dry run outside the Snakefile's localrules ran as a
+#    SLURM job (expected_jobs.py: derived, not typed), and that the two maps are identical
+#    (compare_maps.py); prints PASS or FAIL and exits non-zero on failure.
 # Daemons are stopped at the end if, and only if, this script started them.
 # Re-running it is safe: the copies and the test cluster's state are recreated.
 #
@@ -299,10 +300,21 @@ say "SLURM run done in $(($(date +%s) - t)) s"
 step "check that the jobs ran through SLURM"
 grep -E "submitted with SLURM jobid" "$WORKDIR/slurm.log" || fail "no 'submitted with SLURM jobid' line in $WORKDIR/slurm.log"
 mapfile -t JOBIDS < <(sed -n 's/.*submitted with SLURM jobid \([0-9_]*\).*/\1/p' "$WORKDIR/slurm.log")
-N_SHARDS=$(cd "$WORKDIR/slurm" && PYTHONPATH=src "$VENV/bin/python" -c \
-    "from drillstring.config import load_profile; from drillstring.maps import grid; print(grid(load_profile('quick')).n_shards)")
-expected=$((N_SHARDS + 1))
-((${#JOBIDS[@]} == expected)) || fail "expected $expected SLURM jobs ($N_SHARDS map_shard + 1 map_gather), got ${#JOBIDS[@]}: ${JOBIDS[*]}"
+# The jobs to expect come from the workflow itself: the dry run of the same target in a fresh copy
+# (copy A before its run would do; a third copy keeps both untouched), minus the Snakefile's localrules.
+step "expected SLURM jobs: the dry run of $TARGET, minus localrules"
+mkdir -p "$WORKDIR/dry"
+tar -C "$REPO" -cf - --exclude=./results --exclude=./figures --exclude=./logs --exclude=./.snakemake \
+    --exclude=./rendered --exclude=./manuscript/build --exclude=./.venv --exclude=./.pytest_cache \
+    --exclude=__pycache__ . | tar -C "$WORKDIR/dry" -xf -
+(cd "$WORKDIR/dry" && PYTHONPATH="$WORKDIR/dry/src" "$VENV/bin/snakemake" "$TARGET" -n --quiet rules \
+    --config size=quick) >"$WORKDIR/dry.log" 2>&1 || { tail -20 "$WORKDIR/dry.log"; fail "the dry run failed"; }
+mapfile -t EXPECTED < <("$VENV/bin/python" "$HERE/expected_jobs.py" "$WORKDIR/dry/Snakefile" "$WORKDIR/dry.log")
+((${#EXPECTED[@]})) || fail "the dry run of $TARGET plans no job outside localrules (log: $WORKDIR/dry.log)"
+expected=0
+for row in "${EXPECTED[@]}"; do expected=$((expected + ${row#* })); done
+say "expected: ${EXPECTED[*]} (rule count; $expected jobs)"
+((${#JOBIDS[@]} == expected)) || fail "expected $expected SLURM jobs (${EXPECTED[*]}), got ${#JOBIDS[@]}: ${JOBIDS[*]}"
 say "squeue (finished jobs stay listed for MinJobAge):"
 squeue --states=all -o "%.6i %.10P %.38j %.10T %.8M %.5C %.8m %N %k" -j "$(IFS=,; echo "${JOBIDS[*]}")" || true
 for id in "${JOBIDS[@]}"; do
@@ -319,12 +331,12 @@ for id in "${JOBIDS[@]}"; do
     [[ -n $log ]] || fail "no SLURM log file for job $id under .snakemake/slurm_logs"
     say "  slurm log ${log#"$WORKDIR/slurm/"}"
 done
-for rule in map_shard map_gather; do
+for row in "${EXPECTED[@]}"; do
+    rule=${row% *}; want=${row#* }
     n=$(find "$WORKDIR/slurm/.snakemake/slurm_logs/rule_$rule" -name '*.log' 2>/dev/null | wc -l)
-    want=1; [[ $rule == map_shard ]] && want=$N_SHARDS
     ((n == want)) || fail "expected $want SLURM log(s) of rule $rule, found $n"
 done
-say "all $expected jobs ($N_SHARDS map_shard, 1 map_gather) ran as SLURM jobs and completed"
+say "all $expected jobs (${EXPECTED[*]}) ran as SLURM jobs and completed"
 
 step "compare the maps"
 "$VENV/bin/python" "$HERE/compare_maps.py" "$WORKDIR/local/$TARGET" "$WORKDIR/slurm/$TARGET" \
