@@ -31,6 +31,7 @@ import os
 import re
 import shlex
 import sys
+import warnings
 from pathlib import Path
 
 ROOT = Path(workflow.basedir)
@@ -39,7 +40,7 @@ ROOT = Path(workflow.basedir)
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 sys.path.insert(0, str(ROOT / "src"))
-from drillstring.config import ConfigError, load_model, load_profile, model_files  # noqa: E402
+from drillstring.config import ConfigError, ImplausibleValueWarning, load_model, load_profile, model_files  # noqa: E402
 from drillstring.provenance import code_files  # noqa: E402
 
 # The helpers (_stop, _rel, the figure jobs): defined before the configuration below uses them.
@@ -76,8 +77,10 @@ if not (ROOT / PROFILE_FILE).is_file():
     _stop(f"--config {_key}={SIZE!r}: unknown; available sizes are "
           f"{sorted(p.stem for p in (ROOT / 'config' / 'profiles').glob('*.yaml'))}")
 try:
-    PROFILE = load_profile(ROOT / PROFILE_FILE)
-    MODEL = load_model(_model)
+    with warnings.catch_warnings():  # the Snakefile prints them itself, one line each
+        warnings.simplefilter("ignore", ImplausibleValueWarning)
+        PROFILE = load_profile(ROOT / PROFILE_FILE)
+        MODEL = load_model(_model)
     for _line in MODEL.implausible:  # a value outside its plausible range: one line, and the run goes on
         print(f"warning: {_line}", file=sys.stderr)
     _model_files = model_files(_model)

@@ -35,6 +35,8 @@ def test_run_length_bounds():
         simulate(model, [60.0], duration=1e-9)
     with pytest.raises(ConfigError, match=r"duration = 1e\+13 s: 1e\+15 steps; at most 1e\+08 steps a run"):
         simulate(model, [60.0], duration=1e13)
+    with pytest.raises(ConfigError, match=r"dt = 1e-07 s, duration = 100 s: 1e\+09 steps; at most 1e\+08 steps a run"):
+        simulate(model, [60.0], duration=100.0, dt=1e-7)
     with pytest.raises(ConfigError, match=r"duration = 500000 s: 200 run\(s\) .* 298 GiB; at most 4 GiB are allowed"):
         simulate(model, np.full(200, 60.0), duration=5e5, output_dt=0.01)
 

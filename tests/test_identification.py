@@ -132,3 +132,15 @@ def test_a_failed_run_is_never_tied_or_picked(params):
         rank([broken], params)
     with pytest.raises(ConfigError, match=r"candidates \['x-k1'\] are not in the study file"):
         rank([dict(nothing, candidate="x-k1")], params)
+
+
+def test_the_study_is_refused_in_other_units(tmp_path):
+    from drillstring.config import ConfigError, config_dir
+    from drillstring.identification import _study
+
+    text = (config_dir() / "identification.yaml").read_text()
+    assert "unit: N/m" in text
+    bad = tmp_path / "study.yaml"
+    bad.write_text(text.replace("unit: N/m", "unit: kN/m", 1))
+    with pytest.raises(ConfigError, match=r"stiffness.unit = 'kN/m': the study is written in N/m"):
+        _study(bad)

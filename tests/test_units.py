@@ -72,7 +72,35 @@ def test_an_unknown_unit_is_refused(document):
 def test_angular_and_plain_frequencies_do_not_convert(document):
     # pint counts the radian as 1, so 1 rpm would become 2 pi / 60 Hz instead of 1/60 Hz
     msg = _error(_set(document, ("damping", "reference_frequency"), [400, 1600, 3600, 6400, 10000, 14500], "rpm"))
-    assert "damping.reference_frequency.unit = 'rpm': an angular unit and a plain one do not convert" in msg
+    assert ("damping.reference_frequency.unit = 'rpm': 'rpm' has an angle to the power 1 and the declared 'Hz' has "
+            "no angle") in msg
+    msg = _error(_set(document, ("sections", 1, "eccentricity_phase"), 0.5, "-"))
+    assert "eccentricity_phase.unit = '-': '-' has no angle and the declared 'rad' has an angle to the power 1" in msg
+
+
+def test_a_conversion_that_overflows_is_refused(document):
+    msg = _error(_set(document, ("material", "youngs_modulus"), 1e300, "GPa"))
+    assert "material.youngs_modulus.value = inf: must be a finite number (after converting its unit" in msg
+
+
+def test_a_unit_string_pint_chokes_on_is_one_line(document):
+    for unit in ("m**0", "N/", "(((", "kg m s"):
+        msg = _error(_set(copy.deepcopy(document), ("contact", "stiffness"), 1e6, unit))
+        assert len(msg.splitlines()) == 1 and f"contact.stiffness.unit = {unit!r}:" in msg, msg
+
+
+def test_customary_units_convert_exactly():
+    # 1 ft = 0.3048 m and 1 in = 0.0254 m by definition: the loader's factors are exact decimals
+    doc = load_yaml((config_dir() / "model.yaml").read_text())
+    twin = copy.deepcopy(doc)
+    doc["sections"][0]["outer_diameter"] = {"value": 0.1492 / 0.0254, "unit": "in", "source": "test"}
+    doc["borehole"]["diameter"] = {"value": 0.416 / 0.3048, "unit": "ft", "source": "test"}
+    p, q = load_model(doc), load_model(twin)
+    assert p.sections[0].outer_diameter == pytest.approx(0.1492, rel=1e-15)
+    assert p.borehole_diameter == pytest.approx(0.416, rel=1e-15)
+    doc["borehole"]["diameter"] = {"value": 1.0, "unit": "ft", "source": "test"}
+    twin["borehole"]["diameter"] = {"value": 0.3048, "unit": "m", "source": "test"}
+    assert load_model(doc).hash == load_model(twin).hash and q.hash != load_model(twin).hash
 
 
 def test_a_label_unit_allows_only_itself(document):
@@ -120,8 +148,25 @@ def test_every_shipped_file_is_in_its_declared_units_and_plausible():
         warnings.simplefilter("error", ImplausibleValueWarning)
         for f in files:
             load_model(f)
-        for f in sorted((config_dir() / "profiles").glob("*.yaml")):
+        profiles = sorted((config_dir() / "profiles").glob("*.yaml"))
+        for f in profiles:
             load_profile(f)
+    import json
+
+    from drillstring.config import _extend, _quantity_schemas
+
+    loaded = []  # the documents as written, before any conversion
+    for f in files:
+        raw = load_yaml(f.read_text())
+        loaded.append((_extend(raw, f.parent, str(f)) if "extends" in raw else raw, "model.schema.json"))
+    loaded += [(load_yaml(f.read_text()), "profile.schema.json") for f in profiles]
+
+    for document, schema_name in loaded:
+        raw = json.loads((config_dir() / "schema" / schema_name).read_text())
+        leaves = list(_quantity_schemas(raw, document))
+        assert len(leaves) > 30
+        for where, leaf, props in leaves:  # written in the declared unit: nothing was converted
+            assert leaf["unit"] == props["unit"]["x-unit"], (where, leaf["unit"])
 
 
 # ------------------------------------------------------------------ plausibility and bounds

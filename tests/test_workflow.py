@@ -396,6 +396,7 @@ def test_an_implausible_value_is_one_warning_line_and_the_workflow_plans_on(repo
     warned = [line for line in proc.stderr.splitlines() if line.startswith("warning: ")]
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert len(warned) == 1 and "youngs_modulus.value = 1e+300 Pa: outside the plausible range" in warned[0]
+    assert sum("youngs_modulus" in line for line in proc.stderr.splitlines()) == 1, proc.stderr[-2000:]  # once
 
 
 def test_a_unit_of_another_dimension_stops_the_workflow(repo, tmp_path):

@@ -163,6 +163,10 @@ def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
         raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad])
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
     _convert_units(document, schema, origin)
+    bad = _non_finite(document)  # a conversion can overflow: 1e300 GPa
+    if bad:
+        raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number (after converting its unit to "
+                         f"the declared one)" for where, value in bad])
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
     if errors:
@@ -211,42 +215,54 @@ def _unit_registry():
     if _UNITS is None:
         import pint
 
-        _UNITS = pint.UnitRegistry()
+        # Decimal arithmetic: a factor defined by decimals is exact (1 ft is 0.3048 m, not 0.30479999999999996)
+        _UNITS = pint.UnitRegistry(non_int_type=Decimal)
     return _UNITS
 
 
 def _parse_unit(text: str):
     """A pint quantity of 1 in the unit ``text``; ``-`` (and '', '1') is dimensionless."""
     ureg = _unit_registry()
-    return ureg.Quantity(1.0) if text.strip() in _DIMENSIONLESS else ureg.Quantity(1.0, text)
+    return ureg.Quantity(Decimal(1)) if text.strip() in _DIMENSIONLESS else ureg.Quantity(Decimal(1), text)
 
 
-def _angle_power(q) -> float:
+def _angle_power(q) -> Decimal:
     """The power of the angle in a unit (rpm: 1, Hz: 0).  pint counts the radian as 1, so rpm and Hz would
     convert into each other with a factor 2 pi off; a conversion must keep the angle's power."""
-    return float(dict(q.to_root_units().unit_items()).get("radian", 0.0))
+    return Decimal(dict(q.to_root_units().unit_items()).get("radian", 0))
 
 
-def _unit_factor(given: str, declared: str) -> float:
-    """The factor from ``given`` to ``declared``; raises ValueError with the reason in words."""
-    import pint
-
+def _unit_factor(given: str, declared: str) -> Decimal:
+    """The exact factor from ``given`` to ``declared``; raises ValueError with the reason in words."""
     try:
         qd = _parse_unit(declared)
-    except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError):  # a label like '1-based index'
+    except Exception:  # noqa: BLE001 - pint raises many kinds; a label such as '1-based index'
         raise ValueError(f"the only unit allowed is {declared!r}") from None
     try:
         qg = _parse_unit(given)
-    except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError, AssertionError):
-        raise ValueError(f"is not a unit pint knows; give {declared!r} or another unit of {qd.dimensionality}") from None
-    if qg.dimensionality != qd.dimensionality:
+        same_dimension = qg.dimensionality == qd.dimensionality
+    except Exception:  # noqa: BLE001 - pint's parser raises KeyError, AttributeError, ... for odd strings
+        raise ValueError(f"is not a unit pint knows; give {declared!r} or another unit of "
+                         f"{'no dimension' if qd.dimensionless else qd.dimensionality}") from None
+    if not same_dimension:
         dim = "dimensionless" if qd.dimensionless else str(qd.dimensionality)
         got = "dimensionless" if qg.dimensionless else str(qg.dimensionality)
         raise ValueError(f"has dimension {got}; expected {dim}, the dimension of {declared!r}")
-    if _angle_power(qg) != _angle_power(qd):
-        raise ValueError(f"an angular unit and a plain one do not convert (1 rpm is 1/60 Hz but 2 pi/60 rad/s); "
-                         f"give {declared!r} or a unit of the same kind")
-    return float(qg.to(qd.units).magnitude)
+    pg, pd = _angle_power(qg), _angle_power(qd)
+    if pg != pd:
+        def angle(u, p):
+            return f"{u!r} has {'no angle' if p == 0 else f'an angle to the power {p}'}"
+        raise ValueError(f"{angle(given, pg)} and the declared {angle(declared, pd)}; pint takes the radian as 1, so "
+                         f"they would convert with a factor 2 pi off (1 rpm is 1/60 Hz): give {declared!r} or a unit "
+                         f"with the same angle")
+    try:
+        factor = qg.to(qd.units).magnitude
+        offset = qg.units != qd.units and _unit_registry().Quantity(Decimal(0), qg.units).to(qd.units).magnitude != 0
+    except Exception as exc:  # noqa: BLE001
+        raise ValueError(f"does not convert to {declared!r} ({type(exc).__name__})") from None
+    if offset:
+        raise ValueError(f"has an offset from {declared!r} (like degC and K); give {declared!r}")
+    return Decimal(factor)
 
 
 def _scaled(value, factors):
@@ -254,9 +270,9 @@ def _scaled(value, factors):
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
     if isinstance(value, (int, float)):
-        # the product of the two shortest decimals, rounded once: 149.2 mm is 0.1492 m (not 0.14920000000000003)
-        # and 180 deg is the float of pi, so a converted file has the hash of its SI twin
-        scaled = float(Decimal(repr(float(value))) * Decimal(repr(factors[0])))
+        # the decimal of the value times the exact factor, rounded once: 149.2 mm is 0.1492 m (not
+        # 0.14920000000000003) and 180 deg is the float of pi, so a converted file has the hash of its SI twin
+        scaled = float(Decimal(repr(float(value))) * factors[0])
         return int(scaled) if isinstance(value, int) and scaled.is_integer() else scaled  # 100000 N: 100 kN
     if isinstance(value, list):
         if len(factors) > 1 and value and not any(isinstance(v, list) for v in value):

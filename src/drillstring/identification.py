@@ -64,6 +64,14 @@ def _study(path: str | Path | None = None) -> dict:
     if bad:
         where, value = bad[0]
         raise ConfigError(f"{path}: {_path(where)} = {value!r}: must be a finite number")
+    # the candidate ids carry the values (k6: 1e6 N/m), so the study is written in its declared units only
+    declared = [(("stiffness",), doc["stiffness"], "N/m")]
+    declared += [(("layouts", name, "spacing"), lay.get("spacing"), "m") for name, lay in (doc["layouts"] or {}).items()
+                 if isinstance(lay, dict)]
+    for where, leaf, unit in declared:
+        if isinstance(leaf, dict) and leaf.get("unit") != unit:
+            raise ConfigError(f"{path}: {_path(where)}.unit = {leaf.get('unit')!r}: the study is written in {unit} "
+                              f"(its candidate ids name the values, k6 = 1e6 N/m); give the values in {unit}")
     return doc
 
 

@@ -707,8 +707,7 @@ def _run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_f
                           f"least one step")
     if n_steps > MAX_STEPS:
         raise ConfigError(f"dt = {dt:g} s, duration = {duration:g} s: {n_steps:.3g} steps; at most {MAX_STEPS:.0e} "
-                          f"steps a run are allowed (a larger dt or a shorter run; the profiles' runs take at most "
-                          f"400,000)")
+                          f"steps a run are allowed: a larger dt or a shorter run")
     every = max(1, int(round(output_dt / dt)))
     n_out = n_steps // every + 1
     recorded = RECORDED_SIGNALS * 8 * B * n_out

@@ -274,6 +274,25 @@ for dest in "$WORKDIR/local" "$WORKDIR/slurm"; do
 done
 say "copied $(du -sh "$WORKDIR/local" | cut -f1) twice"
 
+# The jobs to expect come from the workflow itself: the dry run of the same target in a third copy
+# (before either run), minus the Snakefile's localrules.
+step "expected SLURM jobs: the dry run of $TARGET, minus localrules"
+mkdir -p "$WORKDIR/dry"
+tar -C "$REPO" -cf - --exclude=./results --exclude=./figures --exclude=./logs --exclude=./.snakemake \
+    --exclude=./rendered --exclude=./manuscript/build --exclude=./.venv --exclude=./.pytest_cache \
+    --exclude=__pycache__ . | tar -C "$WORKDIR/dry" -xf -
+(cd "$WORKDIR/dry" && PYTHONPATH="$WORKDIR/dry/src" "$VENV/bin/snakemake" "$TARGET" -n --quiet rules \
+    --config size=quick) >"$WORKDIR/dry.log" 2>&1 || { tail -20 "$WORKDIR/dry.log"; fail "the dry run failed"; }
+expected_out=$("$VENV/bin/python" "$HERE/expected_jobs.py" "$WORKDIR/dry/Snakefile" "$WORKDIR/dry.log") \
+    || fail "expected_jobs.py could not read the dry run (log: $WORKDIR/dry.log)"
+mapfile -t EXPECTED <<<"$expected_out"
+[[ -n $expected_out ]] || fail "the dry run of $TARGET plans no job outside localrules (log: $WORKDIR/dry.log)"
+# the shards are the point of the test: a localrules entry that kept them off SLURM must fail it
+printf '%s\n' "${EXPECTED[@]}" | grep -q '^map_shard ' || fail "map_shard is not among the SLURM jobs (${EXPECTED[*]}): is it in localrules?"
+expected=0
+for row in "${EXPECTED[@]}"; do expected=$((expected + ${row#* })); done
+say "expected: ${EXPECTED[*]} (rule count; $expected jobs)"
+
 # ------------------------------------------------------------------ 3. local and SLURM runs
 # PYTHONPATH: the jobs import drillstring from their copy, not from wherever VENV's editable install points
 step "local run (copy A): snakemake $TARGET --cores $CORES --config size=quick"
@@ -300,20 +319,6 @@ say "SLURM run done in $(($(date +%s) - t)) s"
 step "check that the jobs ran through SLURM"
 grep -E "submitted with SLURM jobid" "$WORKDIR/slurm.log" || fail "no 'submitted with SLURM jobid' line in $WORKDIR/slurm.log"
 mapfile -t JOBIDS < <(sed -n 's/.*submitted with SLURM jobid \([0-9_]*\).*/\1/p' "$WORKDIR/slurm.log")
-# The jobs to expect come from the workflow itself: the dry run of the same target in a fresh copy
-# (copy A before its run would do; a third copy keeps both untouched), minus the Snakefile's localrules.
-step "expected SLURM jobs: the dry run of $TARGET, minus localrules"
-mkdir -p "$WORKDIR/dry"
-tar -C "$REPO" -cf - --exclude=./results --exclude=./figures --exclude=./logs --exclude=./.snakemake \
-    --exclude=./rendered --exclude=./manuscript/build --exclude=./.venv --exclude=./.pytest_cache \
-    --exclude=__pycache__ . | tar -C "$WORKDIR/dry" -xf -
-(cd "$WORKDIR/dry" && PYTHONPATH="$WORKDIR/dry/src" "$VENV/bin/snakemake" "$TARGET" -n --quiet rules \
-    --config size=quick) >"$WORKDIR/dry.log" 2>&1 || { tail -20 "$WORKDIR/dry.log"; fail "the dry run failed"; }
-mapfile -t EXPECTED < <("$VENV/bin/python" "$HERE/expected_jobs.py" "$WORKDIR/dry/Snakefile" "$WORKDIR/dry.log")
-((${#EXPECTED[@]})) || fail "the dry run of $TARGET plans no job outside localrules (log: $WORKDIR/dry.log)"
-expected=0
-for row in "${EXPECTED[@]}"; do expected=$((expected + ${row#* })); done
-say "expected: ${EXPECTED[*]} (rule count; $expected jobs)"
 ((${#JOBIDS[@]} == expected)) || fail "expected $expected SLURM jobs (${EXPECTED[*]}), got ${#JOBIDS[@]}: ${JOBIDS[*]}"
 say "squeue (finished jobs stay listed for MinJobAge):"
 squeue --states=all -o "%.6i %.10P %.38j %.10T %.8M %.5C %.8m %N %k" -j "$(IFS=,; echo "${JOBIDS[*]}")" || true
