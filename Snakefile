@@ -134,6 +134,7 @@ BENCH = f"logs/{SIZE}/benchmarks"
 import yaml  # noqa: E402
 
 from drillstring.identification import candidates as _candidates  # noqa: E402
+from drillstring.damping import MODELS as DAMPING_MODELS  # noqa: E402  (the lateral laws' names)
 from drillstring.maps import grid as _map_grid, pgrid as _pgrid  # noqa: E402
 
 MAP_GRID = _map_grid(PROFILE)
@@ -152,13 +153,16 @@ CLAIMS_FILE = "config/claims.yaml"
 from drillstring.claims import cases as _claims_cases  # noqa: E402
 from drillstring.identification import identification_claims as _identification_claims  # noqa: E402
 
+from drillstring.config import load_case_groups as _case_groups  # noqa: E402
+
 CLAIMED_CASES = {"cases": {k: list(v) for k, v in _claims_cases(ROOT / CLAIMS_FILE).items()},
+                 "groups": _case_groups(ROOT / CLAIMS_FILE),
                  "identification": _identification_claims(ROOT / CLAIMS_FILE)}
 
 # The modes of each (mesh, W_ob) are solved once, by the rule modes, and read by every job, figure
 # and the manuscript that builds that string (drillstring.modal.ModeStore checks each file against
 # the string it is read for). What each reader needs:
-from drillstring.workflow import CASES as _CASES  # noqa: E402
+from drillstring.workflow import CASE_GROUPS as _CASE_GROUPS, CASES as _CASES  # noqa: E402
 
 SIM_MESH = PROFILE["mesh.simulation"]
 WOB_REF = float(PROFILE["wob_reference"])
@@ -170,7 +174,6 @@ MODES = {
     "case": lambda wc: modes_files(SIM_MESH, [_CASES[wc.case][0]]),
     "map_shard": lambda wc: modes_files(SIM_MESH, MAP_GRID.shard_wobs(int(wc.shard))),
     "probability_shard": lambda wc: modes_files(SIM_MESH, P_GRID.shard_wobs(int(wc.shard))),
-    "manuscript": modes_files(SIM_MESH, [220.0]),  # the stability limits of the report
 }
 
 # What each notebook shows (number, chapter, caption) and, for a family figure, its family,
@@ -198,7 +201,7 @@ FIGURES = {
     "fig_5_4_mac": {"modal_convergence": f"{RES}/modal_convergence.npz", **modes_roles(MODES["convergence"])},
     "fig_5_8_bit_speed_cases": {"reduced": f"{RES}/time_histories_reduced.npz"},
     "fig_5_9_whirl_cases": {"reduced": f"{RES}/time_histories_reduced.npz",
-                            **modes_roles(modes_files(SIM_MESH, [_CASES[c][0] for c in ("c100_80", "c160_105")]))},
+                            **modes_roles(modes_files(SIM_MESH, [_CASES[c][0] for c in _CASE_GROUPS["whirl_spectra"]]))},
     "fig_5_17_dispersion_error": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_5_18_dispersion_ratios": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_mc_convergence": {f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
@@ -241,6 +244,17 @@ for _name, _entry in NOTEBOOK_INDEX.items():
 
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
+
+# What the report reads (drillstring.report.ROLES): every result file of this size that a claim or a
+# section of the report reads, by role; the rule manuscript passes them all.
+from drillstring.report import ROLES as _REPORT_ROLES  # noqa: E402
+
+REPORT_INPUTS = {
+    **{role: path for inputs in FIGURES.values() for role, path in inputs.items() if role in _REPORT_ROLES},
+    **{f"full/{Path(path).stem}": path for inputs in FIGURES.values() for path in inputs.values()
+       if path.startswith(f"{RES}/full/")},
+    **{role: f"{RES}/{role}.json" for role in ("identification", "lever_arm", "torque_budget", "sensitivity")},
+}
 
 # One job per figure: executing its notebook writes the figure, its numbers and the executed
 # notebook.  The rule passes the job in one environment variable (drillstring.figures.context):

@@ -3,7 +3,7 @@
 Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the default
 ``analysis.reduced_modes``), W_ob = 160 kN:
 
-* simulated seconds per wall second per core of the reference kernel (``simulate(kernel='reference')``)
+* simulated seconds per wall second per core of the reference kernel (``tests/reference_integrator.py``)
   and of the new one (``kernel='auto'``), for B = 1, 21 (the top speeds of one map row), 63 (three
   damping models) and a Monte Carlo block of 60 members (3 top speeds x 20 samples of the random
   non-proportional damping of Sec. 5.4.3, built as :func:`drillstring.maps.run_probability_shard` does);
@@ -17,9 +17,9 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   a kernel with wall contact at every node needs) and ``kernel`` (the rows the restricted kernel's
   products use: forward v (w) at the nodes and the slopes of the eccentric elements' nodes, which the
   unbalance needs for the lateral acceleration at its Gauss points; back the rows that carry an
-  unbalance force, :class:`~drillstring.timedomain._RestrictedForces`);
+  unbalance force, :class:`~drillstring.projected_forces.RestrictedForces`);
 * the ratios ``new / essential_*`` and ``reference / new``; the kernel's own time (the step loop of
-  :class:`~drillstring.timedomain.CentralDifference`, without the run's set-up: stability limit,
+  :class:`~drillstring.integrator.CentralDifference`, without the run's set-up: stability limit,
   ``(I + dt/2 C)^-1`` per member) over the essential products as well (``loop_over_essential_*``);
 * the part of the step the model's forces fix, timed at the same batch and step count
   (``required_products``: the lateral products exactly as the kernel forms them, over its rows and
@@ -58,6 +58,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 import time
 from pathlib import Path
 
@@ -68,7 +69,12 @@ from drillstring.config import load_model, load_profile
 from drillstring.fem import DOF_PER_NODE, V, W
 from drillstring.provenance import stamp, write_json
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
-from drillstring.timedomain import CentralDifference, TimeDomainModel, _RestrictedForces, _run_settings, simulate
+from drillstring.integrator import CentralDifference, run_settings, simulate
+from drillstring.projected_forces import RestrictedForces
+from drillstring.timedomain import TimeDomainModel
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from reference_integrator import simulate_reference  # noqa: E402  (the tests' oracle of the integrator)
 
 OUT = Path(__file__).with_name("results") / "kernel.json"
 
@@ -89,11 +95,11 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
     """Wall time (s) of ``steps`` rounds of the two lateral families' X @ P.T and G @ P at batch B
     (``nodal_stacked``: one product each way with both families' 2B rows, P of y; ``required``: the
     products exactly as the restricted kernel forms them, the ``kernel`` rows stacked the same way
-    where :class:`~drillstring.timedomain._RestrictedForces` stacks them; with the unbalance pass, the
+    where :class:`~drillstring.projected_forces.RestrictedForces` stacks them; with the unbalance pass, the
     part of the step that the model's forces fix, ``floor``)."""
     rng = np.random.default_rng(0)
     mats = []
-    restricted = _RestrictedForces(model, np.zeros(1), 1e-4) if rows in ("kernel", "required") else None
+    restricted = RestrictedForces(model, np.zeros(1), 1e-4) if rows in ("kernel", "required") else None
     stacked = rows == "nodal_stacked" or (rows == "required" and restricted.stacked)
     families = (("y", V),) if stacked else (("y", V), ("z", W))
     n_b = 2 * B if stacked else B
@@ -128,7 +134,7 @@ def unbalance_pass(model, kw, steps: int, warm_steps: int = 200) -> float:
         captured["args"] = args
         return original(*args)
 
-    cfg = _run_settings(model, kw["rpm"], warm_steps * model.params.analysis["time_step_reduced"], None, 0.01, None, None)
+    cfg = run_settings(model, kw["rpm"], warm_steps * model.params.analysis["time_step_reduced"], None, 0.01, None, None)
     integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
     K.unbalance = capture
     try:
@@ -151,7 +157,7 @@ def ainv_products(model, kw, steps: int) -> dict:
     lateral ``A^-1`` is diagonal."""
     import drillstring._kernels as K
 
-    cfg = _run_settings(model, kw["rpm"], 0.05, None, 0.01, None, None)
+    cfg = run_settings(model, kw["rpm"], 0.05, None, 0.01, None, None)
     integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping")).setup()
     plan = integ.compiled
     if plan is None or "R" not in plan:
@@ -217,7 +223,7 @@ class _Nothing:
 
 def step_loop(model, kw, duration, forces: str = "auto", damping_form: str = "auto") -> float:
     """Wall time (s) of the step loop alone (set-up excluded) of the new kernel."""
-    cfg = _run_settings(model, kw["rpm"], duration, None, 0.01, None, None)
+    cfg = run_settings(model, kw["rpm"], duration, None, 0.01, None, None)
     integ = CentralDifference(model, cfg, kw["damping"], kw.get("lateral_modal_damping"), forces=forces,
                               damping_form=damping_form).setup()
     t0 = time.perf_counter()
@@ -306,9 +312,10 @@ def main(argv=None):
                 B = len(kw["rpm"])
                 for kernel in ("reference", "auto"):
                     t0 = time.perf_counter()
-                    simulate(model, kw["rpm"], kw["damping"], duration=args.duration, kernel=kernel,
-                             lateral_modal_damping=kw.get("lateral_modal_damping"),
-                             on_divergence=kw.get("on_divergence", "raise"))
+                    run = simulate_reference if kernel == "reference" else simulate  # "auto": simulate's default
+                    run(model, kw["rpm"], kw["damping"], duration=args.duration,
+                        lateral_modal_damping=kw.get("lateral_modal_damping"),
+                        on_divergence=kw.get("on_divergence", "raise"))
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
                 best[name]["loop"] = min(best[name].get("loop", np.inf), step_loop(model, kw, args.duration))

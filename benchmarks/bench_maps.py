@@ -27,7 +27,8 @@ from threadpoolctl import threadpool_limits
 
 from drillstring.config import load_model
 from drillstring.provenance import stamp, write_json
-from drillstring.timedomain import TimeDomainModel, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel
 
 OUT = Path(__file__).with_name("results") / "maps.json"
 

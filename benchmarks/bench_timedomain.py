@@ -27,7 +27,8 @@ import scipy.integrate
 
 from drillstring.config import load_model
 from drillstring.provenance import stamp, write_json
-from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s
 
 OUT = Path(__file__).with_name("results") / "timedomain.json"
 

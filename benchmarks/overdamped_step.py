@@ -24,7 +24,8 @@ import numpy as np
 from drillstring.config import load_model
 from drillstring.damping import MODELS, damping_model
 from drillstring.provenance import stamp, write_json
-from drillstring.timedomain import TimeDomainModel, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel
 
 OUT = Path(__file__).with_name("results") / "overdamped_step.json"
 CASES = {"c100_80": (100.0, 80.0), "c220_40": (220.0, 40.0), "c220_60": (220.0, 60.0), "c160_105": (160.0, 105.0)}

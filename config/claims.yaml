@@ -37,6 +37,12 @@ cases:
   c220_60: {wob: 220.0, rpm: 60.0, figures: "Figs. 5.7, 5.13, D.3"}
   c160_105: {wob: 160.0, rpm: 105.0, figures: "Figs. 5.8, 5.9"}
 
+# Which of the cases each computation of the workflow runs (drillstring.config.load_case_groups).
+case_groups:
+  damping_models: [c100_80, c220_40, c220_60]  # Figs. 5.11-5.13: the three lateral laws side by side
+  whirl_spectra: [c100_80, c160_105]  # Fig. 5.9: the whirl spectra at the observation node
+  torque_budget: [c160_105, c220_60]  # the cases whose torsion the text ties to the wall contact
+
 claims:
   torsional_frequency_4n:
     figures: [fig_5_2_natural_frequencies]

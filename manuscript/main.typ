@@ -1,16 +1,17 @@
 // Reproduction report.  Built by Snakemake (rule `manuscript`) with the Typst
-// compiler from PyPI:  python -m drillstring.manuscript --profile paper
-// Every number comes from manuscript/build/<profile>/numbers.json or the CSV
-// tables written by the workflow; nothing is typed by hand.
+// compiler from PyPI (python -m drillstring.manuscript), which passes the paths
+// of the numbers file and of the figures folder.  Every number comes from the
+// numbers file or the CSV tables written by the workflow; nothing is typed by hand.
 #let profile = sys.inputs.at("profile", default: "paper")
-#let n = json("/manuscript/build/" + profile + "/numbers.json")
+#let figures = sys.inputs.at("figures", default: "/figures/" + profile)
+#let n = json(sys.inputs.at("numbers", default: "/manuscript/build/" + profile + "/numbers.json"))
 #let fig(name, caption, width: 100%) = figure(
-  image("/figures/" + profile + "/" + name + ".png", width: width),
+  image(figures + "/" + name + ".png", width: width),
   caption: caption,
 )
 #let fmt(x, d: 4) = if x == none { "–" } else { str(calc.round(x, digits: d)) }
 #let csvtable(name) = {
-  let rows = csv("/figures/" + profile + "/" + name + ".csv")
+  let rows = csv(figures + "/" + name + ".csv")
   table(columns: rows.at(0).len(), stroke: 0.4pt, inset: 3pt,
     ..rows.at(0).map(h => text(weight: "bold", size: 7.5pt, h)),
     ..rows.slice(1).flatten().map(c => text(size: 7.5pt, c)))

@@ -30,6 +30,7 @@ from scipy import stats
 
 from drillstring import figures
 from drillstring.damping import MODELS
+from drillstring.plots import DAMPING_LABELS
 from drillstring.provenance import read_npz
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, sample_rng
 
@@ -38,8 +39,6 @@ ctx = figures.context("fig_5_17_dispersion_error")
 arrays, meta = read_npz(ctx.input("dispersion", "dispersion.npz"))
 omega = arrays["omega"]
 m, N, deltas = int(meta["m"]), int(meta["samples"]), [float(d) for d in meta["dispersions"]]
-LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-          "polynomial": r"$C_{L_3}$ polynomial"}
 xi_det = {d: arrays[f"{d}/xi_det"] for d in MODELS}
 xi_rnd = {(d, s): arrays[f"{d}/{s:g}/xi_samples"] for d in MODELS for s in deltas}  # (N, m)
 max_error = {(d, s): arrays[f"{d}/{s:g}/max_relative_error"] for d in MODELS for s in deltas}
@@ -178,7 +177,7 @@ for ax, d in zip(axes, MODELS):
     ax.set_xlim(0, 1.1 * m)  # room right of the modes for the dissertation's strips
     ax.set_ylim(0, top)
     ax.set_xlabel("lateral mode number (-)")
-    ax.set_title(LABELS[d])
+    ax.set_title(DAMPING_LABELS[d])
 axes[0].set_ylabel(r"max$_k$ $|\xi_{det,i} - \xi_{rnd,ik}| / \xi_{det,i}$ (%)")
 axes[0].legend(loc="upper left", ncol=3, markerscale=3)
 figures.label_panels(axes)

@@ -27,6 +27,7 @@ import matplotlib.pyplot as plt
 
 from drillstring import figures
 from drillstring.damping import MODELS
+from drillstring.plots import DAMPING_LABELS
 from drillstring.provenance import read_npz
 
 figures.style()
@@ -35,8 +36,6 @@ arrays, meta = read_npz(ctx.input("dispersion", "dispersion.npz"))
 omega = arrays["omega"]
 f_n = omega / (2 * np.pi)
 m, N, deltas = int(meta["m"]), int(meta["samples"]), [float(d) for d in meta["dispersions"]]
-LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-          "polynomial": r"$C_{L_3}$ polynomial"}
 xi_det = {d: arrays[f"{d}/xi_det"] for d in MODELS}
 xi_rnd = {(d, s): arrays[f"{d}/{s:g}/xi_samples"] for d in MODELS for s in deltas}  # (N, m)
 print(f"profile {ctx.profile_name}: W_ob = {meta['wob_kN']:g} kN, m = {m} lateral modes "
@@ -89,7 +88,7 @@ for j, d in enumerate(MODELS):
                   rasterized=True)
     ax.plot(f_n, 100 * xi_det[d], "k-", lw=1.2)
     ax_r.axhline(1.0, color="k", lw=1.0)
-    ax.set_title(LABELS[d])
+    ax.set_title(DAMPING_LABELS[d])
     ax.set_ylim(0, None)
     ax_r.set_xlabel("natural frequency (Hz)")
     ax_r.set_xlim(0, f_n[-1] * 1.02)

@@ -36,11 +36,10 @@ import xarray as xr
 
 from drillstring import figures
 from drillstring.damping import MODELS
+from drillstring.plots import DAMPING_LABELS
 
 figures.style()
 ctx = figures.context("fig_mc_convergence")
-LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-          "polynomial": r"$C_{L_3}$ polynomial"}
 laws = [d for d in MODELS if d in ctx.profile["probability_maps"]["damping_models"]]
 maps = {}
 for d in laws:
@@ -124,7 +123,7 @@ for col, (i, j) in enumerate(points):
     ax, ax_c = axes[0, col], axes[1, col]
     for d in laws:
         c = curves[key][d]
-        ax.plot(c["n"], c["quadratic_mean_mm"], "-", color=colours[d], label=LABELS[d])
+        ax.plot(c["n"], c["quadratic_mean_mm"], "-", color=colours[d], label=DAMPING_LABELS[d])
         ax.plot(c["n"], c["run_rms_mm"], ".", color=colours[d], alpha=0.5, ms=5)
         ok = np.isfinite(c["relative_change"]) & (c["relative_change"] > 0)
         ax_c.semilogy(c["n"][ok], c["relative_change"][ok], "o-", color=colours[d], ms=3, lw=1.0)

@@ -107,7 +107,8 @@ for name, d in comparisons.items():
 
 # %%
 COMPARED = ("complete", "reduced")  # the two runs of the figure
-indicators = history_analysis.reduction_indicators({name: runs[name] for name in COMPARED}, common, t, span, omega)
+indicators = history_analysis.reduction_indicators({name: runs[name] for name in COMPARED}, common, t, span, omega,
+                                                  ctx.params.analysis["steady_state_fraction"])
 for name, ind in indicators.items():
     first = ind["first_contact_any_node_s"]
     print(f"{name:10s} S = {ind['severity_index']:.3f} (own window), "

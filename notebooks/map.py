@@ -43,7 +43,7 @@ from IPython.display import display
 
 from drillstring import figures, map_analysis
 from drillstring.fem import DrillString
-from drillstring.map_analysis import percent
+from drillstring.results_io import percent
 from drillstring.plots import DAMPING_LABELS, maps
 
 figures.style()

@@ -34,7 +34,7 @@
 # Input: `pmap`, the probability map of the member's law, `probability/pmap_<damping>.nc`
 # (`drillstring.maps.run_probability_shard` and the workflow's gather).
 #
-# The reading and the statistics are functions of `drillstring.map_analysis` (the manuscript
+# The reading and the statistics are functions of `drillstring.probability_analysis` (the manuscript
 # takes its probability-map numbers from the same functions), the drawing is
 # `drillstring.plots.maps`; what the dissertation says about each law's map is the member's
 # text in `notebooks/index.yaml`.
@@ -42,7 +42,8 @@
 # %%
 from IPython.display import display
 
-from drillstring import figures, map_analysis
+from drillstring import figures, probability_analysis
+from drillstring.map_analysis import SPEED_BANDS
 from drillstring.plots import DAMPING_LABELS, maps
 
 figures.style()
@@ -52,7 +53,7 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2))
 
 # %%
-pmap = map_analysis.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
+pmap = probability_analysis.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
 wob, rpm, N = pmap.wob, pmap.rpm, pmap.samples
 print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, delta = {pmap.dispersion:g}, {pmap.grid_text}, "
       f"N = {N} samples per point (the paper profile: 50, the number of the authors' code), {pmap.duration:g} s per run (the text gives no duration; the paper profile runs 100 s); "
@@ -66,10 +67,10 @@ print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, delta = {pmap.dis
 # reader should keep in mind when comparing two cells.
 
 # %%
-for q, c in pmap.interval_checks().items():  # map_analysis.interval_checks of P(severe), P(backward)
+for q, c in pmap.interval_checks().items():  # probability_analysis.interval_checks of P(severe), P(backward)
     print(f"P({q}): shares consistent with the counts: {c['shares_consistent']}; Wilson bounds reproduced: "
           f"{c['bounds_reproduced']}; half-width {c['half_width_min']:.3f}-{c['half_width_max']:.3f}")
-limits = map_analysis.wilson_limits(N)
+limits = probability_analysis.wilson_limits(N)
 print(f"with N = {N}: a share of 0 or 1 has the interval [0, {limits['upper_bound_at_share_0']:.3f}] or "
       f"[{limits['lower_bound_at_share_1']:.3f}, 1]; a share of 0.5 has half-width "
       f"{limits['half_width_at_share_half']:.3f} "
@@ -87,7 +88,7 @@ print(f"with N = {N}: a share of 0 or 1 has the interval [0, {limits['upper_boun
 # whether severe runs and backward-whirl runs go together.
 
 # %%
-s = pmap.summary  # map_analysis.probability_map_statistics of the shares and the per-run arrays
+s = pmap.summary  # probability_analysis.probability_map_statistics of the shares and the per-run arrays
 for q in ("severe", "backward"):
     c = s[q]
     print(f"P({q}): never at {c['never']}, always at {c['always']}, mixed at {c['mixed']} of "
@@ -113,7 +114,7 @@ print("\n".join([
 
 # %%
 print("W_ob (kN) | top speed " + " ".join(f"{r:g}" for r in rpm) + " rpm")
-for i in range(wob.size - 1, -1, -1):  # map_analysis.probability_text_map, heaviest W_ob first
+for i in range(wob.size - 1, -1, -1):  # probability_analysis.probability_text_map, heaviest W_ob first
     print(f"{wob[i]:9g} | {pmap.text_map[i]}")
 
 # %% [markdown]
@@ -123,24 +124,24 @@ for i in range(wob.size - 1, -1, -1):  # map_analysis.probability_text_map, heav
 # counts of both laws, and the mean probabilities per speed band (40-70, 75-105 and 110-140 rpm) of
 # severe torsion, of backward whirl and of severe torsion *with* wall contact in the same run (the
 # impact-driven severe torsion the text describes), as the registry's claims read them
-# (`drillstring.claims.pmap_stat`). Fig. 5.22 is the reference itself and skips this section.
+# (`pmap_stat` of `drillstring.claim_quantities`). Fig. 5.22 is the reference itself and skips this section.
 
 # %%
 REFERENCE = ctx.member.get("reference")
-BANDS = ((40, 70), (75, 105), (110, 140))
+BANDS = SPEED_BANDS  # rpm: the bands of the damping laws' claims
 LAWS = [d for d in (DAMPING, REFERENCE) if d]
 claim_files = {**{f"pmap_{d}": ctx.input(f"pmap_{d}", f"probability/pmap_{d}.nc")
                   for d in ctx.roles("pmap_", "probability/pmap_{}.nc")},
                **{f"map_{d}": ctx.input(f"map_{d}", f"maps/map_{d}.nc") for d in ctx.roles("map_", "maps/map_{}.nc")}}
 comparison = {}
 if REFERENCE is not None:
-    reference = map_analysis.read_probability_map(ctx, REFERENCE, ctx.input("reference",
+    reference = probability_analysis.read_probability_map(ctx, REFERENCE, ctx.input("reference",
                                                                            f"probability/pmap_{REFERENCE}.nc"))
     for q in ("severe", "backward"):
         print(f"P({q}): " + "; ".join(f"{law} never {m.summary[q]['never']}, always {m.summary[q]['always']}, "
                                        f"mixed {m.summary[q]['mixed']}" for law, m in ((DAMPING, pmap),
                                                                                        (REFERENCE, reference))))
-    comparison = map_analysis.probability_band_means(claim_files, ctx.params, LAWS, BANDS)
+    comparison = probability_analysis.probability_band_means(claim_files, ctx.params, LAWS, BANDS)
     for field, rows in comparison.items():
         print(f"mean {field} per speed band: " + "; ".join(
             f"{law} " + ", ".join("n/a" if v is None else f"{v:.3f}" for v in rows[law]) for law in LAWS))

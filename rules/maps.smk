@@ -14,7 +14,7 @@ rule map_shard:
         maps=PROFILE.values["maps"],
         mesh=PROFILE.values["mesh"]["simulation"],
     wildcard_constraints:
-        damping="rayleigh|adapted|polynomial",
+        damping="|".join(DAMPING_MODELS),
         shard="[0-9]{3}",
     benchmark:
         f"{BENCH}/map_shard/{{damping}}_{{shard}}.tsv"
@@ -37,7 +37,7 @@ rule map_gather:
     params:
         job=JOB,
     wildcard_constraints:
-        damping="rayleigh|adapted|polynomial",
+        damping="|".join(DAMPING_MODELS),
     benchmark:
         f"{BENCH}/map_gather/{{damping}}.tsv"
     resources:

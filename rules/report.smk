@@ -3,17 +3,11 @@
 
 rule manuscript:
     input:
-        "manuscript/main.typ",
-        expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
-        expand(f"{FIG}/{{table}}.csv", table=TABLES),
-        f"{FIG}/identification.png",
-        f"{RES}/linear_model.json",
-        f"{RES}/modal_convergence.npz",
-        f"{RES}/identification.json",
-        f"{RES}/lever_arm.json",
-        f"{RES}/torque_budget.json",
-        f"{RES}/sensitivity.json",
-        MODES["manuscript"],
+        list(REPORT_INPUTS.values()),
+        source="manuscript/main.typ",
+        figures=expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
+        tables=expand(f"{FIG}/{{table}}.csv", table=TABLES),
+        identification_figure=f"{FIG}/identification.png",
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,
         code=code_files("drillstring.manuscript"),
@@ -22,6 +16,8 @@ rule manuscript:
         numbers=f"manuscript/build/{SIZE}/numbers.json",
     params:
         job=JOB,
+        figures=FIG,
+        inputs=" ".join(shlex.quote(f"{role}={path}") for role, path in REPORT_INPUTS.items()),
     benchmark:
         f"{BENCH}/manuscript.tsv"
     resources:
@@ -30,6 +26,7 @@ rule manuscript:
         f"logs/{SIZE}/manuscript.log",
     shell:
         "{params.job[py]} -m drillstring.manuscript --profile {params.job[profile]} --config {params.job[model]} "
+        "--inputs {params.inputs} --numbers {output.numbers} --figures {params.figures} --source {input.source} "
         "--out {output.pdf} > {log} 2>&1"
 
 

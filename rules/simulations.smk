@@ -101,7 +101,7 @@ rule time_histories_reduced:
 rule torque_budget:
     input:
         model=MODEL_INPUTS,
-        modes=modes_files(SIM_MESH, [_CASES[c][0] for c in ("c160_105", "c220_60")]),
+        modes=modes_files(SIM_MESH, [_CASES[c][0] for c in _CASE_GROUPS["torque_budget"]]),
         claims=CLAIMS_FILE,
         code=code("drillstring.torque_budget", "drillstring.claims"),
     output:

@@ -60,7 +60,7 @@ rule probability_shard:
         sizes=PROFILE.values["probability_maps"],
         mesh=PROFILE.values["mesh"]["simulation"],
     wildcard_constraints:
-        damping="rayleigh|adapted|polynomial",
+        damping="|".join(DAMPING_MODELS),
         shard="[0-9]{3}",
     benchmark:
         f"{BENCH}/probability_shard/{{damping}}_{{shard}}.tsv"
@@ -83,7 +83,7 @@ rule probability_gather:
     params:
         job=JOB,
     wildcard_constraints:
-        damping="rayleigh|adapted|polynomial",
+        damping="|".join(DAMPING_MODELS),
     benchmark:
         f"{BENCH}/probability_gather/{{damping}}.tsv"
     resources:

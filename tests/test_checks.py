@@ -16,7 +16,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from drillstring import checks
+from drillstring import checks, load_model
+from drillstring.checks import kinds
+from drillstring.checks.policy import describe
 
 BASELINES = Path(__file__).resolve().parent / "baselines" / "quick"
 MAP = "fig_5_14_map_rayleigh"
@@ -204,7 +206,7 @@ def test_probability_map_keeps_its_classes(baselines):
 def test_each_quantity_has_exactly_one_rule(baselines):
     used = set()
     for name, doc in baselines.items():
-        for key, _ in checks._leaves(doc["data"]):
+        for key, _ in checks.leaves(doc["data"]):
             matching = [i for i, rule in enumerate(checks.POLICY) if rule.match(name, key)]
             assert len(matching) == 1, (name, key, [checks.POLICY[i] for i in matching])
             used.update(matching)
@@ -213,13 +215,12 @@ def test_each_quantity_has_exactly_one_rule(baselines):
         assert rule.kind in checks.KINDS and rule.reason
 
 
-def test_no_nonlinear_quantity_falls_to_a_tight_rule_by_accident(baselines):
+def test_no_nonlinear_quantity_gets_a_tight_rule_by_accident(baselines):
     for name, doc in baselines.items():
         if not re.fullmatch(CHAOTIC_FIGURES, name):
             continue
-        for key, value in checks._leaves(doc["data"]):
-            rule = checks.policy_for(name, key)
-            assert rule is not checks.DEFAULT_RULE, (name, key)
+        for key, value in checks.leaves(doc["data"]):
+            rule = checks.policy_for(name, key)  # raises for a quantity no rule matches
             if re.match(r"(radial_mm|bit_speed_rad_s|spectrum_mm)/", key):
                 assert rule.kind == "series_statistics", (name, key)
             if rule.kind in ("tight", "exact"):  # only settings, grids, linear quantities and names
@@ -310,3 +311,60 @@ def test_update_reports_changed_and_unchanged(baselines, tmp_path, capsys):
     assert "1 changed, 0 new, 1 unchanged" in text
     assert json.loads((out / f"{NATURAL}.json").read_text())["data"]["threshold_hz"] == 6.0
     assert json.loads((BASELINES / f"{NATURAL}.json").read_text())["data"]["threshold_hz"] == 5.0
+
+
+# ------------------------------------------------------------------------------------ (f) unmatched keys, --explain
+def test_a_renamed_quantity_matches_no_rule_and_is_an_error(baselines):
+    name = "fig_5_13_damping_models_220kN_60rpm"
+    data, base = data_of(baselines, name), copy.deepcopy(baselines[name])
+    for doc in (data, base["data"]):  # renamed in the figure and in its regenerated baseline
+        doc["summary"]["rayleigh"]["severity_idx"] = doc["summary"]["rayleigh"].pop("severity_index")
+    with pytest.raises(checks.UnmatchedQuantity) as info:
+        checks.compare(name, data, base)
+    msg = str(info.value)
+    assert msg.startswith(f"{name}: quantity 'summary.rayleigh.severity_idx' of the figure data {name}.json "
+                          "matches no rule")
+    assert "--explain" in msg and "add Rule(" in msg and "drillstring/checks/policy.py" in msg
+    with pytest.raises(checks.UnmatchedQuantity, match="no rule names this figure"):
+        checks.policy_for("fig_9_9_new_figure", "anything")
+
+
+def test_the_command_line_reports_an_unmatched_quantity_in_one_line(baselines, tmp_path, capsys):
+    figures = write_figures(baselines, tmp_path / "figures", [NATURAL])
+    only = tmp_path / "baselines"
+    only.mkdir()
+    doc = copy.deepcopy(baselines[NATURAL])
+    new_name = "fig_5_2_natural_frequencies_renamed"
+    (only / f"{new_name}.json").write_text(json.dumps({**doc, "figure": new_name}))
+    for suffix in (".json", ".png"):
+        (figures / f"{NATURAL}{suffix}").rename(figures / f"{new_name}{suffix}")
+    assert checks.main(["--profile", "quick", "--figures-dir", str(figures), "--baselines-dir", str(only)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and f"{new_name}: quantity" in err and "matches no rule" in err
+
+
+def test_explain_prints_every_rule_and_every_kind(capsys):
+    assert checks.main(["--profile", "quick", "--explain", "--baselines-dir", str(BASELINES)]) == 0
+    out = capsys.readouterr().out
+    for i, rule in enumerate(checks.POLICY, 1):
+        assert f"  {i}\t" in out and f"\t{rule.keys}\t{describe(rule)}\t{rule.reason}\n" in out, rule
+    for kind in checks.KINDS:
+        assert f"  {kind}: " in out
+    assert f"{NATURAL}\tlateral_hz/n\ttight\t" in out  # and the rule of every quantity of the baselines
+
+
+def test_the_severity_threshold_comes_from_the_figure_else_the_model_file(baselines):
+    assert kinds.model_severity_threshold() == load_model().analysis["severity_threshold"]
+    base = {"data": {"severity_case": 0.55}}
+    assert checks.compare("identification", {"severity_case": 0.45}, base) == []  # both below the model's
+    base["data"]["severity_threshold"] = 0.5
+    problems = checks.compare("identification", {"severity_case": 0.45, "severity_threshold": 0.5}, base)
+    assert len(problems) == 1 and "crosses the severity threshold 0.5" in problems[0]
+
+
+def test_the_root_is_found_when_asked(tmp_path, monkeypatch):
+    installed = tmp_path / "site-packages" / "drillstring" / "checks" / "__init__.py"
+    monkeypatch.setattr(checks, "__file__", str(installed))
+    (tmp_path / "tests" / "baselines").mkdir(parents=True)
+    monkeypatch.chdir(tmp_path)
+    assert checks.root() == tmp_path

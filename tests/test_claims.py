@@ -329,10 +329,12 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     assert sum(c["by_verdict"].values()) == len(rows)
 
 
-def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, monkeypatch, params):
+def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, params):
     """report.collect on a results folder with only a stabilizer study: the tie, the rule and the counts."""
     from drillstring import report
     from drillstring.identification import rank
+
+    from drillstring.config import load_profile
 
     res = tmp_path / "results" / "quick"
     res.mkdir(parents=True)
@@ -342,8 +344,7 @@ def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, monkey
     (res / "identification.json").write_text(json.dumps({
         "ranking": [{"candidate": c, **s} for c, s in ranked["ranking"]], "runs": runs, "best": ranked["best"],
         "tied": ranked["tied"], "tie_break": ranked["tie_break"], "model_default": "junctions-k7"}))
-    monkeypatch.setattr(report, "ROOT", tmp_path)
-    out = report.collect("quick")
+    out = report.collect(params, load_profile("quick"), report.result_files(res))
     ident = out["identification"]
     assert ident["tied"] == ["junctions-k7", "junctions-k8"] and ident["best"] == "junctions-k7"
     assert ident["best_agrees"] == len(USED) and ident["not_agreeing_by_best"] == []

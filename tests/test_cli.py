@@ -182,3 +182,38 @@ def test_workflow_step_options_are_checked(tmp_path, args, expected):
     lines = proc.stderr.strip().splitlines()
     assert proc.returncode == 2 and expected in proc.stderr and len(lines) == 1, proc.stderr
     assert not (tmp_path / "o.json").exists()
+
+
+# ------------------------------------------------------------------ simulate
+def _cli_simulate(*args, timeout=240):
+    """The installed console script (else ``python -m drillstring.cli``) on one BLAS thread."""
+    import os
+
+    exe = Path(sys.executable).with_name("drillstring")
+    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "drillstring.cli"]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    return subprocess.run(cmd + list(args), capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def test_cli_simulate_json():
+    proc = _cli_simulate("simulate", "--wob", "220", "--rpm", "40", "--damping", "rayleigh", "--model", "reduced",
+                         "--duration", "5", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    types = {"severity_index": float, "severe": bool, "whirl_frequency_hz": float, "backward_whirl": bool,
+             "contact": bool, "max_radial_over_clearance": float, "wall_time_s": float}
+    for key, typ in types.items():
+        assert key in out, key
+        assert type(out[key]) is typ, (key, out[key])
+    assert out["severity_index"] >= 0 and out["max_radial_over_clearance"] >= 0 and out["wall_time_s"] > 0
+    assert out["severe"] is (out["severity_index"] > 0.8)
+    assert out["backward_whirl"] is (out["whirl_frequency_hz"] < 0)
+    assert out["contact"] is (out["max_radial_over_clearance"] > 1)
+    assert out["dt"] == 0.01 and out["rpm"] == 40 and out["wob_kN"] == 220
+
+
+def test_cli_unstable_dt_fails_with_message():
+    proc = _cli_simulate("simulate", "--mesh", "n", "--modes", "100", "--duration", "1", "--dt", "1")
+    assert proc.returncode != 0
+    assert "unstable" in proc.stderr
+    assert proc.stdout == ""

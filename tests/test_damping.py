@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.optimize
+import scipy.sparse
 
 from conftest import FREQ_HZ_TABLE, WSTAR_TABLE, XI_PERCENT_TABLE
 from drillstring import ConfigError, load_model
@@ -14,6 +15,7 @@ from drillstring.damping import (
     fit_damping,
     lateral_damping_matrix,
     modal_damping,
+    rayleigh_damping_matrix,
     reference_points,
     torsional_damping_matrix,
 )
@@ -60,7 +62,6 @@ def test_fit_reproduces_table_within_its_residual(params, model):
     xi_fit = law(model, fit.coefficients, WSTAR[used])
     residual = np.linalg.norm(xi_fit - XI[used])
     assert fit.residual_norm == pytest.approx(residual, rel=1e-9, abs=1e-15)
-    assert np.all(np.abs(xi_fit - XI[used]) <= fit.residual_norm * (1 + 1e-9) + 1e-15)
     # the library's own evaluation agrees with the typed law
     np.testing.assert_allclose(fit.ratio(WSTAR[used]), xi_fit, rtol=1e-12)
 
@@ -199,9 +200,15 @@ def test_spectral_rayleigh_equals_bl1_m_plus_bl2_k(params, lateral_y):
     A = design("rayleigh", WSTAR)
     b1s, b2s = scipy.optimize.lsq_linear(A, XI, bounds=(0, np.inf), method="bvls", tol=1e-15).x
     b_l1, b_l2 = b1s * omega[0], b2s / omega[0]  # Eq. 4.5
-    C = lateral_damping_matrix(M, phi, omega, damping_model(params, "rayleigh", omega[0]))
+    dm = damping_model(params, "rayleigh", omega[0])
+    C = lateral_damping_matrix(M, phi, omega, dm)
     ref = b_l1 * M + b_l2 * K
     assert np.linalg.norm(C - ref) <= 1e-8 * np.linalg.norm(ref)
+    # the banded matrix the full time-domain model uses is the same one
+    banded = rayleigh_damping_matrix(scipy.sparse.csr_matrix(M), scipy.sparse.csr_matrix(K), dm).toarray()
+    assert np.linalg.norm(banded - ref) <= 1e-8 * np.linalg.norm(ref)
+    with pytest.raises(ConfigError, match="Rayleigh law's matrix only"):
+        rayleigh_damping_matrix(M, K, damping_model(params, "adapted", omega[0]))
 
 
 def test_spectral_damping_needs_all_modes_for_rayleigh(params, lateral_y):

@@ -1,15 +1,19 @@
-"""Bad or edge inputs get one clear error naming the input, its value and what is allowed (issue 27, part)."""
+"""Bad or edge inputs get one clear error naming the input, its value and what is allowed."""
 
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 from drillstring import checks, load_model
 from drillstring.config import ConfigError, config_dir, load_yaml
-from drillstring.timedomain import TimeDomainModel, _Family, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel, _Family
 
 
 def test_a_key_given_twice_in_yaml_is_refused(tmp_path):
@@ -96,10 +100,6 @@ def test_variant_files_name_what_is_missing(tmp_path):
 
 
 def test_cli_outputs_that_cannot_be_written(tmp_path, capsys):
-    import os
-    import subprocess
-    import sys
-
     from drillstring.cli import main
 
     assert main(["map", "--profile", "quick", "--out", ""]) == 2
@@ -108,9 +108,12 @@ def test_cli_outputs_that_cannot_be_written(tmp_path, capsys):
     blocker.write_text("x")
     assert main(["map", "--profile", "quick", "--out", str(blocker / "map.nc")]) == 2
     assert "is a file, not a folder" in capsys.readouterr().err
-    if os.path.exists("/dev/full"):
-        with open("/dev/full", "w") as full:
-            proc = subprocess.run([sys.executable, "-m", "drillstring.cli", "modal", "--mesh", "n", "--modes", "2"],
-                                  stdout=full, stderr=subprocess.PIPE, text=True, timeout=300)
-        assert proc.returncode == 4 and "cannot write the output" in proc.stderr, proc.stderr
-        assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full, a device where every write fails")
+def test_cli_output_to_a_full_device_is_one_error():
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([sys.executable, "-m", "drillstring.cli", "modal", "--mesh", "n", "--modes", "2"],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=300)
+    assert proc.returncode == 4 and "cannot write the output" in proc.stderr, proc.stderr
+    assert "Traceback" not in proc.stderr

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 from pathlib import Path
 
 import pytest
@@ -26,9 +27,20 @@ def clean_env(monkeypatch):
     return monkeypatch
 
 
+def _gathered_map(path: Path, **attrs) -> Path:
+    """A gathered netCDF map with the attributes of a stamp (``attrs``), as ``drillstring.maps`` writes one."""
+    import numpy as np
+    import xarray as xr
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    xr.Dataset({"severe": (("wob", "rpm"), np.zeros((1, 2)))}, coords={"wob": [100.0], "rpm": [60.0, 120.0]},
+               attrs=attrs).to_netcdf(path, engine="h5netcdf")
+    return path
+
+
 def _job(tmp_path, **overrides) -> dict:
     for name in ("map_adapted.nc", "map_rayleigh.nc"):
-        (tmp_path / name).write_text("")
+        _gathered_map(tmp_path / name)
     job = {"figure": "fig_5_15_map_adapted", "family": "map", "member": {"damping": "adapted", "reference": "rayleigh"},
            "text": {"title": "Fig. 5.15 — a title", "claims": "- a claim"}, "size": "quick",
            "inputs": {"map": str(tmp_path / "map_adapted.nc"), "reference": str(tmp_path / "map_rayleigh.nc")},
@@ -55,6 +67,31 @@ def test_job_gives_the_member_the_declared_inputs_and_outputs(clean_env, tmp_pat
     ctx.check_inputs_read()
     assert set(ctx.stamp()["inputs"]) == {"map", "reference"} and ctx.stamp()["member"]["damping"] == "adapted"
     assert "map: " in ctx.describe() and "family map" in ctx.describe()
+
+
+def test_an_input_is_checked_against_the_current_parameters_whatever_its_kind(clean_env, tmp_path):
+    """The stamp of a gathered map (.nc attributes) is recorded and its parameter hash checked, like that of a
+    .json or .npz result; its profile is compared by its reader on the one section that made it."""
+    clean_env.setenv(figures.JOB_VARIABLE, json.dumps(_job(tmp_path)))
+    ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
+    stale = {"code_version": "abc1234", "created": "2026-01-01T00:00:00+00:00", "parameter_hash": "0123456789abcdef",
+             "profile_hash": "another", "profile_document": "{}"}
+    _gathered_map(tmp_path / "map_adapted.nc", **stale)
+    with pytest.warns(UserWarning, match="was made with parameter_hash 0123456789abcdef") as caught:
+        ctx.input("map")
+    assert not [w for w in caught if "profile_hash" in str(w.message)]
+    assert ctx.stamp()["inputs"]["map"]["code_version"] == "abc1234"
+    assert ctx.stamp()["inputs"]["map"]["profile_hash"] == "another"
+    current = {"parameter_hash": ctx.params.hash, "profile_hash": ctx.profile.hash}
+    _gathered_map(tmp_path / "map_rayleigh.nc", **current)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ctx.input("reference")
+    # a result without a profile document is compared on its whole profile
+    (tmp_path / "r.json").write_text(json.dumps({"metadata": {**current, "profile_hash": "another"}}))
+    clean_env.setenv(figures.JOB_VARIABLE, json.dumps(_job(tmp_path, inputs={"r": str(tmp_path / "r.json")})))
+    with pytest.warns(UserWarning, match="was made with profile_hash another"):
+        figures.context(family="map", default="fig_5_14_map_rayleigh").input("r")
 
 
 def test_the_job_names_the_profile_and_model_files_of_the_run(clean_env, tmp_path):
@@ -101,7 +138,7 @@ def test_without_a_job_the_default_member_and_paths(clean_env, tmp_path):
     clean_env.setenv("DRILLSTRING_PROFILE", "quick")
     clean_env.setenv("DRILLSTRING_RESULTS", str(tmp_path))
     (tmp_path / "maps").mkdir()
-    (tmp_path / "maps" / "map_rayleigh.nc").write_text("")
+    _gathered_map(tmp_path / "maps" / "map_rayleigh.nc")
     ctx = figures.context(family="map", default="fig_5_14_map_rayleigh")
     assert ctx.name == "fig_5_14_map_rayleigh" and ctx.member == {"damping": "rayleigh"} and not ctx.from_job
     assert ctx.text["title"].startswith("Fig. 5.14")

@@ -63,9 +63,17 @@ def test_bit_torque_odd_limits_and_slope():
 
 
 def test_regularised_sign():
+    """Eq. 3.60's smooth sign: odd, the slope V_r at zero slip, tanh(1) = 0.76159... at u = 1/V_r, and
+    the sign itself once V_r |u| is large."""
     u = np.array([-1.0, -1e-3, 0.0, 1e-6, 1.0])
-    np.testing.assert_allclose(regularised_sign(u, V_R), np.tanh(V_R * u), rtol=0, atol=0)
+    s = regularised_sign(u, V_R)
+    np.testing.assert_array_equal(s, -regularised_sign(-u, V_R))
+    assert s[2] == 0.0 and np.all(np.abs(s) <= 1.0)
+    h = 1e-9
+    assert regularised_sign(h, V_R) / h == pytest.approx(V_R, rel=1e-9)
+    assert regularised_sign(1.0 / V_R, V_R) == pytest.approx(0.7615941559557649, rel=1e-15)
     assert regularised_sign(1.0, V_R) == 1.0 and regularised_sign(-1.0, V_R) == -1.0
+    assert regularised_sign(1e-3, 10.0) == pytest.approx(0.01, rel=1e-4)  # a soft law: linear in u
 
 
 # ------------------------------------------------------------------ wall contact

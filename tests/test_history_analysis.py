@@ -67,10 +67,16 @@ def test_reduction_indicators_on_the_common_window():
     speed = np.linspace(4.0, 8.0, 11)  # over the last 20 % of 1 s: 7.2 .. 8.0 rad/s
     run = _run(np.zeros(11), speed, regime={"severity_index": 0.3, "whirl_frequency_hz": -1.0, "contact": False,
                                             "max_radial_over_clearance": 0.5})
-    ind = ha.reduction_indicators({"r": run}, {"r": ha.Signals(run.radial, run.bit_speed)}, T, 1.0, omega=6.0)["r"]
+    common = {"r": ha.Signals(run.radial, run.bit_speed)}
+    fraction = load_model().analysis["steady_state_fraction"]
+    assert fraction == 0.2  # the model file's steady window, the one the stored indicators cover
+    ind = ha.reduction_indicators({"r": run}, common, T, 1.0, omega=6.0, steady_fraction=fraction)["r"]
     assert ind["severity_index"] == 0.3
     assert ind["severity_index_common_window"] == pytest.approx((8.0 - 7.2) / (2 * 6.0))
     assert ind["first_contact_any_node_s"] is None
+    # the window follows the fraction: the last half of the span, 6.0 .. 8.0 rad/s
+    half = ha.reduction_indicators({"r": run}, common, T, 1.0, omega=6.0, steady_fraction=0.5)["r"]
+    assert half["severity_index_common_window"] == pytest.approx((8.0 - 6.0) / (2 * 6.0))
 
 
 def test_lateral_damping_ratios_below_the_threshold():

@@ -34,7 +34,10 @@ def test_spacing_inside_sections(params):
     top3 = sum(LENGTHS[:3])
     inner = pos[(pos > top3 + 1e-6) & (pos < top3 + LENGTHS[3] - 1e-6)]
     np.testing.assert_allclose(inner, top3 + LENGTHS[3] / 6 * np.arange(1, 6), atol=1e-4)
-    assert np.all(np.diff(pos) <= 30.0 + 1e-9) or pos.size == 9
+    # no gap inside a spaced section is wider than the spacing; BHA 4 gets no inner stabilizer
+    assert np.all(np.diff(np.r_[top3, inner, top3 + LENGTHS[3]]) <= 30.0 + 1e-9)
+    top4 = top3 + LENGTHS[3]
+    assert not np.any((pos > top4 + 1e-6) & (pos < top4 + LENGTHS[4] - 1e-6))
     assert pos.size == 4 + 5
     with pytest.raises(ConfigError, match="section 'bha_9' unknown"):
         layout_positions(params, 30.0, ["bha_9"])

@@ -1,14 +1,13 @@
-"""The central-difference kernel of issue 11 against the reference kernel it replaces.
+"""The central-difference integrator's kernels against the plain loop of ``tests/reference_integrator.py``.
 
-:class:`drillstring.timedomain.CentralDifference` evaluates the forces of a reduced model without
+:class:`drillstring.integrator.CentralDifference` evaluates the forces of a reduced model without
 geometric terms from the rows of the mode matrices they need ('restricted'), and any model from
-the full state vectors ('general').  ``simulate(kernel='reference')`` is the kernel before issue 11
+the full state vectors ('general').  :func:`reference_integrator.simulate_reference` is the oracle
 (full physical vectors every step).  The two compute the same sums in a different order, so:
 
 * without wall contact, the signals agree to round-off: 1e-10 of the signal maximum;
-* with wall contact, the impact stiffness amplifies round-off along the trajectory (measured on
-  mesh n, 60 modes, 5 s: 1e-12 relative; on mesh 4n: 2e-7), so the contact flags and first-contact
-  times must be identical and the signals agree to 1e-6 of their maximum.
+* with wall contact, the impact stiffness amplifies round-off along the trajectory, so the contact
+  flags and first-contact times must be identical and the signals agree to 1e-6 of their maximum.
 """
 
 from __future__ import annotations
@@ -17,7 +16,9 @@ import numpy as np
 import pytest
 
 from drillstring import load_model
-from drillstring.timedomain import CentralDifference, TimeDomainModel, _run_settings, simulate
+from drillstring.integrator import CentralDifference, run_settings, simulate
+from drillstring.timedomain import TimeDomainModel
+from reference_integrator import simulate_reference
 
 WOB = 160.0e3
 SIGNALS = ("bit_speed", "v_obs", "w_obs", "radial_ratio_max")
@@ -63,7 +64,7 @@ def test_restricted_kernel_equals_reference_without_contact(params, mesh):
     kw = dict(duration=3.0, output_dt=0.01)
     for extra in ({}, {"lateral_modal_damping": _random_lateral_damping(model, rpm.size)}):
         new = simulate(model, rpm, damping, kernel="auto", **kw, **extra)
-        ref = simulate(model, rpm, damping, kernel="reference", **kw, **extra)
+        ref = simulate_reference(model, rpm, damping, **kw, **extra)
         assert new.metadata["kernel"] == "restricted"
         assert np.abs(ref.v_obs).max() > 0 and not ref.contact_any.any()
         assert_same(new, ref, 1e-10)
@@ -74,18 +75,18 @@ def test_stacked_and_separate_lateral_products_equal_reference(params, monkeypat
     """y and z in one product each way (z carried with the signs of y's rows, the default where the rows
     allow it) and one product per family give the reference signals to 1e-10, with the unbalance (the slope
     rows, whose signs differ between y and z) and the dense Monte Carlo damping."""
-    from drillstring.timedomain import _RestrictedForces
+    from drillstring.projected_forces import RestrictedForces
 
-    monkeypatch.setattr(_RestrictedForces, "STACK", stack)
+    monkeypatch.setattr(RestrictedForces, "STACK", stack)
     p = params.replace_value("borehole.diameter", 100.0)
     model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
-    forces = _RestrictedForces(model, np.array([60.0]), 1e-3)
+    forces = RestrictedForces(model, np.array([60.0]), 1e-3)
     assert forces.stacked is stack and forces.ecc and forces.n_rows > forces.n_lat  # slope rows present
     rpm = np.array([40.0, 90.0, 130.0])
     kw = dict(duration=2.0, output_dt=0.01)
     for extra in ({}, {"lateral_modal_damping": _random_lateral_damping(model, rpm.size, seed=3)}):
         new = simulate(model, rpm, "adapted", kernel="auto", **kw, **extra)
-        ref = simulate(model, rpm, "adapted", kernel="reference", **kw, **extra)
+        ref = simulate_reference(model, rpm, "adapted", **kw, **extra)
         assert np.abs(ref.v_obs).max() > 0 and np.abs(ref.w_obs).max() > 0 and not ref.contact_any.any()
         assert_same(new, ref, 1e-10)
 
@@ -97,7 +98,7 @@ def test_restricted_kernel_from_rigid_rotation(params):
     x0 = {"y": 1e-4 * np.ones(model.families["y"].n)}
     kw = dict(duration=2.0, initial_state="rigid_rotation", initial_displacement=x0)
     new = simulate(model, [50.0, 100.0], "adapted", **kw)
-    ref = simulate(model, [50.0, 100.0], "adapted", kernel="reference", **kw)
+    ref = simulate_reference(model, [50.0, 100.0], "adapted", **kw)
     assert_same(new, ref, 1e-10)
 
 
@@ -108,7 +109,7 @@ def test_restricted_kernel_with_contact(params):
     rpm = np.array([40.0, 80.0, 105.0, 140.0])
     damping = ["rayleigh", "adapted", "polynomial", "rayleigh"]
     new = simulate(model, rpm, damping, duration=5.0)
-    ref = simulate(model, rpm, damping, duration=5.0, kernel="reference")
+    ref = simulate_reference(model, rpm, damping, duration=5.0)
     assert ref.contact_any.all() and ref.contact_steady.any()
     assert_same(new, ref, 1e-6)
 
@@ -126,7 +127,7 @@ def test_general_kernel_equals_reference(params, case):
     rpm = [60.0, 120.0]
     form = {"damping_form": "spectral"} if case == "full" else {}  # the reference's dense operators
     new = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="general", **form, **kw)
-    ref = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="reference", **kw)
+    ref = simulate_reference(model, rpm, ["rayleigh", "polynomial"], **kw)
     assert new.metadata["kernel"] == "general"
     assert_same(new, ref, 1e-10)
 
@@ -146,8 +147,8 @@ def test_integrator_does_not_mutate_the_model(params):
     """setup / step / record / advance by hand: the model's arrays are untouched; simulate's loop is this one."""
     model = TimeDomainModel(params.replace_value("borehole.diameter", 0.30), "n", WOB, kind="reduced", n_modes=40)
     before = {f: fam.P.copy() for f, fam in model.families.items()}
-    S_before = {k: S.copy() for k, S in model._S.items()}
-    cfg = _run_settings(model, [80.0], 0.5, None, 0.01, None, None)
+    S_before = {k: S.copy() for k, S in model.eccentric.interpolation.items()}
+    cfg = run_settings(model, [80.0], 0.5, None, 0.01, None, None)
     integ = CentralDifference(model, cfg, "rayleigh").setup()
     speeds = []
     for n in range(cfg.n_steps + 1):
@@ -161,7 +162,7 @@ def test_integrator_does_not_mutate_the_model(params):
     for f, P in before.items():
         np.testing.assert_array_equal(model.families[f].P, P)
     for k, S in S_before.items():
-        assert (model._S[k] != S).nnz == 0
+        assert (model.eccentric.interpolation[k] != S).nnz == 0
 
 
 def test_unknown_kernel(params):
@@ -170,6 +171,8 @@ def test_unknown_kernel(params):
     model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40)
     with pytest.raises(ConfigError, match="kernel"):
         simulate(model, [60.0], duration=0.1, kernel="fast")
+    with pytest.raises(ConfigError, match="kernel"):  # the oracle lives in the tests, not the library
+        simulate(model, [60.0], duration=0.1, kernel="reference")
     complete = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40, geometric=True)
     with pytest.raises(ConfigError, match="restricted"):
         simulate(complete, [60.0], duration=0.05, kernel="restricted")
@@ -189,21 +192,21 @@ def test_small_angle_polynomials_are_sin_and_cos_to_round_off():
     assert np.max(np.abs(c - np.cos(y))) <= 2 * np.spacing(1.0)
 
 
-# ------------------------------------------------------------------ full model: banded operators (issue 24)
+# ------------------------------------------------------------------ full model: banded operators
 @pytest.mark.parametrize("mesh", ["n", "4n"])
 def test_rayleigh_banded_damping_equals_spectral(params, mesh):
     """Eq. 4.6, ``b_L1 M + b_L2 K``, is the spectral ``M Phi diag(2 xi w) Phi^T M`` of the Rayleigh law with
     every mode kept (Phi^T M Phi = I, Phi^T K Phi = diag(w^2)): equal to 1e-10 of the largest entry."""
     model = TimeDomainModel(params, mesh, 220e3, kind="full")
-    _, banded = model._damping_ops("rayleigh", 1)
-    _, spectral = model._damping_ops("rayleigh", 1, form="spectral")
+    _, banded = model.damping_operators("rayleigh", 1)
+    _, spectral = model.damping_operators("rayleigh", 1, form="spectral")
     for f in ("y", "z", "torsion"):
         assert banded[f].kind == "sparse" and spectral[f].kind == "dense"
         C = spectral[f].data
         err = np.abs(banded[f].data.toarray() - C).max() / np.abs(C).max()
         assert err < 1e-10, (f, err)
     # the other laws are not b1 M + b2 K: they stay spectral (dense)
-    _, poly = model._damping_ops("polynomial", 1)
+    _, poly = model.damping_operators("polynomial", 1)
     assert poly["y"].kind == "dense" and poly["torsion"].kind == "sparse"
 
 

@@ -16,7 +16,8 @@ import pytest
 
 from drillstring import load_model
 from drillstring.fem import DOF_PER_NODE, PHI, V, W
-from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s
 
 WOB = 100.0e3  # N
 

@@ -7,40 +7,42 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "drillstring"
 
 LAYERS = [
-    ("model", {"config", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric", "geometric",
-               "_geometric_kernel", "_numba",
-               "forces"}),
+    ("model", {"config", "units", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric",
+               "geometric", "_geometric_kernel", "_numba",
+               "forces", "unbalance"}),
     ("analysis", {"modal", "damping", "stochastic", "indicators"}),
-    ("simulation", {"timedomain", "_kernels", "regimes"}),
-    ("studies", {"claims", "maps", "identification", "torque_budget", "sensitivity"}),
-    ("results", {"map_analysis", "frf_analysis", "history_analysis", "figures"}),
+    ("simulation", {"timedomain", "integrator", "projected_forces", "_kernels", "regimes"}),
+    ("studies", {"claims", "claim_quantities", "maps", "identification", "torque_budget", "sensitivity"}),
+    ("results", {"map_analysis", "probability_analysis", "results_io", "frf_analysis", "history_analysis",
+                 "figures"}),
     ("drawing", {"plots"}),
     ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),
 ]
 IO = {"provenance"}  # stamps, atomic writes, code files: used by every layer
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
+# packages inside the library (plots/, checks/): each is one module of its layer, whatever its files
+SUBPACKAGES = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
 
 
 def _imports(path: Path, module: str):
     """The package modules ``path`` imports (relative imports, at any depth of the file)."""
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom) and node.level:
-            inside_plots = module == "plots"
-            if inside_plots and node.level == 1:
-                continue  # plots/ importing its own modules
+            if module in SUBPACKAGES and node.level == 1:
+                continue  # a package (plots/, checks/) importing its own modules
             target = (node.module or "").split(".")[0]
             yield from ([target] if target else [a.name for a in node.names])
 
 
 def test_every_module_has_a_layer():
-    modules = {p.stem for p in PACKAGE.glob("*.py")} | {"plots"}
+    modules = {p.stem for p in PACKAGE.glob("*.py")} | SUBPACKAGES
     assert modules <= set(RANK) | IO, sorted(modules - set(RANK) - IO)
 
 
 def test_no_module_imports_from_a_layer_above_it():
     upward = []
-    for path in [*PACKAGE.glob("*.py"), *PACKAGE.glob("plots/*.py")]:
-        module = "plots" if path.parent.name == "plots" else path.stem
+    for path in [*PACKAGE.glob("*.py"), *(p for sub in sorted(SUBPACKAGES) for p in PACKAGE.glob(f"{sub}/*.py"))]:
+        module = path.parent.name if path.parent != PACKAGE else path.stem
         for target in _imports(path, module):
             if target in IO or target not in RANK or module in IO:
                 continue

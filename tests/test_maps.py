@@ -21,11 +21,12 @@ import numpy as np
 import pytest
 
 from drillstring import load_model
-from drillstring import timedomain
+from drillstring import integrator
 from drillstring.config import load_profile, parameter_hash
 from drillstring.maps import VARIABLES, ShardError, gather, grid, run_shard, write_dataset
 from drillstring.regimes import identify
-from drillstring.timedomain import TimeDomainModel, simulate
+from drillstring.integrator import simulate
+from drillstring.timedomain import TimeDomainModel
 
 WOB_KN = [100.0, 220.0]
 RPM = [40.0, 80.0]
@@ -158,6 +159,8 @@ def test_every_member_is_either_finite_or_flagged(params, model_220):
         res = simulate(model_220, [POINT[1]] * len(strengths), "rayleigh", duration=DURATION_S,
                        lateral_modal_damping=batch, on_divergence="flag")
     reg = identify(res, params.analysis["severity_threshold"], model_220.R_o[model_220.obs_node])
+    # both branches of the invariant are exercised: the undamped-law member is not flagged, -100/s is
+    assert not reg.diverged[0] and reg.diverged[-1], reg.diverged
     problems = []
     for i, c in enumerate(strengths):
         values = {k: float(getattr(reg, k)[i]) for k in ("severity_index", "whirl_frequency_hz",
@@ -173,13 +176,13 @@ def test_every_member_is_either_finite_or_flagged(params, model_220):
 def test_run_shard_records_a_diverged_point(params, profile, shard_files, monkeypatch):
     """run_shard marks a point whose integration diverges; the other points of the row are unchanged.
 
-    ``drillstring.timedomain.simulate`` is wrapped so that the member at (220 kN, 40 rpm)
+    ``drillstring.integrator.simulate`` is wrapped so that the member at (220 kN, 40 rpm)
     gets a strongly negative lateral damping (a per-member damping law, so the other
     members keep the diagonal path of the real map and must be bit-identical).
     """
     import xarray as xr
 
-    real = timedomain.simulate
+    real = integrator.simulate
 
     def destabilised(model, rpm, damping="rayleigh", *args, **kwargs):
         if model.wob != POINT[0] * 1e3:
@@ -192,7 +195,7 @@ def test_run_shard_records_a_diverged_point(params, profile, shard_files, monkey
         with np.errstate(all="ignore"):
             return real(model, rpm, names, *args, **kwargs)
 
-    monkeypatch.setattr(timedomain, "simulate", destabilised)
+    monkeypatch.setattr(integrator, "simulate", destabilised)
     i_wob = WOB_KN.index(POINT[0])
     got = run_shard(params, profile, "rayleigh", i_wob, progress=False)
     with xr.open_dataset(shard_files[i_wob], engine="h5netcdf") as f:
@@ -234,12 +237,21 @@ def test_map_point_equals_the_simulate_command(params, profile, sharded_map):
     assert not cli["diverged"] and int(point["diverged"]) == 0
     # a flag is compared exactly unless its indicator sits within the tolerance of the threshold
     threshold = params.analysis["severity_threshold"]
+    compared = []
     if abs(cli["severity_index"] - threshold) > 1e-3 * threshold:
         assert cli["severe"] is bool(point["severe"] == 1)
+        compared.append("severe")
     if abs(cli["max_radial_over_clearance"] - 1.0) > 1e-3:
         assert cli["contact"] is bool(point["contact"] == 1)
-    if abs(cli["whirl_frequency_hz"]) > bin_hz:
+        compared.append("contact")
+    # backward whirl is a negative whirl frequency, and the map's lies within one bin of the command's: the
+    # sign is shared when the command's is at least one bin above zero or more than one bin below
+    f = cli["whirl_frequency_hz"]
+    if f >= bin_hz * (1 - 1e-9) or f < -bin_hz * (1 + 1e-9):
         assert cli["backward_whirl"] is bool(point["backward_whirl"] == 1)
+        compared.append("backward_whirl")
+    # at this point no indicator sits on its threshold: every flag is compared
+    assert compared == ["severe", "contact", "backward_whirl"], (compared, cli)
 
 
 # ------------------------------------------------------------------ 4. gather refuses bad shard sets
@@ -329,4 +341,6 @@ def test_gathered_map_keeps_units_and_descriptions(shard_files, sharded_map):
         for d in (shard, ds, f):
             assert d["wob"].attrs.get("units") == "kN" and d["rpm"].attrs.get("units") == "rpm"
             for k in VARIABLES:
-                assert d[k].attrs.get("description") == VARIABLES[k][1], k
+                # the model's steady window (the last 20 %) and severity threshold (0.8) written in
+                expected = VARIABLES[k][1].replace("{window}", "20 %").replace("{threshold}", "0.8")
+                assert d[k].attrs.get("description") == expected, k

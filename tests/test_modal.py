@@ -22,13 +22,15 @@ from drillstring.fem import W
 from drillstring.modal import lateral_shapes_at, mac, mac_diagonal, modal_analysis
 
 # ------------------------------------------------------------------ MAC
-def test_mac_of_mass_normalised_modes_with_itself(modes_n):
+def test_mac_is_one_for_a_mode_with_itself_bounded_and_transposes(modes_n):
     phi = modes_n.families["y"].shapes
     m = mac(phi, phi)
     np.testing.assert_allclose(np.diag(m), 1.0, rtol=0, atol=1e-13)
-    # Cauchy-Schwarz: 0 <= MAC <= 1, and MAC(a, b) = MAC(b, a)^T
-    assert np.all(m >= 0) and np.all(m <= 1 + 1e-13)
-    np.testing.assert_allclose(m, m.T, atol=1e-15)
+    # Cauchy-Schwarz: 0 <= MAC <= 1, and MAC(a, b) = MAC(b, a)^T for two different sets
+    other = phi[:, 5:45] + 0.1 * np.roll(phi[:, :40], 3, axis=0)
+    ab, ba = mac(phi[:, :30], other), mac(other, phi[:, :30])
+    assert ab.shape == (30, 40) and np.all(ab >= 0) and np.all(ab <= 1 + 1e-13) and ab.max() > 0.01
+    np.testing.assert_allclose(ab, ba.T, rtol=1e-12, atol=1e-15)
 
 
 def test_mac_of_euclidean_orthonormal_vectors_is_identity(modes_n):
@@ -171,4 +173,3 @@ def test_y_and_z_families_have_identical_frequencies(modes_4n):
     y = modes_4n.families["y"].omega
     z = modes_4n.families["z"].omega
     np.testing.assert_allclose(y, z, rtol=1e-10)
-    np.testing.assert_allclose(modes_4n.lateral_hz, y / (2 * np.pi), rtol=1e-15)

@@ -93,6 +93,27 @@ def test_random_damping_spd_and_deterministic_limit():
         random_modal_damping(np.r_[c[:-1], 0.0], G)
 
 
+def test_ratio_dispersion_is_the_germ_diagonal_with_the_predicted_spread():
+    """xi_rnd = xi_det G_jj (Eq. 5.5 with C_hat = L^T G L), sample k's germ drawn from its stream
+    (seed, dispersion, law, dispersion index, k); every G_jj is sigma^2 chi^2 with (m+1)/delta^2 degrees of
+    freedom, variance 2 delta^2 / (m + 1): the observed coefficient of variation is delta sqrt(2 / (m + 1))."""
+    from drillstring.stochastic import DAMPING_ID, PURPOSE, ratio_dispersion
+
+    m, delta, n, seed = 30, 0.4, 1000, 17
+    om = np.linspace(1.0, 30.0, m)
+    c = 2 * 0.01 * om + 0.05
+    xi, err, s = ratio_dispersion(c, om, delta, n, seed, "adapted", 2)
+    xi_det = c / (2 * om)
+    assert xi.shape == (n, m) and err.shape == (m,)
+    for k in (0, 5, n - 1):
+        G = germ(m, delta, sample_rng(seed, PURPOSE["dispersion"], DAMPING_ID["adapted"], 2, k))
+        np.testing.assert_allclose(xi[k], xi_det * np.diag(G), rtol=1e-13)
+    cv = delta * np.sqrt(2 / (m + 1))  # 0.1016; the sampling error of the pooled estimate is ~0.4 %
+    assert s["observed_cv"] == pytest.approx(cv, rel=0.03)
+    assert s["predicted_cv"] == pytest.approx(cv, rel=1e-12)
+    assert s["max_error_over_modes"] == err.max() > 2 * cv  # a thousand samples reach past two sigma
+
+
 @pytest.fixture(scope="module")
 def small_string():
     from drillstring.fem import DrillString
@@ -279,7 +300,8 @@ def test_probability_counts_identical_for_one_and_several_shards(tmp_path):
     files = [run_probability_shard(params, _tiny_profile(1), "rayleigh", i, out=tmp_path / f"s{i}.nc",
                                    progress=False) for i in range(2)]
     many = gather([tmp_path / "s0.nc", tmp_path / "s1.nc"])
-    assert len(files) == 2
+    # shard i holds the i-th W_ob of the grid, and the one-shard run holds both
+    assert [f.wob.values.tolist() for f in files] == [[100.0], [220.0]] and one.wob.values.tolist() == [100.0, 220.0]
     for k in ("severe_count", "backward_count", "valid_count", "diverged_count", "sample_radial_rms",
               "sample_severity_index"):
         a, b = one[k].values, many[k].values

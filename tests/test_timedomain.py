@@ -4,32 +4,21 @@ Each test compares the integrator against something it does not compute itself:
 the closed-form response of a linear system, a static closed form from the section
 data, a conservation law, a limiting case, or a second, independent integration.
 Meshes are the smallest of Table 5.2 (``n``, 500 DOF) or a coarser custom mesh, and
-durations are seconds, so the module runs in well under a minute.
+durations are seconds.
 """
 
 from __future__ import annotations
 
-import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from drillstring import load_model
-from drillstring.config import ConfigError
 from drillstring.fem import DOF_PER_NODE, PHI, V, W
-from drillstring.regimes import identify, severity_index
-from drillstring.timedomain import (
-    DivergenceError,
-    SimulationResult,
-    StabilityError,
-    TimeDomainModel,
-    simulate,
-)
+from drillstring.integrator import simulate
+from drillstring.regimes import identify
+from drillstring.timedomain import DivergenceError, StabilityError, TimeDomainModel
 
 WOB = 220.0e3  # N, Sec. 5.1
 
@@ -255,7 +244,7 @@ def _rigid_rotation_unbalance(model, Omega, theta, absolute_speed):
         q[:, PHI::DOF_PER_NODE] = 0.0
         qd[:, PHI::DOF_PER_NODE] = Omega
         out = np.zeros((B, model.n_all))
-        model._unbalance(q, qd, np.zeros_like(q), np.array([theta]), out)
+        model.eccentric.add_forces(q, qd, np.zeros_like(q), np.array([theta]), out)
         return out[0]
     # nonlinear_forces takes the state relative to the rigid rotation: zero, with theta, Omega
     return model.nonlinear_forces(q, qd, np.zeros_like(q), np.array([theta]), np.array([Omega]))[0]
@@ -652,72 +641,6 @@ def test_relative_and_absolute_topdrive_formulations_agree(quiet_params, quiet_m
     assert speeds.min() < 0.5 * Omega  # a strong torsional transient (near stick)
     np.testing.assert_allclose(res.bit_speed[0], speeds, rtol=0, atol=1e-7 * Omega)
     assert np.all(res.v_obs == 0)
-
-
-# ------------------------------------------------------------------ regimes (synthetic signals)
-def _synthetic_result(t, bit, v, w, rpm):
-    n = t.size
-    steady_start = 0.8 * t[-1]
-    late = t >= steady_start
-    return SimulationResult(
-        t=t, bit_speed=bit[None], v_obs=v[None], w_obs=w[None], radial_ratio_max=np.zeros((1, n)),
-        rpm=np.array([rpm]), wob=WOB, damping=["rayleigh"], kind="reduced", geometric=False, dt=t[1] - t[0],
-        steady_bit_speed_max=np.array([bit[late].max()]), steady_bit_speed_min=np.array([bit[late].min()]),
-        steady_radial_ratio_max=np.array([0.5]), contact_any=np.array([False]), contact_steady=np.array([False]),
-        diverged=np.array([False]), diverged_time=np.array([np.nan]), wall_time_s=0.0, steady_start=steady_start,
-        observation_clearance=0.087)
-
-
-@pytest.mark.parametrize("direction", [+1, -1])
-def test_identify_whirl_direction_and_severity(direction):
-    rpm = 60.0
-    Omega = 2 * np.pi
-    t = np.arange(0, 100, 0.01)
-    f_whirl = 0.7  # Hz, on the FFT grid of the 20 s steady window
-    v = 1e-3 * np.cos(2 * np.pi * f_whirl * t)
-    w = direction * 1e-3 * np.sin(2 * np.pi * f_whirl * t)  # z = v + j w turns with +f (forward) or -f
-    bit = Omega * (1 + 0.5 * np.sin(2 * np.pi * 0.15 * t))
-    reg = identify(_synthetic_result(t, bit, v, w, rpm), 0.8, 0.121)
-    assert reg.whirl_frequency_hz[0] == pytest.approx(direction * f_whirl, abs=0.05)
-    assert bool(reg.backward_whirl[0]) is (direction < 0)
-    late = t >= 80
-    S = (bit[late].max() - bit[late].min()) / (2 * Omega)
-    assert reg.severity_index[0] == pytest.approx(S, rel=1e-12) and S == pytest.approx(0.5, rel=1e-3)
-    assert severity_index(bit.max(), bit.min(), Omega) == pytest.approx(0.5, rel=1e-6)
-    assert not reg.severe[0]
-    assert reg.rolling_whirl_hz[0] == pytest.approx(-Omega * 0.121 / 0.087 / (2 * np.pi), rel=1e-12)
-
-
-# ------------------------------------------------------------------ 10. command line
-def _cli(*args, timeout=240):
-    exe = Path(sys.executable).with_name("drillstring")
-    cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "drillstring.cli"]
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    return subprocess.run(cmd + list(args), capture_output=True, text=True, timeout=timeout, env=env)
-
-
-def test_cli_simulate_json():
-    proc = _cli("simulate", "--wob", "220", "--rpm", "40", "--damping", "rayleigh", "--model", "reduced",
-                "--duration", "5", "--json")
-    assert proc.returncode == 0, proc.stderr
-    out = json.loads(proc.stdout)
-    types = {"severity_index": float, "severe": bool, "whirl_frequency_hz": float, "backward_whirl": bool,
-             "contact": bool, "max_radial_over_clearance": float, "wall_time_s": float}
-    for key, typ in types.items():
-        assert key in out, key
-        assert type(out[key]) is typ, (key, out[key])
-    assert out["severity_index"] >= 0 and out["max_radial_over_clearance"] >= 0 and out["wall_time_s"] > 0
-    assert out["severe"] is (out["severity_index"] > 0.8)
-    assert out["backward_whirl"] is (out["whirl_frequency_hz"] < 0)
-    assert out["contact"] is (out["max_radial_over_clearance"] > 1)
-    assert out["dt"] == 0.01 and out["rpm"] == 40 and out["wob_kN"] == 220
-
-
-def test_cli_unstable_dt_fails_with_message():
-    proc = _cli("simulate", "--mesh", "n", "--modes", "100", "--duration", "1", "--dt", "1")
-    assert proc.returncode != 0
-    assert "unstable" in proc.stderr
-    assert proc.stdout == ""
 
 
 def test_model3_overdamped_modes_add_no_step_error(params):

@@ -1,8 +1,9 @@
-"""The torque budget of a run and the linear check of the torsional response (issue 25).
+"""The torque budget of a run and the linear check of the torsional response.
 
 * the budget's contact torque is the torque the integrator applied: a second evaluation of every
   nonlinear force on the stored state (:meth:`TimeDomainModel.nonlinear_forces`, the general path)
-  gives the same torsional forces as contact + unbalance;
+  gives the same torsional forces as contact + unbalance, and its three contact terms are the closed
+  forms of Coulomb friction, its regularisation and the eccentric lever arm on that state;
 * the linear check is a frequency-domain computation independent of the time integration: in the
   band the torques drive (above the first torsional mode), it must reproduce the simulated bit-speed
   fluctuation of a run with permanent contact;
@@ -15,7 +16,7 @@ import numpy as np
 import pytest
 
 from drillstring import load_model
-from drillstring.fem import DOF_PER_NODE, PHI
+from drillstring.fem import DOF_PER_NODE, PHI, V, W
 from drillstring.timedomain import TimeDomainModel
 from drillstring.torque_budget import (_physical, band_rms, budget_summary, record_window, torque_budget)
 
@@ -43,8 +44,55 @@ def test_budget_torques_are_the_applied_ones(contact_run):
     budget = b["contact_nodes"][n - s] + b["unbalance_nodes"][n - s]
     np.testing.assert_allclose(budget, applied, rtol=0, atol=1e-9 * np.abs(applied).max())
     assert np.abs(b["contact_nodes"][n - s]).max() > 0  # contact at that step
-    parts = b["coulomb"] + b["regularisation"] + b["eccentric_arm"]
-    np.testing.assert_allclose(parts, b["contact"], rtol=0, atol=1e-9 * np.abs(b["contact"]).max())
+
+
+def test_budget_contact_terms_are_their_closed_forms(contact_run):
+    """At a few steps of the window, from the stored state: N = k_s (r - r_c) on the touching nodes, the slip
+    u = R_o phi_dot + (v w_dot - w v_dot) / r, the friction force -mu N tanh(V_r u) along t = (-n_z, n_y);
+    Coulomb -mu N R_o sign(u), regularisation -mu N R_o (tanh(V_r u) - sign(u)) and the eccentric arm
+    -(e x f)_x with the mass centre's e = e_node (cos psi, sin psi), summed over the nodes.
+
+    The run's V_r = 1e4 s/m saturates tanh at its slip speeds (the regularisation term is nil), so the
+    same states are also evaluated with V_r = 1 s/m, where the regularisation is a sizeable share."""
+    model, win = contact_run
+    soft = TimeDomainModel(model.params.replace_value("contact.friction_regularisation", 1.0), "n", 160e3,
+                           kind="reduced", n_modes=60, modal=model.modal)
+    _check_contact_terms(model, win, torque_budget(model, win))
+    soft_terms = _check_contact_terms(soft, win, torque_budget(soft, win))
+    assert all(abs(reg) > 0.01 * scale for reg, scale in soft_terms), soft_terms  # not nil with the soft law
+
+
+def _check_contact_terms(model, win, b):
+    p = model.params
+    k, mu, vr = p.contact_stiffness, p.friction_coefficient, p.friction_regularisation
+    s, dt = win.start, win.dt
+    q = _physical(model, win.x)
+    ro, rc = model.R_o, model.r_c
+    checked = []  # (regularisation term, its scale) at each step
+    for n in (s + 7, (s + win.t.size) // 2, win.t.size - 1):
+        qd = (q[n] - q[n - 1]) / dt
+        v, w = q[n, V::DOF_PER_NODE], q[n, W::DOF_PER_NODE]
+        vd, wd = qd[V::DOF_PER_NODE], qd[W::DOF_PER_NODE]
+        phi_abs = q[n, PHI::DOF_PER_NODE] + win.Omega * win.t[n]
+        phid_abs = qd[PHI::DOF_PER_NODE] + win.Omega
+        r = np.hypot(v, w)
+        on = r > rc
+        assert on.any(), n
+        ny, nz = v[on] / r[on], w[on] / r[on]
+        N = k * (r[on] - rc[on])
+        u = ro[on] * phid_abs[on] + (v[on] * wd[on] - w[on] * vd[on]) / r[on]
+        friction = -mu * N * np.tanh(vr * u)  # along t
+        fy, fz = -N * ny - friction * nz, -N * nz + friction * ny
+        psi = phi_abs[on] + model.node_phase[on]
+        ey, ez = model.node_e[on] * np.cos(psi), model.node_e[on] * np.sin(psi)
+        scale = np.sum(mu * N * ro[on])
+        assert b["coulomb"][n - s] == pytest.approx(np.sum(-mu * N * ro[on] * np.sign(u)), rel=1e-9)
+        assert b["regularisation"][n - s] == pytest.approx(
+            np.sum(-mu * N * ro[on] * (np.tanh(vr * u) - np.sign(u))), abs=1e-9 * scale)
+        assert b["eccentric_arm"][n - s] == pytest.approx(np.sum(-(ey * fz - ez * fy)), abs=1e-9 * scale)
+        assert abs(b["eccentric_arm"][n - s]) > 1e-6 * scale  # the mass-centre lever arm is in use
+        checked.append((b["regularisation"][n - s], scale))
+    return checked
 
 
 def test_linear_check_reproduces_the_driven_band(contact_run):

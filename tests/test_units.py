@@ -16,7 +16,8 @@ import warnings
 import pytest
 
 from drillstring import checks, load_model, load_profile
-from drillstring.config import ConfigError, ImplausibleValueWarning, config_dir, load_yaml
+from drillstring.config import ConfigError, config_dir, load_yaml
+from drillstring.units import ImplausibleValueWarning, quantity_leaves
 from drillstring.fem import DrillString
 
 
@@ -62,6 +63,24 @@ def test_a_wrong_dimension_is_refused_naming_key_unit_and_dimension(document):
     msg = _error(_set(document, ("material", "youngs_modulus"), 210, "furlongs"))
     assert "material.youngs_modulus.unit = 'furlongs'" in msg
     assert "[length]" in msg and "'Pa'" in msg and "[mass] / [length] / [time] ** 2" in msg
+
+
+def test_every_bad_unit_is_one_line_and_the_good_ones_are_converted(document):
+    """convert_units on a document directly: a line per unit that does not convert, the others in place."""
+    import json
+
+    from drillstring.units import convert_units
+
+    schema = json.loads((config_dir() / "schema" / "model.schema.json").read_text())
+    _set(document, ("material", "youngs_modulus"), 210, "GPa")
+    _set(document, ("contact", "stiffness"), 1e6, "newtons per banana")
+    _set(document, ("borehole", "diameter"), 0.4, "s")
+    lines = convert_units(document, schema, "m.yaml")
+    assert [line.split(":")[1].strip() for line in lines] == ["borehole.diameter.unit = 's'",  # document order
+                                                              "contact.stiffness.unit = 'newtons per banana'"]
+    assert all(line.startswith("m.yaml: ") for line in lines)
+    assert document["material"]["youngs_modulus"] == {"value": 210.0e9, "unit": "Pa", "source": "test"}
+    assert document["borehole"]["diameter"]["unit"] == "s"  # left as given: the loader refuses it
 
 
 def test_an_unknown_unit_is_refused(document):
@@ -153,7 +172,7 @@ def test_every_shipped_file_is_in_its_declared_units_and_plausible():
             load_profile(f)
     import json
 
-    from drillstring.config import _extend, _quantity_schemas
+    from drillstring.config import _extend
 
     loaded = []  # the documents as written, before any conversion
     for f in files:
@@ -163,7 +182,7 @@ def test_every_shipped_file_is_in_its_declared_units_and_plausible():
 
     for document, schema_name in loaded:
         raw = json.loads((config_dir() / "schema" / schema_name).read_text())
-        leaves = list(_quantity_schemas(raw, document))
+        leaves = list(quantity_leaves(raw, document))
         assert len(leaves) > 30
         for where, leaf, props in leaves:  # written in the declared unit: nothing was converted
             assert leaf["unit"] == props["unit"]["x-unit"], (where, leaf["unit"])

@@ -1,19 +1,18 @@
-"""Compiled per-step loops of the restricted central-difference kernel (issue 11).
+"""Compiled per-step loops of the restricted central-difference kernel.
 
 numba (``_jit``, the options of :mod:`drillstring._numba`: ``error_model="numpy"``, IEEE arithmetic, no ``fastmath``) fuses the
-elementwise work of one step of :class:`drillstring.timedomain._RestrictedForces` and of the diagonal update of
-:class:`drillstring.timedomain.CentralDifference` into single passes, instead of a dozen numpy
-passes with temporaries.  The formulas are those of the model (``TimeDomainModel._unbalance_at_gauss_points``,
+elementwise work of one step of :class:`drillstring.projected_forces.RestrictedForces` and of the diagonal update of
+:class:`drillstring.integrator.CentralDifference` into single passes, instead of a dozen numpy
+passes with temporaries.  The formulas are those of the model (``EccentricElements.at_gauss_points``,
 :func:`drillstring.forces.wall_contact`, :func:`drillstring.forces.bit_torque`); only the order of
 the floating-point operations differs (round-off, 1e-16 relative).
 
 ``error_model="numpy"``: a division by zero gives IEEE inf or NaN, as in numpy, instead of raising
 ``ZeroDivisionError``.  The check that numba's default (``"python"``) model puts in front of every
-division is a branch inside the loops over the members, which keeps LLVM from vectorising them:
-with the numpy model the unbalance pass at B = 63 takes half the time (0.48 against 0.96 ms a step,
-measured on this machine).  The divisors (``dt``, ``dt^2``, ``r`` where ``r > r_c``, ``1 + a3 w^2``,
+division is a branch inside the loops over the members, which keeps LLVM from vectorising them.
+The divisors (``dt``, ``dt^2``, ``r`` where ``r > r_c``, ``1 + a3 w^2``,
 ``h``) are never zero, the Newton denominator of :func:`bit_newton` only by accident; an inf or NaN
-then reaches :meth:`CentralDifference.blown_up`, as in the numpy reference path.
+then reaches :meth:`CentralDifference.blown_up`, as in the numpy path.
 
 Layout: nodal and Gauss-point arrays are ``(rows, B)``, the batch axis last and contiguous, so
 the inner loops run over the members (SIMD) and the projections are plain GEMMs
@@ -79,21 +78,32 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
 
 
 @_jit()
-def unbalance(first, dt, theta, Omega, lo, Uy, Uy1, Uy2, Ay, Uz, Uz1, Uz2, Az,
-              Ph, Ph1, dPh1, dPh, el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph,
-              Fy, Fz, Fph, ca, sa, dd, big, work, FV, FW, FP):
+def unbalance(first, dt, theta, Omega, lo, lateral, twist, elements, forces, scratch):
     """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
 
-    ``U*``, ``U*1``, ``U*2`` (rows + 1, B): projections of this step and the two before (the last row is a
-    zero row standing for constrained DOF); ``A*`` receives the accelerations
-    ``((U - U1) - (U1 - U2)) / dt^2`` (rows ``lo`` on).  ``Ph*`` the torsion angle at every node (the
-    last row: zero), ``dPh1`` its previous increments; ``dPh`` receives this step's increments (the
-    rows ``el_a[0]`` to ``el_b[-1]``).  Element ``k``: nodes ``el_a[k]``, ``el_b[k]`` (rows of ``Ph``), torsion weights
-    ``na[k, g]``, ``nb[k, g]`` at its Gauss points, lateral shape-function rows ``iy[k, j]`` with
-    coefficients ``cy[k, g, j]`` (``iz``, ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase
-    ``(cos, sin)(alpha_0)`` in ``cph``, ``sph``; ``cont[k]``: node a is node b of element ``k - 1``.
-    Writes ``Fy``, ``Fz`` (rows ``lo`` on) and ``Fph`` (every row) from zero.  ``ca``, ``sa``, ``dd``, ``big``: (B,) scratch; ``work`` (4, B), ``FV``, ``FW``, ``FP`` (n_g, B) scratch.
+    The operands come in five tuples (numba unpacks them at compile time, so the loops are those of
+    separate arguments):
+
+    * ``lateral = (Uy, Uy1, Uy2, Ay, Uz, Uz1, Uz2, Az)``: ``U*``, ``U*1``, ``U*2`` (rows + 1, B) the
+      projections of this step and the two before (the last row is a zero row standing for constrained
+      DOF); ``A*`` receives the accelerations ``((U - U1) - (U1 - U2)) / dt^2`` (rows ``lo`` on);
+    * ``twist = (Ph, Ph1, dPh1, dPh)``: ``Ph*`` the torsion angle at every node (the last row: zero),
+      ``dPh1`` its previous increments; ``dPh`` receives this step's increments (the rows ``el_a[0]`` to
+      ``el_b[-1]``);
+    * ``elements = (el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph)``: element ``k`` has the
+      nodes ``el_a[k]``, ``el_b[k]`` (rows of ``Ph``), the torsion weights ``na[k, g]``, ``nb[k, g]`` at its
+      Gauss points, lateral shape-function rows ``iy[k, j]`` with coefficients ``cy[k, g, j]`` (``iz``,
+      ``cz`` for w), weights ``scale[k, g] = rho A e h w_g``, the phase ``(cos, sin)(alpha_0)`` in ``cph``,
+      ``sph``; ``cont[k]``: node a is node b of element ``k - 1``;
+    * ``forces = (Fy, Fz, Fph)``: written from zero, ``Fy``, ``Fz`` rows ``lo`` on, ``Fph`` every row;
+    * ``scratch = (ca, sa, dd, big, work, FV, FW, FP)``: ``ca``, ``sa``, ``dd``, ``big`` (B,), ``work``
+      (4, B), ``FV``, ``FW``, ``FP`` (n_g, B).
     """
+    Uy, Uy1, Uy2, Ay, Uz, Uz1, Uz2, Az = lateral
+    Ph, Ph1, dPh1, dPh = twist
+    el_a, el_b, cont, na, nb, iy, cy, iz, cz, scale, cph, sph = elements
+    Fy, Fz, Fph = forces
+    ca, sa, dd, big, work, FV, FW, FP = scratch
     nr, B = Uy.shape
     dt2 = dt * dt
     for U, U1, U2, A, F in ((Uy, Uy1, Uy2, Ay, Fy), (Uz, Uz1, Uz2, Az, Fz)):  # one family a loop: vectorised

@@ -15,6 +15,7 @@ import warnings
 import numpy as np
 
 from .config import ConfigError, OneLineParser, load_model, one_line_warning
+from .damping import MODELS
 
 
 def _modal(args) -> int:
@@ -50,7 +51,8 @@ MODEL_KINDS = {"reduced": ("reduced", False), "simplified": ("full", False), "co
 
 def _simulate(args) -> int:
 
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     params = load_model(args.config)
     kind, geometric = MODEL_KINDS[args.model]
@@ -173,7 +175,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Integrate one drilling condition and identify its regime (Sec. 5.3).")
     s.add_argument("--wob", type=_non_negative("--wob"), default=220.0, help="weight on bit W_ob in kN (default 220)")
     s.add_argument("--rpm", type=_positive(float, "--rpm"), default=40.0, help="top-drive speed in rpm (default 40)")
-    s.add_argument("--damping", choices=["rayleigh", "adapted", "polynomial"], default="rayleigh",
+    s.add_argument("--damping", choices=list(MODELS), default="rayleigh",
                    help="lateral damping model of chapter 4 (default rayleigh)")
     s.add_argument("--model", choices=list(MODEL_KINDS), default="reduced",
                    help="reduced: modal reduction of the simplified model; simplified: every DOF, without the "
@@ -197,7 +199,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     mp = sub.add_parser("map", help="dynamic map over W_ob x top speed",
                         description="Severity and whirl maps of the reduced model over the profile's grid (Sec. 5.3.3).")
-    mp.add_argument("--damping", choices=["rayleigh", "adapted", "polynomial"], default="rayleigh",
+    mp.add_argument("--damping", choices=list(MODELS), default="rayleigh",
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
     mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")

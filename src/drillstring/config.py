@@ -8,6 +8,9 @@ stabilizers inside the string).  Every problem is reported with the key, the val
 and what is allowed, e.g.::
 
     config/model.yaml: sections[1].length.value = -5.0: must be > 0
+
+A quantity given in another unit than the schema declares is converted first, and a value outside
+its plausible range is warned about (:mod:`drillstring.units`).
 """
 
 from __future__ import annotations
@@ -20,12 +23,14 @@ import json
 import math
 import warnings
 from dataclasses import dataclass, field
-from decimal import Decimal
 from pathlib import Path
 from typing import Any, Mapping
 
 import jsonschema
 import yaml
+
+from .units import ImplausibleValueWarning, convert_units, implausible_values, one_line_warning
+from .units import key_path as _path  # the key path every message names
 
 __all__ = [
     "ConfigError",
@@ -86,6 +91,22 @@ def load_cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]
                           f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
 
 
+def load_case_groups(path: str | Path | None = None) -> dict[str, list[str]]:
+    """Which cases each computation of the workflow runs: group -> case ids, from the ``case_groups``
+    block of the claims registry (default ``config/claims.yaml``), each id one of its ``cases``."""
+    path = Path(path) if path is not None else config_dir() / "claims.yaml"
+    doc, _ = _read(path)
+    groups = doc.get("case_groups") if isinstance(doc, dict) else None
+    if not isinstance(groups, dict) or not all(isinstance(v, list) for v in groups.values()):
+        raise ConfigError(f"{path}: needs a mapping 'case_groups' (group -> list of case ids)")
+    known = load_cases(path)
+    for group, ids in groups.items():
+        unknown = [c for c in ids if c not in known]
+        if unknown:
+            raise ConfigError(f"{path}: case_groups.{group}: cases {unknown} unknown; the cases are {list(known)}")
+    return {str(g): [str(c) for c in ids] for g, ids in groups.items()}
+
+
 def _problems(lines: list[str]) -> ConfigError:
     """One line per problem: a single problem is the whole message, several follow a count."""
     if len(lines) == 1:
@@ -106,11 +127,12 @@ def _non_finite(node, where=()) -> list[tuple[tuple, float]]:
     return []
 
 
-def _path(parts) -> str:
-    out = ""
-    for p in parts:
-        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
-    return out or "<root>"
+def _refuse_non_finite(document, origin: str, note: str = "") -> None:
+    """Refuse every NaN or infinite number of the document, one line each (``note`` says at which stage)."""
+    bad = _non_finite(document)
+    if bad:
+        raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number{note}"
+                         for where, value in bad])
 
 
 def _describe(error: jsonschema.ValidationError) -> str:
@@ -158,15 +180,12 @@ def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
     if not isinstance(document, Mapping):
         raise ConfigError(f"{origin}: must be a mapping of parameters (YAML keys), got {type(document).__name__} "
                           f"{str(document)[:60]!r}")
-    bad = _non_finite(document)
-    if bad:
-        raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number" for where, value in bad])
+    _refuse_non_finite(document, origin)
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
-    _convert_units(document, schema, origin)
-    bad = _non_finite(document)  # a conversion can overflow: 1e300 GPa
-    if bad:
-        raise _problems([f"{origin}: {_path(where)} = {value!r}: must be a finite number (after converting its unit to "
-                         f"the declared one)" for where, value in bad])
+    problems = convert_units(document, schema, origin)
+    if problems:
+        raise _problems(problems)
+    _refuse_non_finite(document, origin, " (after converting its unit to the declared one)")  # 1e300 GPa overflows
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
     if errors:
@@ -178,170 +197,9 @@ def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
             else:
                 lines.append(f"{origin}: {where} = {e.instance!r}: {_describe(e)}")
         raise _problems(lines)
-    lines = _plausibility(document, schema, origin)
+    lines = implausible_values(document, schema, origin)
     for line in lines:
         warnings.warn(line, ImplausibleValueWarning, stacklevel=3)
-    return lines
-
-
-# ---------------------------------------------------------------------------------------------- units
-# Every quantity leaf of a schema declares the unit the code computes in (``"x-unit"`` on its
-# ``unit`` property; SI for the model, kN / rpm / s for the profiles).  A file may give another unit
-# of the same dimension: it is converted here, before validation, the cross-checks and the hash read
-# the value, so 210 GPa and 210.0e+9 Pa are one model with one parameter hash.  pint parses and
-# converts the units (README, Dependencies); it is imported only when a file uses a unit other than
-# the declared one, so loading the shipped files does not pay for it.
-
-_DIMENSIONLESS = {"-", "", "1", "dimensionless"}
-
-
-class ImplausibleValueWarning(UserWarning):
-    """A parameter lies outside the range the schema states as physically plausible (a warning, not a refusal)."""
-
-
-def one_line_warning(message, category, filename, lineno, line=None, _default=warnings.formatwarning):
-    """``warnings.formatwarning`` for the command line and the Snakefile: an implausible parameter in one line
-    (``drillstring: warning: ...``), every other warning as Python shows it."""
-    if issubclass(category, ImplausibleValueWarning):
-        return f"drillstring: warning: {message}\n"
-    return _default(message, category, filename, lineno, line)
-
-
-_UNITS = None
-
-
-def _unit_registry():
-    global _UNITS
-    if _UNITS is None:
-        import pint
-
-        # Decimal arithmetic: a factor defined by decimals is exact (1 ft is 0.3048 m, not 0.30479999999999996)
-        _UNITS = pint.UnitRegistry(non_int_type=Decimal)
-    return _UNITS
-
-
-def _parse_unit(text: str):
-    """A pint quantity of 1 in the unit ``text``; ``-`` (and '', '1') is dimensionless."""
-    ureg = _unit_registry()
-    return ureg.Quantity(Decimal(1)) if text.strip() in _DIMENSIONLESS else ureg.Quantity(Decimal(1), text)
-
-
-def _angle_power(q) -> Decimal:
-    """The power of the angle in a unit (rpm: 1, Hz: 0).  pint counts the radian as 1, so rpm and Hz would
-    convert into each other with a factor 2 pi off; a conversion must keep the angle's power."""
-    return Decimal(dict(q.to_root_units().unit_items()).get("radian", 0))
-
-
-def _unit_factor(given: str, declared: str) -> Decimal:
-    """The exact factor from ``given`` to ``declared``; raises ValueError with the reason in words."""
-    try:
-        qd = _parse_unit(declared)
-    except Exception:  # noqa: BLE001 - pint raises many kinds; a label such as '1-based index'
-        raise ValueError(f"the only unit allowed is {declared!r}") from None
-    try:
-        qg = _parse_unit(given)
-        same_dimension = qg.dimensionality == qd.dimensionality
-    except Exception:  # noqa: BLE001 - pint's parser raises KeyError, AttributeError, ... for odd strings
-        raise ValueError(f"is not a unit pint knows; give {declared!r} or another unit of "
-                         f"{'no dimension' if qd.dimensionless else qd.dimensionality}") from None
-    if not same_dimension:
-        dim = "dimensionless" if qd.dimensionless else str(qd.dimensionality)
-        got = "dimensionless" if qg.dimensionless else str(qg.dimensionality)
-        raise ValueError(f"has dimension {got}; expected {dim}, the dimension of {declared!r}")
-    pg, pd = _angle_power(qg), _angle_power(qd)
-    if pg != pd:
-        def angle(u, p):
-            return f"{u!r} has {'no angle' if p == 0 else f'an angle to the power {p}'}"
-        raise ValueError(f"{angle(given, pg)} and the declared {angle(declared, pd)}; pint takes the radian as 1, so "
-                         f"they would convert with a factor 2 pi off (1 rpm is 1/60 Hz): give {declared!r} or a unit "
-                         f"with the same angle")
-    try:
-        factor = qg.to(qd.units).magnitude
-        offset = qg.units != qd.units and _unit_registry().Quantity(Decimal(0), qg.units).to(qd.units).magnitude != 0
-    except Exception as exc:  # noqa: BLE001
-        raise ValueError(f"does not convert to {declared!r} ({type(exc).__name__})") from None
-    if offset:
-        raise ValueError(f"has an offset from {declared!r} (like degC and K); give {declared!r}")
-    return Decimal(factor)
-
-
-def _scaled(value, factors):
-    """``value`` times the factor (numbers, nested lists); several factors apply to the last axis."""
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return value
-    if isinstance(value, (int, float)):
-        # the decimal of the value times the exact factor, rounded once: 149.2 mm is 0.1492 m (not
-        # 0.14920000000000003) and 180 deg is the float of pi, so a converted file has the hash of its SI twin
-        scaled = float(Decimal(repr(float(value))) * factors[0])
-        return int(scaled) if isinstance(value, int) and scaled.is_integer() else scaled  # 100000 N: 100 kN
-    if isinstance(value, list):
-        if len(factors) > 1 and value and not any(isinstance(v, list) for v in value):
-            if len(value) != len(factors):
-                return value  # the schema reports the shape
-            return [_scaled(v, [f]) for v, f in zip(value, factors)]
-        return [_scaled(v, factors) for v in value]
-    return value
-
-
-def _quantity_schemas(schema, document, where=()):
-    """(key path, leaf of the document, its schema) for every quantity ``{value, unit, source}``."""
-    if isinstance(document, Mapping) and isinstance(schema, Mapping):
-        props = schema.get("properties", {})
-        if {"value", "unit", "source"} <= set(props):
-            yield where, document, props
-            return
-        for key, sub in document.items():
-            if key in props:
-                yield from _quantity_schemas(props[key], sub, where + (key,))
-    elif isinstance(document, list) and isinstance(schema, Mapping) and "items" in schema:
-        for i, sub in enumerate(document):
-            yield from _quantity_schemas(schema["items"], sub, where + (i,))
-
-
-def _convert_units(document: dict, schema: Mapping, origin: str) -> None:
-    """Convert every quantity given in another unit than its declared one, in place; one line per bad unit."""
-    problems = []
-    for where, leaf, props in _quantity_schemas(schema, document):
-        declared = props["unit"].get("x-unit")
-        if declared is None:
-            raise AssertionError(f"schema: {_path(where)} declares no unit (x-unit)")
-        given = leaf.get("unit")
-        if not isinstance(given, str) or "value" not in leaf or given == declared:
-            continue  # the same unit (the fast path), or a shape the validation reports
-        if given.strip() in _DIMENSIONLESS and declared.strip() in _DIMENSIONLESS:
-            leaf["unit"] = declared
-            continue
-        parts_given = [p.strip() for p in given.split(",")]
-        parts_declared = [p.strip() for p in declared.split(",")]
-        if len(parts_given) != len(parts_declared):
-            problems.append(f"{origin}: {_path(where)}.unit = {given!r}: must have {len(parts_declared)} "
-                            f"comma-separated unit(s), one per column, like {declared!r}")
-            continue
-        try:
-            factors = [_unit_factor(g, d) for g, d in zip(parts_given, parts_declared)]
-        except ValueError as exc:
-            problems.append(f"{origin}: {_path(where)}.unit = {given!r}: {exc}")
-            continue
-        leaf["value"] = _scaled(leaf["value"], factors)
-        leaf["unit"] = declared
-    if problems:
-        raise _problems(problems)
-
-
-def _plausibility(document: dict, schema: Mapping, origin: str) -> list[str]:
-    """A warning line for every number outside its leaf's stated plausible range (``x-plausible``)."""
-    lines = []
-    for where, leaf, props in _quantity_schemas(schema, document):
-        rule = props["value"].get("x-plausible")
-        if rule is None:
-            continue
-        lo, hi = rule["range"]
-        values = leaf["value"] if isinstance(leaf["value"], list) else [leaf["value"]]
-        for v in values:
-            if isinstance(v, (int, float)) and not isinstance(v, bool) and not lo <= v <= hi:
-                lines.append(f"{origin}: {_path(where)}.value = {v!r} {leaf['unit']}: outside the plausible range "
-                             f"[{lo:g}, {hi:g}] {leaf['unit']} ({rule['source']}); the run goes on")
-                break
     return lines
 
 
@@ -401,22 +259,24 @@ def _value(node: Mapping) -> Any:
     return node["value"]
 
 
+def _values(node, number=None):
+    """The document with every quantity ``{value, unit, source}`` replaced by its value; ``number``, when
+    given, maps every number (not a bool), e.g. ``float`` for the hash's canonical form."""
+    if isinstance(node, Mapping):
+        if set(node) >= {"value", "unit", "source"}:
+            return _values(node["value"], number)
+        return {k: _values(v, number) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_values(v, number) for v in node]
+    if number is not None and isinstance(node, (int, float)) and not isinstance(node, bool):
+        return number(node)
+    return node
+
+
 def parameter_hash(document: Mapping) -> str:
     """Short SHA-256 of the canonical JSON of a parameter document: the values only, in the declared units
     (the loader has converted them), every number as a float, so ``100`` and ``100.0`` kN are one value."""
-
-    def strip(node):
-        if isinstance(node, Mapping):
-            if set(node) >= {"value", "unit", "source"}:
-                return strip(node["value"])
-            return {k: strip(v) for k, v in sorted(node.items())}
-        if isinstance(node, list):
-            return [strip(v) for v in node]
-        if isinstance(node, (int, float)) and not isinstance(node, bool):
-            return float(node)
-        return node
-
-    canonical = json.dumps(strip(document), sort_keys=True, separators=(",", ":"))
+    canonical = json.dumps(_values(document, number=float), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
 
@@ -713,15 +573,7 @@ def load_profile(name_or_path: str | Path | Mapping = "paper") -> Profile:
         doc, origin = _read(p)
         origin = str(p)
     _validate(doc, "profile.schema.json", origin)
-
-    def strip(node):
-        if isinstance(node, Mapping):
-            if set(node) >= {"value", "unit", "source"}:
-                return node["value"]
-            return {k: strip(v) for k, v in node.items()}
-        return node
-
-    values = strip(doc)
+    values = _values(doc)
     if not isinstance(name_or_path, Mapping) and values["profile"] != Path(origin).stem:
         raise ConfigError(f"{origin}: profile = {values['profile']!r}: must equal the file name "
                           f"{Path(origin).stem!r} (results and figures land in folders named after it)")

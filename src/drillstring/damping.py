@@ -211,3 +211,29 @@ def rayleigh_damping_matrix(M, K, model: DampingModel):
 def torsional_damping_matrix(M_T, K_T, params: ModelParameters):
     """``C_T = b1 M_T + b2 K_T`` (Eq. 4.2)."""
     return params.damping["torsional_b1"] * M_T + params.damping["torsional_b2"] * K_T
+
+
+def torsional_modal_damping(omega, params: ModelParameters) -> np.ndarray:
+    """Diagonal ``b1 + b2 w^2`` (1/s) of ``Phi^T C_T Phi`` for mass-normalised torsional modes ``omega``
+    (rad/s): :func:`torsional_damping_matrix` in modal coordinates."""
+    return params.damping["torsional_b1"] + params.damping["torsional_b2"] * np.asarray(omega) ** 2
+
+
+def fit_report(params: ModelParameters, omega_1: float, omega_modes) -> dict[str, dict]:
+    """Every lateral law made dimensional with ``omega_1`` (rad/s), law by law: its dimensionless and
+    dimensional coefficients, the points of Table 4.1 it uses (1-based), its residual norm, its largest
+    residual on the used points, and its ratio at the natural frequencies ``omega_modes`` (rad/s)."""
+    wstar, xi = reference_points(params)
+    report = {}
+    for name in MODELS:
+        dm = damping_model(params, name, omega_1)
+        used = dm.fit.used_points
+        report[name] = {
+            "dimensionless": dict(zip(dm.fit.names, dm.fit.coefficients.tolist())),
+            "dimensional": dm.dimensional_coefficients,
+            "used_points": (used + 1).tolist(),
+            "residual_norm": dm.fit.residual_norm,
+            "max_abs_residual_used": float(np.max(np.abs(dm.fit.ratio(wstar[used]) - xi[used]))),
+            "ratio_at_modes": dm.ratio(omega_modes).tolist(),
+        }
+    return report

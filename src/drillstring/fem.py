@@ -24,7 +24,7 @@ import scipy.sparse as sps
 
 from . import _generated_elements as gen
 from .config import ConfigError, ModelParameters
-from .shape import hermite
+from .shape import element_rows, hermite
 
 __all__ = [
     "DOF_PER_NODE",
@@ -273,11 +273,12 @@ class DrillString:
             e = int(np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, self.mesh.n_elements - 1))
             t = (x - nodes[e]) / length[e]
             h = length[e]
-            n_lat = np.array(hermite(t, h))
+            Nv, Nw, _ = element_rows(t, h)  # theta_z = v', theta_y = -w': the signs are the rows'
             base = DOF_PER_NODE * e
-            for comp, slope, sign in ((V, THETA_Z, 1.0), (W, THETA_Y, -1.0)):
-                d = np.array([base + comp, base + slope, base + DOF_PER_NODE + comp, base + DOF_PER_NODE + slope])
-                nvec = n_lat * np.array([1.0, sign, 1.0, sign])
+            for comp, slope, row in ((V, THETA_Z, Nv), (W, THETA_Y, Nw)):
+                local = (comp, slope, DOF_PER_NODE + comp, DOF_PER_NODE + slope)
+                d = np.array([base + k for k in local])
+                nvec = np.array([float(row[k]) for k in local])
                 K[np.ix_(d, d)] = K[np.ix_(d, d)].toarray() + k * np.outer(nvec, nvec)
         return K.tocsr()
 

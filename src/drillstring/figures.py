@@ -72,12 +72,12 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from .config import ModelParameters, Profile, load_model, load_profile
-from .provenance import atomic_path, read_npz, save_figure, stamp, write_json
+from .provenance import ROOT, atomic_path, save_figure, stamp, write_json
+from .results_io import check_parameter_hash, result_stamp
 
-__all__ = ["REPOSITORY", "SINGLE", "DOUBLE", "TALL", "DPI", "JOB_VARIABLE", "JobError", "FigureContext", "context",
+__all__ = ["SINGLE", "DOUBLE", "TALL", "DPI", "JOB_VARIABLE", "JobError", "FigureContext", "context",
            "read_index", "family_members", "read_job", "style", "label_panels"]
 
-REPOSITORY = Path(__file__).resolve().parents[2]
 
 # Figure sizes in inches: one panel, two panels side by side, one tall panel (depth plots).
 SINGLE = (6.0, 4.0)
@@ -87,6 +87,8 @@ DPI = 150
 
 # Provenance of an input result file copied into the figure's stamp.
 _TRACED = ("code_version", "created", "parameter_hash", "profile_hash")
+# What a warning about a result made with other parameters or another profile advises.
+_RERUN = "the figure may not match the parameters (rerun the workflow step)"
 
 # Which workflow step writes each result file, for the error message of FigureContext.result.
 _PRODUCERS = {
@@ -99,7 +101,7 @@ _PRODUCERS = {
 
 
 JOB_VARIABLE = "DRILLSTRING_JOB"
-INDEX = REPOSITORY / "notebooks" / "index.yaml"
+INDEX = ROOT / "notebooks" / "index.yaml"
 _JOB_KEYS = {"figure", "family", "member", "text", "size", "profile", "model", "inputs", "outputs"}
 
 
@@ -144,7 +146,8 @@ class FigureContext:
         return self.declared is not None
 
     def input(self, role: str, default: str | None = None) -> Path:
-        """The result file the figure reads as ``role``, with its provenance recorded.
+        """The result file the figure reads as ``role``, with its provenance recorded and its parameters
+        checked (:func:`drillstring.results_io.check_parameter_hash`).
 
         With a job: exactly the path the rule declared for ``role`` (``default`` is ignored); a
         role the job does not declare is an error, so a notebook cannot read an undeclared
@@ -191,17 +194,19 @@ class FigureContext:
     def _record(self, role: str, path: Path, filename: str) -> Path:
         if not path.exists():
             step = _PRODUCERS.get(Path(filename).name, Path(filename).stem)
-            rel = path.relative_to(REPOSITORY) if path.is_absolute() and path.is_relative_to(REPOSITORY) else path
+            rel = path.relative_to(ROOT) if path.is_absolute() and path.is_relative_to(ROOT) else path
             raise FileNotFoundError(
                 f"{path} does not exist; make it with\n"
                 f"  python -m drillstring.workflow {step} --profile {self.profile_name} --out {rel}"
             )
-        meta = _result_metadata(path)
+        meta = result_stamp(path)
         self._inputs[role] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
-        for key, current in (("parameter_hash", self.params.hash), ("profile_hash", self.profile.hash)):
-            if meta.get(key) not in (None, current):
-                warnings.warn(f"{path} was made with {key} {meta[key]}, the current one is {current}; "
-                              f"the figure may not match the parameters (rerun the workflow step)", stacklevel=3)
+        check_parameter_hash(path, self.params, meta, advice=_RERUN, stacklevel=3)
+        # A gathered map carries its profile document: its reader compares the one section that made it
+        # (results_io.read_gathered), since the other sections of the profile may change freely.
+        if "profile_document" not in meta and meta.get("profile_hash") not in (None, self.profile.hash):
+            warnings.warn(f"{path} was made with profile_hash {meta['profile_hash']}, the current one is "
+                          f"{self.profile.hash}; {_RERUN}", stacklevel=3)
         return path
 
     def roles(self, prefix: str, default: str | None = None) -> list[str]:
@@ -292,15 +297,6 @@ class FigureContext:
         print(f"wrote {path}")
 
 
-def _result_metadata(path: Path) -> dict:
-    """The provenance stamp stored in a result file (``.json`` or ``.npz``), or {} if it has none."""
-    if path.suffix == ".json":
-        return dict(json.loads(path.read_text()).get("metadata", {}))
-    if path.suffix == ".npz":
-        return read_npz(path)[1]
-    return {}
-
-
 def read_index(path: Path | None = None) -> dict[str, dict]:
     """The figure entries of ``notebooks/index.yaml`` (number, chapter, caption; family, member, text)."""
     import yaml
@@ -352,8 +348,8 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
                            f"{'family ' + repr(family) if family else 'the single figure ' + repr(name)}")
         size = str(job.get("size", "paper"))
         outputs = dict(job.get("outputs", {}))
-        figures_dir = Path(outputs["png"]).parent if "png" in outputs else REPOSITORY / "figures" / size
-        ctx = FigureContext(name=figure, profile_name=size, results=REPOSITORY / "results" / size,
+        figures_dir = Path(outputs["png"]).parent if "png" in outputs else ROOT / "figures" / size
+        ctx = FigureContext(name=figure, profile_name=size, results=ROOT / "results" / size,
                             figures=figures_dir, model_file=job.get("model") or None,
                             profile_file=job.get("profile") or None, family=family,
                             member=dict(job.get("member", {})), text=dict(job.get("text", {})),
@@ -371,8 +367,8 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
                                f"(its figures: {sorted(members)})")
             member, text = dict(members[figure].get("member", {})), dict(members[figure].get("text", {}))
         ctx = FigureContext(name=figure, profile_name=profile,
-                            results=Path(os.environ.get("DRILLSTRING_RESULTS", REPOSITORY / "results" / profile)),
-                            figures=Path(os.environ.get("DRILLSTRING_FIGURES", REPOSITORY / "figures" / profile)),
+                            results=Path(os.environ.get("DRILLSTRING_RESULTS", ROOT / "results" / profile)),
+                            figures=Path(os.environ.get("DRILLSTRING_FIGURES", ROOT / "figures" / profile)),
                             model_file=os.environ.get("DRILLSTRING_MODEL") or None, profile_file=profile_file,
                             family=family, member=member, text=text)
     ctx.profile  # fail early on an unknown profile name, before any computing

@@ -36,8 +36,9 @@ side of ``M q'' + K q = f_in`` (Eq. 3.45)::
 The derivation (:func:`force_densities`) runs once;
 ``python -m drillstring.geometric`` (or :func:`write_generated`) writes the numeric
 code to ``_generated_geometric.py``.  At run time :class:`GeometricNonlinearity`
-imports only that file and numpy: the element integrals are evaluated by
-Gauss-Legendre quadrature, vectorised over the batch and the elements.
+imports only that file, numpy and :mod:`drillstring.shape`: the element integrals are evaluated by
+Gauss-Legendre quadrature (:func:`drillstring.shape.gauss_legendre_unit`), vectorised over the batch
+and the elements.
 """
 
 from __future__ import annotations
@@ -45,6 +46,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+
+from .shape import gauss_legendre_unit
 
 try:
     from . import _generated_geometric as gen
@@ -375,10 +378,10 @@ class GeometricNonlinearity:
             "GI": (p.shear_modulus * ep["Ixx"]).reshape(column),
             "rhoJ": (p.density * ep["Ip"]).reshape(column),
         }
-        x, w = np.polynomial.legendre.leggauss(n_gauss)
-        eta = 0.5 * (x + 1.0)
+        eta, w = gauss_legendre_unit(n_gauss)
         self.n_gauss = n_gauss
-        self.weights = 0.5 * length[:, None] * w[None, :]  # dx = L d(eta), (element, gauss)
+        # dx = L d(eta), (element, gauss); L (w / 2) is (L / 2) w to the bit: halving is exact
+        self.weights = length[:, None] * w[None, :]
         self.shape = gen.field_shape_functions(eta[None, :], length[:, None])  # (element, gauss, field, 10)
         self._field_index = {f: k for k, f in enumerate(gen.FIELDS)}
         nf = len(gen.FIELDS)

@@ -325,15 +325,16 @@ def complete_vs_simplified_indicators(runs: Mapping[str, Run]) -> dict:
 
 
 def reduction_indicators(runs: Mapping[str, Run], common: Mapping[str, Signals], t: np.ndarray,
-                         span: float, omega: float) -> dict:
+                         span: float, omega: float, steady_fraction: float) -> dict:
     """Regime indicators of each run, with the severity index over a window they share.
 
-    The stored indicators cover the last 20 % of each run's own length; the severity
-    index (Eq. 5.2) is also computed from the bit speeds ``common`` at the instants
-    ``t`` over the last 20 % of the common ``span`` (s).  ``omega`` is the top speed
-    (rad/s).
+    The stored indicators cover the steady window of each run's own length, its last
+    ``steady_fraction`` (``analysis.steady_state_fraction``, 0.2); the severity index
+    (Eq. 5.2) is also computed from the bit speeds ``common`` at the instants ``t`` over
+    the steady window of the common ``span`` (s, :func:`steady_window`).  ``omega`` is the
+    top speed (rad/s).
     """
-    late = t >= 0.8 * span - 1e-9
+    late = steady_window(t, span, steady_fraction)
     indicators = {}
     for name, run in runs.items():
         reg = run.regime

@@ -140,7 +140,8 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
     (reduced model, Rayleigh)."""
     from .fem import BucklingError
     from .regimes import ensemble_settings, run_ensemble
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     duration = float(profile["identification.duration"])
     out_dt = profile["identification.output_interval"]

@@ -13,7 +13,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["stick_slip_corner", "fraction", "map_statistics", "severe_onset", "onset_trend", "severe_zone_recedes"]
+__all__ = ["stick_slip_corner", "fraction", "map_statistics", "severe_onset", "onset_trend", "severe_zone_recedes",
+           "probability_class_masks"]
 
 
 def stick_slip_corner(wob, rpm) -> np.ndarray:
@@ -92,3 +93,11 @@ def severe_zone_recedes(onset: Mapping[float, float | None]) -> bool | None:
         return None
     steps = list(zip(values, values[1:]))
     return all(b >= a for a, b in steps) and any(b > a for a, b in steps)
+
+
+def probability_class_masks(p) -> dict[str, np.ndarray]:
+    """Where no run (``never``, P = 0), every run (``always``, P = 1) or some runs (``mixed``, 0 < P < 1)
+    show the phenomenon; a point without a valid run (P NaN) is in none of the three."""
+    p = np.asarray(p, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return {"never": p == 0, "always": p == 1, "mixed": (p > 0) & (p < 1)}

@@ -1,11 +1,10 @@
-"""What is read from a dynamic map and from a probability map (Secs. 5.3.3, 5.4.3; Figs. 5.14-5.16, 5.22-5.24).
+"""What is read from a dynamic map (Sec. 5.3.3; Figs. 5.14-5.16): one run per point of the W_ob x Omega grid.
 
-The analysis behind the map figures, as functions of the stored arrays; the family notebooks
-(``notebooks/map.py``, ``notebooks/probability_map.py``) call them step by step and print what
-they return, :mod:`drillstring.plots.maps` draws, and :mod:`drillstring.report` takes the
-manuscript's map numbers from the same functions.
-
-Dynamic maps (one run per point of the W_ob x Omega grid):
+The analysis behind the dynamic-map figures, as functions of the stored arrays; the family notebook
+``notebooks/map.py`` calls them step by step and prints what they return, :mod:`drillstring.plots.maps`
+draws, and :mod:`drillstring.report` takes the manuscript's map numbers from the same functions.
+What a probability map adds (N runs with random damping per point) is in
+:mod:`drillstring.probability_analysis`, the reading of the result files in :mod:`drillstring.results_io`.
 
 * :func:`whirl_bin_hz`, :func:`rolling_ratios`, :func:`rolling_hz`, :func:`synchronous_hz`: the
   spectral bin of the steady window and the reference whirl lines (Eq. 5.4);
@@ -14,25 +13,17 @@ Dynamic maps (one run per point of the W_ob x Omega grid):
 * :func:`severe_onset`, :func:`onset_trend` (from :mod:`drillstring.indicators`): the lightest severe W_ob per top speed;
 * :func:`dynamic_text_map`: the map as characters;
 * :func:`compare_maps`: where the flags of two maps differ;
-* :func:`lateral_modes`: the lateral modes in the band of the map and the damping laws there.
+* :func:`lateral_modes`: the lateral modes in the band of the map and the damping laws there;
+* :func:`map_band_shares`: the laws' shares of flagged points per speed band (:data:`SPEED_BANDS`).
 
-Probability maps (N runs with random damping per point):
-
-* :func:`wilson_half_width`, :func:`interval_checks`, :func:`wilson_limits`: the 95 % Wilson
-  intervals, whether the stored ones are reproduced, and what N runs allow at all;
-* :func:`probability_classes`, :func:`probability_map_statistics`: never / always / mixed points,
-  the stick-slip corner, per-run conditional shares, spread over the runs;
-* :func:`probability_text_map`.
-
-:func:`read_dynamic_map` and :func:`read_probability_map` load the gathered files into
-:class:`DynamicMap` and :class:`ProbabilityMap`, whose ``summary`` and ``fields`` are these
-functions' results.  Frequencies in Hz, weights on bit in kN, top speeds in rpm.
+:func:`read_dynamic_map` loads the gathered file into a :class:`DynamicMap`, whose ``summary`` and
+``fields`` are these functions' results; :class:`GridMap` and :func:`corner_grid` are what a dynamic
+and a probability map share.  Frequencies in Hz, weights on bit in kN, top speeds in rpm.
 """
 
 from __future__ import annotations
 
 import json
-import warnings
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -43,15 +34,12 @@ import xarray as xr
 
 from .damping import MODELS, damping_model
 from .indicators import fraction, map_statistics, stick_slip_corner, onset_trend, severe_onset
-from .stochastic import wilson_interval
+from .results_io import listed, no_nan, read_gathered
 
-__all__ = ["FLAGS", "COMPARED_KEYS", "Z95", "percent", "listed", "no_nan", "corner_grid",
-           "synchronous_hz", "whirl_bin_hz", "rolling_ratios", "rolling_hz", "MapIndicators", "dynamic_map_indicators",
-           "severe_onset", "onset_trend", "point_character", "dynamic_text_map", "compare_maps", "LateralModes",
-           "lateral_band_hz", "lateral_modes", "wilson_half_width", "interval_checks", "wilson_limits",
-           "probability_classes", "probability_map_statistics", "probability_text_map", "load_map", "GridMap",
-           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "ProbabilityMap", "read_probability_map", "SPEED_BANDS",
-           "map_band_shares", "probability_band_means"]
+__all__ = ["FLAGS", "COMPARED_KEYS", "corner_grid", "synchronous_hz", "whirl_bin_hz", "rolling_ratios", "rolling_hz",
+           "MapIndicators", "dynamic_map_indicators", "severe_onset", "onset_trend", "point_character",
+           "dynamic_text_map", "compare_maps", "LateralModes", "lateral_band_hz", "lateral_modes", "load_map", "GridMap",
+           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "SPEED_BANDS", "map_band_shares"]
 
 # The 0/1 flags of a dynamic map (-1 where the run diverged and the flag is unknown).
 FLAGS = ("severe", "backward_whirl", "contact", "diverged")
@@ -59,27 +47,10 @@ FLAGS = ("severe", "backward_whirl", "contact", "diverged")
 COMPARED_KEYS = ("severe_fraction", "backward_whirl_fraction", "contact_fraction", "diverged_fraction",
                  "severe_fraction_in_corner", "severe_fraction_outside_corner", "rolling_share_of_backward_whirl",
                  "mean_abs_backward_whirl_hz", "max_abs_whirl_hz")
-Z95 = 1.959963984540054  # the normal quantile of a 95 % interval (wilson_interval's default)
+SPEED_BANDS = ((40, 70), (75, 105), (110, 140))  # rpm: the bands of the damping models' claims
 
 
-# --- small helpers shared by both kinds of map ---------------------------------------------------
-
-def percent(share: float, digits: int = 1) -> str:
-    """A share as ``"12.3 %"``, or ``"n/a"`` when it is undefined (NaN)."""
-    return "n/a" if not np.isfinite(share) else f"{100 * share:.{digits}f} %"
-
-
-def listed(a) -> list[list[float | None]]:
-    """2-D array as nested lists, NaN as None (valid JSON)."""
-    return [[None if not np.isfinite(v) else float(v) for v in row] for row in np.asarray(a, dtype=float)]
-
-
-def no_nan(node):
-    """The same summary with NaN (an empty selection) written as None, at any depth of dicts."""
-    if isinstance(node, dict):
-        return {k: no_nan(v) for k, v in node.items()}
-    return None if isinstance(node, float) and not np.isfinite(node) else node
-
+# --- the grid both kinds of map share ------------------------------------------------------------
 
 def corner_grid(wob: np.ndarray, rpm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The grid ``W, R`` (shape ``(wob.size, rpm.size)``) and its stick-slip corner
@@ -312,136 +283,14 @@ def lateral_modes(params, lateral: Mapping[float, np.ndarray], band_hz: tuple[fl
     return LateralModes(band_hz=band_hz, omega=lateral, in_band=in_band, shift=shift, damping_in_band=damping_in_band)
 
 
-# --- probability maps ----------------------------------------------------------------------------
-
-def wilson_half_width(low, high) -> np.ndarray:
-    """Half-width of an interval from its bounds (NaN stays NaN)."""
-    return 0.5 * (np.asarray(high, dtype=float) - np.asarray(low, dtype=float))
-
-
-def interval_checks(count, valid, p, low, high) -> dict[str, Any]:
-    """Whether the stored share ``p`` equals ``count / valid`` and the stored bounds ``low``, ``high``
-    are those of :func:`drillstring.stochastic.wilson_interval`; and the range of the half-widths.
-
-    NaN (no valid run) must stand at the same points in the stored and the recomputed arrays.
-    """
-    valid = np.asarray(valid)
-    lo, hi = wilson_interval(count, valid)
-    consistent = np.allclose(np.nan_to_num(p, nan=-1),
-                             np.nan_to_num(np.where(valid > 0, count / np.maximum(valid, 1), np.nan), nan=-1))
-    stored = np.nan_to_num(low, nan=-1), np.nan_to_num(high, nan=-1)
-    reproduced = (np.allclose(stored[0], np.nan_to_num(lo, nan=-1))
-                  and np.allclose(stored[1], np.nan_to_num(hi, nan=-1)))
-    half = wilson_half_width(low, high)
-    return {"shares_consistent": bool(consistent), "bounds_reproduced": bool(reproduced),
-            "half_width_min": float(np.nanmin(half)), "half_width_max": float(np.nanmax(half))}
-
-
-def wilson_limits(n: int) -> dict[str, float]:
-    """What ``n`` runs allow at all: the upper bound of the interval of a share 0 (and by symmetry the
-    lower bound of a share 1), and the half-width at a share 0.5, for ``n`` and for 50 runs."""
-    z = Z95
-    return {"upper_bound_at_share_0": z**2 / (n + z**2), "lower_bound_at_share_1": n / (n + z**2),
-            "half_width_at_share_half": 0.5 * float(np.diff(wilson_interval(n / 2, n))[0]),
-            "half_width_at_share_half_of_50_runs": 0.5 * float(np.diff(wilson_interval(25, 50))[0])}
-
-
-def probability_classes(p, known) -> dict[str, int]:
-    """Points where no run (``never``), every run (``always``) or some runs (``mixed``) show the
-    phenomenon, among the ``known`` points (at least one valid run); ``unknown`` the others."""
-    p, known = np.asarray(p, dtype=float), np.asarray(known, bool)
-    with np.errstate(invalid="ignore"):
-        return {"never": int(np.sum(known & (p == 0))), "always": int(np.sum(known & (p == 1))),
-                "mixed": int(np.sum(known & (p > 0) & (p < 1))), "unknown": int(np.sum(~known))}
-
-
-def _nan_or(reduce, a) -> float:
-    return float(reduce(a)) if np.isfinite(a).any() else float("nan")
-
-
-def probability_map_statistics(wob, rpm, valid, p_severe, p_backward, p_contact, runs: Mapping[str, np.ndarray],
-                               half_width: Mapping[str, np.ndarray]) -> dict[str, Any]:
-    """The statistics of a probability map (NaN where a selection is empty).
-
-    Parameters
-    ----------
-    wob, rpm : 1-D arrays
-        The grid (kN, rpm).
-    valid : 2-D array
-        Valid (not diverged) runs per point.
-    p_severe, p_backward, p_contact : 2-D arrays
-        Shares of the valid runs, NaN where no run is valid.
-    runs : mapping
-        The per-run arrays ``(wob, rpm, sample)``: ``severity_index`` and ``radial_rms`` (NaN where
-        diverged), and the integer flags ``severe``, ``backward_whirl``, ``contact``, ``diverged``.
-    half_width : mapping
-        ``severe``, ``backward`` -> half-widths of the 95 % Wilson intervals (:func:`wilson_half_width`).
-
-    Returns
-    -------
-    dict
-        ``points``; ``severe`` and ``backward``, the :func:`probability_classes`; the mean P(severe)
-        in and outside the stick-slip corner and the share of always-severe points in it; the mean
-        P(backward) where some run touches the wall and where none does; per run, P(backward |
-        severe or not) and, outside the corner, P(severe | contact or not); the median and largest
-        spread (max - min) of ``S`` over the runs of a point; the median coefficient of variation of
-        the steady radial RMS over them; and the largest Wilson half-width of either share.
-    """
-    W, R, corner = corner_grid(wob, rpm)
-    known = np.asarray(valid) > 0
-
-    def mean_over(a, where):
-        return float(np.nanmean(a[where])) if np.any(where & np.isfinite(a)) else float("nan")
-
-    S_runs, rms_runs = runs["severity_index"], runs["radial_rms"]
-    severe_runs, backward_runs = runs["severe"] == 1, runs["backward_whirl"] == 1
-    contact_runs, ok_runs = runs["contact"] == 1, runs["diverged"] == 0
-    n_runs = np.shape(S_runs)[-1]
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        S_spread = np.nanmax(S_runs, axis=-1) - np.nanmin(S_runs, axis=-1)
-        rms_cv = (np.nanstd(rms_runs, axis=-1, ddof=1) / np.nanmean(rms_runs, axis=-1) if n_runs > 1
-                  else np.full(W.shape, np.nan))
-    outside = ~corner[..., None]
-    with np.errstate(invalid="ignore"):
-        return {
-            "points": int(W.size),
-            "severe": probability_classes(p_severe, known), "backward": probability_classes(p_backward, known),
-            "mean_p_severe_in_corner": mean_over(p_severe, corner & known),
-            "mean_p_severe_outside_corner": mean_over(p_severe, ~corner & known),
-            "share_of_always_severe_points_in_corner": fraction(corner, known & (p_severe == 1)),
-            "mean_p_backward_with_contact": mean_over(p_backward, known & (p_contact > 0)),
-            "mean_p_backward_without_contact": mean_over(p_backward, known & (p_contact == 0)),
-            "p_backward_given_severe_run": fraction(backward_runs, ok_runs & severe_runs),
-            "p_backward_given_not_severe_run": fraction(backward_runs, ok_runs & ~severe_runs),
-            "p_severe_given_contact_run_outside_corner": fraction(severe_runs, ok_runs & contact_runs & outside),
-            "p_severe_given_no_contact_run_outside_corner": fraction(severe_runs, ok_runs & ~contact_runs & outside),
-            "median_spread_of_S_over_runs": _nan_or(np.nanmedian, S_spread),
-            "largest_spread_of_S_over_runs": _nan_or(np.nanmax, S_spread),
-            "median_cv_of_radial_rms": _nan_or(np.nanmedian, rms_cv),
-            "largest_wilson_half_width": float(np.nanmax([np.nanmax(half_width["severe"]),
-                                                          np.nanmax(half_width["backward"])])),
-        }
-
-
-def probability_text_map(p_severe, p_backward) -> list[str]:
-    """Per W_ob (lightest first) the points as ``P(severe)P(backward)`` in tenths (``0``-``9``,
-    ``X`` for 1, ``-`` where no run is valid)."""
-    def tenth(p):
-        return "-" if not np.isfinite(p) else ("X" if p >= 1 else str(int(np.floor(10 * p))))
-
-    p_severe, p_backward = np.asarray(p_severe, dtype=float), np.asarray(p_backward, dtype=float)
-    return [" ".join(f"{tenth(p_severe[i, j])}{tenth(p_backward[i, j])}" for j in range(p_severe.shape[1]))
-            for i in range(p_severe.shape[0])]
-
-
 # --- reading the gathered maps -------------------------------------------------------------------
 
 def load_map(ctx, damping: str, path: Path) -> xr.Dataset:
     """The gathered dynamic map of one damping law, ``maps/map_<damping>.nc``, with its provenance.
 
-    Warns when the file was made with other parameters or another ``maps`` section of the
-    profile (other sections may change freely), and prints where it comes from.
+    Warns when the file was made with another ``maps`` section of the profile (other sections may
+    change freely; :func:`drillstring.results_io.read_gathered`), and prints where it comes from.
+    Its parameters were checked when ``ctx.input`` recorded it.
 
     Parameters
     ----------
@@ -457,14 +306,8 @@ def load_map(ctx, damping: str, path: Path) -> xr.Dataset:
     xarray.Dataset
         2-D variables over ``(wob, rpm)`` (:data:`drillstring.maps.VARIABLES`), loaded into memory.
     """
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        ds = ds.sel(damping=damping).load()
-    rerun = f"rerun `drillstring map --damping {damping} --profile {ctx.profile_name}`"
-    if ds.attrs.get("parameter_hash") != ctx.params.hash:
-        warnings.warn(f"{path} was made with parameter_hash {ds.attrs.get('parameter_hash')}, the current one is "
-                      f"{ctx.params.hash}; {rerun}")
-    if json.loads(ds.attrs["profile_document"])["maps"] != ctx.profile.document["maps"]:
-        warnings.warn(f"{path} was made with another maps section of profile {ctx.profile_name}; {rerun}")
+    ds = read_gathered(ctx, damping, path, "maps",
+                       f"; rerun `drillstring map --damping {damping} --profile {ctx.profile_name}`")
     print(f"{path.name}: code {ds.attrs.get('code_version')}, created {ds.attrs.get('created')}, "
           f"parameters {ds.attrs.get('parameter_hash')}")
     return ds
@@ -632,133 +475,12 @@ def dynamic_map_data(the_map: DynamicMap, lateral: LateralModes, reference: Dyna
     return data
 
 
-@dataclass
-class ProbabilityMap(GridMap):
-    """One probability map: at every point of the W_ob x Omega grid, N runs with random lateral damping.
-
-    ``dataset`` is ``probability/pmap_<damping>.nc``: counts, shares, Wilson bounds and the
-    per-run arrays ``sample_*`` over ``(wob, rpm, sample)``; ``damping`` is the law the random
-    matrices are built on (Eq. 4.20).
-    """
-
-    @property
-    def samples(self) -> int:
-        """Runs per point, N."""
-        return int(self.dataset.attrs["samples"])
-
-    @property
-    def dispersion(self) -> float:
-        """Dispersion delta of the random damping."""
-        return float(self.dataset.attrs["dispersion"])
-
-    @property
-    def valid(self) -> np.ndarray:
-        """Runs per point that did not diverge."""
-        return self.dataset["valid_count"].values
-
-    @property
-    def diverged(self) -> np.ndarray:
-        """Runs per point that diverged."""
-        return self.dataset["diverged_count"].values
-
-    @property
-    def p_severe(self) -> np.ndarray:
-        """Share of the valid runs with ``S`` > 0.8 (NaN where no run is valid)."""
-        return self.dataset["p_severe"].values
-
-    @property
-    def p_backward(self) -> np.ndarray:
-        """Share of the valid runs with backward whirl (NaN where no run is valid)."""
-        return self.dataset["p_backward"].values
-
-    @property
-    def p_contact(self) -> np.ndarray:
-        """Share of the valid runs with wall contact (NaN where no run is valid)."""
-        valid = self.valid
-        return np.where(valid > 0, self.dataset["contact_count"].values / np.maximum(valid, 1), np.nan)
-
-    @cached_property
-    def half_width(self) -> dict[str, np.ndarray]:
-        """:func:`wilson_half_width` of the stored 95 % intervals of P(severe) and P(backward), keys
-        ``severe``, ``backward``."""
-        return {q: wilson_half_width(self.dataset[f"p_{q}_low"].values, self.dataset[f"p_{q}_high"].values)
-                for q in ("severe", "backward")}
-
-    def interval_checks(self) -> dict[str, dict[str, Any]]:
-        """:func:`interval_checks` of P(severe) and P(backward)."""
-        ds = self.dataset
-        return {q: interval_checks(ds[f"{q}_count"].values, self.valid, ds[f"p_{q}"].values,
-                                   ds[f"p_{q}_low"].values, ds[f"p_{q}_high"].values) for q in ("severe", "backward")}
-
-    @cached_property
-    def summary(self) -> dict[str, Any]:
-        """:func:`probability_map_statistics` of the map, with N, the run length and the dispersion."""
-        ds = self.dataset
-        runs = {k: ds[f"sample_{k}"].values for k in ("severity_index", "radial_rms", *FLAGS)}
-        stats = probability_map_statistics(self.wob, self.rpm, self.valid, self.p_severe, self.p_backward,
-                                           self.p_contact, runs, self.half_width)
-        points = stats.pop("points")
-        return {"points": points, "samples": self.samples, "duration_s": self.duration, "dispersion": self.dispersion,
-                **stats}
-
-    @cached_property
-    def text_map(self) -> list[str]:
-        """:func:`probability_text_map` of the map."""
-        return probability_text_map(self.p_severe, self.p_backward)
-
-    def figure_data(self) -> dict[str, Any]:
-        """The numbers behind the figure, for ``ctx.save`` (NaN as None)."""
-        half = self.half_width
-        return {
-            "damping": self.damping, "wob_kN": self.wob, "rpm": self.rpm, "samples": self.samples,
-            "dispersion": self.dispersion, "duration_s": self.duration,
-            "p_severe": listed(self.p_severe), "p_backward": listed(self.p_backward),
-            "p_contact": listed(self.p_contact),
-            "valid_count": self.valid.astype(int).tolist(), "diverged_count": self.diverged.astype(int).tolist(),
-            "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
-            "summary": no_nan(self.summary),
-            "text_map": self.text_map,
-        }
-
-
-def read_probability_map(ctx, damping: str, path: Path) -> ProbabilityMap:
-    """Load ``probability/pmap_<damping>.nc`` and print where it comes from.
-
-    Warns when the file was made with other parameters or another ``probability_maps``
-    section of the profile.
-
-    Parameters
-    ----------
-    ctx : drillstring.figures.FigureContext
-    damping : str
-        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
-    path : Path
-        ``probability/pmap_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
-
-    Returns
-    -------
-    ProbabilityMap
-    """
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        pmap = ds.sel(damping=damping).load()
-    if pmap.attrs.get("parameter_hash") != ctx.params.hash:
-        warnings.warn(f"{path} was made with parameter_hash {pmap.attrs.get('parameter_hash')}, the current one is "
-                      f"{ctx.params.hash}; rerun the probability shards of profile {ctx.profile_name}")
-    if json.loads(pmap.attrs["profile_document"])["probability_maps"] != ctx.profile.document["probability_maps"]:
-        warnings.warn(f"{path} was made with another probability_maps section of profile {ctx.profile_name}")
-    print(f"{path.name}: code {pmap.attrs.get('code_version')}, created {pmap.attrs.get('created')}")
-    return ProbabilityMap(damping=damping, dataset=pmap, threshold=ctx.params.analysis["severity_threshold"],
-                          profile_name=ctx.profile_name)
-
-
 # ---------------------------------------------------------------- the laws compared per speed band
-SPEED_BANDS = ((40, 70), (75, 105), (110, 140))  # rpm: the bands of the damping models' claims
-
 
 def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
     """Per flag (severe, backward_whirl, contact, impact_torsion, and ``resonance``: the linear steady unbalance
     orbit reaching the clearance) and law, the share of the dynamic map's points in each speed band, read with
-    the registry's quantity (:func:`drillstring.claims.map_band_share`); ``files`` maps ``map_<law>`` to paths."""
+    the registry's quantity (:func:`drillstring.claim_quantities.map_band_share`); ``files`` maps ``map_<law>`` to paths."""
     from . import claims
 
     src = claims.ResultFiles(params, files)
@@ -768,14 +490,3 @@ def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) 
         out[flag] = {law: [q(src, {"flag": flag, "band": list(b), "model": law, "torsion_level": 0.4}) for b in bands]
                      for law in laws}
     return out
-
-
-def probability_band_means(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
-    """Per probability (``p_severe``, ``p_backward``, ``p_severe_contact``) and law, its mean over the probability
-    map's points in each speed band (:func:`drillstring.claims.pmap_stat`); ``files`` maps ``pmap_<law>`` to paths."""
-    from . import claims
-
-    src = claims.ResultFiles(params, files)
-    q = claims.QUANTITIES["pmap_stat"]
-    return {field: {law: [q(src, {"field": field, "band": list(b), "model": law, "reduce": "mean"}) for b in bands]
-                    for law in laws} for field in ("p_severe", "p_backward", "p_severe_contact")}

@@ -2,7 +2,7 @@
 
 The grid is split into *shards*, each a group of whole W_ob values.  For one W_ob
 all top speeds share the reduced model's modal basis and are integrated as one
-batch (:func:`drillstring.timedomain.simulate`), so every W_ob row is computed by
+batch (:func:`drillstring.integrator.simulate`), so every W_ob row is computed by
 exactly the same batched call whichever shard holds it: the map is bit-for-bit
 the same for 1 shard or many.  Each shard is written atomically as netCDF;
 :func:`gather` checks that every shard is present and was made with the same
@@ -29,16 +29,23 @@ log = logging.getLogger("drillstring.maps")
 
 __all__ = ["MapGrid", "grid", "shard_wobs", "run_shard", "gather", "VARIABLES", "ShardError"]
 
+def describe(text: str, params: ModelParameters) -> str:
+    """A variable's description with the model's severity threshold and steady window filled in."""
+    return text.format(threshold=f"{params.analysis['severity_threshold']:g}",
+                       window=f"{100 * params.analysis['steady_state_fraction']:g} %")
+
+
+# name -> (dtype, description); {threshold} and {window} are the model's (describe)
 VARIABLES = {
-    "severity_index": ("float64", "torsional severity index S (Eq. 5.2), last 20 % of the run"),
-    "severe": ("int8", "1 where S > 0.8"),
+    "severity_index": ("float64", "torsional severity index S (Eq. 5.2), last {window} of the run"),
+    "severe": ("int8", "1 where S > {threshold}"),
     "whirl_frequency_hz": ("float64", "dominant whirl frequency at the observation node (Hz, negative = backward)"),
     "backward_whirl": ("int8", "1 where the dominant whirl frequency is negative"),
-    "contact": ("int8", "1 where any node touches the wall in the last 20 %"),
-    "max_radial_over_clearance": ("float64", "max over nodes and the last 20 % of r / r_c"),
+    "contact": ("int8", "1 where any node touches the wall in the last {window}"),
+    "max_radial_over_clearance": ("float64", "max over nodes and the last {window} of r / r_c"),
     "diverged": ("int8", "1 where the integration diverged (other values are NaN)"),
-    "contact_observation": ("int8", "1 where the observation node touches the wall in the last 20 %"),
-    "max_radial_over_clearance_observation": ("float64", "max over the last 20 % of r / r_c at the observation node"),
+    "contact_observation": ("int8", "1 where the observation node touches the wall in the last {window}"),
+    "max_radial_over_clearance_observation": ("float64", "max over the last {window} of r / r_c at the observation node"),
     "first_contact_s": ("float64", "first time any node touches the wall (s); NaN where none does"),
 }
 
@@ -125,7 +132,8 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     import xarray as xr
 
 
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     g = grid(profile, wob_per_shard)
     wobs = g.shard_wobs(shard)
@@ -170,10 +178,10 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     if bar is not None:
         bar.close()
     variables = {k: (("damping", "wob", "rpm"), np.where(np.isnan(v), -1, v).astype(VARIABLES[k][0])
-                     if VARIABLES[k][0] == "int8" else v, {"description": VARIABLES[k][1]}) for k, v in data.items()}
+                     if VARIABLES[k][0] == "int8" else v, {"description": describe(VARIABLES[k][1], params)}) for k, v in data.items()}
     variables["contact_node"] = (("damping", "wob", "rpm", "x"), contact_nodes,
-                                 {"description": "1 where the node at x touches the wall in the last 20 % "
-                                                 "(contact_positions_m); -1 where the run diverged"})
+                                 {"description": describe("1 where the node at x touches the wall in the last {window} "
+                                                          "(contact_positions_m); -1 where the run diverged", params)})
     variables["linear_radial_over_clearance"] = (
         ("damping", "wob", "rpm"), linear,
         {"description": "largest r / r_c along the string of the linear steady unbalance orbit of this damping "
@@ -248,12 +256,12 @@ def gather(shard_files, out: Path | None = None):
 
 # ---------------------------------------------------------------------------- probability maps
 PROBABILITY_VARIABLES = {
-    "severe_count": "samples with S > 0.8",
+    "severe_count": "samples with S > {threshold}",
     "backward_count": "samples with a dominant backward whirl",
-    "contact_count": "samples touching the wall in the last 20 %",
+    "contact_count": "samples touching the wall in the last {window}",
     "valid_count": "samples that did not diverge (the N of the probabilities)",
     "diverged_count": "samples whose integration diverged",
-    "p_severe": "P(S > 0.8) = severe_count / valid_count",
+    "p_severe": "P(S > {threshold}) = severe_count / valid_count",
     "p_backward": "P(backward whirl) = backward_count / valid_count",
     "p_severe_low": "95 % Wilson interval of p_severe, lower bound",
     "p_severe_high": "95 % Wilson interval of p_severe, upper bound",
@@ -280,7 +288,8 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
 
 
     from .stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng, wilson_interval
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     pm = profile["probability_maps"]
     g = MapGrid(pm["wob"], pm["rpm"], wob_per_shard or pm["wob_per_shard"], pm["damping_models"])
@@ -340,7 +349,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
     counts["p_backward_low"], counts["p_backward_high"] = wilson_interval(counts["backward_count"], counts["valid_count"])
     dims3 = ("damping", "wob", "rpm")
     dims4 = dims3 + ("sample",)
-    variables = {k: (dims3, np.asarray(v), {"description": PROBABILITY_VARIABLES[k]}) for k, v in counts.items()}
+    variables = {k: (dims3, np.asarray(v), {"description": describe(PROBABILITY_VARIABLES[k], params)}) for k, v in counts.items()}
     for k, v in per_sample.items():
         variables[f"sample_{k}"] = (dims4, v, {"description": f"{k} of each sample (NaN where diverged)"})
     ds = xr.Dataset(

@@ -87,7 +87,14 @@ class ModalResult:
         return omega[order], labels[order], Phi
 
     def modes_below(self, frequency_hz: float) -> dict[str, int]:
+        """Modes of each family strictly below ``frequency_hz`` (the threshold rule of Sec. 5.1)."""
         return {f: int(np.sum(m.frequency_hz < frequency_hz)) for f, m in self.families.items()}
+
+    def omega_below(self, family: str, frequency_hz: float) -> np.ndarray:
+        """Natural frequencies (rad/s) of ``family`` strictly below ``frequency_hz``: the modes
+        :meth:`modes_below` counts."""
+        fm = self.families[family]
+        return fm.omega[fm.frequency_hz < frequency_hz]
 
 
 def modal_analysis(model: DrillString, families=FAMILIES) -> ModalResult:

@@ -26,6 +26,8 @@ __all__ = ["code_files", "code_version", "stamp", "atomic_path", "write_json", "
 
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
+# The repository the package runs from (the folder above src/ of a checkout; the workflow's ROOT).
+ROOT = _PACKAGE_DIR.parents[1]
 
 
 def _imported(tree, package: str, toplevel_only: bool) -> set[str]:
@@ -86,10 +88,9 @@ def code_files(*modules: str, scripts=(), toplevel_only=()) -> list[str]:
             pending.append(("drillstring", ".".join(parts[:parent])))
         tree = ast.parse(path.read_text())
         pending += [("drillstring", m) for m in sorted(_imported(tree, package, name in toplevel_only))]
-    root = _PACKAGE_DIR.parents[1]
     out = []
     for path in seen.values():
-        out.append(str(path.relative_to(root)) if path.is_relative_to(root) else str(path))
+        out.append(str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path))
     return sorted(set(out))
 
 
@@ -98,14 +99,13 @@ def code_version() -> str:
     env = os.environ.get("DRILLSTRING_CODE_VERSION")
     if env:
         return env
-    root = Path(__file__).resolve().parents[2]
     try:
-        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+        commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", "HEAD"], capture_output=True,
                                 text=True, timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--", "src", "notebooks", "Snakefile",
+        dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--", "src", "notebooks", "Snakefile",
                                 "rules"], capture_output=True, text=True, timeout=10).stdout.strip()
         return commit + ("+dirty" if dirty else "")
-    except Exception:
+    except (OSError, subprocess.SubprocessError):  # no git, or not a git checkout (an installed package)
         return f"drillstring-{__version__}"
 
 
@@ -114,8 +114,7 @@ def _display_path(origin: str) -> str:
     path = Path(origin)
     if not path.is_absolute():
         return origin
-    root = _PACKAGE_DIR.parents[1]
-    return str(path.relative_to(root)) if path.is_relative_to(root) else origin
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else origin
 
 
 def _file_hashes(origin: str) -> dict:

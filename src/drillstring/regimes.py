@@ -11,7 +11,7 @@ import numpy as np
 
 from .config import ConfigError
 
-from .timedomain import SimulationResult
+from .integrator import SimulationResult
 
 __all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "whirl_extent", "radial_low_frequency_share", "ensemble_key", "rolling_whirl_frequency", "contact_share",
            "severity_before_contact", "Regime", "identify", "ensemble_directions", "run_ensemble",
@@ -41,7 +41,11 @@ def whirl_spectrum(v, w, dt: float):
 
 def dominant_whirl(v, w, dt: float):
     """Signed frequency (Hz) of the largest peak of the whirl spectrum (Sec. 5.3)."""
-    f, amp = whirl_spectrum(v, w, dt)
+    return _peak_frequency(*whirl_spectrum(v, w, dt))
+
+
+def _peak_frequency(f, amp):
+    """The frequency of the largest amplitude of a spectrum ``(f, amp)`` of :func:`whirl_spectrum`."""
     return f[np.argmax(amp, axis=-1)]
 
 
@@ -138,7 +142,11 @@ WHIRL_EXTENT_LEVEL = 0.01
 
 def whirl_extent(v, w, dt: float, level: float = WHIRL_EXTENT_LEVEL):
     """Largest |f| (Hz) at which the whirl spectrum (:func:`whirl_spectrum`) reaches ``level`` times its peak."""
-    f, amp = whirl_spectrum(v, w, dt)
+    return _extent(*whirl_spectrum(v, w, dt), level)
+
+
+def _extent(f, amp, level: float = WHIRL_EXTENT_LEVEL):
+    """The largest |f| of a spectrum ``(f, amp)`` whose amplitude reaches ``level`` times its peak."""
     amp = np.atleast_2d(amp)
     reach = amp >= level * amp.max(axis=-1, keepdims=True)
     return np.where(reach, np.abs(f), 0.0).max(axis=-1)
@@ -165,8 +173,10 @@ def radial_low_frequency_share(v, w, dt: float, omega):
 MIN_STEADY_SAMPLES = 8
 
 
-def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_radius: float | None = None) -> Regime:
-    """Severity, whirl and contact of every member of a simulated batch.
+def identify(result: SimulationResult, severity_threshold: float, outer_radius: float | None = None) -> Regime:
+    """Severity, whirl and contact of every member of a simulated batch, severe where ``S`` exceeds
+    ``severity_threshold`` (the model's ``analysis.severity_threshold``: call it through
+    :meth:`drillstring.timedomain.TimeDomainModel.regime`).
 
     The whirl is read at the observation node on the recorded signal of the steady
     window; contact and the radial maximum cover every node in that window.
@@ -186,7 +196,8 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
         )
     v, w = result.v_obs[:, steady], result.w_obs[:, steady]
     v0, w0 = np.nan_to_num(v), np.nan_to_num(w)
-    whirl = np.where(result.diverged, np.nan, dominant_whirl(v0, w0, dt_out))
+    spectrum = whirl_spectrum(v0, w0, dt_out)  # one spectrum for the dominant whirl and its extent
+    whirl = np.where(result.diverged, np.nan, _peak_frequency(*spectrum))
     gone = lambda x: np.where(result.diverged, np.nan, x)  # noqa: E731
     r_o = outer_radius if outer_radius is not None else np.nan
     rolling = rolling_whirl_frequency(result.omega, r_o, result.observation_clearance) / (2 * np.pi)
@@ -202,7 +213,7 @@ def identify(result: SimulationResult, severity_threshold: float = 0.8, outer_ra
         steady_start_s=float(result.steady_start),
         contact_share_observation=np.where(result.diverged, np.nan,
                                            contact_share(v, w, result.observation_clearance)),
-        whirl_extent_hz=gone(whirl_extent(v0, w0, dt_out)),
+        whirl_extent_hz=gone(_extent(*spectrum)),
         radial_low_frequency_share=gone(radial_low_frequency_share(v0, w0, dt_out, result.omega)),
         mean_radial_over_clearance_observation=gone(np.hypot(v0, w0).mean(axis=-1) / result.observation_clearance),
         **_contact_diagnostics(result),
@@ -249,7 +260,7 @@ def run_ensemble(model, rpm, damping, *, size: int, amplitude: float, seed: int,
     unperturbed runs (so those keep their round-off).  Returns ``[speed][member]`` regime dicts
     (:meth:`Regime.member`, without the contact positions).
     """
-    from .timedomain import simulate
+    from .integrator import simulate
 
     rpm = [float(r) for r in np.atleast_1d(rpm)]
     directions = np.tile(ensemble_directions(size, seed), len(rpm))

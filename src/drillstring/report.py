@@ -1,32 +1,44 @@
 """Numbers for the manuscript: every claim of the registry with its verdict, and the numbers beside them.
 
-``python -m drillstring.report --profile paper --out manuscript/build/paper/numbers.json``
-reads the result files of a profile and writes one JSON document that the Typst
-manuscript reads; no number in the manuscript is typed by hand.
+``python -m drillstring.report --profile paper --inputs linear_model=results/paper/linear_model.json ...
+--out manuscript/build/paper/numbers.json`` reads the result files it is given, by role (:data:`ROLES`),
+and writes one JSON document that the Typst manuscript reads; no number in the manuscript is typed by
+hand.  The workflow passes every file (rule ``manuscript``); ``--results DIR`` takes the files of one
+results folder instead, for a run by hand.  A role that is not given is a section the report leaves out
+(and its claims are "not computed").
 """
 
 from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 
 from .config import ConfigError, OneLineParser, load_model, load_profile
+from .damping import MODELS
 from .provenance import read_npz, stamp, write_json
 
-ROOT = Path(__file__).resolve().parents[2]
+# Role -> path of a result file inside a results folder (results/<size>/); "full/<case>_<model>" for the
+# full-DOF runs.  The claims (drillstring.claims.ResultFiles) read the same roles.
+ROLES = {
+    "linear_model": "linear_model.json", "modal_convergence": "modal_convergence.npz",
+    "reduced": "time_histories_reduced.npz", "dispersion": "dispersion.npz", "frf_bands": "frf_bands.npz",
+    **{f"map_{d}": f"maps/map_{d}.nc" for d in MODELS},
+    **{f"pmap_{d}": f"probability/pmap_{d}.nc" for d in MODELS},
+    "identification": "identification.json", "lever_arm": "lever_arm.json",
+    "torque_budget": "torque_budget.json", "sensitivity": "sensitivity.json",
+}
 
 
-def _maps_summary(path: Path) -> dict | None:
+def _maps_summary(path: Path) -> dict:
     """The map's shares, by :func:`drillstring.indicators.map_statistics` (the figures' definition)."""
-    if not path.exists():
-        return None
     import xarray as xr
 
     from .indicators import map_statistics
-    from .map_analysis import no_nan
+    from .results_io import no_nan
 
     with xr.open_dataset(path, engine="h5netcdf") as d:
         flags = {k: d[k].values[0].astype(int) for k in ("severe", "backward_whirl", "contact", "diverged")}
@@ -34,13 +46,11 @@ def _maps_summary(path: Path) -> dict | None:
     return no_nan(stats)  # valid JSON, as the figures write it
 
 
-def _pmaps_summary(path: Path) -> dict | None:
-    """The probability map's classes and intervals, by :mod:`drillstring.map_analysis` (the figures' definitions)."""
-    if not path.exists():
-        return None
+def _pmaps_summary(path: Path) -> dict:
+    """The probability map's classes and intervals, by :mod:`drillstring.probability_analysis` (the figures' definitions)."""
     import xarray as xr
 
-    from .map_analysis import probability_classes, wilson_half_width
+    from .probability_analysis import probability_classes, wilson_half_width
 
     with xr.open_dataset(path, engine="h5netcdf") as d:
         ps, pb = d.p_severe.values[0], d.p_backward.values[0]
@@ -64,8 +74,6 @@ def _laws_by_speed_band(params, files) -> dict:
     from . import claims
     from .map_analysis import SPEED_BANDS, map_band_shares
 
-    from .damping import MODELS
-
     laws = [d for d in MODELS if f"map_{d}" in files]
     shares = map_band_shares(files, params, laws) if laws else {}
     src = claims.ResultFiles(params, files)
@@ -76,15 +84,25 @@ def _laws_by_speed_band(params, files) -> dict:
     return {"bands_rpm": [list(b) for b in SPEED_BANDS], "map_shares": shares, "probability_classes": classes}
 
 
-def result_files(res: Path) -> dict[str, Path]:
-    """Role -> path of the result files of one size folder that the claims read (those that exist)."""
-    roles = {"linear_model": res / "linear_model.json", "modal_convergence": res / "modal_convergence.npz",
-             "reduced": res / "time_histories_reduced.npz", "dispersion": res / "dispersion.npz",
-             **{f"map_{d}": res / "maps" / f"map_{d}.nc" for d in ("rayleigh", "adapted", "polynomial")},
-             **{f"pmap_{d}": res / "probability" / f"pmap_{d}.nc" for d in ("rayleigh", "adapted", "polynomial")},
-             "frf_bands": res / "frf_bands.npz",
-             **{f"full/{p.stem}": p for p in sorted((res / "full").glob("*.npz"))}}
+def result_files(folder: Path) -> dict[str, Path]:
+    """Role -> path of the result files of one results folder that exist (:data:`ROLES`, and every
+    full-DOF run in ``full/``): the report's inputs for a run by hand (``--results``)."""
+    folder = Path(folder)
+    roles = {role: folder / rel for role, rel in ROLES.items()}
+    roles.update({f"full/{p.stem}": p for p in sorted((folder / "full").glob("*.npz"))})
     return {k: v for k, v in roles.items() if v.exists()}
+
+
+def _checked_roles(files: Mapping[str, Path]) -> dict[str, Path]:
+    """The report's inputs, each a known role naming a file that exists."""
+    unknown = sorted(r for r in files if r not in ROLES and not r.startswith("full/"))
+    if unknown:
+        raise ConfigError(f"report inputs: unknown role(s) {unknown}; the roles are {sorted(ROLES)} "
+                          "and full/<case>_<model>")
+    missing = sorted(f"{r}={p}" for r, p in files.items() if not Path(p).is_file())
+    if missing:
+        raise ConfigError(f"report inputs: no such file: {', '.join(missing)}")
+    return {r: Path(p) for r, p in files.items()}
 
 
 def claim_table(params, files) -> dict:
@@ -107,40 +125,34 @@ def claim_table(params, files) -> dict:
     return {"rows": rows, "counts": counts}
 
 
-def collect(profile_name: str, model=None) -> dict:
-    """Every number the report shows, for the results of ``profile_name`` made with the model file ``model``.
+def collect(params, profile, files: Mapping[str, Path]) -> dict:
+    """Every number the report shows, from the result files ``files`` (role -> path, :data:`ROLES`) of a run
+    of the model ``params`` (:class:`drillstring.config.ModelParameters`) at ``profile``.
 
-    ``profile_name`` is a size name or the path of its profile file (the results folder is named
-    after the file).  The claims and their verdicts come from the registry (:func:`claim_table`); the
-    other sections are numbers the report prints beside them.
+    The claims and their verdicts come from the registry (:func:`claim_table`); the other sections are
+    numbers the report prints beside them, each present when its file is given.
     """
-    params = load_model(model)
-    profile = load_profile(profile_name)
-    profile_name = profile.name
-    res = ROOT / "results" / profile_name
-    out: dict = {"profile": profile_name, **claim_table(params, result_files(res)), "notes": []}
+    files = _checked_roles(files)
+    out: dict = {"profile": profile.name, **claim_table(params, files), "notes": []}
 
     def note(topic, ours, where):
         out["notes"].append({"topic": topic, "ours": ours, "where": where})
 
-    lm_path = res / "linear_model.json"
-    if lm_path.exists():
-        lm = json.loads(lm_path.read_text())
+    if "linear_model" in files:
+        lm = json.loads(files["linear_model"].read_text())
         out["linear_model"] = {k: lm[k] for k in ("dof", "omega_1_rad_s", "modes_below_threshold")}
         out["linear_model"]["torsional_hz"] = lm["torsional_hz"][:6]
         out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
         out["damping"] = lm["damping"]
 
-    th_path = res / "time_histories_reduced.npz"
-    if th_path.exists():
-        _, meta = read_npz(th_path)
+    if "reduced" in files:
+        _, meta = read_npz(files["reduced"])
         out["time_histories"] = meta["cases"]
         out["time_histories_duration_s"] = meta["duration"]
         out["ensemble"] = meta.get("ensemble", {}).get("settings")
 
-    ident = res / "identification.json"
-    if ident.exists():
-        study = json.loads(ident.read_text())
+    if "identification" in files:
+        study = json.loads(files["identification"].read_text())
         top = study["ranking"]
         runs = {r["candidate"]: r for r in study["runs"]}
         best = next(r for r in top if r["candidate"] == study["best"])
@@ -159,19 +171,17 @@ def collect(profile_name: str, model=None) -> dict:
                                          else f"; the model file holds {study['model_default']}"),
              "identification study")
 
-    arms = res / "lever_arm.json"
-    if arms.exists():
-        la = json.loads(arms.read_text())
+    if "lever_arm" in files:
+        la = json.loads(files["lever_arm"].read_text())
         out["lever_arm"] = {arm: {"agrees": sc["agrees"], "in_kind": sc["in_kind"],
                                   **{c: v["ours"] for c, v in sc["claims"].items()}}
                             for arm, sc in la["scores"].items()}
         note("Lever arm of the contact torque: claims agreeing (kind and value / in kind), Eq. 3.61 vs R_0 x f",
              ", ".join(f"{arm}: {v['agrees']} / {v['in_kind']}" for arm, v in out["lever_arm"].items()), "Sec. 3.3")
 
-    budget = res / "torque_budget.json"
-    if budget.exists():
+    if "torque_budget" in files:
         out["torque_budget"] = {}
-        for case, c in json.loads(budget.read_text())["cases"].items():
+        for case, c in json.loads(files["torque_budget"].read_text())["cases"].items():
             lin = c["linear"]
             out["torque_budget"][case] = {
                 "wob_kN": c["wob_kN"], "rpm": c["rpm"], "window_s": c["window_s"], "touching_share": c["touching_share"],
@@ -185,51 +195,66 @@ def collect(profile_name: str, model=None) -> dict:
                 "needed_first_mode_Nm": (c["needed"]["contact_band_rms_Nm"] or {}).get("first_torsional_mode"),
             }
 
-    sens = res / "sensitivity.json"
-    if sens.exists():
+    if "sensitivity" in files:
         out["sensitivity"] = [
             {"candidate": r["candidate"], "agrees": r["agrees"], "in_kind": r["in_kind"],
              **{f"S_{case}": [v["ensemble_min"], v["ensemble_max"]] for case, v in r["S_ensemble"].items()},
              **{f"contact_mode1_Nm_{case}": b["contact_band_rms_Nm"]["first_torsional_mode"]
                 for case, b in r["budgets"].items()}}
-            for r in json.loads(sens.read_text())["table"]]
+            for r in json.loads(files["sensitivity"].read_text())["table"]]
 
-    disp = res / "dispersion.npz"
-    if disp.exists():
-        _, meta = read_npz(disp)
+    if "dispersion" in files:
+        _, meta = read_npz(files["dispersion"])
         out["dispersion"] = meta["summary"]
 
-    frf = res / "frf_bands.npz"
-    if frf.exists():
-        _, meta = read_npz(frf)
+    if "frf_bands" in files:
+        _, meta = read_npz(files["frf_bands"])
         out["frf"] = meta["summary"]
         worst = max(v["bellos_inman_max_relative_error"] for v in meta["summary"].values())
         note("Bellos-Inman decoupling against the exact non-proportional FRF (the text gives no error)",
              f"max relative error {100 * worst:.2f} %", "Sec. 5.4.2")
 
-    out["maps"] = {}
-    for d in ("rayleigh", "adapted", "polynomial"):
-        s = _maps_summary(res / "maps" / f"map_{d}.nc")
-        if s:
-            out["maps"][d] = s
-    out["probability_maps"] = {}
-    for d in ("rayleigh", "adapted", "polynomial"):
-        s = _pmaps_summary(res / "probability" / f"pmap_{d}.nc")
-        if s:
-            out["probability_maps"][d] = s
-    out["laws_by_speed_band"] = _laws_by_speed_band(params, result_files(res))
+    out["maps"] = {d: _maps_summary(files[f"map_{d}"]) for d in MODELS if f"map_{d}" in files}
+    out["probability_maps"] = {d: _pmaps_summary(files[f"pmap_{d}"]) for d in MODELS if f"pmap_{d}" in files}
+    out["laws_by_speed_band"] = _laws_by_speed_band(params, files)
     out["metadata"] = stamp(params, profile)
     return out
 
 
-def main(argv=None) -> int:
-    ap = OneLineParser(prog="drillstring.report", description="Collect the manuscript's numbers from the result files.")
+def input_files(pairs, results=None) -> dict[str, Path]:
+    """The report's inputs from the command line: ``ROLE=PATH`` pairs, or every file of a results folder."""
+    if pairs and results:
+        raise ConfigError("give either --inputs ROLE=PATH ... or --results DIR, not both")
+    if results:
+        return result_files(Path(results))
+    bad = [p for p in pairs or () if "=" not in p]
+    if bad:
+        raise ConfigError(f"--inputs: {bad[0]!r} is not ROLE=PATH (roles: {sorted(ROLES)} and full/<case>_<model>)")
+    return dict(p.split("=", 1) for p in pairs or ())
+
+
+def add_input_arguments(ap) -> None:
+    """The model, profile and result-file arguments of the report (and of the manuscript, which runs it)."""
     ap.add_argument("--profile", default="paper", help="size name or profile file of the run")
     ap.add_argument("--config", default=None, help="model parameter file of the run (default config/model.yaml)")
+    ap.add_argument("--inputs", nargs="+", default=None, metavar="ROLE=PATH",
+                    help=f"result files by role: {', '.join(ROLES)}, full/<case>_<model>")
+    ap.add_argument("--results", default=None, metavar="DIR",
+                    help="take every result file of this folder instead of --inputs (a run by hand)")
+
+
+def collect_from_arguments(args) -> dict:
+    """:func:`collect` for the parsed arguments of :func:`add_input_arguments`."""
+    return collect(load_model(args.config), load_profile(args.profile), input_files(args.inputs, args.results))
+
+
+def main(argv=None) -> int:
+    ap = OneLineParser(prog="drillstring.report", description="Collect the manuscript's numbers from the result files.")
+    add_input_arguments(ap)
     ap.add_argument("--out", required=True)
     args = ap.parse_args(argv)
     try:
-        data = collect(args.profile, args.config)
+        data = collect_from_arguments(args)
     except ConfigError as exc:
         print(f"drillstring.report: error: {exc}", file=sys.stderr)
         return 2

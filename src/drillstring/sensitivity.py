@@ -46,8 +46,13 @@ def study(path: str | Path | None = None) -> dict:
 
 def candidates(params: ModelParameters, path=None) -> dict[str, ModelParameters]:
     """Candidate id -> the model with its overrides (each checked by the model's schema)."""
+    return _candidate_models(params, study(path))
+
+
+def _candidate_models(params: ModelParameters, doc: dict) -> dict[str, ModelParameters]:
+    """:func:`candidates` of a study document already read."""
     out = {}
-    for cid, cand in study(path)["candidates"].items():
+    for cid, cand in doc["candidates"].items():
         p = params
         for key, value in cand["overrides"].items():
             p = p.replace_value(key, value)
@@ -62,16 +67,17 @@ def run_candidate(params: ModelParameters, profile: Profile, candidate: str, pat
     from .timedomain import TimeDomainModel
     from .torque_budget import LINEAR_CHECK_FRACTION, budget_summary, record_window
 
-    known = candidates(params, path)
+    doc = study(path)
+    known = _candidate_models(params, doc)
     if candidate not in known:
         raise ConfigError(f"candidate = {candidate!r}: unknown; candidates are {list(known)}")
     p = known[candidate]
-    doc = study(path)
     run = run_points(p, profile, candidate)
     budgets = {}
     if run["status"] == "ok":
+        conditions = claimed()
         for case in doc["cases"]:
-            wob, rpm = claimed()[case]
+            wob, rpm = conditions[case]
             model = TimeDomainModel(p, profile["mesh.simulation"], wob * 1e3, kind="reduced")
             win = record_window(model, rpm, "rayleigh", duration=float(profile["identification.duration"]),
                                 steady_fraction=LINEAR_CHECK_FRACTION)
@@ -95,7 +101,7 @@ def table(runs: list[dict], params: ModelParameters, path=None) -> list[dict]:
     missing = sorted(set(order) - set(by_id))
     if missing:
         raise ConfigError(f"sensitivity: no result for candidates {missing}")
-    known = candidates(params, path)
+    known = _candidate_models(params, doc)
     rows = []
     for cid in order:
         r = by_id[cid]

@@ -3,8 +3,9 @@
 Every place that interpolates inside an element uses these: the symbolic derivation of the
 element matrices (:mod:`drillstring.symbolic`, with sympy symbols), the stabilizer springs and the
 mode-shape interpolation (:mod:`drillstring.fem`) and the Gauss-point unbalance load
-(:mod:`drillstring.timedomain`, with numpy arrays). The functions use only arithmetic, so the same
-definition serves sympy expressions and numpy arrays.
+(:mod:`drillstring.unbalance`, with numpy arrays). The functions use only arithmetic, so the same
+definition serves sympy expressions and numpy arrays.  :func:`gauss_legendre_unit` is the one
+quadrature rule of the element integrals (the unbalance and the geometric forces).
 
 The element DOF vector is ``[v, w, phi, theta_z, theta_y]`` at node 1 then at node 2, with
 ``theta_z = v'`` and ``theta_y = -w'``; ``eta = (x - x_1) / L`` runs over ``[0, 1]``.
@@ -12,7 +13,7 @@ The element DOF vector is ``[v, w, phi, theta_z, theta_y]`` at node 1 then at no
 
 from __future__ import annotations
 
-__all__ = ["hermite", "linear", "element_rows"]
+__all__ = ["hermite", "linear", "element_rows", "gauss_legendre_unit"]
 
 
 def hermite(eta, L):
@@ -44,3 +45,12 @@ def element_rows(eta, L, zero=0):
     Nw = [z, n1, z, z, -n2, z, n3, z, z, -n4]
     Nphi = [z, z, n5, z, z, z, z, n6, z, z]
     return Nv, Nw, Nphi
+
+
+def gauss_legendre_unit(n: int):
+    """The ``n``-point Gauss-Legendre rule on the unit element: points ``eta`` in ``[0, 1]`` and weights
+    ``w`` with ``int_0^1 f(eta) d eta ~ sum_g w_g f(eta_g)`` (an element of length ``L`` takes ``L w_g``)."""
+    import numpy as np
+
+    x, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (x + 1.0), 0.5 * w

@@ -33,13 +33,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import ConfigError
+from .damping import MODELS as DAMPING_MODELS
 
 __all__ = ["admissible_dispersion", "germ", "germs", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
            "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
            "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID"]
 
 PURPOSE = {"dispersion": 1, "frf": 2, "probability_map": 3, "convergence": 4}
-DAMPING_ID = {"rayleigh": 0, "adapted": 1, "polynomial": 2}
+DAMPING_ID = {law: i for i, law in enumerate(DAMPING_MODELS)}  # rayleigh 0, adapted 1, polynomial 2
 
 
 def admissible_dispersion(m: int) -> float:
@@ -94,6 +95,32 @@ def random_modal_damping(modal_damping_diag: np.ndarray, G: np.ndarray) -> np.nd
 def damping_ratio_from_diagonal(C_hat: np.ndarray, omega: np.ndarray) -> np.ndarray:
     """Damping ratios read from the diagonal, xi_i = C_ii / (2 omega_i) (Eq. 5.5)."""
     return np.diagonal(C_hat, axis1=-2, axis2=-1) / (2.0 * omega)
+
+
+def ratio_dispersion(modal_damping_diag: np.ndarray, omega: np.ndarray, delta: float, samples: int, seed: int,
+                     law: str, dispersion_index: int) -> tuple[np.ndarray, np.ndarray, dict]:
+    """The damping ratios of ``samples`` random modal damping matrices of one law and dispersion (Sec. 5.4.1).
+
+    Sample ``k`` draws its germ from the stream ``(seed, dispersion, law, dispersion_index, k)``.  Returns
+    the ratios ``xi_rnd`` (samples x modes, Eq. 5.5), each mode's largest relative error over the samples
+    against the deterministic ratio ``c / (2 omega)``, and a summary: the largest and the median of those
+    errors, and the coefficient of variation of ``xi_rnd / xi`` observed (root mean of the modes'
+    variances) beside the one the germ's law predicts, ``delta sqrt(2 / (m + 1))``.
+    """
+    c, om = np.asarray(modal_damping_diag, dtype=float), np.asarray(omega, dtype=float)
+    m = om.size
+    xi_det = c / (2 * om)
+    G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["dispersion"], DAMPING_ID[law], dispersion_index, k))
+                  for k in range(samples)])
+    xi = damping_ratio_from_diagonal(random_modal_damping(c, G), om)
+    err = np.max(np.abs(xi_det - xi) / xi_det, axis=0)
+    summary = {
+        "max_error_over_modes": float(err.max()),
+        "median_max_error": float(np.median(err)),
+        "predicted_cv": delta * np.sqrt(2.0 / (m + 1)),
+        "observed_cv": float(np.sqrt(np.mean(np.var(xi / xi_det, axis=0, ddof=1)))),
+    }
+    return xi, err, summary
 
 
 #: Bytes of complex system matrices one batched solve of :func:`frf_exact` may hold.
@@ -304,7 +331,10 @@ def unbalance_frf_bands(model, laws, dispersions, samples: int, seed: int, frequ
                          fam.P[obs_row], freqs, dispersions, samples, seed)
 
 
-def wilson_interval(k, n, z: float = 1.959963984540054):
+Z95 = 1.959963984540054  # the normal quantile of a two-sided 95 % interval
+
+
+def wilson_interval(k, n, z: float = Z95):
     """95 % Wilson score interval of a binomial proportion k / n (arrays allowed)."""
     k = np.asarray(k, dtype=float)
     n = np.asarray(n, dtype=float)

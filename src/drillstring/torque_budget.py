@@ -28,10 +28,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .damping import torsional_damping_matrix
 from .fem import DOF_PER_NODE, PHI, V, W
 from .forces import bit_torque, wall_contact
 from .regimes import severity_index
-from .timedomain import CentralDifference, TimeDomainModel, _run_settings
+from .integrator import CentralDifference, run_settings
+from .timedomain import TimeDomainModel
 
 __all__ = ["LINEAR_CHECK_FRACTION", "SteadyWindow", "band_rms", "budget_summary", "frequency_bands", "linear_bit_response",
            "record_window", "torque_budget"]
@@ -56,10 +58,10 @@ class SteadyWindow:
 
 def record_window(model: TimeDomainModel, rpm: float, damping: str = "rayleigh", duration: float = 100.0,
                   steady_fraction: float | None = None, **kwargs) -> SteadyWindow:
-    """Integrate one run (the integrator of :func:`drillstring.timedomain.simulate`) and keep its state at
+    """Integrate one run (the integrator of :func:`drillstring.integrator.simulate`) and keep its state at
     every step of the steady window.  ``kwargs``: ``initial_state``, ``initial_displacement``."""
     initial_state = kwargs.pop("initial_state", None)
-    cfg = _run_settings(model, [float(rpm)], duration, None, 0.01, steady_fraction, initial_state)
+    cfg = run_settings(model, [float(rpm)], duration, None, 0.01, steady_fraction, initial_state)
     integ = CentralDifference(model, cfg, damping, **kwargs).setup()
     first = max(cfg.steady_start_step - 2, 0)
     T = cfg.n_steps + 1 - first
@@ -131,7 +133,7 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
         coulomb[rows] = wall_contact(*args, COULOMB)[2]
         unb = np.zeros_like(q)
         qd[:, PHI::DOF_PER_NODE] = phid_abs  # the unbalance needs the absolute speed
-        model._unbalance(q, qd, qdd, theta, unb)
+        model.eccentric.add_forces(q, qd, qdd, theta, unb)
         unbalance[rows] = unb[:, PHI::DOF_PER_NODE]
     br = p.bit_rock
     return {
@@ -150,8 +152,6 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
 def _torsion_operators(model: TimeDomainModel):
     """M, K, C of the torsion family in its own coordinates, the bit row and the physical-to-node map."""
     fam = model.families["torsion"]
-    p = model.params
-    b1, b2 = p.damping["torsional_b1"], p.damping["torsional_b2"]
     if fam.P is not None:  # reduced: mass-normalised modes
         n = fam.n
         M, K = np.eye(n), np.diag(fam.omega**2)
@@ -160,7 +160,7 @@ def _torsion_operators(model: TimeDomainModel):
         ds = model.string
         M, K = ds.block(ds.M, "torsion"), ds.block(ds.K, "torsion")
         P = np.eye(fam.n)
-    C = b1 * M + b2 * K
+    C = torsional_damping_matrix(M, K, model.params)
     nodes = model.family_all["torsion"] // DOF_PER_NODE  # node of each physical torsion row
     return M, K, C, P, P[model.bit_row], nodes
 

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import ConfigError, OneLineParser, load_cases, load_model, load_profile
-from .damping import MODELS, damping_model, fit_all, reference_points
+from .config import ConfigError, OneLineParser, load_case_groups, load_cases, load_model, load_profile
+from .damping import MODELS, fit_report, reference_points
 from .fem import DrillString
 from .modal import lateral_shapes_at, mac_diagonal, modal_analysis
 from .provenance import stamp, write_json, write_npz
@@ -91,21 +91,9 @@ def linear_model(params, profile, out: Path, modes=None) -> None:
     res = _store(modes).modal(model)
     omega_1 = float(res.families["y"].omega[0])
     wstar, xi = reference_points(params)
-    fits = fit_all(params)
     threshold = params.analysis["frequency_threshold"]
-    lat = res.families["y"].omega
-    inside = lat[lat / (2 * np.pi) < threshold]  # same rule as ModalResult.modes_below
-    damping = {}
-    for name in MODELS:
-        dm = damping_model(params, name, omega_1)
-        damping[name] = {
-            "dimensionless": dict(zip(dm.fit.names, dm.fit.coefficients.tolist())),
-            "dimensional": dm.dimensional_coefficients,
-            "used_points": (dm.fit.used_points + 1).tolist(),
-            "residual_norm": dm.fit.residual_norm,
-            "max_abs_residual_used": float(np.max(np.abs(dm.fit.ratio(wstar[dm.fit.used_points]) - xi[dm.fit.used_points]))),
-            "ratio_at_modes": dm.ratio(inside).tolist(),
-        }
+    inside = res.omega_below("y", threshold)
+    damping = fit_report(params, omega_1, inside)
     data = {
         "mesh": model.mesh.name,
         "dof": model.n_dof,
@@ -123,9 +111,10 @@ def linear_model(params, profile, out: Path, modes=None) -> None:
     write_json(out, data, stamp(params, profile))
 
 
-# Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm), from the claims registry
+# Drilling conditions of Secs. 5.2-5.3 and App. D: name -> (W_ob kN, top speed rpm), and which of them each
+# step runs (the damping-law comparison, the torque budget), both from the claims registry
 CASES = load_cases()
-DAMPED_CASES = ("c100_80", "c220_40", "c220_60")  # Figs. 5.11-5.13
+CASE_GROUPS = load_case_groups()
 
 
 def _signals(result, regime, member: int, prefix: str) -> dict:
@@ -155,13 +144,14 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
     Members with the same W_ob share a modal basis and run as one batch.
     """
     from .regimes import ensemble_key, ensemble_settings, run_ensemble
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     duration = profile["time_histories.reduced_duration"]
     out_dt = profile["time_histories.output_interval"]
     jobs: dict[float, list[tuple[str, float, str]]] = {}
     for name, (wob, rpm) in CASES.items():
-        models = MODELS if name in DAMPED_CASES else ("rayleigh",)
+        models = MODELS if name in CASE_GROUPS["damping_models"] else ("rayleigh",)
         for dm in models:
             jobs.setdefault(wob, []).append((name, rpm, dm))
     arrays, cases_meta, ensembles, stability = {}, {}, {}, {}
@@ -197,7 +187,8 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
                       modes=None) -> None:
     """One full-DOF run (simplified or complete model, Rayleigh damping) of a case (Figs. 5.5-5.7, D.1-D.3)."""
 
-    from .timedomain import TimeDomainModel, simulate
+    from .integrator import simulate
+    from .timedomain import TimeDomainModel
 
     wob, rpm = CASES[case]
     duration = profile["time_histories.full_duration"]
@@ -215,20 +206,28 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
     write_npz(out, metadata=meta, **arrays)
 
 
+def _torque_target(case: str, params) -> float:
+    """The severity index a torque-budget case should reach: the text's value where its claim gives one
+    (c160_105), else the severity threshold (c220_60: severe stick-slip)."""
+    from .claims import registry
+
+    value = registry()["claims"].get(case, {}).get("value")
+    return float(value["text"]) if value else float(params.analysis["severity_threshold"])
+
+
 @step
 def torque_budget(params, profile, out: Path, modes=None) -> None:
     """Torque budget and linear check of the two cases whose torsion the text ties to the wall contact
     (c160_105: a torsional vibration "induced by the contact", the target S its claim's value; c220_60: severe
     stick-slip, then impact, the target the severity threshold), reduced model, Rayleigh damping, over the
     last half of each run (:mod:`drillstring.torque_budget`)."""
-    from .claims import text_value
     from .timedomain import TimeDomainModel
     from .torque_budget import LINEAR_CHECK_FRACTION, budget_summary, record_window
 
     duration = profile["time_histories.reduced_duration"]
-    targets = {"c160_105": float(text_value("c160_105")), "c220_60": float(params.analysis["severity_threshold"])}
     cases = {}
-    for case, target in targets.items():
+    for case in CASE_GROUPS["torque_budget"]:
+        target = _torque_target(case, params)
         wob, rpm = CASES[case]
         model = TimeDomainModel(params, profile["mesh.simulation"], wob * 1e3, kind="reduced", modal=_store(modes))
         t0 = time.perf_counter()
@@ -237,6 +236,18 @@ def torque_budget(params, profile, out: Path, modes=None) -> None:
         log.info("%s: torque budget over the last %g s in %.1f s", case, cases[case]["window_s"], time.perf_counter() - t0)
     write_json(out, {"cases": cases}, metadata=stamp(params, profile, duration=duration,
                                                      window_fraction=LINEAR_CHECK_FRACTION))
+
+
+def _candidate_runs(inputs, params) -> list[dict]:
+    """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``."""
+    import json
+
+    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    for f, r in zip(inputs, runs):
+        if r["metadata"]["parameter_hash"] != params.hash:
+            raise ConfigError(f"--inputs: {f} was computed with other parameters "
+                              f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
+    return runs
 
 
 @step
@@ -254,16 +265,9 @@ def sensitivity_candidate(params, profile, out: Path, candidate: str | None = No
 def sensitivity(params, profile, out: Path, inputs=(), study=None) -> None:
     """The sensitivity study's table: every candidate scored with the claims registry, with the ensemble
     ranges of S at the study's cases."""
-    import json
-
     from .sensitivity import table
 
-    runs = [json.loads(Path(f).read_text()) for f in inputs]
-    for f, r in zip(inputs, runs):
-        if r["metadata"]["parameter_hash"] != params.hash:
-            raise ConfigError(f"--inputs: {f} was computed with other parameters "
-                              f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
-    write_json(out, {"table": table(runs, params, study)}, metadata=stamp(params, profile))
+    write_json(out, {"table": table(_candidate_runs(inputs, params), params, study)}, metadata=stamp(params, profile))
 
 
 @step
@@ -289,7 +293,7 @@ def dispersion(params, profile, out: Path, modes=None) -> None:
     For each damping model and dispersion: ``xi_rnd_ik = C_hat_ii / (2 omega_i)`` for the kept lateral
     modes of the reduced model at the reference W_ob, and the maximum relative error over the samples.
     """
-    from .stochastic import DAMPING_ID, PURPOSE, damping_ratio_from_diagonal, germ, random_modal_damping, sample_rng
+    from .stochastic import ratio_dispersion
     from .timedomain import TimeDomainModel
 
     st = params.document["stochastic"]
@@ -304,21 +308,11 @@ def dispersion(params, profile, out: Path, modes=None) -> None:
     summary = {}
     for name in MODELS:
         c = model.lateral_modal_damping(name)
-        xi_det = c / (2 * om)
-        arrays[f"{name}/xi_det"] = xi_det
+        arrays[f"{name}/xi_det"] = c / (2 * om)
         for idelta, delta in enumerate(deltas):
-            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["dispersion"], DAMPING_ID[name], idelta, k))
-                          for k in range(N)])
-            xi = damping_ratio_from_diagonal(random_modal_damping(c, G), om)
-            err = np.max(np.abs(xi_det - xi) / xi_det, axis=0)
+            xi, err, summary[f"{name}/{delta:g}"] = ratio_dispersion(c, om, delta, N, seed, name, idelta)
             arrays[f"{name}/{delta:g}/xi_samples"] = xi
             arrays[f"{name}/{delta:g}/max_relative_error"] = err
-            summary[f"{name}/{delta:g}"] = {
-                "max_error_over_modes": float(err.max()),
-                "median_max_error": float(np.median(err)),
-                "predicted_cv": delta * np.sqrt(2.0 / (m + 1)),
-                "observed_cv": float(np.sqrt(np.mean(np.var(xi / xi_det, axis=0, ddof=1)))),
-            }
     meta = stamp(params, profile, wob_kN=wob, m=m, samples=N, dispersions=deltas, summary=summary)
     write_npz(out, metadata=meta, **arrays)
 
@@ -368,18 +362,12 @@ def lever_arm_comparison(params, profile, out: Path, study=None) -> None:
 @step
 def identification(params, profile, out: Path, inputs=(), study=None) -> None:
     """Score every candidate against the dissertation's claims and rank them (identification study)."""
-    import json
-
     from .identification import candidates, rank
 
-    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    runs = _candidate_runs(inputs, params)
     missing = sorted(set(candidates(params, profile, study)) - {r["candidate"] for r in runs})
     if missing:
         raise ConfigError(f"--inputs: no result for candidates {missing}")
-    for f, r in zip(inputs, runs):
-        if r["metadata"]["parameter_hash"] != params.hash:
-            raise ConfigError(f"--inputs: {f} was computed with other parameters "
-                              f"({r['metadata']['parameter_hash']} != {params.hash}); rerun it")
     ranked = rank(runs, params, study)
     current = {"positions": [float(x) for x in params.stabilizer_positions], "stiffness": params.stabilizer_stiffness}
     default = next((r["candidate"] for r in runs if r["positions"] == current["positions"]
@@ -402,7 +390,7 @@ def main(argv=None) -> int:
     ap.add_argument("--case", default=None, choices=sorted(CASES), help="drilling case of time_history_full")
     ap.add_argument("--model", default=None, choices=["simplified", "complete"],
                     help="simplified or complete (time_history_full)")
-    ap.add_argument("--damping", default=None, choices=["rayleigh", "adapted", "polynomial"],
+    ap.add_argument("--damping", default=None, choices=list(MODELS),
                     help="damping model (map_shard, probability_shard)")
     ap.add_argument("--shard", type=int, default=None, help="shard index (map_shard)")
     ap.add_argument("--candidate", default=None,

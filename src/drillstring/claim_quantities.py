@@ -1,0 +1,433 @@
+"""The quantities the claims compare: what we compute for a claim from a source of results.
+
+A quantity is a function ``f(source, claim)`` registered by name in :data:`QUANTITIES`; a claim's
+part names it (``quantity:`` in ``config/claims.yaml``) and its keys select what it reads (a mesh,
+a damping model, a speed band, a dispersion).  The source (:class:`drillstring.claims.ResultFiles`
+or :class:`drillstring.claims.CandidateRun`) hands over the results: the linear model, the modal
+convergence, the ensembles, the dynamic maps (:class:`MapFields`), the Monte Carlo probability maps
+(:class:`ProbabilityFields`) and the FRF bands.  A quantity returns None where its results are not
+there ("not computed"); :mod:`drillstring.claims` judges the values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Mapping
+
+import numpy as np
+
+from .damping import MODELS as DAMPING_MODELS  # the three lateral laws, in the order of chapter 4
+from .indicators import probability_class_masks
+
+__all__ = ["QUANTITIES", "MapFields", "ProbabilityFields", "accepted_interval", "quantity"]
+
+
+QUANTITIES: dict[str, Callable] = {}
+
+
+def quantity(fn):
+    QUANTITIES[fn.__name__] = fn
+    return fn
+
+
+def accepted_interval(part: Mapping) -> tuple[float, float]:
+    """The values a value part accepts: ``within``, or the text's value with its ``rel`` / ``abs`` tolerance."""
+    if "within" in part:
+        return float(part["within"][0]), float(part["within"][1])
+    t = float(part["text"])
+    tol = float(part["rel"]) * abs(t) if "rel" in part else float(part["abs"])
+    return t - tol, t + tol
+
+
+@dataclass
+class MapFields:
+    """A dynamic map's flags on its (W_ob, rpm) grid, shape ``(len(wob), len(rpm))``; 1 yes, 0 no, -1 unknown."""
+
+    wob: np.ndarray
+    rpm: np.ndarray
+    severe: np.ndarray
+    backward_whirl: np.ndarray
+    contact: np.ndarray
+    linear_ratio: np.ndarray | None  # largest r / r_c of the linear steady unbalance orbit; None: not stored
+    severity_index: np.ndarray | None = None  # S per point (NaN unknown); None: not given
+
+    def select(self, band=None, wob_band=None) -> np.ndarray:
+        """Points of the grid inside the speed band and the W_ob band (each [low, high], inclusive; None: all)."""
+        return _grid_select(self.wob, self.rpm, band, wob_band)
+
+
+@dataclass
+class ProbabilityFields:
+    """A Monte Carlo probability map on its (W_ob, rpm) grid, shape ``(len(wob), len(rpm))`` (NaN unknown), and
+    the per-sample flags behind it, shape ``(len(wob), len(rpm), samples)`` (1 yes, 0 no, NaN diverged)."""
+
+    wob: np.ndarray
+    rpm: np.ndarray
+    p_severe: np.ndarray
+    p_backward: np.ndarray
+    severe: np.ndarray
+    backward_whirl: np.ndarray
+    contact: np.ndarray
+
+    def probability(self, field: str) -> np.ndarray:
+        """``p_severe``, ``p_backward``, ``p_contact`` or ``p_severe_contact`` (severe and in contact in the
+        same sample: the impact-driven severe torsion) per point, over its valid samples."""
+        if field in ("p_severe", "p_backward"):
+            return getattr(self, field)
+        flags = {"p_contact": self.contact, "p_severe_contact": self.severe * self.contact}[field]
+        with np.errstate(invalid="ignore"):
+            return np.nanmean(flags, axis=-1)
+
+    def select(self, band=None, wob_band=None) -> np.ndarray:
+        return _grid_select(self.wob, self.rpm, band, wob_band)
+
+
+def _grid_select(wob, rpm, band, wob_band) -> np.ndarray:
+    inside = lambda x, b: np.ones(x.size, bool) if b is None else (x >= b[0] - 1e-9) & (x <= b[1] + 1e-9)  # noqa: E731
+    return inside(np.asarray(wob, float), wob_band)[:, None] & inside(np.asarray(rpm, float), band)[None, :]
+
+
+@quantity
+def first_torsional_hz(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else lm["torsional_hz"][0]
+
+
+@quantity
+def lateral_modes_below_threshold(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else int(lm["modes_below_threshold"]["y"])
+
+
+@quantity
+def mac_first_divergent_mode(src, claim):
+    """First lateral mode (1-based) of ``claim['mesh']`` whose MAC falls below ``analysis.mac_converged``.
+
+    When none of the compared modes does: one past the last of them if they reach beyond the
+    interval the claim accepts (the mesh diverges later than the text says), else None (the
+    compared modes cannot tell)."""
+    mc = src.modal_convergence()
+    if mc is None or claim["mesh"] not in mc["meshes"]:
+        return None
+    mac = mc["mac"][claim["mesh"]]
+    bad = np.flatnonzero(mac < float(src.params.analysis["mac_converged"]))
+    if bad.size:
+        return int(bad[0]) + 1
+    # none below among the compared modes: a verdict only where they reach past the accepted interval
+    return int(mac.size) + 1 if mac.size > accepted_interval(claim["value"])[1] else None
+
+
+@quantity
+def polynomial_max_residual(src, claim):
+    lm = src.linear_model()
+    return None if lm is None else float(lm["damping"]["polynomial"]["max_abs_residual_used"])
+
+
+@quantity
+def stability_limit_full_s(src, claim):
+    """Smallest stability limit of the full-DOF runs given (each run's own model, Sec. 5.2 / App. D)."""
+    limits = [m["stability_limit_s"] for m in src.full_runs() if "stability_limit_s" in m]
+    return min(limits) if limits else None
+
+
+@quantity
+def stability_limit_reduced_s(src, claim):
+    """Smallest stability limit of the reduced models of the time histories (one per W_ob)."""
+    meta = src.reduced()
+    limits = list((meta or {}).get("stability_limit_s", {}).values())
+    return min(limits) if limits else None
+
+
+@quantity
+def dispersion_median_error_range(src, claim):
+    """Per damping model, the median over the used modes of the maximum relative error at ``claim['delta']``."""
+    summary = src.dispersion()
+    if summary is None:
+        return None
+    vals = [float(v["median_max_error"]) for k, v in sorted(summary.items()) if k.endswith(f"/{claim['delta']:g}")]
+    return vals or None
+
+
+def _map(src, claim) -> MapFields | None:
+    return src.map_fields(claim.get("damping", "rayleigh"))
+
+
+def _share(mask, where) -> float | None:
+    where = np.asarray(where, bool)
+    return float(np.asarray(mask, bool)[where].mean()) if where.any() else None
+
+
+@quantity
+def map_severe_zone_recedes(src, claim):
+    """Whether the severe zone shrinks with speed (:func:`drillstring.indicators.severe_zone_recedes` of the
+    map's :func:`~drillstring.indicators.severe_onset`); None without a severe point."""
+    from .indicators import severe_onset, severe_zone_recedes
+
+    m = _map(src, claim)
+    return None if m is None else severe_zone_recedes(severe_onset(m.wob, m.rpm, m.severe))
+
+
+@quantity
+def map_contact_fraction(src, claim):
+    m = _map(src, claim)
+    return None if m is None else _share(m.contact == 1, m.contact >= 0)
+
+
+@quantity
+def map_backward_fraction(src, claim):
+    m = _map(src, claim)
+    return None if m is None else _share(m.backward_whirl == 1, m.backward_whirl >= 0)
+
+
+def _resonance(src, claim):
+    """(map, known points, points whose linear steady unbalance orbit reaches the clearance); None without
+    a map or without its linear orbit."""
+    m = _map(src, claim)
+    if m is None or m.linear_ratio is None:
+        return None
+    return m, m.contact >= 0, m.linear_ratio >= 1.0
+
+
+@quantity
+def map_contact_on_resonance_share(src, claim):
+    """Share of the contact points whose linear steady unbalance orbit reaches the clearance."""
+    r = _resonance(src, claim)
+    if r is None:
+        return None
+    m, known, on = r
+    return _share(on, known & (m.contact == 1))
+
+
+@quantity
+def map_contact_rate_on_minus_off(src, claim):
+    """P(contact | linear orbit reaches the clearance) - P(contact | it does not); None where a set is empty."""
+    r = _resonance(src, claim)
+    if r is None:
+        return None
+    m, known, on = r
+    a, b = _share(m.contact == 1, known & on), _share(m.contact == 1, known & ~on)
+    return None if a is None or b is None else a - b
+
+
+# ---------------------------------------------------------------- comparisons of the damping models
+# Every quantity below reads the keys of its part (merged over the claim's): ``models`` (default: the
+# three laws) or one ``model`` / ``damping``; it returns one value per model (a dict, which the order
+# tests compare) or, with ``model``, one number.
+
+
+def _per_model(claim, fn):
+    """``{model: fn(model)}`` over the claim's models, one value for ``model:``; None if any is unknown."""
+    if "model" in claim:
+        return fn(claim["model"])
+    out = {m: fn(m) for m in claim.get("models", claim.get("increasing", DAMPING_MODELS))}
+    return None if any(v is None for v in out.values()) else out
+
+
+def _ensemble_values(src, claim, model) -> np.ndarray | None:
+    from .regimes import ensemble_key
+
+    members = src.members(ensemble_key(claim["at"], model))
+    if not members:
+        return None
+    vals = [m.get(claim["field"]) for m in members if not m.get("diverged")]
+    vals = np.array([np.nan if v is None else float(v) for v in vals], float)
+    return vals[np.isfinite(vals)] if np.isfinite(vals).any() else None
+
+
+@quantity
+def ensemble_median(src, claim):
+    """Median over the seeded ensemble of case ``at`` of the regime record ``field`` (members that did not diverge)."""
+    return _per_model(claim, lambda m: None if (v := _ensemble_values(src, claim, m)) is None else float(np.median(v)))
+
+
+@quantity
+def ensemble_share(src, claim):
+    """Share of the ensemble's members (case ``at``) whose record ``field`` equals ``is``."""
+    from .regimes import ensemble_key
+
+    def share(model):
+        members = [m for m in (src.members(ensemble_key(claim["at"], model)) or []) if not m.get("diverged")]
+        return float(np.mean([m.get(claim["field"]) == claim["is"] for m in members])) if members else None
+    return _per_model(claim, share)
+
+
+@quantity
+def ensemble_relative_spread(src, claim):
+    """(largest - smallest) / mean of the models' ensemble medians of ``field`` at case ``at``: how far the laws differ."""
+    med = ensemble_median(src, {k: v for k, v in claim.items() if k != "model"})
+    if med is None:
+        return None
+    vals = np.array(list(med.values()), float)
+    return float((vals.max() - vals.min()) / abs(vals.mean())) if vals.mean() != 0 else None
+
+
+def _map_flag(m: MapFields, flag: str, torsion_level: float | None):
+    """(flag per point, known points) of a dynamic map: severe, backward_whirl, contact, or impact_torsion
+    (contact with S >= ``torsion_level``, the torsional vibration an impact induces)."""
+    if flag == "resonance":  # the linear steady unbalance orbit reaches the clearance
+        if m.linear_ratio is None:
+            return None, None
+        return m.linear_ratio >= 1.0, np.isfinite(m.linear_ratio)
+    if flag == "impact_torsion":
+        if m.severity_index is None:
+            return None, None
+        with np.errstate(invalid="ignore"):
+            return (m.contact == 1) & (m.severity_index >= float(torsion_level)), (m.contact >= 0) & np.isfinite(m.severity_index)
+    a = getattr(m, flag)
+    return a == 1, a >= 0
+
+
+@quantity
+def map_band_share(src, claim):
+    """Share of a dynamic map's known points in the speed ``band`` (rpm, inclusive; default all) and ``wob_band``
+    showing ``flag`` (severe, backward_whirl, contact, impact_torsion with ``torsion_level``)."""
+    def share(model):
+        m = src.map_fields(model)
+        if m is None:
+            return None
+        flag, known = _map_flag(m, claim["flag"], claim.get("torsion_level"))
+        return None if flag is None else _share(flag, known & m.select(claim.get("band"), claim.get("wob_band")))
+    return _per_model(claim, share)
+
+
+@quantity
+def map_band_share_ratio(src, claim):
+    """``map_band_share`` of model ``numerator`` over that of ``denominator`` (None where the denominator is 0)."""
+    base = {k: v for k, v in claim.items() if k not in ("model", "models")}
+    a = map_band_share(src, {**base, "model": claim["numerator"]})
+    b = map_band_share(src, {**base, "model": claim["denominator"]})
+    return None if a is None or not b else a / b
+
+
+@quantity
+def map_flag_share_in_band(src, claim):
+    """Share of the points showing ``flag`` that lie in the speed ``band``: where on the map the flag sits."""
+    def share(model):
+        m = src.map_fields(model)
+        if m is None:
+            return None
+        flag, known = _map_flag(m, claim["flag"], claim.get("torsion_level"))
+        return None if flag is None else _share(m.select(claim.get("band"), claim.get("wob_band")), known & flag)
+    return _per_model(claim, share)
+
+
+def _frf_measure(src, claim, model):
+    """One FRF band measure of ``model`` at dispersion ``delta`` over the frequencies of ``window`` (Hz, [low, high);
+    ``outside: true`` for the frequencies outside it), reduced by ``reduce`` (mean or max):
+    ``width_prop`` / ``width_nonprop`` (relative band width, max / min - 1), ``gap`` (the non-prop edges'
+    relative distance from the prop ones, drillstring.frf_analysis.FrfBands.gap)."""
+    frf = src.frf()
+    if frf is None or model not in frf["models"]:
+        return None
+    f = frf["frequency_hz"]
+    lo, hi = claim.get("window", [f.min(), f.max() + 1.0])
+    sel = (f >= lo) & (f < hi)
+    if claim.get("outside"):
+        sel = ~sel
+    key = f"{model}/{float(claim['delta']):g}"
+    p_lo, p_hi = frf["bands"][f"{key}/prop"]
+    n_lo, n_hi = frf["bands"][f"{key}/nonprop"]
+    values = {"width_prop": p_hi / p_lo - 1.0, "width_nonprop": n_hi / n_lo - 1.0,
+              "gap": np.maximum(np.abs(n_hi - p_hi) / p_hi, np.abs(n_lo - p_lo) / p_lo)}[claim["measure"]]
+    if not sel.any():
+        return 0.0 if claim.get("reduce", "mean") == "max" else None
+    return float(getattr(np, claim.get("reduce", "mean"))(values[sel]))
+
+
+@quantity
+def frf_band_measure(src, claim):
+    """A measure of the FRF bands (see :func:`_frf_measure`) per damping model."""
+    return _per_model(claim, lambda m: _frf_measure(src, claim, m))
+
+
+@quantity
+def frf_width_ratio(src, claim):
+    """Mean non-prop over mean prop relative band width of a model in ``window`` at ``delta``: how much the
+    off-diagonal terms of the random damping widen the band."""
+    def ratio(model):
+        a = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean"}, model)
+        b = _frf_measure(src, {**claim, "measure": "width_prop", "reduce": "mean"}, model)
+        return None if a is None or not b else a / b
+    return _per_model(claim, ratio)
+
+
+@quantity
+def frf_width_end_over_start(src, claim):
+    """Mean non-prop relative band width in ``window`` over that in ``start`` (Hz) at ``delta``."""
+    def ratio(model):
+        a = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean"}, model)
+        b = _frf_measure(src, {**claim, "measure": "width_nonprop", "reduce": "mean", "window": claim["start"]}, model)
+        return None if a is None or not b else a / b
+    return _per_model(claim, ratio)
+
+
+def _pmap_points(src, claim, model):
+    """(probability map, selected points) of ``model``: speed ``band``, ``wob_band`` and, with ``resonance``
+    true / false, the points whose linear steady unbalance orbit of the same law's dynamic map reaches /
+    does not reach the clearance (the probability grid must lie on the map's)."""
+    pm = src.pmap_fields(model)
+    if pm is None:
+        return None, None
+    sel = pm.select(claim.get("band"), claim.get("wob_band"))
+    if "resonance" in claim:
+        m = src.map_fields(model)
+        if m is None or m.linear_ratio is None:
+            return None, None
+        iw = [np.flatnonzero(np.isclose(m.wob, w)) for w in pm.wob]
+        ir = [np.flatnonzero(np.isclose(m.rpm, r)) for r in pm.rpm]
+        if any(i.size == 0 for i in iw + ir):
+            return None, None
+        on = m.linear_ratio[np.ix_([i[0] for i in iw], [i[0] for i in ir])] >= 1.0
+        sel = sel & (on if claim["resonance"] else ~on)
+    return pm, sel
+
+
+@quantity
+def pmap_stat(src, claim):
+    """A statistic of a probability map over the selected points (:func:`_pmap_points`) of ``field``
+    (``p_severe``, ``p_backward``, ``p_contact``, ``p_severe_contact``): ``reduce`` = mean, max, mixed
+    (count of points with 0 < P < 1), mixed_share, never, always, or small (count with 0 < P <= 0.5)."""
+    def stat(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        p = pm.probability(claim["field"])[sel]
+        p = p[np.isfinite(p)]
+        how = claim.get("reduce", "mean")
+        if how in ("mean", "max"):
+            return float(getattr(np, how)(p)) if p.size else None
+        counts = {**probability_class_masks(p), "small": (p > 0) & (p <= 0.5)}
+        if how == "mixed_share":
+            return float(np.mean(counts["mixed"])) if p.size else None
+        return int(np.sum(counts[how]))
+    return _per_model(claim, stat)
+
+
+@quantity
+def pmap_mean_difference(src, claim):
+    """Mean of ``field`` over the points selected by ``first`` minus that over ``second`` (each a selection of
+    :func:`_pmap_points`: band, wob_band, resonance)."""
+    def diff(model):
+        means = []
+        for key in ("first", "second"):
+            sub = {k: v for k, v in claim.items() if k not in ("first", "second", "band", "wob_band", "resonance")}
+            means.append(pmap_stat(src, {**sub, **claim[key], "model": model, "reduce": "mean"}))
+        return None if None in means else means[0] - means[1]
+    return _per_model(claim, diff)
+
+
+@quantity
+def pmap_severe_given_contact_minus_without(src, claim):
+    """P(severe | contact) - P(severe | no contact), pooled over the samples of the selected points: whether the
+    impact raises (> 0) or lowers (< 0) the chance of severe torsion there."""
+    def diff(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        sev, con = pm.severe[sel].ravel(), pm.contact[sel].ravel()
+        ok = np.isfinite(sev) & np.isfinite(con)
+        sev, con = sev[ok], con[ok] == 1
+        if not con.any() or con.all():
+            return None
+        return float(sev[con].mean() - sev[~con].mean())
+    return _per_model(claim, diff)
