@@ -57,9 +57,32 @@ def write_figures(baselines, folder: Path, names=None):
 
 
 # ------------------------------------------------------------------------------------ (a) baselines
-def test_every_baseline_passes_against_itself(baselines):
+def scaled_tight_floats(name, data, factor):
+    """``data`` with every float of the quantities the policy compares tightly multiplied by ``factor``
+    (what round-off, or a real change, does to a linear result); keys are built as ``kinds.leaves`` does."""
+    tight = {key for key, _ in kinds.leaves(data) if checks.policy_for(name, key).kind == "tight"}
+
+    def scale(node, prefix, inside):
+        if isinstance(node, dict):
+            return {k: scale(v, f"{prefix}.{k}" if prefix else str(k), inside) for k, v in node.items()}
+        if isinstance(node, list):
+            whole = inside or prefix in tight  # a list of numbers (or of rows) is one quantity
+            return [scale(v, f"{prefix}[{i}]", whole) for i, v in enumerate(node)]
+        return node * factor if isinstance(node, float) and (inside or prefix in tight) else node
+
+    return scale(data, "", False)
+
+
+def test_every_baseline_passes_a_roundoff_change_and_fails_a_large_one(baselines):
+    changed = 0
     for name, doc in baselines.items():
-        assert checks.compare(name, data_of(baselines, name), doc) == [], name
+        data = data_of(baselines, name)
+        assert checks.compare(name, scaled_tight_floats(name, data, 1.0 + 1e-12), doc) == [], name
+        large = scaled_tight_floats(name, data, 1.5)
+        if large != data:  # the figure has a nonzero tight float
+            assert checks.compare(name, large, doc) != [], name
+            changed += 1
+    assert changed >= 30, changed  # all but the chaotic identification study and the torque budget
 
 
 def test_check_passes_on_a_figures_folder_made_from_the_baselines(baselines, tmp_path):

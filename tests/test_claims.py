@@ -354,54 +354,6 @@ def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, params
     assert out["counts"]["independent_agree"] == 0
 
 
-def test_the_severe_zone_recedes_only_when_its_onset_rises():
-    from drillstring.indicators import severe_zone_recedes
-
-    assert severe_zone_recedes({40.0: 100.0, 70.0: 160.0, 100.0: None}) is True
-    assert severe_zone_recedes({40.0: 100.0, 70.0: 100.0}) is False  # flat: severe at every speed alike
-    assert severe_zone_recedes({40.0: None, 70.0: None, 100.0: 120.0}) is False  # severe only when fast
-    assert severe_zone_recedes({40.0: 160.0, 70.0: 100.0}) is False
-    assert severe_zone_recedes({100.0: None, 40.0: 100.0}) is True  # read in the order of speed
-    assert severe_zone_recedes({40.0: None, 70.0: None}) is None
-
-
-def test_severity_before_contact_starts_when_the_bit_reaches_the_top_speed():
-    """A bit at rest winds up to Omega in 5 s (S of that ramp would be 0.5), then oscillates by +-0.3 Omega
-    until the contact at 20 s: S before the contact is 0.3, measured after the start-up only."""
-    from drillstring.regimes import contact_share, severity_before_contact
-
-    t = np.arange(0.0, 30.0, 0.01)
-    omega = 2.0
-    speed = np.where(t < 5.0, omega * t / 5.0, omega * (1.0 + 0.3 * np.sin(2 * np.pi * (t - 5.0) / 3.0)))
-    got = severity_before_contact(t, np.vstack([speed, speed, speed]), omega, [20.0, np.nan, 4.0])
-    assert got[0] == pytest.approx(0.3, rel=1e-3)
-    assert np.isnan(got[1]) and np.isnan(got[2])  # no contact; contact during the start-up
-    v, w = np.array([[0.0, 0.5, 1.2, 0.9]]), np.array([[0.0, 0.0, 0.0, 0.5]])
-    assert contact_share(v, w, 1.0).tolist() == [0.5]  # r = 1.2 and 1.03 touch, 0 and 0.5 do not
-
-
-def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_direction(params):
-    """The perturbation is the first lateral mode, its largest nodal translation the amplitude, turned by
-    the member's direction; the directions come from one seeded stream, whatever the batch."""
-    from drillstring.fem import DOF_PER_NODE, V, W
-    from drillstring.regimes import ensemble_directions
-    from drillstring.timedomain import TimeDomainModel
-
-    model = TimeDomainModel(params, "n", 220e3, kind="reduced", n_modes=20)
-    alpha = ensemble_directions(8, 7)
-    assert np.array_equal(alpha[:3], ensemble_directions(3, 7))  # member k's draw is the same in any size
-    assert np.all((alpha >= 0) & (alpha < 2 * np.pi)) and np.unique(alpha).size == 8
-    start = model.lateral_perturbation(alpha, 1e-9)
-    for f, comp, trig in (("y", V, np.cos), ("z", W, np.sin)):
-        fam = model.families[f]
-        phys = fam.to_physical(start[f])  # (B, family DOF)
-        translation = phys[:, model.family_all[f] % DOF_PER_NODE == comp]
-        np.testing.assert_allclose(np.abs(translation).max(axis=1), 1e-9 * np.abs(trig(alpha)), rtol=1e-12)
-        assert np.count_nonzero(start[f][:, 1:]) == 0  # only the first mode
-    with pytest.raises(ConfigError, match="perturbation amplitude"):
-        model.lateral_perturbation(alpha, 0.0)
-
-
 # ------------------------------------------------------------------ the damping models compared
 class Comparison:
     """A claims source with only what the comparison claims read: ensembles per law, dynamic maps, probability

@@ -446,8 +446,9 @@ def test_defaults_come_from_the_checkout_of_the_code():
     from drillstring.config import config_dir
 
     package = Path(drillstring.__file__).resolve().parent
-    if package.parent.name == "src":  # a source checkout (editable install or PYTHONPATH)
-        assert config_dir() == package.parents[1] / "config"
+    if package.parent.name != "src":
+        pytest.skip("drillstring is installed, not imported from a source checkout")
+    assert config_dir() == package.parents[1] / "config"  # a source checkout (editable install or PYTHONPATH)
 
 
 def test_stamp_records_the_files_and_their_sha256(tmp_path):
@@ -462,4 +463,5 @@ def test_stamp_records_the_files_and_their_sha256(tmp_path):
     meta = stamp(load_model(var))
     files = meta["parameter_files_sha256"]
     assert len(files) == 2 and files[str(var)] == hashlib.sha256(var.read_bytes()).hexdigest()
-    assert meta["parameter_hash"] == load_model(var).hash
+    assert meta["parameter_hash"] == load_model().replace_value("stabilizers.stiffness", 1.0e6).hash
+    assert meta["parameter_hash"] != load_model().hash

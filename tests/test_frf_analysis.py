@@ -5,6 +5,7 @@ import pytest
 
 from drillstring import frf_analysis as fa
 from drillstring.config import load_model
+from drillstring.damping import damping_model
 
 F = np.array([1.0, 1.5, 2.0, 2.5, 2.8])
 
@@ -73,9 +74,22 @@ def test_gap_location_on_peaks_and_dips():
     assert where["largest_gap_point_distance_to_nearest_mode_in_half_bandwidths"] == pytest.approx(0.5 / 0.015)
 
 
-def test_modes_in_band_of_the_rayleigh_law_relative_to_itself():
+def test_modes_in_band_of_the_adapted_law_relative_to_rayleigh():
+    params = load_model()
     omega = 2 * np.pi * np.array([0.2, 0.6, 1.2, 3.5])
-    modes = fa.modes_in_band(load_model(), "rayleigh", omega, np.array([0.5, 3.0]))
+    modes = fa.modes_in_band(params, "adapted", omega, np.array([0.5, 3.0]))
     assert modes.in_band.tolist() == [False, True, True, False]
-    np.testing.assert_allclose(modes.relative_to_rayleigh, 1.0)
-    assert modes.relative_to_rayleigh_at(0.9) == pytest.approx(1.0)
+    w_in = omega[1:3]
+    expected = (damping_model(params, "adapted", omega[0]).ratio(w_in)
+                / damping_model(params, "rayleigh", omega[0]).ratio(w_in))
+    np.testing.assert_allclose(modes.relative_to_rayleigh, expected, rtol=1e-12)
+    # the same ratio from the dimensional laws (Eqs. 4.5, 4.9): xi = (b_L1/w + b_L2 w)/2, (beta_1/w + beta_2 sqrt(w))/2
+    ray = damping_model(params, "rayleigh", omega[0]).dimensional_coefficients
+    ada = damping_model(params, "adapted", omega[0]).dimensional_coefficients
+    xi_ray = 0.5 * (ray["b_L1"] / w_in + ray["b_L2"] * w_in)
+    xi_ada = 0.5 * (ada["beta_1"] / w_in + ada["beta_2"] * np.sqrt(w_in))
+    np.testing.assert_allclose(modes.xi, xi_ada, rtol=1e-10)
+    np.testing.assert_allclose(modes.relative_to_rayleigh, xi_ada / xi_ray, rtol=1e-10)
+    assert not np.allclose(modes.relative_to_rayleigh, 1.0)  # the two laws differ between the reference points
+    # halfway between the two in-band modes (0.6 and 1.2 Hz): the mean of their ratios
+    assert modes.relative_to_rayleigh_at(0.9) == pytest.approx(0.5 * (expected[0] + expected[1]))

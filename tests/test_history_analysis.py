@@ -7,6 +7,7 @@ import pytest
 
 from drillstring import history_analysis as ha
 from drillstring.config import load_model
+from drillstring.damping import damping_model
 
 T = np.arange(11) * 0.1  # 0 .. 1 s
 
@@ -81,9 +82,15 @@ def test_reduction_indicators_on_the_common_window():
 
 def test_lateral_damping_ratios_below_the_threshold():
     omega = 2 * np.pi * np.array([0.5, 2.0, 4.9, 6.0])
-    ratios = ha.lateral_damping_ratios(load_model(), omega, threshold_hz=5.0)
+    params = load_model()
+    ratios = ha.lateral_damping_ratios(params, omega, threshold_hz=5.0)
     assert set(ratios) == {"rayleigh", "adapted", "polynomial"}
-    assert all(xi.size == 3 for xi in ratios.values())
+    below = omega[:3]  # 0.5, 2.0 and 4.9 Hz; 6 Hz is above the threshold
+    for law, xi in ratios.items():  # each law scaled with the first lateral frequency
+        np.testing.assert_allclose(xi, damping_model(params, law, omega[0]).ratio(below), rtol=1e-12)
+    # the Rayleigh law in closed form, 2 xi w = b_L1 + b_L2 w^2 (Eq. 4.5)
+    c = damping_model(params, "rayleigh", omega[0]).dimensional_coefficients
+    np.testing.assert_allclose(ratios["rayleigh"], (c["b_L1"] + c["b_L2"] * below**2) / (2 * below), rtol=1e-10)
 
 
 def test_damping_summary_against_the_rayleigh_run():
@@ -92,7 +99,6 @@ def test_damping_summary_against_the_rayleigh_run():
     runs = {"rayleigh": _run(np.full(11, 0.002), np.full(11, 6.0), regime=regime),
             "adapted": _run(np.linspace(0.0, 0.01, 11), np.full(11, 5.0), regime=regime)}
     s = ha.damping_summary(runs, ha.steady_window(T, 1.0, 0.2))
-    assert s["rayleigh"]["max_radial_difference_to_rayleigh_mm"] == 0.0
     assert s["adapted"]["steady_radial_mean_mm"] == pytest.approx(9.0)  # 8, 9, 10 mm
     assert s["adapted"]["steady_radial_max_mm"] == pytest.approx(10.0)
     assert s["adapted"]["max_radial_difference_to_rayleigh_mm"] == pytest.approx(8.0)

@@ -12,7 +12,6 @@ from drillstring.config import ConfigError
 from drillstring.identification import candidates, layout_positions, rank
 
 from test_claims import USED, faithful_run
-from drillstring.indicators import stick_slip_corner
 
 # section lengths of Table 5.1 (m), top to bit
 LENGTHS = [2000.0, 273.11, 115.55, 163.63, 29.30]
@@ -51,11 +50,6 @@ def test_candidates_cover_layouts_times_stiffnesses(params):
     assert c["junctions-k6"]["positions"] == [2000.0, 2273.11, 2388.66, 2552.29]
     quick = candidates(params, load_profile("quick"))
     assert list(quick) == ["junctions-k6", "bha34-k8"]
-
-
-def test_stick_slip_corner():
-    q = stick_slip_corner([20, 120, 220], [40, 90, 140])
-    assert q.tolist() == [[False, False, False], [True, True, False], [True, True, False]]
 
 
 def test_rank_orders_by_agreement_and_states_the_tie(params):

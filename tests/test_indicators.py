@@ -46,21 +46,12 @@ def test_severe_onset_and_its_trend_read_by_hand():
     assert onset_trend({40.0: 160.0, 70.0: None}) is None  # one speed with an onset: no trend
 
 
-def test_whirl_extent_and_radial_low_frequency_share_of_a_known_orbit():
-    """Closed forms: an orbit whose whirl spectrum has lines at +1.0 Hz (amplitude 1) and -3.5 Hz (0.05, above
-    the 1 % level) and -6 Hz (0.005, below it) reaches |f| = 3.5 Hz; a radius r = 1 + a cos(2 pi 0.2 t) +
-    b cos(2 pi 2 t) with a top speed of 1 Hz has the share a^2 / (a^2 + b^2) below half the top speed."""
-    from drillstring.regimes import radial_low_frequency_share, whirl_extent
+def test_the_severe_zone_recedes_only_when_its_onset_rises():
+    from drillstring.indicators import severe_zone_recedes
 
-    dt, n = 0.01, 4000  # 40 s: every line falls on a bin
-    t = np.arange(n) * dt
-    z = np.exp(2j * np.pi * 1.0 * t) + 0.05 * np.exp(-2j * np.pi * 3.5 * t) + 0.005 * np.exp(-2j * np.pi * 6 * t)
-    assert whirl_extent(z.real, z.imag, dt)[0] == pytest.approx(3.5)
-    assert whirl_extent(z.real, z.imag, dt, level=0.001)[0] == pytest.approx(6.0)
-    a, b = 0.03, 0.04
-    r = 1 + a * np.cos(2 * np.pi * 0.2 * t) + b * np.cos(2 * np.pi * 2.0 * t)
-    theta = 2 * np.pi * 1.0 * t
-    share = radial_low_frequency_share(r * np.cos(theta), r * np.sin(theta), dt, 2 * np.pi * 1.0)
-    assert share[0] == pytest.approx(a**2 / (a**2 + b**2), rel=1e-9)
-    # a circular orbit has no radial variance: no share
-    assert np.isnan(radial_low_frequency_share(np.cos(theta), np.sin(theta), dt, 2 * np.pi)[0])
+    assert severe_zone_recedes({40.0: 100.0, 70.0: 160.0, 100.0: None}) is True
+    assert severe_zone_recedes({40.0: 100.0, 70.0: 100.0}) is False  # flat: severe at every speed alike
+    assert severe_zone_recedes({40.0: None, 70.0: None, 100.0: 120.0}) is False  # severe only when fast
+    assert severe_zone_recedes({40.0: 160.0, 70.0: 100.0}) is False
+    assert severe_zone_recedes({100.0: None, 40.0: 100.0}) is True  # read in the order of speed
+    assert severe_zone_recedes({40.0: None, 70.0: None}) is None

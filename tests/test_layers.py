@@ -39,17 +39,37 @@ def test_every_module_has_a_layer():
     assert modules <= set(RANK) | IO, sorted(modules - set(RANK) - IO)
 
 
-def test_no_module_imports_from_a_layer_above_it():
+def upward_imports(package: Path = PACKAGE, subpackages=SUBPACKAGES) -> list[str]:
+    """Every import of a module of ``package`` from a layer above its own."""
     upward = []
-    for path in [*PACKAGE.glob("*.py"), *(p for sub in sorted(SUBPACKAGES) for p in PACKAGE.glob(f"{sub}/*.py"))]:
-        module = path.parent.name if path.parent != PACKAGE else path.stem
+    for path in [*package.glob("*.py"), *(p for sub in sorted(subpackages) for p in package.glob(f"{sub}/*.py"))]:
+        module = path.parent.name if path.parent != package else path.stem
         for target in _imports(path, module):
             if target in IO or target not in RANK or module in IO:
                 continue
             if RANK[target] > RANK[module]:
-                upward.append(f"{path.relative_to(PACKAGE)} ({LAYERS[RANK[module]][0]}) imports {target} "
+                upward.append(f"{path.relative_to(package)} ({LAYERS[RANK[module]][0]}) imports {target} "
                               f"({LAYERS[RANK[target]][0]})")
+    return upward
+
+
+def test_no_module_imports_from_a_layer_above_it():
+    upward = upward_imports()
     assert not upward, upward
+
+
+def test_an_upward_import_is_flagged(tmp_path):
+    """A package written here: the model layer importing the report (at the top and inside a function) and
+    the drawing package reaching the site are flagged; imports downward, of the io layer and of a
+    package's own files are not."""
+    (tmp_path / "plots").mkdir()
+    (tmp_path / "fem.py").write_text("from .report import build\n\ndef f():\n    from . import report\n")
+    (tmp_path / "modal.py").write_text("from .fem import f\nfrom .provenance import stamp\nfrom . import config\n")
+    (tmp_path / "plots" / "__init__.py").write_text("from .axes import draw\n")
+    (tmp_path / "plots" / "axes.py").write_text("from ..site import build\nfrom ..damping import damping_model\n")
+    assert sorted(upward_imports(tmp_path, {"plots"})) == [
+        "fem.py (model) imports report (outputs)", "fem.py (model) imports report (outputs)",
+        "plots/axes.py (drawing) imports site (outputs)"]
 
 
 def test_the_io_layer_imports_only_the_model_layer():

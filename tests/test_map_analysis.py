@@ -7,6 +7,7 @@ import pytest
 
 from drillstring import map_analysis as ma
 from drillstring.config import load_model
+from drillstring.damping import damping_model
 
 WOB, RPM = [100.0, 220.0], [60.0, 120.0, 180.0]  # corner: W_ob 220 (row 1), speeds 60, 120 (columns 0, 1)
 
@@ -53,12 +54,8 @@ def test_dynamic_map_indicators_counted_by_hand():
     assert ind.fields["synchronous"].tolist() == [[True, False, False], [False, False, False]]
 
 
-def test_onset_text_map_and_comparison():
-    severe = np.array([[0, 0, 0], [1, 1, 0], [1, 1, 1]])
-    onset = ma.severe_onset([20.0, 120.0, 220.0], RPM, severe)
-    assert onset == {60.0: 120.0, 120.0: 120.0, 180.0: 220.0}
-    assert ma.onset_trend(onset) == {"rising": True, "first": (60.0, 120.0), "last": (180.0, 220.0)}
-    assert ma.onset_trend({60.0: None, 120.0: 100.0}) is None
+def test_text_map_and_comparison():
+    # severe_onset / onset_trend are drillstring.indicators' (re-exported here): test_indicators.py reads them
     fields = _flags([[0, 1, -1], [0, 0, 0]], [[1, 0, -1], [1, 0, 0]], [[1, 0, -1], [0, 1, 0]], [[0, 0, 1], [0, 0, 0]])
     assert ma.dynamic_text_map(fields) == ["BSx", "bC."]
     other = {**fields, "severe": np.array([[1, 0, -1], [0, 0, 0]])}
@@ -80,5 +77,18 @@ def test_lateral_modes_in_the_band():
     lat = ma.lateral_modes(params, lateral, band)
     assert lat.in_band[100.0].tolist() == [False, True, True, False] and lat.heavy == 220.0
     np.testing.assert_allclose(lat.shift, [0.1, 0.1])
+    # the laws at the in-band modes of the heavy W_ob (1.1 and 2.2 Hz), made dimensional with its first mode
+    om_band, omega_1 = two_pi * np.array([1.1, 2.2]), two_pi * 0.5
+    xi_rayleigh = damping_model(params, "rayleigh", omega_1).ratio(om_band)
+    for law in ("adapted", "polynomial"):
+        rel = damping_model(params, law, omega_1).ratio(om_band) / xi_rayleigh
+        d = lat.damping_in_band[law]
+        assert d["relative_to_rayleigh_min"] == pytest.approx(rel.min(), rel=1e-12)
+        assert d["relative_to_rayleigh_max"] == pytest.approx(rel.max(), rel=1e-12)
+        assert d["relative_to_rayleigh_min"] < d["relative_to_rayleigh_max"]  # two distinct modes, two ratios
+    # the Rayleigh law in closed form, 2 xi w = b_L1 + b_L2 w^2 (Eq. 4.5)
+    c = damping_model(params, "rayleigh", omega_1).dimensional_coefficients
+    xi = (c["b_L1"] + c["b_L2"] * om_band**2) / (2 * om_band)
     ray = lat.damping_in_band["rayleigh"]
-    assert ray["relative_to_rayleigh_min"] == ray["relative_to_rayleigh_max"] == 1.0
+    assert ray["xi_min_percent"] == pytest.approx(100 * xi.min())
+    assert ray["xi_max_percent"] == pytest.approx(100 * xi.max())

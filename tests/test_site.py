@@ -113,9 +113,9 @@ def test_verdicts_come_from_the_report_rows(fake_run):
     for name in ("fig_5_7_complete_vs_simplified_220kN_60rpm", "fig_5_13_damping_models_220kN_60rpm"):
         card = html.split(f'id="{name}"')[1].split('class="card"')[0]
         assert "<b>differs</b>" in card and "fails: severe before the first impact" in card
-    if "identification" in index:  # the claims used to choose the stabilizers show on the study's card
-        card = html.split('id="identification"')[1].split('class="card"')[0]
-        assert "c220_40: <b>agrees</b>" in card and "c160_105" not in card
+    assert "identification" in index  # the claims used to choose the stabilizers show on the study's card
+    card = html.split('id="identification"')[1].split('class="card"')[0]
+    assert "c220_40: <b>agrees</b>" in card and "c160_105" not in card
     card_54 = html.split('id="fig_5_4_mac"')[1].split('class="card"')[0]
     assert "verdict" not in card_54
 

@@ -230,8 +230,11 @@ def test_static_twist_under_constant_bit_torque(coarse_params, b1, b2):
     phi_bit = relative_twist_from_speed(res, Omega, start_value_at_bit(model.string, p, T, Omega, dt))
     assert -phi_bit[-1] == pytest.approx(twist, rel=1e-7)
     assert np.abs(res.bit_speed[0, -200:] - Omega).max() < 1e-4 * Omega  # settled
+    springs = T * sum(s.length / (G * j) for s, j in zip(secs, J))  # the torque alone, springs in series
     if b1 == 0:
-        assert twist == pytest.approx(T * sum(s.length / (G * j) for s, j in zip(secs, J)), rel=1e-14)
+        assert -phi_bit[-1] == pytest.approx(springs, rel=1e-7)
+    else:  # the drag of the mass-proportional damping twists the string further
+        assert -phi_bit[-1] > springs * (1 + 1e-6)
 
 
 # ------------------------------------------------------------------ 4. unbalance
@@ -293,8 +296,12 @@ def test_unbalance_of_rigid_rotation_element_formula(params, unbalance_model, th
                 p_k = p_k.replace_value(f"sections.{j}.eccentricity_ratio", 0.0)
         m_k = TimeDomainModel(no_contact(p_k), "n", WOB, kind="reduced", n_modes=10,
                               modal=model.modal) if s.eccentricity_ratio > 0 else None
-        if m_k is None:
+        if m_k is None:  # no mass offset: no unbalance force on the nodes this section holds alone
             assert els.size and per_section[k].tolist() == [0.0, 0.0]
+            others = [mesh.section_nodes(j) for j in range(len(params.sections)) if j != k]
+            own = np.setdiff1d(mesh.section_nodes(k), np.concatenate(others))
+            assert own.size
+            assert np.all(f[DOF_PER_NODE * own + V] == 0.0) and np.all(f[DOF_PER_NODE * own + W] == 0.0)
             continue
         f_k = _rigid_rotation_unbalance(m_k, Omega, theta, absolute_speed=True)
         assert f_k[V::DOF_PER_NODE].sum() == pytest.approx(per_section[k][0], abs=1e-9 * scale)
@@ -530,6 +537,26 @@ def test_reduced_model_keeps_whole_yz_pairs(params, default_modal):
     np.testing.assert_allclose(fy.omega, fz.omega, rtol=1e-10)
     res = simulate(model, [60.0], "rayleigh", duration=0.2, dt=0.01)
     assert np.all(np.isfinite(res.bit_speed))
+
+
+# ------------------------------------------------------------------ 7b. the ensemble's lateral start
+def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_direction():
+    """The perturbation is the first lateral mode, its largest nodal translation the amplitude, turned by
+    the member's direction (the directions themselves: tests/test_regimes.py)."""
+    from drillstring.config import ConfigError
+    from drillstring.regimes import ensemble_directions
+
+    model = TimeDomainModel(load_model(), "n", 220e3, kind="reduced", n_modes=20)  # the default start
+    alpha = ensemble_directions(8, 7)
+    start = model.lateral_perturbation(alpha, 1e-9)
+    for f, comp, trig in (("y", V, np.cos), ("z", W, np.sin)):
+        fam = model.families[f]
+        phys = fam.to_physical(start[f])  # (B, family DOF)
+        translation = phys[:, model.family_all[f] % DOF_PER_NODE == comp]
+        np.testing.assert_allclose(np.abs(translation).max(axis=1), 1e-9 * np.abs(trig(alpha)), rtol=1e-12)
+        assert np.count_nonzero(start[f][:, 1:]) == 0  # only the first mode
+    with pytest.raises(ConfigError, match="perturbation amplitude"):
+        model.lateral_perturbation(alpha, 0.0)
 
 
 # ------------------------------------------------------------------ 8. batch == one by one

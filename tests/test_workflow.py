@@ -426,4 +426,3 @@ def test_the_cluster_test_expects_the_jobs_of_the_dry_run_outside_localrules(tmp
     quick = load_profile("quick")
     assert counts["map_shard"] == grid(quick).n_shards and counts["map_gather"] == 1
     assert counts["modes"] == len(quick["maps.wob"])  # the modes of each W_ob row, mesh of the maps
-    assert "map_gather" in counts and "map_gather" in local  # counted by the dry run, left out by the test

@@ -77,6 +77,18 @@ def scan_nodes(Uy, Uz, n_lat, inv_rc2, threshold, m2, near):
     return any_near
 
 
+@_jit(inline="always")
+def _scatter(F, rows, coef, G, n_rows, n_g, B):
+    """``F[rows[j]] += sum_g coef[g, j] G[g]`` for one element: Gauss-point forces ``G`` onto the rows of
+    one lateral family (the weighted ``N^T`` of the element), member by member."""
+    for j in range(n_rows):
+        row = F[rows[j]]
+        for g in range(n_g):
+            c_, f = coef[g, j], G[g]
+            for b in range(B):
+                row[b] += c_ * f[b]
+
+
 @_jit()
 def unbalance(first, dt, theta, Omega, lo, lateral, twist, elements, forces, scratch):
     """Unbalance forces of the eccentric elements (Eqs. 3.40-3.41, 3.44) onto the nodal rows.
@@ -180,18 +192,8 @@ def unbalance(first, dt, theta, Omega, lo, lateral, twist, elements, forces, scr
                 fv[b] = cen * c + tan * s
                 fw[b] = cen * s - tan * c
                 fp[b] = (vdd[b] * s - wdd[b] * c) * w
-        for j in range(n_y):
-            row = Fy[iy[k, j]]
-            for g in range(n_g):
-                c_, f = cy[k, g, j], FV[g]
-                for b in range(B):
-                    row[b] += c_ * f[b]
-        for j in range(n_z):
-            row = Fz[iz[k, j]]
-            for g in range(n_g):
-                c_, f = cz[k, g, j], FW[g]
-                for b in range(B):
-                    row[b] += c_ * f[b]
+        _scatter(Fy, iy[k], cy[k], FV, n_y, n_g, B)
+        _scatter(Fz, iz[k], cz[k], FW, n_z, n_g, B)
         ra, re_ = Fph[a], Fph[e]
         for g in range(n_g):
             wa, wb, f = na[k, g], nb[k, g], FP[g]

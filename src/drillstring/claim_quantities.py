@@ -12,7 +12,7 @@ there ("not computed"); :mod:`drillstring.claims` judges the values.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Mapping
+from typing import Callable, Mapping, NamedTuple
 
 import numpy as np
 
@@ -179,23 +179,25 @@ def map_backward_fraction(src, claim):
     return None if m is None else _share(m.backward_whirl == 1, m.backward_whirl >= 0)
 
 
-def _resonance(src, claim):
-    """(map, known points, points whose linear steady unbalance orbit reaches the clearance); None without
-    a map or without its linear orbit."""
+class _Resonance(NamedTuple):
+    contact: np.ndarray  # 1 where the point touches the wall (the map's contact flag)
+    known: np.ndarray  # the points that did not diverge
+    on: np.ndarray  # the points whose linear steady unbalance orbit reaches the clearance
+
+
+def _resonance(src, claim) -> _Resonance | None:
+    """The map's contact, known and on-resonance points; None without a map or without its linear orbit."""
     m = _map(src, claim)
     if m is None or m.linear_ratio is None:
         return None
-    return m, m.contact >= 0, m.linear_ratio >= 1.0
+    return _Resonance(m.contact, m.contact >= 0, m.linear_ratio >= 1.0)
 
 
 @quantity
 def map_contact_on_resonance_share(src, claim):
     """Share of the contact points whose linear steady unbalance orbit reaches the clearance."""
     r = _resonance(src, claim)
-    if r is None:
-        return None
-    m, known, on = r
-    return _share(on, known & (m.contact == 1))
+    return None if r is None else _share(r.on, r.known & (r.contact == 1))
 
 
 @quantity
@@ -204,8 +206,7 @@ def map_contact_rate_on_minus_off(src, claim):
     r = _resonance(src, claim)
     if r is None:
         return None
-    m, known, on = r
-    a, b = _share(m.contact == 1, known & on), _share(m.contact == 1, known & ~on)
+    a, b = _share(r.contact == 1, r.known & r.on), _share(r.contact == 1, r.known & ~r.on)
     return None if a is None or b is None else a - b
 
 

@@ -105,7 +105,7 @@ def modal_analysis(model: DrillString, families=FAMILIES) -> ModalResult:
     from threadpoolctl import threadpool_limits
 
     res = ModalResult(model=model)
-    with threadpool_limits(limits=1, user_api="blas"):  # 30x faster than 2 contending threads here
+    with threadpool_limits(limits=1, user_api="blas"):  # one thread a job: two jobs run at once on two cores, and contending BLAS threads stall each other
         _solve_families(model, families, res)
     return res
 

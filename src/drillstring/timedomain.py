@@ -56,7 +56,8 @@ import numpy as np
 import scipy.linalg
 
 from .config import ConfigError, ModelParameters
-from .damping import MODELS, damping_model, lateral_damping_matrix, rayleigh_damping_matrix, torsional_damping_matrix
+from .damping import (MODELS, damping_model, lateral_damping_matrix, rayleigh_damping_matrix, torsional_damping_matrix,
+                      torsional_modal_damping)
 from .fem import DOF_PER_NODE, PHI, V, W, DrillString
 from .forces import bit_torque, wall_contact
 from .modal import ModalResult, ModeStore, modal_analysis
@@ -261,7 +262,7 @@ class TimeDomainModel:
         ops = {}
         if self.kind == "reduced":
             om_t = self.families["torsion"].omega
-            ops["torsion"] = BatchOperator("diag", p.damping["torsional_b1"] + p.damping["torsional_b2"] * om_t**2)
+            ops["torsion"] = BatchOperator("diag", torsional_modal_damping(om_t, p))
             if lateral_modal is not None:
                 lm = np.asarray(lateral_modal, dtype=float)
                 n_l = self.families["y"].n
@@ -467,7 +468,8 @@ class TimeDomainModel:
         tors = DOF_PER_NODE * np.arange(ds.mesh.n_nodes) + PHI
         Mt = ds.mass_all[tors][:, tors]
         Kt = ds.stiffness_all[tors][:, tors]
-        Ct1 = np.asarray(p.damping["torsional_b1"] * (Mt @ np.ones(tors.size)) + p.damping["torsional_b2"] * (Kt @ np.ones(tors.size))).ravel()
+        ones = np.ones(tors.size)
+        Ct1 = np.asarray(torsional_damping_matrix(Mt @ ones, Kt @ ones, p)).ravel()  # C_T 1 = b1 M_T 1 + b2 K_T 1
         # free torsional DOF are nodes 1..N in order
         return -np.outer(Omega, Ct1[1:])
 
