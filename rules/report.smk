@@ -16,7 +16,6 @@ rule manuscript:
         numbers=f"manuscript/build/{SIZE}/numbers.json",
     params:
         job=JOB,
-        figures=FIG,
         inputs=" ".join(shlex.quote(f"{role}={path}") for role, path in REPORT_INPUTS.items()),
     benchmark:
         f"{BENCH}/manuscript.tsv"
@@ -26,7 +25,8 @@ rule manuscript:
         f"logs/{SIZE}/manuscript.log",
     shell:
         "{params.job[py]} -m drillstring.manuscript --profile {params.job[profile]} --config {params.job[model]} "
-        "--inputs {params.inputs} --numbers {output.numbers} --figures {params.figures} --source {input.source} "
+        "--inputs {params.inputs} --numbers {output.numbers} --figures \"$(dirname {input.identification_figure})\" "
+        "--source {input.source} "
         "--out {output.pdf} > {log} 2>&1"
 
 

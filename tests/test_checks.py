@@ -101,6 +101,19 @@ def test_image_size_is_still_checked(baselines, tmp_path):
     assert len(problems) == 1 and problems[0].startswith(f"{NATURAL}: image size [10, 10] px")
 
 
+@pytest.mark.parametrize("damage", ["not a png", "truncated"])
+def test_a_png_that_does_not_open_is_one_problem(baselines, tmp_path, damage):
+    figures = write_figures(baselines, tmp_path / "figures", [NATURAL])
+    only = tmp_path / "baselines"
+    only.mkdir()
+    shutil.copy(BASELINES / f"{NATURAL}.json", only)
+    png = figures / f"{NATURAL}.png"
+    Image.new("RGB", (300, 200), (200, 30, 30)).save(png)
+    png.write_bytes(b"this is no image" if damage == "not a png" else png.read_bytes()[:60])
+    problems = checks.check("quick", figures, only)
+    assert len(problems) == 1 and problems[0].startswith(f"{NATURAL}: image {png} does not open"), problems
+
+
 # ------------------------------------------------------------------------------------ (b) round-off vs tight
 @pytest.mark.parametrize("key", ["radial_mm/rayleigh", "bit_speed_rad_s/adapted"])
 def test_roundoff_like_change_of_a_chaotic_series_passes(baselines, key):

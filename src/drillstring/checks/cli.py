@@ -55,7 +55,7 @@ def check(profile: str, figures_dir: Path | None = None, baselines_dir: Path | N
             continue
         try:
             size = image_size(png)
-        except Exception as exc:  # a broken PNG
+        except (OSError, SyntaxError, ValueError) as exc:  # Pillow's errors for a file that is not a readable PNG
             problems.append(f"{name}: image {png} does not open ({exc})")
             continue
         if size != baseline.get("image_size"):
