@@ -298,3 +298,38 @@ def test_packed_and_gemm_monte_carlo_steps_agree(params, monkeypatch):
     gemm = simulate(model, [50.0, 90.0, 130.0], "rayleigh", **kw)
     assert not gemm.contact_any.any() and np.abs(gemm.v_obs).max() > 0
     assert_same(packed, gemm, 1e-10)
+
+
+@pytest.mark.parametrize("kernel", ["restricted", "general"])
+def test_damping_shared_by_groups_equals_one_matrix_per_member(params, kernel):
+    """Two random dampings, each given once for three consecutive members (shared germs across speeds), give
+    the reference's history of the same matrices given once per member, to 1e-10 (no contact): the grouped
+    product (S, 2P, n) @ A_s^T of the compiled step and the grouped operator of the general one."""
+    p = params.replace_value("borehole.diameter", 100.0)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40)
+    C = _random_lateral_damping(model, 2, seed=7)
+    rpm = np.array([50.0, 90.0, 130.0, 50.0, 90.0, 130.0])
+    grouped = simulate(model, rpm, "rayleigh", duration=3.0, lateral_modal_damping=C, kernel=kernel)
+    ref = simulate_reference(model, rpm, "rayleigh", duration=3.0, lateral_modal_damping=np.repeat(C, 3, axis=0))
+    assert not ref.contact_any.any() and np.abs(ref.v_obs).max() > 0
+    # the two groups' matrices differ, so members 0 and 3 (same speed) do not share a history
+    assert np.abs(ref.v_obs[0] - ref.v_obs[3]).max() > 1e-6 * np.abs(ref.v_obs).max()
+    assert_same(grouped, ref, 1e-10)
+
+
+def test_grouped_dense_operator_applies_each_matrix_to_its_members():
+    from drillstring.timedomain import BatchOperator
+
+    rng = np.random.default_rng(3)
+    A, X = rng.standard_normal((2, 4, 4)), rng.standard_normal((6, 4))
+    expected = np.stack([A[b // 3] @ X[b] for b in range(6)])
+    np.testing.assert_allclose(BatchOperator("dense_batch", A)(X), expected, rtol=1e-14, atol=1e-14)
+
+
+def test_lateral_damping_count_must_divide_the_batch(params):
+    from drillstring.config import ConfigError
+
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=40)
+    C = _random_lateral_damping(model, 4)
+    with pytest.raises(ConfigError, match=r"lateral_modal_damping: shape \(4, 20, 20\).*divisor of the batch of 6"):
+        simulate(model, np.full(6, 60.0), "rayleigh", duration=0.1, lateral_modal_damping=C)

@@ -280,24 +280,26 @@ def test_wilson_interval_matches_closed_form():
     assert lo[1] < 0.25 < hi[1]
 
 
-def _tiny_profile(wob_per_shard):
+def _tiny_profile(wob_per_shard, germs="shared", rpm=(60,)):
     doc = copy.deepcopy(load_profile("quick").document)
     pm = doc["probability_maps"]
     pm["wob"]["value"] = [100, 220]
-    pm["rpm"]["value"] = [60]
+    pm["rpm"]["value"] = list(rpm)
     pm["duration"]["value"] = 1.0
     pm["samples"]["value"] = 3
     pm["batch_size"]["value"] = 2
+    pm["germs"]["value"] = germs
     pm["wob_per_shard"]["value"] = wob_per_shard
     return load_profile(doc)
 
 
-def test_probability_counts_identical_for_one_and_several_shards(tmp_path):
+@pytest.mark.parametrize("germs", ["shared", "per_point"])
+def test_probability_counts_identical_for_one_and_several_shards(tmp_path, germs):
     from drillstring.maps import gather, run_probability_shard
 
     params = load_model()
-    one = run_probability_shard(params, _tiny_profile(2), "rayleigh", 0, progress=False)
-    files = [run_probability_shard(params, _tiny_profile(1), "rayleigh", i, out=tmp_path / f"s{i}.nc",
+    one = run_probability_shard(params, _tiny_profile(2, germs), "rayleigh", 0, progress=False)
+    files = [run_probability_shard(params, _tiny_profile(1, germs), "rayleigh", i, out=tmp_path / f"s{i}.nc",
                                    progress=False) for i in range(2)]
     many = gather([tmp_path / "s0.nc", tmp_path / "s1.nc"])
     # shard i holds the i-th W_ob of the grid, and the one-shard run holds both
@@ -310,3 +312,46 @@ def test_probability_counts_identical_for_one_and_several_shards(tmp_path):
     # the samples differ from each other (different germs)
     rms = many.sample_radial_rms.values[0, 0, 0]
     assert np.unique(rms).size == rms.size
+
+
+@pytest.mark.parametrize("germs", ["shared", "per_point"])
+def test_probability_samples_use_their_documented_germ(germs):
+    """Each member of a shard equals one run of that member alone, with the matrix built here from the
+    stream its mode documents: ``(probability_map, damping, k)`` for every point of the map when shared,
+    ``(probability_map, damping, W_ob index, Omega index, k)`` per point otherwise.  Shared: a sample's
+    matrix is the same at both speeds, so the blocks group by sample (2 speeds, batch 2: one sample a block)."""
+    from drillstring.integrator import simulate
+    from drillstring.maps import run_probability_shard
+    from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
+    from drillstring.timedomain import TimeDomainModel
+
+    params = load_model()
+    profile = _tiny_profile(1, germs, rpm=(60, 100))
+    ds = run_probability_shard(params, profile, "adapted", 1, progress=False)  # W_ob index 1: 220 kN
+    model = TimeDomainModel(params, profile["mesh.simulation"], 220e3, kind="reduced")
+    c = model.lateral_modal_damping("adapted")
+    delta = float(params.document["stochastic"]["map_dispersion"]["value"])
+    seed = int(params.document["stochastic"]["seed"]["value"])
+    for ir, rpm in enumerate((60.0, 100.0)):
+        for k in range(3):
+            key = (k,) if germs == "shared" else (1, ir, k)
+            G = germ(c.size, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID["adapted"], *key))
+            alone = simulate(model, [rpm], "adapted", duration=1.0, lateral_modal_damping=random_modal_damping(c, G[None]),
+                             on_divergence="flag")
+            rms_alone = np.sqrt(np.mean(alone.v_obs[0, alone.t >= alone.steady_start - 1e-12] ** 2
+                                        + alone.w_obs[0, alone.t >= alone.steady_start - 1e-12] ** 2))
+            assert ds.sample_radial_rms.values[0, 0, ir, k] == pytest.approx(rms_alone, rel=1e-9), (ir, k)
+    assert ds.attrs["germs"] == germs
+    # another stream would give another sample: the keys are what distinguishes the two modes
+    other = run_probability_shard(params, _tiny_profile(1, "per_point" if germs == "shared" else "shared", rpm=(60, 100)),
+                                  "adapted", 1, progress=False)
+    assert not np.allclose(other.sample_radial_rms.values, ds.sample_radial_rms.values, rtol=1e-6)
+
+
+def test_unknown_germ_sharing_is_refused():
+    from drillstring.config import ConfigError
+
+    doc = copy.deepcopy(load_profile("quick").document)
+    doc["probability_maps"]["germs"]["value"] = "per_speed"
+    with pytest.raises(ConfigError, match="germs"):
+        load_profile(doc)

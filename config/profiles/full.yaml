@@ -31,6 +31,7 @@ probability_maps:
   output_interval: {value: 0.01, unit: s, source: "project default"}
   samples: {value: 50, unit: "-", source: "the authors' regime-map code: 50 samples per point (the text gives no number)"}
   batch_size: {value: 105, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
+  germs: {value: shared, unit: "-", source: "project default: as the paper profile (5 samples x 21 speeds a batch)"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
   convergence_points: {value: [[220, 40], [160, 100], [100, 80]], unit: "kN, rpm", source: "project default: a stick-slip, an impact and a quiet point for the convergence figure"}

@@ -1,4 +1,4 @@
-# Workflow sizes of the default profile: the meshes of Table 5.2 and the grids of the authors' code (the text states no grid) except the probability maps' grid (6 x 11 of 21 x 21).
+# Workflow sizes of the default profile: the meshes of Table 5.2 and the grids of the authors' code (the text states no grid) except the probability maps' grid (11 x 11 of 21 x 21).
 profile: paper
 mesh:
   simulation: {value: 4n, unit: "-", source: "Sec. 5.1: mesh 4n is the converged choice"}
@@ -25,12 +25,13 @@ stochastic:
   frf_samples: {value: 50, unit: "-", source: "project default: as the 50 simulations of Fig. 5.18 (the text gives no number for the FRF bands)"}
   frf_frequencies: {value: 296, unit: "-", source: "project default: 0.01 Hz spacing over 0.05-3 Hz"}
 probability_maps:
-  wob: {value: [20, 60, 100, 140, 180, 220], unit: kN, source: "project default: a coarser grid than the maps (step 40 kN) keeps the default run within 2 h on 2 cores; the full profile has the dissertation's 21 x 21"}
-  rpm: {value: [40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140], unit: rpm, source: "project default: step 10 rpm, finer than W_ob because the deterministic maps change class mostly along the speed (resonance bands 5-10 rpm wide; 139 class changes along the speed against 42 along W_ob for backward whirl in Fig. 5.14)"}
+  wob: {value: [20, 40, 60, 80, 100, 120, 140, 160, 180, 200, 220], unit: kN, source: "project default: every other W_ob of the authors' regime-map grid (step 20 kN; the text states no grid), nested in the maps' 21 x 21; the full profile has the whole grid"}
+  rpm: {value: [40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140], unit: rpm, source: "project default: every other speed of the authors' regime-map grid (step 10 rpm; the text states no grid), nested in the maps' 21 x 21; the full profile has the whole grid"}
   duration: {value: 100.0, unit: s, source: "project default: as the time histories (the text gives no duration)"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
   samples: {value: 50, unit: "-", source: "the authors' regime-map code: 50 samples per point (the text gives no number; the compiled Monte Carlo kernel left room for them within 2 h on 2 cores)"}
-  batch_size: {value: 60, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
+  batch_size: {value: 55, unit: "-", source: "project default: members per batched call, 5 samples x 11 speeds (fixed, so results do not depend on sharding)"}
+  germs: {value: shared, unit: "-", source: "project default (the text does not say): sample k keeps its random germ at every point of the map (common random numbers; README, Deviations)"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: one W_ob row per job"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
   convergence_points: {value: [[220, 40], [160, 100], [100, 80]], unit: "kN, rpm", source: "project default: a stick-slip, an impact and a quiet point for the convergence figure"}

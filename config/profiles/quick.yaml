@@ -31,6 +31,7 @@ probability_maps:
   output_interval: {value: 0.01, unit: s, source: "project default"}
   samples: {value: 4, unit: "-", source: "project default: CI"}
   batch_size: {value: 8, unit: "-", source: "project default: CI"}
+  germs: {value: shared, unit: "-", source: "project default: as the paper profile"}
   wob_per_shard: {value: 1, unit: "-", source: "project default: CI"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.22-5.24"}
   convergence_points: {value: [[220, 40], [100, 80]], unit: "kN, rpm", source: "project default: CI"}

@@ -373,12 +373,20 @@ class CentralDifference:
             # from its packed upper triangle (half the memory traffic, sym_pair_product), else one GEMM
             # per member with the full matrix ((B, 2, n) @ A^-T)
             Ainv = ops["y"].Ainv.data
-            if self.PACKED_AINV:
-                iu = np.triu_indices(fams["y"].n)
+            n = fams["y"].n
+            plan["R"], plan["D"] = (np.empty((B, 2, n)) for _ in range(2))
+            S = Ainv.shape[0]
+            if S < B:
+                # one matrix per group of P = B // S consecutive members (shared germs): its 2 P right-hand
+                # sides in one GEMM, (S, 2P, n) @ A_s^T, the matrix read once a step for all of them
+                plan["AinvT"] = np.ascontiguousarray(0.5 * (Ainv + Ainv.transpose(0, 2, 1)))
+                plan["R_groups"] = plan["R"].reshape(S, 2 * (B // S), n)
+                plan["D_groups"] = plan["D"].reshape(S, 2 * (B // S), n)
+            elif self.PACKED_AINV:
+                iu = np.triu_indices(n)
                 plan["Ap"] = np.ascontiguousarray(0.5 * (Ainv + Ainv.transpose(0, 2, 1))[:, iu[0], iu[1]])
             else:
                 plan["AinvT"] = Ainv.transpose(0, 2, 1)
-            plan["R"], plan["D"] = (np.empty((B, 2, fams["y"].n)) for _ in range(2))
         plan.update(self._bit_plan())
         return plan
 
@@ -431,6 +439,8 @@ class CentralDifference:
             K.pair_rhs(x["y"], x_prev["y"], G["y"], x["z"], x_prev["z"], G["z"], om2["y"], dt, plan["R"])
             if "Ap" in plan:
                 K.sym_pair_product(plan["Ap"], plan["R"], plan["D"])
+            elif "R_groups" in plan:
+                np.matmul(plan["R_groups"], plan["AinvT"], out=plan["D_groups"])
             else:
                 np.matmul(plan["R"], plan["AinvT"], out=plan["D"])
             K.pair_finish(x_prev["y"], x_prev["z"], plan["D"], x_new["y"], x_new["z"])
@@ -456,7 +466,7 @@ class CentralDifference:
         # (M + dt/2 C) x_{n+1} = dt^2 (F - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}, with M - dt/2 C = 2 M - A
         rhs = {f: dt**2 * (G[f] - ops[f].K(x[f])) + 2.0 * ops[f].M(x[f] - x_prev[f]) for f in G}
         x_new = {}
-        if self.stack_lateral:
+        if self.stack_lateral and ops["y"].Ainv.data.shape[0] == cfg.B:
             both = np.matmul(ops["y"].Ainv.data, np.stack((rhs["y"], rhs["z"]), axis=-1))
             x_new["y"] = x_prev["y"] + both[..., 0]
             x_new["z"] = x_prev["z"] + both[..., 1]
@@ -539,9 +549,12 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         Interval of the recorded signals (s); rounded to a multiple of ``dt``.
     steady_fraction : float, optional
         Last fraction of the run used for the indices (default 0.2).
-    lateral_modal_damping : array (B, m, m), optional
+    lateral_modal_damping : array (S, m, m), optional
         Full modal damping matrices of the kept lateral modes (reduced model), the
-        same for y and z (Sec. 4.2); overrides ``damping``.
+        same for y and z (Sec. 4.2); overrides ``damping``.  ``S = B``: one matrix per
+        member; ``S`` a divisor of ``B``: matrix ``s`` serves the ``B // S`` consecutive
+        members ``s B/S ... (s + 1) B/S - 1`` (one random damping at several speeds), and
+        the step applies each ``A_s^-1`` to all of them in one product.
     on_divergence : {'raise', 'flag'}
         Raise :class:`DivergenceError`, or freeze the diverged member, mark it and go on.
     initial_state : {'rest', 'rigid_rotation'}, optional

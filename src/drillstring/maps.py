@@ -279,15 +279,25 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
                           progress: bool = True, wob_per_shard: int | None = None, modes=None):
     """Monte Carlo over random non-proportional damping for the points of one shard (Sec. 5.4.3).
 
-    Every (W_ob, Omega, sample) member gets its own germ from the stream
-    ``(probability_map, damping, W_ob index, Omega index, sample)``; members are
-    integrated in fixed blocks of ``probability_maps.batch_size`` in (Omega, sample)
-    order within one W_ob row, so the numbers do not depend on the sharding.
+    ``probability_maps.germs`` says which members share a random germ G (Eq. 4.20):
+
+    - ``shared`` (common random numbers): sample ``k`` draws its germ from the stream
+      ``(probability_map, damping, k)`` and keeps it at every point of the map. Sample ``k`` is
+      one drill string of uncertain damping run at every (W_ob, Omega); its matrix
+      ``C_k = L^T G_k L`` changes with W_ob through the modes, not with the speed. The members
+      of a block are whole samples at every speed of the row, (sample, Omega) order, and the
+      step applies each sample's ``A^-1`` to all its speeds in one product.
+    - ``per_point``: every (W_ob, Omega, sample) member draws its own germ from the stream
+      ``(probability_map, damping, W_ob index, Omega index, sample)``; blocks of
+      ``batch_size`` members in (Omega, sample) order.
+
+    Either way each point's N samples are independent draws of the ensemble, and the blocks
+    depend only on the W_ob row, so the numbers do not depend on the sharding.
     """
     import xarray as xr
 
 
-    from .stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng, wilson_interval
+    from .stochastic import DAMPING_ID, GERM_SHARING, PURPOSE, germ, random_modal_damping, sample_rng, wilson_interval
     from .integrator import simulate
     from .timedomain import TimeDomainModel
 
@@ -296,6 +306,9 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
     wobs = g.shard_wobs(shard)
     first = shard * g.wob_per_shard
     N = int(pm["samples"])
+    sharing = pm["germs"]
+    if sharing not in GERM_SHARING:
+        raise ConfigError(f"probability_maps.germs = {sharing!r}: allowed are {list(GERM_SHARING)}")
     delta = float(params.document["stochastic"]["map_dispersion"]["value"])
     seed = int(params.document["stochastic"]["seed"]["value"])
     duration = float(pm["duration"])
@@ -303,8 +316,14 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
     per_sample = {k: np.full(shape, np.nan) for k in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance",
                                                       "radial_rms", "severe", "backward_whirl", "contact", "diverged")}
     t0 = time.perf_counter()
-    members = [(ir, k) for ir in range(g.rpm.size) for k in range(N)]
-    blocks = [members[i:i + int(pm["batch_size"])] for i in range(0, len(members), int(pm["batch_size"]))]
+    batch, n_rpm = int(pm["batch_size"]), g.rpm.size
+    if sharing == "shared":  # whole samples per block, each at every speed of the row
+        per_block = max(1, batch // n_rpm)
+        blocks = [[(ir, k) for k in range(k0, min(k0 + per_block, N)) for ir in range(n_rpm)]
+                  for k0 in range(0, N, per_block)]
+    else:
+        members = [(ir, k) for ir in range(n_rpm) for k in range(N)]
+        blocks = [members[i:i + batch] for i in range(0, len(members), batch)]
     bar = None
     if progress:
         bar = _progress_bar(wobs.size * len(blocks), f"probability map {damping} shard {shard}", "batch")
@@ -314,8 +333,12 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
         c_det = model.lateral_modal_damping(damping)
         m = c_det.size
         for block in blocks:
-            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], iw, ir, k))
-                          for ir, k in block])
+            if sharing == "shared":
+                keys = [(k,) for _, k in block[::n_rpm]]  # one germ per sample of the block
+            else:
+                keys = [(iw, ir, k) for ir, k in block]
+            G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], *key))
+                          for key in keys])
             C_hat = random_modal_damping(c_det, G)
             rpm = np.array([g.rpm[ir] for ir, _ in block])
             res = simulate(model, rpm, damping, duration=duration, output_dt=pm["output_interval"],
@@ -330,7 +353,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
                 per_sample["radial_rms"][0, i, ir, k] = rms[j]
             if bar is not None:
                 bar.update(1)
-        log.info("W_ob %g kN: %d members, %.1f s wall", wob, len(members), time.perf_counter() - t0)
+        log.info("W_ob %g kN: %d members, %.1f s wall", wob, n_rpm * N, time.perf_counter() - t0)
     if bar is not None:
         bar.close()
     div = per_sample["diverged"] > 0
@@ -357,7 +380,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
         coords={"damping": [damping], "wob": ("wob", wobs, {"units": "kN"}), "rpm": ("rpm", g.rpm, {"units": "rpm"}),
                 "sample": np.arange(N)},
         attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
-                     dispersion=delta, seed=seed, samples=N, n_modes=int(params.analysis["reduced_modes"]),
+                     dispersion=delta, seed=seed, samples=N, germs=sharing, n_modes=int(params.analysis["reduced_modes"]),
                      wall_time_s=time.perf_counter() - t0),
     )
     if out is not None:

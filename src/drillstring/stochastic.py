@@ -23,7 +23,10 @@ Random streams
 --------------
 Every sample's generator is ``numpy.random.default_rng(SeedSequence(seed,
 spawn_key=key))`` with ``key = (purpose, damping model, grid indices..., sample)``,
-so a sample is the same whichever job, shard or batch computes it.
+so a sample is the same whichever job, shard or batch computes it.  The probability maps
+either key a germ by the sample alone (``GERM_SHARING`` ``'shared'``: sample k is one drill
+string of uncertain damping at every point of the map, common random numbers) or by the
+point and the sample (``'per_point'``); see :func:`drillstring.maps.run_probability_shard`.
 """
 
 from __future__ import annotations
@@ -37,10 +40,12 @@ from .damping import MODELS as DAMPING_MODELS
 
 __all__ = ["admissible_dispersion", "germ", "germs", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
            "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
-           "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID"]
+           "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID", "GERM_SHARING"]
 
 PURPOSE = {"dispersion": 1, "frf": 2, "probability_map": 3, "convergence": 4}
 DAMPING_ID = {law: i for i, law in enumerate(DAMPING_MODELS)}  # rayleigh 0, adapted 1, polynomial 2
+#: which members of a probability map share a germ: one per sample for the whole map, or one per member
+GERM_SHARING = ("shared", "per_point")
 
 
 def admissible_dispersion(m: int) -> float:

@@ -97,8 +97,11 @@ class BatchOperator:
             return X * A
         if k == "dense":
             return X @ A.T
-        if k == "dense_batch":
-            return np.matmul(A, X[..., None])[..., 0]
+        if k == "dense_batch":  # one matrix per member, or per group of B // S consecutive members
+            S, B = A.shape[0], X.shape[0]
+            if S == B:
+                return np.matmul(A, X[..., None])[..., 0]
+            return np.matmul(X.reshape(S, B // S, -1), A.transpose(0, 2, 1)).reshape(X.shape)
         if k == "sparse":
             return np.asarray((A @ X.T).T)
         if k == "banded_solve":  # A: the lower Cholesky band of a symmetric positive definite matrix
@@ -270,8 +273,10 @@ class TimeDomainModel:
                     raise ConfigError(
                         f"n_modes = {self.n_modes}: keeps {n_l} y and {self.families['z'].n} z modes; a random "
                         f"lateral damping shared by y and z (Sec. 4.2) needs whole y/z pairs (use an even split)")
-                if lm.shape != (B, n_l, n_l):
-                    raise ConfigError(f"lateral_modal_damping: shape {lm.shape}, expected {(B, n_l, n_l)}")
+                if lm.ndim != 3 or lm.shape[1:] != (n_l, n_l) or lm.shape[0] < 1 or B % lm.shape[0]:
+                    raise ConfigError(f"lateral_modal_damping: shape {lm.shape}, expected (S, {n_l}, {n_l}) with S = {B} "
+                                      f"(one matrix per member) or S a divisor of the batch of {B} (one matrix per "
+                                      f"group of {B} // S consecutive members)")
                 ops["y"] = ops["z"] = BatchOperator("dense_batch", lm)  # one object: y and z share A^-1
             else:
                 for f in ("y", "z"):
