@@ -35,6 +35,10 @@ Measured on one core (BLAS capped at one thread), reduced model of mesh 4n (the 
   member with the full matrix (``ainv_products_blas_gemm``) and the compiled product from the packed
   upper triangle (``ainv_products_packed``, half the memory traffic, the kernel's default); the floor
   takes the cheaper.  ``new_step_loop_gemm``: the step loop with the GEMM instead;
+* a Monte Carlo block with shared germs (``monte_carlo_shared_55``: 5 samples, each at the 11 speeds of
+  the paper profile's row, one matrix per sample): its floor takes the kernel's grouped GEMM (each
+  ``A_s^-1`` read once a step for the 22 right-hand sides of its speeds, ``ainv_products_grouped_gemm``);
+  ``monte_carlo_shared_over_per_member_loop``: its step loop per member over that of ``monte_carlo_60``;
 * the full-DOF model (mesh 4n, every DOF, Rayleigh damping, W_ob = 220 kN, 40 rpm; section
   ``full_dof``): the step loop with the former operators (dense spectral damping, dense ``A^-1`` and
   the full-vector forces, ``kernel='general', damping_form='spectral'``; the complete model with the
@@ -89,6 +93,18 @@ def monte_carlo_block(params, model, damping="rayleigh", rpm=(40.0, 60.0, 80.0),
     G = np.stack([germ(m, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], wob_index, ir, k))
                   for ir, k in members])
     return np.array([rpm[ir] for ir, _ in members]), random_modal_damping(c_det, G)
+
+
+def monte_carlo_shared_block(params, model, damping="rayleigh", rpm=tuple(np.arange(40.0, 141.0, 10.0)), samples=5):
+    """The first block of a probability-map row with shared germs: 5 samples, each at the row's 11 speeds,
+    one germ per sample (stream ``(probability_map, damping, k)``), so ``C_hat`` is (5, m, m) for 55 members
+    in (sample, Omega) order (:func:`drillstring.maps.run_probability_shard`)."""
+    delta = float(params.document["stochastic"]["map_dispersion"]["value"])
+    seed = int(params.document["stochastic"]["seed"]["value"])
+    c_det = model.lateral_modal_damping(damping)
+    G = np.stack([germ(c_det.size, delta, sample_rng(seed, PURPOSE["probability_map"], DAMPING_ID[damping], k))
+                  for k in range(samples)])
+    return np.tile(np.asarray(rpm, dtype=float), samples), random_modal_damping(c_det, G)
 
 
 def essential_blas(model, B: int, steps: int, rows: str) -> float:
@@ -165,11 +181,16 @@ def ainv_products(model, kw, steps: int) -> dict:
     R, D = plan["R"], plan["D"]
     R[...] = np.random.default_rng(0).standard_normal(R.shape)
     Ainv = integ.ops["y"].Ainv.data
+    ways = {}
+    if "R_groups" in plan:  # shared germs: the kernel's grouped GEMM, and the same matrices once per member
+        ways["grouped_gemm"] = lambda: np.matmul(plan["R_groups"], plan["AinvT"], out=plan["D_groups"])
+        Ainv = np.repeat(Ainv, R.shape[0] // Ainv.shape[0], axis=0)
     AT = Ainv.transpose(0, 2, 1)
     iu = np.triu_indices(Ainv.shape[1])
     Ap = np.ascontiguousarray(Ainv[:, iu[0], iu[1]])
     out = {}
-    for name, fn in (("blas_gemm", lambda: np.matmul(R, AT, out=D)), ("packed", lambda: K.sym_pair_product(Ap, R, D))):
+    ways.update({"blas_gemm": lambda: np.matmul(R, AT, out=D), "packed": lambda: K.sym_pair_product(Ap, R, D)})
+    for name, fn in ways.items():
         fn()
         t0 = time.perf_counter()
         for _ in range(steps):
@@ -246,7 +267,8 @@ def profile_projection(rates: dict) -> dict:
         prob = len(pm["wob"]) * len(pm["rpm"]) * pm["samples"] * len(pm["damping_models"]) * pm["duration"]
         row = {"deterministic_simulated_s": det, "probability_simulated_s": prob}
         for kernel in ("reference", "new"):
-            core_s = det / rates["batch_63"][kernel] + prob / rates["monte_carlo_60"][kernel]
+            mc = "monte_carlo_shared_55" if pm["germs"] == "shared" else "monte_carlo_60"
+            core_s = det / rates["batch_63"][kernel] + prob / rates[mc][kernel]
             row[kernel] = {"core_h": core_s / 3600, "wall_h_2_cores": core_s / 2 / 3600,
                            "wall_h_100_cores": core_s / 100 / 3600}
         out[name] = row
@@ -298,11 +320,13 @@ def main(argv=None):
     steps = int(round(args.duration / dt)) + 1
     rpm21 = np.arange(40, 141, 5.0)
     rpm_mc, C_hat = monte_carlo_block(params, model)
+    rpm_sh, C_sh = monte_carlo_shared_block(params, model)
     cases = {
         "one_at_a_time": dict(rpm=rpm21[:1], damping="rayleigh"),
         "batch_21": dict(rpm=rpm21, damping="rayleigh"),
         "batch_63": dict(rpm=np.repeat(rpm21, 3), damping=["rayleigh", "adapted", "polynomial"] * 21),
         "monte_carlo_60": dict(rpm=rpm_mc, damping="rayleigh", lateral_modal_damping=C_hat, on_divergence="flag"),
+        "monte_carlo_shared_55": dict(rpm=rpm_sh, damping="rayleigh", lateral_modal_damping=C_sh, on_divergence="flag"),
     }
     best = {name: {} for name in cases}
     with threadpool_limits(limits=1, user_api="blas"):
@@ -313,8 +337,10 @@ def main(argv=None):
                 for kernel in ("reference", "auto"):
                     t0 = time.perf_counter()
                     run = simulate_reference if kernel == "reference" else simulate  # "auto": simulate's default
-                    run(model, kw["rpm"], kw["damping"], duration=args.duration,
-                        lateral_modal_damping=kw.get("lateral_modal_damping"),
+                    C = kw.get("lateral_modal_damping")
+                    if kernel == "reference" and C is not None and C.shape[0] < B:  # the oracle: one per member
+                        C = np.repeat(C, B // C.shape[0], axis=0)
+                    run(model, kw["rpm"], kw["damping"], duration=args.duration, lateral_modal_damping=C,
                         on_divergence=kw.get("on_divergence", "raise"))
                     wall = time.perf_counter() - t0
                     best[name][kernel] = min(best[name].get(kernel, np.inf), wall)
@@ -326,7 +352,7 @@ def main(argv=None):
                 ai = ainv_products(model, kw, steps)
                 for k, v in ai.items():
                     best[name][f"ainv_{k}"] = min(best[name].get(f"ainv_{k}", np.inf), v)
-                if "lateral_modal_damping" in kw:  # the step loop with a GEMM per member instead
+                if name == "monte_carlo_60":  # the step loop with a GEMM per member instead
                     CentralDifference.PACKED_AINV = False
                     try:
                         best[name]["loop_gemm"] = min(best[name].get("loop_gemm", np.inf), step_loop(model, kw, args.duration))
@@ -341,7 +367,7 @@ def main(argv=None):
         b = best[name]
         # what the model's forces and damping fix: the required products, the unbalance pass and (dense
         # damping) each member's A^-1 read once, by the cheaper of the two ways of forming the product
-        ainv = min(b["ainv_blas_gemm"], b["ainv_packed"])
+        ainv = b.get("ainv_grouped_gemm", min(b["ainv_blas_gemm"], b["ainv_packed"]))
         floor = b["essential_required"] + b["unbalance"] + ainv
         rates[name] = {"reference": B * args.duration / b["reference"], "new": B * args.duration / b["auto"]}
         res[name] = {
@@ -352,6 +378,7 @@ def main(argv=None):
                        "essential_nodal_stacked": b["essential_nodal_stacked"],
                        "required_products": b["essential_required"], "unbalance_pass": b["unbalance"],
                        "ainv_products_blas_gemm": b["ainv_blas_gemm"], "ainv_products_packed": b["ainv_packed"],
+                       **({"ainv_products_grouped_gemm": b["ainv_grouped_gemm"]} if "ainv_grouped_gemm" in b else {}),
                        "floor": floor, **({"new_step_loop_gemm": b["loop_gemm"]} if "loop_gemm" in b else {})},
             "simulated_s_per_wall_s_per_core": rates[name],
             "speedup_new_vs_reference": b["reference"] / b["auto"],
@@ -368,6 +395,9 @@ def main(argv=None):
             "loop_over_floor": b["loop"] / floor,
             **({"loop_gemm_over_loop": b["loop_gemm"] / b["loop"]} if "loop_gemm" in b else {}),
         }
+    # shared germs against one germ per member, per member and simulated second, in the same run
+    per_member = {name: best[name]["loop"] / len(cases[name]["rpm"]) for name in ("monte_carlo_60", "monte_carlo_shared_55")}
+    res["monte_carlo_shared_over_per_member_loop"] = per_member["monte_carlo_shared_55"] / per_member["monte_carlo_60"]
     res["projected_maps"] = profile_projection(rates)
     res["full_dof"] = full
     res["blas"] = _blas_info()

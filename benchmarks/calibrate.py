@@ -6,7 +6,9 @@ core with one BLAS thread, the rates that the default run is made of, each on a 
 
 * a deterministic-map batch (reduced model, mesh 4n, 63 members: three damping laws x 21 top speeds),
   simulated seconds per wall second per core;
-* a Monte Carlo block (60 members, each with its own dense random lateral damping, Sec. 5.4.3);
+* a Monte Carlo block with shared germs (55 members: 5 samples, each with its dense random lateral
+  damping, at 11 speeds, Sec. 5.4.3), and one with a germ per member (60 members), for the profiles
+  whose ``probability_maps.germs`` is ``per_point``;
 * the full-DOF model, simplified and complete (wall seconds per simulated second);
 
 and projects every profile (``config/profiles/``): the maps at the batch rate, the probability maps at
@@ -36,7 +38,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_kernel import _blas_info, monte_carlo_block, step_loop  # noqa: E402
+from bench_kernel import _blas_info, monte_carlo_block, monte_carlo_shared_block, step_loop  # noqa: E402
 
 from drillstring.config import load_model, load_profile  # noqa: E402
 from drillstring.provenance import stamp, write_json  # noqa: E402
@@ -62,9 +64,11 @@ def measure(seconds: float) -> dict:
     model = TimeDomainModel(params, "4n", 160e3, kind="reduced")
     rpm21 = np.arange(40, 141, 5.0)
     rpm_mc, C_hat = monte_carlo_block(params, model)
+    rpm_sh, C_sh = monte_carlo_shared_block(params, model)
     batches = {
         "map_batch_63": (dict(rpm=np.repeat(rpm21, 3), damping=["rayleigh", "adapted", "polynomial"] * 21), seconds),
         "monte_carlo_60": (dict(rpm=rpm_mc, damping="rayleigh", lateral_modal_damping=C_hat), seconds),
+        "monte_carlo_shared_55": (dict(rpm=rpm_sh, damping="rayleigh", lateral_modal_damping=C_sh), seconds),
     }
     rates = {}
     with threadpool_limits(limits=1, user_api="blas"):
@@ -105,7 +109,8 @@ def project(rates: dict, ref: dict, cores: list[int]) -> dict:
         full_runs = {k: n * th["full_duration"] * rates[f"full_{k}"]["wall_s_per_simulated_s"] for k, n in FULL_RUNS.items()}
         core = {
             "maps": det / rates["map_batch_63"]["simulated_s_per_wall_s_per_core"],
-            "probability_maps": prob / rates["monte_carlo_60"]["simulated_s_per_wall_s_per_core"],
+            "probability_maps": prob / rates["monte_carlo_shared_55" if pm["germs"] == "shared" else "monte_carlo_60"][
+                "simulated_s_per_wall_s_per_core"],
             "full_dof": sum(full_runs.values()),
             "other_jobs": ref["other_core_s"] * scale if name == "paper" else None,
         }

@@ -517,7 +517,7 @@ fig_5_22_probability_rayleigh:
       The dissertation reads four features from Fig. 5.22; the registry judges each (claims
       `pmap_two_zones`, `pmap_severe_near_resonance`, `pmap_impact_severe`,
       `pmap_backward_resonance`, verdicts printed above), and the printed statistics add detail.
-      In the paper run of the interpolated model 3 (6 x 11 points, 50 runs each) the two zones
+      In the paper run of 2026-12-20 (6 x 11 points, 50 runs each, a germ per point and run; the interpolated model 3) the two zones
       agree: 63 points never severe, 3 always, none mixed. The other three differ, each with a
       mechanism in the deterministic map: no point has a small chance of severe torsion, because
       the random damping (the modal ratios move by a median 6.7 % at delta = 0.3, Fig. 5.17)
@@ -580,7 +580,7 @@ fig_5_23_probability_adapted:
         Rayleigh map"): both laws' never / always / mixed counts and their mean probabilities
         per speed band. Claim `pmap_model2_larger` (verdict printed above) asks for more
         backward whirl, more mixed points and more contact-driven severe torsion at 40-70 rpm
-        than with $C_{L_1}$. In the paper run only the first holds (mean P(backward) 0.346
+        than with $C_{L_1}$. In the paper run of 2026-12-20 (6 x 11 points, a germ per point) only the first holds (mean P(backward) 0.346
         against 0.336): P(severe) has the same 63 never / 3 always / 0 mixed points and the same
         contact-driven part (0.042 at 40-70 rpm) as Fig. 5.22, because at the grid's top speeds
         (0.67-2.33 Hz) the adapted law damps within about 30 % of the Rayleigh law, and the severe
@@ -615,7 +615,7 @@ fig_5_24_probability_polynomial:
 
       Claim `pmap_model3` judges the second and third features against Fig. 5.22 (verdict
       printed above; section "Against the Rayleigh map" prints both laws per speed band). In the
-      paper run of the interpolated law, backward whirl is likely somewhere (P = 1 at 17 points)
+      paper run of 2026-12-20 (6 x 11 points, a germ per point) of the interpolated law, backward whirl is likely somewhere (P = 1 at 17 points)
       and less likely at 110-140 rpm than with $C_{L_1}$ (mean 0.08 against 0.13), slightly
       more likely at 40-70 rpm (0.72 against 0.68), as the text says. The contact-driven severe
       torsion is not smaller: the mean P(severe and contact) is 0.015 for both laws, so the claim

@@ -27,7 +27,17 @@
 # 20 %): severe torsional vibration when $S > 0.8$ (Eq. 5.2), backward whirl when the
 # dominant whirl frequency at the observation node is negative (Eq. 5.3). Panel (a) is the
 # share of severe runs, panel (b) the share of backward-whirl runs; runs that diverged
-# are left out of $N$. The numbers in the cells are $N$. With a few tens of runs a share is
+# are left out of $N$.
+#
+# Which random damping each run gets is a choice the text leaves open. The workflow's default
+# (`probability_maps.germs: shared`) gives run $k$ the same germ $\mathbf G_k$ at every point of
+# the map: run $k$ is one drill string with an uncertain damping, driven at every $(W_{ob}, \Omega)$.
+# Its matrix still changes with $W_{ob}$, through the modes of the prestressed string, but not
+# with the speed. Each point's $N$ runs remain $N$ independent draws of the ensemble, so each
+# share keeps its distribution and its Wilson interval. What changes is that neighbouring
+# points share their runs: their differences come from the dynamics and not from new draws
+# (common random numbers), and a map's sampling errors are correlated along its rows and
+# columns. `germs: per_point` draws a fresh germ for every point and run, as before. The numbers in the cells are $N$. With a few tens of runs a share is
 # itself uncertain, so the small panels (c) and (d) give the half-width of its 95 % Wilson
 # score interval.
 #
