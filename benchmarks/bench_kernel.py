@@ -121,7 +121,7 @@ def essential_blas(model, B: int, steps: int, rows: str) -> float:
     n_b = 2 * B if stacked else B
     for f, comp in families:
         if restricted is not None:  # forward over the rows it projects, back over the rows that carry a force
-            fwd, back = restricted.PF[f], restricted.PF[f][restricted.lo:]
+            fwd, back = restricted.PF[f], restricted.PF[f][restricted.first_force_row:]
         else:
             P = model.families[f].P
             fwd = back = P if rows == "full" else P[np.flatnonzero(model.family_all[f] % DOF_PER_NODE == comp)]
