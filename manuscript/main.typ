@@ -203,6 +203,13 @@ clearance somewhere along the string.
   fig(name, [Figure #raw(name).])
 }
 
+The text does not say whether the runs of different map points share their random damping. Ours do:
+run $k$ draws its germ $bold(G)_k$ once and keeps it at every point, so it is one drill string with an
+uncertain damping driven at every $(W_"ob", Omega)$ (common random numbers). Its matrix
+$hat(bold(C))_k = bold(L)^T bold(G)_k bold(L)$ still follows $W_"ob"$ through the modes. Each point's runs stay
+independent draws of the ensemble, so every probability and its Wilson interval keep their
+distribution; the sampling errors of neighbouring points are correlated.
+
 Never / always / mixed points of the probability maps (0 < P < 1 is mixed):
 #{
   let lb = n.at("laws_by_speed_band", default: none)
