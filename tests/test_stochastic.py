@@ -355,3 +355,15 @@ def test_unknown_germ_sharing_is_refused():
     doc["probability_maps"]["germs"]["value"] = "per_speed"
     with pytest.raises(ConfigError, match="germs"):
         load_profile(doc)
+
+
+def test_germ_sharing_modes_of_the_schema_are_those_of_the_code():
+    """The profile schema and ``run_probability_shard`` name the same germ-sharing modes."""
+    import json
+
+    from drillstring.config import config_dir
+    from drillstring.stochastic import GERM_SHARING
+
+    schema = json.loads((config_dir() / "schema" / "profile.schema.json").read_text())
+    enum = schema["properties"]["probability_maps"]["properties"]["germs"]["properties"]["value"]["enum"]
+    assert tuple(enum) == GERM_SHARING

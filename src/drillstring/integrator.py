@@ -376,15 +376,17 @@ class CentralDifference:
             n = fams["y"].n
             plan["R"], plan["D"] = (np.empty((B, 2, n)) for _ in range(2))
             S = Ainv.shape[0]
+            if S < B or self.PACKED_AINV:
+                sym = 0.5 * (Ainv + Ainv.transpose(0, 2, 1))  # A^-1 is symmetric up to round-off
             if S < B:
                 # one matrix per group of P = B // S consecutive members (shared germs): its 2 P right-hand
                 # sides in one GEMM, (S, 2P, n) @ A_s^T, the matrix read once a step for all of them
-                plan["AinvT"] = np.ascontiguousarray(0.5 * (Ainv + Ainv.transpose(0, 2, 1)))
+                plan["AinvT"] = np.ascontiguousarray(sym)
                 plan["R_groups"] = plan["R"].reshape(S, 2 * (B // S), n)
                 plan["D_groups"] = plan["D"].reshape(S, 2 * (B // S), n)
             elif self.PACKED_AINV:
                 iu = np.triu_indices(n)
-                plan["Ap"] = np.ascontiguousarray(0.5 * (Ainv + Ainv.transpose(0, 2, 1))[:, iu[0], iu[1]])
+                plan["Ap"] = np.ascontiguousarray(sym[:, iu[0], iu[1]])
             else:
                 plan["AinvT"] = Ainv.transpose(0, 2, 1)
         plan.update(self._bit_plan())
