@@ -1,0 +1,60 @@
+"""The benchmark scripts run as a user runs them, on durations too short to measure anything.
+
+A smoke test, not a timing: no number it prints is judged here (performance lives in ``benchmarks/``
+and its JSON).  What it catches is rot: ``bench_kernel.py`` once read an attribute of the restricted
+forces after it was renamed, and nothing ran the script until its next measurement.  Each script must
+finish, write its JSON with the fields the README quotes, finite where they are ratios, and stamp the
+parameter file by a relative path (no path of the machine in a result file).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _run(script: str, *args: str, out: Path) -> dict:
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / script), *args, "--out", str(out)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, f"{script} failed:\n{proc.stderr[-3000:]}"
+    doc = json.loads(out.read_text())
+    meta = doc.get("metadata", {})
+    assert not Path(meta["parameter_file"]).is_absolute(), meta["parameter_file"]
+    return doc
+
+
+def _positive(x) -> bool:
+    return isinstance(x, (int, float)) and math.isfinite(x) and x > 0
+
+
+@pytest.mark.slow
+def test_bench_kernel_runs(tmp_path):
+    doc = _run("bench_kernel.py", "--duration", "0.03", "--full-duration", "0.0025", out=tmp_path / "kernel.json")
+    res = doc.get("results", doc)
+    for case in ("one_at_a_time", "batch_63", "monte_carlo_60", "monte_carlo_shared_55"):
+        assert _positive(res[case]["loop_over_floor"]), (case, res[case])
+        assert _positive(res[case]["speedup_new_vs_reference"]), case
+    assert "ainv_products_grouped_gemm" in res["monte_carlo_shared_55"]["wall_s"]
+    assert _positive(res["monte_carlo_shared_over_per_member_loop"])
+    for kind in ("simplified", "complete"):
+        assert _positive(res["full_dof"][kind]["speedup_new_vs_former"]), kind
+    assert res["blas"]["blas"], "the BLAS library is named"
+
+
+@pytest.mark.slow
+def test_calibrate_runs(tmp_path):
+    doc = _run("calibrate.py", "--seconds", "0.05", "--cores", "2", "16", out=tmp_path / "calibration.json")
+    res = doc.get("results", doc)
+    for batch in ("map_batch_63", "monte_carlo_60", "monte_carlo_shared_55"):
+        assert _positive(res["rates"][batch]["simulated_s_per_wall_s_per_core"]), batch
+    paper = res["projection"]["paper"]
+    assert set(paper["wall_h"]) == {"2", "16"}
+    assert all(_positive(h) for h in paper["wall_h"].values())
+    assert paper["wall_h"]["16"] <= paper["wall_h"]["2"]
