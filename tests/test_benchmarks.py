@@ -25,9 +25,9 @@ def _run(script: str, *args: str, out: Path) -> dict:
                           cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, f"{script} failed:\n{proc.stderr[-3000:]}"
     doc = json.loads(out.read_text())
-    meta = doc.get("metadata", {})
-    assert not Path(meta["parameter_file"]).is_absolute(), meta["parameter_file"]
-    return doc
+    parameter_file = doc["metadata"]["parameter_file"]
+    assert not Path(parameter_file).is_absolute(), parameter_file
+    return doc  # provenance.write_json: the metadata beside the results, at the top level
 
 
 def _positive(x) -> bool:
@@ -36,8 +36,7 @@ def _positive(x) -> bool:
 
 @pytest.mark.slow
 def test_bench_kernel_runs(tmp_path):
-    doc = _run("bench_kernel.py", "--duration", "0.03", "--full-duration", "0.0025", out=tmp_path / "kernel.json")
-    res = doc.get("results", doc)
+    res = _run("bench_kernel.py", "--duration", "0.03", "--full-duration", "0.0025", out=tmp_path / "kernel.json")
     for case in ("one_at_a_time", "batch_63", "monte_carlo_60", "monte_carlo_shared_55"):
         assert _positive(res[case]["loop_over_floor"]), (case, res[case])
         assert _positive(res[case]["speedup_new_vs_reference"]), case
@@ -50,8 +49,7 @@ def test_bench_kernel_runs(tmp_path):
 
 @pytest.mark.slow
 def test_calibrate_runs(tmp_path):
-    doc = _run("calibrate.py", "--seconds", "0.05", "--cores", "2", "16", out=tmp_path / "calibration.json")
-    res = doc.get("results", doc)
+    res = _run("calibrate.py", "--seconds", "0.05", "--cores", "2", "16", out=tmp_path / "calibration.json")
     for batch in ("map_batch_63", "monte_carlo_60", "monte_carlo_shared_55"):
         assert _positive(res["rates"][batch]["simulated_s_per_wall_s_per_core"]), batch
     paper = res["projection"]["paper"]
