@@ -517,17 +517,21 @@ fig_5_22_probability_rayleigh:
       The dissertation reads four features from Fig. 5.22; the registry judges each (claims
       `pmap_two_zones`, `pmap_severe_near_resonance`, `pmap_impact_severe`,
       `pmap_backward_resonance`, verdicts printed above), and the printed statistics add detail.
-      In the paper run of 2026-12-20 (6 x 11 points, 50 runs each, a germ per point and run; the interpolated model 3) the two zones
-      agree: 63 points never severe, 3 always, none mixed. The other three differ, each with a
-      mechanism in the deterministic map: no point has a small chance of severe torsion, because
-      the random damping (the modal ratios move by a median 6.7 % at delta = 0.3, Fig. 5.17)
-      moves no point across S = 0.8 on this grid; backward whirl is likeliest at 40-70 rpm (mean
-      P 0.68 against 0.15 and 0.13 in the faster bands), where the stick-slip drives the string
-      into the wall (contact at 67 % of the deterministic map's points there, while the linear
-      orbit reaches the clearance at only 21 %); and at 180-220 kN contact comes with the
-      stick-slip, so P(severe | contact) exceeds P(severe | no contact) by 0.07 instead of
-      falling below it. On the resonance points P(backward) is 0.73, far above the rest, as the
-      text says.
+      In the paper run of 2026-12-23 (11 x 11 points, 50 runs each, shared germs; the interpolated
+      model 3) the two zones agree: 114 points never severe, 6 always, 1 mixed, and 83 % of the
+      always-severe points lie in the stick-slip corner. The impact-driven part agrees too: outside
+      the corner, severe torsion with wall contact is likelier at the slower speeds (by 0.023), and
+      impact lowers P(severe) at heavy W_ob (by 0.017). The other two differ, each with a mechanism
+      in the deterministic map: no resonance point has a small chance of severe torsion, because the
+      random damping (the modal ratios move by a median 6.7 % at delta = 0.3, Fig. 5.17) moves
+      almost no point across S = 0.8 (the median spread of S between the runs of a point is
+      0.0017); and backward whirl is likeliest at 40-70 rpm (mean P 0.66 against 0.16 and 0.11 in
+      the faster bands), where the stick-slip drives the string into the wall (contact at 67 % of
+      the deterministic map's points there, while the linear orbit reaches the clearance at only
+      21 %). On the resonance points P(backward) is 0.65, far above the rest, as the text says. In
+      the run of 2026-12-20 (6 x 11 points, a germ per point and run) the impact-driven claim
+      differed (at 180-220 kN P(severe | contact) exceeded P(severe | no contact) by 0.07); it is
+      the one verdict that changed with the finer grid and the shared germs.
 
       - *Two well-defined zones, one always and one never severe.* Expected: many points
         with P(severe) = 0 or 1 and few mixed ones, the always-severe points in the
@@ -580,9 +584,9 @@ fig_5_23_probability_adapted:
         Rayleigh map"): both laws' never / always / mixed counts and their mean probabilities
         per speed band. Claim `pmap_model2_larger` (verdict printed above) asks for more
         backward whirl, more mixed points and more contact-driven severe torsion at 40-70 rpm
-        than with $C_{L_1}$. In the paper run of 2026-12-20 (6 x 11 points, a germ per point) only the first holds (mean P(backward) 0.346
-        against 0.336): P(severe) has the same 63 never / 3 always / 0 mixed points and the same
-        contact-driven part (0.042 at 40-70 rpm) as Fig. 5.22, because at the grid's top speeds
+        than with $C_{L_1}$. In the paper run of 2026-12-23 (11 x 11 points, shared germs) only the first holds (mean
+        P(backward) 0.327 against 0.326): P(severe) has the same 114 never / 6 always / 1 mixed
+        points and the same contact-driven part (0.023 at 40-70 rpm) as Fig. 5.22, because at the grid's top speeds
         (0.67-2.33 Hz) the adapted law damps within about 30 % of the Rayleigh law, and the severe
         points are the bit-rock stick-slip that every lateral law shares. The claim differs.
 
@@ -615,13 +619,13 @@ fig_5_24_probability_polynomial:
 
       Claim `pmap_model3` judges the second and third features against Fig. 5.22 (verdict
       printed above; section "Against the Rayleigh map" prints both laws per speed band). In the
-      paper run of 2026-12-20 (6 x 11 points, a germ per point) of the interpolated law, backward whirl is likely somewhere (P = 1 at 17 points)
-      and less likely at 110-140 rpm than with $C_{L_1}$ (mean 0.08 against 0.13), slightly
-      more likely at 40-70 rpm (0.72 against 0.68), as the text says. The contact-driven severe
-      torsion is not smaller: the mean P(severe and contact) is 0.015 for both laws, so the claim
-      differs. The mechanism: the only severe points are the three always-severe stick-slip points
-      at 180-220 kN and 40 rpm, where every run of both laws touches the wall; that severity is
-      the bit-rock law's, shared by every lateral law, and the contact follows from it. Model 3
+      paper run of 2026-12-23 (11 x 11 points, shared germs) of the interpolated law, backward
+      whirl is likely somewhere (P = 1 at 26 points) and less likely at 110-140 rpm than with
+      $C_{L_1}$ (mean 0.080 against 0.113), and about as likely at 40-70 rpm (0.663 against 0.661),
+      as the text says. The contact-driven severe torsion is not smaller: the mean P(severe and
+      contact) is 0.0084 for both laws, so the claim differs. The mechanism: the severe points are
+      the same with every law (6 always-severe stick-slip points at 100-220 kN and 40-60 rpm, and
+      one mixed point); that severity is the bit-rock law's, shared by every lateral law. Model 3
       over-damps only above about 2 Hz (Fig. 5.10), above the top speeds of the grid, so it can
       thin out the backward whirl at the fast end but not the stick-slip. The random damping
       perturbs each law by the same relative amount (the diagonal moves by $G_{ii}$, Fig. 5.17), so
