@@ -30,6 +30,17 @@ vocabulary: [agrees, "agrees in kind, differs in value", differs, "not computed"
 ensemble:
   quorum: 0.5
 
+# Words the text uses in several claims, defined once; a part's bound "definitions.<name>" reads them.
+definitions:
+  # "visible", "visibly": a relative change (a gap, a widening) of more than 10 % of the quantity it changes.
+  # Our reading: about the smallest difference a reader sees between two curves on the text's linear axes.
+  visible: 0.1
+
+# The date of the paper run whose verdicts the README, the manuscript and the site quote; the changes
+# dated after it are the ones the next paper run judges for the first time (the report lists them with
+# the verdicts of the old and the new rule).
+paper_run_of_record: "2026-12-23"
+
 # The drilling conditions of Secs. 5.2-5.3 and App. D (the text's W_ob in kN and top speed in rpm).
 cases:
   c220_40: {wob: 220.0, rpm: 40.0, figures: "Figs. 5.5, 5.8, 5.12, D.2"}
@@ -48,6 +59,7 @@ claims:
     figures: [fig_5_2_natural_frequencies]
     section: Sec. 5.1
     provenance: project
+    discriminates: {value: true, reason: "a wrong torsional stiffness, inertia or BHA mass moves the first torsional frequency off the shaft estimate"}
     statement: >-
       The first torsional natural frequency of mesh 4n. The text plots it (Fig. 5.2a) but prints no
       value; 0.156 Hz is the project's estimate of a shaft fixed at the top carrying the BHA as a rigid
@@ -59,6 +71,7 @@ claims:
     figures: [fig_5_2_natural_frequencies]
     section: Sec. 5.1
     provenance: dissertation
+    discriminates: {value: false, reason: "the open 5 Hz threshold was chosen from this very sentence (docs/model_notes.md), so the count holds by construction"}
     statement: More than a hundred and fifty lateral natural frequencies per direction lie below the 5 Hz threshold.
     text: "more than 150"
     value: {quantity: lateral_modes_below_threshold, text: 150, above: 150, unit: modes}
@@ -67,6 +80,7 @@ claims:
     figures: [fig_5_4_mac]
     section: Sec. 5.1
     provenance: dissertation
+    discriminates: {value: true, reason: "a mesh that converged faster or slower than the text's would move the mode where the subspace MAC drops"}
     statement: >-
       Against mesh 5n, mesh 3n starts to diverge close to the 140th lateral mode. Diverge is read as
       the first mode whose MAC falls below analysis.mac_converged (our definition; the text gives no
@@ -79,6 +93,7 @@ claims:
     figures: [fig_5_4_mac]
     section: Sec. 5.1
     provenance: dissertation
+    discriminates: {value: true, reason: "as for mesh 3n"}
     statement: >-
       Against mesh 5n, the first signs of divergence of mesh 4n are close to the 200th mode. A mesh
       that never diverges among the compared modes counts as diverging just after the last of them.
@@ -90,16 +105,24 @@ claims:
     figures: [fig_4_1_damping_fits]
     section: Sec. 4.1
     provenance: dissertation
+    discriminates: {value: true, reason: "a wrong form of Eq. 4.12 (exponents, the factor of the series) still passes through the kept points but not near the left-out ones"}
     statement: >-
-      The third damping model (Eq. 4.12, k = 3) interpolates the four kept points of Table 4.1:
-      its damping ratio is exact at each of them.
-    text: "exact at the known points"
-    value: {quantity: polynomial_max_residual, text: 0.0, abs: 1.0e-10, unit: "-"}
+      Leaving points 2 and 3 of Table 4.1 out of the third model's fit (Eq. 4.12, k = 3) "did not present
+      discrepancies": the curve through the four kept points passes close to the two dropped ones.
+      Judged at the dropped points (the largest relative error of the fit against the table): no visible
+      discrepancy in kind (at most 10 %, about a marker's size on the log axes of Fig. 4.1), and in value
+      within the rounding of Table 4.1 (two significant digits: half a unit of the last digit of 0.20 %,
+      2.5 %).
+    text: "no discrepancy at the dropped points 2 and 3 (0.20 %, 0.27 %)"
+    kind:
+      - {part: no visible discrepancy at the dropped points, quantity: polynomial_dropped_point_error, at_most: 0.1}
+    value: {quantity: polynomial_dropped_point_error, text: 0.0, within: [0.0, 0.025], unit: "-"}
 
   c100_80:
     figures: [fig_5_8_bit_speed_cases, fig_5_9_whirl_cases]
     section: Sec. 5.3.1
     provenance: dissertation
+    discriminates: {value: true, reason: "a wrong bit-rock or contact model could put this point in stick-slip or contact"}
     used_for: identification
     case: c100_80
     statement: >-
@@ -116,6 +139,7 @@ claims:
     figures: [fig_5_8_bit_speed_cases]
     section: Sec. 5.3.1
     provenance: dissertation
+    discriminates: {value: true, reason: "the value of S at a severe point depends on the bit-rock law and the torsional model"}
     used_for: identification
     case: c220_40
     statement: At 220 kN and 40 rpm the bit-rock torque drives a severe stick-slip, S = 1.328, with forward whirl.
@@ -129,6 +153,7 @@ claims:
     figures: [fig_5_8_bit_speed_cases, fig_5_9_whirl_cases]
     section: Secs. 5.3.1-5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "backward whirl in permanent contact is not generic: most points of the map have neither"}
     used_for: identification
     case: c160_105
     statement: >-
@@ -146,6 +171,7 @@ claims:
     figures: [fig_5_13_damping_models_220kN_60rpm]
     section: Secs. 5.2, 5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "the order stick-slip, impact, backward whirl can fail in each of its three steps"}
     used_for: identification
     case: c220_60
     statement: >-
@@ -165,6 +191,7 @@ claims:
     figures: [fig_5_14_map_rayleigh]
     section: Sec. 5.3.3
     provenance: dissertation
+    discriminates: {value: true, reason: "the onset of stick-slip could be flat or rise with speed for another bit-rock law"}
     used_for: identification
     damping: rayleigh
     statement: >-
@@ -179,6 +206,7 @@ claims:
     figures: [fig_5_14_map_rayleigh]
     section: Sec. 5.3.3
     provenance: dissertation
+    discriminates: {value: true, reason: "contact could sit off the resonances (stick-slip-driven) or everywhere, as the former start-up gave"}
     used_for: identification
     damping: rayleigh
     statement: >-
@@ -197,6 +225,7 @@ claims:
     figures: [fig_5_17_dispersion_error]
     section: Sec. 5.4.1
     provenance: dissertation
+    discriminates: {value: false, reason: "tests only the random germ: |G_ii - 1| is the same for every law, so no damping model can fail it"}
     delta: 0.1
     statement: >-
       With dispersion delta = 0.1 the maximum relative error of the damping ratios stays below 5 %.
@@ -208,6 +237,7 @@ claims:
     figures: [fig_5_17_dispersion_error]
     section: Sec. 5.4.1
     provenance: dissertation
+    discriminates: {value: false, reason: "as for delta = 0.1: a property of the random germ alone"}
     delta: 0.3
     statement: With delta = 0.3 the maximum relative error lies roughly between 5 and 10 % (as above).
     text: "5-10 %"
@@ -217,6 +247,7 @@ claims:
     figures: [fig_5_17_dispersion_error]
     section: Sec. 5.4.1
     provenance: dissertation
+    discriminates: {value: false, reason: "as for delta = 0.1: a property of the random germ alone"}
     delta: 0.5
     statement: With delta = 0.5 the maximum relative error lies between 10 and 20 % (as above).
     text: "10-20 %"
@@ -227,6 +258,7 @@ claims:
               fig_5_7_complete_vs_simplified_220kN_60rpm]
     section: Sec. 5, App. D
     provenance: project
+    discriminates: {value: false, reason: "the integrator refuses a step above the stability limit, so a run that exists passes; stability is not the convergence the text claims"}
     statement: >-
       The full model is integrated with the text's dt = 2.5e-4 s; the step lies below the
       central-difference stability limit of the run's model. A consistency check of ours, not a claim
@@ -238,6 +270,7 @@ claims:
     figures: [fig_5_8_bit_speed_cases]
     section: Sec. 5, App. D
     provenance: project
+    discriminates: {value: false, reason: "as for the full model: the integrator enforces it"}
     statement: >-
       The reduced model (500 modes) is integrated with the text's dt = 1e-2 s, below its stability
       limit (the margin is printed). A consistency check of ours, as for the full model.
@@ -256,6 +289,7 @@ claims:
     figures: [fig_5_11_damping_models_100kN_80rpm]
     section: Sec. 5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "the ordering of the laws' amplitudes and low-frequency content can come out either way"}
     at: c100_80
     statement: >-
       At 100 kN and 80 rpm the bit converges to the top speed with every law; model 3 has the lowest
@@ -273,6 +307,7 @@ claims:
     figures: [fig_5_12_damping_models_220kN_40rpm]
     section: Sec. 5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "a law could end the stick-slip or remove the low-frequency content"}
     at: c220_40
     statement: >-
       At 220 kN and 40 rpm the stick-slip is severe with every law, and model 3 shows low-frequency lateral
@@ -286,6 +321,7 @@ claims:
     figures: [fig_5_13_damping_models_220kN_60rpm]
     section: Sec. 5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "each part compares the laws, which can order either way"}
     at: c220_60
     statement: >-
       At 220 kN and 60 rpm the radial responses of the three laws are alike in the steady state while the
@@ -305,33 +341,39 @@ claims:
     figures: [fig_5_13_damping_models_220kN_60rpm]
     section: Sec. 5.3.2
     provenance: dissertation
+    discriminates: {value: true, reason: "the extent of a windowed spectrum above its own floor depends on how the law damps the high frequencies"}
     statement: >-
       At 220 kN and 60 rpm the whirl spectrum of model 1 lies within |theta_dot| < 4.5. The text gives no
       unit; we read Hz (in rad/s model 3's bound of 2 would exclude the backward whirl near the rolling
-      frequency, about -1.4 Hz). Judged on the ensemble median of the extent, within 25 % of the bound.
+      frequency, about -1.4 Hz). The extent is read on a Hann-windowed spectrum of the steady window, at a
+      level above that spectrum's own leakage floor (drillstring.regimes.windowed_whirl_extent); the bound
+      is one-sided, as the text's "contained within": the ensemble median of the extent at or below it.
     text: "|theta_dot| < 4.5 (Hz)"
-    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: rayleigh, text: 4.5, rel: 0.25, unit: Hz}
+    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_windowed_hz, model: rayleigh, text: 4.5, within: [0.0, 4.5], unit: Hz}
 
   whirl_extent_model2:
     figures: [fig_5_13_damping_models_220kN_60rpm]
     section: Sec. 5.3.2
     provenance: dissertation
-    statement: At 220 kN and 60 rpm the whirl spectrum of model 2 lies within |theta_dot| < 7.5 (as for model 1).
+    discriminates: {value: true, reason: "as for model 1"}
+    statement: At 220 kN and 60 rpm the whirl spectrum of model 2 lies within |theta_dot| < 7.5 (as for model 1, one-sided).
     text: "|theta_dot| < 7.5 (Hz)"
-    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: adapted, text: 7.5, rel: 0.25, unit: Hz}
+    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_windowed_hz, model: adapted, text: 7.5, within: [0.0, 7.5], unit: Hz}
 
   whirl_extent_model3:
     figures: [fig_5_13_damping_models_220kN_60rpm]
     section: Sec. 5.3.2
     provenance: dissertation
-    statement: At 220 kN and 60 rpm the whirl spectrum of model 3 lies within |theta_dot| < 2 (as for model 1).
+    discriminates: {value: true, reason: "as for model 1; model 3's bound is the tightest"}
+    statement: At 220 kN and 60 rpm the whirl spectrum of model 3 lies within |theta_dot| < 2 (as for model 1, one-sided).
     text: "|theta_dot| < 2 (Hz)"
-    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: polynomial, text: 2.0, rel: 0.25, unit: Hz}
+    value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_windowed_hz, model: polynomial, text: 2.0, within: [0.0, 2.0], unit: Hz}
 
   map_model2_high_speed:
     figures: [fig_5_15_map_adapted]
     section: Sec. 5.3.3
     provenance: dissertation
+    discriminates: {value: true, reason: "the two laws' maps can order either way at high speed"}
     statement: >-
       Against model 1, model 2 (less damping at high frequency) shows more severe lateral vibration at high
       speeds: a larger share of contact and of backward whirl among the points at 110-140 rpm.
@@ -344,6 +386,7 @@ claims:
     figures: [fig_5_16_map_polynomial]
     section: Sec. 5.3.3
     provenance: dissertation
+    discriminates: {value: true, reason: "model 3's severe points and impact-induced torsion can lie anywhere on its map"}
     statement: >-
       Model 3 (over-damping of the high frequencies) confines the severe vibration to low speeds and has
       fewer regions of torsional vibration induced by impact than model 1: at least 90 % of its severe
@@ -357,6 +400,7 @@ claims:
     figures: [fig_5_16_map_polynomial]
     section: Sec. 5.3.3
     provenance: dissertation
+    discriminates: {value: true, reason: "the share of backward whirl can order either way across the laws"}
     statement: >-
       Model 3 reduces the region of backward whirl significantly, above all at high speed: the share of
       backward-whirl points orders 3 < 1 < 2, model 3's is at most three quarters of model 1's, and at
@@ -371,6 +415,7 @@ claims:
     figures: [fig_5_19_frf_rayleigh, fig_5_20_frf_adapted]
     section: Sec. 5.4.2
     provenance: dissertation
+    discriminates: {value: true, reason: "read at the resolved resonances, where damping sets the peak, a law that amplifies the dispersion there fails"}
     statement: >-
       With models 1 and 2 no dispersion changes the frequency response much: even at delta = 0.5 the mean
       relative width of the non-proportional band (max / min - 1) stays below 25 %.
@@ -382,35 +427,40 @@ claims:
     figures: [fig_5_19_frf_rayleigh]
     section: Sec. 5.4.2
     provenance: dissertation
+    discriminates: {value: true, reason: "the gap could appear at another dispersion or frequency"}
     statement: >-
       With model 1 a small gap between the proportional and the non-proportional bands appears only at
-      delta = 0.5, near 2 Hz. A gap is visible where the non-prop edges lie more than 10 % from the prop ones
-      (drillstring.frf_analysis.FrfBands.gap); near 2 Hz is 1.5-2.5 Hz.
+      delta = 0.5, near 2 Hz. A gap is visible where the non-prop edges lie farther from the prop ones than
+      definitions.visible (drillstring.frf_analysis.FrfBands.gap); near 2 Hz is 1.5-2.5 Hz.
     text: "small gap only at delta = 0.5 near 2 Hz"
     kind:
-      - {part: no visible gap at delta 0.1, quantity: frf_band_measure, model: rayleigh, delta: 0.1, measure: gap, reduce: max, at_most: 0.1}
-      - {part: no visible gap at delta 0.3, quantity: frf_band_measure, model: rayleigh, delta: 0.3, measure: gap, reduce: max, at_most: 0.1}
-      - {part: a visible gap near 2 Hz at delta 0.5, quantity: frf_band_measure, model: rayleigh, delta: 0.5, measure: gap, reduce: max, window: [1.5, 2.5], above: 0.1}
-      - {part: no visible gap elsewhere at delta 0.5, quantity: frf_band_measure, model: rayleigh, delta: 0.5, measure: gap, reduce: max, window: [1.5, 2.5], outside: true, at_most: 0.1}
+      - {part: no visible gap at delta 0.1, quantity: frf_band_measure, model: rayleigh, delta: 0.1, measure: gap, reduce: max, at_most: definitions.visible}
+      - {part: no visible gap at delta 0.3, quantity: frf_band_measure, model: rayleigh, delta: 0.3, measure: gap, reduce: max, at_most: definitions.visible}
+      - {part: a visible gap near 2 Hz at delta 0.5, quantity: frf_band_measure, model: rayleigh, delta: 0.5, measure: gap, reduce: max, window: [1.5, 2.5], above: definitions.visible}
+      - {part: no visible gap elsewhere at delta 0.5, quantity: frf_band_measure, model: rayleigh, delta: 0.5, measure: gap, reduce: max, window: [1.5, 2.5], outside: true, at_most: definitions.visible}
 
   frf_model3_end_of_interval:
     figures: [fig_5_21_frf_polynomial]
     section: Sec. 5.4.2
     provenance: dissertation
+    discriminates: {value: true, reason: "the widening could be absent, or as large for model 1"}
     statement: >-
       With model 3 the end of the interval (2.6-3 Hz) is sensitive to the uncertainties, and there the
       off-diagonal terms visibly widen the band: at delta = 0.5 its non-prop band there is wider than model
-      1's and than its own below 1.8 Hz, and at least 1.5 times as wide as its prop band.
+      1's and than its own below 1.8 Hz, at least 1.5 times as wide as its prop band, and visibly wide (a mean
+      relative width above definitions.visible, the one meaning of "visible" of the registry).
     text: "sensitive region near the end; off-diagonal terms widen the band"
     kind:
       - {part: wider than model 1 at the end, quantity: frf_band_measure, models: [rayleigh, polynomial], delta: 0.5, measure: width_nonprop, window: [2.6, 3.01], highest: polynomial}
       - {part: off-diagonal terms widen the band, quantity: frf_width_ratio, model: polynomial, delta: 0.5, window: [2.6, 3.01], at_least: 1.5}
       - {part: wider at the end than below 1.8 Hz, quantity: frf_width_end_over_start, model: polynomial, delta: 0.5, window: [2.6, 3.01], start: [0.0, 1.8], above: 1.0}
+      - {part: visibly wide at the end, quantity: frf_band_measure, model: polynomial, delta: 0.5, measure: width_nonprop, window: [2.6, 3.01], reduce: mean, above: definitions.visible}
 
   pmap_two_zones:
     figures: [fig_5_22_probability_rayleigh]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "random damping could blur the zones into mixed points"}
     statement: >-
       The model-1 probability map of severe torsion has two well-defined zones, one always and one never
       severe: both exist and at most a quarter of the points are mixed (0 < P < 1).
@@ -424,6 +474,7 @@ claims:
     figures: [fig_5_22_probability_rayleigh]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "no point on a resonance need have a small non-zero P(severe)"}
     statement: >-
       Near the lateral natural frequencies the random damping gives a small chance of severe torsion: some
       point on a resonance (the linear steady unbalance orbit of the model-1 map reaching the clearance)
@@ -436,19 +487,24 @@ claims:
     figures: [fig_5_22_probability_rayleigh]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "impact can raise or lower P(severe) in either band"}
     statement: >-
-      On the model-1 probability map the severe torsion caused by impact (severe and in contact in the same
-      sample) is likelier at low speed (40-70 rpm) than at high speed (110-140 rpm), and at high W_ob
-      (180-220 kN) the impact lowers the chance of severe torsion (P(severe | contact) < P(severe | no contact)).
+      On the model-1 probability map the impact causes severe torsion at low speed, more there than at high
+      speed, and lowers the chance of it at high W_ob. What the contact does is read at the same point: at
+      each point where some samples touch the wall and others do not (the random damping decides which),
+      P(severe | contact) - P(severe | no contact), averaged over such points of a stratum: 40-70 rpm (above
+      zero), 40-70 against 110-140 rpm (larger), and 180-220 kN (below zero).
     text: "impact-driven P(severe) larger at low speed; reduced by impact at high W_ob"
     kind:
-      - {part: impact-driven severe torsion likelier at low speed, quantity: pmap_mean_difference, model: rayleigh, field: p_severe_contact, first: {band: [40, 70]}, second: {band: [110, 140]}, above: 0}
-      - {part: impact lowers P(severe) at high W_ob, quantity: pmap_severe_given_contact_minus_without, model: rayleigh, wob_band: [180, 220], below: 0}
+      - {part: contact raises P(severe) at low speed, quantity: pmap_contact_raise, model: rayleigh, band: [40, 70], above: 0}
+      - {part: it raises it more at low than at high speed, quantity: pmap_contact_raise, model: rayleigh, band: [40, 70], minus: {band: [110, 140]}, above: 0}
+      - {part: impact lowers P(severe) at high W_ob, quantity: pmap_contact_raise, model: rayleigh, wob_band: [180, 220], below: 0}
 
   pmap_backward_resonance:
     figures: [fig_5_22_probability_rayleigh]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "P(backward) can be higher off the resonances or at low speed, as our maps show"}
     statement: >-
       On the model-1 probability map backward whirl appears near the resonances and becomes less likely
       towards the stick-slip zone: mean P(backward) is higher on the resonance points than off them, and
@@ -462,6 +518,7 @@ claims:
     figures: [fig_5_23_probability_adapted]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "each part compares two laws, which can order either way"}
     statement: >-
       Model 2 shows the effects of model 1 on a larger scale, with more contact-driven severe torsion at low
       speed: against model 1, a higher mean P(backward), more mixed points of P(severe), and a higher mean
@@ -476,6 +533,7 @@ claims:
     figures: [fig_5_24_probability_polynomial]
     section: Sec. 5.4.3
     provenance: dissertation
+    discriminates: {value: true, reason: "each part compares two laws or bounds a probability"}
     statement: >-
       Model 3 has little contact-induced severe torsion despite a high chance of backward whirl, and less
       backward whirl at high speed: against model 1, a lower mean P(severe and contact); some point with
@@ -485,3 +543,409 @@ claims:
       - {part: less contact-induced severe torsion, quantity: pmap_stat, models: [polynomial, rayleigh], field: p_severe_contact, reduce: mean, increasing: [polynomial, rayleigh]}
       - {part: a high chance of backward whirl somewhere, quantity: pmap_stat, model: polynomial, field: p_backward, reduce: max, at_least: 0.5}
       - {part: less backward whirl at 110-140 rpm, quantity: pmap_stat, models: [polynomial, rayleigh], field: p_backward, band: [110, 140], reduce: mean, increasing: [polynomial, rayleigh]}
+
+  # ------------------------------------------------------------ second round (issue 37): the claims that had no entry
+  # Pair claims compare two stored runs of one drilling case (quantity pair_measure): complete_simplified
+  # is Sec. 5.2 (the full-DOF model with and without the geometric forces of Eqs. 3.42-3.44),
+  # reduced_complete is App. D (the 500-mode model of the simplified string, Rayleigh damping, against the
+  # complete full-DOF model).  Two runs part at the first instant their bit speeds differ by more than 10 %
+  # of the top speed, or their radial displacements by more than 10 % of the larger peak
+  # (drillstring.claim_quantities.parting_time; our definition).  "Alike" is a difference of S below 10 %
+  # (of the larger S, at least 0.1) and of the steady mean r / r_c below 10 % (our definition), with the same
+  # regime flags.
+  complete_simplified_c220_40:
+    figures: [fig_5_5_complete_vs_simplified_220kN_40rpm]
+    section: Sec. 5.2
+    provenance: dissertation
+    discriminates: {value: true, reason: "the geometric forces of the unbalance could change the stick-slip or the whirl"}
+    at: c220_40
+    pair: complete_simplified
+    statement: >-
+      At 220 kN and 40 rpm (severe stick-slip, forward whirl) the geometric forces make no sensible difference:
+      the complete and the simplified model have the same regime, alike S and alike radial amplitude.
+    text: "no sensible impact of the nonlinear forces"
+    kind:
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe, backward_whirl, contact], equals: true}
+      - {part: alike torsion, quantity: pair_measure, measure: severity_difference, below: 0.1}
+      - {part: alike radial amplitude, quantity: pair_measure, measure: mean_radial_difference, below: 0.1}
+
+  complete_simplified_c100_80:
+    figures: [fig_5_6_complete_vs_simplified_100kN_80rpm]
+    section: Sec. 5.2
+    provenance: dissertation
+    discriminates: {value: true, reason: "as at 220 kN / 40 rpm, for a point without stick-slip"}
+    at: c100_80
+    pair: complete_simplified
+    statement: >-
+      At 100 kN and 80 rpm (no severe torsion, forward whirl) the nonlinear forces have no major effect
+      (the same three parts as at 220 kN and 40 rpm).
+    text: "no major effect of the nonlinearities"
+    kind:
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe, backward_whirl, contact], equals: true}
+      - {part: alike torsion, quantity: pair_measure, measure: severity_difference, below: 0.1}
+      - {part: alike radial amplitude, quantity: pair_measure, measure: mean_radial_difference, below: 0.1}
+
+  complete_simplified_c220_60:
+    figures: [fig_5_7_complete_vs_simplified_220kN_60rpm]
+    section: Sec. 5.2
+    provenance: dissertation
+    discriminates: {value: true, reason: "the runs could part before any impact, or never, or end in different regimes"}
+    at: c220_60
+    pair: complete_simplified
+    statement: >-
+      At 220 kN and 60 rpm the two models part after a few seconds, because the string hits the wall, yet the
+      simplified model finds the same impact, the severe stick-slip before it and the whirl regime: the runs
+      part, not before the earlier first contact; the first contacts lie within 1 s of each other; and the
+      flags severe-before-contact, backward whirl and contact agree.
+    text: "diverge after the impact; same impact, stick-slip and whirl regime"
+    kind:
+      - {part: the runs part, quantity: pair_measure, measure: parted, equals: true}
+      - {part: they part after the first impact, quantity: pair_measure, measure: parting_after_contact_s, at_least: 0.0}
+      - {part: the same first impact, quantity: pair_measure, measure: first_contact_difference_s, at_most: 1.0}
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe_before_contact, backward_whirl, contact], equals: true}
+
+  reduced_complete_c100_80:
+    figures: [fig_d_1_full_vs_reduced_100kN_80rpm]
+    section: App. D
+    provenance: dissertation
+    discriminates: {value: true, reason: "a basis of 500 modes can miss the dynamics (a missing mode, a wrong torsional basis)"}
+    at: c100_80
+    pair: reduced_complete
+    statement: >-
+      At 100 kN and 80 rpm the reduced model gives results coherent with the complete model (alike, as in
+      Sec. 5.2).
+    text: "coherent results"
+    kind:
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe, backward_whirl, contact], equals: true}
+      - {part: alike torsion, quantity: pair_measure, measure: severity_difference, below: 0.1}
+      - {part: alike radial amplitude, quantity: pair_measure, measure: mean_radial_difference, below: 0.1}
+
+  reduced_complete_c220_40:
+    figures: [fig_d_2_full_vs_reduced_220kN_40rpm]
+    section: App. D
+    provenance: dissertation
+    discriminates: {value: true, reason: "the reduced stick-slip could differ in period or drift by whole cycles"}
+    at: c220_40
+    pair: reduced_complete
+    statement: >-
+      At 220 kN and 40 rpm the reduced and the complete model behave alike overall, with a small phase lag
+      that grows with time: the same regime; stick-slip periods within 10 %; the lag of the bit speed over the
+      steady window at most a quarter of a cycle, and larger than over the window of the same length after
+      the start-up (from a fifth of the run on).
+    text: "similar overall; a small phase angle after some time"
+    kind:
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe, backward_whirl, contact], equals: true}
+      - {part: alike stick-slip period, quantity: pair_measure, measure: period_difference, below: 0.1}
+      - {part: a small lag, quantity: pair_measure, measure: phase_lag_late_cycles, within: [-0.25, 0.25]}
+      - {part: the lag grows, quantity: pair_measure, measure: phase_lag_growth_cycles, above: 0.0}
+
+  reduced_complete_c220_60:
+    figures: [fig_d_3_full_vs_reduced_220kN_60rpm]
+    section: App. D
+    provenance: dissertation
+    discriminates: {value: true, reason: "as for the complete and simplified models at this point"}
+    at: c220_60
+    pair: reduced_complete
+    statement: >-
+      At 220 kN and 60 rpm the reduced and the complete model part after the impact but stay qualitatively
+      equivalent (the parts of the Sec. 5.2 claim at this point).
+    text: "diverge after the impact; qualitatively equivalent"
+    kind:
+      - {part: the runs part, quantity: pair_measure, measure: parted, equals: true}
+      - {part: they part after the first impact, quantity: pair_measure, measure: parting_after_contact_s, at_least: 0.0}
+      - {part: the same first impact, quantity: pair_measure, measure: first_contact_difference_s, at_most: 1.0}
+      - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe_before_contact, backward_whirl, contact], equals: true}
+
+  # Fig. 4.1: the laws against each other.  The high band runs from the fourth point of Table 4.1 (w* = 15.7)
+  # to the frequency threshold; the low band from the first to the second point (w* 1-3.97).
+  fig41_model2_lower_high:
+    figures: [fig_4_1_damping_fits]
+    section: Sec. 4.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "a wrong design matrix of Eqs. 4.9-4.10 could put model 2 above model 1"}
+    statement: >-
+      Model 2 gives smaller damping ratios than model 1 (Rayleigh) at the higher frequencies: below it over the
+      whole high band.
+    text: "model 2 smaller at higher frequencies"
+    kind:
+      - {part: model 2 below model 1 at high frequency, quantity: damping_ratio_relative_gap, first: adapted, second: rayleigh, wstar: [15.7, threshold], reduce: max, below: 0.0}
+
+  fig41_model2_higher_low:
+    figures: [fig_4_1_damping_fits]
+    section: Sec. 4.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "as for the high band"}
+    statement: >-
+      Model 2 gives slightly greater damping ratios than model 1 at the lower frequencies: above it over the
+      whole low band, by at most a quarter ("slightly", our reading).
+    text: "model 2 slightly greater at lower frequencies"
+    kind:
+      - {part: model 2 above model 1 at low frequency, quantity: damping_ratio_relative_gap, first: adapted, second: rayleigh, wstar: [1.0, 3.97], reduce: min, above: 0.0}
+      - {part: only slightly, quantity: damping_ratio_relative_gap, first: adapted, second: rayleigh, wstar: [1.0, 3.97], reduce: max, at_most: 0.25}
+
+  # Sec. 5.1: a family has converged on a mesh when every natural frequency of the finest mesh below the
+  # threshold is matched within 1 % (our level; the text reads convergence off Fig. 5.2).
+  torsional_converged_mesh_n:
+    figures: [fig_5_2_natural_frequencies]
+    section: Sec. 5.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "a too coarse first mesh would leave the torsional frequencies off by more than 1 %"}
+    statement: The torsional natural frequencies below the threshold have converged with the first mesh (n).
+    text: "torsional frequencies converge with mesh n"
+    kind:
+      - {part: mesh n within 1 %, quantity: mesh_frequency_difference, family: torsional, mesh: n, below: 0.01}
+
+  lateral_converged_mesh_2n:
+    figures: [fig_5_2_natural_frequencies]
+    section: Sec. 5.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "the lateral frequencies could converge already on mesh n, or only later"}
+    statement: >-
+      The lateral natural frequencies converge only from the second mesh on (2n): mesh n misses some by more
+      than 1 %, mesh 2n none.
+    text: "lateral frequencies converge only with mesh 2n"
+    kind:
+      - {part: mesh n not converged, quantity: mesh_frequency_difference, family: lateral, mesh: n, at_least: 0.01}
+      - {part: mesh 2n converged, quantity: mesh_frequency_difference, family: lateral, mesh: 2n, below: 0.01}
+
+  few_torsional_below_threshold:
+    figures: [fig_5_2_natural_frequencies]
+    section: Sec. 5.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "the threshold was chosen from the lateral count, not the torsional one, which the string's torsional stiffness sets"}
+    statement: >-
+      Only some torsional natural frequencies lie below the threshold, against more than 150 lateral ones: at
+      most a tenth as many ("some", our reading).
+    text: "only some torsional frequencies below the threshold"
+    kind:
+      - {part: a tenth of the lateral count at most, quantity: torsional_over_lateral_below_threshold, at_most: 0.1}
+      - {part: some, quantity: torsional_over_lateral_below_threshold, above: 0.0}
+
+  mac_meshes_n_2n_diverge:
+    figures: [fig_5_4_mac]
+    section: Sec. 5.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "the coarse meshes could match the reference's modes throughout"}
+    statement: Against the reference mesh, the coarse meshes n and 2n diverge among the compared lateral modes (MAC below the text's 0.99).
+    text: "meshes n and 2n diverge"
+    kind:
+      - {part: mesh n diverges, quantity: mac_diverges, mesh: n, equals: true}
+      - {part: mesh 2n diverges, quantity: mac_diverges, mesh: 2n, equals: true}
+
+  # Eq. 5.4 and the whirl direction: on the seeded ensembles of the cases (a part holds in more than the quorum).
+  rolling_whirl_frequency:
+    figures: [fig_5_9_whirl_cases]
+    section: Sec. 5.3.3, Eq. 5.4
+    provenance: dissertation
+    discriminates: {value: true, reason: "a contact that slides instead of rolling whirls at another frequency"}
+    case: c160_105
+    statement: >-
+      Where the string rolls on the wall, the backward whirl frequency follows the geometric relation of
+      Eq. 5.4, -Omega R_o / r_c: at 160 kN and 105 rpm (permanent contact) the dominant whirl frequency lies
+      within 10 % of it.
+    text: "pure rolling: whirl at -Omega R_o / r_c (Eq. 5.4)"
+    kind:
+      - {part: whirl at the rolling frequency, quantity: whirl_over_rolling, within: [0.9, 1.1]}
+
+  forward_whirl_synchronous:
+    figures: [fig_5_9_whirl_cases]
+    section: Sec. 5.3.1
+    provenance: dissertation
+    discriminates: {value: true, reason: "the unbalance response could whirl at another frequency than the rotation"}
+    case: c100_80
+    statement: >-
+      Forward whirl is synchronous: at 100 kN and 80 rpm the dominant whirl frequency lies within 5 % of the
+      top speed in Hz.
+    text: "forward whirl at the rotation speed"
+    kind:
+      - {part: whirl at the top speed, quantity: whirl_over_top_speed, within: [0.95, 1.05]}
+
+  forward_whirl_law_matters_little:
+    figures: [fig_5_11_damping_models_100kN_80rpm]
+    section: Sec. 5.3.2
+    provenance: dissertation
+    discriminates: {value: true, reason: "the laws' damping of the synchronous mode could differ enough to move the orbit"}
+    at: c100_80
+    statement: >-
+      With forward whirl the lateral law changes the response only a little ("an overall behaviour is
+      maintained, minor effects"): at 100 kN and 80 rpm the laws' mean radial displacements differ by less than
+      10 % of their mean (ensemble medians) and none is severe.
+    text: "overall behaviour maintained, minor effects"
+    kind:
+      - {part: alike radial response, quantity: ensemble_relative_spread, field: mean_radial_over_clearance_observation, below: 0.1}
+      - {part: no law severe, quantity: ensemble_share, field: severe, is: false, above: 0.5}
+
+  map_impact_torsion_exists:
+    figures: [fig_5_14_map_rayleigh]
+    section: Sec. 5.3.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "in our 100 s maps no point had it (issue 38's table): it can fail"}
+    statement: >-
+      Outside the severe zone some points of the model-1 map show torsional vibration caused by the impact:
+      some point has contact with S >= 0.4.
+    text: "some points present torsional vibrations due to lateral impact"
+    kind:
+      - {part: impact-induced torsion somewhere, quantity: map_band_share, model: rayleigh, flag: impact_torsion, torsion_level: 0.4, above: 0.0}
+
+  map_resonance_lines_slope:
+    figures: [fig_5_14_map_rayleigh]
+    section: Sec. 5.3.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "without the axial prestress of the W_ob the lateral frequencies, and the lines, would not move"}
+    statement: >-
+      The resonance lines slope slightly with W_ob, as the static load shifts the lateral frequencies: the mean
+      speed of the points whose linear orbit reaches the clearance moves by at least one speed step of the
+      grid across the W_ob range, and by at most a quarter of the speed range ("slight").
+    text: "the resonance lines show a slight slope"
+    kind:
+      - {part: the lines slope, quantity: map_resonance_shift, damping: rayleigh, measure: steps, at_least: 1.0}
+      - {part: slightly, quantity: map_resonance_shift, damping: rayleigh, measure: range_share, at_most: 0.25}
+
+  map_backward_frequencies:
+    figures: [fig_5_14_map_rayleigh]
+    section: Sec. 5.3.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "backward whirl in pure rolling at one speed has one frequency; several need impact or sliding"}
+    statement: >-
+      Several backward whirl frequencies appear at one top speed on the model-1 map: some speed has at least two
+      backward-whirl points whose frequencies differ by more than 10 %.
+    text: "different backward whirl frequencies at the same rotation"
+    kind:
+      - {part: several backward frequencies at one speed, quantity: map_backward_frequencies_at_one_speed, damping: rayleigh, at_least: 2}
+
+  map_model2_both_maps:
+    figures: [fig_5_15_map_adapted]
+    section: Sec. 5.3.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "the two laws' maps can order either way"}
+    statement: >-
+      The lower damping of model 2 shows in both of its maps: against model 1, more impact-induced torsion
+      (contact with S >= 0.4) on the severity map and more backward whirl on the whirl map.
+    text: "the effects of a lower damping can be seen in both dynamic maps"
+    kind:
+      - {part: more impact-induced torsion, quantity: map_band_share, flag: impact_torsion, torsion_level: 0.4, increasing: [rayleigh, adapted]}
+      - {part: more backward whirl, quantity: map_band_share, flag: backward_whirl, increasing: [rayleigh, adapted]}
+
+  dispersion_keeps_trend:
+    figures: [fig_5_18_dispersion_ratios]
+    section: Sec. 5.4.1
+    provenance: dissertation
+    discriminates: {value: false, reason: "the germ has mean identity, so the mean random ratio follows the deterministic one for any law"}
+    delta: 0.5
+    statement: >-
+      Dispersion does not disrupt the trend of the damping ratios with frequency: even at delta = 0.5 the rank
+      correlation of each mode's mean random ratio with its deterministic ratio is above 0.9 for every law.
+    text: "without disrupting the tendency"
+    kind:
+      - {part: trend kept, quantity: dispersion_trend_correlation, above: 0.9}
+
+  eq_4_25_example:
+    figures: [fig_5_17_dispersion_error]
+    section: Sec. 4.2, Eqs. 4.21-4.25
+    provenance: dissertation
+    discriminates: {value: true, reason: "recomputes the text's worked example with our C = L^T G L; a transposed product or a lost factor 2 fails"}
+    statement: >-
+      The worked example: with the G of Eq. 4.23, C = L^T G L (Eq. 4.24) gives the coefficients printed in Eq.
+      4.25. The example's G is symmetric positive definite, and the coefficients agree to within one unit of
+      their last printed decimal (0.001).
+    text: "Eq. 4.25: 2.190, 0.032, 0.091, 1.978, -0.004, 2.036"
+    kind:
+      - {part: the example's G lies in the ensemble's support, quantity: eq_4_25_example, measure: positive_definite, equals: true}
+    value: {quantity: eq_4_25_example, measure: max_error, text: 0.0, abs: 0.001, unit: "-"}
+
+  pmap_model3_severe_with_backward:
+    figures: [fig_5_24_probability_polynomial]
+    section: Sec. 5.4.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "backward whirl could sit away from the severe zone, as for models 1 and 2 in the text"}
+    statement: >-
+      Model 3's high-probability zone of severe torsion goes with backward whirl: mean P(backward) is higher on
+      the points with P(severe) >= 0.5 than on the others.
+    text: "severe zone closely related with backward whirl"
+    kind:
+      - {part: backward whirl in the severe zone, quantity: pmap_backward_severe_minus_calm, model: polynomial, above: 0.0}
+
+  pmap_model3_backward_low_speed:
+    figures: [fig_5_24_probability_polynomial]
+    section: Sec. 5.4.3
+    provenance: dissertation
+    discriminates: {value: true, reason: "the two laws' P(backward) at low speed can order either way"}
+    statement: >-
+      Model 3's P(backward) seems slightly higher at the low speeds: at 40-70 rpm its mean is above model 1's.
+    text: "P(backward) slightly higher at lower frequencies"
+    kind:
+      - {part: more backward whirl at 40-70 rpm than model 1, quantity: pmap_stat, models: [rayleigh, polynomial], field: p_backward, band: [40, 70], reduce: mean, increasing: [rayleigh, polynomial]}
+
+# ------------------------------------------------------------ the log of rule changes
+# One entry per change of a claim's rule, written before the paper run that first judges it (never after
+# seeing it).  old_rule holds the former parts in the registry's own form, so the report can show what the old
+# rule says of the same run next to the new rule's verdict.
+changes:
+  - date: "2026-12-24"
+    claim: polynomial_interpolates
+    old: "the fit's largest residual at the four kept points of Table 4.1 within 1e-10"
+    new: "the fit's relative error at the dropped points 2 and 3: kind at most 10 %, value within the table's rounding (2.5 %)"
+    reason: >-
+      The residual at the kept points of an interpolant is zero by construction; the text's claim is about
+      the dropped points ("did not present discrepancies").
+    old_rule:
+      value: {quantity: polynomial_max_residual, text: 0.0, abs: 1.0e-10, unit: "-"}
+  - date: "2026-12-24"
+    claim: whirl_extent_model1
+    old: "largest |f| of an unwindowed 20 s spectrum reaching 1 % of its peak, within 25 % of 4.5 Hz (two-sided)"
+    new: "extent of a Hann-windowed spectrum of the steady window above its own leakage floor, at most 4.5 Hz (one-sided)"
+    reason: >-
+      1 % of the peak of an unwindowed spectrum sits near its leakage floor: the three laws gave 3.57 / 3.55 /
+      3.60 Hz, and model 1 agreed only because that common value fell inside its window, at the registry's one
+      25 % tolerance. The text's "contained within" is a one-sided bound.
+    old_rule:
+      value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: rayleigh, text: 4.5, rel: 0.25, unit: Hz}
+  - date: "2026-12-24"
+    claim: whirl_extent_model2
+    old: "as for model 1: within 25 % of 7.5 Hz"
+    new: "as for model 1: windowed extent at most 7.5 Hz"
+    reason: As for model 1.
+    old_rule:
+      value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: adapted, text: 7.5, rel: 0.25, unit: Hz}
+  - date: "2026-12-24"
+    claim: whirl_extent_model3
+    old: "as for model 1: within 25 % of 2 Hz"
+    new: "as for model 1: windowed extent at most 2 Hz"
+    reason: As for model 1.
+    old_rule:
+      value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_hz, model: polynomial, text: 2.0, rel: 0.25, unit: Hz}
+  - date: "2026-12-24"
+    claim: pmap_impact_severe
+    old: >-
+      mean P(severe and contact) at 40-70 rpm minus that at 110-140 rpm above 0; P(severe | contact) -
+      P(severe | no contact) pooled over the samples of 180-220 kN below 0
+    new: >-
+      P(severe | contact) - P(severe | no contact) at the same point, averaged over the points with both kinds of
+      samples: above 0 at 40-70 rpm, larger there than at 110-140 rpm, below 0 at 180-220 kN
+    reason: >-
+      P(severe and contact) counts stick-slip samples that happen to touch, not severity the impact causes;
+      the pooled difference mixed speeds and points (it flipped sign between two runs and agreed on 1/44 of
+      a band). Comparing samples of one point with and without contact holds the drilling condition fixed.
+    old_rule:
+      kind:
+        - {part: impact-driven severe torsion likelier at low speed, quantity: pmap_mean_difference, model: rayleigh, field: p_severe_contact, first: {band: [40, 70]}, second: {band: [110, 140]}, above: 0}
+        - {part: impact lowers P(severe) at high W_ob, quantity: pmap_severe_given_contact_minus_without, model: rayleigh, wob_band: [180, 220], below: 0}
+  - date: "2026-12-24"
+    claim: frf_gap_near_2hz
+    old: "a gap is visible above 10 % (a number typed in the claim)"
+    new: "a gap is visible above definitions.visible (the same 10 %, one definition for every claim)"
+    reason: >-
+      "Visible" had two meanings in the registry: frf_model3_end_of_interval passed with a 3.8 % band while
+      this claim called only more than 10 % visible. The number is unchanged; it now has one home.
+  - date: "2026-12-24"
+    claim: frf_model3_end_of_interval
+    old: "wider than model 1 at the end, 1.5 times its prop band, wider than below 1.8 Hz"
+    new: "the same three parts, and visibly wide: mean non-prop relative width above definitions.visible"
+    reason: >-
+      The text says the off-diagonal terms "visibly" widen the band; the old rule passed with a band of 3.8 %,
+      which the registry's own gap claim would call invisible.
+    old_rule:
+      kind:
+        - {part: wider than model 1 at the end, quantity: frf_band_measure, models: [rayleigh, polynomial], delta: 0.5, measure: width_nonprop, window: [2.6, 3.01], highest: polynomial}
+        - {part: off-diagonal terms widen the band, quantity: frf_width_ratio, model: polynomial, delta: 0.5, window: [2.6, 3.01], at_least: 1.5}
+        - {part: wider at the end than below 1.8 Hz, quantity: frf_width_end_over_start, model: polynomial, delta: 0.5, window: [2.6, 3.01], start: [0.0, 1.8], above: 1.0}

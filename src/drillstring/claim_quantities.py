@@ -50,6 +50,7 @@ class MapFields:
     contact: np.ndarray
     linear_ratio: np.ndarray | None  # largest r / r_c of the linear steady unbalance orbit; None: not stored
     severity_index: np.ndarray | None = None  # S per point (NaN unknown); None: not given
+    whirl_frequency_hz: np.ndarray | None = None  # dominant whirl frequency per point (NaN unknown); None: not given
 
     def select(self, band=None, wob_band=None) -> np.ndarray:
         """Points of the grid inside the speed band and the W_ob band (each [low, high], inclusive; None: all)."""
@@ -432,3 +433,351 @@ def pmap_severe_given_contact_minus_without(src, claim):
             return None
         return float(sev[con].mean() - sev[~con].mean())
     return _per_model(claim, diff)
+
+
+# ======================================================================== second round (issue 37)
+# The quantities of the claims added or re-ruled in the second round: the damping fits of Sec. 4.1
+# and Fig. 4.1, the mesh convergence of Sec. 5.1, the worked example of Eq. 4.25, two runs of one
+# drilling condition compared (Sec. 5.2, App. D), the resonance lines and whirl frequencies of the
+# maps (Sec. 5.3.3), the dispersion's trend (Fig. 5.18) and model 3's probability maps (Sec. 5.4.3).
+PARTING_LEVEL = 0.1  # two runs part when the bit speeds differ by > 10 % of Omega, or r by > 10 % of its peak
+
+
+@quantity
+def polynomial_dropped_point_error(src, claim):
+    """Largest |xi_fit - xi_table| / xi_table of model 3 at the points of Table 4.1 its fit leaves out
+    (``damping.polynomial_dropped_points``): how far the interpolant passes from the points the text drops."""
+    from .damping import fit_damping, reference_points
+
+    if src.params is None:
+        return None
+    wstar, xi = reference_points(src.params)
+    fit = fit_damping(src.params, "polynomial")
+    dropped = np.setdiff1d(np.arange(wstar.size), fit.used_points)
+    if dropped.size == 0:
+        return None
+    return float(np.max(np.abs(fit.ratio(wstar[dropped]) - xi[dropped]) / xi[dropped]))
+
+
+@quantity
+def damping_ratio_relative_gap(src, claim):
+    """(xi_first - xi_second) / xi_second of two laws over the dimensionless band ``wstar`` ([low, high];
+    ``high: threshold`` is the dimensionless frequency threshold ``analysis.frequency_threshold`` over
+    omega_1 of the linear model), reduced by ``reduce`` (min or max) over a log-spaced grid of 200 points."""
+    from .damping import fit_damping
+
+    lm = src.linear_model()
+    if lm is None or src.params is None:
+        return None
+    low, high = claim["wstar"]
+    if high == "threshold":
+        high = 2 * np.pi * float(src.params.analysis["frequency_threshold"]) / float(lm["omega_1_rad_s"])
+    w = np.geomspace(float(low), float(high), 200)
+    a, b = (fit_damping(src.params, claim[k]).ratio(w) for k in ("first", "second"))
+    return float(getattr(np, claim["reduce"])((a - b) / b))
+
+
+def _mesh_frequencies(src, family: str, mesh: str):
+    from .provenance import read_npz
+
+    path = getattr(src, "files", {}).get("modal_convergence")
+    if path is None:
+        return None, None
+    if "modal_convergence/arrays" not in src._cache:
+        src._cache["modal_convergence/arrays"] = read_npz(path)
+    a, meta = src._cache["modal_convergence/arrays"]
+    key = f"{family}_hz/{mesh}"
+    ref = f"{family}_hz/{meta['meshes'][-1]}"
+    return (a[key], a[ref]) if key in a and ref in a else (None, None)
+
+
+@quantity
+def mesh_frequency_difference(src, claim):
+    """Largest relative difference between the ``family`` (torsional / lateral) natural frequencies of
+    ``mesh`` and of the finest mesh of the convergence study, over the finest mesh's modes below the
+    frequency threshold (``analysis.frequency_threshold``)."""
+    f, ref = _mesh_frequencies(src, claim["family"], claim["mesh"])
+    if f is None:
+        return None
+    below = ref[ref <= float(src.params.analysis["frequency_threshold"])]
+    n = below.size
+    if n == 0 or f.size < n:
+        return None
+    return float(np.max(np.abs(f[:n] - below) / below))
+
+
+@quantity
+def torsional_over_lateral_below_threshold(src, claim):
+    """Torsional over lateral (one direction) natural frequencies below the threshold (the linear model)."""
+    lm = src.linear_model()
+    if lm is None:
+        return None
+    n = lm["modes_below_threshold"]
+    return float(n["torsion"]) / float(n["y"]) if n["y"] else None
+
+
+@quantity
+def mac_diverges(src, claim):
+    """Whether some compared lateral mode of ``mesh`` has a MAC against the reference mesh below
+    ``analysis.mac_converged`` (the text's 0.99)."""
+    mc = src.modal_convergence()
+    if mc is None or claim["mesh"] not in mc["meshes"]:
+        return None
+    return bool(np.any(mc["mac"][claim["mesh"]] < float(src.params.analysis["mac_converged"])))
+
+
+EQ_4_23_G = np.array([[1.0983, 0.0164, -0.0453], [0.0164, 0.9889, -0.0022], [-0.0453, -0.0022, 1.0179]])
+# Eq. 4.25 printed as C_ij / sqrt(xi_i w_i xi_j w_j): the diagonal carries 2 xi_i w_i, hence the factor 2.
+EQ_4_25_PRINTED = np.array([[2.190, 0.032, 0.091], [0.032, 1.978, -0.004], [0.091, -0.004, 2.036]])
+
+
+@quantity
+def eq_4_25_example(src, claim):
+    """The worked example of Eqs. 4.21-4.25 recomputed with :func:`drillstring.stochastic.random_modal_damping`:
+    ``measure: max_error`` the largest |ours - printed| of the normalised coefficients, ``measure:
+    positive_definite`` whether the example's G of Eq. 4.23 is symmetric positive definite (a member of the
+    ensemble's support)."""
+    from .stochastic import random_modal_damping
+
+    if claim["measure"] == "positive_definite":
+        return bool(np.allclose(EQ_4_23_G, EQ_4_23_G.T) and np.all(np.linalg.eigvalsh(EQ_4_23_G) > 0))
+    xw = np.array([0.7, 1.9, 4.3])  # any positive xi_i w_i: the normalised coefficients do not depend on them
+    C = random_modal_damping(2 * xw, EQ_4_23_G)
+    ours = C / np.sqrt(np.outer(xw, xw))
+    return float(np.max(np.abs(ours - EQ_4_25_PRINTED)))
+
+
+# ---------------------------------------------------------- two runs of one drilling condition
+def _pair(src, claim):
+    """The two runs a pair claim compares at case ``at``: ``complete_simplified`` (Sec. 5.2, the full-DOF
+    models with and without the geometric forces) or ``reduced_complete`` (App. D, the 500-mode model of the
+    simplified string, Rayleigh damping, against the complete full-DOF model)."""
+    case = claim["at"]
+    if claim["pair"] == "complete_simplified":
+        return src.full_run(case, "complete"), src.full_run(case, "simplified")
+    if claim["pair"] == "reduced_complete":
+        return src.reduced_run(case, "rayleigh"), src.full_run(case, "complete")
+    raise KeyError(claim["pair"])
+
+
+def _first_contact(run) -> float | None:
+    hit = np.flatnonzero(run.radial_ratio_max > 1.0)
+    return float(run.t[hit[0]]) if hit.size else None
+
+
+def _common(a, b):
+    """Both runs on the instants of ``a`` that ``b`` also covers."""
+    t = a.t[a.t <= b.t[-1] + 1e-9]
+    return (t, a.radial[: t.size], a.bit_speed[: t.size],
+            np.interp(t, b.t, b.radial), np.interp(t, b.t, b.bit_speed))
+
+
+def parting_time(t, r_a, s_a, r_b, s_b, omega: float, level: float = PARTING_LEVEL) -> float | None:
+    """First instant (s) at which two runs part: the bit speeds differ by more than ``level`` * Omega, or the
+    radial displacements by more than ``level`` times the larger peak radial displacement of the two runs;
+    None if they never do."""
+    scale = max(float(np.max(r_a)), float(np.max(r_b)))
+    apart = np.flatnonzero((np.abs(s_a - s_b) > level * omega) | (np.abs(r_a - r_b) > level * scale))
+    return float(t[apart[0]]) if apart.size else None
+
+
+def _regime_flags(run, params) -> dict:
+    reg = run.regime
+    before = reg.get("severity_before_contact")
+    thr = float(params.analysis["severity_threshold"])
+    return {"severe": bool(reg["severe"]), "backward_whirl": bool(reg["backward_whirl"]),
+            "contact": bool(reg["contact"]),
+            "severe_before_contact": None if before is None or not np.isfinite(float(before)) else float(before) > thr}
+
+
+def stick_slip_period(t, speed) -> float | None:
+    """Period (s) of the dominant oscillation of the bit speed: the peak of the spectrum of the de-meaned,
+    Hann-windowed signal, refined by a parabola through the peak and its neighbours."""
+    x = (speed - speed.mean()) * np.hanning(speed.size)
+    spec = np.abs(np.fft.rfft(x))
+    dt = float(t[1] - t[0])
+    k = int(np.argmax(spec[1:])) + 1
+    if k + 1 >= spec.size:
+        return None
+    a, b, c = np.log(spec[k - 1: k + 2] + 1e-300)
+    shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
+    return 1.0 / ((k + shift) / (speed.size * dt))
+
+
+def phase_lag_cycles(t, s_a, s_b, period: float) -> float:
+    """Lag of ``s_b`` behind ``s_a`` in cycles, in [-0.5, 0.5): the shift (within half a period either way)
+    that maximises their cross-correlation, over the period."""
+    dt = float(t[1] - t[0])
+    n = int(round(0.5 * period / dt))
+    a, b = s_a - s_a.mean(), s_b - s_b.mean()
+    lags = np.arange(-n, n + 1)
+    corr = [np.dot(a[max(0, -k): a.size - max(0, k)], b[max(0, k): b.size - max(0, -k)]) for k in lags]
+    return float(lags[int(np.argmax(corr))] * dt / period)
+
+
+@quantity
+def pair_measure(src, claim):
+    """A comparison of the two runs of a pair (:func:`_pair`) at case ``at`` (``measure``):
+
+    * ``same_regime``: the regime flags listed in ``fields`` are the same in both runs (severe,
+      backward_whirl, contact, severe_before_contact: S before the first impact above the threshold);
+    * ``severity_difference``: |S_a - S_b| / max(S_a, S_b, 0.1) over each run's steady window;
+    * ``mean_radial_difference``: |a - b| / max(a, b) of the mean r / r_c of the steady window;
+    * ``parting_after_contact_s``: the parting time (:func:`parting_time`) minus the earlier first contact
+      of the two runs (None when they never part or never touch);
+    * ``parted``: whether the runs part at all;
+    * ``first_contact_difference_s``: |first contact of a - that of b| (any node);
+    * ``period_difference``: relative difference of the stick-slip periods over the steady window;
+    * ``phase_lag_late_cycles`` / ``phase_lag_growth_cycles``: the lag of b behind a over the steady window
+      (the last ``analysis.steady_state_fraction`` of the common span), in cycles of a's period, and its
+      magnitude there minus its magnitude over the window of the same length that starts at a fifth of the
+      span (after the start-up).
+    """
+    a, b = _pair(src, claim)
+    if a is None or b is None:
+        return None
+    how = claim["measure"]
+    from .config import load_cases
+
+    omega = 2 * np.pi * load_cases()[claim["at"]][1] / 60.0
+    if how == "same_regime":
+        fa, fb = _regime_flags(a, src.params), _regime_flags(b, src.params)
+        pairs = [(fa[k], fb[k]) for k in claim["fields"]]
+        return None if any(x is None or y is None for x, y in pairs) else all(x == y for x, y in pairs)
+    if how == "severity_difference":
+        sa, sb = float(a.regime["severity_index"]), float(b.regime["severity_index"])
+        return abs(sa - sb) / max(sa, sb, 0.1)
+    if how == "mean_radial_difference":
+        ra, rb = (float(r.regime["mean_radial_over_clearance_observation"]) for r in (a, b))
+        return abs(ra - rb) / max(ra, rb)
+    t, r_a, s_a, r_b, s_b = _common(a, b)
+    if how in ("parted", "parting_after_contact_s"):
+        tp = parting_time(t, r_a, s_a, r_b, s_b, omega)
+        if how == "parted":
+            return tp is not None
+        contacts = [c for c in (_first_contact(a), _first_contact(b)) if c is not None]
+        return None if tp is None or not contacts else tp - min(contacts)
+    if how == "first_contact_difference_s":
+        ca, cb = _first_contact(a), _first_contact(b)
+        return None if ca is None or cb is None else abs(ca - cb)
+    fraction = float(src.params.analysis["steady_state_fraction"])
+    late = t >= t[-1] - fraction * (t[-1] - t[0])
+    pa, pb = stick_slip_period(t[late], s_a[late]), stick_slip_period(t[late], s_b[late])
+    if pa is None or pb is None:
+        return None
+    if how == "period_difference":
+        return abs(pa - pb) / pa
+    lag_late = phase_lag_cycles(t[late], s_a[late], s_b[late], pa)
+    if how == "phase_lag_late_cycles":
+        return lag_late
+    start = t[0] + 0.2 * (t[-1] - t[0])
+    early = (t >= start) & (t < start + fraction * (t[-1] - t[0]))
+    lag_early = phase_lag_cycles(t[early], s_a[early], s_b[early], pa)
+    return abs(lag_late) - abs(lag_early)
+
+
+# ---------------------------------------------------------- the maps' lines and frequencies
+@quantity
+def map_resonance_shift(src, claim):
+    """How far the resonance lines of a dynamic map move across its W_ob range: the least-squares slope of
+    the mean speed of the points whose linear steady unbalance orbit reaches the clearance, row by row
+    (rows with such a point), times the W_ob range; ``measure: steps`` in rpm steps of the grid,
+    ``measure: range_share`` over the grid's rpm range (absolute values)."""
+    m = _map(src, claim)
+    if m is None or m.linear_ratio is None:
+        return None
+    on = m.linear_ratio >= 1.0
+    rows = [i for i in range(m.wob.size) if on[i].any()]
+    if len(rows) < 2:
+        return None
+    w = m.wob[rows].astype(float)
+    centre = np.array([m.rpm[on[i]].mean() for i in rows])
+    slope = np.polyfit(w, centre, 1)[0]
+    shift = abs(slope * (m.wob.max() - m.wob.min()))
+    if claim["measure"] == "steps":
+        return float(shift / np.min(np.diff(np.sort(m.rpm))))
+    return float(shift / (m.rpm.max() - m.rpm.min()))
+
+
+@quantity
+def map_backward_frequencies_at_one_speed(src, claim):
+    """The most distinct backward-whirl frequencies among the points of one speed (column) of a dynamic
+    map; two frequencies are distinct when they differ by more than 10 % of the larger."""
+    m = _map(src, claim)
+    if m is None or m.whirl_frequency_hz is None:
+        return None
+    best = 0
+    for j in range(m.rpm.size):
+        f = np.sort(np.abs(m.whirl_frequency_hz[(m.backward_whirl[:, j] == 1), j]))
+        f = f[np.isfinite(f)]
+        distinct = []
+        for x in f:
+            if not distinct or x > 1.1 * distinct[-1]:
+                distinct.append(x)
+        best = max(best, len(distinct))
+    return best
+
+
+# ---------------------------------------------------------- the dispersion and model 3's probability maps
+@quantity
+def dispersion_trend_correlation(src, claim):
+    """Smallest over the laws of Spearman's rank correlation between each mode's mean random damping ratio
+    at ``delta`` and its deterministic ratio: whether the dispersion keeps xi(omega)'s trend (Fig. 5.18)."""
+    from scipy.stats import spearmanr
+
+    from .provenance import read_npz
+
+    path = getattr(src, "files", {}).get("dispersion")
+    if path is None:
+        return None
+    a, _ = read_npz(path)
+    rho = [spearmanr(a[f"{law}/{claim['delta']:g}/xi_samples"].mean(axis=0), a[f"{law}/xi_det"]).statistic
+           for law in DAMPING_MODELS if f"{law}/xi_det" in a]
+    return float(min(rho)) if rho else None
+
+
+@quantity
+def pmap_backward_severe_minus_calm(src, claim):
+    """Mean P(backward) over the points with P(severe) >= 0.5 minus that over the points with P(severe) < 0.5:
+    whether the severe zone goes with backward whirl (None where either set is empty)."""
+    def diff(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        ps, pb = pm.p_severe[sel], pm.p_backward[sel]
+        ok = np.isfinite(ps) & np.isfinite(pb)
+        hi, lo = ok & (ps >= 0.5), ok & (ps < 0.5)
+        return None if not hi.any() or not lo.any() else float(pb[hi].mean() - pb[lo].mean())
+    return _per_model(claim, diff)
+
+
+def _contact_raise(pm: ProbabilityFields, sel: np.ndarray) -> float | None:
+    """Mean over the selected points that have valid samples both in contact and clear of the wall of
+    P(severe | contact) - P(severe | no contact) at that point: what the contact does to the torsion at the
+    same drilling condition, the random damping deciding which samples touch (None without such points)."""
+    raise_ = []
+    for i, j in zip(*np.nonzero(sel)):
+        sev, con = pm.severe[i, j], pm.contact[i, j]
+        ok = np.isfinite(sev) & np.isfinite(con)
+        sev, con = sev[ok], con[ok] == 1
+        if con.any() and (~con).any():
+            raise_.append(sev[con].mean() - sev[~con].mean())
+    return float(np.mean(raise_)) if raise_ else None
+
+
+@quantity
+def pmap_contact_raise(src, claim):
+    """:func:`_contact_raise` over the points of ``band`` / ``wob_band``; with ``minus: {band: ...}`` its value
+    there minus that over the points of the ``minus`` selection (None where either is unknown)."""
+    def value(model):
+        pm, sel = _pmap_points(src, claim, model)
+        if pm is None:
+            return None
+        here = _contact_raise(pm, sel)
+        if "minus" not in claim or here is None:
+            return here
+        sub = {k: v for k, v in claim.items() if k not in ("band", "wob_band", "minus")}
+        pm2, sel2 = _pmap_points(src, {**sub, **claim["minus"]}, model)
+        there = _contact_raise(pm2, sel2)
+        return None if there is None else here - there
+    return _per_model(claim, value)

@@ -17,6 +17,7 @@ regime records (:meth:`drillstring.regimes.Regime.member`) of that case's seeded
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -28,7 +29,8 @@ from .config import ConfigError, _read, config_dir, load_cases
 from .damping import MODELS as DAMPING_MODELS  # the three lateral laws, in the order of chapter 4
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
-           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value"]
+           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value",
+           "CLASSES", "claim_class", "changes_since", "evaluate_old_rules"]
 
 AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED = "agrees", "agrees in kind, differs in value", "differs", "not computed"
 VOCABULARY = (AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED)
@@ -56,6 +58,7 @@ def registry(path: str | Path | None = None) -> dict:
             raise ConfigError(f"{where}: provenance = {c['provenance']!r}: allowed are 'dissertation', 'project'")
         if c.get("used_for") not in (None, "identification"):
             raise ConfigError(f"{where}: used_for = {c['used_for']!r}: allowed is 'identification' (or none)")
+        _check_discriminates(c.get("discriminates"), where)
         if "case" in c and c["case"] not in known_cases:
             raise ConfigError(f"{where}: case = {c['case']!r}: unknown; cases are {list(known_cases)}")
         parts = list(c.get("kind", [])) + ([c["value"]] if "value" in c else [])
@@ -73,7 +76,92 @@ def registry(path: str | Path | None = None) -> dict:
             q = part.get("quantity")
             if "case" not in c and q not in QUANTITIES:
                 raise ConfigError(f"{where}: quantity = {q!r}: unknown; quantities are {sorted(QUANTITIES)}")
+    _check_changes(doc, path)
+    _resolve_definitions(doc, path)
     return doc
+
+
+def _resolve_definitions(doc: dict, path) -> None:
+    """Replace every bound ``"definitions.<name>"`` of a part by the registry's ``definitions`` value."""
+    defs = doc.get("definitions", {}) or {}
+
+    def resolve(part, where):
+        for t in _TESTS:
+            x = part.get(t)
+            if isinstance(x, str) and x.startswith("definitions."):
+                name = x.partition(".")[2]
+                if name not in defs:
+                    raise ConfigError(f"{where}: {t} = {x!r}: no such definition; defined are {sorted(defs)}")
+                part[t] = float(defs[name])
+    for cid, c in doc["claims"].items():
+        for part in list(c.get("kind", [])) + ([c["value"]] if "value" in c else []):
+            resolve(part, f"{path}: claim {cid!r}")
+    for i, ch in enumerate(doc.get("changes", [])):
+        old = ch.get("old_rule") or {}
+        for part in list(old.get("kind", [])) + ([old["value"]] if "value" in old else []):
+            resolve(part, f"{path}: changes[{i}]")
+
+
+def _check_discriminates(d, where: str) -> None:
+    """``discriminates: {value: true|false, reason: "..."}``: whether the claim could fail for a wrong model."""
+    if not isinstance(d, Mapping) or not isinstance(d.get("value"), bool) or not str(d.get("reason", "")).strip():
+        raise ConfigError(f"{where}: discriminates = {d!r}: needs {{value: true or false, reason: a one-line reason}}")
+    if set(d) - {"value", "reason"}:
+        raise ConfigError(f"{where}: discriminates: unknown key(s) {sorted(set(d) - {'value', 'reason'})}; "
+                          "allowed are value, reason")
+
+
+_CHANGE_KEYS = ("date", "claim", "old", "new", "reason")
+
+
+def _check_changes(doc: Mapping, path) -> None:
+    """The ``changes:`` log: one entry per rule change, written before the run it judges.
+
+    Each entry names a claim of the registry, the date (ISO), the old and the new rule in words, the
+    reason, and optionally ``old_rule:``, the former parts (``kind`` / ``value``) in the registry's own
+    form, so that the report can show the verdict the old rule gives on the same run.
+    """
+    changes = doc.get("changes", [])
+    if not isinstance(changes, list):
+        raise ConfigError(f"{path}: changes = {changes!r}: must be a list of entries")
+    run = doc.get("paper_run_of_record")
+    if run is not None and not re.fullmatch(r"\d{4}-\d{2}-\d{2}", str(run)):
+        raise ConfigError(f"{path}: paper_run_of_record = {run!r}: must be a date YYYY-MM-DD")
+    for i, ch in enumerate(changes):
+        where = f"{path}: changes[{i}]"
+        if not isinstance(ch, Mapping):
+            raise ConfigError(f"{where}: must be a mapping with {list(_CHANGE_KEYS)}")
+        missing = [k for k in _CHANGE_KEYS if k not in ch]
+        if missing:
+            raise ConfigError(f"{where}: missing key(s) {missing}")
+        if not re.fullmatch(r"\d{4}-\d{2}-\d{2}", str(ch["date"])):
+            raise ConfigError(f"{where}: date = {ch['date']!r}: must be YYYY-MM-DD")
+        if ch["claim"] not in doc["claims"]:
+            raise ConfigError(f"{where}: claim = {ch['claim']!r}: no such claim in the registry")
+        old = ch.get("old_rule")
+        if old is not None and not (isinstance(old, Mapping) and ("kind" in old or "value" in old)):
+            raise ConfigError(f"{where}: old_rule must hold the former 'kind' list and/or 'value' part")
+
+
+def claim_class(c: Mapping) -> str:
+    """The class a claim is counted in: ``project`` (a check of ours), ``identification`` (scored to choose
+    an open value), ``independent`` (the text's, not used to identify, able to fail for a wrong model) or
+    ``non-discriminating`` (the text's, but holding by construction or unable to tell a wrong model)."""
+    if c["provenance"] == "project":
+        return "project"
+    if c.get("used_for") == "identification":
+        return "identification"
+    return "independent" if c["discriminates"]["value"] else "non-discriminating"
+
+
+CLASSES = ("independent", "non-discriminating", "identification", "project")
+
+
+def changes_since(path: str | Path | None = None) -> list[dict]:
+    """The rule changes dated after the paper run of record (``paper_run_of_record``), oldest first."""
+    doc = registry(path)
+    run = str(doc.get("paper_run_of_record", "0000-00-00"))
+    return [dict(ch) for ch in doc.get("changes", []) if str(ch["date"]) > run]
 
 
 def cases(path: str | Path | None = None) -> dict[str, tuple[float, float]]:
@@ -104,12 +192,15 @@ class Verdict:
     provenance: str
     used_for: str | None
     parts: dict = field(default_factory=dict)  # part name -> True/False/None
+    discriminates: dict = field(default_factory=dict)  # {value: bool, reason: str}
+    cls: str = ""  # the class it is counted in (:func:`claim_class`)
 
     def row(self) -> dict:
         return {"claim": self.claim, "dissertation": self.text, "ours": _show(self.ours), "verdict": self.verdict,
                 "reason": self.reason, "where": self.section, "figures": self.figures, "statement": self.statement,
                 "provenance": self.provenance, "used_for": self.used_for, "parts": self.parts,
-                "value": _plain(self.ours)}
+                "discriminates": self.discriminates.get("value"), "discriminates_reason": self.discriminates.get("reason"),
+                "class": self.cls, "value": _plain(self.ours)}
 
 
 def _plain(x):
@@ -228,10 +319,23 @@ def _judge_scalar(part, x, params):
     return _holds(part, x, params), x
 
 
+def _ratio(a, b):
+    return None if _missing(a) or _missing(b) or float(b) == 0.0 else float(a) / float(b)
+
+
 def _member_values(part, members: list[dict]) -> list:
-    if part["quantity"] == "impact_before_steady_window":
+    """A part's quantity in each member: a key of the regime record, or one of the derived quantities
+    ``impact_before_steady_window``, ``whirl_over_rolling`` (the whirl frequency over the pure-rolling
+    frequency of Eq. 5.4) and ``whirl_over_top_speed`` (the whirl frequency over the top speed in Hz,
+    ``top_hz``, which :func:`judge` adds from the case)."""
+    q = part["quantity"]
+    if q == "impact_before_steady_window":
         return [_impact_before_steady(m) for m in members]
-    return [m.get(part["quantity"]) for m in members]
+    if q == "whirl_over_rolling":
+        return [_ratio(m.get("whirl_frequency_hz"), m.get("rolling_whirl_hz")) for m in members]
+    if q == "whirl_over_top_speed":
+        return [_ratio(m.get("whirl_frequency_hz"), part["top_hz"]) for m in members]
+    return [m.get(q) for m in members]
 
 
 def _judge_ensemble(part, members: list[dict], params, quorum: float, is_value: bool):
@@ -279,52 +383,77 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
     reg = registry(path)
     quorum = float(reg.get("ensemble", {}).get("quorum", 0.5))
     params = params if params is not None else getattr(source, "params", None)
+    return {cid: judge(cid, c, source, params, quorum) for cid, c in reg["claims"].items()
+            if ids is None or cid in ids}
+
+
+def evaluate_old_rules(source, path: str | Path | None = None, params=None) -> dict[str, Verdict]:
+    """The verdicts that the former rules of the changes since the paper run of record give on ``source``:
+    claim id -> :class:`Verdict` of the claim with its ``kind`` / ``value`` parts replaced by the entry's
+    ``old_rule`` (changes without an ``old_rule``, e.g. a new claim, are left out)."""
+    reg = registry(path)
+    quorum = float(reg.get("ensemble", {}).get("quorum", 0.5))
+    params = params if params is not None else getattr(source, "params", None)
     out = {}
-    for cid, c in reg["claims"].items():
-        if ids is not None and cid not in ids:
+    for ch in changes_since(path):
+        old = ch.get("old_rule")
+        if old is None:
             continue
-        members = source.members(c["case"]) if "case" in c else None
-        if members is not None:  # a diverged run has no regime to judge
-            members = [m for m in members if not m.get("diverged")] or None
-        parts, failed, unknown, ours = {}, [], [], {}
-        kind_failed = False
-        for is_value, part in [(False, p) for p in c.get("kind", [])] + ([(True, c["value"])] if "value" in c else []):
-            name = part.get("part", "value")
-            if "case" in c:
-                holds, got = (None, None) if not members else _judge_ensemble(part, members, params, quorum, is_value)
-            else:
-                x = source.quantity(part["quantity"], {**c, **part})  # the part's keys select what it reads
-                holds, got = (None, None) if x is None else _judge_scalar(part, x, params)
-            parts[name] = holds
-            if is_value or "case" not in c:
-                ours[name] = got
-            if holds is None:
-                unknown.append(name)
-            elif not holds:
-                failed.append(name)
-                kind_failed |= not is_value
-        if c.get("sequence") and members:  # the kind parts must hold together, run by run
-            holds, share = _judge_sequence(c["kind"], members, params, quorum)
-            parts["the sequence in one run"] = holds
-            if not holds:
-                failed.append(f"the sequence in one run ({100 * share:.0f} % of the runs)")
-                kind_failed = True
-        if kind_failed:  # a failed kind part decides, whatever else is unknown
-            verdict = DIFFERS
-            reason = "fails: " + ", ".join(failed) + ("; no result for: " + ", ".join(unknown) if unknown else "")
-        elif unknown:
-            verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
-        elif "value" in c and not parts["value"]:
-            verdict = KIND_ONLY if c.get("kind") else DIFFERS
-            reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if c.get("kind") else "")
-        else:
-            verdict, reason = AGREES, "every part holds"
-        shown = ours.get("value") if "value" in c else (ours if len(ours) > 1 else next(iter(ours.values()), None))
-        if "case" in c and members:
-            shown = _case_summary(c, members, parts, ours)
-        out[cid] = Verdict(cid, verdict, shown, reason, c["text"], list(c["figures"]), c["section"],
-                           " ".join(str(c["statement"]).split()), c["provenance"], c.get("used_for"), parts)
+        c = {k: v for k, v in reg["claims"][ch["claim"]].items() if k not in ("kind", "value", "sequence")}
+        c.update(old)
+        try:
+            out[ch["claim"]] = judge(ch["claim"], c, source, params, quorum)
+        except KeyError:  # the old rule reads a quantity that no longer exists
+            out[ch["claim"]] = Verdict(ch["claim"], NOT_COMPUTED, None, "the old rule's quantity is gone", c["text"],
+                                       list(c["figures"]), c["section"], "", c["provenance"], c.get("used_for"))
     return out
+
+
+def judge(cid: str, c: Mapping, source, params, quorum: float) -> Verdict:
+    """One claim ``c`` (a registry entry) judged on ``source``."""
+    members = source.members(c["case"]) if "case" in c else None
+    if members is not None:  # a diverged run has no regime to judge
+        members = [m for m in members if not m.get("diverged")] or None
+    parts, failed, unknown, ours = {}, [], [], {}
+    kind_failed = False
+    for is_value, part in [(False, p) for p in c.get("kind", [])] + ([(True, c["value"])] if "value" in c else []):
+        name = part.get("part", "value")
+        if "case" in c:
+            part = {**part, "top_hz": load_cases()[c["case"]][1] / 60.0}
+            holds, got = (None, None) if not members else _judge_ensemble(part, members, params, quorum, is_value)
+        else:
+            x = source.quantity(part["quantity"], {**c, **part})  # the part's keys select what it reads
+            holds, got = (None, None) if x is None else _judge_scalar(part, x, params)
+        parts[name] = holds
+        if is_value or "case" not in c:
+            ours[name] = got
+        if holds is None:
+            unknown.append(name)
+        elif not holds:
+            failed.append(name)
+            kind_failed |= not is_value
+    if c.get("sequence") and members:  # the kind parts must hold together, run by run
+        holds, share = _judge_sequence(c["kind"], members, params, quorum)
+        parts["the sequence in one run"] = holds
+        if not holds:
+            failed.append(f"the sequence in one run ({100 * share:.0f} % of the runs)")
+            kind_failed = True
+    if kind_failed:  # a failed kind part decides, whatever else is unknown
+        verdict = DIFFERS
+        reason = "fails: " + ", ".join(failed) + ("; no result for: " + ", ".join(unknown) if unknown else "")
+    elif unknown:
+        verdict, reason = NOT_COMPUTED, "no result for: " + ", ".join(unknown)
+    elif "value" in c and not parts["value"]:
+        verdict = KIND_ONLY if c.get("kind") else DIFFERS
+        reason = f"value outside {_accepts(c['value'])}" + (" (every kind part holds)" if c.get("kind") else "")
+    else:
+        verdict, reason = AGREES, "every part holds"
+    shown = ours.get("value") if "value" in c else (ours if len(ours) > 1 else next(iter(ours.values()), None))
+    if "case" in c and members:
+        shown = _case_summary(c, members, parts, ours)
+    return Verdict(cid, verdict, shown, reason, c["text"], list(c["figures"]), c["section"],
+                   " ".join(str(c["statement"]).split()), c["provenance"], c.get("used_for"), parts,
+                   dict(c["discriminates"]), claim_class(c))
 
 
 def _accepts(part: Mapping) -> str:
@@ -350,6 +479,24 @@ def _case_summary(c, members, parts, ours) -> dict:
 
 
 # ---------------------------------------------------------------- sources
+@dataclass
+class RunSignals:
+    """One stored time history at the observation node: instants (s), radial displacement (m), bit speed
+    (rad/s), the largest r / r_c over the nodes, the run's regime record and its file's metadata."""
+
+    t: np.ndarray
+    radial: np.ndarray
+    bit_speed: np.ndarray
+    radial_ratio_max: np.ndarray
+    regime: dict
+    meta: dict
+
+
+def _signals(a, key: str, regime: dict, meta: dict) -> RunSignals:
+    return RunSignals(a[f"{key}/t"], np.hypot(a[f"{key}/v_obs"], a[f"{key}/w_obs"]), a[f"{key}/bit_speed"],
+                      a[f"{key}/radial_ratio_max"], dict(regime), dict(meta))
+
+
 class ResultFiles:
     """The results of one workflow size, read from the files named in ``files`` (role -> path).
 
@@ -404,6 +551,33 @@ class ResultFiles:
 
         return [self._read(role, lambda p: read_npz(p)[1]) for role in sorted(self.files) if role.startswith("full/")]
 
+    def full_run(self, case: str, model: str) -> RunSignals | None:
+        """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
+        from .provenance import read_npz
+
+        path = self.files.get(f"full/{case}_{model}")
+        if path is None:
+            return None
+        key = f"signals/full/{case}_{model}"  # not the role's key: full_runs caches the metadata there
+        if key not in self._cache:
+            a, meta = read_npz(path)
+            self._cache[key] = _signals(a, f"{case}/{model}", meta["regime"], meta)
+        return self._cache[key]
+
+    def reduced_run(self, case: str, damping: str) -> RunSignals | None:
+        """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
+        from .provenance import read_npz
+
+        path = self.files.get("reduced")
+        if path is None:
+            return None
+        if "reduced/arrays" not in self._cache:
+            self._cache["reduced/arrays"] = read_npz(path)
+        a, meta = self._cache["reduced/arrays"]
+        key = f"{case}/{damping}"
+        info = meta.get("cases", {}).get(key)
+        return None if info is None else _signals(a, key, info, meta)
+
     def map_fields(self, damping: str):
         def read(p):
             import xarray as xr
@@ -411,8 +585,9 @@ class ResultFiles:
             with xr.open_dataset(p, engine="h5netcdf") as d:
                 lin = d["linear_radial_over_clearance"].values[0] if "linear_radial_over_clearance" in d else None
                 S = np.where(d["diverged"].values[0] == 1, np.nan, d["severity_index"].values[0])
+                f = np.where(d["diverged"].values[0] == 1, np.nan, d["whirl_frequency_hz"].values[0])
                 return MapFields(d.wob.values, d.rpm.values, *(d[k].values[0].astype(int) for k in
-                                 ("severe", "backward_whirl", "contact")), lin, S)
+                                 ("severe", "backward_whirl", "contact")), lin, S, f)
         return self._read(f"map_{damping}", read)
 
     def pmap_fields(self, damping: str):
@@ -472,6 +647,12 @@ class CandidateRun:
 
     def full_runs(self):
         return []
+
+    def full_run(self, case, model):
+        return None
+
+    def reduced_run(self, case, damping):
+        return None
 
     def reduced(self):
         return None

@@ -107,13 +107,23 @@ def _checked_roles(files: Mapping[str, Path]) -> dict[str, Path]:
 
 def claim_table(params, files) -> dict:
     """The verdict of every claim of the registry (:func:`drillstring.claims.evaluate`), as rows, with the
-    counts the manuscript prints: independent claims of the dissertation (not used for the
-    identification) that agree in kind and value, and in kind."""
+    counts the manuscript prints.
+
+    The headline is ``by_class``: per class of :func:`drillstring.claims.claim_class` (independent and
+    discriminating claims of the text first, then the text's claims that cannot discriminate, those used to
+    identify an open value, and the project's checks), how many agree in kind and value, agree in kind
+    only, differ and were not computed.  ``rule_changes`` lists the claims whose rule changed since the paper
+    run of record, with the verdict of the old rule and of the new one on these results.
+    """
     from . import claims
 
-    verdicts = claims.evaluate(claims.ResultFiles(params, files), params=params)
+    source = claims.ResultFiles(params, files)
+    verdicts = claims.evaluate(source, params=params)
     rows = [v.row() for v in verdicts.values()]
-    independent = [r for r in rows if r["provenance"] == "dissertation" and r["used_for"] != "identification"]
+    independent = [r for r in rows if r["class"] == "independent"]
+    by_class = {cls: {"claims": sum(r["class"] == cls for r in rows),
+                      **{v: sum(r["class"] == cls and r["verdict"] == v for r in rows) for v in claims.VOCABULARY}}
+                for cls in claims.CLASSES}
     counts = {
         "claims": len(rows),
         "independent": len(independent),
@@ -121,8 +131,15 @@ def claim_table(params, files) -> dict:
         "independent_agree_in_kind": sum(r["verdict"] in (claims.AGREES, claims.KIND_ONLY) for r in independent),
         "used_for_identification": sum(r["used_for"] == "identification" for r in rows),
         "by_verdict": {v: sum(r["verdict"] == v for r in rows) for v in claims.VOCABULARY},
+        "by_class": by_class,
     }
-    return {"rows": rows, "counts": counts}
+    old = claims.evaluate_old_rules(source, params=params)
+    changes = [{"date": str(ch["date"]), "claim": ch["claim"], "old": " ".join(str(ch["old"]).split()),
+                "new": " ".join(str(ch["new"]).split()), "reason": " ".join(str(ch["reason"]).split()),
+                "verdict_old_rule": old[ch["claim"]].verdict if ch["claim"] in old else None,
+                "verdict_new_rule": verdicts[ch["claim"]].verdict}
+               for ch in claims.changes_since()]
+    return {"rows": rows, "counts": counts, "rule_changes": changes}
 
 
 def collect(params, profile, files: Mapping[str, Path]) -> dict:
