@@ -630,14 +630,15 @@ claims:
     statement: >-
       At 220 kN and 40 rpm the reduced and the complete model behave alike overall, with a small phase lag
       that grows with time: the same regime; stick-slip periods within 10 %; the lag of the bit speed over the
-      steady window at most a quarter of a cycle, and larger than over the window of the same length after
-      the start-up (from a fifth of the run on).
+      steady window at most a quarter of a cycle, and larger, by more than 0.02 cycles (above the output
+      sampling's resolution of the lag), than over the window of the same length after the start-up (from a
+      fifth of the run on).
     text: "similar overall; a small phase angle after some time"
     kind:
       - {part: same regime, quantity: pair_measure, measure: same_regime, fields: [severe, backward_whirl, contact], equals: true}
       - {part: alike stick-slip period, quantity: pair_measure, measure: period_difference, below: 0.1}
       - {part: a small lag, quantity: pair_measure, measure: phase_lag_late_cycles, within: [-0.25, 0.25]}
-      - {part: the lag grows, quantity: pair_measure, measure: phase_lag_growth_cycles, above: 0.0}
+      - {part: the lag grows, quantity: pair_measure, measure: phase_lag_growth_cycles, above: 0.02}
 
   reduced_complete_c220_60:
     figures: [fig_d_3_full_vs_reduced_220kN_60rpm]

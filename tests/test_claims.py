@@ -253,14 +253,6 @@ def test_the_mac_index_is_computed_from_the_mac(params):
     assert v.verdict == NOT_COMPUTED  # "close to mode 200" accepts up to 230: 200 compared modes cannot tell
 
 
-def test_the_polynomial_claim_needs_an_exact_interpolation(params):
-    def verdict(residual):
-        src = FakeFiles(params, linear_model={"damping": {"polynomial": {"max_abs_residual_used": residual}}})
-        return claims.evaluate(src, ids=["polynomial_interpolates"], params=params)["polynomial_interpolates"].verdict
-    assert verdict(3e-12) == AGREES
-    assert verdict(2e-3) == DIFFERS
-
-
 def test_bounds_named_after_parameters_follow_the_model(params):
     src = FakeFiles(params, reduced={"stability_limit_s": {"100": 0.02, "220": 0.015}})
     v = claims.evaluate(src, ids=["time_step_reduced"], params=params)["time_step_reduced"]
@@ -312,7 +304,7 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     rows = {r["claim"]: r for r in table["rows"]}
     assert rows["torsional_frequency_4n"]["verdict"] == DIFFERS  # 0.150 is 3.8 % below 0.156
     assert rows["lateral_modes_below_threshold"]["verdict"] == AGREES
-    assert rows["polynomial_interpolates"]["verdict"] == DIFFERS
+    assert rows["polynomial_interpolates"]["verdict"] == KIND_ONLY  # from Table 4.1 itself: 5 % off, not visible
     assert rows["c160_105"]["verdict"] == KIND_ONLY
     assert rows["c160_105"]["ours"] == ("S 0.06 (range 0.05-0.07, 3 runs); backward whirl in 100 % of the runs; "
                                         "observation node in contact 100 % of the steady window (median)")
@@ -321,9 +313,13 @@ def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
     assert rows["time_step_reduced"]["verdict"] == AGREES
     assert rows["mac_mesh_3n"]["verdict"] == NOT_COMPUTED
     c = table["counts"]
-    independent = [r for r in rows.values() if r["provenance"] == "dissertation" and r["used_for"] is None]
+    independent = [r for r in rows.values() if r["class"] == "independent"]
+    assert all(r["provenance"] == "dissertation" and r["used_for"] is None and r["discriminates"] for r in independent)
     assert c["independent"] == len(independent)
-    assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 1
+    # the one agreement, lateral_modes_below_threshold, holds by construction: not counted as independent
+    assert rows["lateral_modes_below_threshold"]["class"] == "non-discriminating"
+    assert c["independent_agree"] == sum(r["verdict"] == AGREES for r in independent) == 0
+    assert c["by_class"]["non-discriminating"]["agrees"] == 1
     assert rows["time_step_reduced"]["provenance"] == "project"  # a consistency check, not counted
     assert c["used_for_identification"] == len(USED)
     assert sum(c["by_verdict"].values()) == len(rows)
@@ -349,8 +345,10 @@ def test_report_collect_states_the_tie_on_a_tiny_results_folder(tmp_path, params
     assert ident["tied"] == ["junctions-k7", "junctions-k8"] and ident["best"] == "junctions-k7"
     assert ident["best_agrees"] == len(USED) and ident["not_agreeing_by_best"] == []
     assert any("2 candidates tie (junctions-k7, junctions-k8)" in n["ours"] for n in out["notes"])
-    # no result file of the claims: every claim is "not computed", none counted as agreeing
-    assert {r["verdict"] for r in out["rows"]} == {NOT_COMPUTED}
+    # no result file of the claims: every claim is "not computed" (but the two computed from the parameters
+    # alone: the dropped points of Table 4.1 and the worked example of Eq. 4.25), none counted as agreeing
+    from_parameters = {"polynomial_interpolates", "eq_4_25_example"}
+    assert {r["verdict"] for r in out["rows"] if r["claim"] not in from_parameters} == {NOT_COMPUTED}
     assert out["counts"]["independent_agree"] == 0
 
 
@@ -414,11 +412,11 @@ def test_a_comparison_across_laws_agrees_only_when_the_named_law_is_strictly_fir
 
 def test_the_c220_60_comparison_reads_spreads_and_the_order_of_the_extents(params):
     laws = {"rayleigh": dict(severity_index=0.5, mean_radial_over_clearance_observation=1.00, whirl_extent_hz=4.0,
-                             max_radial_over_clearance_observation=1.01),
+                             whirl_extent_windowed_hz=4.0, max_radial_over_clearance_observation=1.01),
             "adapted": dict(severity_index=1.2, mean_radial_over_clearance_observation=1.02, whirl_extent_hz=7.0,
-                            max_radial_over_clearance_observation=1.01),
+                            whirl_extent_windowed_hz=7.0, max_radial_over_clearance_observation=1.01),
             "polynomial": dict(severity_index=0.2, mean_radial_over_clearance_observation=0.99, whirl_extent_hz=2.2,
-                               max_radial_over_clearance_observation=1.03)}
+                               whirl_extent_windowed_hz=1.9, max_radial_over_clearance_observation=1.03)}
     src = Comparison(params, ensembles_of("c220_60", laws))
     v = verdict_of(src, params, "models_c220_60")
     assert v.verdict == AGREES, v.reason
@@ -427,9 +425,13 @@ def test_the_c220_60_comparison_reads_spreads_and_the_order_of_the_extents(param
     for law, cid in (("rayleigh", "whirl_extent_model1"), ("adapted", "whirl_extent_model2"),
                      ("polynomial", "whirl_extent_model3")):
         assert verdict_of(src, params, cid).verdict == AGREES
-    laws["adapted"]["whirl_extent_hz"] = 3.0  # narrower than model 1: the order fails, the value too
+    laws["adapted"]["whirl_extent_hz"] = 3.0  # narrower than model 1: the order fails
+    laws["adapted"]["whirl_extent_windowed_hz"] = 3.0  # still within 7.5 Hz: the one-sided bound holds
     src = Comparison(params, ensembles_of("c220_60", laws))
     assert "whirl spectrum widens from model 3 to 1 to 2" in verdict_of(src, params, "models_c220_60").reason
+    assert verdict_of(src, params, "whirl_extent_model2").verdict == AGREES
+    laws["adapted"]["whirl_extent_windowed_hz"] = 7.6  # beyond the bound
+    src = Comparison(params, ensembles_of("c220_60", laws))
     assert verdict_of(src, params, "whirl_extent_model2").verdict == DIFFERS
 
 
@@ -524,10 +526,13 @@ def test_the_frf_gap_must_sit_near_2_hz_and_only_at_the_largest_dispersion(param
 
 
 def test_model3_frf_band_widens_at_the_end_of_the_interval(params):
-    ok = _frf(widths={"polynomial": (0.02, 0.10), "rayleigh": (0.02, 0.02)})
+    ok = _frf(widths={"polynomial": (0.02, 0.15), "rayleigh": (0.02, 0.02)})
     v = verdict_of(Comparison(params, frf=ok), params, "frf_model3_end_of_interval")
     assert v.verdict == AGREES, v.reason
-    assert v.ours["off-diagonal terms widen the band"] == pytest.approx(0.10 / (1.01 / 0.99 - 1), rel=1e-9)
+    assert v.ours["off-diagonal terms widen the band"] == pytest.approx(0.15 / (1.01 / 0.99 - 1), rel=1e-9)
+    faint = _frf(widths={"polynomial": (0.02, 0.06), "rayleigh": (0.02, 0.02)})  # 1.5 x its prop band, not visible
+    v = verdict_of(Comparison(params, frf=faint), params, "frf_model3_end_of_interval")
+    assert v.verdict == DIFFERS and v.reason == "fails: visibly wide at the end"
     flat = _frf(widths={"polynomial": (0.10, 0.10), "rayleigh": (0.02, 0.02)})
     v = verdict_of(Comparison(params, frf=flat), params, "frf_model3_end_of_interval")
     assert v.verdict == DIFFERS and "wider at the end than below 1.8 Hz" in v.reason
@@ -575,6 +580,12 @@ def test_impact_lowers_the_chance_of_severe_torsion_read_from_the_samples(params
     contact[1, 0, :4] = 1
     contact[0, 0, :2] = severe[0, 0, :2] = 1  # impact-driven severe torsion at low speed (100 kN / 40 rpm)
     pm = _pmap(severe.mean(-1), np.zeros((2, 7)), severe, contact)
-    v = verdict_of(Comparison(params, pmaps={"rayleigh": pm}), params, "pmap_impact_severe")
-    assert v.verdict == AGREES, v.reason
-    assert v.ours["impact lowers P(severe) at high W_ob"] == pytest.approx(0.0 - 6 / 66)
+    src = Comparison(params, pmaps={"rayleigh": pm})
+    pooled = claims.QUANTITIES["pmap_severe_given_contact_minus_without"]  # the former rule's quantity
+    assert pooled(src, {"model": "rayleigh", "wob_band": [180, 220]}) == pytest.approx(0.0 - 6 / 66)
+    v = verdict_of(src, params, "pmap_impact_severe")  # the rule of 2026-12-24: point by point
+    # 40-70 rpm: +1 at 100 kN / 40 rpm (2/2 severe in contact, 0/8 clear) and -1 at 200 kN / 40 rpm (0/4, 6/6)
+    assert v.ours["contact raises P(severe) at low speed"] == pytest.approx(0.0)
+    assert v.ours["impact lowers P(severe) at high W_ob"] == pytest.approx(-1.0)
+    assert v.parts["it raises it more at low than at high speed"] is None  # no point at 110-140 rpm has both kinds
+    assert v.verdict == DIFFERS and v.reason.startswith("fails: contact raises P(severe) at low speed")

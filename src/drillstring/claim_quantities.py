@@ -467,7 +467,7 @@ def damping_ratio_relative_gap(src, claim):
     from .damping import fit_damping
 
     lm = src.linear_model()
-    if lm is None or src.params is None:
+    if lm is None or src.params is None or "omega_1_rad_s" not in lm:
         return None
     low, high = claim["wstar"]
     if high == "threshold":
@@ -510,9 +510,9 @@ def mesh_frequency_difference(src, claim):
 def torsional_over_lateral_below_threshold(src, claim):
     """Torsional over lateral (one direction) natural frequencies below the threshold (the linear model)."""
     lm = src.linear_model()
-    if lm is None:
+    n = (lm or {}).get("modes_below_threshold", {})
+    if "torsion" not in n or "y" not in n:
         return None
-    n = lm["modes_below_threshold"]
     return float(n["torsion"]) / float(n["y"]) if n["y"] else None
 
 

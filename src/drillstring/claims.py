@@ -466,12 +466,12 @@ def _accepts(part: Mapping) -> str:
 
 def _case_summary(c, members, parts, ours) -> dict:
     """What a case claim shows: S's ensemble summary, whirl and contact of the members."""
-    S = np.array([m["severity_index"] for m in members], float)
+    S = np.array([np.nan if m.get("severity_index") is None else m["severity_index"] for m in members], float)
     S = S[np.isfinite(S)]
     summary = {"median": float(np.median(S)), "min": float(S.min()), "max": float(S.max()),
                "members": int(S.size)} if S.size else None
     out = dict(summary or {})
-    out["backward_whirl_share"] = float(np.mean([bool(m["backward_whirl"]) for m in members]))
+    out["backward_whirl_share"] = float(np.mean([bool(m.get("backward_whirl")) for m in members]))
     share = [m.get("contact_share_observation") for m in members]
     share = [float(s) for s in share if s is not None and not math.isnan(float(s))]
     out["contact_share_observation_median"] = float(np.median(share)) if share else None
