@@ -225,14 +225,39 @@ Never / always / mixed points of the probability maps (0 < P < 1 is mixed):
 Every claim comes from the registry `config/claims.yaml`, with the rule that judges it, written before
 the run; single-point claims of a drilling case are judged on a seeded ensemble of
 #{if "ensemble" in n and n.ensemble != none [#n.ensemble.size]} runs (median and range shown).
-Of the #n.counts.independent claims of the dissertation that the stabilizer study did not use,
-#n.counts.independent_agree agree in kind and value and #n.counts.independent_agree_in_kind at least in kind.
-Claims marked "yes" in the last column were used to choose the stabilizers and are not independent.
-#table(columns: (1.9fr, 1.3fr, 2fr, 1.3fr, 0.6fr), stroke: 0.4pt, inset: 3pt,
-  [*claim*], [*dissertation*], [*ours*], [*verdict*], [*used to identify*],
+Each claim is counted in one class. *Independent* claims are the text's, were not used to choose an
+open value, and could fail for a wrong model; *non-discriminating* claims are the text's but hold by
+construction, were used to choose the value they test, or test the random generator alone (the registry
+gives the reason of each); *used to identify* claims scored the stabilizer study; *project* claims are
+checks of ours. Of the #n.counts.independent independent claims, #n.counts.independent_agree agree in
+kind and value and #n.counts.independent_agree_in_kind at least in kind.
+#{
+  let bc = n.counts.at("by_class", default: none)
+  if bc != none {
+    table(columns: 6, stroke: 0.4pt, inset: 3pt,
+      [*class*], [*claims*], [*agree*], [*in kind only*], [*differ*], [*not computed*],
+      ..bc.pairs().map(p => ([#p.at(0)], [#p.at(1).claims], [#p.at(1).agrees],
+        [#p.at(1).at("agrees in kind, differs in value")], [#p.at(1).differs], [#p.at(1).at("not computed")])).flatten())
+  }
+}
+#table(columns: (1.9fr, 1.3fr, 2fr, 1.3fr, 0.8fr), stroke: 0.4pt, inset: 3pt,
+  [*claim*], [*dissertation*], [*ours*], [*verdict*], [*class*],
   ..n.rows.map(r => ([#text(size: 8pt, r.claim.replace("_", "_\u{200b}")) (#r.where)], [#r.dissertation], [#r.ours],
-    [#r.verdict \ #text(size: 7pt, r.reason)], [#if r.used_for == "identification" [yes] else [no]])).flatten(),
+    [#r.verdict \ #text(size: 7pt, r.reason)], [#text(size: 7pt, r.at("class", default: ""))])).flatten(),
 )
+
+Rules changed since the paper run of record, each logged in the registry's `changes:` before the run that
+first judges it, with the verdict the old and the new rule give on these results:
+#{
+  let rc = n.at("rule_changes", default: ())
+  if rc.len() > 0 {
+    table(columns: (1.3fr, 2fr, 2fr, 1fr, 1fr), stroke: 0.4pt, inset: 3pt,
+      [*claim*], [*old rule*], [*new rule*], [*old verdict*], [*new verdict*],
+      ..rc.map(c => ([#text(size: 8pt, c.claim.replace("_", "_\u{200b}")) (#c.date)], [#text(size: 7pt, c.old)],
+        [#text(size: 7pt, c.new)], [#if c.verdict_old_rule == none [no old rule] else [#c.verdict_old_rule]],
+        [#c.verdict_new_rule])).flatten())
+  } else [none.]
+}
 
 The claims in full, as the registry states them (the rule of each is in `config/claims.yaml`):
 #for r in n.rows [
