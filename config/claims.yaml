@@ -106,6 +106,7 @@ claims:
     section: Sec. 4.1
     provenance: dissertation
     discriminates: {value: true, reason: "a wrong form of Eq. 4.12 (exponents, the factor of the series) still passes through the kept points but not near the left-out ones"}
+    root_cause: table_4_1_rounding
     statement: >-
       Leaving points 2 and 3 of Table 4.1 out of the third model's fit (Eq. 4.12, k = 3) "did not present
       discrepancies": the curve through the four kept points passes close to the two dropped ones.
@@ -664,6 +665,7 @@ claims:
     section: Sec. 4.1
     provenance: dissertation
     discriminates: {value: true, reason: "a wrong design matrix of Eqs. 4.9-4.10 could put model 2 above model 1"}
+    root_cause: damping_fits_cross
     statement: >-
       Model 2 gives smaller damping ratios than model 1 (Rayleigh) at the higher frequencies: below it over the
       whole high band.
@@ -676,6 +678,7 @@ claims:
     section: Sec. 4.1
     provenance: dissertation
     discriminates: {value: true, reason: "as for the high band"}
+    root_cause: damping_fits_cross
     statement: >-
       Model 2 gives slightly greater damping ratios than model 1 at the lower frequencies: above it over the
       whole low band, by at most a quarter ("slightly", our reading).
@@ -845,6 +848,7 @@ claims:
     section: Sec. 4.2, Eqs. 4.21-4.25
     provenance: dissertation
     discriminates: {value: true, reason: "recomputes the text's worked example with our C = L^T G L; a transposed product or a lost factor 2 fails"}
+    root_cause: text_eq_4_25_arithmetic
     statement: >-
       The worked example: with the G of Eq. 4.23, C = L^T G L (Eq. 4.24) gives the coefficients printed in Eq.
       4.25. The example's G is symmetric positive definite, and the coefficients agree to within one unit of
@@ -950,3 +954,31 @@ changes:
         - {part: wider than model 1 at the end, quantity: frf_band_measure, models: [rayleigh, polynomial], delta: 0.5, measure: width_nonprop, window: [2.6, 3.01], highest: polynomial}
         - {part: off-diagonal terms widen the band, quantity: frf_width_ratio, model: polynomial, delta: 0.5, window: [2.6, 3.01], at_least: 1.5}
         - {part: wider at the end than below 1.8 Hz, quantity: frf_width_end_over_start, model: polynomial, delta: 0.5, window: [2.6, 3.01], start: [0.0, 1.8], above: 1.0}
+
+# ------------------------------------------------------------ why claims differ
+# Each root cause is a finding with the computation that shows it; a claim that differs, or agrees only in
+# kind, names its root_cause.  The report and the manuscript show the tree (cause -> the claims it explains)
+# and list the claims that differ without one.
+root_causes:
+  text_eq_4_25_arithmetic:
+    finding: >-
+      Eq. 4.25 does not follow from Eq. 4.23 by Eq. 4.24: the (1,1) coefficient should be 2 x 1.0983 = 2.197,
+      not 2.190, and the (1,3) coefficient has the sign of G_13 flipped.
+    evidence:
+      computation: drillstring.claim_quantities.eq_4_25_example (L^T G L with the text's G)
+      shows: the largest difference from the printed coefficients, and where it lies
+  table_4_1_rounding:
+    finding: >-
+      The cubic through points 1, 4, 5 and 6 of Table 4.1 passes the dropped points 2 and 3 within what Fig. 4.1
+      can show, but outside the table's printed precision.
+    evidence:
+      computation: drillstring.claim_quantities.polynomial_dropped_point_error
+      shows: the relative error of the fit at the dropped points against the table's rounding
+  damping_fits_cross:
+    finding: >-
+      Fitted to Table 4.1, models 1 and 2 cross twice inside the lateral range: model 2 lies above model 1 in
+      the middle of the range, by much more than "slightly", and below it at the lowest and the highest
+      frequencies, so the text's ordering holds only for bands read around the crossings.
+    evidence:
+      computation: drillstring.claim_quantities.damping_ratio_relative_gap (both laws fitted by drillstring.damping.fit_damping)
+      shows: the sign and size of (xi_2 - xi_1) / xi_1 over each band of the claims

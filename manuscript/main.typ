@@ -259,6 +259,24 @@ first judges it, with the verdict the old and the new rule give on these results
   } else [none.]
 }
 
+Why claims differ. Each root cause is a finding of ours with the computation that shows it; under it, the
+claims it explains, with their verdicts. A claim that differs or agrees only in kind without a root cause
+is listed after the tree.
+#{
+  let rt = n.at("root_causes", default: none)
+  if rt != none {
+    for (id, rc) in rt.causes.pairs() [
+      - *#id.replace("_", "_\u{200b}")*: #rc.finding (evidence: #raw(rc.evidence.computation); #rc.evidence.shows)
+        #for c in rc.claims [
+          - #text(size: 8pt, c.claim.replace("_", "_\u{200b}")): #c.verdict
+        ]
+    ]
+    if rt.unexplained.len() > 0 [
+      Differing without a root cause yet: #rt.unexplained.map(c => c.replace("_", "_\u{200b}")).join(", ").
+    ] else [Every claim that differs names its root cause.]
+  }
+}
+
 The claims in full, as the registry states them (the rule of each is in `config/claims.yaml`):
 #for r in n.rows [
   - #text(size: 8pt, r.claim.replace("_", "_\u{200b}")) (#r.provenance): #r.statement

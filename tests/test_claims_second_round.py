@@ -361,3 +361,34 @@ def test_the_whirl_frequency_claims_read_the_case_and_eq_5_4(params):
     off = [{"whirl_frequency_hz": 80 / 60 * 1.2, "diverged": False}] * 8
     assert verdict(Members(params, {"c100_80": sync}), "forward_whirl_synchronous", params).verdict == AGREES
     assert verdict(Members(params, {"c100_80": off}), "forward_whirl_synchronous", params).verdict == DIFFERS
+
+
+# ------------------------------------------------------------------ root causes
+def test_root_causes_name_their_evidence_and_explain_differences(tmp_path):
+    doc = yaml.safe_load((config_dir() / "claims.yaml").read_text())
+    bad = copy.deepcopy(doc)
+    bad["claims"]["c220_40"]["root_cause"] = "no_such_cause"
+    with pytest.raises(ConfigError, match="root_cause = 'no_such_cause'"):
+        claims.registry(_write(tmp_path, bad))
+    bad = copy.deepcopy(doc)
+    next(iter(bad["root_causes"].values()))["evidence"] = {"computation": "x"}
+    with pytest.raises(ConfigError, match="needs {computation"):
+        claims.registry(_write(tmp_path, bad))
+    rows = [{"claim": "eq_4_25_example", "verdict": KIND_ONLY}, {"claim": "c220_40", "verdict": DIFFERS},
+            {"claim": "c100_80", "verdict": AGREES}]
+    tree = claims.root_cause_tree(rows)
+    assert tree["causes"]["text_eq_4_25_arithmetic"]["claims"] == [{"claim": "eq_4_25_example", "verdict": KIND_ONLY}]
+    assert tree["unexplained"] == ["c220_40"]  # differs, no cause; c100_80 agrees and needs none
+
+
+def test_the_site_shows_the_classes_and_the_tree():
+    from drillstring.site import _claims_section
+
+    numbers = {"counts": {"by_class": {"independent": {"claims": 2, "agrees": 1, "differs": 1}}},
+               "root_causes": {"causes": {"cause_a": {"finding": "a finding", "evidence": {"computation": "f()"},
+                                                      "claims": [{"claim": "x", "verdict": DIFFERS}]}},
+                               "unexplained": ["y"]}}
+    html_ = _claims_section(numbers)
+    assert "<td>independent</td><td>2</td><td>1</td><td>0</td><td>1</td>" in html_
+    assert "cause_a" in html_ and "x: differs" in html_ and "without a root cause yet: y" in html_
+    assert _claims_section({}) == ""

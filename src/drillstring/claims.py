@@ -30,7 +30,7 @@ from .damping import MODELS as DAMPING_MODELS  # the three lateral laws, in the 
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
            "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value",
-           "CLASSES", "claim_class", "changes_since", "evaluate_old_rules"]
+           "CLASSES", "claim_class", "changes_since", "evaluate_old_rules", "root_cause_tree"]
 
 AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED = "agrees", "agrees in kind, differs in value", "differs", "not computed"
 VOCABULARY = (AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED)
@@ -59,6 +59,9 @@ def registry(path: str | Path | None = None) -> dict:
         if c.get("used_for") not in (None, "identification"):
             raise ConfigError(f"{where}: used_for = {c['used_for']!r}: allowed is 'identification' (or none)")
         _check_discriminates(c.get("discriminates"), where)
+        if "root_cause" in c and c["root_cause"] not in (doc.get("root_causes") or {}):
+            raise ConfigError(f"{where}: root_cause = {c['root_cause']!r}: no such entry in root_causes; "
+                              f"the entries are {sorted(doc.get('root_causes') or {})}")
         if "case" in c and c["case"] not in known_cases:
             raise ConfigError(f"{where}: case = {c['case']!r}: unknown; cases are {list(known_cases)}")
         parts = list(c.get("kind", [])) + ([c["value"]] if "value" in c else [])
@@ -77,8 +80,40 @@ def registry(path: str | Path | None = None) -> dict:
             if "case" not in c and q not in QUANTITIES:
                 raise ConfigError(f"{where}: quantity = {q!r}: unknown; quantities are {sorted(QUANTITIES)}")
     _check_changes(doc, path)
+    _check_root_causes(doc, path)
     _resolve_definitions(doc, path)
     return doc
+
+
+def _check_root_causes(doc: Mapping, path) -> None:
+    """``root_causes: {id: {finding: one line, evidence: {computation: ..., shows: ...}}}``: why claims differ.
+
+    ``evidence.computation`` names the computation or result quantity that shows the finding (a module
+    function, a result file's field, a claim quantity); ``evidence.shows`` says what it shows.
+    """
+    for rid, rc in (doc.get("root_causes") or {}).items():
+        where = f"{path}: root_causes[{rid!r}]"
+        if not isinstance(rc, Mapping) or not str(rc.get("finding", "")).strip():
+            raise ConfigError(f"{where}: needs a one-line 'finding'")
+        ev = rc.get("evidence")
+        if not isinstance(ev, Mapping) or not str(ev.get("computation", "")).strip() or not str(ev.get("shows", "")).strip():
+            raise ConfigError(f"{where}: evidence = {ev!r}: needs {{computation: what computes it, shows: what it shows}}")
+
+
+def root_cause_tree(rows: list[dict], path: str | Path | None = None) -> dict:
+    """Root cause -> its finding, evidence and the claims it explains (with their verdicts), and the claims
+    that differ or agree only in kind without a root cause (``unexplained``)."""
+    reg = registry(path)
+    tree = {rid: {"finding": " ".join(str(rc["finding"]).split()), "evidence": dict(rc["evidence"]), "claims": []}
+            for rid, rc in (reg.get("root_causes") or {}).items()}
+    unexplained = []
+    for r in rows:
+        rid = reg["claims"][r["claim"]].get("root_cause")
+        if rid is not None:
+            tree[rid]["claims"].append({"claim": r["claim"], "verdict": r["verdict"]})
+        elif r["verdict"] in (DIFFERS, KIND_ONLY):
+            unexplained.append(r["claim"])
+    return {"causes": tree, "unexplained": unexplained}
 
 
 def _resolve_definitions(doc: dict, path) -> None:
@@ -194,13 +229,14 @@ class Verdict:
     parts: dict = field(default_factory=dict)  # part name -> True/False/None
     discriminates: dict = field(default_factory=dict)  # {value: bool, reason: str}
     cls: str = ""  # the class it is counted in (:func:`claim_class`)
+    root_cause: str | None = None  # the registry's root_causes entry that explains a difference
 
     def row(self) -> dict:
         return {"claim": self.claim, "dissertation": self.text, "ours": _show(self.ours), "verdict": self.verdict,
                 "reason": self.reason, "where": self.section, "figures": self.figures, "statement": self.statement,
                 "provenance": self.provenance, "used_for": self.used_for, "parts": self.parts,
                 "discriminates": self.discriminates.get("value"), "discriminates_reason": self.discriminates.get("reason"),
-                "class": self.cls, "value": _plain(self.ours)}
+                "class": self.cls, "root_cause": self.root_cause, "value": _plain(self.ours)}
 
 
 def _plain(x):
@@ -453,7 +489,7 @@ def judge(cid: str, c: Mapping, source, params, quorum: float) -> Verdict:
         shown = _case_summary(c, members, parts, ours)
     return Verdict(cid, verdict, shown, reason, c["text"], list(c["figures"]), c["section"],
                    " ".join(str(c["statement"]).split()), c["provenance"], c.get("used_for"), parts,
-                   dict(c["discriminates"]), claim_class(c))
+                   dict(c["discriminates"]), claim_class(c), c.get("root_cause"))
 
 
 def _accepts(part: Mapping) -> str:

@@ -139,7 +139,7 @@ def claim_table(params, files) -> dict:
                 "verdict_old_rule": old[ch["claim"]].verdict if ch["claim"] in old else None,
                 "verdict_new_rule": verdicts[ch["claim"]].verdict}
                for ch in claims.changes_since()]
-    return {"rows": rows, "counts": counts, "rule_changes": changes}
+    return {"rows": rows, "counts": counts, "rule_changes": changes, "root_causes": claims.root_cause_tree(rows)}
 
 
 def collect(params, profile, files: Mapping[str, Path]) -> dict:

@@ -89,6 +89,31 @@ def _verdict_class(verdict: str) -> str:
     return {AGREES: "agrees", KIND_ONLY: "kind", DIFFERS: "differs"}.get(verdict, "")
 
 
+def _claims_section(numbers: dict) -> str:
+    """The verdicts by class and the root-cause tree (cause -> the claims it explains) of the report."""
+    from .claims import VOCABULARY
+
+    by_class = numbers.get("counts", {}).get("by_class")
+    if not by_class:
+        return ""
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in ("class", "claims", *VOCABULARY))
+    body = "".join("<tr><td>" + html.escape(cls) + "</td>" + "".join(f"<td>{c.get(k, 0)}</td>" for k in
+                   ("claims", *VOCABULARY)) + "</tr>" for cls, c in by_class.items())
+    out = [f"<h2>Claims by class</h2><table><tr>{head}</tr>{body}</table>"]
+    tree = numbers.get("root_causes") or {}
+    items = []
+    for rid, rc in tree.get("causes", {}).items():
+        claims_ = "".join(f"<li class=\"{_verdict_class(c['verdict'])}\">{html.escape(c['claim'])}: "
+                          f"{html.escape(c['verdict'])}</li>" for c in rc["claims"])
+        items.append(f"<li><b>{html.escape(rid)}</b>: {html.escape(rc['finding'])} <i>(evidence: "
+                     f"{html.escape(rc['evidence']['computation'])})</i><ul>{claims_}</ul></li>")
+    if items:
+        out.append(f"<h2>Why claims differ</h2><ul class=\"causes\">{''.join(items)}</ul>")
+    if tree.get("unexplained"):
+        out.append("<p>Differing without a root cause yet: " + html.escape(", ".join(tree["unexplained"])) + "</p>")
+    return "".join(out)
+
+
 def build(size: str, out: Path, root: Path | None = None) -> Path:
     """Write the site of the run ``size`` to ``out`` (replaced atomically when complete)."""
     root = Path(root) if root is not None else Path.cwd()
@@ -143,7 +168,7 @@ def build(size: str, out: Path, root: Path | None = None) -> Path:
         stamp = " · ".join(f"{k} {html.escape(str(meta[k]))}" for k in ("code_version", "parameter_hash",
                                                                            "parameter_file", "created") if k in meta)
         body = [f"<h1>Drill-string reproduction — figures of the {html.escape(size)} run</h1>",
-                f"<p>{stamp}</p>" if stamp else "", report_link]
+                f"<p>{stamp}</p>" if stamp else "", report_link, _claims_section(numbers)]
         for chapter, cards in chapters.items():
             body.append(f"<h2>{html.escape(chapter)}</h2><div class=\"grid\">{''.join(cards)}</div>")
         (tmp / "index.html").write_text(_page(f"Drill-string reproduction ({size})", "\n".join(body)))
