@@ -127,12 +127,15 @@ fig_5_11_damping_models_100kN_80rpm:
         smallest amplitude to model 3. Our model 3 is the interpolant of Sec. 4.1 (Fig. 4.1
         notebook), which over-damps the modes above about 2 Hz; at the frequencies that drive
         this case (printed: the top speed, 1.33 Hz, and the rolling whirl) the three laws damp
-        alike, within 0.4-0.5 %. The registry's claim `models_c100_80` (verdict printed
-        above) judges both points on the seeded ensembles of the three laws: in the paper run
-        model 3 has the lowest largest radial displacement (0.49 of the clearance against
-        0.58 and 0.52) and the largest share of the radial variance below half the top speed
-        (0.88 against 0.84 and 0.86), so it agrees, though the low-frequency shares differ by
-        a few hundredths only.
+        alike (printed ratios). The registry's claim `models_c100_80` (verdict: {{ verdicts.models_c100_80 }})
+        judges both points on the seeded ensembles of the three laws (medians): in this run the
+        largest radial displacement is {{ claims.models_c100_80.model 3 has the lowest radial amplitude.polynomial | .2f }}
+        of the clearance with model 3 against {{ claims.models_c100_80.model 3 has the lowest radial amplitude.rayleigh | .2f }}
+        and {{ claims.models_c100_80.model 3 has the lowest radial amplitude.adapted | .2f }} with models 1 and 2, and the
+        share of the radial variance below half the top speed is
+        {{ claims.models_c100_80.model 3 has the most low-frequency content.polynomial | .2f }} against
+        {{ claims.models_c100_80.model 3 has the most low-frequency content.rayleigh | .2f }} and
+        {{ claims.models_c100_80.model 3 has the most low-frequency content.adapted | .2f }}.
       - *Whirl.* The printed whirl frequencies use the same criterion as Fig. 5.9; see that
         notebook for why the sign of the largest peak of this case may not be meaningful
         while the start-up lateral vibration has not died out.
@@ -165,13 +168,16 @@ fig_5_12_damping_models_220kN_40rpm:
         the largest differences to the Rayleigh run with the clearance, and note whether
         any node reaches the wall (the contact flag): the text describes this case as
         forward whirl without impact.
-      - *The polynomial law.* The text sees low-frequency lateral vibration with model 3. We do
-        not (claim `models_c220_40`, verdict printed above): in the paper run the share of the
-        radial variance below half the top speed is the *smallest* with model 3 (0.24 against
-        0.31 for model 1 and 0.26 for model 2, ensemble medians). The linear check says why the
-        law cannot add it: below 1 Hz the three laws damp alike (printed ratios at the drive
-        frequencies, 0.24-0.37 % at the top speed of 0.67 Hz), and model 3's over-damping sets in
-        only above about 2 Hz, where it removes high-frequency content rather than adding low.
+      - *The polynomial law.* The text sees low-frequency lateral vibration with model 3. Claim
+        `models_c220_40` (verdict: {{ verdicts.models_c220_40 }}) reads the share of the radial variance
+        below half the top speed: in this run it is
+        {{ claims.models_c220_40.model 3 has the most low-frequency content.polynomial | .2f }} with model 3 against
+        {{ claims.models_c220_40.model 3 has the most low-frequency content.rayleigh | .2f }} for model 1 and
+        {{ claims.models_c220_40.model 3 has the most low-frequency content.adapted | .2f }} for model 2 (ensemble
+        medians). The linear check says why the law cannot add low-frequency content: below 1 Hz
+        the three laws damp alike (printed ratios at the drive frequencies, the top speed among
+        them), and model 3's over-damping sets in only above about 2 Hz, where it removes
+        high-frequency content rather than adding low.
         Each slip phase spins the BHA up and kicks the lateral motion (the bursts of panel (a));
         panel (b) shows that the torsional cycle itself hardly depends on the lateral law.
 fig_5_13_damping_models_220kN_60rpm:
@@ -207,21 +213,25 @@ fig_5_13_damping_models_220kN_60rpm:
         cent) with the printed largest bit-speed differences to the Rayleigh run.
       - *Model 3 penetrates more.* The text sees a slightly deeper penetration with the
         polynomial law, which it attributes to that law's over-damping of high frequencies.
-        Claim `models_c220_60` judges it on the ensembles: in the paper run the largest radial
-        displacement over the clearance is 1.127 with model 3 against 1.116 and 1.117, so this
-        part agrees.
+        Claim `models_c220_60` (verdict: {{ verdicts.models_c220_60 }}) judges it on the ensembles: in
+        this run the largest radial displacement over the clearance is
+        {{ claims.models_c220_60.model 3 penetrates the wall most.polynomial | .3f }} with model 3 against
+        {{ claims.models_c220_60.model 3 penetrates the wall most.rayleigh | .3f }} and
+        {{ claims.models_c220_60.model 3 penetrates the wall most.adapted | .3f }} with models 1 and 2.
       - *Spectral extent.* The text orders the laws by the width of their whirl spectrum:
         model 3 narrowest ($|\dot\theta| < 2$), model 1 in between ($< 4.5$), model 2
-        widest ($< 7.5$), read here as Hz. We do not reproduce the order (claims
-        `models_c220_60`, `whirl_extent_model1..3`): in the paper run the extents at 1 % of the
-        peak are 3.57, 3.55 and 3.60 Hz for models 1, 2 and 3 (ensemble medians), so model 1
-        agrees with its bound of 4.5 Hz and models 2 and 3 differ. The mechanism is linear: the
-        whirl is a backward rolling at about -1.3 Hz, and every line above 10 % of the peak lies
-        within 1.5 Hz for every law, where the three laws damp alike (0.39-0.45 % at the rolling
-        frequency, printed). The tail beyond 2 Hz is the response above the resonances, set by
+        widest ($< 7.5$), read here as Hz. Claims `whirl_extent_model1..3` judge each bound
+        (verdicts: {{ verdicts.whirl_extent_model1 }}; {{ verdicts.whirl_extent_model2 }};
+        {{ verdicts.whirl_extent_model3 }}) and `models_c220_60` the order: in this run the extents at
+        1 % of the peak are {{ claims.whirl_extent_model1 | .2f }}, {{ claims.whirl_extent_model2 | .2f }} and
+        {{ claims.whirl_extent_model3 | .2f }} Hz for models 1, 2 and 3 (ensemble medians). The mechanism
+        is linear: the whirl is a backward rolling near the line of Eq. 5.4
+        ({{ figure.rolling_whirl_hz | .2f }} Hz), where the three laws damp alike (printed ratios at
+        the rolling frequency). The tail beyond 2 Hz is the response above the resonances, set by
         mass and stiffness, not by damping, so even the large ratios of model 3 there do not
-        narrow it. *Torsional speeds differ strongly* does not hold either: S differs by 6 %
-        between the laws (the torsional damping is the same for all three, and the lateral law
+        narrow it. For *torsional speeds differ strongly* the claim reads the relative
+        difference of S between the laws, {{ claims.models_c220_60.torsional speeds differ strongly | .1% }}
+        in this run (the torsional damping is the same for all three, and the lateral law
         reaches the bit only through the contact torque). The extents depend on the threshold
         (1 % and 10 % printed); the text does not say how it read them off its plot.
 fig_d_1_full_vs_reduced_100kN_80rpm:
@@ -357,9 +367,13 @@ fig_5_15_map_adapted:
         say how much lighter $C_{L_2}$ is there than $C_{L_1}$ in this model. The comparison
         table gives the answer of the maps: more contact and backward whirl than for
         Rayleigh, and flags that change mainly at the high top speeds, would match the text.
-        Claim `map_model2_high_speed` (verdict printed above) agrees in the paper run: at
-        110-140 rpm 8.2 % of the points touch the wall and 7.5 % whirl backward, against 5.4 %
-        and 5.4 % with $C_{L_1}$; at 40-70 rpm the two laws are within two points of each other.
+        Claim `map_model2_high_speed` (verdict: {{ verdicts.map_model2_high_speed }}) reads, in this run: at
+        110-140 rpm {{ claims.map_model2_high_speed.more contact at 110-140 rpm.adapted | .1% }} of the points
+        touch the wall and {{ claims.map_model2_high_speed.more backward whirl at 110-140 rpm.adapted | .1% }} whirl
+        backward, against {{ claims.map_model2_high_speed.more contact at 110-140 rpm.rayleigh | .1% }} and
+        {{ claims.map_model2_high_speed.more backward whirl at 110-140 rpm.rayleigh | .1% }} with $C_{L_1}$; at
+        40-70 rpm they touch the wall at {{ figure.band_shares.contact.adapted.0 | .1% }} and
+        {{ figure.band_shares.contact.rayleigh.0 | .1% }} of the points.
       - *What stays.* The stick-slip zone is set by the bit-rock law and the torsional
         damping, which all three laws share, so its corner should look as in Fig. 5.14
         (printed corner fractions and onset $W_{ob}$). The synchronous and rolling whirl lines
@@ -390,20 +404,26 @@ fig_5_16_map_polynomial:
         clear stick-slip zone but finds severe vibration only in a low-frequency range and few
         points where impacts cause torsional vibration; its closing remark is that strong
         damping at high frequency shrinks the backward-whirl region a lot.
-      - *Ours.* Claims `map_model3_low_speed` and `map_model3_backward` (verdicts printed
-        above, shares per speed band in the table "The laws per speed band"). In the paper
-        run every severe point of model 3 lies at 40-70 rpm and it has fewer points of
-        impact-induced torsion than model 1 (1.8 % against 2.3 %): that claim agrees. Backward
-        whirl orders 3 < 1 < 2 (27.9, 28.3, 29.0 % of the points) and model 3 has less of it at
-        110-140 rpm (4.1 % against 5.4 %), but the reduction is 1.6 %, not "significant" (the
-        rule asks for at most three quarters of model 1), so that claim differs. The linear
-        check gives the mechanism: the interpolated law over-damps only above about 2 Hz
-        (printed ratios in the band of the top speeds and rolling whirls), while the map's top
-        speeds are 0.67-2.33 Hz and its backward whirls roll at -1 to -2 Hz. At those
-        frequencies the three laws damp alike, and the linear steady unbalance orbit reaches
-        the clearance at almost the same share of points for each law (the "resonance" rows:
-        20-21 %, 8-9 % and 3 % per band), so the maps can only differ at the high-speed end,
-        where they do.
+      - *Ours.* Claims `map_model3_low_speed` (verdict: {{ verdicts.map_model3_low_speed }}) and
+        `map_model3_backward` (verdict: {{ verdicts.map_model3_backward }}); the shares per speed band
+        are in the table "The laws per speed band". In this run the points of impact-induced
+        torsion are {{ claims.map_model3_low_speed.fewer impact-induced torsion points than model 1.polynomial | .1% }}
+        of the map with model 3 against
+        {{ claims.map_model3_low_speed.fewer impact-induced torsion points than model 1.rayleigh | .1% }} with
+        model 1. Backward whirl covers
+        {{ claims.map_model3_backward.backward whirl orders 3 < 1 < 2.polynomial | .1% }},
+        {{ claims.map_model3_backward.backward whirl orders 3 < 1 < 2.rayleigh | .1% }} and
+        {{ claims.map_model3_backward.backward whirl orders 3 < 1 < 2.adapted | .1% }} of the points with models
+        3, 1 and 2, and at 110-140 rpm
+        {{ claims.map_model3_backward.less backward whirl at 110-140 rpm than model 1.polynomial | .1% }} with
+        model 3 against {{ claims.map_model3_backward.less backward whirl at 110-140 rpm than model 1.rayleigh | .1% }}
+        with model 1; "significantly" is read as at most three quarters of model 1 (the claim's
+        rule). The linear check gives the mechanism: the interpolated law over-damps only above
+        about 2 Hz (printed ratios in the band of the top speeds and rolling whirls), above the
+        map's top speeds (40-140 rpm) and most of its backward whirls (the printed rolling lines).
+        At those frequencies the three laws damp alike, and the linear steady unbalance orbit
+        reaches the clearance at almost the same share of points for each law (the "resonance"
+        rows of the table), so the maps can differ mainly at the high-speed end.
       - *What stays.* The stick-slip corner (shared bit-rock law and torsional damping) and
         the reference lines of panel (c) (geometry) do not depend on the lateral law. The
         lean of the resonance lines follows the printed shift of the lateral frequencies with
@@ -424,25 +444,26 @@ fig_5_19_frf_rayleigh:
         (Fig. 5.17). We agree: on the logarithmic scale of the upper row the Prop, Non-prop and
         Bellos-Inman envelopes lie on top of each other, and relative to the deterministic
         response the bands are at most a few per cent wide (lower row). The exact Non-prop band
-        is wider than the Prop one and the gap grows with $\delta$ (printed; quick profile
-        about 0.8, 2.0 and 3.2 % for $\delta$ = 0.1, 0.3, 0.5).
+        is wider than the Prop one and the gap grows with $\delta$: in this run
+        {{ figure.summary.0.1.nonprop_vs_prop_max_band_gap | .1% }}, {{ figure.summary.0.3.nonprop_vs_prop_max_band_gap | .1% }}
+        and {{ figure.summary.0.5.nonprop_vs_prop_max_band_gap | .1% }} for $\delta$ = 0.1, 0.3, 0.5.
       - *Where the gap is.* The text sees a small gap only at the largest dispersion near
-        2 Hz. We do not find it there (claim `frf_gap_near_2hz`): at $\delta$ = 0.5 the gap
-        between 1.5 and 2.5 Hz reaches 2.8 % in the paper run, below the 10 % the rule calls
-        visible, and a few per cent for every $\delta$ (printed), because above about 1.5 Hz neighbouring modes overlap (spacing of
-        about one half-power bandwidth or less, printed counts) and the unbalance response at the
-        BHA flattens to a mass line near 0.018 m that hardly depends on damping. Our largest
-        relative gap lies at an anti-resonance near 0.64 Hz, where $|v|$ is small and a
-        cancellation of modal contributions magnifies any change; on the sampled peaks the gap
-        stays below 0.5 %. The positions of the modes depend on open inputs (stabiliser
+        2 Hz. Claim `frf_gap_near_2hz` (verdict: {{ verdicts.frf_gap_near_2hz }}): at $\delta$ = 0.5 the gap
+        between 1.5 and 2.5 Hz reaches {{ claims.frf_gap_near_2hz.a visible gap near 2 Hz at delta 0.5 | .1% }}
+        in this run, against the 10 % the rule calls visible. Above about 1.5 Hz neighbouring modes
+        overlap (spacing of about one half-power bandwidth or less, printed counts) and the
+        unbalance response at the BHA flattens to a mass line that hardly depends on damping. Our
+        largest relative gap lies at {{ figure.summary.0.5.max_gap_at_hz | .2f }} Hz; where that is an
+        anti-resonance, $|v|$ is small and a cancellation of modal contributions magnifies any
+        change (the gap on the sampled peaks is printed). The positions of the modes depend on open inputs (stabiliser
         positions and stiffness, docs/model_notes.md §2), so a gap "near 2 Hz" in the dissertation may
         be an anti-resonance of its own model that ours places elsewhere.
-      - *Bellos-Inman.* Its largest error against the exact solution is below 0.5 % for every
-        $\delta$ (printed), far smaller than the gap it is meant to capture. The decoupling
-        works because the off-diagonal terms are small: their standard deviation is
+      - *Bellos-Inman.* Its largest error against the exact solution is
+        {{ figure.summary.0.5.bellos_inman_max_relative_error | .1% }} at $\delta$ = 0.5 in this run (printed for
+        every $\delta$); compare it with the gap it is meant to capture. The decoupling can work because the off-diagonal terms are small: their standard deviation is
         $\sigma = \delta/\sqrt{m+1}$ times the geometric mean of the two diagonal terms, about
-        2 % for $\delta$ = 0.3 and $m$ = 243.
-      - *Caveats.* The envelopes are over $N$ samples (8 in the quick profile, 50 in the
+        2 % for $\delta$ = 0.3 and the $m$ = {{ figure.m | d }} modes of this band.
+      - *Caveats.* The envelopes are over $N$ samples ({{ figure.samples | d }} in this run, 50 in the
         dissertation) and widen with $N$. The frequency grid does not resolve the resonances
         below about 1 Hz, whose half-power bandwidths ($2\xi_i f_i$, well under 1 mHz at
         0.1-0.3 Hz) are far narrower than the grid step: the highest sampled peak shows only a
@@ -462,19 +483,22 @@ fig_5_20_frf_adapted:
         dispersion nor the off-diagonal terms change the response in the interval.
       - *Ours.* On the logarithmic scale of the upper row this holds: the three envelopes
         coincide. Relative to the deterministic response, however, the adapted law shows the
-        largest Non-prop/Prop gap of the three laws (printed; quick profile about 0.6, 3.5 and
-        7.6 % for $\delta$ = 0.1, 0.3, 0.5, against 0.8, 2.0, 3.2 % with $C_{L_1}$). As for
-        $C_{L_1}$ it sits at the anti-resonance near 0.64 Hz; on the sampled peaks the gap stays
-        below 0.5 %. The reason it is larger than with $C_{L_1}$: near 0.65 Hz this law damps
-        about a third more than the Rayleigh law (printed ratio), and the off-diagonal terms
+        largest Non-prop/Prop gap of the three laws: in this run
+        {{ figure.summary.0.1.nonprop_vs_prop_max_band_gap | .1% }}, {{ figure.summary.0.3.nonprop_vs_prop_max_band_gap | .1% }}
+        and {{ figure.summary.0.5.nonprop_vs_prop_max_band_gap | .1% }} for $\delta$ = 0.1, 0.3, 0.5 (the
+        Fig. 5.19 notebook prints those of $C_{L_1}$). As for $C_{L_1}$ it sits at
+        {{ figure.summary.0.5.max_gap_at_hz | .2f }} Hz, and the gap on the sampled peaks is small (printed).
+        The reason it is larger than with $C_{L_1}$: near the anti-resonance this law damps more
+        than the Rayleigh law (printed ratio), and the off-diagonal terms
         scale with the diagonal ones ($\hat C_{ij} = \sqrt{c_i c_j}\,G_{ij}$), so the coupling
         of the modes around the anti-resonance is stronger. Above 1.5 Hz the adapted law damps
-        less than $C_{L_1}$ (down to about 0.7 times), so there the bands are even narrower:
+        less than $C_{L_1}$ (printed ratios), so there the bands are even narrower:
         the flat part of the response is as insensitive as in Fig. 5.19.
       - *So we agree with the dissertation only in the upper row*: the effect exists but is a
         few per cent of a small response at one anti-resonance, invisible on a log scale.
-      - *Bellos-Inman* stays within 0.3 % of the exact response (printed).
-      - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
+      - *Bellos-Inman* departs from the exact response by at most
+        {{ figure.summary.0.5.bellos_inman_max_relative_error | .1% }} at $\delta$ = 0.5 (printed for every $\delta$).
+      - *Caveats* as in Fig. 5.19: $N$ = {{ figure.samples | d }} samples in this run (50 in the
         dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
         one-mode estimate of how much of the highest peak is seen).
 fig_5_21_frf_polynomial:
@@ -491,16 +515,20 @@ fig_5_21_frf_polynomial:
         the off-diagonal terms widen it visibly more, which the text relates to the size of
         the damping terms. (The caption of Fig. 5.21 in the text names the second model; the
         text and the figure order show it is the third.)
-      - *Ours.* Claim `frf_model3_end_of_interval` (verdict printed above). With the
+      - *Ours.* Claim `frf_model3_end_of_interval` (verdict: {{ verdicts.frf_model3_end_of_interval }}). With the
         interpolated law the end of the interval is where the laws part: near 3 Hz model 3
-        damps about ten times more than model 1 (8.6 % against 0.95 %, printed ratios), and the
+        damps several times more than model 1 (printed ratios), and the
         off-diagonal terms of its random damping, $\hat C_{ij} = \sqrt{c_i c_j}\,G_{ij}$, grow
-        with those large diagonal terms. In the paper run at $\delta$ = 0.5 the non-proportional
-        band at 2.6-3 Hz is 3.8 % wide on average against 2.7 % for model 1, 3.3 times its own
-        proportional band and slightly wider than below 1.8 Hz, so the claim agrees. The band is
-        still only a few per cent wide: on the logarithmic scale of the upper row it stays thin.
-      - *Bellos-Inman* stays within 0.4 % of the exact response (printed).
-      - *Caveats* as in Fig. 5.19: $N$ = 8 samples in the quick profile (50 in the
+        with those large diagonal terms. In this run at $\delta$ = 0.5 the non-proportional
+        band at 2.6-3 Hz is {{ claims.frf_model3_end_of_interval.wider than model 1 at the end.polynomial | .1% }}
+        wide on average against {{ claims.frf_model3_end_of_interval.wider than model 1 at the end.rayleigh | .1% }}
+        for model 1, {{ claims.frf_model3_end_of_interval.off-diagonal terms widen the band | .1f }} times its own
+        proportional band, and {{ claims.frf_model3_end_of_interval.wider at the end than below 1.8 Hz | .2f }}
+        times as wide as below 1.8 Hz. A band a few per cent wide stays thin on the logarithmic
+        scale of the upper row.
+      - *Bellos-Inman* departs from the exact response by at most
+        {{ figure.summary.0.5.bellos_inman_max_relative_error | .1% }} at $\delta$ = 0.5 (printed for every $\delta$).
+      - *Caveats* as in Fig. 5.19: $N$ = {{ figure.samples | d }} samples in this run (50 in the
         dissertation); the grid is too coarse for the narrow low-frequency resonances (printed
         one-mode estimate of how much of the highest peak is seen). Near 3 Hz the half-power
         bandwidths (several tens of mHz) exceed the grid step, so the end of the interval is
@@ -517,21 +545,24 @@ fig_5_22_probability_rayleigh:
       The dissertation reads four features from Fig. 5.22; the registry judges each (claims
       `pmap_two_zones`, `pmap_severe_near_resonance`, `pmap_impact_severe`,
       `pmap_backward_resonance`, verdicts printed above), and the printed statistics add detail.
-      In the paper run of 2026-12-23 (11 x 11 points, 50 runs each, shared germs; the interpolated
-      model 3) the two zones agree: 114 points never severe, 6 always, 1 mixed, and 83 % of the
-      always-severe points lie in the stick-slip corner. The impact-driven part agrees too: outside
-      the corner, severe torsion with wall contact is likelier at the slower speeds (by 0.023), and
-      impact lowers P(severe) at heavy W_ob (by 0.017). The other two differ, each with a mechanism
-      in the deterministic map: no resonance point has a small chance of severe torsion, because the
-      random damping (the modal ratios move by a median 6.7 % at delta = 0.3, Fig. 5.17) moves
-      almost no point across S = 0.8 (the median spread of S between the runs of a point is
-      0.0017); and backward whirl is likeliest at 40-70 rpm (mean P 0.66 against 0.16 and 0.11 in
-      the faster bands), where the stick-slip drives the string into the wall (contact at 67 % of
-      the deterministic map's points there, while the linear orbit reaches the clearance at only
-      21 %). On the resonance points P(backward) is 0.65, far above the rest, as the text says. In
-      the run of 2026-12-20 (6 x 11 points, a germ per point and run) the impact-driven claim
-      differed (at 180-220 kN P(severe | contact) exceeded P(severe | no contact) by 0.07); it is
-      the one verdict that changed with the finer grid and the shared germs.
+      In this run ({{ figure.summary.points | d }} points, {{ figure.summary.samples | d }} runs each) the map
+      has {{ figure.summary.severe.never | d }} points never severe, {{ figure.summary.severe.always | d }} always and
+      {{ figure.summary.severe.mixed | d }} mixed (verdict of `pmap_two_zones`: {{ verdicts.pmap_two_zones }}), and
+      {{ figure.summary.share_of_always_severe_points_in_corner | .0% }} of the always-severe points lie in the
+      stick-slip corner. The mean P(severe and contact) at 40-70 rpm exceeds that at 110-140 rpm by
+      {{ claims.pmap_impact_severe.impact-driven severe torsion likelier at low speed | .3f }}, and impact lowers
+      P(severe) at heavy W_ob by {{ claims.pmap_impact_severe.impact lowers P(severe) at high W_ob | .3f }}
+      (verdict of `pmap_impact_severe`: {{ verdicts.pmap_impact_severe }}). Whether a resonance point can
+      have a small chance of severe torsion (`pmap_severe_near_resonance`:
+      {{ verdicts.pmap_severe_near_resonance }}) depends on how far the random damping moves a run: the
+      modal ratios move by a few per cent at delta = 0.3 (Fig. 5.17), and the median spread of S
+      between the runs of a point is {{ figure.summary.median_spread_of_S_over_runs | .2g }}, so only a
+      point within that distance of S = 0.8 can be mixed. Backward whirl (`pmap_backward_resonance`:
+      {{ verdicts.pmap_backward_resonance }}): its mean P on the resonance points exceeds that off them
+      by {{ claims.pmap_backward_resonance.backward whirl on the resonances | .2f }};
+      where the stick-slip drives the string into the wall, backward whirl follows the contact rather
+      than the resonances (compare the deterministic map's contact and resonance shares per speed
+      band, Fig. 5.14 notebook).
 
       - *Two well-defined zones, one always and one never severe.* Expected: many points
         with P(severe) = 0 or 1 and few mixed ones, the always-severe points in the
@@ -548,7 +579,7 @@ fig_5_22_probability_rayleigh:
         P(backward | not severe): the text implies the first is the smaller.
       - *How much the random damping moves a run.* The printed spread of $S$ over the runs of
         one point and the CV of the radial RMS say whether a mixed cell can occur at all: with
-        $\delta$ = 0.3 the diagonal of the modal damping moves by only about 3 % per mode
+        $\delta$ = 0.3 the diagonal of the modal damping moves by only a few per cent per mode
         (Fig. 5.17), so points far from a regime boundary stay at 0 or 1.
 
       *Which profile can test this.* A run whose steady window is shorter than one torsional
@@ -582,20 +613,25 @@ fig_5_23_probability_adapted:
         P(backward | not severe): the text's explanation needs the first to be substantial.
       - *Against Fig. 5.22.* This figure reads the Rayleigh map too (section "Against the
         Rayleigh map"): both laws' never / always / mixed counts and their mean probabilities
-        per speed band. Claim `pmap_model2_larger` (verdict printed above) asks for more
+        per speed band. Claim `pmap_model2_larger` (verdict: {{ verdicts.pmap_model2_larger }}) asks for more
         backward whirl, more mixed points and more contact-driven severe torsion at 40-70 rpm
-        than with $C_{L_1}$. In the paper run of 2026-12-23 (11 x 11 points, shared germs) only the first holds (mean
-        P(backward) 0.327 against 0.326): P(severe) has the same 114 never / 6 always / 1 mixed
-        points and the same contact-driven part (0.023 at 40-70 rpm) as Fig. 5.22, because at the grid's top speeds
-        (0.67-2.33 Hz) the adapted law damps within about 30 % of the Rayleigh law, and the severe
-        points are the bit-rock stick-slip that every lateral law shares. The claim differs.
+        than with $C_{L_1}$. In this run the mean P(backward) is
+        {{ claims.pmap_model2_larger.more backward whirl.adapted | .3f }} against
+        {{ claims.pmap_model2_larger.more backward whirl.rayleigh | .3f }}, the mixed points number
+        {{ claims.pmap_model2_larger.more mixed points.adapted | d }} against
+        {{ claims.pmap_model2_larger.more mixed points.rayleigh | d }}, and the mean P(severe and contact) at
+        40-70 rpm is {{ claims.pmap_model2_larger.more contact-driven severe torsion at low speed.adapted | .3f }}
+        against {{ claims.pmap_model2_larger.more contact-driven severe torsion at low speed.rayleigh | .3f }}. At the
+        grid's top speeds the adapted law damps close to the Rayleigh law (Fig. 5.10), and the
+        severe points are the bit-rock stick-slip that every lateral law shares, so the two maps
+        can differ only a little.
 
-      *What the quick profile shows.* The same as for Fig. 5.22, to the digit of the text map:
-      no severe run (the 1 s steady window is shorter than one torsional period), backward
-      whirl in every run at 220 kN and 80 rpm and in none elsewhere, and a spread of $S$
-      between the runs of a point of order $10^{-4}$. With 4 runs per point the Wilson
-      half-width is about 0.25 everywhere, so nothing here can confirm or refute "a larger
-      scale"; that needs the `paper` profile.
+      *What a short run shows.* A run whose steady window is shorter than one torsional period
+      cannot be severe, and the spread of $S$ between the runs of a point
+      ({{ figure.summary.median_spread_of_S_over_runs | .2g }} in this run, median) says how far the random
+      damping moves a run. With few runs per point the Wilson half-width stays large
+      ({{ figure.summary.largest_wilson_half_width | .2f }} at most in this run), and nothing can confirm or
+      refute "a larger scale"; that needs the `paper` profile.
 fig_5_24_probability_polynomial:
   number: "Fig. 5.24"
   chapter: "Chapter 5: results"
@@ -617,25 +653,26 @@ fig_5_24_probability_polynomial:
         slightly more frequent at low speeds.* Read from panel (b) and the text map along the
         rows.
 
-      Claim `pmap_model3` judges the second and third features against Fig. 5.22 (verdict
-      printed above; section "Against the Rayleigh map" prints both laws per speed band). In the
-      paper run of 2026-12-23 (11 x 11 points, shared germs) of the interpolated law, backward
-      whirl is likely somewhere (P = 1 at 26 points) and less likely at 110-140 rpm than with
-      $C_{L_1}$ (mean 0.080 against 0.113), and about as likely at 40-70 rpm (0.663 against 0.661),
-      as the text says. The contact-driven severe torsion is not smaller: the mean P(severe and
-      contact) is 0.0084 for both laws, so the claim differs. The mechanism: the severe points are
-      the same with every law (6 always-severe stick-slip points at 100-220 kN and 40-60 rpm, and
-      one mixed point); that severity is the bit-rock law's, shared by every lateral law. Model 3
+      Claim `pmap_model3` judges the second and third features against Fig. 5.22 (verdict:
+      {{ verdicts.pmap_model3 }}; section "Against the Rayleigh map" prints both laws per speed band). In
+      this run the largest P(backward) of the interpolated law is
+      {{ claims.pmap_model3.a high chance of backward whirl somewhere | .2f }}; at 110-140 rpm its mean is
+      {{ claims.pmap_model3.less backward whirl at 110-140 rpm.polynomial | .3f }} against
+      {{ claims.pmap_model3.less backward whirl at 110-140 rpm.rayleigh | .3f }} with $C_{L_1}$; and the mean
+      P(severe and contact) is {{ claims.pmap_model3.less contact-induced severe torsion.polynomial | .4f }}
+      against {{ claims.pmap_model3.less contact-induced severe torsion.rayleigh | .4f }}. The mechanism: the
+      severe points are the bit-rock law's stick-slip (the never / always / mixed counts of both laws
+      are printed above), shared by every lateral law. Model 3
       over-damps only above about 2 Hz (Fig. 5.10), above the top speeds of the grid, so it can
       thin out the backward whirl at the fast end but not the stick-slip. The random damping
       perturbs each law by the same relative amount (the diagonal moves by $G_{ii}$, Fig. 5.17), so
       differences between Figs. 5.22-5.24 come from the deterministic laws, not from the randomness.
 
-      *What the quick profile shows.* The same as for Figs. 5.22 and 5.23: no severe run in
-      5 s runs (1 s steady window, shorter than a torsional period), backward whirl in every
-      run at 220 kN and 80 rpm and in none elsewhere, and a spread of $S$ of order $10^{-4}$
-      between the runs of one point. With 4 runs per point every share carries a Wilson
-      half-width of about 0.25; the `paper` profile is needed for the comparison.
+      *What a short run shows.* As for Figs. 5.22 and 5.23: a steady window shorter than a
+      torsional period holds no severe run, the spread of $S$ between the runs of one point is
+      printed above ({{ figure.summary.median_spread_of_S_over_runs | .2g }}, median), and with few runs per point
+      every share carries a wide Wilson interval ({{ figure.summary.largest_wilson_half_width | .2f }} at most
+      in this run); the `paper` profile is needed for the comparison.
 fig_mc_convergence: {number: "Sec. 5.4", chapter: "Chapter 5: results", caption: "Convergence of the Monte Carlo statistics with the number of samples."}
 tables: {number: "Tables 4.1, 5.1, 5.2", chapter: "Tables", caption: "Reference damping ratios, the string's properties and the meshes."}
 torque_budget: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "Torque budget of the two contact cases (160 kN, 105 rpm; 220 kN, 60 rpm) and the linear check of the torsional response."}

@@ -18,7 +18,7 @@ LAYERS = [
     ("drawing", {"plots"}),
     ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),
 ]
-IO = {"provenance"}  # stamps, atomic writes, code files: used by every layer
+IO = {"provenance", "prose"}  # stamps, atomic writes, code files; the prose's placeholders: used by every layer
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
 # packages inside the library (plots/, checks/): each is one module of its layer, whatever its files
 SUBPACKAGES = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}

@@ -130,6 +130,8 @@ class FigureContext:
     declared: dict | None = None
     outputs: dict | None = None
     _inputs: dict = field(default_factory=dict, repr=False)
+    # what the prose's placeholders may quote (drillstring.prose): the claims judged and the figure's numbers
+    _values: dict = field(default_factory=lambda: {"claims": {}, "verdicts": {}}, repr=False)
 
     @cached_property
     def params(self) -> ModelParameters:
@@ -230,6 +232,9 @@ class FigureContext:
         ids = [c for c, d in claims.registry()["claims"].items() if self.name in d["figures"]]
         verdicts = claims.evaluate(claims.ResultFiles(self.params, files), ids=ids, params=self.params)
         claims.print_verdicts(verdicts)
+        for claim, verdict in verdicts.items():
+            self._values["claims"][claim] = verdict.row()["value"]
+            self._values["verdicts"][claim] = verdict.verdict
         return verdicts
 
     def output(self, role: str, default: str | None = None) -> Path:
@@ -243,13 +248,18 @@ class FigureContext:
     def markdown(self, key: str, heading: int | None = None):
         """The member's prose ``text[key]`` of ``notebooks/index.yaml``, as IPython Markdown.
 
-        ``heading`` makes it a Markdown heading of that level (the title).
+        ``heading`` makes it a Markdown heading of that level (the title).  Its placeholders
+        (:mod:`drillstring.prose`) are filled from what this run computed so far: ``claims.<id>`` and
+        ``verdicts.<id>`` of the claims judged by :meth:`claims`, ``figure.<key>`` of the numbers saved
+        by :meth:`save`; one that names nothing of these is an error.
         """
         from IPython.display import Markdown
 
+        from .prose import fill
+
         if key not in self.text:
             raise KeyError(f"{self.name}: notebooks/index.yaml gives no text {key!r} (it gives {sorted(self.text)})")
-        text = str(self.text[key]).strip()
+        text = fill(str(self.text[key]).strip(), self._values, f"notebooks/index.yaml, {self.name}, text {key!r}")
         return Markdown(f"{'#' * heading} {text}" if heading else text)
 
     def describe(self) -> str:
@@ -281,6 +291,7 @@ class FigureContext:
         ``data`` maps names (with units) to numbers or arrays; arrays are stored as lists.
         """
         self.check_inputs_read()
+        self._values["figure"] = data
         meta = self.stamp()
         png = save_figure(fig, self.output("png", f"{self.name}.png"), metadata=meta, dpi=DPI)
         js = write_json(self.output("data", f"{self.name}.json"), data, meta)

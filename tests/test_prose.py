@@ -1,0 +1,85 @@
+"""Placeholders in prose (drillstring.prose): filled from the run's values, a missing value an error that
+names the key and the file, and generated blocks refreshed in place."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from drillstring import figures, prose
+
+VALUES = {
+    "claims": {"models_c100_80": {"model 3 has the lowest radial amplitude": {"rayleigh": 0.5812, "polynomial": 0.4871}},
+               "whirl_extent_model1": 3.5712, "pmap_impact_severe": None},
+    "verdicts": {"models_c100_80": "agrees"},
+    "figure": {"summary": {0.5: {"max_gap_at_hz": 0.6412}, "severe": {"never": 114.0}}, "rpm": [40.0, 80.0]},
+}
+
+
+def test_a_placeholder_takes_the_value_at_its_path_in_the_format_it_names():
+    text = ("model 3: {{ claims.models_c100_80.model 3 has the lowest radial amplitude.polynomial | .2f }} "
+            "({{ verdicts.models_c100_80 }}); {{ figure.summary.severe.never | d }} never; "
+            "{{ claims.whirl_extent_model1 | .3g }} Hz; gap at {{ figure.summary.0.5.max_gap_at_hz|.2f }} Hz; "
+            "{{ figure.rpm.1 | .0f }} rpm; share {{ claims.models_c100_80.model 3 has the lowest radial amplitude.rayleigh | .1% }}")
+    assert prose.fill(text, VALUES, "here") == ("model 3: 0.49 (agrees); 114 never; 3.57 Hz; gap at 0.64 Hz; 80 rpm; "
+                                                "share 58.1 %")
+
+
+def test_a_quantity_the_run_did_not_compute_prints_as_not_available():
+    assert prose.fill("{{ claims.pmap_impact_severe.some part | .3f }}", VALUES, "here") == "n/a"
+
+
+def test_a_missing_key_names_the_placeholder_the_key_and_the_file():
+    with pytest.raises(prose.ProseError) as err:
+        prose.fill("x {{ claims.models_c100_80.model 3 has the lowest radial amplitude.adapted | .2f }}", VALUES,
+                   "notebooks/index.yaml, fig_5_11, text 'claims'")
+    message = str(err.value)
+    assert message.startswith("notebooks/index.yaml, fig_5_11, text 'claims': placeholder {{ claims.models_c100_80")
+    assert "no key 'adapted'" in message and "keys there: polynomial, rayleigh" in message
+    with pytest.raises(prose.ProseError, match="index 5 out of range"):
+        prose.fill("{{ figure.rpm.5 }}", VALUES, "f")
+    with pytest.raises(prose.ProseError, match="name one element"):
+        prose.fill("{{ figure.rpm | .2f }}", VALUES, "f")
+
+
+def test_numbers_json_gives_the_same_claim_names_as_a_notebook():
+    numbers = {"counts": {"claims": 34}, "rows": [{"claim": "c100_80", "verdict": "agrees", "value": [0.1, 0.2, 0.3]}]}
+    values = prose.numbers_values(numbers)
+    assert prose.fill("{{ counts.claims | d }}: {{ claims.c100_80.1 }} {{ verdicts.c100_80 }}", values, "f") == \
+        "34: 0.2 agrees"
+
+
+def test_generated_blocks_are_refreshed_and_a_missing_or_unknown_block_is_an_error():
+    text = "intro\n<!-- generated: verdicts (from numbers.json) -->\nold\n<!-- end generated: verdicts -->\nend\n"
+    out = prose.fill_blocks(text, {"verdicts": lambda: "| a | b |"}, "README.md")
+    assert out == "intro\n<!-- generated: verdicts (from numbers.json) -->\n| a | b |\n<!-- end generated: verdicts -->\nend\n"
+    assert prose.fill_blocks(out, {"verdicts": lambda: "| a | b |"}, "README.md") == out
+    with pytest.raises(prose.ProseError, match="README.md: no generated block for \\['costs'\\]"):
+        prose.fill_blocks(text, {"verdicts": lambda: "", "costs": lambda: ""}, "README.md")
+    with pytest.raises(prose.ProseError, match="generated block 'verdicts' has no generator"):
+        prose.fill_blocks(text, {}, "README.md")
+    start, end = prose.generated_spans(out)[0]
+    assert out[start:end] == "| a | b |\n"
+
+
+def test_a_notebook_fills_its_prose_from_its_claims_and_its_figure_numbers(monkeypatch, tmp_path):
+    """FigureContext.markdown fills the placeholders of index.yaml from what the notebook saved and judged, and
+    a placeholder that names nothing the notebook computed stops it with the figure and the text key."""
+    job = {"figure": "fig_5_22_probability_rayleigh", "family": "probability_map", "member": {"damping": "rayleigh"},
+           "text": {"claims": "never severe: {{ figure.summary.severe.never | d }}", "title": "{{ figure.nothing }}"},
+           "size": "quick", "inputs": {}, "outputs": {"png": str(tmp_path / "f.png"), "data": str(tmp_path / "f.json")}}
+    monkeypatch.setenv(figures.JOB_VARIABLE, json.dumps(job))
+    ctx = figures.context(family="probability_map", default="fig_5_22_probability_rayleigh")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, _ = plt.subplots()
+    ctx.save(fig, {"summary": {"severe": {"never": np.int64(114)}}})
+    assert ctx.markdown("claims").data == "never severe: 114"
+    with pytest.raises(prose.ProseError, match=r"notebooks/index.yaml, fig_5_22_probability_rayleigh, text 'title'"
+                                               r": placeholder \{\{ figure.nothing \}\}: no key 'nothing'"):
+        ctx.markdown("title")
