@@ -17,3 +17,14 @@ table_5_2:
 top_speeds_hz:
   source: "Secs. 5.2-5.3 and App. D, and the captions of Figs. 5.5-5.13 and D.1-D.3: the top speeds in Hz of the drilling cases (0.67 Hz = 40 rpm, 1.33 Hz = 80 rpm; the caption of Fig. 5.6 prints 1.67 Hz for 80 rpm)"
   values: [0.67, 1.33, 1.67]
+# Not printed, but fixed by the printed values through a closed form (no run can change them), each
+# checked by the test named: the model notes quote them.
+derived_shear_modulus:
+  source: "G = E/(2(1+nu)) in GPa from Table 5.1 (docs/model_notes.md row 9; tests/test_config.py)"
+  values: [80.77]
+derived_mesh_4n:
+  source: "Table 5.2: mesh 4n has 400 elements and 401 nodes, 5 x 401 - 5 = 2000 DOF (docs/model_notes.md §1; tests/test_fem.py)"
+  values: [400, 401]
+derived_polynomial_law:
+  source: "Sec. 4.1 with Table 4.1: the exact interpolant of Eq. 4.12 (k = 3) through points 1, 4, 5 and 6, its coefficients c*, its minimum (0.21 % near w* = 3.6) and its ratios in % at w* = 50, 70, 100 (tests/test_damping.py)"
+  values: [3.704e-3, 2.959e-4, -3.140e-7, 1.381e-10, 0.21, 3.6, 1.9, 14.5, 110]

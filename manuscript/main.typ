@@ -35,7 +35,7 @@
 *Summary.* We rebuilt the dissertation's finite-element drill-string model from its equations, with the
 corrections listed below, and regenerated its figures from versioned parameters with one Snakemake
 workflow. This report shows every regenerated figure and sets each quantitative claim of the
-dissertation beside our number (Section #ref(<comparison>)). Where the two differ we say so; we did not tune
+dissertation beside our number (#ref(<comparison>)). Where the two differ we say so; we did not tune
 parameters to match.
 
 = Model <model>
@@ -48,7 +48,7 @@ $ T_L = 1/2 integral [rho A (dot(v)^2 + dot(w)^2) + rho I (dot(theta)_y^2 + dot(
   U_L = 1/2 integral [E I (v''^2 + w''^2) + f_a (x) (v'^2 + w'^2) + G I_p phi'^2] dif x, $
 with the axial force $f_a(x)$ = weight below $x$ minus $W_"ob"$ (tension positive). The ends are pinned
 laterally, the top is driven at constant speed $Omega$ and the stabilizers are lateral springs whose
-positions and stiffness the dissertation leaves open; we identified them (Section #ref(<identification>)).
+positions and stiffness the dissertation leaves open; we identified them (#ref(<identification>)).
 Every time-domain run starts from rest (zero initial conditions of Eqs. 3.48–3.49) with the top drive
 turning at $Omega$ from $t = 0$. The time-domain model adds the bit-rock torque
 $T = W_"ob" a_0 (tanh(a_1 omega) + a_2 omega \/ (1 + a_3 omega^2))$, wall impact with regularised

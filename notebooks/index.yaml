@@ -204,7 +204,7 @@ fig_5_13_damping_models_220kN_60rpm:
       - *Sequence of events.* The text describes stick-slip first, then impact, then backward
         whirl. Ours: the printed first-contact times, the severity index before contact,
         and the sign of the largest whirl peak of each law. Every run starts from rest (the
-        zero initial conditions of Eqs. 3.48-3.49; README, "Initial state"): the bit starts at
+        zero initial conditions of Eqs. 3.48-3.49; docs/identification.md, "Start from rest"): the bit starts at
         zero speed and the first stick phase comes before any lateral motion of note, so a
         first contact after the first stick-slip cycle follows the text's order. The text
         does not state its initial conditions; this part of the sequence rests on that choice.

@@ -1,4 +1,4 @@
-# The reproduction report (manuscript/), the browsable offline site and the README thumbnails.
+# The reproduction report (manuscript/), the browsable offline site and the README's thumbnails and verdict summary.
 # Included from the Snakefile.
 
 rule manuscript:
@@ -57,6 +57,7 @@ rule site:
 rule readme_figures:
     input:
         pngs=[f"figures/paper/{Path(f).name}" for f in README_FIGURES],
+        numbers="manuscript/build/paper/numbers.json",
         code=code_files("drillstring.site"),
     output:
         README_FIGURES,
@@ -70,4 +71,5 @@ rule readme_figures:
     log:
         f"logs/{SIZE}/readme_figures.log",
     shell:
-        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} > {log} 2>&1"
+        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} --readme README.md --numbers {input.numbers} "
+        "> {log} 2>&1"

@@ -3,7 +3,7 @@
 A smoke test, not a timing: no number it prints is judged here (performance lives in ``benchmarks/``
 and its JSON).  What it catches is rot: ``bench_kernel.py`` once read an attribute of the restricted
 forces after it was renamed, and nothing ran the script until its next measurement.  Each script must
-finish, write its JSON with the fields the README quotes, finite where they are ratios, and stamp the
+finish, write its JSON with the fields docs/performance.md quotes, finite where they are ratios, and stamp the
 parameter file by a relative path (no path of the machine in a result file).
 """
 
@@ -56,3 +56,24 @@ def test_calibrate_runs(tmp_path):
     assert set(paper["wall_h"]) == {"2", "16"}
     assert all(_positive(h) for h in paper["wall_h"].values())
     assert paper["wall_h"]["16"] <= paper["wall_h"]["2"]
+
+
+def test_the_cost_tables_are_what_the_results_give(tmp_path, monkeypatch):
+    """The README's profile table and docs/performance.md's tables are the generated blocks of
+    benchmarks/tables.py: the committed pages equal what benchmarks/results/ gives, and a changed
+    measurement makes the check fail until the pages are rewritten."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import tables
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    assert tables.stale_pages() == [], "run python benchmarks/tables.py"
+    run = json.loads((tables.RESULTS / tables.COMMAND_1).read_text())
+    run["run"]["wall_s"] += 3600  # a run an hour longer
+    results = tmp_path / "results"
+    results.mkdir()
+    for f in tables.RESULTS.glob("*.json"):
+        (results / f.name).write_text(json.dumps(run) if f.name == tables.COMMAND_1 else f.read_text())
+    monkeypatch.setattr(tables, "RESULTS", results)
+    assert tables.stale_pages() == ["README.md", "docs/performance.md"]
+    assert "2 h 55 min" in tables.profiles_table()

@@ -51,15 +51,14 @@ def test_numbers_json_gives_the_same_claim_names_as_a_notebook():
         "34: 0.2 agrees"
 
 
-def test_generated_blocks_are_refreshed_and_a_missing_or_unknown_block_is_an_error():
+def test_generated_blocks_are_refreshed_and_a_missing_block_is_an_error():
     text = "intro\n<!-- generated: verdicts (from numbers.json) -->\nold\n<!-- end generated: verdicts -->\nend\n"
     out = prose.fill_blocks(text, {"verdicts": lambda: "| a | b |"}, "README.md")
     assert out == "intro\n<!-- generated: verdicts (from numbers.json) -->\n| a | b |\n<!-- end generated: verdicts -->\nend\n"
     assert prose.fill_blocks(out, {"verdicts": lambda: "| a | b |"}, "README.md") == out
     with pytest.raises(prose.ProseError, match="README.md: no generated block for \\['costs'\\]"):
         prose.fill_blocks(text, {"verdicts": lambda: "", "costs": lambda: ""}, "README.md")
-    with pytest.raises(prose.ProseError, match="generated block 'verdicts' has no generator"):
-        prose.fill_blocks(text, {}, "README.md")
+    assert prose.fill_blocks(text, {}, "README.md") == text  # a block another tool fills is left alone
     start, end = prose.generated_spans(out)[0]
     assert out[start:end] == "| a | b |\n"
 
@@ -83,3 +82,32 @@ def test_a_notebook_fills_its_prose_from_its_claims_and_its_figure_numbers(monke
     with pytest.raises(prose.ProseError, match=r"notebooks/index.yaml, fig_5_22_probability_rayleigh, text 'title'"
                                                r": placeholder \{\{ figure.nothing \}\}: no key 'nothing'"):
         ctx.markdown("title")
+
+
+def _row(claim, verdict, provenance="dissertation", used_for=None):
+    return {"claim": claim, "verdict": verdict, "provenance": provenance, "used_for": used_for, "value": None}
+
+
+def test_the_readme_verdict_summary_is_written_from_numbers_json(tmp_path):
+    """The rule readme_figures fills the README's block 'verdicts' from numbers.json: the counts of each class
+    are those of the rows (counted here by hand), the independent claims that do not agree are named, and a
+    README without the block is refused with its name."""
+    from drillstring import site
+
+    rows = [_row("a", "agrees"), _row("b", "differs"), _row("c", "agrees in kind, differs in value"),
+            _row("d", "agrees", used_for="identification"), _row("e", "differs", used_for="identification"),
+            _row("f", "agrees", provenance="project"), _row("g", "not computed")]
+    numbers = tmp_path / "numbers.json"
+    numbers.write_text(json.dumps({"profile": "paper", "metadata": {"created": "2026-12-24T08:00:00+00:00",
+                                                                     "code_version": "abc1234"}, "rows": rows}))
+    readme = tmp_path / "README.md"
+    readme.write_text("# x\n<!-- generated: verdicts (from numbers.json) -->\nold\n<!-- end generated: verdicts -->\n")
+    assert site.main(["--readme", str(readme), "--numbers", str(numbers)]) == 0
+    text = readme.read_text()
+    assert "The `paper` run of 2026-12-24 (code abc1234) judges 7 claims" in text
+    assert "| independent claims of the dissertation (4) | 1 | 1 | 1 | 1 |" in text
+    assert "| claims used to identify the stabilizers (2) | 1 | 0 | 1 | 0 |" in text
+    assert "| checks of ours (`provenance: project`) (1) | 1 | 0 | 0 | 0 |" in text
+    assert "do not agree: `b`, `c`, `g`." in text and "old" not in text
+    readme.write_text("# no block\n")
+    assert site.main(["--readme", str(readme), "--numbers", str(numbers)]) == 2

@@ -23,10 +23,11 @@ NUMBER = re.compile(r"(?<![\w.\\^{/#-])(?<!\d,)[-−]?\d+(?:,\d{3})*(?:\.\d+)?(?
 _ID = r"[A-D]?\d+(?:\.\d+)*[a-z]?"
 REFERENCE = re.compile(
     r"(?:Figs?\.|Figures?|Secs?\.|Sections?|Eqs?\.|Equations?|Tables?|Tabs?\.|App\.|Appendix|[Cc]hapters?|§|"
-    r"rows?|[Mm]odels?|BHA|points?|items?|issues?|[Ll]aws?|modes?|[Cc]olumns?|panels?|sections?|steps?)"
+    r"rows?|[Mm]odels?|BHA|Python|points?|items?|issues?|[Ll]aws?|modes?|[Cc]olumns?|panels?|sections?|steps?)"
     rf"\s*{_ID}(?:\s*(?:[-–,]|and|or|to)\s*(?:{_ID}))*")
-# Markdown that is not prose: fenced code, code spans, link and image targets, HTML comments
-_NOT_PROSE = re.compile(r"```.*?```|`[^`\n]*`|\]\([^)]*\)|<!--.*?-->", re.S)
+# Markdown that is not prose: fenced code, code spans, link and image targets, HTML comments, the number
+# of a table's row (its first cell)
+_NOT_PROSE = re.compile(r"```.*?```|`[^`\n]*`|\]\([^)]*\)|<!--.*?-->|^\|\s*\d+\s*\|", re.S | re.M)
 
 
 def _numbers_of(value) -> set[float]:
@@ -65,7 +66,7 @@ def allowed_numbers() -> set[float]:
         allowed |= {v for v in _numbers_of(_values_only(doc))}
     index = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())  # the members' declared values
     allowed |= _numbers_of([e.get("member", {}) for e in index.values() if isinstance(e, dict)])
-    return allowed
+    return {abs(a) for a in allowed}  # a typed number is compared by its magnitude
 
 
 def _values_only(doc):

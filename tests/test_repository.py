@@ -66,3 +66,19 @@ def test_readme_figures_exist():
     assert len(images) >= 6
     for rel in images:
         assert (ROOT / rel).is_file(), rel
+
+
+def test_readme_is_a_front_door_whose_commands_and_links_hold():
+    """The README stays short (the reference lives in docs/), keeps the two Quickstart commands that CI runs
+    (.ci/run), and every relative link of it and of docs/ points to a file of the repository."""
+    readme = (ROOT / "README.md").read_text()
+    assert len(readme.splitlines()) <= 200
+    venv = "python3 -m venv .venv && .venv/bin/pip install -r envs/requirements.txt -e . && "
+    assert venv + ".venv/bin/snakemake --cores 2\n" in readme
+    assert venv + ".venv/bin/python -m pytest\n" in readme
+    for page in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROOT / "benchmarks" / "results" / "README.md"]:
+        for target in re.findall(r"\]\(([^)#]+)\)", page.read_text()):
+            if "://" not in target:
+                assert (page.parent / target).exists(), f"{page.relative_to(ROOT)}: {target}"
+        for named in re.findall(r"(?<![\w/])docs/[\w.]+\.md", page.read_text()):
+            assert (ROOT / named).is_file(), f"{page.relative_to(ROOT)} names {named}"

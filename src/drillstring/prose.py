@@ -131,16 +131,17 @@ def numbers_values(numbers: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def fill_blocks(text: str, generators: Mapping[str, Callable[[], str]], where: str) -> str:
-    """``text`` with the body of each generated block replaced by ``generators[name]()``.
+    """``text`` with the body of each generated block named in ``generators`` replaced by
+    ``generators[name]()``; the blocks another tool fills are left as they are.
 
-    A block whose name has no generator is an error, and so is a generator whose block is missing, so
-    a renamed marker cannot leave a block unrefreshed."""
+    A generator whose block is missing is an error, so a renamed marker cannot leave a block
+    unrefreshed."""
     found: set[str] = set()
 
     def one(match: re.Match) -> str:
         name = match["name"]
         if name not in generators:
-            raise ProseError(f"{where}: generated block {name!r} has no generator (known: {sorted(generators)})")
+            return match[0]
         found.add(name)
         body = generators[name]().rstrip("\n") + "\n"
         return match["head"] + body + match["tail"]

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["build", "figure_numbers", "thumbnail", "verdicts_by_figure"]
+__all__ = ["build", "figure_numbers", "readme_verdicts", "thumbnail", "verdicts_by_figure"]
 
 STYLE = """
 body{font-family:system-ui,-apple-system,"Segoe UI",sans-serif;margin:2rem auto;max-width:72rem;padding:0 1rem;color:#222}
@@ -171,17 +171,60 @@ def thumbnail(src: Path, dst: Path, width: int = 640) -> Path:
     return Path(dst)
 
 
+#: the classes of claims the README's summary counts apart, in its order
+_CLASSES = (("independent claims of the dissertation", lambda r: r["provenance"] == "dissertation"
+             and r.get("used_for") != "identification"),
+            ("claims used to identify the stabilizers", lambda r: r.get("used_for") == "identification"),
+            ("checks of ours (`provenance: project`)", lambda r: r["provenance"] == "project"
+             and r.get("used_for") != "identification"))
+
+
+def readme_verdicts(numbers: dict) -> str:
+    """The README's verdict summary, from the report's ``numbers.json``: how many claims of each class
+    agree, agree in kind only, differ or were not computed, and which run it counts."""
+    from .claims import VOCABULARY
+
+    rows, meta = numbers["rows"], numbers.get("metadata", {})
+    lines = [f"The `{numbers.get('profile', '?')}` run of {str(meta.get('created', '?'))[:10]} (code "
+             f"{meta.get('code_version', '?')}) judges {len(rows)} claims (`config/claims.yaml`):", "",
+             "| claims | " + " | ".join(VOCABULARY) + " |", "|---|" + "---|" * len(VOCABULARY)]
+    for label, member in _CLASSES:
+        chosen = [r for r in rows if member(r)]
+        lines.append(f"| {label} ({len(chosen)}) | " + " | ".join(str(sum(r["verdict"] == v for r in chosen))
+                                                              for v in VOCABULARY) + " |")
+    differ = sorted(r["claim"] for r in rows if _CLASSES[0][1](r) and r["verdict"] != VOCABULARY[0])
+    if differ:
+        lines += ["", "Independent claims that do not agree: " + ", ".join(f"`{c}`" for c in differ) + "."]
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", default="paper", help="the workflow size whose run the site shows (default paper)")
     ap.add_argument("--out", default=None, help="output folder (default site/<size>)")
     ap.add_argument("--thumbnails", nargs="+", metavar="SRC:DST", default=None,
                     help="instead of the site, write small copies SRC -> DST of figures (the README's)")
+    ap.add_argument("--readme", type=Path, default=None,
+                    help="with --numbers: refresh the verdict summary of this README (its generated block 'verdicts')")
+    ap.add_argument("--numbers", type=Path, default=None, help="the report's numbers.json that --readme summarises")
     args = ap.parse_args(argv)
+    if (args.readme is None) != (args.numbers is None):
+        ap.error("--readme and --numbers go together")
+    if args.readme is not None:
+        from .prose import ProseError, write_filled
+
+        try:
+            numbers = json.loads(args.numbers.read_text())
+            changed = write_filled(args.readme, {"verdicts": lambda: readme_verdicts(numbers)})
+        except (OSError, ValueError, ProseError) as exc:
+            print(f"drillstring.site: error: {exc}", file=sys.stderr)
+            return 2
+        print(f"{args.readme}: verdict summary {'refreshed' if changed else 'unchanged'} from {args.numbers}")
     if args.thumbnails:
         for pair in args.thumbnails:
             src, dst = pair.split(":", 1)
             print(thumbnail(Path(src), Path(dst)))
+    if args.thumbnails or args.readme is not None:
         return 0
     try:
         print(build(args.size, Path(args.out) if args.out else Path("site") / args.size))
