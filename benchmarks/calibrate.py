@@ -1,7 +1,8 @@
 """One-minute calibration: what README command 1 (and the other profiles) will cost on *this* machine.
 
 Per-core speed differs by CPU (and by the BLAS kernel OpenBLAS picks) more than by most code changes, so
-the README's cost table holds only for the machine it was measured on.  This script measures, on one
+the README's cost table holds only for the machine it was measured on; this script prints the same three
+profiles with their cost here.  This script measures, on one
 core with one BLAS thread, the rates that the default run is made of, each on a short run:
 
 * a deterministic-map batch (reduced model, mesh 4n, 63 members: three damping laws x 21 top speeds),
@@ -49,11 +50,11 @@ OUT = RESULTS / "calibration.json"
 FULL_RUNS = {"simplified": 3, "complete": 3}  # Figs. 5.5-5.7 and D.1-D.3: three cases, both models
 SIMULATION_FAMILIES = ("map_shard", "probability_shard", "time_history_full")
 #: the map-batch rate (simulated s per wall s per core, B = 63) of the reference machine, measured by
-#: bench_kernel.py on 2026-12-15 beside the reference run of workflow_paper.json (README, cost section)
+#: bench_kernel.py on 2026-12-15 beside the reference run of workflow_paper.json (benchmarks/results/README.md)
 REFERENCE_MAP_RATE = 341.0
 #: core-seconds of the jobs added to the default run after the reference run of workflow_paper.json (2026-12-15),
 #: at the reference machine's speed: the claims' ensembles (identification candidates 1,048 s instead of 234 s,
-#: the lever-arm comparison 163 s instead of 35 s, the time histories 35 s more; README), the torque budget (34 s)
+#: the lever-arm comparison 163 s instead of 35 s, the time histories 35 s more), the torque budget (34 s)
 #: and the sensitivity study (5 candidates of 91 s), measured 2026-12-19/20 on this machine with a second job
 ADDED_SINCE_REFERENCE_CORE_S = 814 + 128 + 35 + 34 + 5 * 91
 
@@ -148,6 +149,26 @@ def main(argv=None):
         print(f"  {k:>17}: {v / 3600:6.2f} core-h")
     for n, h in paper["wall_h"].items():
         print(f"README command 1 (paper profile) on {n} cores: about {h:.2f} h (core time {paper['core_h']:.2f} h)")
+    print()
+    print(profiles_table(res["projection"], args.cores))
+
+
+def profiles_table(projection: dict, cores: list[int]) -> str:
+    """The README's three profiles with their cost on this machine, as a Markdown table.
+
+    The jobs that are not simulations are projected for the paper profile only; the full profile runs
+    the same ones on larger grids, so its row adds the paper's (a lower bound), and the quick row counts
+    its simulations alone (its tests, notebooks and manuscript take minutes)."""
+    other = projection["paper"]["core_s"]["other_jobs"]
+    head = "| profile | core-hours | " + " | ".join(f"on {n} cores" for n in cores) + " |"
+    rows = [head, "|---|---|" + "---|" * len(cores)]
+    for name, note in (("quick", " (simulations only)"), ("paper", ""), ("full", " (at least)")):
+        row = projection[name]
+        core = sum(v for k, v in row["core_s"].items() if k != "other_jobs") + (other if name != "quick" else 0.0)
+        longest = row["longest_job_s"] if name != "quick" else 0.0  # the reference's longest job is a paper job
+        walls = [max(core / n, longest) / 3600 for n in cores]
+        rows.append(f"| `{name}`{note} | {core / 3600:.2f} | " + " | ".join(f"{h:.2f} h" for h in walls) + " |")
+    return "\n".join(rows)
 
 
 if __name__ == "__main__":

@@ -19,7 +19,10 @@
 #                   text's whirl-spectrum extents per law;
 #   text    the member's prose, shown as Markdown (ctx.markdown): title, intro (what this member
 #           is and what the dissertation reports for it), claims (the comparison with the
-#           dissertation).
+#           dissertation).  A number of the run is never typed: it is a placeholder
+#           {{ claims.<id>... | spec }}, {{ verdicts.<id> }} or {{ figure.<key>... | spec }}, filled
+#           from the claims the notebook judged and the numbers it saved (docs/prose.md;
+#           tests/test_prose_numbers.py fails on a typed one).
 # The workflow passes member and text to the notebook in its job (DRILLSTRING_JOB), so editing
 # one figure's entry reruns that figure only; without a job the notebook reads them here.
 fig_3_4_bit_torque: {number: "Fig. 3.4", chapter: "Chapter 3: drill-string model", caption: "Bit-rock torque against bit speed (Eq. 3.52 with the squared denominator)."}

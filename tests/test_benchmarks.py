@@ -77,3 +77,23 @@ def test_the_cost_tables_are_what_the_results_give(tmp_path, monkeypatch):
     monkeypatch.setattr(tables, "RESULTS", results)
     assert tables.stale_pages() == ["README.md", "docs/performance.md"]
     assert "2 h 55 min" in tables.profiles_table()
+
+
+def test_calibrate_prints_the_three_profiles_with_their_cost_here():
+    """calibrate.py's table of the README's three profiles: core time is the sum of the families (the
+    paper's other jobs added to paper and full, not to quick), wall time the core time over the cores but
+    never below the longest job."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        import calibrate
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    hour = 3600.0
+    projection = {"quick": {"core_s": {"maps": 0.5 * hour, "other_jobs": None}, "longest_job_s": 9 * hour},
+                  "paper": {"core_s": {"maps": 3 * hour, "other_jobs": 1 * hour}, "longest_job_s": 0.5 * hour},
+                  "full": {"core_s": {"maps": 9 * hour, "other_jobs": None}, "longest_job_s": 0.5 * hour}}
+    rows = calibrate.profiles_table(projection, [2, 16]).splitlines()
+    assert rows[0] == "| profile | core-hours | on 2 cores | on 16 cores |"
+    assert rows[2] == "| `quick` (simulations only) | 0.50 | 0.25 h | 0.03 h |"
+    assert rows[3] == "| `paper` | 4.00 | 2.00 h | 0.50 h |"
+    assert rows[4] == "| `full` (at least) | 10.00 | 5.00 h | 0.62 h |"
