@@ -71,5 +71,5 @@ rule readme_figures:
     log:
         f"logs/{SIZE}/readme_figures.log",
     shell:
-        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} --readme README.md --numbers {input.numbers} "
+        "{params.job[py]} -m drillstring.site --thumbnails {params.pairs} --pages . --numbers {input.numbers} "
         "> {log} 2>&1"

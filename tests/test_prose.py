@@ -88,26 +88,52 @@ def _row(claim, verdict, provenance="dissertation", used_for=None):
     return {"claim": claim, "verdict": verdict, "provenance": provenance, "used_for": used_for, "value": None}
 
 
-def test_the_readme_verdict_summary_is_written_from_numbers_json(tmp_path):
-    """The rule readme_figures fills the README's block 'verdicts' from numbers.json: the counts of each class
-    are those of the rows (counted here by hand), the independent claims that do not agree are named, and a
-    README without the block is refused with its name."""
+def test_the_paper_runs_pages_are_written_from_numbers_json(tmp_path):
+    """The rule readme_figures fills the generated blocks of the README and docs/identification.md from
+    numbers.json: the verdict counts of each class are those of the rows (counted here by hand), the
+    independent claims that do not agree are named, the study tables carry the file's values, and a page
+    without its block is refused with the block's name."""
     from drillstring import site
 
     rows = [_row("a", "agrees"), _row("b", "differs"), _row("c", "agrees in kind, differs in value"),
             _row("d", "agrees", used_for="identification"), _row("e", "differs", used_for="identification"),
             _row("f", "agrees", provenance="project"), _row("g", "not computed")]
+    budget = {"wob_kN": 160.0, "rpm": 105.0, "window_s": 50.0, "S": 0.141, "target_S": 0.634, "needed_scale": 4.04,
+              "needed_first_mode_Nm": 1170.0, "linear_first_mode_ratio": 1.22,
+              "means_Nm": {"contact": -652.0, "bit": -4379.0, "unbalance": -124.0},
+              "contact_band_rms_Nm": {"first_torsional_mode": 294.0, "driven": 1886.0, "step_scale": 26438.0},
+              "linear_driven_ratio": {"contact_and_unbalance": 0.97, "contact": 0.40, "unbalance": 0.98}}
+    doc = {"profile": "paper", "metadata": {"created": "2026-12-24T08:00:00+00:00", "code_version": "abc1234"},
+           "rows": rows, "maps": {"rayleigh": {"severe_fraction": 0.059, "points": 441, "contact_fraction": 0.317,
+                                               "share_of_severe_points_in_corner": 0.92}},
+           "identification": {"tied": ["junctions-k7", "junctions-k8"], "candidates": 12, "best_agrees": 4, "claims": 6,
+                              "best_in_kind": 5, "tie_break": "least_stiff", "best": "junctions-k7",
+                              "table": [{"candidate": "junctions-k7", "agrees": 4, "in_kind": 5, "c100_80": "agrees"}]},
+           "torque_budget": {"c160_105": budget},
+           "sensitivity": [{"candidate": "default", "agrees": 4, "in_kind": 5, "S_c160_105": [0.061, 0.081],
+                            "S_c220_60": [0.084, 0.084], "contact_mode1_Nm_c160_105": 294.0,
+                            "contact_mode1_Nm_c220_60": 320.0}]}
     numbers = tmp_path / "numbers.json"
-    numbers.write_text(json.dumps({"profile": "paper", "metadata": {"created": "2026-12-24T08:00:00+00:00",
-                                                                     "code_version": "abc1234"}, "rows": rows}))
-    readme = tmp_path / "README.md"
-    readme.write_text("# x\n<!-- generated: verdicts (from numbers.json) -->\nold\n<!-- end generated: verdicts -->\n")
-    assert site.main(["--readme", str(readme), "--numbers", str(numbers)]) == 0
-    text = readme.read_text()
+    numbers.write_text(json.dumps(doc))
+    (tmp_path / "docs").mkdir()
+    blocks = {"README.md": ["verdicts"], "docs/identification.md": ["rest", "identification", "torque-budget",
+                                                                     "sensitivity"]}
+    for page, names in blocks.items():
+        (tmp_path / page).write_text("".join(f"<!-- generated: {n} (x) -->\nold\n<!-- end generated: {n} -->\n"
+                                             for n in names))
+    assert site.main(["--pages", str(tmp_path), "--numbers", str(numbers)]) == 0
+    text = (tmp_path / "README.md").read_text()
     assert "The `paper` run of 2026-12-24 (code abc1234) judges 7 claims" in text
     assert "| independent claims of the dissertation (4) | 1 | 1 | 1 | 1 |" in text
     assert "| claims used to identify the stabilizers (2) | 1 | 0 | 1 | 0 |" in text
     assert "| checks of ours (`provenance: project`) (1) | 1 | 0 | 0 | 0 |" in text
     assert "do not agree: `b`, `c`, `g`." in text and "old" not in text
-    readme.write_text("# no block\n")
-    assert site.main(["--readme", str(readme), "--numbers", str(numbers)]) == 2
+    ident = (tmp_path / "docs" / "identification.md").read_text()
+    assert "severe at 5.9 % of its 441 points (92 % of them in the stick-slip corner) and touches the wall at 31.7 %" in ident
+    assert "(`junctions-k7`, `junctions-k8`) agree with 4 of the 6 claims" in ident
+    assert "| `junctions-k7` | 4 | 5 | agrees |" in ident
+    assert "| mean torque: contact / bit / unbalance (N m) | -652 / -4,379 / -124 |" in ident
+    assert "4.0 × today's (1.17 kN m near the first mode), for S = 0.634" in ident
+    assert "| `default` | 4 (5) | 0.061–0.081 | 0.084 | 294 / 320 |" in ident
+    (tmp_path / "README.md").write_text("# no block\n")
+    assert site.main(["--pages", str(tmp_path), "--numbers", str(numbers)]) == 2

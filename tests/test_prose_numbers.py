@@ -1,5 +1,5 @@
 """No number of a run is typed in the prose (docs/prose.md): the notebooks' prose (notebooks/index.yaml),
-the README and the model notes quote a run's numbers only through placeholders filled when the page is
+the README, the model notes and docs/identification.md quote a run's numbers only through placeholders filled when the page is
 rendered.  A typed number must be one the dissertation prints (config/dissertation_numbers.yaml, the
 claims' ``text``), a value of the model or of a profile (config/), or the number of a figure, section,
 equation, table, row, model or mesh, read from the words before it."""
@@ -111,7 +111,7 @@ def prose_texts() -> dict[str, str]:
         if isinstance(entry, dict):
             for key, text in (entry.get("text") or {}).items():
                 out[f"notebooks/index.yaml, {name}, text {key!r}"] = str(text)
-    for rel in ("README.md", "docs/model_notes.md"):
+    for rel in ("README.md", "docs/model_notes.md", "docs/identification.md"):
         out[rel] = (ROOT / rel).read_text()
     return out
 

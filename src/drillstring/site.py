@@ -26,7 +26,7 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["build", "figure_numbers", "readme_verdicts", "thumbnail", "verdicts_by_figure"]
+__all__ = ["PAGES", "build", "figure_numbers", "readme_verdicts", "refresh_pages", "thumbnail", "verdicts_by_figure"]
 
 STYLE = """
 body{font-family:system-ui,-apple-system,"Segoe UI",sans-serif;margin:2rem auto;max-width:72rem;padding:0 1rem;color:#222}
@@ -198,33 +198,129 @@ def readme_verdicts(numbers: dict) -> str:
     return "\n".join(lines)
 
 
+def _range(pair) -> str:
+    lo, hi = pair
+    return f"{lo:.3f}" if abs(hi - lo) < 5e-4 else f"{lo:.3f}–{hi:.3f}"
+
+
+def _run_line(numbers: dict) -> str:
+    meta = numbers.get("metadata", {})
+    return (f"The `{numbers.get('profile', '?')}` run of {str(meta.get('created', '?'))[:10]} "
+            f"(code {meta.get('code_version', '?')}):")
+
+
+def identification_table(numbers: dict) -> str:
+    """docs/identification.md: the candidates of the stabilizer study, their counts and verdicts."""
+    ident = numbers["identification"]
+    claims = [k for k in ident["table"][0] if k not in ("candidate", "agrees", "in_kind")]
+    lines = [f"{_run_line(numbers)} the best of the {ident['candidates']} candidates "
+             f"({', '.join(f'`{c}`' for c in ident['tied'])}) agree with {ident['best_agrees']} of the "
+             f"{ident['claims']} claims in kind and value and with {ident['best_in_kind']} in kind; the rule "
+             f"`{ident['tie_break']}` picks `{ident['best']}`.", "",
+             "| candidate | agree | in kind | " + " | ".join(f"`{c}`" for c in claims) + " |",
+             "|---|---|---|" + "---|" * len(claims)]
+    for row in ident["table"]:
+        lines.append(f"| `{row['candidate']}` | {row['agrees']} | {row['in_kind']} | "
+                     + " | ".join(str(row[c]) for c in claims) + " |")
+    return "\n".join(lines)
+
+
+def torque_budget_table(numbers: dict) -> str:
+    """docs/identification.md: the torques of the two contact cases and the linear check."""
+    budget = numbers["torque_budget"]
+    cases = list(budget)
+    head = " | ".join(f"({budget[c]['wob_kN']:g} kN, {budget[c]['rpm']:g} rpm)" for c in cases)
+
+    def cells(fmt) -> str:
+        return " | ".join(fmt(budget[c]) for c in cases)
+
+    def needed(b) -> str:
+        if b["needed_scale"] is None:
+            return f"n/a, for S = {b['target_S']:g}"
+        return (f"{b['needed_scale']:.1f} × today's ({b['needed_first_mode_Nm'] / 1e3:.2f} kN m near the first "
+                f"mode), for S = {b['target_S']:g}")
+
+    m, r, lin = "means_Nm", "contact_band_rms_Nm", "linear_driven_ratio"
+    return "\n".join([
+        f"{_run_line(numbers)} the last {budget[cases[0]]['window_s']:.0f} s of each run.", "",
+        f"| | {head} |", "|---|" + "---|" * len(cases),
+        "| mean torque: contact / bit / unbalance (N m) | "
+        + cells(lambda b: f"{b[m]['contact']:,.0f} / {b[m]['bit']:,.0f} / {b[m]['unbalance']:,.0f}") + " |",
+        "| contact torque fluctuation (RMS, N m): near the first torsional mode / driven band / step scale | "
+        + cells(lambda b: f"{b[r]['first_torsional_mode']:,.0f} / {b[r]['driven']:,.0f} / {b[r]['step_scale']:,.0f}")
+        + " |",
+        "| linear check, driven band: contact + unbalance / contact / unbalance, against the simulated bit speed | "
+        + cells(lambda b: f"{b[lin]['contact_and_unbalance']:.2f} / {b[lin]['contact']:.2f} / {b[lin]['unbalance']:.2f}")
+        + " |",
+        "| linear check, first-mode band (not part of the rule) | " + cells(lambda b: f"{b['linear_first_mode_ratio']:.2f}")
+        + " |",
+        "| S over the window | " + cells(lambda b: f"{b['S']:.3f}") + " |",
+        "| contact torque the text's S would need (linear estimate) | " + cells(needed) + " |",
+    ])
+
+
+def sensitivity_table(numbers: dict) -> str:
+    """docs/identification.md: the candidates of the sensitivity study, their counts, S and contact torque."""
+    lines = [_run_line(numbers), "",
+             "| candidate | claims agreeing (in kind) | S at (160 kN, 105 rpm), ensemble range | S at (220 kN, 60 rpm) | "
+             "contact torque near mode 1 (N m), 160 / 220 kN |", "|---|---|---|---|---|"]
+    for row in numbers["sensitivity"]:
+        lines.append(f"| `{row['candidate']}` | {row['agrees']} ({row['in_kind']}) | {_range(row['S_c160_105'])} | "
+                     f"{_range(row['S_c220_60'])} | {row['contact_mode1_Nm_c160_105']:.0f} / "
+                     f"{row['contact_mode1_Nm_c220_60']:.0f} |")
+    return "\n".join(lines)
+
+
+def rest_map_line(numbers: dict) -> str:
+    """docs/identification.md: the Rayleigh map of a run that starts from rest."""
+    rmap = numbers["maps"]["rayleigh"]
+    corner = rmap.get("share_of_severe_points_in_corner")
+    return (f"{_run_line(numbers)} the Rayleigh map is severe at {100 * rmap['severe_fraction']:.1f} % of its "
+            f"{rmap['points']} points ({'n/a' if corner is None else f'{100 * corner:.0f} %'} of them in the "
+            f"stick-slip corner) and touches the wall at {100 * rmap['contact_fraction']:.1f} %.")
+
+
+#: the generated blocks the paper run refreshes, by page (relative to the checkout)
+PAGES = {"README.md": {"verdicts": readme_verdicts},
+         "docs/identification.md": {"rest": rest_map_line, "identification": identification_table,
+                                    "torque-budget": torque_budget_table, "sensitivity": sensitivity_table}}
+
+
+def refresh_pages(root: Path, numbers: dict) -> list[str]:
+    """Refresh every page of :data:`PAGES` under ``root`` from ``numbers``; the pages that changed."""
+    from .prose import write_filled
+
+    return [page for page, blocks in PAGES.items()
+            if write_filled(root / page, {name: (lambda f=f: f(numbers)) for name, f in blocks.items()})]
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", default="paper", help="the workflow size whose run the site shows (default paper)")
     ap.add_argument("--out", default=None, help="output folder (default site/<size>)")
     ap.add_argument("--thumbnails", nargs="+", metavar="SRC:DST", default=None,
                     help="instead of the site, write small copies SRC -> DST of figures (the README's)")
-    ap.add_argument("--readme", type=Path, default=None,
-                    help="with --numbers: refresh the verdict summary of this README (its generated block 'verdicts')")
-    ap.add_argument("--numbers", type=Path, default=None, help="the report's numbers.json that --readme summarises")
+    ap.add_argument("--pages", type=Path, default=None, metavar="CHECKOUT",
+                    help="with --numbers: refresh the generated blocks of the README and docs/identification.md "
+                         "of this checkout (the run's verdicts and study tables)")
+    ap.add_argument("--numbers", type=Path, default=None, help="the report's numbers.json that --pages reads")
     args = ap.parse_args(argv)
-    if (args.readme is None) != (args.numbers is None):
-        ap.error("--readme and --numbers go together")
-    if args.readme is not None:
-        from .prose import ProseError, write_filled
+    if (args.pages is None) != (args.numbers is None):
+        ap.error("--pages and --numbers go together")
+    if args.pages is not None:
+        from .prose import ProseError
 
         try:
-            numbers = json.loads(args.numbers.read_text())
-            changed = write_filled(args.readme, {"verdicts": lambda: readme_verdicts(numbers)})
-        except (OSError, ValueError, ProseError) as exc:
+            changed = refresh_pages(args.pages, json.loads(args.numbers.read_text()))
+        except (OSError, ValueError, KeyError, ProseError) as exc:
             print(f"drillstring.site: error: {exc}", file=sys.stderr)
             return 2
-        print(f"{args.readme}: verdict summary {'refreshed' if changed else 'unchanged'} from {args.numbers}")
+        print(f"refreshed from {args.numbers}: {', '.join(changed) or 'nothing changed'}")
     if args.thumbnails:
         for pair in args.thumbnails:
             src, dst = pair.split(":", 1)
             print(thumbnail(Path(src), Path(dst)))
-    if args.thumbnails or args.readme is not None:
+    if args.thumbnails or args.pages is not None:
         return 0
     try:
         print(build(args.size, Path(args.out) if args.out else Path("site") / args.size))
