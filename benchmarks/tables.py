@@ -92,7 +92,8 @@ def rates_table() -> str:
         f"| Monte Carlo block, shared germs ({k['monte_carlo_shared_55']['batch']} members) | "
         f"{k['monte_carlo_shared_55'][rate]['new']:.0f} | {k['monte_carlo_shared_55'][rate]['reference']:.0f} |",
         f"| full-DOF simplified model ({full['simplified']['dof']} DOF), wall s per simulated s | "
-        f"{full['simplified']['wall_s_per_simulated_s']['new']:.2f} | {full['simplified']['wall_s_per_simulated_s']['former']:.2f} |",
+        f"{full['simplified']['wall_s_per_simulated_s']['new']:.2f} | "
+        f"{full['simplified']['wall_s_per_simulated_s']['former']:.2f} |",
         f"| full-DOF complete model | {full['complete']['wall_s_per_simulated_s']['new']:.2f} | "
         f"{full['complete']['wall_s_per_simulated_s']['former']:.2f} |",
     ]

@@ -1,4 +1,4 @@
-"""The library's layers (README, "Repository layout"): a module imports only from its own layer, the
+"""The library's layers (docs/architecture.md, "Repository layout"): a module imports only from its own layer, the
 layers below it, and the io layer. Read from the import statements, so a new upward import fails here."""
 
 import ast

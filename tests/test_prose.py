@@ -22,7 +22,8 @@ def test_a_placeholder_takes_the_value_at_its_path_in_the_format_it_names():
     text = ("model 3: {{ claims.models_c100_80.model 3 has the lowest radial amplitude.polynomial | .2f }} "
             "({{ verdicts.models_c100_80 }}); {{ figure.summary.severe.never | d }} never; "
             "{{ claims.whirl_extent_model1 | .3g }} Hz; gap at {{ figure.summary.0.5.max_gap_at_hz|.2f }} Hz; "
-            "{{ figure.rpm.1 | .0f }} rpm; share {{ claims.models_c100_80.model 3 has the lowest radial amplitude.rayleigh | .1% }}")
+            "{{ figure.rpm.1 | .0f }} rpm; "
+            "share {{ claims.models_c100_80.model 3 has the lowest radial amplitude.rayleigh | .1% }}")
     assert prose.fill(text, VALUES, "here") == ("model 3: 0.49 (agrees); 114 never; 3.57 Hz; gap at 0.64 Hz; 80 rpm; "
                                                 "share 58.1 %")
 

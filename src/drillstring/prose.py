@@ -35,7 +35,8 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-__all__ = ["PLACEHOLDER", "ProseError", "fill", "fill_blocks", "format_value", "numbers_values", "resolve"]
+__all__ = ["PLACEHOLDER", "ProseError", "fill", "fill_blocks", "format_value", "generated_spans", "numbers_values",
+           "resolve", "write_filled"]
 
 #: ``{{ path }}`` or ``{{ path | spec }}``
 PLACEHOLDER = re.compile(r"\{\{\s*(?P<path>[^{}|]+?)\s*(?:\|\s*(?P<spec>[^{}]*?)\s*)?\}\}")
@@ -66,9 +67,9 @@ def resolve(values: Mapping[str, Any], path: str) -> Any:
                     node, i = node[keys[key]], j
                     break
             else:
-                keys = ", ".join(sorted(map(str, node))[:12]) or "none"
+                known = ", ".join(sorted(keys)[:12]) or "none"
                 raise ProseError(f"no key {'.'.join(parts[i:])!r} after {'.'.join(parts[:i]) or 'the top'!r} "
-                                 f"(keys there: {keys})")
+                                 f"(keys there: {known})")
         elif _is_sequence(node) and parts[i].lstrip("-").isdigit():
             k = int(parts[i])
             if not -len(node) <= k < len(node):
