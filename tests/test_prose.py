@@ -138,3 +138,8 @@ def test_the_paper_runs_pages_are_written_from_numbers_json(tmp_path):
     assert "| `default` | 4 (5) | 0.061–0.081 | 0.084 | 294 / 320 |" in ident
     (tmp_path / "README.md").write_text("# no block\n")
     assert site.main(["--pages", str(tmp_path), "--numbers", str(numbers)]) == 2
+    (tmp_path / "README.md").write_text("<!-- generated: verdicts (x) -->\n<!-- end generated: verdicts -->\n")
+    del doc["torque_budget"]
+    with pytest.raises(prose.ProseError, match=r"docs/identification.md, generated block 'torque-budget': .*numbers.json "
+                                               r"has no key 'torque_budget'"):
+        site.refresh_pages(tmp_path, doc, str(numbers))

@@ -286,12 +286,21 @@ PAGES = {"README.md": {"verdicts": readme_verdicts},
                                     "torque-budget": torque_budget_table, "sensitivity": sensitivity_table}}
 
 
-def refresh_pages(root: Path, numbers: dict) -> list[str]:
-    """Refresh every page of :data:`PAGES` under ``root`` from ``numbers``; the pages that changed."""
-    from .prose import write_filled
+def refresh_pages(root: Path, numbers: dict, source: str = "numbers.json") -> list[str]:
+    """Refresh every page of :data:`PAGES` under ``root`` from ``numbers`` (read from ``source``); the pages
+    that changed.  A key the numbers lack is an error naming the page, the block, the key and ``source``."""
+    from .prose import ProseError, write_filled
+
+    def generator(page: str, name: str, make):
+        def run() -> str:
+            try:
+                return make(numbers)
+            except KeyError as exc:
+                raise ProseError(f"{page}, generated block {name!r}: {source} has no key {exc}") from None
+        return run
 
     return [page for page, blocks in PAGES.items()
-            if write_filled(root / page, {name: (lambda f=f: f(numbers)) for name, f in blocks.items()})]
+            if write_filled(root / page, {name: generator(page, name, f) for name, f in blocks.items()})]
 
 
 def main(argv=None) -> int:
@@ -311,8 +320,8 @@ def main(argv=None) -> int:
         from .prose import ProseError
 
         try:
-            changed = refresh_pages(args.pages, json.loads(args.numbers.read_text()))
-        except (OSError, ValueError, KeyError, ProseError) as exc:
+            changed = refresh_pages(args.pages, json.loads(args.numbers.read_text()), str(args.numbers))
+        except (OSError, ValueError, ProseError) as exc:
             print(f"drillstring.site: error: {exc}", file=sys.stderr)
             return 2
         print(f"refreshed from {args.numbers}: {', '.join(changed) or 'nothing changed'}")
