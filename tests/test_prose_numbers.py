@@ -142,3 +142,40 @@ def test_the_dissertation_numbers_file_names_a_source_for_each_group():
     doc = yaml.safe_load((ROOT / "config" / "dissertation_numbers.yaml").read_text())
     for group, entry in doc.items():
         assert entry.get("source") and entry.get("values"), group
+
+
+def _longest(name: str, keys) -> str | None:
+    """The longest of ``keys`` that ``name`` starts with, as a whole dotted segment."""
+    hits = [k for k in keys if name == k or name.startswith(k + ".")]
+    return max(hits, key=len) if hits else None
+
+
+def test_every_placeholder_of_the_notebook_prose_names_what_its_notebook_computes():
+    """A claim quoted in a figure's prose is one the registry has, that names that figure (so the notebook's
+    ctx.claims judges it), and a part of it named in the path is one of the claim's parts; the other
+    placeholders read the figure's numbers.  So a claim or a part renamed in config/claims.yaml fails here,
+    before a notebook stops on it."""
+    registry = yaml.safe_load((ROOT / "config" / "claims.yaml").read_text())["claims"]
+    index = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
+    bad, seen = [], 0
+    for name, entry in index.items():
+        if not isinstance(entry, dict):
+            continue
+        for key, text in (entry.get("text") or {}).items():
+            for m in prose.PLACEHOLDER.finditer(str(text)):
+                seen += 1
+                path, where = m["path"], f"{name}, text {key!r}: {m[0]}"
+                top, _, rest = path.partition(".")
+                if top == "figure":
+                    continue
+                claim = _longest(rest, registry) if top in ("claims", "verdicts") else None
+                if claim is None:
+                    bad.append(f"{where}: no claim of config/claims.yaml (or not claims./verdicts./figure.)")
+                    continue
+                if name not in registry[claim]["figures"]:
+                    bad.append(f"{where}: claim {claim} does not name {name} in its figures")
+                part = rest[len(claim) + 1:]
+                parts = [p["part"] for p in registry[claim].get("kind", [])]
+                if top == "claims" and part and parts and _longest(part, parts) is None:
+                    bad.append(f"{where}: {claim} has no part {part!r} (its parts: {parts})")
+    assert seen > 50 and not bad, "\n".join(bad)
