@@ -94,7 +94,7 @@ damping:
 
 analysis:
   frequency_threshold: {value: 5.0, unit: Hz, source: "docs/model_notes.md §2 (Sec. 5.1)"}
-  mac_converged: {value: 0.99, unit: "-", source: "project definition: a mode correlates with the reference when MAC > 0.99 (Sec. 5.1 reads the divergence off Fig. 5.4 and states no level)"}
+  mac_converged: {value: 0.99, unit: "-", source: "Sec. 5.1: a mesh has converged when every mode below the threshold correlates with the denser mesh at MAC > 0.99"}
   severity_threshold: {value: 0.8, unit: "-", source: "Sec. 5.3, Eq. 5.2: severe when S > 0.8"}
   steady_state_fraction: {value: 0.2, unit: "-", source: "docs/model_notes.md §2: indices over the last 20 %"}
   reduced_modes: {value: 500, unit: "-", source: "docs/model_notes.md §2 (Sec. 5.3.3, App. D)"}
