@@ -552,9 +552,11 @@ fig_5_22_probability_rayleigh:
       has {{ figure.summary.severe.never | d }} points never severe, {{ figure.summary.severe.always | d }} always and
       {{ figure.summary.severe.mixed | d }} mixed (verdict of `pmap_two_zones`: {{ verdicts.pmap_two_zones }}), and
       {{ figure.summary.share_of_always_severe_points_in_corner | .0% }} of the always-severe points lie in the
-      stick-slip corner. The mean P(severe and contact) at 40-70 rpm exceeds that at 110-140 rpm by
-      {{ claims.pmap_impact_severe.impact-driven severe torsion likelier at low speed | .3f }}, and impact lowers
-      P(severe) at heavy W_ob by {{ claims.pmap_impact_severe.impact lowers P(severe) at high W_ob | .3f }}
+      stick-slip corner. What the contact does to the torsion is read at one point at a time, between
+      its samples that touch the wall and those that do not: at 40-70 rpm the contact changes P(severe) by
+      {{ claims.pmap_impact_severe.contact raises P(severe) at low speed | .3f }} on average, by
+      {{ claims.pmap_impact_severe.it raises it more at low than at high speed | .3f }} more than at
+      110-140 rpm, and at heavy W_ob by {{ claims.pmap_impact_severe.impact lowers P(severe) at high W_ob | .3f }}
       (verdict of `pmap_impact_severe`: {{ verdicts.pmap_impact_severe }}). Whether a resonance point can
       have a small chance of severe torsion (`pmap_severe_near_resonance`:
       {{ verdicts.pmap_severe_near_resonance }}) depends on how far the random damping moves a run: the

@@ -85,8 +85,10 @@ def test_a_notebook_fills_its_prose_from_its_claims_and_its_figure_numbers(monke
         ctx.markdown("title")
 
 
-def _row(claim, verdict, provenance="dissertation", used_for=None):
-    return {"claim": claim, "verdict": verdict, "provenance": provenance, "used_for": used_for, "value": None}
+def _row(claim, verdict, provenance="dissertation", used_for=None, cls=None):
+    cls = cls or ("project" if provenance == "project" else "identification" if used_for else "independent")
+    return {"claim": claim, "verdict": verdict, "provenance": provenance, "used_for": used_for, "value": None,
+            "class": cls}
 
 
 def test_the_paper_runs_pages_are_written_from_numbers_json(tmp_path):
@@ -98,7 +100,8 @@ def test_the_paper_runs_pages_are_written_from_numbers_json(tmp_path):
 
     rows = [_row("a", "agrees"), _row("b", "differs"), _row("c", "agrees in kind, differs in value"),
             _row("d", "agrees", used_for="identification"), _row("e", "differs", used_for="identification"),
-            _row("f", "agrees", provenance="project"), _row("g", "not computed")]
+            _row("f", "agrees", provenance="project"), _row("g", "not computed"),
+            _row("h", "agrees", cls="non-discriminating")]
     budget = {"wob_kN": 160.0, "rpm": 105.0, "window_s": 50.0, "S": 0.141, "target_S": 0.634, "needed_scale": 4.04,
               "needed_first_mode_Nm": 1170.0, "linear_first_mode_ratio": 1.22,
               "means_Nm": {"contact": -652.0, "bit": -4379.0, "unbalance": -124.0},
@@ -124,9 +127,10 @@ def test_the_paper_runs_pages_are_written_from_numbers_json(tmp_path):
                                              for n in names))
     assert site.main(["--pages", str(tmp_path), "--numbers", str(numbers)]) == 0
     text = (tmp_path / "README.md").read_text()
-    assert "The `paper` run of 2026-12-24 (code abc1234) judges 7 claims" in text
-    assert "| independent claims of the dissertation (4) | 1 | 1 | 1 | 1 |" in text
-    assert "| claims used to identify the stabilizers (2) | 1 | 0 | 1 | 0 |" in text
+    assert "The `paper` run of 2026-12-24 (code abc1234) judges 8 claims" in text
+    assert "| independent, discriminating claims of the dissertation (4) | 1 | 1 | 1 | 1 |" in text
+    assert "| claims of the dissertation that cannot discriminate (1) | 1 | 0 | 0 | 0 |" in text
+    assert "| claims used to identify an open value (2) | 1 | 0 | 1 | 0 |" in text
     assert "| checks of ours (`provenance: project`) (1) | 1 | 0 | 0 | 0 |" in text
     assert "do not agree: `b`, `c`, `g`." in text and "old" not in text
     ident = (tmp_path / "docs" / "identification.md").read_text()

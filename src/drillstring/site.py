@@ -196,28 +196,28 @@ def thumbnail(src: Path, dst: Path, width: int = 640) -> Path:
     return Path(dst)
 
 
-#: the classes of claims the README's summary counts apart, in its order
-_CLASSES = (("independent claims of the dissertation", lambda r: r["provenance"] == "dissertation"
-             and r.get("used_for") != "identification"),
-            ("claims used to identify the stabilizers", lambda r: r.get("used_for") == "identification"),
-            ("checks of ours (`provenance: project`)", lambda r: r["provenance"] == "project"
-             and r.get("used_for") != "identification"))
+#: the README's label of each class of :func:`drillstring.claims.claim_class`, in the order it counts them
+_CLASS_LABELS = {"independent": "independent, discriminating claims of the dissertation",
+                 "non-discriminating": "claims of the dissertation that cannot discriminate",
+                 "identification": "claims used to identify an open value",
+                 "project": "checks of ours (`provenance: project`)"}
 
 
 def readme_verdicts(numbers: dict) -> str:
     """The README's verdict summary, from the report's ``numbers.json``: how many claims of each class
-    agree, agree in kind only, differ or were not computed, and which run it counts."""
-    from .claims import VOCABULARY
+    (:func:`drillstring.claims.claim_class`, the report's ``class`` of a row) agree, agree in kind only,
+    differ or were not computed, and which run it counts."""
+    from .claims import CLASSES, VOCABULARY
 
     rows, meta = numbers["rows"], numbers.get("metadata", {})
     lines = [f"The `{numbers.get('profile', '?')}` run of {str(meta.get('created', '?'))[:10]} (code "
              f"{meta.get('code_version', '?')}) judges {len(rows)} claims (`config/claims.yaml`):", "",
              "| claims | " + " | ".join(VOCABULARY) + " |", "|---|" + "---|" * len(VOCABULARY)]
-    for label, member in _CLASSES:
-        chosen = [r for r in rows if member(r)]
-        lines.append(f"| {label} ({len(chosen)}) | " + " | ".join(str(sum(r["verdict"] == v for r in chosen))
-                                                              for v in VOCABULARY) + " |")
-    differ = sorted(r["claim"] for r in rows if _CLASSES[0][1](r) and r["verdict"] != VOCABULARY[0])
+    for cls in CLASSES:
+        chosen = [r for r in rows if r["class"] == cls]
+        lines.append(f"| {_CLASS_LABELS[cls]} ({len(chosen)}) | " + " | ".join(str(sum(r["verdict"] == v for r in chosen))
+                                                                        for v in VOCABULARY) + " |")
+    differ = sorted(r["claim"] for r in rows if r["class"] == "independent" and r["verdict"] != VOCABULARY[0])
     if differ:
         lines += ["", "Independent claims that do not agree: " + ", ".join(f"`{c}`" for c in differ) + "."]
     return "\n".join(lines)
