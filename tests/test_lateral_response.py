@@ -229,3 +229,51 @@ def test_library_steady_orbit_equals_independent_closed_form(params, kind):
     # a symmetric string whirls on circles: W = -j V, so the radius is |V|
     r = model.steady_unbalance_radius(rpm)
     np.testing.assert_allclose(r, np.abs(Vn), rtol=1e-6, atol=1e-12)
+
+
+def test_locked_torsion_turns_every_section_at_omega_and_has_no_severity(params):
+    """torsion = 'locked': every torsion DOF at Omega t at every step (relative angle exactly 0), the
+    bit at Omega, S = 0 exactly, while the wall is touched (a narrow hole) and the bit torque is on."""
+    from drillstring.torque_budget import record_window
+
+    p = params.replace_value("borehole.diameter", 0.30)
+    model = TimeDomainModel(p, "n", 160e3, kind="reduced", n_modes=60)
+    res = simulate(model, [105.0], duration=20.0, torsion="locked")
+    assert res.torsion == "locked" and res.contact_steady[0]
+    assert res.steady_bit_speed_max[0] == res.steady_bit_speed_min[0] == rpm_to_rad_s(105.0)
+    assert model.regime(res).member(0)["severity_index"] == 0.0
+    win = record_window(model, 105.0, duration=5.0, steady_fraction=1.0, torsion="locked")
+    assert np.all(win.x["torsion"] == 0.0) and np.all(win.bit_speed == win.Omega)
+    assert np.ptp(win.x["y"][:, 0]) > 0  # the lateral families move
+    free = simulate(model, [105.0], duration=20.0)
+    assert free.steady_bit_speed_max[0] - free.steady_bit_speed_min[0] > 0.01  # free: the bit speed varies
+    with pytest.raises(ValueError, match="torsion = 'clamped'"):
+        simulate(model, [105.0], duration=0.1, torsion="clamped")
+
+
+@pytest.mark.parametrize("rpm", [50.0, 105.0])
+def test_locked_torsion_lateral_response_is_the_linear_steady_orbit(params, rpm):
+    """Wall out of reach, torsion locked: the unbalance load is exactly rho A e Omega^2 e^{j(Omega t + alpha)}
+    (no twist, no torsional speed fluctuation), so the lateral response started on the modal steady orbit
+    of this module stays on it, phase included, at every node; the difference is the central
+    difference's own error, second order in dt (quartered when dt is halved)."""
+    p = _wide_hole_no_bit(params)
+    model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=60)
+    Omega = rpm_to_rad_s(np.array([rpm]))
+    orbit = _steady_orbit(model, Omega)
+    x0 = {f: eta.real for f, (eta, P) in orbit.items()}
+    v0 = {f: (1j * Omega[:, None] * eta).real for f, (eta, P) in orbit.items()}
+    obs_v = np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node + V)[0]
+    obs_w = np.flatnonzero(model.family_all["z"] == DOF_PER_NODE * model.obs_node + W)[0]
+    V_ref = (orbit["y"][0] @ orbit["y"][1][obs_v])[0]
+    W_ref = (orbit["z"][0] @ orbit["z"][1][obs_w])[0]
+    errors = []
+    for dt in (0.01, 0.005):
+        res = simulate(model, [rpm], duration=20.0, dt=dt, output_dt=dt, torsion="locked",
+                       initial_displacement=x0, initial_velocity=v0)
+        assert not res.contact_any.any()
+        ref = np.exp(1j * Omega[0] * res.t)
+        err = np.hypot(res.v_obs[0] - (V_ref * ref).real, res.w_obs[0] - (W_ref * ref).real).max()
+        errors.append(err / abs(V_ref))
+    assert errors[0] < 0.01, errors
+    assert errors[1] < 0.35 * errors[0], errors  # second order: the scheme's error, not a model difference

@@ -16,6 +16,7 @@ import numpy as np
 
 from .config import ConfigError, OneLineParser, load_model, one_line_warning
 from .damping import MODELS
+from .integrator import TORSION_MODES
 
 
 def _modal(args) -> int:
@@ -61,7 +62,8 @@ def _simulate(args) -> int:
                           f"every DOF (drop --modes, or use --model reduced)")
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
-    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
+    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start,
+                   torsion=args.torsion)
     reg = model.regime(res)
     out = {
         "wob_kN": args.wob,
@@ -71,6 +73,7 @@ def _simulate(args) -> int:
         "dt": res.dt,
         "duration": args.duration,
         "initial_state": res.initial_state,
+        "torsion": res.torsion,
         "lever_arm": params.contact_lever_arm,
         **reg.member(0),
         "wall_time_s": time.perf_counter() - t0,
@@ -102,7 +105,7 @@ def _map(args) -> int:
     files = []
     for i in range(g.n_shards):
         f = shard_dir / f"shard_{i:03d}.nc"
-        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet)
+        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet, torsion=args.torsion)
         files.append(f)
     gather(files, out=out)
     print(out)
@@ -189,6 +192,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="initial state: rest (every DOF at rest, the top drive at Omega from t = 0) or "
                         "rigid_rotation (the former start: the string turning rigidly at Omega); "
                         "default analysis.initial_state of the model file")
+    s.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
+                   help="free: the torsion is integrated (the model); locked: every torsion DOF held at the top "
+                        "drive's rotation Omega t (no stick-slip, S = 0; the mechanism runs); default free")
     s.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     s.add_argument("--json", action="store_true",
                    help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
@@ -203,6 +209,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
     mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")
+    mp.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
+                    help="free (default) or locked: every torsion DOF held at Omega t (see simulate --torsion)")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["bit_torque", "regularised_sign", "wall_contact"]
+__all__ = ["bit_torque", "contact_kinematics", "regularised_sign", "wall_contact"]
 
 
 def bit_torque(wob, bit_speed, a0: float, a1: float, a2: float, a3: float):
@@ -29,6 +29,21 @@ def bit_torque(wob, bit_speed, a0: float, a1: float, a2: float, a3: float):
 def regularised_sign(slip_velocity, regularisation: float):
     """``tanh(V_r * u)``: the smooth sign of the slip velocity used for friction (Eq. 3.60)."""
     return np.tanh(regularisation * np.asarray(slip_velocity, dtype=float))
+
+
+def contact_kinematics(v, w, vd, wd, phid, clearance, outer_radius, stiffness):
+    """The normal force ``N = k_s max(r - r_c, 0)`` (N), the unit normal ``(n_y, n_z) = (v, w) / r`` and the
+    slip velocity ``u = R_o phi_dot + (v w_dot - w v_dot) / r`` (m/s) at the nodes (Eqs. 3.55, 3.59;
+    :func:`wall_contact` for the conventions)."""
+    v = np.asarray(v, dtype=float)
+    w = np.asarray(w, dtype=float)
+    r = np.hypot(v, w)
+    touching = r > clearance
+    normal = np.where(touching, stiffness * (r - clearance), 0.0)  # N >= 0
+    safe_r = np.where(r > 0.0, r, 1.0)
+    ny, nz = v / safe_r, w / safe_r
+    r_thetadot = (v * wd - w * vd) / safe_r
+    return normal, ny, nz, outer_radius * phid + r_thetadot
 
 
 def wall_contact(v, w, vd, wd, phid, clearance, outer_radius, stiffness, friction, regularisation,
@@ -73,15 +88,7 @@ def wall_contact(v, w, vd, wd, phid, clearance, outer_radius, stiffness, frictio
     The torque on phi is the x-component of ``b x f`` with ``b = R_0 - e``, R_0 the
     contact point relative to the centre (Eqs. 3.61-3.63, docs/model_notes.md row 4).
     """
-    v = np.asarray(v, dtype=float)
-    w = np.asarray(w, dtype=float)
-    r = np.hypot(v, w)
-    touching = r > clearance
-    normal = np.where(touching, stiffness * (r - clearance), 0.0)  # N >= 0
-    safe_r = np.where(r > 0.0, r, 1.0)
-    ny, nz = v / safe_r, w / safe_r
-    r_thetadot = (v * wd - w * vd) / safe_r
-    slip = outer_radius * phid + r_thetadot
+    normal, ny, nz, slip = contact_kinematics(v, w, vd, wd, phid, clearance, outer_radius, stiffness)
     mu_n = friction * normal * regularised_sign(slip, regularisation)
     fy = -normal * ny + mu_n * nz
     fz = -normal * nz - mu_n * ny

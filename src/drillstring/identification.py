@@ -135,9 +135,10 @@ def _points(profile: Profile) -> dict[float, list[float]]:
     return {w: sorted(r) for w, r in sorted(pts.items())}
 
 
-def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
+def run_points(p: ModelParameters, profile: Profile, label: str = "", torsion: str = "free") -> dict:
     """Regimes of the model ``p`` at every claimed case (and its seeded ensemble) and on the coarse map
-    (reduced model, Rayleigh)."""
+    (reduced model, Rayleigh); ``torsion`` ``'locked'`` holds every torsion DOF at Omega t
+    (:data:`drillstring.integrator.TORSION_MODES`)."""
     from .fem import BucklingError
     from .regimes import ensemble_settings, run_ensemble
     from .integrator import simulate
@@ -157,7 +158,8 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
             status = f"buckles at {wob:g} kN: {exc}"
             log.warning("%s: %s", label, status)
             break
-        res = simulate(model, rpms, "rayleigh", duration=duration, output_dt=out_dt, on_divergence="flag")
+        res = simulate(model, rpms, "rayleigh", duration=duration, output_dt=out_dt, on_divergence="flag",
+                       torsion=torsion)
         reg = model.regime(res)
         # the linear check: the steady unbalance orbit without wall, bit torque or start-up transient
         linear = model.steady_unbalance_radius(rpms) / model.r_c[None, :]
@@ -170,10 +172,10 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
         names = [name for name, (w, _) in claimed.items() if w == wob]
         if names:
             runs = run_ensemble(model, [claimed[n][1] for n in names], "rayleigh", **ensemble_settings(profile),
-                                duration=duration, output_dt=out_dt, on_divergence="flag")
+                                duration=duration, output_dt=out_dt, on_divergence="flag", torsion=torsion)
             ensembles.update(zip(names, runs))
         log.info("%s: W_ob %g kN, %d speeds, %.0f s wall", label, wob, len(rpms), time.perf_counter() - t0)
-    return {"status": status, "duration_s": duration, "points": points, "ensembles": ensembles,
+    return {"status": status, "duration_s": duration, "torsion": torsion, "points": points, "ensembles": ensembles,
             "map_wob": list(profile["identification.map_wob"]), "map_rpm": list(profile["identification.map_rpm"]),
             "wall_time_s": time.perf_counter() - t0}
 

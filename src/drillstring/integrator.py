@@ -34,9 +34,13 @@ from .projected_forces import FullVectorForces, RestrictedForces
 from .timedomain import (INITIAL_STATES, BatchOperator, DivergenceError, StabilityError, TimeDomainModel, lower_band,
                          rpm_to_rad_s)
 
-__all__ = ["KERNELS", "CentralDifference", "RunSettings", "SimulationResult", "run_settings", "simulate"]
+__all__ = ["KERNELS", "TORSION_MODES", "CentralDifference", "RunSettings", "SimulationResult", "run_settings", "simulate"]
 
 KERNELS = ("auto", "restricted", "general")
+#: ``free``: the torsion DOF are integrated (the model); ``locked``: every torsion DOF is held at the top
+#: drive's rotation Omega t (the torsion-locked mechanism runs: no stick-slip, S = 0, the lateral
+#: response to a string that turns rigidly at Omega, its contact included)
+TORSION_MODES = ("free", "locked")
 RECORDED_SIGNALS = 4  # bit speed, v and w at the observation node, r / r_c (float64 each, per sample and run)
 MAX_RECORDED_BYTES = 4 * 2**30  # the recorded signals of one call (the bound every rule keeps); maps: 20 MB
 MAX_STEPS = 10**8  # steps of one run (1e8 steps of the full model at dt = 2.5e-4 s: 25,000 s simulated)
@@ -90,6 +94,7 @@ class SimulationResult:
     node_x: np.ndarray = None  # (n_nodes,) node positions (m)
     initial_state: str = "rest"
     metadata: dict = field(default_factory=dict)
+    torsion: str = "free"  # TORSION_MODES
 
     @property
     def omega(self):
@@ -257,7 +262,13 @@ class CentralDifference:
 
     def __init__(self, model: TimeDomainModel, settings: RunSettings, damping="rayleigh",
                  lateral_modal_damping=None, forces: str = "auto", initial_displacement: dict | None = None,
-                 initial_velocity: dict | None = None, damping_form: str = "auto"):
+                 initial_velocity: dict | None = None, damping_form: str = "auto", torsion: str = "free"):
+        if torsion not in TORSION_MODES:
+            raise ConfigError(f"torsion = {torsion!r}: allowed are {list(TORSION_MODES)}")
+        self.locked = torsion == "locked"
+        if self.locked and any("torsion" in (given or {}) for given in (initial_displacement, initial_velocity)):
+            raise ConfigError("torsion = 'locked': holds every torsion DOF at Omega t, so an initial torsion "
+                              "displacement or velocity cannot be given")
         fast_ok = model.geometric is None or model.kind == "full"  # a full model gathers every DOF it needs
         if forces == "auto":
             forces = "restricted" if fast_ok else "general"
@@ -319,7 +330,7 @@ class CentralDifference:
         # x_{-1} = x_0 - dt xd_0 + dt^2/2 a_0, a_0 = M^-1 (F_0 - C xd_0 - K x_0)
         x = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
         xd0 = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
-        if cfg.initial_state == "rest":
+        if cfg.initial_state == "rest" and not self.locked:
             ud_t = -np.outer(Omega, np.ones(tors.dof.size))
             if model.kind == "reduced":
                 ds = model.string
@@ -345,6 +356,8 @@ class CentralDifference:
                 G = G + self.f_top
             a0 = G if model.kind == "reduced" else np.linalg.solve(ops[f].M_dense, G.T).T
             x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
+        if self.locked:  # held at Omega t: zero relative angle and speed, at the step before the start too
+            x_prev["torsion"] = np.zeros_like(x["torsion"])
         self.x, self.x_prev, self.x_new = x, x_prev, None
         self.forces = (RestrictedForces if self.forces_kind == "restricted" else FullVectorForces)(model, Omega, dt)
         if model.kind == "full":
@@ -457,7 +470,18 @@ class CentralDifference:
 
     # ------------------------------------------------------------------ one step
     def step(self, n: int):
-        """Forces at ``t_n``, then ``x_{n+1}``; returns the centred bit speed at ``t_n`` (B,)."""
+        """Forces at ``t_n``, then ``x_{n+1}``; returns the centred bit speed at ``t_n`` (B,).
+
+        With the torsion locked the torsion coordinates of ``x_{n+1}`` are set back to zero (the angle
+        Omega t) after the step, and the bit turns at Omega: the torques on the torsion DOF are then the
+        reactions of the constraint, and only the lateral update of the step stands."""
+        wbit = self._step(n)
+        if self.locked:
+            self.x_new["torsion"].fill(0.0)
+            wbit = self.cfg.Omega.copy()
+        return wbit
+
+    def _step(self, n: int):
         if self.compiled is not None:
             return self._step_banded(n) if "banded" in self.compiled else self._step_compiled(n)
         cfg, ops, model = self.cfg, self.ops, self.model
@@ -532,7 +556,8 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
               output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
               on_divergence: str = "raise", progress=None, check_every: int = 100,
               initial_state: str | None = None, initial_displacement: dict | None = None,
-              initial_velocity: dict | None = None, kernel: str = "auto", damping_form: str = "auto") -> SimulationResult:
+              initial_velocity: dict | None = None, kernel: str = "auto", damping_form: str = "auto",
+              torsion: str = "free") -> SimulationResult:
     """Integrate a batch of drilling conditions with central differences.
 
     Parameters
@@ -574,13 +599,18 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         Full model: the banded ``b1 M + b2 K`` where the law allows it and a banded solve of the step
         (``'auto'``), or every family's damping and ``A^-1`` dense (``'spectral'``, for comparison); see
         :meth:`drillstring.timedomain.TimeDomainModel.damping_operators`.
+    torsion : {'free', 'locked'}
+        ``'locked'`` holds every torsion DOF at the top drive's rotation Omega t from t = 0 (the torsional
+        part of ``initial_state`` is then void): no stick-slip, the bit speed is Omega and S = 0; the
+        lateral response, its unbalance (with phi_dot = Omega, phi_ddot = 0) and wall contact (with
+        friction at phi_dot = Omega) are those of a string turning rigidly (:data:`TORSION_MODES`).
     """
     t_wall = time.perf_counter()
     cfg = run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
     rpm, B, dt, n_steps = cfg.rpm, cfg.B, cfg.dt, cfg.n_steps
     integ = CentralDifference(model, cfg, damping, lateral_modal_damping, forces=kernel,
                               initial_displacement=initial_displacement, initial_velocity=initial_velocity,
-                              damping_form=damping_form).setup()
+                              damping_form=damping_form, torsion=torsion).setup()
     names = integ.names
     diverged = np.zeros(B, bool)
     diverged_t = np.full(B, np.nan)
@@ -631,5 +661,5 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         first_contact_time=ind.first_contact, contact_nodes_steady=ind.contact_nodes,
         contact_observation=ind.contact_nodes[:, obs].copy(), steady_radial_ratio_obs=ind.r_obs_steady,
         node_x=model.string.mesh.nodes.copy(), initial_state=cfg.initial_state,
-        metadata={"kernel": integ.forces_kind},
+        metadata={"kernel": integ.forces_kind}, torsion=torsion,
     )

@@ -125,10 +125,12 @@ def _attrs(params: ModelParameters, profile: Profile, **extra) -> dict:
 
 
 def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: int, out: Path | None = None,
-              wob_per_shard: int | None = None, progress: bool = True, modes=None):
+              wob_per_shard: int | None = None, progress: bool = True, modes=None, torsion: str = "free"):
     """Simulate every point of one shard for one damping model; return (and write) an xarray Dataset.
 
-    ``modes`` (a :class:`~drillstring.modal.ModeStore`) gives the modes of each W_ob; solved here when None."""
+    ``modes`` (a :class:`~drillstring.modal.ModeStore`) gives the modes of each W_ob; solved here when None.
+    ``torsion``: ``'free'`` (the model) or ``'locked'`` (every torsion DOF held at Omega t, the mechanism
+    runs; :data:`drillstring.integrator.TORSION_MODES`), recorded in the ``torsion`` attribute."""
     import xarray as xr
 
 
@@ -158,7 +160,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
                 last[0] = n
 
         res = simulate(model, g.rpm, damping, duration=duration, output_dt=maps["output_interval"],
-                       on_divergence="flag", progress=report)
+                       on_divergence="flag", progress=report, torsion=torsion)
         if bar is not None:
             bar.update(int(round(duration / res.dt)) - last[0])
         reg = model.regime(res)
@@ -193,7 +195,7 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
                 "x": ("x", node_x, {"units": "m", "long_name": "node position below the top drive"})},
         attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
                      dt_s=params.analysis["time_step_reduced"], n_modes=int(params.analysis["reduced_modes"]),
-                     wall_time_s=time.perf_counter() - t0),
+                     torsion=torsion, wall_time_s=time.perf_counter() - t0),
     )
     if out is not None:
         write_dataset(ds, out)
@@ -210,7 +212,7 @@ def write_dataset(ds, out: Path) -> Path:
 # What makes a shard foreign.  The code version is recorded, not enforced: shards computed
 # before and after an edit that does not touch the numbers (a docstring, a log line) belong
 # together; the gathered map lists every code version that contributed.
-IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "damping", "n_shards")
+IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "damping", "n_shards", "torsion")
 
 
 def gather(shard_files, out: Path | None = None):
@@ -381,7 +383,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
                 "sample": np.arange(N)},
         attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
                      dispersion=delta, seed=seed, samples=N, germs=sharing, n_modes=int(params.analysis["reduced_modes"]),
-                     wall_time_s=time.perf_counter() - t0),
+                     torsion=torsion, wall_time_s=time.perf_counter() - t0),
     )
     if out is not None:
         write_dataset(ds, out)

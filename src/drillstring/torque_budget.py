@@ -30,7 +30,7 @@ import numpy as np
 
 from .damping import torsional_damping_matrix
 from .fem import DOF_PER_NODE, PHI, V, W
-from .forces import bit_torque, wall_contact
+from .forces import bit_torque, contact_kinematics, wall_contact
 from .regimes import severity_index
 from .integrator import CentralDifference, run_settings
 from .timedomain import TimeDomainModel
@@ -91,6 +91,40 @@ def _physical(model: TimeDomainModel, x: dict) -> np.ndarray:
 CHUNK_STEPS = 500
 
 
+def _nodal_torques(model: TimeDomainModel, win: SteadyWindow, a: int, b: int) -> dict:
+    """The torques (N m) of every term on every node at steps ``a .. b - 1`` of the window (``a >= 2`` or the
+    missing history taken as zero velocity and acceleration), (b - a, n_nodes) each: ``contact`` (the
+    applied torque), ``friction`` (lever arm R_0 alone), ``coulomb``, ``unbalance``, with the normal force
+    ``normal`` (N) and the slip velocity ``slip`` (m/s) the friction was evaluated at."""
+    p, dt = model.params, win.dt
+    lo = max(a - 2, 0)
+    q_all = _physical(model, {f: x[lo:b] for f, x in win.x.items()})
+    k = a - lo  # rows of history before step a
+    q = q_all[k:]
+    qd = np.zeros_like(q)
+    if k >= 1:
+        qd[:] = (q - q_all[k - 1:-1]) / dt
+    qdd = np.zeros_like(q)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
+    if k >= 2:
+        qdd[:] = (q - 2.0 * q_all[k - 1:-1] + q_all[k - 2:-2]) / dt**2
+    theta = win.Omega * win.t[a:b]
+    v, w = q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE]
+    vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
+    phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
+    phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
+    ey, ez = model.contact_eccentricity(phi_abs)
+    args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
+    out = {"contact": wall_contact(*args, p.friction_regularisation, ey, ez)[2],
+           "friction": wall_contact(*args, p.friction_regularisation)[2],  # lever arm R_0 alone
+           "coulomb": wall_contact(*args, COULOMB)[2]}
+    out["normal"], _, _, out["slip"] = contact_kinematics(*args[:-1])
+    unb = np.zeros_like(q)
+    qd[:, PHI::DOF_PER_NODE] = phid_abs  # the unbalance needs the absolute speed
+    model.eccentric.add_forces(q, qd, qdd, theta, unb)
+    out["unbalance"] = unb[:, PHI::DOF_PER_NODE]
+    return out
+
+
 def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_STEPS) -> dict:
     """Torques (N m) at every step of the window proper, summed over the nodes, by term (module docstring).
 
@@ -101,7 +135,7 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
     (T', n_nodes), and ``t``.  The steps are taken ``chunk`` at a time, so the memory does not grow
     with the window.
     """
-    p, dt, s = model.params, win.dt, win.start
+    p, s = model.params, win.start
     T = win.t.size
     nodes = model.string.mesh.n_nodes
     contact = np.zeros((T - s, nodes))
@@ -110,31 +144,10 @@ def torque_budget(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_
     unbalance = np.zeros_like(contact)
     for a in range(s, T, chunk):
         b = min(a + chunk, T)
-        lo = max(a - 2, 0)
-        q_all = _physical(model, {f: x[lo:b] for f, x in win.x.items()})
-        k = a - lo  # rows of history before step a
-        q = q_all[k:]
-        qd = np.zeros_like(q)
-        if k >= 1:
-            qd[:] = (q - q_all[k - 1:-1]) / dt
-        qdd = np.zeros_like(q)  # at step n the kernel uses (q_n - 2 q_{n-1} + q_{n-2}) / dt^2
-        if k >= 2:
-            qdd[:] = (q - 2.0 * q_all[k - 1:-1] + q_all[k - 2:-2]) / dt**2
-        theta = win.Omega * win.t[a:b]
-        v, w = q[:, V::DOF_PER_NODE], q[:, W::DOF_PER_NODE]
-        vd, wd = qd[:, V::DOF_PER_NODE], qd[:, W::DOF_PER_NODE]
-        phi_abs = q[:, PHI::DOF_PER_NODE] + theta[:, None]
-        phid_abs = qd[:, PHI::DOF_PER_NODE] + win.Omega
-        ey, ez = model.contact_eccentricity(phi_abs)
-        args = (v, w, vd, wd, phid_abs, model.r_c, model.R_o, p.contact_stiffness, p.friction_coefficient)
+        nt = _nodal_torques(model, win, a, b)
         rows = slice(a - s, b - s)
-        contact[rows] = wall_contact(*args, p.friction_regularisation, ey, ez)[2]
-        friction[rows] = wall_contact(*args, p.friction_regularisation)[2]  # lever arm R_0 alone
-        coulomb[rows] = wall_contact(*args, COULOMB)[2]
-        unb = np.zeros_like(q)
-        qd[:, PHI::DOF_PER_NODE] = phid_abs  # the unbalance needs the absolute speed
-        model.eccentric.add_forces(q, qd, qdd, theta, unb)
-        unbalance[rows] = unb[:, PHI::DOF_PER_NODE]
+        contact[rows], friction[rows], coulomb[rows], unbalance[rows] = (
+            nt["contact"], nt["friction"], nt["coulomb"], nt["unbalance"])
     br = p.bit_rock
     return {
         "t": win.t[s:],
