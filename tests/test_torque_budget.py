@@ -115,3 +115,41 @@ def test_band_rms_is_parseval():
     assert r["mid"] == pytest.approx(3.0 / np.sqrt(2), rel=1e-12)
     assert r["high"] == pytest.approx(0.5 / np.sqrt(2), rel=1e-12)
     assert np.sqrt(sum(v**2 for v in r.values())) == pytest.approx(np.std(a), rel=1e-12)
+
+
+@pytest.mark.parametrize("regularisation", [1.0e4, 1.0])
+def test_energy_balance_closes_to_round_off(regularisation):
+    """Every step of a run with contact (narrow hole, the first contact after 2 s): the powers of the bit,
+    the friction's Coulomb and regularisation parts, the eccentric arm, the unbalance, the damping and the
+    top drive add up to the rate of the scheme's discrete energy (kinetic at n +- 1/2 plus
+    1/2 x_n K x_{n+1}) to round-off, and the terms other than the constant load's to the rate of the
+    oscillation energy about the static twist.  The identity is the central-difference step itself, so a
+    force missing from the budget, a term evaluated at another state or a speed other than the centred
+    one breaks it.  V_r = 1 s/m makes the regularisation part a sizeable term."""
+    from drillstring.torque_budget import POWER_TERMS, STATIC_TERMS, energy_balance, energy_windows
+
+    p = load_model().replace_value("borehole.diameter", 0.30).replace_value("contact.friction_regularisation",
+                                                                            regularisation)
+    model = TimeDomainModel(p, "n", 160e3, kind="reduced", n_modes=60)
+    win = record_window(model, 105.0, "rayleigh", duration=15.0, steady_fraction=1.0)
+    eb = energy_balance(model, win)
+    P = eb["power"]
+    scale = sum(np.abs(P[k]) for k in POWER_TERMS)
+    total = (eb["kinetic_after"] + eb["strain_after"] - eb["kinetic_before"] - eb["strain_before"]) / eb["dt"]
+    np.testing.assert_array_less(np.abs(total - sum(P[k] for k in POWER_TERMS)), 1e-9 * scale + 1e-9)
+    osc = (eb["kinetic_after"] + eb["oscillation_strain_after"] - eb["kinetic_before"]
+           - eb["oscillation_strain_before"]) / eb["dt"]
+    np.testing.assert_array_less(np.abs(osc - sum(P[k] for k in POWER_TERMS if k not in STATIC_TERMS)),
+                                 1e-9 * scale + 1e-9)
+    assert 1.0 < eb["first_contact_s"] < 10.0
+    windows = energy_windows(eb, bin_s=5.0)
+    assert windows[0]["t1"] == pytest.approx(eb["first_contact_s"]) and windows[0]["work_J"]["coulomb"] == 0.0
+    after = windows[1:]
+    for k in ("bit", "coulomb", "eccentric_arm", "unbalance", "damping"):
+        assert max(abs(w["work_J"][k]) for w in after) > 1e-3 * after[0]["work_scale_J"], k  # every term acts
+    assert all(w["work_J"]["damping"] < 0 for w in windows)  # structural damping only dissipates
+    assert all(w["slip_dissipation_W"] >= 0 for w in windows)  # friction only dissipates in the slip
+    reg = max(abs(w["work_J"]["regularisation"]) for w in after) / max(abs(w["work_J"]["coulomb"]) for w in after)
+    assert (reg > 0.05) if regularisation == 1.0 else (reg < 0.01), reg
+    for w in windows:
+        assert abs(w["residual_J"]) < 1e-9 * w["work_scale_J"] and abs(w["oscillation_residual_J"]) < 1e-9 * w["work_scale_J"]

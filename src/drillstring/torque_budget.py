@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .config import ConfigError
 from .damping import torsional_damping_matrix
 from .fem import DOF_PER_NODE, PHI, V, W
 from .forces import bit_torque, contact_kinematics, wall_contact
@@ -35,8 +36,8 @@ from .regimes import severity_index
 from .integrator import CentralDifference, run_settings
 from .timedomain import TimeDomainModel
 
-__all__ = ["LINEAR_CHECK_FRACTION", "SteadyWindow", "band_rms", "budget_summary", "frequency_bands", "linear_bit_response",
-           "record_window", "torque_budget"]
+__all__ = ["LINEAR_CHECK_FRACTION", "POWER_TERMS", "STATIC_TERMS", "SteadyWindow", "band_rms", "budget_summary", "energy_balance",
+           "energy_windows", "frequency_bands", "linear_bit_response", "record_window", "torque_budget"]
 
 #: share of the run the budget and the linear check use (its end): longer than the claims' steady 20 %
 #: so that the first torsional mode (0.15 Hz, period 6.5 s) has some eight periods in the window of a 100 s run
@@ -280,4 +281,175 @@ def budget_summary(model: TimeDomainModel, win: SteadyWindow, target_severity: f
         else:  # no contact in the window: no contact torque to scale
             out["needed"] = {"target_S": float(target_severity), "scale_of_contact_torque": None,
                              "contact_rms_fluctuation_Nm": None, "contact_band_rms_Nm": None}
+    return out
+
+
+# ------------------------------------------------------------------ torsional energy balance
+#: the power terms of :func:`energy_balance`, in the order they are reported
+POWER_TERMS = ("bit", "coulomb", "regularisation", "eccentric_arm", "unbalance", "damping", "bit_mean", "top_drive")
+#: the terms of the constant load (the bit torque at Omega and the top drive's): their work is that of the
+#: static twist, absorbed by the strain energy about it (:func:`energy_balance`)
+STATIC_TERMS = ("bit_mean", "top_drive")
+
+
+def energy_balance(model: TimeDomainModel, win: SteadyWindow, chunk: int = CHUNK_STEPS) -> dict:
+    """The torsional energy balance of a run, step by step, in the discrete form the scheme conserves.
+
+    Frame: the torsion coordinates of the integrator, relative to the top drive's rotation Omega t.  The
+    top DOF is at rest in that frame, so the constraint that drives it does no work; the torques at the
+    mean speed do none either, and what is left is the energy of the torsional motion about the rigid
+    rotation, the one stick-slip stores.  With ``v_n = (x_{n+1} - x_{n-1}) / (2 dt)`` the centred
+    generalised speed, the step ``M (x_{n+1} - 2 x_n + x_{n-1}) / dt^2 + C v_n + K x_n = F_n`` gives exactly
+
+        ``E_{n+1/2} - E_{n-1/2} = dt v_n . (F_n - C v_n)``,
+        ``E_{n+1/2} = 1/2 (x_{n+1} - x_n)^T M (x_{n+1} - x_n) / dt^2 + 1/2 x_n^T K x_{n+1}``
+
+    (kinetic + strain), so the powers ``P_k = v_n . F_k`` of the terms of ``F_n`` and of the damping add up
+    to the energy's rate to round-off.  The terms, each the generalised torque the integrator applied at
+    step ``n`` (:func:`torque_budget`), times the centred nodal speed ``phi_dot`` (relative):
+
+    * ``bit``: ``-(T_bit(w_n) - T_bit(Omega)) (w_n - Omega)``, the bit-rock law at the centred bit speed
+      about its value at Omega (positive where the law's slope is negative: what feeds stick-slip), and
+      ``bit_mean``: ``-T_bit(Omega) (w_n - Omega)``, the constant torque's;
+    * ``coulomb``: ``-mu N R_0 sign(u)`` of every touching node, ``u`` the slip the integrator used;
+    * ``regularisation``: ``-mu N R_0 (tanh(V_r u) - sign(u))``: the deviation of Eq. 3.60's smooth sign
+      from Coulomb's; where a node rolls (``|V_r u| < 1``) it carries the viscous part of the friction and
+      nearly cancels the Coulomb term, which then flips sign with ``u``;
+    * ``eccentric_arm``: the torque of ``-e x f`` (Eq. 3.61's ``b = R_0 - e``; zero with
+      ``contact.lever_arm: geometric_centre``);
+    * ``unbalance``: Eq. 3.44's torque of the eccentric masses;
+    * ``damping``: ``-v C v`` of the structural damping ``b1 M + b2 K`` (Eq. 4.2) on the relative speed;
+    * ``top_drive``: ``v . f_top``, ``f_top = -b1 M 1 Omega`` the structural damping of the rigid rotation
+      (:meth:`TimeDomainModel.topdrive_force`).
+
+    The constant load ``F_s = f_top - T_bit(Omega) e_bit`` (:data:`STATIC_TERMS`) twists the string to
+    ``x_s = K^-1 F_s``; its work is the change of ``x_s^T K x``, a boundary term.  The strain energy about
+    that static twist, ``1/2 (x_n - x_s)^T K (x_{n+1} - x_s)``, with the kinetic energy gives the energy of
+    the torsional oscillation, whose discrete rate is the sum of the other terms, exactly as well.
+
+    The window must hold the whole run or start at least two steps in (``record_window`` with
+    ``steady_fraction=1.0`` records every step); the balance covers steps ``max(start, 2) .. T - 2``.
+    Returns ``t`` (s), ``power`` ``{term: (T'',)}`` (W), the ``kinetic``, ``strain`` and
+    ``oscillation_strain`` (about ``x_s``) energies (J) at ``n - 1/2`` and ``n + 1/2`` of each step
+    (``_before``, ``_after``), the friction's slip dissipation
+    and its viscous estimates per step (:func:`_friction_statistics`), and ``first_contact_s``.
+    """
+    if model.geometric is not None:
+        raise ConfigError("energy_balance: the complete model's geometric forces are not in the balance; use "
+                          "the reduced or the simplified model")
+    p, dt, Omega = model.params, win.dt, win.Omega
+    M, K, C, P, p_bit, _ = _torsion_operators(model)
+    tors = model.families["torsion"]
+    X = win.x["torsion"]
+    n0, T = max(win.start, 2), win.t.size
+    steps = np.arange(n0, T - 1)
+    v = (X[steps + 1] - X[steps - 1]) / (2 * dt)
+    f_top = tors.to_generalised(model.topdrive_force(np.array([Omega])))[0]
+    nodes = model.string.mesh.n_nodes
+    phi_rows = model.family_all["torsion"] // DOF_PER_NODE  # node of each physical torsion row
+    br = p.bit_rock
+    wbit = win.bit_speed[steps]
+    power = {k: np.zeros(steps.size) for k in POWER_TERMS}
+    law = (br["a0"], br["a1"], br["a2"], br["a3"])
+    T_mean = float(bit_torque(model.wob, Omega, *law))
+    bit_speed = v @ p_bit
+    power["bit"] = -(bit_torque(model.wob, wbit, *law) - T_mean) * bit_speed
+    power["bit_mean"] = -T_mean * bit_speed
+    power["damping"] = -np.einsum("ti,ij,tj->t", v, C, v)
+    power["top_drive"] = v @ f_top
+    fric = {k: np.zeros(steps.size) for k in FRICTION_STATISTICS}
+    mu, vr = p.friction_coefficient, p.friction_regularisation
+    for a in range(n0, T - 1, chunk):
+        b = min(a + chunk, T - 1)
+        rows = slice(a - n0, b - n0)
+        nt = _nodal_torques(model, win, a, b)
+        speed = np.zeros((b - a, nodes))  # centred relative speed of every node (the top's is 0)
+        speed[:, phi_rows] = tors.to_physical(v[rows])
+        power["coulomb"][rows] = np.sum(nt["coulomb"] * speed, axis=1)
+        power["regularisation"][rows] = np.sum((nt["friction"] - nt["coulomb"]) * speed, axis=1)
+        power["eccentric_arm"][rows] = np.sum((nt["contact"] - nt["friction"]) * speed, axis=1)
+        power["unbalance"][rows] = np.sum(nt["unbalance"] * speed, axis=1)
+        for k, value in _friction_statistics(nt["normal"], nt["slip"], speed, model.R_o, mu, vr).items():
+            fric[k][rows] = value
+    dX = np.diff(X[n0 - 1:T], axis=0)  # x_{n} - x_{n-1} for n = n0 .. T - 1
+    kin = 0.5 * np.einsum("ti,ij,tj->t", dX, M, dX) / dt**2  # at n - 1/2, n = n0 .. T - 1
+    strain = 0.5 * np.einsum("ti,ij,tj->t", X[n0 - 1:T - 1], K, X[n0:T])
+    x_s = np.linalg.solve(K, f_top - T_mean * p_bit)  # the static twist of the constant load
+    osc = 0.5 * np.einsum("ti,ij,tj->t", X[n0 - 1:T - 1] - x_s, K, X[n0:T] - x_s)
+    touching = fric["touching_nodes"] > 0
+    first = win.t[steps][touching][0] if touching.any() else float("nan")
+    return {"t": win.t[steps], "dt": dt, "power": power,
+            "kinetic_before": kin[:-1], "kinetic_after": kin[1:], "strain_before": strain[:-1], "strain_after": strain[1:],
+            "oscillation_strain_before": osc[:-1], "oscillation_strain_after": osc[1:],
+            "friction": fric, "first_contact_s": float(first)}
+
+
+#: per-step sums over the touching nodes of :func:`_friction_statistics`
+FRICTION_STATISTICS = ("touching_nodes", "slip_dissipation", "viscous_dissipation", "coupler", "coupler_slope",
+                       "rolling_nodes", "speed_squared")
+
+
+def _friction_statistics(normal, slip, speed, R_o, mu: float, vr: float) -> dict:
+    """Sums over the touching nodes at each step, ``(steps, n_nodes)`` inputs: their count; the power the
+    friction dissipates in the slip, ``mu N u tanh(V_r u)`` (W, >= 0: torsion and whirl together), and its
+    viscous form ``mu N V_r u^2`` (equal where the node rolls, ``|V_r u| << 1``); the viscous coupler
+    ``mu N V_r R_o^2`` (N m s, the slope of the friction torque in ``phi_dot`` at ``u = 0``) and the slope
+    at the slip the node has, ``mu N V_r R_o^2 sech^2(V_r u)``; the rolling nodes ``|V_r u| < 1``; and
+    ``phi_dot^2`` (relative, (rad/s)^2), the speed a damper on the node's rotation would act on."""
+    on = normal > 0
+    x = vr * slip
+    coupler = mu * normal * vr * R_o**2
+    return {"touching_nodes": on.sum(axis=1), "slip_dissipation": np.sum(mu * normal * slip * np.tanh(x), axis=1),
+            "viscous_dissipation": np.sum(mu * normal * vr * slip**2, axis=1), "coupler": coupler.sum(axis=1),
+            "coupler_slope": np.sum(coupler / np.cosh(np.clip(x, -700, 700)) ** 2, axis=1),
+            "rolling_nodes": np.sum(on & (np.abs(x) < 1.0), axis=1), "speed_squared": np.sum(on * speed**2, axis=1)}
+
+
+def energy_windows(balance: dict, bin_s: float = 10.0) -> list[dict]:
+    """The balance of :func:`energy_balance` over windows: before the first contact, then consecutive
+    windows of ``bin_s`` from it.  Each: ``t0``, ``t1`` (s), the work of every term (J, ``dt`` times the
+    sum of its power), the change of the kinetic, strain and oscillation strain energy (J), the closures
+    ``residual_J`` (change of the energy minus the total work) and ``oscillation_residual_J`` (change of the
+    oscillation energy minus the work of the terms other than :data:`STATIC_TERMS`), their scale
+    ``work_scale_J`` (the sum of the terms' absolute work), the mean power of every term (W) and the friction's statistics (:func:`_friction_statistics`),
+    averaged over the steps: ``touching_share`` (steps with contact), ``mean_coupler_Nms`` (the coupler
+    ``mu N V_r R_o^2`` per touching node), ``mean_coupler_slope_Nms`` (its slope at the actual slip),
+    ``rolling_share`` (touching node-steps with ``|V_r u| < 1``), ``slip_dissipation_W`` and
+    ``viscous_dissipation_W``, and ``friction_damping_Nms``: the torsional damping the friction acts as,
+    minus its torsion power (Coulomb + regularisation) over ``sum phi_dot^2`` of the touching nodes."""
+    t, dt = balance["t"], balance["dt"]
+    tc = balance["first_contact_s"]
+    edges = [t[0]] + ([tc] if np.isfinite(tc) else [])
+    while np.isfinite(tc) and edges[-1] + 1e-9 < t[-1] + dt:
+        edges.append(edges[-1] + bin_s)
+    edges[-1] = min(edges[-1], t[-1] + dt)
+    out = []
+    for t0, t1 in zip(edges[:-1], edges[1:]):
+        sel = np.flatnonzero((t >= t0 - 1e-9) & (t < t1 - 1e-9))
+        if sel.size == 0:
+            continue
+        first, last = sel[0], sel[-1]
+        work = {k: float(dt * balance["power"][k][sel].sum()) for k in POWER_TERMS}
+        d_kin = float(balance["kinetic_after"][last] - balance["kinetic_before"][first])
+        d_strain = float(balance["strain_after"][last] - balance["strain_before"][first])
+        d_osc = float(balance["oscillation_strain_after"][last] - balance["oscillation_strain_before"][first])
+        fr = {k: balance["friction"][k][sel] for k in FRICTION_STATISTICS}
+        node_steps = fr["touching_nodes"].sum()
+        torsion_friction = balance["power"]["coulomb"][sel] + balance["power"]["regularisation"][sel]
+        out.append({
+            "t0": float(t[first]), "t1": float(t[last] + dt), "work_J": work,
+            "kinetic_change_J": d_kin, "strain_change_J": d_strain, "oscillation_strain_change_J": d_osc,
+            "residual_J": d_kin + d_strain - sum(work.values()),
+            "oscillation_residual_J": d_kin + d_osc - sum(w for k, w in work.items() if k not in STATIC_TERMS), "work_scale_J": float(sum(abs(w) for w in work.values())),
+            "mean_power_W": {k: w / (sel.size * dt) for k, w in work.items()},
+            "touching_share": float(np.mean(fr["touching_nodes"] > 0)),
+            "mean_touching_nodes": float(np.mean(fr["touching_nodes"])),
+            "mean_coupler_Nms": float(fr["coupler"].sum() / node_steps) if node_steps else float("nan"),
+            "mean_coupler_slope_Nms": float(fr["coupler_slope"].sum() / node_steps) if node_steps else float("nan"),
+            "rolling_share": float(fr["rolling_nodes"].sum() / node_steps) if node_steps else float("nan"),
+            "slip_dissipation_W": float(fr["slip_dissipation"].mean()),
+            "viscous_dissipation_W": float(fr["viscous_dissipation"].mean()),
+            "friction_damping_Nms": (float(-torsion_friction.sum() / fr["speed_squared"].sum())
+                                     if fr["speed_squared"].sum() > 0 else float("nan")),
+        })
     return out
