@@ -407,7 +407,7 @@ def _friction_statistics(normal, slip, speed, R_o, mu: float, vr: float) -> dict
 
 def energy_windows(balance: dict, bin_s: float = 10.0) -> list[dict]:
     """The balance of :func:`energy_balance` over windows: before the first contact, then consecutive
-    windows of ``bin_s`` from it.  Each: ``t0``, ``t1`` (s), the work of every term (J, ``dt`` times the
+    windows of ``bin_s`` from it (from the start where nothing touches).  Each: ``t0``, ``t1`` (s), the work of every term (J, ``dt`` times the
     sum of its power), the change of the kinetic, strain and oscillation strain energy (J), the closures
     ``residual_J`` (change of the energy minus the total work) and ``oscillation_residual_J`` (change of the
     oscillation energy minus the work of the terms other than :data:`STATIC_TERMS`), their scale
@@ -419,8 +419,8 @@ def energy_windows(balance: dict, bin_s: float = 10.0) -> list[dict]:
     minus its torsion power (Coulomb + regularisation) over ``sum phi_dot^2`` of the touching nodes."""
     t, dt = balance["t"], balance["dt"]
     tc = balance["first_contact_s"]
-    edges = [t[0]] + ([tc] if np.isfinite(tc) else [])
-    while np.isfinite(tc) and edges[-1] + 1e-9 < t[-1] + dt:
+    edges = [t[0]] + ([tc] if np.isfinite(tc) and tc > t[0] else [])
+    while edges[-1] + 1e-9 < t[-1] + dt:
         edges.append(edges[-1] + bin_s)
     edges[-1] = min(edges[-1], t[-1] + dt)
     out = []
