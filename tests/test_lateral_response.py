@@ -226,6 +226,13 @@ def test_library_steady_orbit_equals_independent_closed_form(params, kind):
         ref = np.zeros_like(nodal)
         ref[:, model.family_all[fam][rows] // DOF_PER_NODE] = (eta @ P.T)[:, rows]
         np.testing.assert_allclose(nodal, ref, rtol=1e-8, atol=1e-12 * np.abs(ref).max())
+    if kind == "reduced":  # the state on that orbit at t = 0, in generalised coordinates
+        x0, v0 = model.steady_unbalance_state(rpm)
+        for fam in ("y", "z"):
+            eta = orbit[fam][0]
+            np.testing.assert_allclose(x0[fam], eta.real, rtol=1e-8, atol=1e-12 * np.abs(eta).max())
+            np.testing.assert_allclose(v0[fam], (1j * rpm_to_rad_s(rpm)[:, None] * eta).real, rtol=1e-8,
+                                       atol=1e-12 * np.abs(eta).max() * rpm_to_rad_s(rpm).max())
     # a symmetric string whirls on circles: W = -j V, so the radius is |V|
     r = model.steady_unbalance_radius(rpm)
     np.testing.assert_allclose(r, np.abs(Vn), rtol=1e-6, atol=1e-12)

@@ -112,6 +112,35 @@ def _map(args) -> int:
     return 0
 
 
+def _mechanisms(args) -> int:
+    from pathlib import Path
+
+    from .config import load_profile
+    from .mechanisms import classify, free_runs_from_map
+    from .provenance import stamp, write_json
+
+    params = load_model(args.config)
+    profile = load_profile(args.profile)
+    maps = profile["maps"]
+    grid, duration, free = maps, args.duration if args.duration is not None else float(maps["duration"]), None
+    if args.map is not None:  # the map's grid and duration
+        if args.duration is not None:
+            raise ConfigError(f"--duration = {args.duration:g}: the runs take the map's duration with --map; drop one")
+        grid = free_runs_from_map(args.map, params, args.damping)
+        free, duration = grid["rows"], grid["duration_s"]
+    wob = args.wob if args.wob is not None else list(grid["wob"])
+    rpm = args.rpm if args.rpm is not None else list(grid["rpm"])
+    out = Path(args.out) if args.out is not None else (Path("results") / profile.name / "mechanisms"
+                                                        / f"mechanisms_{args.damping}.json")
+    _check_writable(out, "--out")
+    log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    result = classify(params, wob, rpm, duration, mesh=profile["mesh.simulation"], damping=args.damping,
+                      output_dt=maps["output_interval"], free=free, no_wall=not args.no_wall_skip, log=log)
+    write_json(out, result, stamp(params, profile, damping=args.damping, map=args.map))
+    print(out)
+    return 0
+
+
 def _check_writable(path, option: str) -> None:
     """Refuse an output path that cannot be written before any computing starts."""
     import tempfile
@@ -214,6 +243,25 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)
+
+    mc = sub.add_parser("mechanisms", help="classify the map's contact and backward whirl by locking the torsion",
+                        description="Re-run every point of a dynamic map that touches the wall or whirls backward with "
+                                    "the torsion locked, and classify it: stick-slip-driven, resonance-driven or other "
+                                    "(issue 38; drillstring.mechanisms).")
+    mc.add_argument("--damping", choices=list(MODELS), default="rayleigh", help="lateral damping model (default rayleigh)")
+    mc.add_argument("--profile", default="quick", help="workflow profile with the map's grid and duration (default quick)")
+    mc.add_argument("--map", default=None, help="the map file of the free runs (drillstring map); run here when left out")
+    mc.add_argument("--wob", type=_positive(float, "--wob"), nargs="+", default=None,
+                    help="weights on bit in kN (default: the profile's maps.wob)")
+    mc.add_argument("--rpm", type=_positive(float, "--rpm"), nargs="+", default=None,
+                    help="top-drive speeds in rpm (default: the profile's maps.rpm)")
+    mc.add_argument("--duration", type=_positive(float, "--duration"), default=None,
+                    help="simulated time in s (default: the profile's maps.duration)")
+    mc.add_argument("--no-wall-skip", action="store_true", help="skip the runs without the wall (no impact_severity)")
+    mc.add_argument("--out", default=None, help="result file (default results/<profile>/mechanisms/mechanisms_<damping>.json)")
+    mc.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    mc.add_argument("--quiet", action="store_true", help="no progress lines")
+    mc.set_defaults(func=_mechanisms)
     return p
 
 

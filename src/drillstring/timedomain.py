@@ -405,23 +405,43 @@ class TimeDomainModel:
         model, every mode of a full one.  Returns the complex amplitudes ``(V, W)`` of v and w at every
         node, shape (B, n_nodes) each; the orbit of a node is ``Re((V, W) exp(j Omega t))``.
         """
-        Omega = rpm_to_rad_s(np.atleast_1d(rpm))
-        loads = self.unbalance_load()
         n_nodes = self.string.mesh.n_nodes
+        modal = self._steady_unbalance_modal(rpm, damping)
         out = {}
         for f, comp in (("y", V), ("z", W)):
+            eta, P = modal[f]
+            phys = eta @ P.T  # (B, n_family_dof)
+            nodal = np.zeros((eta.shape[0], n_nodes), complex)
+            rows = np.flatnonzero(self.family_all[f] % DOF_PER_NODE == comp)
+            nodal[:, self.family_all[f][rows] // DOF_PER_NODE] = phys[:, rows]
+            out[f] = nodal
+        return out["y"], out["z"]
+
+    def _steady_unbalance_modal(self, rpm, damping: str) -> dict:
+        """``{family: (eta, P)}`` of :meth:`steady_unbalance_orbit`: the complex modal amplitudes (B, m) of the
+        lateral families and their mode matrices."""
+        Omega = rpm_to_rad_s(np.atleast_1d(rpm))
+        loads = self.unbalance_load()
+        out = {}
+        for f in ("y", "z"):
             fam = self.families[f]
             P = fam.P if fam.P is not None else self.modal.families[f].shapes
             om = fam.omega
             c = damping_model(self.params, damping, self.omega_1).modal_damping(om, f"the {f} family")
             modal_f = P.T @ loads[f][self.family_all[f]]
-            eta = Omega[:, None] ** 2 * modal_f / (om**2 - Omega[:, None] ** 2 + 1j * Omega[:, None] * c)
-            phys = eta @ P.T  # (B, n_family_dof)
-            nodal = np.zeros((Omega.size, n_nodes), complex)
-            rows = np.flatnonzero(self.family_all[f] % DOF_PER_NODE == comp)
-            nodal[:, self.family_all[f][rows] // DOF_PER_NODE] = phys[:, rows]
-            out[f] = nodal
-        return out["y"], out["z"]
+            out[f] = (Omega[:, None] ** 2 * modal_f / (om**2 - Omega[:, None] ** 2 + 1j * Omega[:, None] * c), P)
+        return out
+
+    def steady_unbalance_state(self, rpm, damping: str = "rayleigh") -> tuple[dict, dict]:
+        """The state at t = 0 on the linear steady unbalance orbit (:meth:`steady_unbalance_orbit`) of a reduced
+        model: ``(initial_displacement, initial_velocity)`` of :func:`drillstring.integrator.simulate`,
+        generalised coordinates ``{"y": (B, n_y), "z": (B, n_z)}`` (``Re eta``, ``Re(j Omega eta)``)."""
+        if self.kind != "reduced":
+            raise ConfigError(f"steady_unbalance_state needs a reduced model (kind = {self.kind!r})")
+        Omega = rpm_to_rad_s(np.atleast_1d(rpm))
+        modal = self._steady_unbalance_modal(rpm, damping)
+        return ({f: eta.real for f, (eta, _) in modal.items()},
+                {f: (1j * Omega[:, None] * eta).real for f, (eta, _) in modal.items()})
 
     def steady_unbalance_radius(self, rpm, damping: str = "rayleigh"):
         """Largest radial excursion of each node on the linear steady orbit, (B, n_nodes) in m.
