@@ -58,6 +58,7 @@ POINT_FIELDS = {
     "linear_radial_over_clearance": "largest r / r_c of the linear steady unbalance orbit",
     "no_wall_severity_index": "S of the same point without the wall",
     "no_wall_backward_whirl": "the run without the wall whirls backward",
+    "no_wall_severe": "S of the run without the wall exceeds analysis.severity_threshold: stick-slip without impacts",
     "impact_severity": "severity_index - no_wall_severity_index: the severity the impacts add",
     "mechanism": "stick_slip_driven, resonance_driven or other (module docstring)",
     "mechanism_from_orbit": "the same rule with the locked run started on the linear steady orbit",
@@ -182,7 +183,8 @@ def classify(params: ModelParameters, wob_kN, rpm, duration: float, mesh: str = 
                    "self_sustained": bool((contact and lc and not oc) or (backward and lb and not ob)),
                    "linear_radial_over_clearance": float(linear[i]),
                    "no_wall_severity_index": float(open_hole.severity_index[j]) if open_hole else float("nan"),
-                   "no_wall_backward_whirl": bool(open_hole.backward_whirl[j]) if open_hole else None}
+                   "no_wall_backward_whirl": bool(open_hole.backward_whirl[j]) if open_hole else None,
+                   "no_wall_severe": bool(open_hole.severe[j]) if open_hole else None}
             rec["impact_severity"] = S - rec["no_wall_severity_index"]
             rec["mechanism"] = classify_point(contact, backward, lc, lb, float(linear[i]))
             rec["mechanism_from_orbit"] = classify_point(contact, backward, oc, ob, float(linear[i]))
@@ -197,7 +199,8 @@ def classify(params: ModelParameters, wob_kN, rpm, duration: float, mesh: str = 
 
 def band_shares(points: list[dict], bands=SPEED_BANDS, key: str = "mechanism") -> dict:
     """Per speed band ``'lo-hi'``: the flagged points, and each class's count and share of them (the class in
-    ``key``: ``mechanism`` or ``mechanism_from_orbit``), and the self-sustained ones."""
+    ``key``: ``mechanism`` or ``mechanism_from_orbit``), the self-sustained ones and those in stick-slip
+    without the wall (``no_wall_severe``)."""
     out = {}
     for lo, hi in bands:
         name = f"{lo:g}-{hi:g}"
@@ -208,5 +211,6 @@ def band_shares(points: list[dict], bands=SPEED_BANDS, key: str = "mechanism") -
             return {"count": hits, "share": hits / n if n else float("nan")}
 
         out[name] = {"flagged": n, **{c: entry(sum(p[key] == c for p in mine)) for c in CLASSES},
-                     "self_sustained": entry(sum(p["self_sustained"] for p in mine))}
+                     "self_sustained": entry(sum(p["self_sustained"] for p in mine)),
+                     "no_wall_severe": entry(sum(bool(p["no_wall_severe"]) for p in mine))}
     return out
