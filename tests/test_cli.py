@@ -212,6 +212,27 @@ def test_cli_simulate_json():
     assert out["dt"] == 0.01 and out["rpm"] == 40 and out["wob_kN"] == 220
 
 
+def test_cli_simulate_torsion_locked_has_no_severity():
+    """--torsion locked holds every torsion DOF at Omega t: S is exactly 0 (the default is free)."""
+    args = ("simulate", "--wob", "220", "--rpm", "60", "--mesh", "n", "--modes", "60", "--duration", "5", "--json")
+    locked, free = (_cli_simulate(*args, *extra) for extra in (("--torsion", "locked"), ()))
+    assert locked.returncode == 0 and free.returncode == 0, (locked.stderr, free.stderr)
+    locked, free = json.loads(locked.stdout), json.loads(free.stdout)
+    assert locked["torsion"] == "locked" and locked["severity_index"] == 0.0
+    assert free["torsion"] == "free" and free["severity_index"] > 0.1  # the start-up of the torsion (0.37)
+
+
+def test_cli_mechanisms_writes_its_points_and_refuses_a_missing_map(tmp_path):
+    out = tmp_path / "mech.json"
+    proc = _cli_simulate("mechanisms", "--profile", "quick", "--wob", "220", "--rpm", "60", "--duration", "3",
+                         "--out", str(out), "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads(out.read_text())
+    assert doc["counts"]["points"] == 1 and doc["metadata"]["profile"] == "quick" and "points" in doc
+    proc = _cli_simulate("mechanisms", "--map", str(tmp_path / "none.nc"), "--out", str(out))
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1 and "no such file" in proc.stderr
+
+
 def test_cli_unstable_dt_fails_with_message():
     proc = _cli_simulate("simulate", "--mesh", "n", "--modes", "100", "--duration", "1", "--dt", "1")
     assert proc.returncode != 0
