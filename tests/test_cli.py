@@ -222,6 +222,17 @@ def test_cli_simulate_torsion_locked_has_no_severity():
     assert free["torsion"] == "free" and free["severity_index"] > 0.1  # the start-up of the torsion (0.37)
 
 
+def test_cli_energy_windows_close():
+    """drillstring energy: the windows of the balance, each closing to round-off (tests/test_torque_budget.py)."""
+    proc = _cli_simulate("energy", "--wob", "220", "--rpm", "60", "--mesh", "n", "--modes", "60", "--duration", "10",
+                         "--bin", "4", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    assert out["windows"] and out["windows"][-1]["t1"] == pytest.approx(10.0, abs=0.02)
+    for w in out["windows"]:
+        assert abs(w["residual_J"]) < 1e-9 * w["work_scale_J"] and w["severity_index"] >= 0
+
+
 def test_cli_mechanisms_writes_its_points_and_refuses_a_missing_map(tmp_path):
     out = tmp_path / "mech.json"
     proc = _cli_simulate("mechanisms", "--profile", "quick", "--wob", "220", "--rpm", "60", "--duration", "3",

@@ -112,6 +112,32 @@ def _map(args) -> int:
     return 0
 
 
+def _energy(args) -> int:
+    from .regimes import severity_index
+    from .timedomain import TimeDomainModel
+    from .torque_budget import energy_balance, energy_windows, record_window
+
+    params = load_model(args.config)
+    model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind="reduced", n_modes=args.modes)
+    win = record_window(model, args.rpm, args.damping, duration=args.duration, steady_fraction=1.0)
+    balance = energy_balance(model, win)
+    windows = energy_windows(balance, args.bin)
+    for w in windows:  # the severity index of each window, from the centred bit speed
+        speed = win.bit_speed[(win.t >= w["t0"] - 1e-9) & (win.t < w["t1"] - 1e-9)]
+        w["severity_index"] = float(severity_index(speed.max(), speed.min(), win.Omega))
+    out = {"wob_kN": args.wob, "rpm": args.rpm, "damping": args.damping, "duration": args.duration,
+           "first_contact_s": balance["first_contact_s"], "windows": windows, "parameter_hash": params.hash}
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"first contact: {out['first_contact_s']:g} s; work per window (J)")
+        for w in windows:
+            terms = " ".join(f"{k} {v:.4g}" for k, v in w["work_J"].items())
+            print(f"{w['t0']:7.2f}-{w['t1']:7.2f} s  S {w['severity_index']:.3f}  {terms}  "
+                  f"(residual {w['residual_J']:.2g})")
+    return 0
+
+
 def _mechanisms(args) -> int:
     from pathlib import Path
 
@@ -243,6 +269,22 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)
+
+    en = sub.add_parser("energy", help="torsional energy balance of one run, by window from the first contact",
+                        description="The power of every torque on the torsion DOF of one reduced-model run, summed "
+                                    "over windows before and after the first contact (drillstring.torque_budget."
+                                    "energy_balance; issue 38).")
+    en.add_argument("--wob", type=_non_negative("--wob"), default=220.0, help="weight on bit W_ob in kN (default 220)")
+    en.add_argument("--rpm", type=_positive(float, "--rpm"), default=60.0, help="top-drive speed in rpm (default 60)")
+    en.add_argument("--damping", choices=list(MODELS), default="rayleigh", help="lateral damping model (default rayleigh)")
+    en.add_argument("--duration", type=_positive(float, "--duration"), default=100.0, help="simulated time in s (default 100)")
+    en.add_argument("--bin", type=_positive(float, "--bin"), default=10.0,
+                    help="length of the windows after the first contact in s (default 10)")
+    en.add_argument("--modes", type=_positive(int, "--modes"), default=None, help="modes of the reduced model (default analysis.reduced_modes)")
+    en.add_argument("--mesh", default="4n", help="Table 5.2 mesh (default 4n)")
+    en.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    en.add_argument("--json", action="store_true", help="print one JSON object: first_contact_s and the windows")
+    en.set_defaults(func=_energy)
 
     mc = sub.add_parser("mechanisms", help="classify the map's contact and backward whirl by locking the torsion",
                         description="Re-run every point of a dynamic map that touches the wall or whirls backward with "

@@ -20,6 +20,12 @@ torsional transfer function: the torsion family of the model (its kept modes, mo
 about the mean bit speed (a dashpot ``dT/dw`` at the bit, negative on the falling branch of the law).
 Each torque's fluctuation over the window is transformed, multiplied by the transfer function from its
 node to the bit speed, and summed; the result is compared with the simulated bit speed.
+
+The **energy balance** (:func:`energy_balance`, :func:`energy_windows`) follows the same torques through
+a whole run: the power each one puts into the torsion DOF, step by step, against the rate of the
+torsional energy in the discrete form the central-difference step conserves exactly, so that the terms
+add up to round-off; summed over windows before and after the first contact, it says which torque
+drains the stick-slip when the contact starts (issue 38).
 """
 
 from __future__ import annotations
@@ -399,9 +405,11 @@ def _friction_statistics(normal, slip, speed, R_o, mu: float, vr: float) -> dict
     on = normal > 0
     x = vr * slip
     coupler = mu * normal * vr * R_o**2
+    decay = np.exp(-2.0 * np.abs(x))
+    sech2 = 4.0 * decay / (1.0 + decay) ** 2  # 1 / cosh^2(V_r u) without overflow
     return {"touching_nodes": on.sum(axis=1), "slip_dissipation": np.sum(mu * normal * slip * np.tanh(x), axis=1),
             "viscous_dissipation": np.sum(mu * normal * vr * slip**2, axis=1), "coupler": coupler.sum(axis=1),
-            "coupler_slope": np.sum(coupler / np.cosh(np.clip(x, -700, 700)) ** 2, axis=1),
+            "coupler_slope": np.sum(coupler * sech2, axis=1),
             "rolling_nodes": np.sum(on & (np.abs(x) < 1.0), axis=1), "speed_squared": np.sum(on * speed**2, axis=1)}
 
 
