@@ -267,7 +267,7 @@ def test_gather_refuses_a_missing_shard(shard_files, tmp_path):
 
 
 @pytest.mark.parametrize("key, value", [("parameter_hash", "0123456789abcdef"), ("profile", "paper"),
-                                        ("profile_hash", "fedcba9876543210")])
+                                        ("profile_hash", "fedcba9876543210"), ("torsion", "locked")])
 def test_gather_refuses_a_foreign_shard(shard_files, tmp_path, key, value):
     import xarray as xr
 
@@ -280,6 +280,13 @@ def test_gather_refuses_a_foreign_shard(shard_files, tmp_path, key, value):
         gather([shard_files[0], path])
     msg = str(exc.value)
     assert str(path) in msg and key in msg and value in msg and "foreign" in msg, msg
+
+
+def test_a_torsion_locked_shard_has_no_severity(params, profile):
+    """torsion = 'locked' (drillstring map --torsion locked): S = 0 at every point, recorded in the attributes."""
+    ds = run_shard(params, profile, "rayleigh", 1, progress=False, torsion="locked")
+    assert ds.attrs["torsion"] == "locked"
+    assert np.all(ds["severity_index"].values == 0.0) and np.all(ds["severe"].values == 0)
 
 
 def test_gather_records_every_code_version(shard_files, tmp_path):
