@@ -603,7 +603,11 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         ``'locked'`` holds every torsion DOF at the top drive's rotation Omega t from t = 0 (the torsional
         part of ``initial_state`` is then void): no stick-slip, the bit speed is Omega and S = 0; the
         lateral response, its unbalance (with phi_dot = Omega, phi_ddot = 0) and wall contact (with
-        friction at phi_dot = Omega) are those of a string turning rigidly (:data:`TORSION_MODES`).
+        friction at phi_dot = Omega) are those of a string turning rigidly (:data:`TORSION_MODES`).  From
+        rest the lateral families then start at rest under the full unbalance load of Omega, a start-up
+        transient that the free start (the string spun up by its torsion) does not have; at most points of
+        the maps it touches the wall within about 1 s (:mod:`drillstring.mechanisms` also starts a locked
+        run on the linear steady orbit, which has none).
     """
     t_wall = time.perf_counter()
     cfg = run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
