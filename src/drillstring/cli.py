@@ -16,6 +16,7 @@ import numpy as np
 
 from .config import ConfigError, OneLineParser, load_model, one_line_warning
 from .damping import MODELS
+from .integrator import TORSION_MODES
 
 
 def _modal(args) -> int:
@@ -61,7 +62,8 @@ def _simulate(args) -> int:
                           f"every DOF (drop --modes, or use --model reduced)")
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
-    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
+    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start,
+                   torsion=args.torsion)
     reg = model.regime(res)
     out = {
         "wob_kN": args.wob,
@@ -71,6 +73,7 @@ def _simulate(args) -> int:
         "dt": res.dt,
         "duration": args.duration,
         "initial_state": res.initial_state,
+        "torsion": res.torsion,
         "lever_arm": params.contact_lever_arm,
         **reg.member(0),
         "wall_time_s": time.perf_counter() - t0,
@@ -102,9 +105,64 @@ def _map(args) -> int:
     files = []
     for i in range(g.n_shards):
         f = shard_dir / f"shard_{i:03d}.nc"
-        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet)
+        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet, torsion=args.torsion)
         files.append(f)
     gather(files, out=out)
+    print(out)
+    return 0
+
+
+def _energy(args) -> int:
+    from .regimes import severity_index
+    from .timedomain import TimeDomainModel
+    from .torque_budget import energy_balance, energy_windows, record_window
+
+    params = load_model(args.config)
+    model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind="reduced", n_modes=args.modes)
+    win = record_window(model, args.rpm, args.damping, duration=args.duration, steady_fraction=1.0)
+    balance = energy_balance(model, win)
+    windows = energy_windows(balance, args.bin)
+    for w in windows:  # the severity index of each window, from the centred bit speed
+        speed = win.bit_speed[(win.t >= w["t0"] - 1e-9) & (win.t < w["t1"] - 1e-9)]
+        w["severity_index"] = float(severity_index(speed.max(), speed.min(), win.Omega))
+    out = {"wob_kN": args.wob, "rpm": args.rpm, "damping": args.damping, "duration": args.duration,
+           "first_contact_s": balance["first_contact_s"], "windows": windows, "parameter_hash": params.hash}
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"first contact: {out['first_contact_s']:g} s; work per window (J)")
+        for w in windows:
+            terms = " ".join(f"{k} {v:.4g}" for k, v in w["work_J"].items())
+            print(f"{w['t0']:7.2f}-{w['t1']:7.2f} s  S {w['severity_index']:.3f}  {terms}  "
+                  f"(residual {w['residual_J']:.2g})")
+    return 0
+
+
+def _mechanisms(args) -> int:
+    from pathlib import Path
+
+    from .config import load_profile
+    from .mechanisms import classify, free_runs_from_map
+    from .provenance import stamp, write_json
+
+    params = load_model(args.config)
+    profile = load_profile(args.profile)
+    maps = profile["maps"]
+    grid, duration, free = maps, args.duration if args.duration is not None else float(maps["duration"]), None
+    if args.map is not None:  # the map's grid and duration
+        if args.duration is not None:
+            raise ConfigError(f"--duration = {args.duration:g}: the runs take the map's duration with --map; drop one")
+        grid = free_runs_from_map(args.map, params, args.damping)
+        free, duration = grid["rows"], grid["duration_s"]
+    wob = args.wob if args.wob is not None else list(grid["wob"])
+    rpm = args.rpm if args.rpm is not None else list(grid["rpm"])
+    out = Path(args.out) if args.out is not None else (Path("results") / profile.name / "mechanisms"
+                                                        / f"mechanisms_{args.damping}.json")
+    _check_writable(out, "--out")
+    log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    result = classify(params, wob, rpm, duration, mesh=profile["mesh.simulation"], damping=args.damping,
+                      output_dt=maps["output_interval"], free=free, no_wall=not args.no_wall_skip, log=log)
+    write_json(out, result, stamp(params, profile, damping=args.damping, map=args.map))
     print(out)
     return 0
 
@@ -189,6 +247,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="initial state: rest (every DOF at rest, the top drive at Omega from t = 0) or "
                         "rigid_rotation (the former start: the string turning rigidly at Omega); "
                         "default analysis.initial_state of the model file")
+    s.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
+                   help="free: the torsion is integrated (the model); locked: every torsion DOF held at the top "
+                        "drive's rotation Omega t (no stick-slip, S = 0; the mechanism runs); default free")
     s.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     s.add_argument("--json", action="store_true",
                    help="print one JSON object: severity_index, severe, whirl_frequency_hz, backward_whirl, contact, "
@@ -203,9 +264,46 @@ def build_parser() -> argparse.ArgumentParser:
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
     mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")
+    mp.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
+                    help="free (default) or locked: every torsion DOF held at Omega t (see simulate --torsion)")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)
+
+    en = sub.add_parser("energy", help="torsional energy balance of one run, by window from the first contact",
+                        description="The power of every torque on the torsion DOF of one reduced-model run, summed "
+                                    "over windows before and after the first contact (drillstring.torque_budget."
+                                    "energy_balance; issue 38).")
+    en.add_argument("--wob", type=_non_negative("--wob"), default=220.0, help="weight on bit W_ob in kN (default 220)")
+    en.add_argument("--rpm", type=_positive(float, "--rpm"), default=60.0, help="top-drive speed in rpm (default 60)")
+    en.add_argument("--damping", choices=list(MODELS), default="rayleigh", help="lateral damping model (default rayleigh)")
+    en.add_argument("--duration", type=_positive(float, "--duration"), default=100.0, help="simulated time in s (default 100)")
+    en.add_argument("--bin", type=_positive(float, "--bin"), default=10.0,
+                    help="length of the windows after the first contact in s (default 10)")
+    en.add_argument("--modes", type=_positive(int, "--modes"), default=None, help="modes of the reduced model (default analysis.reduced_modes)")
+    en.add_argument("--mesh", default="4n", help="Table 5.2 mesh (default 4n)")
+    en.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    en.add_argument("--json", action="store_true", help="print one JSON object: first_contact_s and the windows")
+    en.set_defaults(func=_energy)
+
+    mc = sub.add_parser("mechanisms", help="classify the map's contact and backward whirl by locking the torsion",
+                        description="Re-run every point of a dynamic map that touches the wall or whirls backward with "
+                                    "the torsion locked, and classify it: stick-slip-driven, resonance-driven or other "
+                                    "(issue 38; drillstring.mechanisms).")
+    mc.add_argument("--damping", choices=list(MODELS), default="rayleigh", help="lateral damping model (default rayleigh)")
+    mc.add_argument("--profile", default="quick", help="workflow profile with the map's grid and duration (default quick)")
+    mc.add_argument("--map", default=None, help="the map file of the free runs (drillstring map); run here when left out")
+    mc.add_argument("--wob", type=_positive(float, "--wob"), nargs="+", default=None,
+                    help="weights on bit in kN (default: the profile's maps.wob)")
+    mc.add_argument("--rpm", type=_positive(float, "--rpm"), nargs="+", default=None,
+                    help="top-drive speeds in rpm (default: the profile's maps.rpm)")
+    mc.add_argument("--duration", type=_positive(float, "--duration"), default=None,
+                    help="simulated time in s (default: the profile's maps.duration)")
+    mc.add_argument("--no-wall-skip", action="store_true", help="skip the runs without the wall (no impact_severity)")
+    mc.add_argument("--out", default=None, help="result file (default results/<profile>/mechanisms/mechanisms_<damping>.json)")
+    mc.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
+    mc.add_argument("--quiet", action="store_true", help="no progress lines")
+    mc.set_defaults(func=_mechanisms)
     return p
 
 
