@@ -206,6 +206,7 @@ FIGURES = {
     "fig_5_18_dispersion_ratios": {"dispersion": f"{RES}/dispersion.npz"},
     "fig_mc_convergence": {f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
     "torque_budget": {"torque_budget": f"{RES}/torque_budget.json", "sensitivity": f"{RES}/sensitivity.json"},
+    "mechanisms": {"mechanisms": f"{RES}/mechanisms/mechanisms_rayleigh.json", "map_rayleigh": f"{RES}/maps/map_rayleigh.nc"},
 }
 FAMILY_INPUTS = {
     # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map

@@ -682,5 +682,6 @@ fig_mc_convergence: {number: "Sec. 5.4", chapter: "Chapter 5: results", caption:
 tables: {number: "Tables 4.1, 5.1, 5.2", chapter: "Tables", caption: "Reference damping ratios, the string's properties and the meshes."}
 torque_budget: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "Torque budget of the two contact cases (160 kN, 105 rpm; 220 kN, 60 rpm) and the linear check of the torsional response."}
 identification: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "Stabilizer layouts and stiffnesses scored against the dissertation's stated regimes."}
+mechanisms: {number: "(not in the dissertation)", chapter: "Identification of the open values", caption: "The contact and backward whirl of the model-1 map with the torsion locked: stick-slip-driven, resonance-driven or other, per speed band."}
 # The figures the README shows (small copies of the paper profile in docs/figures/, made by the rule readme_figures).
 readme: [fig_5_2_natural_frequencies, fig_5_8_bit_speed_cases, fig_5_14_map_rayleigh, fig_5_19_frf_rayleigh, fig_5_22_probability_rayleigh, identification]

@@ -383,7 +383,7 @@ def run_probability_shard(params: ModelParameters, profile: Profile, damping: st
                 "sample": np.arange(N)},
         attrs=_attrs(params, profile, damping=damping, shard=shard, n_shards=g.n_shards, duration_s=duration,
                      dispersion=delta, seed=seed, samples=N, germs=sharing, n_modes=int(params.analysis["reduced_modes"]),
-                     torsion=torsion, wall_time_s=time.perf_counter() - t0),
+                     torsion="free", wall_time_s=time.perf_counter() - t0),
     )
     if out is not None:
         write_dataset(ds, out)

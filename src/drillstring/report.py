@@ -30,6 +30,7 @@ ROLES = {
     **{f"pmap_{d}": f"probability/pmap_{d}.nc" for d in MODELS},
     "identification": "identification.json", "lever_arm": "lever_arm.json",
     "torque_budget": "torque_budget.json", "sensitivity": "sensitivity.json",
+    "mechanisms": "mechanisms/mechanisms_rayleigh.json",
 }
 
 
@@ -219,6 +220,18 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
              **{f"contact_mode1_Nm_{case}": b["contact_band_rms_Nm"]["first_torsional_mode"]
                 for case, b in r["budgets"].items()}}
             for r in json.loads(files["sensitivity"].read_text())["table"]]
+
+    if "mechanisms" in files:
+        mech = json.loads(files["mechanisms"].read_text())
+        from .results_io import no_nan
+
+        out["mechanisms"] = no_nan({"flagged": mech["counts"]["flagged"], "points": mech["counts"]["points"],
+                                    "duration_s": mech["duration_s"], "from_rest": mech["bands"],
+                                    "from_orbit": mech["bands_from_orbit"]})  # a band without points: share None
+        note("Contact and backward whirl of the model-1 map with the torsion locked (from the linear orbit): "
+             "stick-slip-driven / resonance-driven / other per speed band",
+             "; ".join(f"{band} rpm: " + " / ".join(str(b[c]["count"]) for c in mech["classes"])
+                       for band, b in mech["bands_from_orbit"].items()), "drillstring.mechanisms")
 
     if "dispersion" in files:
         _, meta = read_npz(files["dispersion"])
