@@ -36,7 +36,7 @@ from .config import ConfigError, ModelParameters, Profile, config_dir, load_yaml
 log = logging.getLogger("drillstring.identification")
 
 __all__ = ["candidates", "layout_positions", "run_points", "run_candidate", "run_lever_arms", "score", "rank",
-           "identification_claims", "TIE_BREAKS"]
+           "rank_scores", "identification_claims", "TIE_BREAKS"]
 
 TIE_BREAKS = ("least_stiff",)
 
@@ -228,15 +228,24 @@ def rank(runs: list[dict], params: ModelParameters, study=None) -> dict:
     unknown = sorted({r["candidate"] for r in runs} - set(order))
     if unknown:
         raise ConfigError(f"rank: candidates {unknown} are not in the study file; candidates are {order}")
+    ranking, tied = rank_scores(runs, params, order)
+    stiffness = {r["candidate"]: r["stiffness"] for r in runs}
+    if rule == "least_stiff":
+        best = min(tied, key=lambda c: (stiffness[c], order.index(c)))
+    return {"ranking": ranking, "tied": tied, "best": best, "tie_break": rule}
+
+
+def rank_scores(runs: list[dict], params: ModelParameters, order: list[str]) -> tuple[list, list[str]]:
+    """The ranking that every study of open values shares: each run scored (:func:`score`), best first by
+    (claims that agree, claims that agree in kind), then by ``order`` (the study file's), the runs that
+    could not be made last.  Returns ``(ranking, tied)``: ``[(candidate, score)]`` and the candidates that
+    share the best counts, in ``order``; the study's own tie-break rule picks among them."""
     ok = [r for r in runs if r["status"] == "ok"]
     if not ok:
         raise ConfigError(f"rank: no candidate run could be made ({', '.join(r['candidate'] for r in runs) or 'none'})")
-    scored = [(r["candidate"], score(r, params), r) for r in ok]
+    scored = [(r["candidate"], score(r, params)) for r in ok]
     scored.sort(key=lambda cs: (-cs[1]["agrees"], -cs[1]["in_kind"], order.index(cs[0])))
     top = (scored[0][1]["agrees"], scored[0][1]["in_kind"])
-    tied = [c for c, s, _ in scored if (s["agrees"], s["in_kind"]) == top]
-    stiffness = {c: r["stiffness"] for c, _, r in scored}
-    if rule == "least_stiff":
-        best = min(tied, key=lambda c: (stiffness[c], order.index(c)))
+    tied = [c for c, s in scored if (s["agrees"], s["in_kind"]) == top]
     failed = [(r["candidate"], score(r, params)) for r in runs if r["status"] != "ok"]
-    return {"ranking": [(c, s) for c, s, _ in scored] + failed, "tied": tied, "best": best, "tie_break": rule}
+    return scored + failed, tied
