@@ -12,7 +12,8 @@ candidates:
   unit: s
   source: "from the authors' tf = 30 s through their 50 s example and the >= 60 s of Fig. D.1 to the former project default of 100 s"
 # The profile keys that take the candidate's duration: the reduced time histories, the dynamic maps and the
-# identification runs (the steady window stays the last 20 % of each run, analysis.steady_state_fraction of config/model.yaml).
+# identification runs (the steady window stays the last 20 % of each run, analysis.steady_state_fraction of
+# config/model.yaml).
 applies_to:
   value: [time_histories.reduced_duration, maps.duration, identification.duration]
   unit: "-"

@@ -105,3 +105,37 @@ def test_the_runner_gives_every_run_the_candidate_duration(tmp_path):
     assert len(run["points"]) == 4 + 3 and sum(len(ms) for ms in run["ensembles"].values()) == 2 * 4
     for m in members:
         assert m["steady_start_s"] == pytest.approx(0.8 * 0.5)
+
+
+def test_a_variant_profile_is_written_at_the_candidate_duration(tmp_path, capsys):
+    from drillstring.duration_study import main
+
+    out = tmp_path / "quick_t50.yaml"
+    assert main(["profile", "--profile", "quick", "--candidate", "t50", "--out", str(out)]) == 0
+    variant = load_profile(out)
+    assert variant.name == "quick_t50" and variant["maps.duration"] == 50.0
+    assert variant["mesh.simulation"] == load_profile("quick")["mesh.simulation"]
+    assert main(["profile", "--profile", "quick", "--out", str(tmp_path / "x.yaml")]) == 2
+    assert capsys.readouterr().err.strip().endswith("profile needs --candidate (one of "
+                                                    "['t30', 't40', 't50', 't60', 't80', 't100'])")
+
+
+def test_the_rank_command_writes_the_table_and_the_pick(tmp_path, params):
+    import json
+
+    from drillstring.duration_study import main
+    from drillstring.provenance import stamp, write_json
+
+    inputs = []
+    for cid, seconds in candidates().items():
+        path = tmp_path / f"{cid}.json"
+        write_json(path, dict(_run(cid, seconds, "c100_80" if seconds > 60 else None), wall_time_s=1.0),
+                   metadata=stamp(params))
+        inputs.append(str(path))
+    out = tmp_path / "ranking.json"
+    assert main(["rank", "--profile", "quick", "--out", str(out), "--inputs", *inputs]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["tied"] == ["t30", "t40", "t50", "t60"] and doc["best"] == "t60" and doc["best_duration_s"] == 60.0
+    row = doc["table"][0]
+    assert row["candidate"] == "t30" and row["c160_105"]["members"] == 8 and doc["metadata"]["parameter_hash"]
+    assert main(["rank", "--profile", "quick", "--out", str(out), "--inputs", *inputs[:-1]]) == 2
