@@ -380,8 +380,8 @@ class Comparison:
 
 
 def ensembles_of(case, per_law: dict, size=4):
-    """``per_law``: law -> record overrides; the ensemble keys of drillstring.regimes.ensemble_key."""
-    from drillstring.regimes import ensemble_key
+    """``per_law``: law -> record overrides; the ensemble keys of drillstring.ensembles.ensemble_key."""
+    from drillstring.ensembles import ensemble_key
 
     return {ensemble_key(case, law): [_member(**kw) for _ in range(size)] for law, kw in per_law.items()}
 

@@ -1,5 +1,6 @@
 """The library's layers (README, "Repository layout"): a module imports only from its own layer, the
-layers below it, and the io layer. Read from the import statements, so a new upward import fails here."""
+layers below it, and the io layer, and no modules import each other in a circle (inside a layer, where the
+layer order cannot see it). Read from the import statements, so a new upward import or circle fails here."""
 
 import ast
 from pathlib import Path
@@ -11,7 +12,7 @@ LAYERS = [
                "geometric", "_geometric_kernel", "_numba",
                "forces", "unbalance"}),
     ("analysis", {"modal", "damping", "stochastic", "indicators"}),
-    ("simulation", {"timedomain", "integrator", "projected_forces", "_kernels", "regimes"}),
+    ("simulation", {"timedomain", "integrator", "projected_forces", "_kernels", "regimes", "ensembles"}),
     ("studies", {"claims", "claim_quantities", "maps", "identification", "torque_budget", "sensitivity"}),
     ("results", {"map_analysis", "probability_analysis", "results_io", "frf_analysis", "history_analysis",
                  "figures"}),
@@ -24,10 +25,22 @@ RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
 SUBPACKAGES = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
 
 
-def _imports(path: Path, module: str):
-    """The package modules ``path`` imports (relative imports, at any depth of the file)."""
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.ImportFrom) and node.level:
+def _type_checking_only(tree: ast.AST) -> set[int]:
+    """The ids of the import nodes under ``if TYPE_CHECKING:``: annotations, never imported at run time."""
+    guarded = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+            guarded |= {id(n) for stmt in node.body for n in ast.walk(stmt)}
+    return guarded
+
+
+def _imports(path: Path, module: str, run_time_only: bool = False):
+    """The package modules ``path`` imports (relative imports, at any depth of the file: inside functions
+    too); ``run_time_only`` leaves out the imports under ``if TYPE_CHECKING:``."""
+    tree = ast.parse(path.read_text())
+    skip = _type_checking_only(tree) if run_time_only else set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level and id(node) not in skip:
             if module in SUBPACKAGES and node.level == 1:
                 continue  # a package (plots/, checks/) importing its own modules
             target = (node.module or "").split(".")[0]
@@ -70,6 +83,90 @@ def test_an_upward_import_is_flagged(tmp_path):
     assert sorted(upward_imports(tmp_path, {"plots"})) == [
         "fem.py (model) imports report (outputs)", "fem.py (model) imports report (outputs)",
         "plots/axes.py (drawing) imports site (outputs)"]
+
+
+def import_graph(package: Path = PACKAGE, subpackages=SUBPACKAGES) -> dict[str, set[str]]:
+    """Module -> the package modules it imports at run time (a package such as plots/ is one module)."""
+    graph: dict[str, set[str]] = {}
+    for path in [*package.glob("*.py"), *(p for sub in sorted(subpackages) for p in package.glob(f"{sub}/*.py"))]:
+        module = path.parent.name if path.parent != package else path.stem
+        graph.setdefault(module, set()).update(t for t in _imports(path, module, run_time_only=True) if t != module)
+    return graph
+
+
+def import_circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """One circle ``[a, b, ..., a]`` through each strongly connected group of modules (Tarjan's search)."""
+    index, low, stack, on_stack, groups = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = set()
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                group.add(w)
+                if w == v:
+                    break
+            if len(group) > 1 or v in graph.get(v, ()):
+                groups.append(group)
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return [_circle_in(graph, g) for g in groups]
+
+
+def _circle_in(graph: dict[str, set[str]], group: set[str]) -> list[str]:
+    """A shortest circle from the group's first module back to itself, inside the group (breadth first)."""
+    start = min(group)
+    paths = {start: [start]}
+    queue = [start]
+    while queue:
+        v = queue.pop(0)
+        for w in sorted(graph.get(v, ()) & group):
+            if w == start:
+                return paths[v] + [start]
+            if w not in paths:
+                paths[w] = paths[v] + [w]
+                queue.append(w)
+    raise AssertionError(f"{sorted(group)} is strongly connected but holds no circle through {start}")
+
+
+def test_no_modules_import_each_other_in_a_circle():
+    circles = import_circles(import_graph())
+    assert not circles, [" -> ".join(c) for c in circles]
+
+
+def test_a_circle_is_found_inside_a_layer_and_an_annotation_import_is_not_one(tmp_path):
+    """A package written here with main's former circle (bfc693d): the integrator imports the projected
+    forces at the top, they the model at the top, the model the regimes inside a method, and the regimes the
+    integrator inside a function. The same circle closed only by an import under ``if TYPE_CHECKING:`` is
+    no circle."""
+    files = {
+        "integrator.py": "from .projected_forces import FullVectorForces\nfrom .timedomain import TimeDomainModel\n",
+        "projected_forces.py": "from .timedomain import TimeDomainModel\n",
+        "timedomain.py": "class TimeDomainModel:\n    def regime(self, r):\n        from .regimes import identify\n",
+        "regimes.py": "from .config import ConfigError\n\ndef run_ensemble():\n    from .integrator import simulate\n",
+        "config.py": "",
+    }
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    assert import_circles(import_graph(tmp_path, set())) == [
+        ["integrator", "timedomain", "regimes", "integrator"]]
+    (tmp_path / "regimes.py").write_text("from typing import TYPE_CHECKING\n\nif TYPE_CHECKING:\n"
+                                          "    from .integrator import SimulationResult\n")
+    assert import_circles(import_graph(tmp_path, set())) == []
+    (tmp_path / "config.py").write_text("def f():\n    from . import config\n")  # a module importing itself
+    assert import_circles(import_graph(tmp_path, set())) == []
 
 
 def test_the_io_layer_imports_only_the_model_layer():

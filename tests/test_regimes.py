@@ -59,15 +59,6 @@ def test_severity_before_contact_starts_when_the_bit_reaches_the_top_speed():
     assert contact_share(v, w, 1.0).tolist() == [0.5]  # r = 1.2 and 1.03 touch, 0 and 0.5 do not
 
 
-def test_the_ensemble_directions_come_from_one_seeded_stream():
-    """The members' directions come from one seeded stream, whatever the batch."""
-    from drillstring.regimes import ensemble_directions
-
-    alpha = ensemble_directions(8, 7)
-    assert np.array_equal(alpha[:3], ensemble_directions(3, 7))  # member k's draw is the same in any size
-    assert np.all((alpha >= 0) & (alpha < 2 * np.pi)) and np.unique(alpha).size == 8
-
-
 def test_whirl_extent_and_radial_low_frequency_share_of_a_known_orbit():
     """Closed forms: an orbit whose whirl spectrum has lines at +1.0 Hz (amplitude 1) and -3.5 Hz (0.05, above
     the 1 % level) and -6 Hz (0.005, below it) reaches |f| = 3.5 Hz; a radius r = 1 + a cos(2 pi 0.2 t) +

@@ -544,7 +544,7 @@ def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_d
     """The perturbation is the first lateral mode, its largest nodal translation the amplitude, turned by
     the member's direction (the directions themselves: tests/test_regimes.py)."""
     from drillstring.config import ConfigError
-    from drillstring.regimes import ensemble_directions
+    from drillstring.ensembles import ensemble_directions
 
     model = TimeDomainModel(load_model(), "n", 220e3, kind="reduced", n_modes=20)  # the default start
     alpha = ensemble_directions(8, 7)

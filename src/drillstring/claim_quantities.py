@@ -225,7 +225,7 @@ def _per_model(claim, fn):
 
 
 def _ensemble_values(src, claim, model) -> np.ndarray | None:
-    from .regimes import ensemble_key
+    from .ensembles import ensemble_key
 
     members = src.members(ensemble_key(claim["at"], model))
     if not members:
@@ -244,7 +244,7 @@ def ensemble_median(src, claim):
 @quantity
 def ensemble_share(src, claim):
     """Share of the ensemble's members (case ``at``) whose record ``field`` equals ``is``."""
-    from .regimes import ensemble_key
+    from .ensembles import ensemble_key
 
     def share(model):
         members = [m for m in (src.members(ensemble_key(claim["at"], model)) or []) if not m.get("diverged")]

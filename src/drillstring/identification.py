@@ -139,7 +139,7 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "") -> dict:
     """Regimes of the model ``p`` at every claimed case (and its seeded ensemble) and on the coarse map
     (reduced model, Rayleigh)."""
     from .fem import BucklingError
-    from .regimes import ensemble_settings, run_ensemble
+    from .ensembles import ensemble_settings, run_ensemble
     from .integrator import simulate
     from .timedomain import TimeDomainModel
 

@@ -13,10 +13,14 @@ the observation node's signals and the touching nodes for the indicators):
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .fem import DOF_PER_NODE, PHI, V, W
-from .timedomain import TimeDomainModel
+
+if TYPE_CHECKING:  # annotations only: nothing of the model is imported at run time
+    from .timedomain import TimeDomainModel
 
 __all__ = ["FullVectorForces", "RestrictedForces"]
 

@@ -6,16 +6,17 @@ All indicators use the steady state, the last 20 % of a run (docs/model_notes.md
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .config import ConfigError
 
-from .integrator import SimulationResult
+if TYPE_CHECKING:  # annotations only: the integrator imports the model, which reads its regimes here
+    from .integrator import SimulationResult
 
-__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "whirl_extent", "radial_low_frequency_share", "ensemble_key", "rolling_whirl_frequency", "contact_share",
-           "severity_before_contact", "Regime", "identify", "ensemble_directions", "run_ensemble",
-           "ensemble_settings"]
+__all__ = ["severity_index", "whirl_spectrum", "whirl_extent", "radial_low_frequency_share", "rolling_whirl_frequency", "contact_share",
+           "severity_before_contact", "Regime", "identify"]
 
 
 def severity_index(bit_speed_max, bit_speed_min, omega):
@@ -37,11 +38,6 @@ def whirl_spectrum(v, w, dt: float):
     f = np.fft.fftfreq(n, dt)
     order = np.argsort(f)
     return f[order], amp[..., order]
-
-
-def dominant_whirl(v, w, dt: float):
-    """Signed frequency (Hz) of the largest peak of the whirl spectrum (Sec. 5.3)."""
-    return _peak_frequency(*whirl_spectrum(v, w, dt))
 
 
 def _peak_frequency(f, amp):
@@ -235,52 +231,3 @@ def _contact_diagnostics(result: SimulationResult) -> dict:
         "max_radial_over_clearance_observation": result.steady_radial_ratio_obs.copy(),
         "contact_positions_m": [result.node_x[row] for row in result.contact_nodes_steady],
     }
-
-
-def ensemble_directions(size: int, seed: int) -> np.ndarray:
-    """Directions (rad) of the ensemble's initial lateral displacements: member ``k`` gets the ``k``-th
-    draw of one seeded stream, so a member's start depends on neither the case nor the batch."""
-    return np.random.default_rng(int(seed)).uniform(0.0, 2.0 * np.pi, int(size))
-
-
-def ensemble_key(case: str, damping: str = "rayleigh") -> str:
-    """Key of a case's ensemble in a result file: the case for Rayleigh damping, else ``<case>/<damping>``."""
-    return case if damping == "rayleigh" else f"{case}/{damping}"
-
-
-def run_ensemble(model, rpm, damping, *, size: int, amplitude: float, seed: int,
-                 **simulate_kwargs) -> list[list[dict]]:
-    """The regimes of ``size`` runs per top speed, each started from a perturbed lateral state.
-
-    ``damping`` is one law for every speed or one per speed.
-
-    Every speed of ``rpm`` runs ``size`` times, member ``k`` displaced by ``amplitude`` (m) along
-    the first lateral mode in the direction ``ensemble_directions(size, seed)[k]``
-    (:meth:`TimeDomainModel.lateral_perturbation`), all in one batched call kept apart from the
-    unperturbed runs (so those keep their round-off).  Returns ``[speed][member]`` regime dicts
-    (:meth:`Regime.member`, without the contact positions).
-    """
-    from .integrator import simulate
-
-    rpm = [float(r) for r in np.atleast_1d(rpm)]
-    directions = np.tile(ensemble_directions(size, seed), len(rpm))
-    speeds = np.repeat(rpm, int(size))
-    if not isinstance(damping, str):  # one law per speed
-        damping = [str(d) for d in np.repeat(np.asarray(damping, object), int(size))]
-    res = simulate(model, speeds, damping, initial_displacement=model.lateral_perturbation(directions, amplitude),
-                   **simulate_kwargs)
-    reg = model.regime(res)
-    members = []
-    for i in range(speeds.size):
-        m = reg.member(i)
-        m.pop("contact_positions_m")
-        members.append(m)
-    return [members[j * int(size):(j + 1) * int(size)] for j in range(len(rpm))]
-
-
-def ensemble_settings(profile) -> dict:
-    """The ensemble of every single-point claim (the profile's size, amplitude and seed): the keywords of
-    :func:`drillstring.regimes.run_ensemble`."""
-    return {"size": int(profile["time_histories.ensemble_size"]),
-            "amplitude": float(profile["time_histories.ensemble_amplitude"]),
-            "seed": int(profile["time_histories.ensemble_seed"])}

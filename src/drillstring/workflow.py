@@ -143,7 +143,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
 
     Members with the same W_ob share a modal basis and run as one batch.
     """
-    from .regimes import ensemble_key, ensemble_settings, run_ensemble
+    from .ensembles import ensemble_key, ensemble_settings, run_ensemble
     from .integrator import simulate
     from .timedomain import TimeDomainModel
 
