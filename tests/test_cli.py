@@ -14,8 +14,9 @@ from drillstring import load_model
 
 
 def run(*args, timeout=120):
+    """``python -m drillstring ARGS`` (the package's ``__main__``, the command line's front door)."""
     return subprocess.run(
-        [sys.executable, "-m", "drillstring.cli", *args], capture_output=True, text=True, timeout=timeout
+        [sys.executable, "-m", "drillstring", *args], capture_output=True, text=True, timeout=timeout
     )
 
 
@@ -50,6 +51,9 @@ def test_modal_help_lists_every_option():
         assert opt in proc.stdout, opt
     top = run("--help")
     assert top.returncode == 0 and "modal" in top.stdout and "simulate" in top.stdout
+    assert top.stdout.startswith("usage: drillstring ")
+    bare = run()  # no command: one line naming what is missing, exit status 2
+    assert bare.returncode == 2 and bare.stderr.count("\n") == 1 and "required: command" in bare.stderr
 
 
 def test_console_script_is_installed():

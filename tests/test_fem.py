@@ -169,7 +169,9 @@ def test_torsion_with_end_inertia_transcendental(custom_params, mu):
 def test_total_mass_is_sum_of_rho_a_l(params, mesh):
     model = DrillString(params, mesh, WOB_REFERENCE, check=False)
     mass = sum(RHO_TABLE * tube_area(do, di) * length for _, length, do, di in SECTIONS_TABLE)
-    assert model.total_mass() == pytest.approx(mass, rel=1e-12)
+    u = np.zeros(DOF_PER_NODE * model.mesh.n_nodes)
+    u[V::DOF_PER_NODE] = 1.0  # a rigid translation along y: u^T M u is the mass it moves
+    assert u @ (model.mass_all @ u) == pytest.approx(mass, rel=1e-12)
     assert 1.8e5 < mass < 2.0e5  # about 189 t
 
 

@@ -18,7 +18,7 @@ from conftest import (
     tube_polar_moment,
 )
 from drillstring import DrillString
-from drillstring.fem import W
+from drillstring.fem import DOF_PER_NODE, W
 from drillstring.modal import lateral_shapes_at, mac, mac_diagonal, modal_analysis
 
 # ------------------------------------------------------------------ MAC
@@ -116,7 +116,7 @@ def test_interpolated_shapes_match_nodal_values(model_4n, modes_4n):
     # pinned ends
     np.testing.assert_allclose(shapes[[0, -1]], 0.0, atol=1e-14)
     # nodal w of mode 1 from the free-DOF vector
-    pos = model_4n.dof_index(np.arange(1, model_4n.mesh.n_nodes - 1), W)
+    pos = np.searchsorted(model_4n.free, DOF_PER_NODE * np.arange(1, model_4n.mesh.n_nodes - 1) + W)  # all free
     col = np.searchsorted(modes_4n.families["z"].dof, pos)
     np.testing.assert_allclose(shapes[1:-1, 0], modes_4n.families["z"].shapes[col, 0], rtol=1e-12, atol=1e-15)
 

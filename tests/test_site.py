@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from drillstring.site import build, figure_numbers, thumbnail, verdicts_by_figure
+from drillstring.site import build, thumbnail, verdicts_by_figure
 
 ROOT = Path(__file__).resolve().parents[1]
 MARK = (255, 0, 255)  # the axes colour of the fake figures
@@ -118,19 +118,6 @@ def test_verdicts_come_from_the_report_rows(fake_run):
     assert "c220_40: <b>agrees</b>" in card and "c160_105" not in card
     card_54 = html.split('id="fig_5_4_mac"')[1].split('class="card"')[0]
     assert "verdict" not in card_54
-
-
-def test_figure_numbers_of_a_report_row():
-    assert figure_numbers("Sec. 5.3.1, Figs. 5.8-5.9") == ["5.8", "5.9"]
-    assert figure_numbers("Sec. 5.2, Figs. 5.7, 5.13") == ["5.7", "5.13"]
-    assert figure_numbers("Figs. 5.14–5.16") == ["5.14", "5.15", "5.16"]
-    assert figure_numbers("Sec. 5.4") == [] and figure_numbers("Fig. D.1") == ["D.1"]
-    rows = [{"where": "Sec. 5.1", "claim": "c", "verdict": "v", "figures": ["fig_5_4_mac", "fig_not_built"]},
-            {"where": "Sec. 5.3.1", "claim": "d", "verdict": "v", "figures": [], "used_for": "identification"}]
-    index = {"fig_5_4_mac": {"number": "Fig. 5.4"}, "fig_mc_convergence": {"number": "Sec. 5.4"}}
-    assert verdicts_by_figure(rows, index) == {"fig_5_4_mac": [rows[0]]}
-    index["identification"] = {"number": "identification"}
-    assert verdicts_by_figure(rows, index)["identification"] == [rows[1]]
 
 
 def test_missing_notebook_leaves_no_half_written_site(fake_run, tmp_path):

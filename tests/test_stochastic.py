@@ -8,7 +8,12 @@ import scipy.stats
 
 from drillstring.config import ConfigError, load_model, load_profile
 from drillstring.stochastic import (FRF_KINDS, admissible_dispersion, frf_bellos_inman, frf_envelopes, frf_exact,
-                                    frf_frequency_grid, germ, germs, random_modal_damping, sample_rng, wilson_interval)
+                                    frf_frequency_grid, germ, random_modal_damping, sample_rng, wilson_interval)
+
+
+def germs(m: int, delta: float, seed: int, keys) -> np.ndarray:
+    """The germs of the stream keys ``keys``, shape (len(keys), m, m)."""
+    return np.stack([germ(m, delta, sample_rng(seed, *k)) for k in keys])
 
 
 @pytest.mark.parametrize("m", [20, 200])

@@ -305,13 +305,6 @@ class DrillString:
         return self.free.size
 
     # ------------------------------------------------------------------ DOF families
-    def dof_index(self, node: int | np.ndarray, component: int) -> np.ndarray:
-        """Positions in the free-DOF vector of ``component`` at ``node`` (-1 if constrained)."""
-        glob = DOF_PER_NODE * np.asarray(node) + component
-        pos = np.searchsorted(self.free, glob)
-        pos = np.clip(pos, 0, self.free.size - 1)
-        return np.where(self.free[pos] == glob, pos, -1)
-
     @cached_property
     def families(self) -> dict[str, np.ndarray]:
         """Free-DOF positions of the three uncoupled linear families.
@@ -383,9 +376,3 @@ class DrillString:
         """Middle node of the last BHA section (docs/model_notes.md §2)."""
         nodes = self.mesh.section_nodes(len(self.params.sections) - 1)
         return int(nodes[len(nodes) // 2])
-
-    def total_mass(self) -> float:
-        """Translational mass in one lateral direction, from M (kg): u^T M u with u = 1 on v."""
-        u = np.zeros(DOF_PER_NODE * self.mesh.n_nodes)
-        u[V::DOF_PER_NODE] = 1.0
-        return float(u @ (self.mass_all @ u))

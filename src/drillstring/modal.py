@@ -16,7 +16,7 @@ import numpy as np
 import scipy.linalg
 
 from .config import ConfigError
-from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString, hermite_displacement
+from .fem import DOF_PER_NODE, THETA_Y, THETA_Z, V, W, DrillString, hermite_displacement
 
 __all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "lateral_shapes_at",
            "modes_name", "save_modes", "load_modes", "ModeStore"]
@@ -234,13 +234,3 @@ def lateral_shapes_at(result: ModalResult, x: np.ndarray, n_modes: int, family: 
     u = full[comp::DOF_PER_NODE]
     du = sign * full[slope::DOF_PER_NODE]
     return hermite_displacement(model.mesh, u, du, x)
-
-
-def torsional_shapes(result: ModalResult) -> np.ndarray:
-    """Torsion angle of every torsional mode at every node (top node = 0)."""
-    model = result.model
-    fm = result.families["torsion"]
-    n_all = DOF_PER_NODE * model.mesh.n_nodes
-    full = np.zeros((n_all, fm.omega.size))
-    full[model.free[fm.dof]] = fm.shapes
-    return full[PHI::DOF_PER_NODE]

@@ -18,7 +18,6 @@ from __future__ import annotations
 import argparse
 import html
 import json
-import re
 import shutil
 import sys
 import tempfile
@@ -26,7 +25,7 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["build", "figure_numbers", "thumbnail", "verdicts_by_figure"]
+__all__ = ["build", "thumbnail", "verdicts_by_figure"]
 
 STYLE = """
 body{font-family:system-ui,-apple-system,"Segoe UI",sans-serif;margin:2rem auto;max-width:72rem;padding:0 1rem;color:#222}
@@ -40,17 +39,6 @@ h1{font-size:1.5rem} h2{font-size:1.15rem;margin-top:2rem;border-bottom:1px soli
 .links a{font-size:.85rem;margin-right:.8rem}
 pre{white-space:pre-wrap} .jp-InputPrompt,.jp-OutputPrompt{display:none}
 """
-
-
-def figure_numbers(where: str) -> list[str]:
-    """Dissertation figure numbers named in a report row's 'where', e.g. 'Figs. 5.8-5.9' -> ['5.8', '5.9']."""
-    out: list[str] = []
-    for m in re.finditer(r"Figs?\.\s*([A-D0-9]+)\.(\d+)(?:\s*[-–]\s*(?:[A-D0-9]+\.)?(\d+))?((?:\s*,\s*[A-D0-9]+\.\d+)*)",
-                         where):
-        chap, first, last, more = m.group(1), int(m.group(2)), m.group(3), m.group(4)
-        out += [f"{chap}.{k}" for k in range(first, int(last) + 1 if last else first + 1)]
-        out += re.findall(r"[A-D0-9]+\.\d+", more or "")
-    return out
 
 
 def verdicts_by_figure(rows, index: dict) -> dict[str, list[dict]]:

@@ -38,7 +38,7 @@ import numpy as np
 from .config import ConfigError
 from .damping import MODELS as DAMPING_MODELS
 
-__all__ = ["admissible_dispersion", "germ", "germs", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
+__all__ = ["admissible_dispersion", "germ", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
            "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
            "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID", "GERM_SHARING"]
 
@@ -77,11 +77,6 @@ def germ(m: int, delta: float, rng: np.random.Generator) -> np.ndarray:
     V = rng.gamma(shape, 1.0)
     L[np.arange(m), np.arange(m)] = sigma * np.sqrt(2.0 * V)
     return L.T @ L
-
-
-def germs(m: int, delta: float, seed: int, keys) -> np.ndarray:
-    """Germs for a list of stream keys (tuples), shape (len(keys), m, m)."""
-    return np.stack([germ(m, delta, sample_rng(seed, *k)) for k in keys])
 
 
 def random_modal_damping(modal_damping_diag: np.ndarray, G: np.ndarray) -> np.ndarray:
