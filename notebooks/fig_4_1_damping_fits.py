@@ -37,7 +37,7 @@ import matplotlib.pyplot as plt
 
 from drillstring import figures
 from drillstring.config import config_dir, load_model
-from drillstring.damping import MODELS, fit_all, fit_damping, reference_points
+from drillstring.damping import MODELS, fit_all, fit_damping, law, reference_points
 
 figures.style()
 ctx = figures.context("fig_4_1_damping_fits")
@@ -99,14 +99,19 @@ print("non-negative fit (variant polynomial_nonnegative) c_n* =",
 curve_wstar = np.linspace(0.8, 40.0, 400)
 curves = {m: fits[m].ratio(curve_wstar) for m in MODELS}
 nonnegative_curve = nonnegative.ratio(curve_wstar)
-labels = {"rayleigh": "1: Rayleigh (Eq. 4.4)", "adapted": "2: adapted Rayleigh (Eq. 4.8)",
-          "polynomial": "3: polynomial, interpolated (Eq. 4.12)"}
-styles = {"rayleigh": "-", "adapted": "--", "polynomial": "-."}
+def label(m):
+    """Its number, name, fit (a law with its own settings: interpolated or not) and equation."""
+    d = law(m)
+    fit = f", {'interpolated' if ctx.params.damping[f'{d.settings}_fit'] == 'interpolate' else 'non-negative'}" \
+        if d.settings else ""
+    return f"{d.number}: {d.title}{fit} ({d.equation})"
+
+
 dropped = np.setdiff1d(np.arange(wstar.size), kept)
 
 fig, ax = plt.subplots(figsize=(6.5, 5.0))
 for m in MODELS:
-    ax.plot(curve_wstar, 100 * curves[m], ls=styles[m], label=labels[m])
+    ax.plot(curve_wstar, 100 * curves[m], ls=law(m).line, label=label(m))
 ax.plot(curve_wstar, 100 * nonnegative_curve, color="0.55", ls=":", lw=1.2,
         label="3, non-negative fit (variant, not used)")
 ax.plot(wstar[kept], 100 * xi[kept], "ko", ms=5, label="Table 4.1")

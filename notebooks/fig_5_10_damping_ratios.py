@@ -29,7 +29,7 @@ import numpy as np
 import matplotlib.pyplot as plt
 
 from drillstring import figures
-from drillstring.damping import MODELS, damping_model, reference_points
+from drillstring.damping import MODELS, damping_model, law, reference_points
 
 figures.style()
 ctx = figures.context("fig_5_10_damping_ratios")
@@ -70,16 +70,11 @@ print(f"{np.sum(mode_hz > data_limit_hz)} of the {mode_hz.size} modes lie beyond
 # %%
 curve_hz = np.linspace(0.5 * mode_hz[0], threshold_hz, 600)
 curves = {m: models[m].ratio(2 * np.pi * curve_hz) for m in MODELS}
-labels = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-          "polynomial": r"$C_{L_3}$ polynomial"}
-styles = {"rayleigh": "-", "adapted": "--", "polynomial": "-."}
-markers = {"rayleigh": "o", "adapted": "s", "polynomial": "^"}
-
 fig, ax = plt.subplots(figsize=figures.SINGLE)
 ax.axvspan(0.0, data_limit_hz, color="0.92", zorder=0, label="range of Table 4.1")
 for i, m in enumerate(MODELS):
-    ax.plot(curve_hz, 100 * curves[m], ls=styles[m], color=f"C{i}", lw=1.0)
-    ax.plot(mode_hz, 100 * ratio_at_modes[m], markers[m], color=f"C{i}", ms=3, mfc="none", label=labels[m])
+    ax.plot(curve_hz, 100 * curves[m], ls=law(m).line, color=f"C{i}", lw=1.0)
+    ax.plot(mode_hz, 100 * ratio_at_modes[m], law(m).marker, color=f"C{i}", ms=3, mfc="none", label=law(m).label)
 ax.axvline(threshold_hz, color="k", ls="--", lw=0.9, label=f"threshold {threshold_hz:g} Hz")
 ax.set_xlim(0.0, threshold_hz * 1.03)
 ax.set_yscale("log")  # law 3 spans three decades over the band

@@ -324,3 +324,42 @@ def test_a_law_that_turns_negative_is_refused_on_the_modes_it_would_damp(documen
     np.testing.assert_allclose(dm.modal_damping(ok), 2 * dm.ratio(ok) * ok)
     # and the default law passes on the same modes
     damping_model(params, "polynomial", omega_1).modal_damping(omega)
+
+
+# ------------------------------------------------------------------ the laws as declarations
+def test_the_declared_laws_keep_the_names_order_and_stream_ids_of_the_published_results():
+    """The ids are those the order of chapter 4 gave the three laws, so every seeded stream (dispersion, FRF
+    bands, probability maps) is the one of the results already computed; names and ids are unique."""
+    import drillstring.damping as damping
+    from drillstring.stochastic import DAMPING_ID
+
+    assert damping.MODELS == ("rayleigh", "adapted", "polynomial")
+    assert {d.name: d.stream_id for d in damping.LAWS} == {"rayleigh": 0, "adapted": 1, "polynomial": 2} == DAMPING_ID
+    assert len({d.name for d in damping.LAWS}) == len({d.stream_id for d in damping.LAWS}) == len(damping.LAWS)
+    assert [d.label for d in damping.LAWS] == [r"$C_{L_1}$ Rayleigh", r"$C_{L_2}$ adapted Rayleigh",
+                                               r"$C_{L_3}$ polynomial"]
+
+
+def test_a_new_law_is_one_declaration(params, monkeypatch):
+    """A stiffness-proportional law xi = b2* w* / 2 declared in damping.LAWS alone: it is fitted to Table 4.1
+    (the non-negative least squares of one column, in closed form), made dimensional under its declared
+    name, accepted by a profile's schema and named among the allowed laws when a profile names an unknown
+    one."""
+    import copy
+
+    import drillstring.damping as damping
+    from drillstring.config import load_profile
+
+    new = damping.DampingLaw("stiffness", stream_id=3, number=4, title="stiffness-proportional", equation="-",
+                             factor=0.5, exponents=(1.0,), coefficients=("b2*",), dimensional=("b_L2",))
+    monkeypatch.setattr(damping, "LAWS", damping.LAWS + (new,))
+    fit = fit_damping(params, "stiffness")
+    a = 0.5 * WSTAR
+    assert fit.names == ("b2*",) and fit.coefficients[0] == pytest.approx(a @ XI / (a @ a), rel=1e-12)
+    assert list(damping_model(params, "stiffness", 2.0).dimensional_coefficients) == ["b_L2"]
+    doc = copy.deepcopy(load_profile("quick").document)
+    doc["maps"]["damping_models"]["value"] = ["rayleigh", "stiffness"]
+    assert load_profile(doc)["maps.damping_models"] == ["rayleigh", "stiffness"]
+    doc["maps"]["damping_models"]["value"] = ["viscous"]
+    with pytest.raises(ConfigError, match=r"maps\.damping_models\.value\[0\] = 'viscous'.*'stiffness'"):
+        load_profile(doc)

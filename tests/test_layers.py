@@ -8,10 +8,10 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "drillstring"
 
 LAYERS = [
-    ("model", {"config", "units", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric",
+    ("model", {"errors", "config", "units", "fem", "shape", "symbolic", "_generated_elements", "_generated_geometric",
                "geometric", "_geometric_kernel", "_numba",
-               "forces", "unbalance"}),
-    ("analysis", {"modal", "damping", "stochastic", "indicators"}),
+               "forces", "unbalance", "damping"}),
+    ("analysis", {"modal", "stochastic", "indicators"}),
     ("simulation", {"timedomain", "integrator", "projected_forces", "_kernels", "regimes", "ensembles"}),
     ("studies", {"claims", "claim_quantities", "maps", "identification", "torque_budget", "sensitivity"}),
     ("results", {"map_analysis", "probability_analysis", "results_io", "frf_analysis", "history_analysis",

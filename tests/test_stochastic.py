@@ -119,6 +119,32 @@ def test_ratio_dispersion_is_the_germ_diagonal_with_the_predicted_spread():
     assert s["max_error_over_modes"] == err.max() > 2 * cv  # a thousand samples reach past two sigma
 
 
+def test_reordering_the_laws_changes_no_random_stream(monkeypatch):
+    """A law's streams key on the id it declares, not on its place in damping.LAWS: with the laws declared in
+    the reverse order (and a new one first), drillstring.stochastic built anew draws every law's germs bit
+    for bit as before."""
+    import dataclasses
+    import importlib
+
+    import drillstring.damping as damping
+    import drillstring.stochastic as stochastic
+
+    om = np.linspace(1.0, 30.0, 12)
+    c = 2 * 0.01 * om + 0.05
+    before = {law: stochastic.ratio_dispersion(c, om, 0.3, 6, 11, law, 1)[0] for law in damping.MODELS}
+    new = dataclasses.replace(damping.LAWS[0], name="stiffness", stream_id=3, number=4)
+    reordered = (new, *damping.LAWS[::-1])
+    monkeypatch.setattr(damping, "LAWS", reordered)
+    monkeypatch.setattr(damping, "MODELS", tuple(d.name for d in reordered))
+    try:
+        rebuilt = importlib.reload(stochastic)
+        for law, xi in before.items():
+            np.testing.assert_array_equal(rebuilt.ratio_dispersion(c, om, 0.3, 6, 11, law, 1)[0], xi, err_msg=law)
+    finally:
+        monkeypatch.undo()
+        importlib.reload(stochastic)
+
+
 @pytest.fixture(scope="module")
 def small_string():
     from drillstring.fem import DrillString

@@ -29,6 +29,7 @@ from typing import Any, Mapping
 import jsonschema
 import yaml
 
+from .errors import ConfigError
 from .units import ImplausibleValueWarning, convert_units, implausible_values, one_line_warning
 from .units import key_path as _path  # the key path every message names
 
@@ -46,10 +47,6 @@ __all__ = [
     "one_line_warning",
     "parameter_hash",
 ]
-
-
-class ConfigError(ValueError):
-    """A parameter file (or a value derived from it) is invalid."""
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -175,6 +172,27 @@ def _describe_rule(error: jsonschema.ValidationError) -> str:
     return error.message
 
 
+def _declared_enum(name: str) -> list[str]:
+    """The values of a schema's ``"x-enum": name``: a list the library declares once, not the schema."""
+    if name == "damping_laws":  # the lateral damping laws' names
+        from .damping import LAWS
+
+        return [law.name for law in LAWS]
+    raise AssertionError(f"x-enum = {name!r}: no such declared list")
+
+
+def _resolve_enums(node) -> None:
+    """Give every schema node with ``"x-enum"`` its ``"enum"`` (in place)."""
+    if isinstance(node, dict):
+        if "x-enum" in node:
+            node["enum"] = _declared_enum(node["x-enum"])
+        for value in node.values():
+            _resolve_enums(value)
+    elif isinstance(node, list):
+        for value in node:
+            _resolve_enums(value)
+
+
 def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
     """Convert the units, validate; the lines of the values outside their plausible range (also warned)."""
     if not isinstance(document, Mapping):
@@ -182,6 +200,7 @@ def _validate(document: Any, schema_name: str, origin: str) -> list[str]:
                           f"{str(document)[:60]!r}")
     _refuse_non_finite(document, origin)
     schema = json.loads((config_dir() / "schema" / schema_name).read_text())
+    _resolve_enums(schema)
     problems = convert_units(document, schema, origin)
     if problems:
         raise _problems(problems)

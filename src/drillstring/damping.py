@@ -24,45 +24,106 @@ The laws are made dimensional with the first lateral natural frequency of this
 model (Eqs. 4.5, 4.9, 4.13) and turned into matrices spectrally (docs/model_notes.md
 row 5): with ``Phi^T M Phi = I``, ``C_L = M Phi diag(2 xi(w_i) w_i) Phi^T M``.
 This is exact for any xi(w); in the modal base the damping is ``diag(2 xi_i w_i)``.
+
+Each law is declared once, in :data:`LAWS` (:class:`DampingLaw`: name, stream id, exponents, coefficient
+names, label, styles); a new law is one more declaration there plus its settings in the model file.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
-import scipy.optimize
 
-from .config import ConfigError, ModelParameters
+from .errors import ConfigError
 
-__all__ = ["MODELS", "POLYNOMIAL_FITS", "DampingFit", "fit_damping", "fit_all", "DampingModel", "damping_model", "lateral_damping_matrix",
-           "torsional_damping_matrix", "modal_damping"]
+if TYPE_CHECKING:  # annotations only: the parameter files' schemas read the laws' names from here
+    from .config import ModelParameters
 
-MODELS = ("rayleigh", "adapted", "polynomial")
+__all__ = ["LAWS", "MODELS", "POLYNOMIAL_FITS", "DampingLaw", "law", "DampingFit", "fit_damping", "fit_all",
+           "DampingModel", "damping_model", "lateral_damping_matrix", "torsional_damping_matrix", "modal_damping"]
+
+
+@dataclass(frozen=True)
+class DampingLaw:
+    """One lateral damping-ratio law, declared once in :data:`LAWS`: what fits it, names it, seeds its random
+    streams and draws it reads it from here (the parameter files' schemas, the command line, the workflow's
+    rules, the plots and the notebooks).
+
+    The law is ``xi(w*) = factor * sum_k c_k* w*^e_k`` in ``w* = w / w_1`` (Eq. 4.3), its coefficients
+    ``c_k*`` fitted to Table 4.1 (:func:`fit_damping`).
+    """
+
+    name: str  # in the parameter files, on the command line, in the result files
+    stream_id: int  # its key in the random streams (drillstring.stochastic.sample_rng): for good, never reused
+    number: int  # chapter 4's number: the law C_L<number>
+    title: str  # its name in words
+    equation: str  # the dimensionless law in the text
+    factor: float
+    exponents: tuple[float, ...] | None  # the e_k; None: the odd powers 2n - 1, n = 0..damping.<settings>_order
+    coefficients: tuple[str, ...] | str  # names of the c_k*; a str is a pattern of n
+    dimensional: tuple[str, ...] | str  # names of the dimensional constants (Eqs. 4.5, 4.9, 4.13); a str: of n
+    # prefix of the damping.* settings that shape it (order, dropped points, fit); None: its exponents, all
+    # points of Table 4.1 and a non-negative least-squares fit
+    settings: str | None = None
+    style: Mapping = field(default_factory=dict)  # its lines in the time-history figures (matplotlib keywords)
+    line: str = "-"  # its curves in the figures of the laws (Figs. 4.1, 5.10)
+    marker: str = "o"  # its values at the natural frequencies (Fig. 5.10)
+
+    @property
+    def label(self) -> str:
+        """The legend of every figure, e.g. ``$C_{L_1}$ Rayleigh``."""
+        return rf"$C_{{L_{self.number}}}$ {self.title}"
+
+    def exponents_for(self, order: int) -> np.ndarray:
+        """The e_k, with ``order`` the polynomial order where the law has no fixed exponents."""
+        if self.exponents is not None:
+            return np.array(self.exponents, dtype=float)
+        return 2.0 * np.arange(order + 1) - 1.0
+
+    def names(self, pattern: tuple[str, ...] | str, terms: int) -> list[str]:
+        """``pattern`` (:attr:`coefficients` or :attr:`dimensional`) for ``terms`` terms."""
+        return list(pattern) if not isinstance(pattern, str) else [pattern.format(n=n) for n in range(terms)]
+
+
+#: The lateral laws of chapter 4, in its order.  A new law is one more entry here (with a new stream_id)
+#: plus its settings in the model file; the declared ids keep every other law's random streams.
+LAWS = (
+    DampingLaw("rayleigh", stream_id=0, number=1, title="Rayleigh", equation="Eq. 4.4", factor=0.5,
+               exponents=(-1.0, 1.0), coefficients=("b1*", "b2*"), dimensional=("b_L1", "b_L2"),
+               style={"color": "C0", "ls": "-", "lw": 1.2}, line="-", marker="o"),
+    DampingLaw("adapted", stream_id=1, number=2, title="adapted Rayleigh", equation="Eq. 4.8", factor=0.5,
+               exponents=(-1.0, 0.5), coefficients=("beta1*", "beta2*"), dimensional=("beta_1", "beta_2"),
+               style={"color": "C1", "ls": "--", "lw": 1.1}, line="--", marker="s"),
+    DampingLaw("polynomial", stream_id=2, number=3, title="polynomial", equation="Eq. 4.12", factor=1.0,
+               exponents=None, coefficients="c{n}*", dimensional="c_{n}", settings="polynomial",
+               style={"color": "k", "ls": ":", "lw": 1.4}, line="-.", marker="^"),
+)
+MODELS = tuple(declared.name for declared in LAWS)  # the laws' names, in chapter 4's order
+
+
+def law(name: str) -> DampingLaw:
+    """The declared law called ``name``."""
+    for declared in LAWS:
+        if declared.name == name:
+            return declared
+    raise ConfigError(f"damping = {name!r}: unknown; allowed models are {[d.name for d in LAWS]}")
 
 
 def _design(model: str, wstar: np.ndarray, order: int) -> tuple[np.ndarray, list[str], np.ndarray]:
     """Columns of the linear least-squares problem xi = A c, the coefficient names and exponents."""
-    if model == "rayleigh":
-        exps = np.array([-1.0, 1.0])
-        A = 0.5 * wstar[:, None] ** exps
-        return A, ["b1*", "b2*"], exps
-    if model == "adapted":
-        exps = np.array([-1.0, 0.5])
-        A = 0.5 * wstar[:, None] ** exps
-        return A, ["beta1*", "beta2*"], exps
-    if model == "polynomial":
-        exps = 2.0 * np.arange(order + 1) - 1.0
-        A = wstar[:, None] ** exps
-        return A, [f"c{n}*" for n in range(order + 1)], exps
-    raise ConfigError(f"damping = {model!r}: unknown; allowed models are {list(MODELS)}")
+    declared = law(model)
+    exps = declared.exponents_for(order)
+    A = declared.factor * wstar[:, None] ** exps
+    return A, declared.names(declared.coefficients, exps.size), exps
 
 
 @dataclass(frozen=True)
 class DampingFit:
     """A damping-ratio law fitted in dimensionless frequency.
 
-    ``coefficients`` multiply ``factor * w*^exponents`` (factor 1/2 for the two
+    ``coefficients`` multiply ``factor * w*^exponents`` (:attr:`DampingLaw.factor`: 1/2 for the two
     Rayleigh-type laws, 1 for the polynomial).
     """
 
@@ -96,21 +157,25 @@ POLYNOMIAL_FITS = ("interpolate", "nonnegative")
 
 def fit_damping(params: ModelParameters, model: str) -> DampingFit:
     """Fit one law to Table 4.1 (dimensionless): see the module docstring for each model's rule."""
+    import scipy.optimize
+
+    declared = law(model)
     wstar, xi = reference_points(params)
-    order = int(params.damping["polynomial_order"])
     used = np.arange(wstar.size)
-    method = "nonnegative"
-    if model == "polynomial":
-        dropped = np.asarray(params.damping["polynomial_dropped_points"], dtype=int) - 1
+    method, order = "nonnegative", 0
+    if declared.settings is not None:
+        key = declared.settings
+        order = int(params.damping[f"{key}_order"])
+        dropped = np.asarray(params.damping[f"{key}_dropped_points"], dtype=int) - 1
         used = np.setdiff1d(used, dropped)
-        method = params.damping["polynomial_fit"]
+        method = params.damping[f"{key}_fit"]
         if method not in POLYNOMIAL_FITS:
-            raise ConfigError(f"damping.polynomial_fit = {method!r}: unknown; allowed are {list(POLYNOMIAL_FITS)}")
+            raise ConfigError(f"damping.{key}_fit = {method!r}: unknown; allowed are {list(POLYNOMIAL_FITS)}")
         if method == "interpolate" and used.size != order + 1:
             raise ConfigError(
-                f"damping.polynomial_order = {order} with {used.size} kept points of Table 4.1: an interpolation "
-                f"needs order + 1 = {order + 1} points (drop points with damping.polynomial_dropped_points, or use "
-                f"damping.polynomial_fit = 'nonnegative')")
+                f"damping.{key}_order = {order} with {used.size} kept points of Table 4.1: an interpolation "
+                f"needs order + 1 = {order + 1} points (drop points with damping.{key}_dropped_points, or use "
+                f"damping.{key}_fit = 'nonnegative')")
     A, names, exps = _design(model, wstar[used], order)
     # Scale columns so the problem is well conditioned (w*^5 reaches 6e7).
     scale = np.max(np.abs(A), axis=0)
@@ -119,8 +184,7 @@ def fit_damping(params: ModelParameters, model: str) -> DampingFit:
     else:
         c_scaled, _ = scipy.optimize.nnls(A / scale, xi[used])
         c = c_scaled / scale
-    factor = 0.5 if model in ("rayleigh", "adapted") else 1.0
-    return DampingFit(model, tuple(names), c, exps, factor, used, float(np.linalg.norm(A @ c - xi[used])))
+    return DampingFit(model, tuple(names), c, exps, declared.factor, used, float(np.linalg.norm(A @ c - xi[used])))
 
 
 def fit_all(params: ModelParameters) -> dict[str, DampingFit]:
@@ -166,16 +230,12 @@ class DampingModel:
         c, e, w1 = self.fit.coefficients, self.fit.exponents, self.omega_1
         # xi = factor * sum c* (w/w1)^e = factor * sum (c* w1^-e) w^e;  2 xi w = 2 factor sum c w^(e+1)
         dim = c * w1 ** (-e)
-        if self.name == "rayleigh":
-            return {"b_L1": float(dim[0]), "b_L2": float(dim[1])}
-        if self.name == "adapted":
-            return {"beta_1": float(dim[0]), "beta_2": float(dim[1])}
-        return {f"c_{n}": float(v) for n, v in enumerate(dim)}
+        declared = law(self.name)
+        return dict(zip(declared.names(declared.dimensional, dim.size), (float(v) for v in dim)))
 
 
 def damping_model(params: ModelParameters, model: str, omega_1: float) -> DampingModel:
-    if model not in MODELS:
-        raise ConfigError(f"damping = {model!r}: unknown; allowed models are {list(MODELS)}")
+    law(model)  # an unknown name stops here, before omega_1 is judged
     if not omega_1 > 0:
         raise ConfigError(f"omega_1 = {omega_1!r}: the first lateral frequency must be > 0 rad/s")
     return DampingModel(fit_damping(params, model), float(omega_1))

@@ -36,14 +36,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import ConfigError
-from .damping import MODELS as DAMPING_MODELS
+from .damping import LAWS
 
 __all__ = ["admissible_dispersion", "germ", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
            "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
            "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID", "GERM_SHARING"]
 
 PURPOSE = {"dispersion": 1, "frf": 2, "probability_map": 3, "convergence": 4}
-DAMPING_ID = {law: i for i, law in enumerate(DAMPING_MODELS)}  # rayleigh 0, adapted 1, polynomial 2
+#: each lateral law's key in the streams: the id it declares (damping.LAWS), not its place among the laws, so a
+#: law added anywhere changes no other law's stream (rayleigh 0, adapted 1, polynomial 2)
+DAMPING_ID = {law.name: law.stream_id for law in LAWS}
 #: which members of a probability map share a germ: one per sample for the whole map, or one per member
 GERM_SHARING = ("shared", "per_point")
 

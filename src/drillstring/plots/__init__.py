@@ -4,6 +4,7 @@ The notebooks stay short stories (what the figure shows, how it compares with th
 dissertation); the drawing code that several figures share lives here.
 """
 
-# How the three lateral damping laws of chapter 4 are named in every legend.
-DAMPING_LABELS = {"rayleigh": r"$C_{L_1}$ Rayleigh", "adapted": r"$C_{L_2}$ adapted Rayleigh",
-                  "polynomial": r"$C_{L_3}$ polynomial"}
+from ..damping import LAWS
+
+# How the lateral damping laws of chapter 4 are named in every legend (each law's declared label).
+DAMPING_LABELS = {law.name: law.label for law in LAWS}

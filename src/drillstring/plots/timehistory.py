@@ -17,15 +17,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import figures
+from ..damping import LAWS
 from ..history_analysis import Run
 
 __all__ = ["DAMPING_LABELS", "DAMPING_STYLES", "comparison_figure", "draw_whirl_spectra",
            "damping_figure"]
 
-# How the figures name and draw the three lateral damping laws of chapter 4.
+# How the figures name and draw the lateral damping laws of chapter 4 (as each law declares it).
 from . import DAMPING_LABELS  # noqa: E402  (one naming for every figure)
-DAMPING_STYLES = {"rayleigh": dict(color="C0", ls="-", lw=1.2), "adapted": dict(color="C1", ls="--", lw=1.1),
-                  "polynomial": dict(color="k", ls=":", lw=1.4)}
+DAMPING_STYLES = {law.name: dict(law.style) for law in LAWS}
 # The first run of a two-run comparison is drawn solid, the second dashed on top of it.
 _PAIR_STYLES = (dict(color="C0", ls="-", lw=1.4), dict(color="C1", ls="--", lw=1.2))
 
