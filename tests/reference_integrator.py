@@ -1,33 +1,84 @@
-"""The oracle of the central-difference integrator: the plain loop over the full DOF vector.
+"""The oracle of the central-difference integrator: the textbook scheme over the full DOF vector.
 
-:func:`simulate_reference` integrates like :func:`drillstring.integrator.simulate` (same scheme, same
-initial state, same implicit bit torque, same divergence handling) but in the most direct form: every
-step projects the state onto every DOF, evaluates :meth:`TimeDomainModel.nonlinear_forces` there and
-applies dense ``A^-1``.  The tests of ``tests/test_kernel.py`` compare the library's kernels with it.
+:func:`simulate_reference` integrates the equations the library integrates (same scheme, same initial state,
+same implicit bit torque, same divergence handling) in a form written independently of
+:mod:`drillstring.integrator`: it builds ``M``, ``C`` and ``K`` of each family as dense matrices from the
+string's nodal matrices and the damping laws (a reduced model's in the modal form of its kept modes),
+advances the central difference in
+its velocity form
+
+    (M + dt/2 C) v_{n+1/2} = (M - dt/2 C) v_{n-1/2} + dt (F_n - K x_n),    x_{n+1} = x_n + dt v_{n+1/2},
+
+(the same scheme as ``M (x_{n+1} - 2 x_n + x_{n-1}) / dt^2 + C (x_{n+1} - x_{n-1}) / (2 dt) + K x_n = F_n``)
+with a Cholesky solve per step, and solves the bit torque at the centred bit speed
+``(v_{n+1/2} + v_{n-1/2}) / 2`` by Newton's method with the law's analytic slope, to convergence.  Every step
+projects the state onto every DOF and evaluates :meth:`TimeDomainModel.nonlinear_forces` there.  It shares no
+set-up with the integrator (no run settings, damping operators or step operators of the library); the tests
+of ``tests/test_kernel.py`` compare the library's kernels with it.
 """
 
 from __future__ import annotations
 
+import math
 import time
-from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from drillstring.config import ConfigError
-from drillstring.fem import DOF_PER_NODE, V, W
+from drillstring.damping import damping_model, lateral_damping_matrix, law
+from drillstring.fem import DOF_PER_NODE, PHI, V, W
 from drillstring.forces import bit_torque
-from drillstring.integrator import SimulationResult, run_settings
-from drillstring.timedomain import BatchOperator, DivergenceError, TimeDomainModel
+from drillstring.integrator import SimulationResult
+from drillstring.timedomain import DivergenceError, TimeDomainModel
 
 
-@dataclass
-class _Operators:
-    """One family's ``M``, ``K``, ``(M + dt/2 C)^-1`` and the dense ``M`` of a full model."""
+def _bit_torque_slope(wob, w, a0, a1, a2, a3):
+    """d T_bit / d w of ``T_bit = W_ob a0 (tanh(a1 w) + a2 w / (1 + a3 w^2))`` (Eq. 3.52)."""
+    return wob * a0 * (a1 / np.cosh(a1 * w) ** 2 + a2 * (1.0 - a3 * w * w) / (1.0 + a3 * w * w) ** 2)
 
-    M: BatchOperator
-    K: BatchOperator
-    Ainv: BatchOperator = None
-    M_dense: np.ndarray | None = None
+
+def _family_matrices(model: TimeDomainModel, names, lateral_modal_damping):
+    """Dense ``M``, ``K`` of each family and ``C`` of each member, in the model's coordinates.
+
+    Full model: the nodal family blocks, ``C_T = b1 M_T + b2 K_T`` (Eq. 4.2), lateral ``b_L1 M + b_L2 K`` for
+    the Rayleigh law (Eq. 4.6) and ``M Phi diag(2 xi w) Phi^T M`` over every mode of the family for the others
+    (chapter 4).  Reduced model: ``P^T M P`` on the kept modes, ``K`` and ``C`` in their modal form,
+    ``diag(w^2)``, ``diag(b1 + b2 w^2)`` and ``diag(2 xi(w) w)`` (projecting the nodal ``K``, or a lateral law
+    that grows like ``w^5`` over every mode, would carry round-off of their largest entries: 1e-8 of the
+    lowest mode's on mesh 4n), or the given modal damping matrices (one per member, or per group of
+    consecutive members).  Returns ``{family: (M, K, [C of member i])}``.
+    """
+    p, ds = model.params, model.string
+    b1, b2 = p.damping["torsional_b1"], p.damping["torsional_b2"]
+    out = {}
+    for f, fam in model.families.items():
+        Mf, Kf = ds.block(ds.M, f), ds.block(ds.K, f)
+        laws = {name: damping_model(p, name, model.omega_1) for name in set(names)}
+        if fam.P is None:  # full model
+            M, K = Mf, Kf
+            if f == "torsion":
+                Cs = {name: b1 * Mf + b2 * Kf for name in laws}
+            else:
+                modes = model.modal.families[f]
+                Cs = {name: (dm.dimensional_coefficients["b_L1"] * Mf + dm.dimensional_coefficients["b_L2"] * Kf
+                             if name == "rayleigh" else lateral_damping_matrix(Mf, modes.shapes, modes.omega, dm))
+                      for name, dm in laws.items()}
+        else:
+            w = fam.omega
+            M, K = fam.P.T @ Mf @ fam.P, np.diag(w**2)
+            if f == "torsion":
+                Cs = {name: np.diag(b1 + b2 * w**2) for name in laws}
+            else:
+                Cs = {name: np.diag(2.0 * dm.ratio(w) * w) for name, dm in laws.items()}
+        if f != "torsion" and lateral_modal_damping is not None:
+            lm = np.asarray(lateral_modal_damping, dtype=float)
+            per = len(names) // lm.shape[0]
+            C = [lm[i // per] for i in range(len(names))]
+        else:
+            C = [Cs[name] for name in names]
+        out[f] = (0.5 * (M + M.T), K, C)
+    return out
 
 
 def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
@@ -35,89 +86,95 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
                        on_divergence: str = "raise", progress=None, check_every: int = 100,
                        initial_state: str | None = None, initial_displacement: dict | None = None,
                        initial_velocity: dict | None = None) -> SimulationResult:
-    """The plain central-difference loop, the oracle of :class:`drillstring.integrator.CentralDifference`.
+    """The textbook central-difference loop, the oracle of :class:`drillstring.integrator.CentralDifference`.
 
-    Every step builds the full physical state vectors (all ``n_all`` DOF) and evaluates the
-    forces of :meth:`TimeDomainModel.nonlinear_forces` on them, with the dense ("spectral") damping
-    operators and the bit torque's Newton iteration in numpy.  Same arguments as
-    :func:`drillstring.integrator.simulate` (without ``kernel`` and ``damping_form``).
+    Same arguments as :func:`drillstring.integrator.simulate` (without ``kernel`` and ``damping_form``); the
+    run settings are read here from their definitions: ``dt`` (default ``analysis.time_step_*``), ``round(duration
+    / dt)`` steps, a sample every ``round(output_dt / dt)`` steps, the steady window the last
+    ``steady_fraction`` (default ``analysis.steady_state_fraction``) of the steps.
     """
     t_wall = time.perf_counter()
-    cfg = run_settings(model, rpm, duration, dt, output_dt, steady_fraction, initial_state)
-    p = model.params
-    rpm, B, Omega, dt, initial_state = cfg.rpm, cfg.B, cfg.Omega, cfg.dt, cfg.initial_state
-    n_steps, every, steady_start_step = cfg.n_steps, cfg.every, cfg.steady_start_step
-    names, Cops = model.damping_operators(damping, B, lateral_modal_damping, "spectral")  # dense operators
-
+    p, ds = model.params, model.string
+    rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
+    B = rpm.size
+    Omega = rpm * (2.0 * math.pi / 60.0)
+    dt = p.analysis["time_step_reduced" if model.kind == "reduced" else "time_step_full"] if dt is None else dt
+    steady_fraction = p.analysis["steady_state_fraction"] if steady_fraction is None else steady_fraction
+    initial_state = p.analysis["initial_state"] if initial_state is None else initial_state
+    if initial_state not in ("rest", "rigid_rotation"):
+        raise ConfigError(f"initial_state = {initial_state!r}: allowed are ['rest', 'rigid_rotation']")
+    n_steps = int(round(duration / dt))
+    every = max(1, int(round(output_dt / dt)))
+    steady_start_step = int(math.floor((1.0 - steady_fraction) * n_steps))
+    names = [damping] * B if isinstance(damping, str) else list(damping)
+    for name in names:
+        law(name)
     fams = model.families
-    if model.kind == "reduced":
-        ops = {f: _Operators(BatchOperator("identity", None), BatchOperator("diag", fam.omega**2)) for f, fam in fams.items()}
-    else:
-        ds = model.string
-        ops = {f: _Operators(BatchOperator("sparse", ds.M[fam.dof][:, fam.dof]), BatchOperator("sparse", ds.K[fam.dof][:, fam.dof]),
-                                 M_dense=ds.block(ds.M, f))
-               for f, fam in fams.items()}
-    # A = M + dt/2 C and its inverse (one per distinct C)
-    shared = {}
-    for f, fam in fams.items():
-        C = Cops[f]
-        if model.kind == "reduced" and id(C) in shared:  # same C (and M = I) as another family
-            ops[f].Ainv = shared[id(C)]
-        elif model.kind == "reduced" and C.kind == "diag":
-            A = 1.0 + 0.5 * dt * C.data
-            ops[f].Ainv = BatchOperator("diag", 1.0 / A)
-        else:
-            Mmat = np.eye(fam.n) if model.kind == "reduced" else ops[f].M_dense
-            if C.kind in ("dense_batch",):
-                A = Mmat[None] + 0.5 * dt * C.data
-                ops[f].Ainv = BatchOperator("dense_batch", np.linalg.inv(A))
-            else:
-                Cm = np.diag(C.data) if C.kind == "diag" else C.data
-                A = Mmat + 0.5 * dt * Cm
-                ops[f].Ainv = BatchOperator("dense", np.linalg.inv(A))
-        shared[id(C)] = ops[f].Ainv
+    mats = _family_matrices(model, names, lateral_modal_damping)
 
-    # rank-one data for the implicit bit torque: e = P_t[bit_row]; g = A^-1 e; gamma = e.g
+    # (M + dt/2 C) factorised once per distinct C; (M - dt/2 C) beside it
+    solve, explicit = {}, {}
+    for f, (M, K, C) in mats.items():
+        factors = {}
+        solve[f], explicit[f] = [], []
+        for Ci in C:
+            if id(Ci) not in factors:
+                factors[id(Ci)] = (scipy.linalg.cho_factor(M + 0.5 * dt * Ci), M - 0.5 * dt * Ci)
+            solve[f].append(factors[id(Ci)][0])
+            explicit[f].append(factors[id(Ci)][1])
+
+    def lhs_solve(f, R):
+        """Row i of the result: (M + dt/2 C_i)^-1 R_i."""
+        return np.stack([scipy.linalg.cho_solve(solve[f][i], R[i]) for i in range(B)])
+
+    def rhs_product(f, X):
+        """Row i: (M - dt/2 C_i) X_i."""
+        return np.stack([explicit[f][i] @ X[i] for i in range(B)])
+
+    # the bit torque: on the bit's torsion coordinate e (the bit row of the torsion modes, or the bit DOF)
     tors = fams["torsion"]
-    e_bit = tors.P[model.bit_row].copy() if tors.P is not None else np.eye(tors.n)[model.bit_row]
-    g_bit = ops["torsion"].Ainv(np.broadcast_to(e_bit, (B, tors.n)).copy())
+    e_bit = np.zeros(model.family_all["torsion"].size)
+    e_bit[np.flatnonzero(model.family_all["torsion"] == DOF_PER_NODE * (ds.mesh.n_nodes - 1) + PHI)[0]] = 1.0
+    e_bit = e_bit if tors.P is None else tors.P.T @ e_bit
+    g_bit = lhs_solve("torsion", np.broadcast_to(e_bit, (B, e_bit.size)).copy())  # (M + dt/2 C)^-1 e
     gamma = g_bit @ e_bit
     br = p.bit_rock
-    f_top = tors.to_generalised(model.topdrive_force(Omega))
+    law_args = (br["a0"], br["a1"], br["a2"], br["a3"])
+    # the top drive at Omega, the rigid rotation taken out (Eq. 3.49): -(C_T 1) Omega on the free torsion DOF
+    all_tors = DOF_PER_NODE * np.arange(ds.mesh.n_nodes) + PHI
+    CT_all = (p.damping["torsional_b1"] * ds.mass_all[all_tors][:, all_tors]
+              + p.damping["torsional_b2"] * ds.stiffness_all[all_tors][:, all_tors])
+    CT1 = np.asarray(CT_all @ np.ones(all_tors.size)).ravel()
+    f_top = tors.to_generalised(-np.outer(Omega, CT1[model.family_all["torsion"] // DOF_PER_NODE]))
 
-    # state
+    # initial state: x_0, xd_0 (relative coordinates), a_0 = M^-1 (F_0 - C xd_0 - K x_0), v_{-1/2} = xd_0 - dt/2 a_0
     x = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
-    x_prev = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
-    a_prev_all = np.zeros((B, model.n_all))
-    # initial velocity in relative coordinates: zero (rigid rotation at Omega), or -Omega on every free
-    # torsion DOF (absolute rest).  Generalised: xd_0 = P^T M ud_0 (mass-normalised modes) or ud_0.
     xd0 = {f: np.zeros((B, fam.n)) for f, fam in fams.items()}
-    if initial_state == "rest":
-        ud_t = -np.outer(Omega, np.ones(tors.dof.size))
-        if model.kind == "reduced":
-            ds = model.string
-            xd0["torsion"] = (ud_t @ ds.block(ds.M, "torsion")) @ tors.P
-        else:
-            xd0["torsion"] = ud_t
-    # x_{-1} = x_0 - dt xd_0 + dt^2/2 a_0, a_0 = M^-1 (F_0 - C xd_0 - K x_0)
+    if initial_state == "rest":  # every free torsion DOF at -Omega relative to the rigid rotation
+        ud = -np.outer(Omega, np.ones(model.family_all["torsion"].size))
+        Mt_nodal = ds.block(ds.M, "torsion")
+        xd0["torsion"] = ud if tors.P is None else np.linalg.solve(mats["torsion"][0], (ud @ Mt_nodal @ tors.P).T).T
     for given, target in ((initial_displacement, x), (initial_velocity, xd0)):
         for f, value in (given or {}).items():
             if f not in fams:
                 raise ConfigError(f"initial state: unknown family {f!r}; allowed are {list(fams)}")
-            value = np.broadcast_to(np.asarray(value, dtype=float), (B, fams[f].n))
-            target[f] = target[f] + value
-    q_all0 = np.zeros((B, model.n_all))
-    qd_all0 = np.zeros((B, model.n_all))
+            target[f] = target[f] + np.broadcast_to(np.asarray(value, dtype=float), (B, fams[f].n))
+
+    def physical(xs):
+        q = np.zeros((B, model.n_all))
+        for f, fam in fams.items():
+            q[:, model.family_all[f]] = fam.to_physical(xs[f])
+        return q
+
+    F0 = model.nonlinear_forces(physical(x), physical(xd0), np.zeros((B, model.n_all)), np.zeros(B), Omega,
+                                include_bit=True)
+    v_half = {}
     for f, fam in fams.items():
-        q_all0[:, model.family_all[f]] = fam.to_physical(x[f])
-        qd_all0[:, model.family_all[f]] = fam.to_physical(xd0[f])
-    F0 = model.nonlinear_forces(q_all0, qd_all0, np.zeros_like(q_all0), np.zeros(B), Omega, include_bit=True)
-    for f, fam in fams.items():
-        G = fam.to_generalised(F0[:, model.family_all[f]]) - Cops[f](xd0[f]) - ops[f].K(x[f])
+        M, K, C = mats[f]
+        G = fam.to_generalised(F0[:, model.family_all[f]]) - np.stack([C[i] @ xd0[f][i] for i in range(B)]) - x[f] @ K
         if f == "torsion":
             G = G + f_top
-        a0 = G if model.kind == "reduced" else np.linalg.solve(ops[f].M_dense, G.T).T
-        x_prev[f] = x[f] - dt * xd0[f] + 0.5 * dt**2 * a0
+        v_half[f] = xd0[f] - 0.5 * dt * np.linalg.solve(M, G.T).T
 
     n_out = n_steps // every + 1
     rec_t = np.arange(n_out) * every * dt
@@ -131,12 +188,12 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
     contact_any = np.zeros(B, bool)
     contact_steady = np.zeros(B, bool)
     first_contact = np.full(B, np.nan)
-    contact_nodes = np.zeros((B, model.string.mesh.n_nodes), bool)
+    contact_nodes = np.zeros((B, ds.mesh.n_nodes), bool)
     r_obs_steady = np.zeros(B)
     diverged = np.zeros(B, bool)
     diverged_t = np.full(B, np.nan)
-    rc = model.r_c
-    obs = model.obs_node
+    rc = ds.clearance
+    obs = ds.observation_node()
     ir = 0
 
     def blown_up(q):
@@ -155,44 +212,37 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
         diverged[new] = True
         diverged_t[new] = t_mark
 
-    def physical(xs):
-        q = np.zeros((B, model.n_all))
-        for f, fam in fams.items():
-            q[:, model.family_all[f]] = fam.to_physical(xs[f])
-        return q
-
     q_all = physical(x)
-    q_prev_all = physical(x_prev)
+    q_prev_all = physical({f: x[f] - dt * v_half[f] for f in fams})  # x_{-1}
+    a_prev_all = np.zeros((B, model.n_all))
     for n in range(n_steps + 1):
         tn = n * dt
-        theta = Omega * tn
-        qd_all = (q_all - q_prev_all) / dt
-        F = model.nonlinear_forces(q_all, qd_all, a_prev_all, theta, Omega)
-        x_new = {}
+        F = model.nonlinear_forces(q_all, (q_all - q_prev_all) / dt, a_prev_all, Omega * tn, Omega)
+        v_new = {}
         for f, fam in fams.items():
             G = fam.to_generalised(F[:, model.family_all[f]])
             if f == "torsion":
                 G = G + f_top
-            # (M + dt/2 C) x_{n+1} = dt^2 (F - K x_n) + 2 M x_n - (M - dt/2 C) x_{n-1}, rewritten with
-            # M - dt/2 C = 2 M - A so that one product with A^-1 (and none with C) is needed:
-            x_new[f] = x_prev[f] + ops[f].Ainv(dt**2 * (G - ops[f].K(x[f])) + 2.0 * ops[f].M(x[f] - x_prev[f]))
-        # implicit bit torque at the centred bit speed: s = s* - dt^2 gamma T((s - s_prev)/(2 dt) + Omega)
-        xt = x_new["torsion"]
-        s_star = xt @ e_bit
-        s_prev = x_prev["torsion"] @ e_bit
-        s = s_star.copy()
-        for _ in range(6):
-            wbit = (s - s_prev) / (2 * dt) + Omega
-            T = bit_torque(model.wob, wbit, br["a0"], br["a1"], br["a2"], br["a3"])
-            h = 1e-6 * np.maximum(1.0, np.abs(wbit))
-            dT = (bit_torque(model.wob, wbit + h, br["a0"], br["a1"], br["a2"], br["a3"]) - T) / h
-            res = s - s_star + dt**2 * gamma * T
-            s = s - res / (1.0 + dt**2 * gamma * dT / (2 * dt))
-        wbit = (s - s_prev) / (2 * dt) + Omega
-        T = bit_torque(model.wob, wbit, br["a0"], br["a1"], br["a2"], br["a3"])
-        x_new["torsion"] = xt - (dt**2 * T)[:, None] * g_bit
+            v_new[f] = lhs_solve(f, rhs_product(f, v_half[f]) + dt * (G - x[f] @ mats[f][1]))
+        # the bit torque at the centred bit speed w = (u + u_old) / 2 + Omega, u = e . v_{n+1/2}:
+        # u = u* - dt gamma T(w), solved by Newton's method
+        u_star, u_old = v_new["torsion"] @ e_bit, v_half["torsion"] @ e_bit
+        u = u_star.copy()
+        for _ in range(30):
+            w = 0.5 * (u + u_old) + Omega
+            step = (u - u_star + dt * gamma * bit_torque(model.wob, w, *law_args)) \
+                / (1.0 + 0.5 * dt * gamma * _bit_torque_slope(model.wob, w, *law_args))
+            u = u - step
+            if np.all(np.abs(step) <= 1e-14 * (np.abs(u) + Omega)) or diverged.all():
+                break
+        else:
+            if not np.all(diverged | ~np.isfinite(u) | (np.abs(step) <= 1e-14 * (np.abs(u) + Omega))):
+                raise AssertionError(f"the bit torque's Newton iteration did not converge at step {n}")
+        wbit = 0.5 * (u + u_old) + Omega
+        v_new["torsion"] = v_new["torsion"] - (dt * bit_torque(model.wob, wbit, *law_args))[:, None] * g_bit
+        x_new = {f: x[f] + dt * v_new[f] for f in fams}
 
-        # record (centred bit speed is known now)
+        # record (the centred bit speed is known now)
         r_nodes = np.hypot(q_all[:, V::DOF_PER_NODE], q_all[:, W::DOF_PER_NODE])
         ratio = np.max(r_nodes / rc, axis=1)
         touch_nodes = r_nodes > rc
@@ -217,18 +267,16 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
         # advance
         q_new_all = physical(x_new)
         a_prev_all = (q_new_all - 2 * q_all + q_prev_all) / dt**2
-        x_prev, x = x, x_new
+        x, v_half = x_new, v_new
         q_prev_all, q_all = q_all, q_new_all
         if n % check_every == 0:
             mark_diverged(blown_up(q_all), f"at t = {tn:.4g} s", tn)
-            if diverged.any():
-                # freeze diverged members at zero so they cannot poison the batch
+            if diverged.any():  # diverged members restart at rest so they cannot poison the batch
                 for f in fams:
                     x[f][diverged] = 0.0
-                    x_prev[f][diverged] = 0.0
-                q_all[diverged] = 0.0
-                q_prev_all[diverged] = 0.0
-                a_prev_all[diverged] = 0.0
+                    v_half[f][diverged] = 0.0
+                for a in (q_all, q_prev_all, a_prev_all):
+                    a[diverged] = 0.0
         if progress is not None and n % 1000 == 0:
             progress(n, n_steps)
 
@@ -237,11 +285,8 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
                   f"by t = {duration:.4g} s", duration)
     for arr in (rec_bit, rec_v, rec_w, rec_r):
         arr[diverged] = np.nan
-    r_steady[diverged] = np.nan
-    r_obs_steady[diverged] = np.nan
-    first_contact[diverged] = np.nan
-    s_max[diverged] = np.nan
-    s_min[diverged] = np.nan
+    for arr in (r_steady, r_obs_steady, first_contact, s_max, s_min):
+        arr[diverged] = np.nan
     return SimulationResult(
         t=rec_t, bit_speed=rec_bit, v_obs=rec_v, w_obs=rec_w, radial_ratio_max=rec_r, rpm=rpm, wob=model.wob,
         damping=names, kind=model.kind, geometric=model.geometric_enabled, dt=dt,
@@ -251,5 +296,5 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
         observation_clearance=float(rc[obs]),
         first_contact_time=first_contact, contact_nodes_steady=contact_nodes,
         contact_observation=contact_nodes[:, obs].copy(), steady_radial_ratio_obs=r_obs_steady,
-        node_x=model.string.mesh.nodes.copy(), initial_state=initial_state,
+        node_x=ds.mesh.nodes.copy(), initial_state=initial_state,
     )

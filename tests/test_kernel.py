@@ -43,9 +43,13 @@ def _random_lateral_damping(model, B, seed=0):
 
 
 def assert_same(new, ref, rel, flags=True):
+    """Signals and indicators within ``rel`` of their largest value (a bit speed: at least the top speed, the
+    scale of its round-off, so that a bit still at rest is compared at that scale), flags identical."""
     for name in SIGNALS + INDICES:
         a, b = getattr(new, name), getattr(ref, name)
         scale = np.nanmax(np.abs(b))
+        if "bit_speed" in name:
+            scale = max(scale, float(np.max(ref.omega)))
         np.testing.assert_allclose(a, b, rtol=0, atol=rel * scale, err_msg=name)
     if flags:
         for name in FLAGS:
@@ -121,14 +125,15 @@ def test_general_kernel_equals_reference(params, case):
     if case == "geometric":
         model = TimeDomainModel(p, "n", WOB, kind="reduced", n_modes=40, geometric=True)
         kw = dict(duration=2.0)
-    else:
+    else:  # from rigid rotation: in 0.05 s from rest neither the bit nor the observation node would move yet
         model = TimeDomainModel(p, "n", WOB, kind="full")
-        kw = dict(duration=0.05, output_dt=2.5e-4)
+        kw = dict(duration=0.05, output_dt=2.5e-4, initial_state="rigid_rotation")
     rpm = [60.0, 120.0]
     form = {"damping_form": "spectral"} if case == "full" else {}  # the reference's dense operators
     new = simulate(model, rpm, ["rayleigh", "polynomial"], kernel="general", **form, **kw)
     ref = simulate_reference(model, rpm, ["rayleigh", "polynomial"], **kw)
     assert new.metadata["kernel"] == "general"
+    assert np.abs(ref.v_obs).max() > 1e-8 and np.ptp(ref.bit_speed) > 1e-3  # real motions (m, rad/s)
     assert_same(new, ref, 1e-10)
 
 
