@@ -112,24 +112,28 @@ def simulate_reference(model: TimeDomainModel, rpm, damping="rayleigh", duration
     fams = model.families
     mats = _family_matrices(model, names, lateral_modal_damping)
 
-    # (M + dt/2 C) factorised once per distinct C; (M - dt/2 C) beside it
-    solve, explicit = {}, {}
+    # (M + dt/2 C) factorised once per distinct C, (M - dt/2 C) beside it: the members sharing a C in one group
+    groups = {}
     for f, (M, K, C) in mats.items():
-        factors = {}
-        solve[f], explicit[f] = [], []
-        for Ci in C:
-            if id(Ci) not in factors:
-                factors[id(Ci)] = (scipy.linalg.cho_factor(M + 0.5 * dt * Ci), M - 0.5 * dt * Ci)
-            solve[f].append(factors[id(Ci)][0])
-            explicit[f].append(factors[id(Ci)][1])
+        by_matrix = {}
+        for i, Ci in enumerate(C):
+            by_matrix.setdefault(id(Ci), (Ci, []))[1].append(i)
+        groups[f] = [(scipy.linalg.cho_factor(M + 0.5 * dt * Ci), M - 0.5 * dt * Ci, np.array(members))
+                     for Ci, members in by_matrix.values()]
 
     def lhs_solve(f, R):
         """Row i of the result: (M + dt/2 C_i)^-1 R_i."""
-        return np.stack([scipy.linalg.cho_solve(solve[f][i], R[i]) for i in range(B)])
+        out = np.empty_like(R)
+        for factor, _, members in groups[f]:
+            out[members] = scipy.linalg.cho_solve(factor, R[members].T).T
+        return out
 
     def rhs_product(f, X):
         """Row i: (M - dt/2 C_i) X_i."""
-        return np.stack([explicit[f][i] @ X[i] for i in range(B)])
+        out = np.empty_like(X)
+        for _, explicit, members in groups[f]:
+            out[members] = X[members] @ explicit.T
+        return out
 
     # the bit torque: on the bit's torsion coordinate e (the bit row of the torsion modes, or the bit DOF)
     tors = fams["torsion"]

@@ -2,7 +2,7 @@
 indicators a spread.
 
 In stick-slip with impact the indicators move by about 10 % with round-off, so a single-point claim is
-judged on a seeded ensemble of its case (docs/model_notes.md §2).  The ensemble runs through
+judged on a seeded ensemble of its case.  The ensemble runs through
 :func:`drillstring.integrator.simulate` and is read with :func:`drillstring.regimes.identify`; it lives
 here, above both, so that the regimes import nothing of the integrator.
 """
