@@ -120,6 +120,15 @@ def test_verdicts_come_from_the_report_rows(fake_run):
     assert "verdict" not in card_54
 
 
+def test_the_verdicts_of_a_figure_are_the_rows_naming_it():
+    rows = [{"where": "Sec. 5.1", "claim": "c", "verdict": "v", "figures": ["fig_5_4_mac", "fig_not_built"]},
+            {"where": "Sec. 5.3.1", "claim": "d", "verdict": "v", "figures": [], "used_for": "identification"}]
+    index = {"fig_5_4_mac": {"number": "Fig. 5.4"}, "fig_mc_convergence": {"number": "Sec. 5.4"}}
+    assert verdicts_by_figure(rows, index) == {"fig_5_4_mac": [rows[0]]}
+    index["identification"] = {"number": "identification"}
+    assert verdicts_by_figure(rows, index)["identification"] == [rows[1]]
+
+
 def test_missing_notebook_leaves_no_half_written_site(fake_run, tmp_path):
     root, index = fake_run
     broken = tmp_path / "r"
