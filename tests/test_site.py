@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from drillstring.site import build, figure_numbers, thumbnail, verdicts_by_figure
+from drillstring.site import build, thumbnail, verdicts_by_figure
 
 ROOT = Path(__file__).resolve().parents[1]
 MARK = (255, 0, 255)  # the axes colour of the fake figures
@@ -120,11 +120,7 @@ def test_verdicts_come_from_the_report_rows(fake_run):
     assert "verdict" not in card_54
 
 
-def test_figure_numbers_of_a_report_row():
-    assert figure_numbers("Sec. 5.3.1, Figs. 5.8-5.9") == ["5.8", "5.9"]
-    assert figure_numbers("Sec. 5.2, Figs. 5.7, 5.13") == ["5.7", "5.13"]
-    assert figure_numbers("Figs. 5.14–5.16") == ["5.14", "5.15", "5.16"]
-    assert figure_numbers("Sec. 5.4") == [] and figure_numbers("Fig. D.1") == ["D.1"]
+def test_the_verdicts_of_a_figure_are_the_rows_naming_it():
     rows = [{"where": "Sec. 5.1", "claim": "c", "verdict": "v", "figures": ["fig_5_4_mac", "fig_not_built"]},
             {"where": "Sec. 5.3.1", "claim": "d", "verdict": "v", "figures": [], "used_for": "identification"}]
     index = {"fig_5_4_mac": {"number": "Fig. 5.4"}, "fig_mc_convergence": {"number": "Sec. 5.4"}}

@@ -140,7 +140,7 @@ def run_points(p: ModelParameters, profile: Profile, label: str = "", torsion: s
     (reduced model, Rayleigh); ``torsion`` ``'locked'`` holds every torsion DOF at Omega t
     (:data:`drillstring.integrator.TORSION_MODES`)."""
     from .fem import BucklingError
-    from .regimes import ensemble_settings, run_ensemble
+    from .ensembles import ensemble_settings, run_ensemble
     from .integrator import simulate
     from .timedomain import TimeDomainModel
 
