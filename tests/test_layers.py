@@ -13,12 +13,12 @@ LAYERS = [
                "forces", "unbalance", "damping"}),
     ("analysis", {"modal", "stochastic", "indicators"}),
     ("simulation", {"timedomain", "integrator", "projected_forces", "_kernels", "regimes", "ensembles"}),
-    ("studies", {"claims", "claim_quantities", "maps", "identification", "torque_budget", "sensitivity",
-                 "mechanisms", "duration_study"}),
+    ("studies", {"claims", "claim_quantities", "maps", "identification", "torque_budget", "sensitivity"}),
     ("results", {"map_analysis", "probability_analysis", "results_io", "frf_analysis", "history_analysis",
-                 "figures"}),
+                 "figures", "mechanisms"}),
     ("drawing", {"plots"}),
-    ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__"}),
+    ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__",
+                 "duration_study"}),
 ]
 IO = {"provenance", "prose"}  # stamps, atomic writes, code files; the prose's placeholders: used by every layer
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
