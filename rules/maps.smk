@@ -7,7 +7,7 @@ rule map_shard:
         modes=MODES["map_shard"],
         code=code("drillstring.maps"),
     output:
-        f"{RES}/maps/{{damping}}/shard_{{shard}}.nc",
+        ensure(f"{RES}/maps/{{damping}}/shard_{{shard}}.nc", non_empty=True),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -31,9 +31,11 @@ rule map_shard:
 rule map_gather:
     input:
         shards=lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
-        code=code_files("drillstring.maps"),
+        code=code("drillstring.maps"),
+    # update: Snakemake keeps the map until the job has read and verified every shard, and restores it
+    # when the job fails (a damaged shard); the failure names the shard and how to rebuild it
     output:
-        f"{RES}/maps/map_{{damping}}.nc",
+        update(f"{RES}/maps/map_{{damping}}.nc"),
     params:
         job=JOB,
     wildcard_constraints:
@@ -45,5 +47,5 @@ rule map_gather:
     log:
         f"logs/{SIZE}/maps/{{damping}}_gather.log",
     shell:
-        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
-        "{output} {input.shards} > {log} 2>&1"
+        "{params.job[py]} -m drillstring.workflow gather --profile {params.job[profile]} --config {params.job[model]} "
+        "--inputs {input.shards} --out {output} 2> {log}"

@@ -53,7 +53,7 @@ rule probability_shard:
         modes=MODES["probability_shard"],
         code=code("drillstring.maps"),
     output:
-        f"{RES}/probability/{{damping}}/shard_{{shard}}.nc",
+        ensure(f"{RES}/probability/{{damping}}/shard_{{shard}}.nc", non_empty=True),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -77,9 +77,11 @@ rule probability_shard:
 rule probability_gather:
     input:
         shards=lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
-        code=code_files("drillstring.maps"),
+        code=code("drillstring.maps"),
+    # update: Snakemake keeps the map until the job has read and verified every shard, and restores it
+    # when the job fails (a damaged shard); the failure names the shard and how to rebuild it
     output:
-        f"{RES}/probability/pmap_{{damping}}.nc",
+        update(f"{RES}/probability/pmap_{{damping}}.nc"),
     params:
         job=JOB,
     wildcard_constraints:
@@ -91,5 +93,5 @@ rule probability_gather:
     log:
         f"logs/{SIZE}/probability/{{damping}}_gather.log",
     shell:
-        "{params.job[py]} -c \"import sys; from drillstring.maps import gather; gather(sys.argv[2:], out=sys.argv[1])\" "
-        "{output} {input.shards} > {log} 2>&1"
+        "{params.job[py]} -m drillstring.workflow gather --profile {params.job[profile]} --config {params.job[model]} "
+        "--inputs {input.shards} --out {output} 2> {log}"

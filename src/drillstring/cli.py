@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import stat
 import sys
 import time
 import warnings
@@ -84,7 +85,12 @@ def _simulate(args) -> int:
     return 0
 
 
+#: where ``drillstring map`` writes without ``--out``: never the workflow's results/ (its files are the workflow's)
+CLI_OUTPUT_DIR = "drillstring-out"
+
+
 def _map(args) -> int:
+    import shutil
     from pathlib import Path
 
     from .config import load_profile
@@ -93,30 +99,52 @@ def _map(args) -> int:
     params = load_model(args.config)
     profile = load_profile(args.profile)
     g = grid(profile)
+    default = Path(CLI_OUTPUT_DIR) / profile.name / f"map_{args.damping}.nc"
     if args.out is not None and not args.out.strip():
-        raise ConfigError("--out = '': empty; give a file name, or leave --out out for "
-                          f"results/{profile.name}/maps/map_{args.damping}.nc")
-    out = Path(args.out) if args.out is not None else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
+        raise ConfigError(f"--out = '': empty; give a file name, or leave --out out for {default}")
+    out = Path(args.out) if args.out is not None else default
     _check_writable(out, "--out")
-    shard_dir = out.parent / args.damping
-    files = []
-    for i in range(g.n_shards):
-        f = shard_dir / f"shard_{i:03d}.nc"
-        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet)
-        files.append(f)
-    gather(files, out=out)
+    # the shards of this map only, beside it: two runs with different --out never share them
+    shard_dir = out.with_name(out.name + ".shards")
+    _check_writable(shard_dir / "shard_000.nc", "--out (its scratch folder)")
+    try:
+        files = []
+        for i in range(g.n_shards):
+            f = shard_dir / f"shard_{i:03d}.nc"
+            run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet)
+            files.append(f)
+        gather(files, out=out)
+    finally:  # scratch only: a failed run (a full disk) leaves no shard behind either
+        shutil.rmtree(shard_dir, ignore_errors=True)
     print(out)
     return 0
 
 
+def _file_kind(mode: int) -> str:
+    """What a file that is not a regular file is, in words (``os.stat`` mode)."""
+    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+             (stat.S_ISFIFO, "a fifo"), (stat.S_ISSOCK, "a socket"))
+    return next((name for test, name in kinds if test(mode)), "not a regular file")
+
+
 def _check_writable(path, option: str) -> None:
-    """Refuse an output path that cannot be written before any computing starts."""
+    """Refuse an output path that cannot be written before any computing starts.
+
+    An existing output must be a regular file: the result replaces it by a rename, which would replace a
+    device node, a fifo or a socket as well (root may create files in /dev).  A symbolic link is followed.
+    """
     import tempfile
     from pathlib import Path
 
     path = Path(path)
-    if path.exists() and path.is_dir():
-        raise ConfigError(f"{option} = {str(path)!r}: is a directory; give a file name")
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        mode = None
+    except OSError as exc:
+        raise ConfigError(f"{option} = {str(path)!r}: cannot be read ({exc.strerror or exc})") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        raise ConfigError(f"{option} = {str(path)!r}: is {_file_kind(mode)}, not a regular file; give a file name")
     blocking = next((a for a in path.parents if a.exists() and not a.is_dir()), None)
     if blocking is not None:
         raise ConfigError(f"{option} = {str(path)!r}: {str(blocking)!r} is a file, not a folder")
@@ -202,7 +230,8 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--damping", choices=list(MODELS), default="rayleigh",
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
-    mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")
+    mp.add_argument("--out", default=None, help="map file (default drillstring-out/<profile>/map_<damping>.nc; never the workflow's results/); "
+                         "its shards are computed in <out>.shards/, removed when the map is written")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)
@@ -212,6 +241,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     warnings.formatwarning = one_line_warning
     args = build_parser().parse_args(argv)
+    if sys.stdout is None:  # started with standard output closed (``drillstring modal >&-``)
+        print("drillstring: error: cannot write the output: standard output is closed (redirect it to a file, "
+              "or to /dev/null to discard it)", file=sys.stderr)
+        return 4
     try:
         rc = args.func(args)
         sys.stdout.flush()  # a full disk shows here, not at exit as an ignored exception

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError, ModelParameters, Profile
-from .provenance import atomic_path, stamp
+from .provenance import read_dataset, stamp, write_dataset
 
 log = logging.getLogger("drillstring.maps")
 
@@ -200,13 +200,6 @@ def run_shard(params: ModelParameters, profile: Profile, damping: str, shard: in
     return ds
 
 
-def write_dataset(ds, out: Path) -> Path:
-    out = Path(out)
-    with atomic_path(out, suffix=".nc") as tmp:
-        ds.to_netcdf(tmp, engine="h5netcdf")
-    return out
-
-
 # What makes a shard foreign.  The code version is recorded, not enforced: shards computed
 # before and after an edit that does not touch the numbers (a docstring, a log line) belong
 # together; the gathered map lists every code version that contributed.
@@ -214,7 +207,11 @@ IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "damping", "n_shar
 
 
 def gather(shard_files, out: Path | None = None):
-    """Assemble shard files into one map; refuse missing or foreign shards with a clear error."""
+    """Assemble shard files into one map; refuse missing or foreign shards with a clear error.
+
+    Every shard is read and its checksum verified (:func:`drillstring.provenance.read_dataset`) before
+    ``out`` is written: a damaged shard raises :class:`~drillstring.provenance.ResultFileError`, naming it
+    and the rule that rebuilds it, and leaves ``out`` as it was."""
     import xarray as xr
 
     files = [Path(f) for f in shard_files]
@@ -223,10 +220,7 @@ def gather(shard_files, out: Path | None = None):
     for f in files:
         if not f.exists():
             raise ShardError(f"shard file {f} is missing")
-    parts = []
-    for f in files:
-        with xr.open_dataset(f, engine="h5netcdf") as d:
-            parts.append(d.load())
+    parts = [read_dataset(f) for f in files]
     ref = parts[0].attrs
     for f, d in zip(files, parts):
         for k in IDENTITY_KEYS:

@@ -13,6 +13,7 @@ import datetime as _dt
 import hashlib
 import json
 import os
+import re
 import subprocess
 import tempfile
 from pathlib import Path
@@ -21,8 +22,10 @@ from typing import Any, Mapping
 import numpy as np
 
 from . import __version__
+from .config import ConfigError
 
-__all__ = ["code_files", "code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure"]
+__all__ = ["code_files", "code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure",
+           "ResultFileError", "rebuilt_by", "write_dataset", "read_dataset", "dataset_digest", "CHECKSUM_ATTR"]
 
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
@@ -201,10 +204,147 @@ def write_npz(path: str | Path, metadata: Mapping | None = None, **arrays) -> Pa
 
 
 def read_npz(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
-    with np.load(path, allow_pickle=False) as z:
-        arrays = {k: z[k] for k in z.files if k != "metadata"}
-        meta = json.loads(str(z["metadata"])) if "metadata" in z.files else {}
+    """The arrays and the metadata of a file of :func:`write_npz`.
+
+    Each member of the archive carries the ZIP format's CRC-32 of its content, which :mod:`zipfile`
+    checks as it reads the member whole; a truncated, garbled or foreign file raises
+    :class:`ResultFileError` (one line: the path and the rule that rebuilds it).
+    """
+    import zipfile
+    import zlib
+
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if not hasattr(z, "files"):  # a bare .npy array, not an archive of write_npz
+                raise ValueError("a single array, not an archive of arrays")
+            arrays = {k: z[k] for k in z.files if k != "metadata"}
+            meta = json.loads(str(z["metadata"])) if "metadata" in z.files else {}
+    except FileNotFoundError:
+        raise
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError, KeyError) as exc:
+        # ValueError also covers numpy's "Object arrays cannot be loaded when allow_pickle=False"
+        raise ResultFileError(path, _reason(exc)) from None
+    if not isinstance(meta, dict):
+        raise ResultFileError(path, f"its metadata is a {type(meta).__name__}, not a mapping")
     return arrays, meta
+
+
+# ---------------------------------------------------------------------------- reading result files
+class ResultFileError(ConfigError):
+    """A result file that cannot be read or fails its checksum: one line with the path and the rule that
+    rebuilds it (:func:`rebuilt_by`)."""
+
+    def __init__(self, path, reason: str):
+        self.path, self.reason = Path(path), reason
+        super().__init__(f"{path}: not a readable result file ({reason}); {rebuilt_by(path)}")
+
+
+# Which workflow rule makes a result file, by its path under results/<size>/ (rules/*.smk)
+_RULE_OF_PATH = (
+    (r"(^|/)modes/[^/]+\.npz$", "modes"),
+    (r"(^|/)maps/[^/]+/shard_\d+\.nc$", "map_shard"),
+    (r"(^|/)maps/map_[^/]+\.nc$", "map_gather"),
+    (r"(^|/)probability/[^/]+/shard_\d+\.nc$", "probability_shard"),
+    (r"(^|/)probability/pmap_[^/]+\.nc$", "probability_gather"),
+)
+
+
+def rebuilt_by(path) -> str:
+    """Advice that ends a :class:`ResultFileError`: the rule that makes ``path`` and how to rebuild it.
+
+    Snakemake cannot tell a damaged file from a good one by its date, so the file is named as a target
+    to ``--forcerun``; the outputs that depend on it are rebuilt after it (and a gathered map, whose
+    output is flagged ``update``, is kept until its inputs are sound).
+    """
+    text = Path(path).as_posix()
+    rule = next((r for pattern, r in _RULE_OF_PATH if re.search(pattern, text)), None)
+    if rule is None:
+        return "rebuild it with the step that made it"
+    return f"rule {rule} rebuilds it: snakemake --forcerun {text} (with the run's --config)"
+
+
+def _reason(exc: BaseException) -> str:
+    text = str(exc).splitlines()[0] if str(exc).strip() else ""
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+#: the global attribute of a netCDF result file holding its content checksum (:func:`dataset_digest`)
+CHECKSUM_ATTR = "content_sha256"
+
+
+def _canonical(value):
+    """An attribute value as JSON can hold it: numpy scalars and arrays as Python numbers and lists."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, (np.generic,)):
+        return value.item()
+    if isinstance(value, bytes):
+        return value.decode("utf-8", "replace")
+    return value
+
+
+def dataset_digest(ds) -> str:
+    """SHA-256 of an xarray Dataset's content: every variable's name, dims, dtype, values and attributes,
+    and the global attributes but :data:`CHECKSUM_ATTR`, in a form that survives a netCDF round trip."""
+    h = hashlib.sha256()
+    for name in sorted(map(str, ds.variables)):
+        var = ds.variables[name]
+        values = np.asarray(var.values)
+        attrs = {str(k): _canonical(v) for k, v in var.attrs.items()}
+        kind = "text" if values.dtype.kind in "OUS" else values.dtype.str
+        h.update(json.dumps([name, list(var.dims), list(values.shape), kind, attrs], sort_keys=True,
+                            default=str).encode())
+        if kind == "text":
+            h.update("\x1f".join(str(_canonical(x)) for x in values.ravel()).encode())
+        else:
+            h.update(np.ascontiguousarray(values).tobytes())
+    attrs = {str(k): _canonical(v) for k, v in ds.attrs.items() if k != CHECKSUM_ATTR}
+    h.update(json.dumps(attrs, sort_keys=True, default=str).encode())
+    return h.hexdigest()
+
+
+def write_dataset(ds, path: str | Path) -> Path:
+    """Write an xarray Dataset as netCDF (h5netcdf) atomically, its :func:`dataset_digest` in the global
+    attribute :data:`CHECKSUM_ATTR` (:func:`read_dataset` verifies it).
+
+    The file is encoded in memory and written with plain file I/O, so a full disk is an ``OSError`` and
+    no HDF5 file is left open behind it (one open at exit crashed the interpreter on a full disk)."""
+    ds = ds.copy()
+    ds.attrs[CHECKSUM_ATTR] = dataset_digest(ds)
+    data = bytes(ds.to_netcdf(engine="h5netcdf"))
+    try:
+        with atomic_path(path, suffix=".nc") as tmp:
+            with open(tmp, "wb") as f:
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+    except OSError as exc:
+        if exc.filename is not None:
+            raise
+        raise OSError(exc.errno, exc.strerror, str(path)) from None  # name the file a full disk refused
+    return Path(path)
+
+
+def read_dataset(path: str | Path):
+    """A netCDF result file loaded into memory, its content checksum verified when it carries one.
+
+    Raises :class:`ResultFileError` for a file that HDF5 cannot read (truncated, garbled, not netCDF) or
+    whose content differs from its checksum; ``FileNotFoundError`` for a missing one.
+    """
+    import xarray as xr
+
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(2, "No such file or directory", str(path))
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as d:
+            ds = d.load()
+    except Exception as exc:  # h5py, h5netcdf and xarray raise OSError, ValueError, KeyError... for damaged files
+        raise ResultFileError(path, _reason(exc)) from None
+    recorded = ds.attrs.get(CHECKSUM_ATTR)
+    if recorded is not None and str(recorded) != dataset_digest(ds):
+        raise ResultFileError(path, f"its content differs from its checksum {CHECKSUM_ATTR}")
+    return ds
 
 
 def save_figure(fig, path: str | Path, metadata: Mapping | None = None, dpi: int = 150) -> Path:

@@ -279,6 +279,21 @@ def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int 
 
 
 @step
+def gather(params, profile, out: Path, inputs=()) -> None:
+    """A map from its shards (``--inputs``), dynamic or probability map (rules map_gather, probability_gather).
+
+    A missing, foreign or damaged shard stops the step with one line naming it; ``out`` is written only
+    when every shard was read and verified."""
+    from .maps import ShardError
+    from .maps import gather as gather_shards
+
+    try:
+        gather_shards(inputs, out=out)
+    except ShardError as exc:
+        raise ConfigError(str(exc)) from None
+
+
+@step
 def probability_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int = 0, modes=None) -> None:
     """One shard of a Monte Carlo probability map (Sec. 5.4.3)."""
     from .maps import run_probability_shard
@@ -431,6 +446,9 @@ def main(argv=None) -> int:
         kwargs["candidate"] = args.candidate
     if args.inputs:
         kwargs["inputs"] = args.inputs
+    elif args.step == "gather":
+        print("drillstring.workflow: error: gather needs --inputs (the shard files)", file=sys.stderr)
+        return 2
     if args.mesh is not None or args.wob is not None:
         if args.step != "modes":
             print(f"drillstring.workflow: error: --mesh and --wob apply to the modes step, not {args.step}",
