@@ -214,9 +214,10 @@ def read_npz(path: str | Path) -> tuple[dict[str, np.ndarray], dict]:
     import zlib
 
     try:
-        with np.load(path, allow_pickle=False) as z:
-            if not hasattr(z, "files"):  # a bare .npy array, not an archive of write_npz
-                raise ValueError("a single array, not an archive of arrays")
+        z = np.load(path, allow_pickle=False)
+        if not isinstance(z, np.lib.npyio.NpzFile):  # a bare .npy array, not an archive of write_npz
+            raise ValueError("a single array, not an archive of arrays")
+        with z:
             arrays = {k: z[k] for k in z.files if k != "metadata"}
             meta = json.loads(str(z["metadata"])) if "metadata" in z.files else {}
     except FileNotFoundError:
@@ -336,8 +337,15 @@ def read_dataset(path: str | Path):
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(2, "No such file or directory", str(path))
-    try:
-        with xr.open_dataset(path, engine="h5netcdf") as d:
+    import io
+
+    import h5py
+
+    data = path.read_bytes()
+    try:  # from memory: a damaged file left open by a failed attempt cannot stand in for the next read of its path
+        with h5py.File(io.BytesIO(data), "r"):  # h5py first: h5netcdf, failing to open, prints from its destructor
+            pass
+        with xr.open_dataset(io.BytesIO(data), engine="h5netcdf") as d:
             ds = d.load()
     except Exception as exc:  # h5py, h5netcdf and xarray raise OSError, ValueError, KeyError... for damaged files
         raise ResultFileError(path, _reason(exc)) from None
