@@ -206,17 +206,17 @@ def test_a_truncated_shard_is_rebuilt_and_the_good_map_is_kept(tmp_path):
 
     repo = _copy_repo(tmp_path / "repo")
     target = "results/quick/maps/map_rayleigh.nc"
-    proc = _snakemake(repo, "--config", "size=quick", target)
+    proc = _snakemake(repo, target, "--config", "size=quick")
     assert proc.returncode == 0, proc.stderr[-3000:]
     good = (repo / target).read_bytes()
     shard = repo / "results/quick/maps/rayleigh/shard_000.nc"
     shard.write_bytes(shard.read_bytes()[:1000])
-    proc = _snakemake(repo, "--config", "size=quick", target)
+    proc = _snakemake(repo, target, "--config", "size=quick")
     assert proc.returncode != 0
     log = (repo / "logs/quick/maps/rayleigh_gather.log").read_text()
     assert "results/quick/maps/rayleigh/shard_000.nc: not a readable result file" in log and "Traceback" not in log
     assert (repo / target).read_bytes() == good  # the good map is kept
-    proc = _snakemake(repo, "--config", "size=quick", target, "--forcerun", "results/quick/maps/rayleigh/shard_000.nc")
+    proc = _snakemake(repo, target, "--forcerun", "results/quick/maps/rayleigh/shard_000.nc", "--config", "size=quick")
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert read_dataset(shard).attrs["shard"] == 0
     np.testing.assert_array_equal(read_dataset(repo / target)["severity_index"].values,
@@ -227,3 +227,114 @@ def read_dataset_from_bytes(data: bytes, folder: Path):
     path = folder / "copy.nc"
     path.write_bytes(data)
     return read_dataset(path)
+
+
+# ------------------------------------------------------------------ values that name files (cause 6)
+def test_a_converted_weight_on_bit_names_and_computes_the_same_model():
+    """49458.0 lbf = 220.000145 kN: the profile rounds it to whole newtons, so the modes file it names
+    (4n_220kN.npz, whose rule parses W_ob back from the name) is the W_ob the map computes."""
+    import yaml
+
+    from drillstring.config import config_dir, load_profile
+    from drillstring.modal import modes_name
+
+    doc = yaml.safe_load((config_dir() / "profiles" / "quick.yaml").read_text())
+    doc["wob_reference"] = {"value": 49458.0, "unit": "lbf", "source": "a test"}
+    doc["maps"]["wob"] = {"value": [22480.9, 49458.0], "unit": "lbf", "source": "a test"}
+    profile = load_profile(doc)
+    assert profile["wob_reference"] == 220.0
+    for wob_kN in [profile["wob_reference"], *profile["maps.wob"]]:
+        name = modes_name("4n", wob_kN * 1e3)
+        parsed = float(name.removeprefix("4n_").removesuffix("kN"))  # what rule modes passes as --wob
+        assert parsed * 1e3 == wob_kN * 1e3, (name, wob_kN)
+    assert modes_name("4n", 1234567.0) == "4n_1234.567kN"  # every digit of a whole-newton W_ob
+
+
+# ------------------------------------------------------------------ truthful messages (causes 13-16, 18)
+def test_round_off_of_a_stiff_spring_is_singular_not_buckling():
+    """stabilizers.stiffness 1e20 N/m at W_ob = 0: the negative lowest eigenvalue is round-off (it was reported
+    as "wob = 0 kN buckles the string"); a W_ob that does buckle the string is still called buckling."""
+    import warnings
+
+    from drillstring import load_model
+    from drillstring.fem import BucklingError, DrillString
+
+    params = load_model()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # 1e20 N/m is outside the plausible range: one warning
+        stiff = params.replace_value("stabilizers.stiffness", 1e20)
+    with pytest.raises(BucklingError, match="numerically singular") as err:
+        DrillString(stiff, "n", 0.0)
+    assert "buckles" not in str(err.value)
+    with pytest.raises(BucklingError, match="wob = 2000 kN buckles the string"):
+        DrillString(params, "n", 2000e3, stabilizers=False)
+
+
+def test_duplicate_reference_frequencies_are_refused_at_load():
+    import copy
+
+    from drillstring import load_model
+    from drillstring.config import ConfigError
+
+    doc = copy.deepcopy(load_model().document)
+    f = doc["damping"]["reference_frequency"]["value"]
+    f[2] = f[1]
+    with pytest.raises(ConfigError, match=r"damping.reference_frequency.value = .*must be distinct \(repeated: \[26.93\]\)"):
+        load_model(doc)
+
+
+def test_a_nan_in_the_extended_file_is_named_in_that_file(tmp_path):
+    """A variant extending a file that holds .nan: the message names that file (it named the variant)."""
+    from drillstring import load_model
+    from drillstring.config import ConfigError, config_dir
+
+    base = tmp_path / "base.yaml"
+    base.write_text((config_dir() / "model.yaml").read_text().replace(
+        "gravity: {value: 9.81", "gravity: {value: .nan", 1))
+    assert ".nan" in base.read_text()
+    variant = tmp_path / "variant.yaml"
+    variant.write_text("extends: base.yaml\noverrides:\n  stabilizers.stiffness: {value: 1.0e+7, unit: N/m, source: x}\n")
+    with pytest.raises(ConfigError) as err:
+        load_model(variant)
+    assert str(err.value).startswith(f"{base}: gravity.value = nan: must be a finite number"), str(err.value)
+
+
+@pytest.fixture(scope="module")
+def reduced_4n():
+    from drillstring import load_model
+    from drillstring.timedomain import TimeDomainModel
+
+    return TimeDomainModel(load_model(), "4n", 220e3, kind="reduced")  # what simulate runs by default
+
+
+def test_the_minimum_duration_advised_is_the_one_that_works(reduced_4n):
+    """simulate --duration 0.02 advised >= 0.16 s, which was then refused with >= 0.32 s: the advice used the
+    window of the short run, not the configured steady fraction.  Now the advice is the same from any short
+    run, is accepted, and one step less is refused."""
+    import re
+
+    from drillstring.config import ConfigError
+    from drillstring.integrator import simulate
+
+    def advice(duration):
+        with pytest.raises(ConfigError, match="must be >=") as err:
+            reduced_4n.regime(simulate(reduced_4n, [40.0], duration=duration))
+        return float(re.search(r"must be >= ([0-9.e+-]+) s", str(err.value)).group(1))
+
+    dt = reduced_4n.params.analysis["time_step_reduced"]
+    need = advice(0.02)
+    assert advice(0.05) == need and advice(need - dt) == need
+    reduced_4n.regime(simulate(reduced_4n, [40.0], duration=need))  # accepted
+    for longer in (need + dt, need + 2 * dt, need + 7 * dt):
+        reduced_4n.regime(simulate(reduced_4n, [40.0], duration=longer))
+
+
+def test_an_output_interval_that_is_not_a_multiple_of_dt_is_refused(reduced_4n):
+    """maps.output_interval 0.015 s with dt = 0.01 s was rounded to 0.02 s silently."""
+    from drillstring.config import ConfigError
+    from drillstring.integrator import simulate
+
+    with pytest.raises(ConfigError, match=r"output_dt = 0.015 s .*not a whole multiple of dt = 0.01 s"):
+        simulate(reduced_4n, [40.0], duration=1.0, output_dt=0.015)
+    res = simulate(reduced_4n, [40.0], duration=1.0, output_dt=0.03)
+    assert res.t[1] - res.t[0] == pytest.approx(0.03)

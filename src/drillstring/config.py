@@ -401,6 +401,10 @@ def _extend(doc: Mapping, folder: Path, origin: str) -> dict:
     base, _ = _read(base_path)
     if isinstance(base, Mapping) and "extends" in base:
         raise ConfigError(f"{origin}: extends {base_path}, itself a variant; extend a complete model file")
+    # a NaN is named in the file that holds it: the variant's overrides, or the file it extends
+    _refuse_non_finite({"overrides": overrides}, origin)
+    if isinstance(base, Mapping):
+        _refuse_non_finite(base, str(base_path))
     for key, quantity in overrides.items():
         node = base
         parts = str(key).split(".")
@@ -495,6 +499,11 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
             f"{origin}: damping.reference_frequency: must have as many entries as "
             f"reference_damping_ratio ({n_ref})"
         )
+    ref_f = [float(f) for f in _value(d["reference_frequency"])]
+    if len(set(ref_f)) != len(ref_f):
+        dup = sorted({f for f in ref_f if ref_f.count(f) > 1})
+        problems.append(f"{origin}: damping.reference_frequency.value = {ref_f!r}: must be distinct (repeated: "
+                        f"{dup}); each point of Table 4.1 is one frequency, and the fits divide by their differences")
     for j in _value(d["polynomial_dropped_points"]):
         if j > n_ref:
             problems.append(
@@ -540,6 +549,29 @@ def load_model(source: str | Path | Mapping | None = None) -> ModelParameters:
     )
 
 
+#: the declared units of the profile values that name files (a modes file ``4n_220kN.npz``) and the step
+#: they are rounded to: a value converted from another unit (49458.0 lbf = 220.000145 kN) names and
+#: computes the same model
+NAMING_UNITS = {"kN": 3}  # whole newtons
+
+
+def _round_named_values(document: dict) -> None:
+    """Round, in place, every quantity of a validated profile whose declared unit is in :data:`NAMING_UNITS`."""
+    if isinstance(document, Mapping):
+        if set(document) >= {"value", "unit", "source"}:
+            digits = NAMING_UNITS.get(document["unit"])
+            if digits is not None:
+                def rounded(x):  # a value already on the grid is kept as written (an int stays an int)
+                    r = round(float(x), digits)
+                    return x if r == x else r
+
+                v = document["value"]
+                document["value"] = [rounded(x) for x in v] if isinstance(v, list) else rounded(v)
+            return
+        for v in document.values():
+            _round_named_values(v)
+
+
 @dataclass(frozen=True)
 class Profile:
     """Workflow sizes (meshes, grids, durations, samples) of one profile."""
@@ -573,6 +605,7 @@ def load_profile(name_or_path: str | Path | Mapping = "paper") -> Profile:
         doc, origin = _read(p)
         origin = str(p)
     _validate(doc, "profile.schema.json", origin)
+    _round_named_values(doc)
     values = _values(doc)
     if not isinstance(name_or_path, Mapping) and values["profile"] != Path(origin).stem:
         raise ConfigError(f"{origin}: profile = {values['profile']!r}: must equal the file name "

@@ -348,13 +348,13 @@ class DrillString:
         """Raise :class:`BucklingError` when K is not positive definite."""
         lam, fam = self.lowest_stiffness_eigenvalue()
         scale = abs(self.block(self.K, fam)).max()
-        if 0.0 < lam <= 1e-12 * scale:  # positive, yet below round-off of the largest entry
+        if abs(lam) <= 1e-12 * scale:  # of either sign, yet within round-off of the largest entry
             raise BucklingError(
                 f"the stiffness matrix is numerically singular (mesh {self.mesh.name}, wob = {self.wob / 1e3:g} kN): "
-                f"its lowest eigenvalue {lam:.4g} (lateral family {fam!r}) is below 1e-12 x its largest entry "
-                f"{scale:.4g}: W_ob is at the first buckling load, or the stiffnesses span more than 12 decades "
+                f"its lowest eigenvalue {lam:.4g} (lateral family {fam!r}) is within 1e-12 x its largest entry "
+                f"{scale:.4g} of zero, where round-off decides its sign: W_ob is at the first buckling load, or the stiffnesses span more than 12 decades "
                 f"(check youngs_modulus and the stabilizer stiffness; the loader warns about implausible values)")
-        if lam <= 1e-12 * scale:
+        if lam < 0.0:  # negative beyond round-off: the axial load overcomes the bending stiffness
             stab = "with" if self.with_stabilizers else "without"
             raise BucklingError(
                 f"wob = {self.wob / 1e3:g} kN buckles the string ({stab} stabilizers, mesh {self.mesh.name}): "

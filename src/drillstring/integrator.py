@@ -90,6 +90,8 @@ class SimulationResult:
     node_x: np.ndarray = None  # (n_nodes,) node positions (m)
     initial_state: str = "rest"
     metadata: dict = field(default_factory=dict)
+    every: int = 1  # steps between recorded samples
+    steady_fraction: float = 0.2  # the steady window: the last steady_fraction of the run
 
     @property
     def omega(self):
@@ -122,6 +124,10 @@ def simulate(model: TimeDomainModel, rpm, damping="rayleigh", *args, blas_thread
         return run()
 
 
+#: the recording interval of a run that names none (s), rounded to whole steps
+DEFAULT_OUTPUT_DT = 0.01
+
+
 @dataclass
 class RunSettings:
     """Checked run parameters of one integration (:func:`run_settings`)."""
@@ -135,6 +141,7 @@ class RunSettings:
     steady_start_step: int
     initial_state: str
     duration: float
+    steady_fraction: float
 
 
 def run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_fraction, initial_state) -> RunSettings:
@@ -159,6 +166,8 @@ def run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_fr
         dt = p.analysis["time_step_reduced" if model.kind == "reduced" else "time_step_full"]
     if not (np.isfinite(dt) and dt > 0):
         raise ConfigError(f"dt = {dt!r}: the time step must be a finite number > 0 s")
+    if output_dt is None:  # the default: 0.01 s in whole steps (every step where dt is longer)
+        output_dt = max(1, int(round(DEFAULT_OUTPUT_DT / dt))) * dt
     if not (np.isfinite(output_dt) and output_dt > 0):
         raise ConfigError(f"output_dt = {output_dt!r}: the output interval must be a finite number > 0 s")
     limit = model.stability_limit()
@@ -180,6 +189,11 @@ def run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_fr
         raise ConfigError(f"dt = {dt:g} s, duration = {duration:g} s: {n_steps:.3g} steps; at most {MAX_STEPS:.0e} "
                           f"steps a run are allowed: a larger dt or a shorter run")
     every = max(1, int(round(output_dt / dt)))
+    if output_dt > dt and abs(output_dt - every * dt) > 1e-9 * output_dt:
+        raise ConfigError(
+            f"output_dt = {output_dt:g} s (a profile's output_interval): not a whole multiple of dt = {dt:g} s; the "
+            f"signals are recorded every k steps, so allowed are k x dt, e.g. {every * dt:g} s "
+            f"or {(every + 1) * dt:g} s")
     n_out = n_steps // every + 1
     recorded = RECORDED_SIGNALS * 8 * B * n_out
     if recorded > MAX_RECORDED_BYTES:
@@ -187,8 +201,31 @@ def run_settings(model: TimeDomainModel, rpm, duration, dt, output_dt, steady_fr
             f"duration = {duration:g} s: {B} run(s) recording every {every * dt:g} s (output_dt) would keep "
             f"{n_out:,} samples of {RECORDED_SIGNALS} signals, {recorded / 2**30:.3g} GiB; at most "
             f"{MAX_RECORDED_BYTES / 2**30:g} GiB are allowed: shorten the run, record less often or run fewer at once")
-    steady_start_step = int(np.floor((1.0 - steady_fraction) * n_steps))
-    return RunSettings(rpm, Omega, B, float(dt), n_steps, every, steady_start_step, initial_state, float(duration))
+    steady_start_step = _steady_start_step(n_steps, steady_fraction)
+    return RunSettings(rpm, Omega, B, float(dt), n_steps, every, steady_start_step, initial_state, float(duration),
+                       float(steady_fraction))
+
+
+def _steady_start_step(n_steps: int, steady_fraction: float) -> int:
+    """First step of the steady window: the last ``steady_fraction`` of ``n_steps``."""
+    return int(np.floor((1.0 - steady_fraction) * n_steps))
+
+
+def steady_samples(n_steps: int, every: int, steady_fraction: float) -> int:
+    """Recorded samples (one every ``every`` steps, from step 0) inside the steady window of a run of ``n_steps``."""
+    first = _steady_start_step(n_steps, steady_fraction)
+    return n_steps // every - -(-first // every) + 1
+
+
+def minimum_steps(every: int, steady_fraction: float, samples: int) -> int:
+    """The fewest steps from which on every run's steady window holds at least ``samples`` recorded samples.
+
+    The count grows with the run by whole samples, not always monotonically (the window starts at a whole
+    step), so the answer is one more than the longest run that falls short, found below a bound past which
+    none can: ``steady_samples >= steady_fraction n / every - 2``."""
+    bound = int(np.ceil((samples + 2) * every / steady_fraction)) + every
+    short = next((n for n in range(bound, 0, -1) if steady_samples(n, every, steady_fraction) < samples), 0)
+    return short + 1
 
 
 
@@ -529,7 +566,7 @@ class CentralDifference:
 
 
 def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float = 100.0, dt: float | None = None,
-              output_dt: float = 0.01, steady_fraction: float | None = None, lateral_modal_damping=None,
+              output_dt: float | None = None, steady_fraction: float | None = None, lateral_modal_damping=None,
               on_divergence: str = "raise", progress=None, check_every: int = 100,
               initial_state: str | None = None, initial_displacement: dict | None = None,
               initial_velocity: dict | None = None, kernel: str = "auto", damping_form: str = "auto") -> SimulationResult:
@@ -547,8 +584,9 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         Simulated time (s).
     dt : float, optional
         Time step (s); default ``analysis.time_step_reduced`` or ``time_step_full``.
-    output_dt : float
-        Interval of the recorded signals (s); rounded to a multiple of ``dt``.
+    output_dt : float, optional
+        Interval of the recorded signals (s): a whole multiple of ``dt`` (refused otherwise), or below ``dt``
+        to record every step; default :data:`DEFAULT_OUTPUT_DT` in whole steps of ``dt``.
     steady_fraction : float, optional
         Last fraction of the run used for the indices (default 0.2).
     lateral_modal_damping : array (S, m, m), optional
@@ -631,5 +669,5 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         first_contact_time=ind.first_contact, contact_nodes_steady=ind.contact_nodes,
         contact_observation=ind.contact_nodes[:, obs].copy(), steady_radial_ratio_obs=ind.r_obs_steady,
         node_x=model.string.mesh.nodes.copy(), initial_state=cfg.initial_state,
-        metadata={"kernel": integ.forces_kind},
+        metadata={"kernel": integ.forces_kind}, every=cfg.every, steady_fraction=cfg.steady_fraction,
     )

@@ -124,8 +124,12 @@ def _solve_families(model, families, res):
 
 # ------------------------------------------------------------------ the modes as a workflow output
 def modes_name(mesh: str, wob_N: float) -> str:
-    """File stem of the modes of one (mesh, W_ob): ``'4n_220kN'``."""
-    return f"{mesh}_{wob_N / 1e3:g}kN"
+    """File stem of the modes of one (mesh, W_ob): ``'4n_220kN'``.
+
+    W_ob in kN to whole newtons, every digit written (``:g`` keeps six, so 1234.567 kN would name the
+    file of 1234.57 kN): the profiles round the values that name files to whole newtons
+    (:data:`drillstring.config.NAMING_UNITS`), so the name parses back to the W_ob of the model."""
+    return f"{mesh}_{round(wob_N) / 1e3:.12g}kN"
 
 
 def _identity(string: DrillString) -> dict:

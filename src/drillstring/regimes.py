@@ -186,13 +186,15 @@ def identify(result: SimulationResult, severity_threshold: float, outer_radius: 
     dt_out = float(result.t[1] - result.t[0]) if result.t.size > 1 else result.dt
     n_steady = int(np.count_nonzero(steady))
     if n_steady < MIN_STEADY_SAMPLES:
+        from .integrator import minimum_steps
+
         duration = float(result.t[-1]) if result.t.size else 0.0
         fraction = 1.0 - float(result.steady_start) / duration if duration > 0 else float("nan")
-        need = MIN_STEADY_SAMPLES * dt_out / fraction if fraction > 0 else float("nan")
+        need = minimum_steps(result.every, result.steady_fraction, MIN_STEADY_SAMPLES) * result.dt
         raise ConfigError(
             f"duration = {duration:g} s: its steady window (the last {fraction:.0%}) holds {n_steady} recorded "
             f"sample(s) at {dt_out:g} s; the whirl frequency needs >= {MIN_STEADY_SAMPLES}, so the duration "
-            f"must be >= {need:.3g} s"
+            f"must be >= {need:.6g} s"
         )
     v, w = result.v_obs[:, steady], result.w_obs[:, steady]
     v0, w0 = np.nan_to_num(v), np.nan_to_num(w)
