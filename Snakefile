@@ -137,15 +137,18 @@ from drillstring.identification import candidates as _candidates  # noqa: E402
 from drillstring.damping import MODELS as DAMPING_MODELS  # noqa: E402  (the lateral laws' names)
 from drillstring.maps import grid as _map_grid, pgrid as _pgrid  # noqa: E402
 
-MAP_GRID = _map_grid(PROFILE)
-P_GRID = _pgrid(PROFILE)
-# the identification study of this checkout (not of whichever checkout the package was installed from)
-ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / "config" / "identification.yaml"))
-STUDY = "config/identification.yaml"
 from drillstring.sensitivity import study as _sensitivity_study  # noqa: E402
 
+STUDY = "config/identification.yaml"
 SENSITIVITY = "config/sensitivity.yaml"
-SENS_CANDIDATES = list(_sensitivity_study(ROOT / SENSITIVITY)["candidates"])
+try:  # what the profile selects of the grids and studies: a bad entry is one line, like the model's
+    MAP_GRID = _map_grid(PROFILE)
+    P_GRID = _pgrid(PROFILE)
+    # the identification study of this checkout (not of whichever checkout the package was installed from)
+    ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / STUDY))
+    SENS_CANDIDATES = list(_sensitivity_study(ROOT / SENSITIVITY)["candidates"])
+except ConfigError as exc:
+    _stop(f"{PROFILE_FILE}: " + " | ".join(line.strip() for line in str(exc).splitlines()))
 # The claims registry: the cases, the claims and their rules (drillstring.claims).  The simulation
 # rules take only its drilling cases (and which of them the stabilizer study scores) as params, so a
 # change of a claim's rule reruns the verdicts (ranking, figures, report), not the simulations.

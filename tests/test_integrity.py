@@ -338,3 +338,140 @@ def test_an_output_interval_that_is_not_a_multiple_of_dt_is_refused(reduced_4n):
         simulate(reduced_4n, [40.0], duration=1.0, output_dt=0.015)
     res = simulate(reduced_4n, [40.0], duration=1.0, output_dt=0.03)
     assert res.t[1] - res.t[0] == pytest.approx(0.03)
+
+
+# ------------------------------------------------------------------ progress on long work (cause 20)
+def test_a_long_simulate_reports_progress_with_rate_and_time_left():
+    """``simulate --duration 10000`` printed nothing for hours; the callback simulate calls every 1000 steps
+    now prints the simulated time, its rate and the time left (nothing during the first seconds)."""
+    import io
+    import re
+
+    from drillstring.cli import Progress
+
+    out = io.StringIO()
+    progress = Progress(100.0, after=0.0, interval=0.0, stream=out)
+    progress.t0 -= 10.0  # 10 s of wall have passed
+    progress(2500, 10000)  # a quarter of the run: 25 s simulated in 10 s
+    line = out.getvalue().strip()
+    assert re.fullmatch(r"simulate: 25 of 100 s simulated \(25 %\), 2\.5 s per s of wall, about 30 s left", line), line
+    quiet = io.StringIO()
+    Progress(100.0, stream=quiet)(2500, 10000)  # a run that has just started says nothing yet
+    assert quiet.getvalue() == ""
+
+
+# ------------------------------------------------------------------ the figure checks on bad files (causes 10, 11, 17)
+BASELINES = ROOT / "tests" / "baselines" / "quick"
+MAP_FIGURE = "fig_5_14_map_rayleigh"
+
+
+def _figures_folder(folder: Path, names) -> Path:
+    """A figures folder as the workflow writes it, made from the committed baselines."""
+    import json
+
+    from PIL import Image
+
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in names:
+        doc = json.loads((BASELINES / f"{name}.json").read_text())
+        (folder / f"{name}.json").write_text(json.dumps({"metadata": {"figure": name}, **doc["data"]}))
+        Image.new("RGB", tuple(doc["image_size"]), "white").save(folder / f"{name}.png")
+    return folder
+
+
+@pytest.mark.parametrize("content, why", [('{"figure": "x", "data": {', "is not valid JSON"),
+                                          ("[1, 2]", "holds a JSON list, not an object")])
+def test_explain_on_a_bad_baseline_is_one_line(tmp_path, capsys, content, why):
+    from drillstring import checks
+
+    folder = tmp_path / "baselines"
+    folder.mkdir()
+    shutil.copy(BASELINES / f"{MAP_FIGURE}.json", folder)
+    (folder / "fig_bad.json").write_text(content)
+    assert checks.main(["--profile", "quick", "--explain", "--baselines-dir", str(folder)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "fig_bad.json" in err[0] and why in err[0] and "--update" in err[0], err
+
+
+@pytest.mark.parametrize("damage, expected", [
+    ("truncated json", "is not valid JSON"),
+    ("missing png", "does not open"),
+    ("not a png", "does not open"),
+    ("baselines under a file", "cannot write the baselines"),
+])
+def test_update_on_bad_figure_files_is_one_line_and_writes_nothing(tmp_path, capsys, damage, expected):
+    from drillstring import checks
+
+    names = ["fig_5_2_natural_frequencies", MAP_FIGURE]
+    figures = _figures_folder(tmp_path / "figures", names)
+    out = tmp_path / "baselines"
+    if damage == "truncated json":
+        path = figures / f"{MAP_FIGURE}.json"
+        path.write_text(path.read_text()[:200])
+    elif damage == "missing png":
+        (figures / f"{MAP_FIGURE}.png").unlink()
+    elif damage == "not a png":
+        (figures / f"{MAP_FIGURE}.png").write_text("not an image")
+    else:
+        (tmp_path / "afile").write_text("")
+        out = tmp_path / "afile" / "baselines"
+    assert checks.main(["--profile", "quick", "--update", "--figures-dir", str(figures),
+                        "--baselines-dir", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and expected in err[0], err
+    assert damage == "baselines under a file" or MAP_FIGURE in err[0]
+    assert not out.exists()  # every input was read before anything was written
+
+
+def test_update_into_a_read_only_file_system_is_one_line(tmp_path, capsys):
+    from drillstring import checks
+
+    out = tmp_path / "ro"
+    out.mkdir()
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(out)],
+                                           capture_output=True).returncode != 0:
+        pytest.skip("a read-only mount needs root (root writes through permissions); "
+                    "test_update_on_bad_figure_files_is_one_line_and_writes_nothing covers a folder that cannot be made")
+    try:
+        figures = _figures_folder(tmp_path / "figures", [MAP_FIGURE])
+        assert checks.main(["--profile", "quick", "--update", "--figures-dir", str(figures),
+                            "--baselines-dir", str(out)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "cannot write the baselines" in err[0] and "Read-only file system" in err[0], err
+    finally:
+        subprocess.run(["umount", str(out)], check=False)
+
+
+def test_a_two_d_quantity_that_changed_shape_is_said_so():
+    """A map whose rows no longer have one length: "changed shape", not "is new; regenerate the baselines"."""
+    import json
+
+    from drillstring.checks import compare
+
+    baseline = json.loads((BASELINES / f"{MAP_FIGURE}.json").read_text())
+    data = json.loads(json.dumps(baseline["data"]))
+    rows = data["severity_index"]
+    assert len(rows) >= 2 and len({len(r) for r in rows}) == 1
+    rows[-1] = rows[-1][:-1]  # one row a cell short
+    problems = compare(MAP_FIGURE, data, baseline)
+    assert len(problems) == 1 and "quantity 'severity_index' changed shape: baseline (" in problems[0], problems
+    assert "is new" not in problems[0]
+
+
+# ------------------------------------------------------------------ the workflow's configuration (cause 12)
+def test_an_unknown_identification_candidate_stops_the_workflow_in_one_line(tmp_path):
+    import yaml
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_workflow import _copy_repo, _snakemake
+
+    repo = _copy_repo(tmp_path / "repo")
+    doc = yaml.safe_load((repo / "config/profiles/quick.yaml").read_text())
+    doc["profile"] = {**doc["profile"], "value": "bad"} if isinstance(doc["profile"], dict) else "bad"
+    doc["identification"]["candidates"]["value"] = ["nope-k1"]
+    (repo / "config/profiles/bad.yaml").write_text(yaml.safe_dump(doc))
+    proc = _snakemake(repo, "-n", "--config", "size=bad")
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
+    assert lines[-1].startswith("snakemake: error: config/profiles/bad.yaml: identification.candidates: ['nope-k1'] "
+                                "unknown"), lines[-3:]

@@ -47,6 +47,39 @@ def _modal(args) -> int:
     return 0
 
 
+class Progress:
+    """Progress of a long run on stderr: simulated time, its rate and the time left, one line at most every
+    ``interval`` s once the run has taken ``after`` s (a short run prints nothing).
+
+    Called by :func:`drillstring.integrator.simulate` as ``progress(step, n_steps)``."""
+
+    def __init__(self, duration: float, after: float = 5.0, interval: float = 30.0, stream=None):
+        self.duration, self.after, self.interval = float(duration), after, interval
+        self.stream = stream
+        self.t0 = time.perf_counter()
+        self.last = None
+
+    def __call__(self, n: int, total: int) -> None:
+        now = time.perf_counter()
+        wall = now - self.t0
+        if n <= 0 or wall < self.after or (self.last is not None and now - self.last < self.interval):
+            return
+        self.last = now
+        simulated = self.duration * n / max(total, 1)
+        rate = simulated / wall  # simulated s per s of wall
+        left = (self.duration - simulated) / rate
+        print(f"simulate: {simulated:.6g} of {self.duration:g} s simulated ({100 * n / max(total, 1):.0f} %), "
+              f"{rate:.3g} s per s of wall, about {_clock(left)} left", file=self.stream or sys.stderr, flush=True)
+
+
+def _clock(seconds: float) -> str:
+    """A duration as ``3 h 05 min``, ``4 min 10 s`` or ``12 s``."""
+    s = int(round(seconds))
+    if s >= 3600:
+        return f"{s // 3600} h {s % 3600 // 60:02d} min"
+    return f"{s // 60} min {s % 60:02d} s" if s >= 60 else f"{s} s"
+
+
 MODEL_KINDS = {"reduced": ("reduced", False), "simplified": ("full", False), "complete": ("full", True)}
 
 
@@ -62,7 +95,8 @@ def _simulate(args) -> int:
                           f"every DOF (drop --modes, or use --model reduced)")
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
-    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start)
+    res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start,
+                   progress=Progress(args.duration))
     reg = model.regime(res)
     out = {
         "wob_kN": args.wob,
@@ -139,7 +173,7 @@ def _check_writable(path, option: str) -> None:
     path = Path(path)
     try:
         mode = path.stat().st_mode
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # a new file, or one under a file (said below)
         mode = None
     except OSError as exc:
         raise ConfigError(f"{option} = {str(path)!r}: cannot be read ({exc.strerror or exc})") from None

@@ -97,11 +97,15 @@ def image_size(path: Path) -> list[int]:
 
 def explain(profile: str, baselines_dir: Path | None = None, *, policy: list[Rule] | None = None) -> list[str]:
     """One line per quantity of the baselines: figure, quantity, kind and the reason of its rule (``NO RULE``
-    and why for a quantity no rule matches)."""
+    and why for a quantity no rule matches).  Raises :class:`UnreadableFile` for a baseline that is not a
+    JSON object with ``data``."""
     baselines_dir = Path(baselines_dir or root() / "tests" / "baselines" / profile)
     lines = []
     for bpath in sorted(baselines_dir.glob("*.json")):
-        for key, _ in leaves(json.loads(bpath.read_text()).get("data", {})):
+        baseline, why = _json_document(bpath, ("data",))
+        if why:
+            raise UnreadableFile(f"baseline {_shown(bpath)} {why}; regenerate it with --update")
+        for key, _ in leaves(baseline["data"]):
             try:
                 rule = policy_for(bpath.stem, key, policy)
             except UnmatchedQuantity as exc:
@@ -117,34 +121,56 @@ def explain_policy(policy: list[Rule] | None = None) -> list[str]:
             "Kinds of comparison:", *kind_lines(), "", *table(policy)]
 
 
-class NothingToUpdate(RuntimeError):
+class UnreadableFile(RuntimeError):
+    """A baseline or figure file that ``--explain`` or ``--update`` cannot use, or a baseline it cannot write:
+    one line naming the file."""
+
+
+class NothingToUpdate(UnreadableFile):
     """``--update`` found no figure data to make baselines from."""
 
 
 def update_baselines(profile: str, figures_dir: Path | None = None,
                      baselines_dir: Path | None = None) -> list[tuple[Path, str]]:
-    """Rewrite the baselines from the current figures; (path, 'new' | 'changed' | 'unchanged') per baseline."""
+    """Rewrite the baselines from the current figures; (path, 'new' | 'changed' | 'unchanged') per baseline.
+
+    Every figure's data and image are read before any baseline is written: a truncated data file, a missing
+    or unreadable image raises :class:`UnreadableFile` and leaves the baselines as they were."""
     figures_dir = Path(figures_dir or root() / "figures" / profile)
     out_dir = Path(baselines_dir or root() / "tests" / "baselines" / profile)
     produced = _figure_data(figures_dir) if figures_dir.is_dir() else []
     if not produced:
         raise NothingToUpdate(f"nothing to update: no figure data (fig_*.json, identification.json, ...) in {figures_dir}; "
                               f"run the workflow for profile {profile!r} first")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = []
+    documents = []
     for data_path in produced:
+        data, why = _json_document(data_path, ())
+        if why:
+            raise UnreadableFile(f"figure data {_shown(data_path)} {why}; rerun its figure")
         png = data_path.with_suffix(".png")
-        data = json.loads(data_path.read_text())
+        try:
+            size = image_size(png)
+        except (OSError, SyntaxError, ValueError) as exc:  # missing, or not a readable PNG (Pillow's errors)
+            why = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+            raise UnreadableFile(f"image {_shown(png)} does not open ({why}); rerun its figure") from None
         data.pop("metadata", None)
-        doc = {"figure": data_path.stem, "image_size": image_size(png), "tolerance": tolerance(data_path.stem),
-               "data": data}
-        out = out_dir / data_path.name
-        text = json.dumps(doc, indent=1) + "\n"
-        status = "new" if not out.exists() else ("unchanged" if out.read_text() == text else "changed")
-        if status != "unchanged":
-            with atomic_path(out) as tmp:  # an interrupted update leaves every baseline whole
-                tmp.write_text(text)
-        written.append((out, status))
+        documents.append((data_path, {"figure": data_path.stem, "image_size": size,
+                                      "tolerance": tolerance(data_path.stem), "data": data}))
+    written = []
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        for data_path, doc in documents:
+            out = out_dir / data_path.name
+            text = json.dumps(doc, indent=1) + "\n"
+            status = "new" if not out.exists() else ("unchanged" if out.read_text() == text else "changed")
+            if status != "unchanged":
+                with atomic_path(out) as tmp:  # an interrupted update leaves every baseline whole
+                    tmp.write_text(text)
+            written.append((out, status))
+    except OSError as exc:
+        where = exc.filename or out_dir
+        raise UnreadableFile(f"cannot write the baselines in {_shown(out_dir)} ({where}: {exc.strerror or exc}); "
+                             f"{len(written)} of {len(documents)} written") from None
     return written
 
 
@@ -183,7 +209,7 @@ def main(argv=None) -> int:
     if args.update:
         try:
             written = update_baselines(args.profile, figures_dir, baselines_dir)
-        except NothingToUpdate as exc:
+        except UnreadableFile as exc:
             print(f"drillstring.checks: {exc}", file=sys.stderr)
             return 2
         for p, status in written:
@@ -209,6 +235,11 @@ def main(argv=None) -> int:
 
 
 def _print_explanation(profile: str, baselines_dir: Path) -> int:
+    try:
+        quantities = explain(profile, baselines_dir)
+    except UnreadableFile as exc:
+        print(f"drillstring.checks: {exc}", file=sys.stderr)
+        return 2
     for line in explain_policy():
         print(line)
     print()
@@ -216,6 +247,6 @@ def _print_explanation(profile: str, baselines_dir: Path) -> int:
         print(f"(no baselines in {baselines_dir}: pass --baselines-dir to see the rule of every quantity)")
         return 0
     print(f"Quantities of the baselines in {_shown(baselines_dir)} (figure, quantity, kind, reason):")
-    for line in explain(profile, baselines_dir):
+    for line in quantities:
         print(line)
     return 0

@@ -477,7 +477,18 @@ def compare(name: str, data: dict, baseline: dict, *, policy: list[Rule] | None 
     problems = []
     base = dict(leaves(baseline.get("data", {})))
     new = dict(leaves(data))
-    for key in sorted(set(base) | set(new)):
+    reshaped = set()  # an array on one side, walked as parts (key[i]...) on the other: its shape changed
+    for key in sorted(set(base) ^ set(new)):
+        this, other = (base, new) if key in base else (new, base)
+        parts = [k for k in other if k.startswith(f"{key}[") and k not in this]
+        if parts and isinstance(this[key], np.ndarray):
+            side = "figure data" if this is base else "baseline"
+            problems.append(f"{name}: quantity {key!r} changed shape: {'baseline' if this is base else 'figure data'} "
+                            f"{this[key].shape}, the {side} holds {len(parts)} parts ({', '.join(parts[:2])}"
+                            f"{', ...' if len(parts) > 2 else ''}) that are not one array of numbers; rerun its figure, "
+                            f"or regenerate the baselines if the change is meant")
+            reshaped |= {key, *parts}
+    for key in sorted((set(base) | set(new)) - reshaped):
         if key not in new:
             problems.append(f"{name}: quantity {key!r} is in the baseline but missing from the figure data")
             continue
