@@ -475,3 +475,22 @@ def test_an_unknown_identification_candidate_stops_the_workflow_in_one_line(tmp_
     assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
     assert lines[-1].startswith("snakemake: error: config/profiles/bad.yaml: identification.candidates: ['nope-k1'] "
                                 "unknown"), lines[-3:]
+
+
+def test_a_json_result_carries_a_checksum_verified_on_read(tmp_path):
+    """write_json stamps the data's SHA-256; an edited number or a truncated file is refused by read_json and
+    by result_stamp (what every figure runs on its inputs), naming the file."""
+    from drillstring.provenance import read_json, write_json
+    from drillstring.results_io import result_stamp
+
+    path = write_json(tmp_path / "linear_model.json", {"omega_1_rad_s": 0.314, "xi": [0.4, float("nan")],
+                                                      "damping": {"b1": 1e-3, 7: "seven"}}, {"parameter_hash": "h"})
+    doc = read_json(path)
+    assert doc["omega_1_rad_s"] == 0.314 and result_stamp(path)["parameter_hash"] == "h"
+    path.write_text(path.read_text().replace("0.314", "0.315"))
+    with pytest.raises(ResultFileError, match="differs from its checksum"):
+        result_stamp(path)
+    path.write_text(path.read_text()[:40])
+    with pytest.raises(ResultFileError) as err:
+        read_json(path)
+    assert str(err.value).startswith(f"{path}: not a readable result file (JSONDecodeError")

@@ -25,7 +25,8 @@ from . import __version__
 from .config import ConfigError
 
 __all__ = ["code_files", "code_version", "stamp", "atomic_path", "write_json", "write_npz", "read_npz", "save_figure",
-           "ResultFileError", "rebuilt_by", "write_dataset", "read_dataset", "dataset_digest", "CHECKSUM_ATTR"]
+           "ResultFileError", "rebuilt_by", "write_dataset", "read_dataset", "dataset_digest", "CHECKSUM_ATTR",
+           "read_json", "json_digest"]
 
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
@@ -188,12 +189,40 @@ def _jsonable(obj):
 
 
 def write_json(path: str | Path, data: Mapping, metadata: Mapping | None = None) -> Path:
-    """Write ``{"metadata": ..., **data}`` atomically as indented JSON."""
-    doc = {"metadata": dict(metadata or {})}
-    doc.update(_jsonable(data))
+    """Write ``{"metadata": ..., **data}`` atomically as indented JSON, the :func:`json_digest` of the data in
+    the metadata's :data:`CHECKSUM_ATTR` (:func:`read_json` verifies it)."""
+    body = _jsonable(data)
+    doc = {"metadata": {**dict(metadata or {}), CHECKSUM_ATTR: json_digest(body)}}
+    doc.update(body)
     with atomic_path(path) as tmp:
         tmp.write_text(json.dumps(doc, indent=1, allow_nan=True) + "\n")
     return Path(path)
+
+
+def json_digest(data: Mapping) -> str:
+    """SHA-256 of a JSON document's canonical text (sorted keys, no spaces): what :func:`write_json` stamps."""
+    canonical = json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=True)
+    return hashlib.sha256(canonical.encode()).hexdigest()
+
+
+def read_json(path: str | Path) -> dict:
+    """A result file of :func:`write_json`, its content checksum verified when its metadata carries one.
+
+    Raises :class:`ResultFileError` for a file that is not a JSON object (truncated, binary) or whose data
+    differ from the checksum; ``FileNotFoundError`` for a missing one."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise
+    except (UnicodeDecodeError, json.JSONDecodeError, OSError) as exc:
+        raise ResultFileError(path, _reason(exc)) from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("metadata", {}), dict):
+        raise ResultFileError(path, "not a JSON object with a metadata object")
+    recorded = doc.get("metadata", {}).get(CHECKSUM_ATTR)
+    if recorded is not None and recorded != json_digest({k: v for k, v in doc.items() if k != "metadata"}):
+        raise ResultFileError(path, f"its content differs from its checksum {CHECKSUM_ATTR}")
+    return doc
 
 
 def write_npz(path: str | Path, metadata: Mapping | None = None, **arrays) -> Path:

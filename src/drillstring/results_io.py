@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .provenance import read_npz
+from .provenance import read_dataset, read_json, read_npz
 
 __all__ = ["percent", "listed", "no_nan", "result_stamp", "check_parameter_hash", "read_gathered"]
 
@@ -48,14 +48,11 @@ def result_stamp(path: str | Path) -> dict:
     """
     path = Path(path)
     if path.suffix == ".json":
-        return dict(json.loads(path.read_text()).get("metadata", {}))
+        return dict(read_json(path).get("metadata", {}))
     if path.suffix == ".npz":
         return read_npz(path)[1]
     if path.suffix == ".nc":
-        import xarray as xr
-
-        with xr.open_dataset(path, engine="h5netcdf") as ds:
-            return dict(ds.attrs)
+        return dict(read_dataset(path).attrs)
     return {}
 
 
@@ -98,10 +95,7 @@ def read_gathered(ctx, damping: str, path: Path, section: str, advice: str = "")
     -------
     xarray.Dataset
     """
-    import xarray as xr
-
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        ds = ds.sel(damping=damping).load()
+    ds = read_dataset(path).sel(damping=damping)
     if json.loads(ds.attrs["profile_document"])[section] != ctx.profile.document[section]:
         warnings.warn(f"{path} was made with another {section} section of profile {ctx.profile_name}{advice}")
     return ds
