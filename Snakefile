@@ -9,9 +9,10 @@
 # draws several figures of one kind, one member each) and writes the figure and the numbers behind
 # it to figures/<size>/.  The Snakefile owns every path: FIGURES below declares, per figure and by
 # role, exactly the result files its notebook reads, and the rule hands them to the notebook in its
-# job (DRILLSTRING_JOB, drillstring.figures).  A rule reruns when its inputs change: the model file
-# (and the file a variant extends), the library modules it runs (drillstring.provenance.code_files
-# follows the imports), its notebook, or the sizes, hashes and the job passed as params.
+# job (DRILLSTRING_JOB, drillstring.figures).  A rule reruns when its inputs change: the values of the
+# model file (its parameter hash, a param; the file itself is an ancient input), the library modules it
+# runs (drillstring.provenance.code_files follows the imports), its notebook, or the sizes, hashes and the
+# job passed as params.
 #
 # This file holds the configuration (size, model, grids), the MEM_MB table, what each figure reads
 # and the targets; the rules live in rules/*.smk by chapter:
@@ -88,7 +89,10 @@ except ConfigError as exc:
     _stop(" | ".join(line.strip() for line in str(exc).splitlines()))
 # relative to the repository when inside it, else the absolute resolved path (a model elsewhere)
 MODEL_FILE = _rel(_model)
-MODEL_INPUTS = [_rel(f) for f in _model_files]
+# The model files are inputs flagged ancient: their date never reruns a job, their values do, through the
+# parameter hash every rule that reads them passes as params (model_hash).  A comment or a unit rewrite with
+# the same hash reruns nothing; another model file (a variant) changes the set of inputs and reruns.
+MODEL_INPUTS = [ancient(_rel(f)) for f in _model_files]
 # The default model file: only its paper run refreshes the README's figures (docs/figures/).
 DEFAULT_MODEL = MODEL_FILE == "config/model.yaml"
 RES = f"results/{SIZE}"

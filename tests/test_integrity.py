@@ -494,3 +494,31 @@ def test_a_json_result_carries_a_checksum_verified_on_read(tmp_path):
     with pytest.raises(ResultFileError) as err:
         read_json(path)
     assert str(err.value).startswith(f"{path}: not a readable result file (JSONDecodeError")
+
+
+# ------------------------------------------------------------------ rerun on the parameters (issue item 8)
+@pytest.mark.slow
+def test_a_comment_edit_of_the_model_reruns_nothing_and_a_value_edit_reruns_its_readers(tmp_path):
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_workflow import _copy_repo, _snakemake
+
+    repo = _copy_repo(tmp_path / "repo")
+    target = "results/quick/linear_model.json"
+    proc = _snakemake(repo, target, "--config", "size=quick")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+
+    def planned():
+        dry = _snakemake(repo, target, "-n", "--config", "size=quick")
+        assert dry.returncode == 0, dry.stderr[-2000:]
+        return dry.stdout + dry.stderr
+
+    model = repo / "config" / "model.yaml"
+    text = model.read_text()
+    model.write_text("# a comment changes the bytes, not the values\n" + text)
+    assert "Nothing to be done" in planned()
+    model.write_text(text.replace("youngs_modulus: {value: 210.0e+9, unit: Pa", "youngs_modulus: {value: 210, unit: GPa"))
+    assert model.read_text() != text and "Nothing to be done" in planned()  # the same hash in other units
+    model.write_text(text.replace("youngs_modulus: {value: 210.0e+9", "youngs_modulus: {value: 200.0e+9"))
+    assert model.read_text() != text
+    out = planned()
+    assert "rule linear_model:" in out and "rule modes:" in out, out[-2000:]

@@ -133,9 +133,10 @@ def test_touching_a_plot_helper_reruns_only_its_figures(built):
     assert not any(f.startswith(("fig_3_", "fig_a_")) for f in figures), figures
 
 
-def test_touching_the_model_file_reruns_everything_that_reads_it(built):
-    jobs = _dry_run_after_touching(built, "config/model.yaml")
-    assert SIMULATIONS | {"modal_convergence", "linear_model", "tables"} <= set(jobs), jobs
+def test_touching_the_model_file_reruns_nothing(built):
+    """The model file's date is no trigger (an ancient input): its values are, through the parameter hash
+    (tests/test_integrity.py edits a comment, then a value, of a built run)."""
+    assert _dry_run_after_touching(built, "config/model.yaml") == {}
 
 
 def test_touching_a_notebook_reruns_only_that_figure(built):

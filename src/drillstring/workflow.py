@@ -239,10 +239,11 @@ def torque_budget(params, profile, out: Path, modes=None) -> None:
 
 
 def _candidate_runs(inputs, params) -> list[dict]:
-    """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``."""
-    import json
+    """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``
+    (and readable: :func:`drillstring.provenance.read_json` verifies its checksum)."""
+    from .provenance import read_json
 
-    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    runs = [read_json(f) for f in inputs]
     for f, r in zip(inputs, runs):
         if r["metadata"]["parameter_hash"] != params.hash:
             raise ConfigError(f"--inputs: {f} was computed with other parameters "
