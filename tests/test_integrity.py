@@ -279,7 +279,8 @@ def test_duplicate_reference_frequencies_are_refused_at_load():
     doc = copy.deepcopy(load_model().document)
     f = doc["damping"]["reference_frequency"]["value"]
     f[2] = f[1]
-    with pytest.raises(ConfigError, match=r"damping.reference_frequency.value = .*must be distinct \(repeated: \[26.93\]\)"):
+    repeated = r"damping.reference_frequency.value = .*must be distinct \(repeated: \[26.93\]\)"
+    with pytest.raises(ConfigError, match=repeated):
         load_model(doc)
 
 
@@ -293,7 +294,8 @@ def test_a_nan_in_the_extended_file_is_named_in_that_file(tmp_path):
         "gravity: {value: 9.81", "gravity: {value: .nan", 1))
     assert ".nan" in base.read_text()
     variant = tmp_path / "variant.yaml"
-    variant.write_text("extends: base.yaml\noverrides:\n  stabilizers.stiffness: {value: 1.0e+7, unit: N/m, source: x}\n")
+    variant.write_text("extends: base.yaml\n"
+                       "overrides:\n  stabilizers.stiffness: {value: 1.0e+7, unit: N/m, source: x}\n")
     with pytest.raises(ConfigError) as err:
         load_model(variant)
     assert str(err.value).startswith(f"{base}: gravity.value = nan: must be a finite number"), str(err.value)
@@ -430,8 +432,8 @@ def test_update_into_a_read_only_file_system_is_one_line(tmp_path, capsys):
     out.mkdir()
     if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(out)],
                                            capture_output=True).returncode != 0:
-        pytest.skip("a read-only mount needs root (root writes through permissions); "
-                    "test_update_on_bad_figure_files_is_one_line_and_writes_nothing covers a folder that cannot be made")
+        pytest.skip("a read-only mount needs root (root writes through permissions); test_update_on_bad_figure_"
+                    "files_is_one_line_and_writes_nothing covers a folder that cannot be made")
     try:
         figures = _figures_folder(tmp_path / "figures", [MAP_FIGURE])
         assert checks.main(["--profile", "quick", "--update", "--figures-dir", str(figures),
@@ -516,7 +518,8 @@ def test_a_comment_edit_of_the_model_reruns_nothing_and_a_value_edit_reruns_its_
     text = model.read_text()
     model.write_text("# a comment changes the bytes, not the values\n" + text)
     assert "Nothing to be done" in planned()
-    model.write_text(text.replace("youngs_modulus: {value: 210.0e+9, unit: Pa", "youngs_modulus: {value: 210, unit: GPa"))
+    model.write_text(text.replace("youngs_modulus: {value: 210.0e+9, unit: Pa",
+                                  "youngs_modulus: {value: 210, unit: GPa"))
     assert model.read_text() != text and "Nothing to be done" in planned()  # the same hash in other units
     model.write_text(text.replace("youngs_modulus: {value: 210.0e+9", "youngs_modulus: {value: 200.0e+9"))
     assert model.read_text() != text

@@ -264,8 +264,9 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--damping", choices=list(MODELS), default="rayleigh",
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
-    mp.add_argument("--out", default=None, help="map file (default drillstring-out/<profile>/map_<damping>.nc; never the workflow's results/); "
-                         "its shards are computed in <out>.shards/, removed when the map is written")
+    mp.add_argument("--out", default=None,
+                    help="map file (default drillstring-out/<profile>/map_<damping>.nc, never the workflow's "
+                         "results/); its shards are computed in <out>.shards/, removed when the map is written")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mp.add_argument("--quiet", action="store_true", help="no progress bar")
     mp.set_defaults(func=_map)

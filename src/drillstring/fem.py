@@ -352,7 +352,8 @@ class DrillString:
             raise BucklingError(
                 f"the stiffness matrix is numerically singular (mesh {self.mesh.name}, wob = {self.wob / 1e3:g} kN): "
                 f"its lowest eigenvalue {lam:.4g} (lateral family {fam!r}) is within 1e-12 x its largest entry "
-                f"{scale:.4g} of zero, where round-off decides its sign: W_ob is at the first buckling load, or the stiffnesses span more than 12 decades "
+                f"{scale:.4g} of zero, where round-off decides its sign: W_ob is at the first buckling load, "
+                f"or the stiffnesses span more than 12 decades "
                 f"(check youngs_modulus and the stabilizer stiffness; the loader warns about implausible values)")
         if lam < 0.0:  # negative beyond round-off: the axial load overcomes the bending stiffness
             stab = "with" if self.with_stabilizers else "without"

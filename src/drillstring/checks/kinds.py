@@ -485,8 +485,8 @@ def compare(name: str, data: dict, baseline: dict, *, policy: list[Rule] | None 
             side = "figure data" if this is base else "baseline"
             problems.append(f"{name}: quantity {key!r} changed shape: {'baseline' if this is base else 'figure data'} "
                             f"{this[key].shape}, the {side} holds {len(parts)} parts ({', '.join(parts[:2])}"
-                            f"{', ...' if len(parts) > 2 else ''}) that are not one array of numbers; rerun its figure, "
-                            f"or regenerate the baselines if the change is meant")
+                            f"{', ...' if len(parts) > 2 else ''}) that are not one array of numbers; rerun its "
+                            f"figure, or regenerate the baselines if the change is meant")
             reshaped |= {key, *parts}
     for key in sorted((set(base) | set(new)) - reshaped):
         if key not in new:
