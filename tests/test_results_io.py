@@ -27,7 +27,8 @@ def gathered_map(path, damping="rayleigh", profile_document=None, **attrs):
 
 
 def test_the_stamp_of_each_kind_of_result_file(tmp_path):
-    assert rio.result_stamp(write_json(tmp_path / "r.json", {"x": 1}, STAMP)) == STAMP
+    js = rio.result_stamp(write_json(tmp_path / "r.json", {"x": 1}, STAMP))
+    assert {k: js[k] for k in STAMP} == STAMP and set(js) - set(STAMP) == {"content_sha256"}  # its data's checksum
     assert rio.result_stamp(write_npz(tmp_path / "r.npz", STAMP, x=np.zeros(2))) == STAMP
     nc = rio.result_stamp(gathered_map(tmp_path / "map_rayleigh.nc"))
     assert {k: nc[k] for k in STAMP} == STAMP and "profile_document" in nc

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError, ModelParameters, Profile
-from .provenance import read_dataset, stamp, write_dataset
+from .provenance import CHECKSUM_ATTR, read_dataset, stamp, write_dataset
 
 log = logging.getLogger("drillstring.maps")
 
@@ -235,7 +235,7 @@ def gather(shard_files, out: Path | None = None):
         dup = sorted({s for s in got if got.count(s) > 1})
         raise ShardError(f"shards {missing} are missing (have {got} of 0..{n - 1}; duplicates {dup})")
     ds = xr.concat(sorted(parts, key=lambda d: int(d.attrs["shard"])), dim="wob", combine_attrs="override")
-    attrs = {k: v for k, v in ref.items() if k not in ("shard", "wall_time_s")}
+    attrs = {k: v for k, v in ref.items() if k not in ("shard", "wall_time_s", CHECKSUM_ATTR)}
     attrs["wall_time_s_total"] = float(sum(float(d.attrs["wall_time_s"]) for d in parts))
     versions = sorted({str(d.attrs.get("code_version")) for d in parts})
     attrs["code_version"] = versions[0] if len(versions) == 1 else ",".join(versions)

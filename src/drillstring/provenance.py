@@ -355,29 +355,58 @@ def write_dataset(ds, path: str | Path) -> Path:
     return Path(path)
 
 
+class _QuietHalfOpenedFiles:
+    """Within it, an h5netcdf file that failed half-way through opening (a damaged file) is closed silently:
+    its destructor would print a traceback (its ``close`` needs an attribute set only once open), and the
+    damage is reported in one line already.  Every other unraisable exception goes to the usual hook."""
+
+    def __enter__(self):
+        import sys
+
+        self.hook = sys.unraisablehook
+
+        def hook(unraisable):
+            if not (isinstance(unraisable.exc_value, AttributeError) and "_writable" in str(unraisable.exc_value)):
+                self.hook(unraisable)
+
+        sys.unraisablehook = hook
+        return self
+
+    def __exit__(self, *exc):
+        import gc
+        import sys
+
+        gc.collect()
+        sys.unraisablehook = self.hook
+        return False
+
+
 def read_dataset(path: str | Path):
     """A netCDF result file loaded into memory, its content checksum verified when it carries one.
 
     Raises :class:`ResultFileError` for a file that HDF5 cannot read (truncated, garbled, not netCDF) or
     whose content differs from its checksum; ``FileNotFoundError`` for a missing one.
     """
+    import io
+
     import xarray as xr
 
     path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(2, "No such file or directory", str(path))
-    import io
-
-    import h5py
-
-    data = path.read_bytes()
-    try:  # from memory: a damaged file left open by a failed attempt cannot stand in for the next read of its path
-        with h5py.File(io.BytesIO(data), "r"):  # h5py first: h5netcdf, failing to open, prints from its destructor
-            pass
-        with xr.open_dataset(io.BytesIO(data), engine="h5netcdf") as d:
-            ds = d.load()
-    except Exception as exc:  # h5py, h5netcdf and xarray raise OSError, ValueError, KeyError... for damaged files
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise
+    except OSError as exc:  # a folder, a fifo...
         raise ResultFileError(path, _reason(exc)) from None
+    failure = None
+    with _QuietHalfOpenedFiles():
+        try:  # from memory: a damaged file left open by a failed read cannot stand in for the next read of its path
+            with xr.open_dataset(io.BytesIO(data), engine="h5netcdf") as d:
+                ds = d.load()
+        except Exception as exc:  # h5py, h5netcdf and xarray raise OSError, ValueError, KeyError... for damaged files
+            failure = _reason(exc)
+    if failure is not None:
+        raise ResultFileError(path, failure)
     recorded = ds.attrs.get(CHECKSUM_ATTR)
     if recorded is not None and str(recorded) != dataset_digest(ds):
         raise ResultFileError(path, f"its content differs from its checksum {CHECKSUM_ATTR}")
