@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import stat
 import sys
 import time
 import warnings
@@ -47,6 +48,39 @@ def _modal(args) -> int:
     return 0
 
 
+class Progress:
+    """Progress of a long run on stderr: simulated time, its rate and the time left, one line at most every
+    ``interval`` s once the run has taken ``after`` s (a short run prints nothing).
+
+    Called by :func:`drillstring.integrator.simulate` as ``progress(step, n_steps)``."""
+
+    def __init__(self, duration: float, after: float = 5.0, interval: float = 30.0, stream=None):
+        self.duration, self.after, self.interval = float(duration), after, interval
+        self.stream = stream
+        self.t0 = time.perf_counter()
+        self.last = None
+
+    def __call__(self, n: int, total: int) -> None:
+        now = time.perf_counter()
+        wall = now - self.t0
+        if n <= 0 or wall < self.after or (self.last is not None and now - self.last < self.interval):
+            return
+        self.last = now
+        simulated = self.duration * n / max(total, 1)
+        rate = simulated / wall  # simulated s per s of wall
+        left = (self.duration - simulated) / rate
+        print(f"simulate: {simulated:.6g} of {self.duration:g} s simulated ({100 * n / max(total, 1):.0f} %), "
+              f"{rate:.3g} s per s of wall, about {_clock(left)} left", file=self.stream or sys.stderr, flush=True)
+
+
+def _clock(seconds: float) -> str:
+    """A duration as ``3 h 05 min``, ``4 min 10 s`` or ``12 s``."""
+    s = int(round(seconds))
+    if s >= 3600:
+        return f"{s // 3600} h {s % 3600 // 60:02d} min"
+    return f"{s // 60} min {s % 60:02d} s" if s >= 60 else f"{s} s"
+
+
 MODEL_KINDS = {"reduced": ("reduced", False), "simplified": ("full", False), "complete": ("full", True)}
 
 
@@ -63,7 +97,7 @@ def _simulate(args) -> int:
     t0 = time.perf_counter()
     model = TimeDomainModel(params, args.mesh, args.wob * 1e3, kind=kind, n_modes=args.modes, geometric=geometric)
     res = simulate(model, [args.rpm], args.damping, duration=args.duration, dt=args.dt, initial_state=args.start,
-                   torsion=args.torsion)
+                   torsion=args.torsion, progress=Progress(args.duration))
     reg = model.regime(res)
     out = {
         "wob_kN": args.wob,
@@ -87,7 +121,12 @@ def _simulate(args) -> int:
     return 0
 
 
+#: where ``drillstring map`` writes without ``--out``: never the workflow's results/ (its files are the workflow's)
+CLI_OUTPUT_DIR = "drillstring-out"
+
+
 def _map(args) -> int:
+    import shutil
     from pathlib import Path
 
     from .config import load_profile
@@ -96,18 +135,23 @@ def _map(args) -> int:
     params = load_model(args.config)
     profile = load_profile(args.profile)
     g = grid(profile)
+    default = Path(CLI_OUTPUT_DIR) / profile.name / f"map_{args.damping}.nc"
     if args.out is not None and not args.out.strip():
-        raise ConfigError("--out = '': empty; give a file name, or leave --out out for "
-                          f"results/{profile.name}/maps/map_{args.damping}.nc")
-    out = Path(args.out) if args.out is not None else Path("results") / profile.name / "maps" / f"map_{args.damping}.nc"
+        raise ConfigError(f"--out = '': empty; give a file name, or leave --out out for {default}")
+    out = Path(args.out) if args.out is not None else default
     _check_writable(out, "--out")
-    shard_dir = out.parent / args.damping
-    files = []
-    for i in range(g.n_shards):
-        f = shard_dir / f"shard_{i:03d}.nc"
-        run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet, torsion=args.torsion)
-        files.append(f)
-    gather(files, out=out)
+    # the shards of this map only, beside it: two runs with different --out never share them
+    shard_dir = out.with_name(out.name + ".shards")
+    _check_writable(shard_dir / "shard_000.nc", "--out (its scratch folder)")
+    try:
+        files = []
+        for i in range(g.n_shards):
+            f = shard_dir / f"shard_{i:03d}.nc"
+            run_shard(params, profile, args.damping, i, out=f, progress=not args.quiet, torsion=args.torsion)
+            files.append(f)
+        gather(files, out=out)
+    finally:  # scratch only: a failed run (a full disk) leaves no shard behind either
+        shutil.rmtree(shard_dir, ignore_errors=True)
     print(out)
     return 0
 
@@ -156,7 +200,7 @@ def _mechanisms(args) -> int:
         free, duration = grid["rows"], grid["duration_s"]
     wob = args.wob if args.wob is not None else list(grid["wob"])
     rpm = args.rpm if args.rpm is not None else list(grid["rpm"])
-    out = Path(args.out) if args.out is not None else (Path("results") / profile.name / "mechanisms"
+    out = Path(args.out) if args.out is not None else (Path(CLI_OUTPUT_DIR) / profile.name
                                                         / f"mechanisms_{args.damping}.json")
     _check_writable(out, "--out")
     log = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
@@ -167,14 +211,31 @@ def _mechanisms(args) -> int:
     return 0
 
 
+def _file_kind(mode: int) -> str:
+    """What a file that is not a regular file is, in words (``os.stat`` mode)."""
+    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+             (stat.S_ISFIFO, "a fifo"), (stat.S_ISSOCK, "a socket"))
+    return next((name for test, name in kinds if test(mode)), "not a regular file")
+
+
 def _check_writable(path, option: str) -> None:
-    """Refuse an output path that cannot be written before any computing starts."""
+    """Refuse an output path that cannot be written before any computing starts.
+
+    An existing output must be a regular file: the result replaces it by a rename, which would replace a
+    device node, a fifo or a socket as well (root may create files in /dev).  A symbolic link is followed.
+    """
     import tempfile
     from pathlib import Path
 
     path = Path(path)
-    if path.exists() and path.is_dir():
-        raise ConfigError(f"{option} = {str(path)!r}: is a directory; give a file name")
+    try:
+        mode = path.stat().st_mode
+    except (FileNotFoundError, NotADirectoryError):  # a new file, or one under a file (said below)
+        mode = None
+    except OSError as exc:
+        raise ConfigError(f"{option} = {str(path)!r}: cannot be read ({exc.strerror or exc})") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        raise ConfigError(f"{option} = {str(path)!r}: is {_file_kind(mode)}, not a regular file; give a file name")
     blocking = next((a for a in path.parents if a.exists() and not a.is_dir()), None)
     if blocking is not None:
         raise ConfigError(f"{option} = {str(path)!r}: {str(blocking)!r} is a file, not a folder")
@@ -263,7 +324,9 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--damping", choices=list(MODELS), default="rayleigh",
                     help="lateral damping model (default rayleigh)")
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
-    mp.add_argument("--out", default=None, help="map file (default results/<profile>/maps/map_<damping>.nc)")
+    mp.add_argument("--out", default=None,
+                    help="map file (default drillstring-out/<profile>/map_<damping>.nc, never the workflow's "
+                         "results/); its shards are computed in <out>.shards/, removed when the map is written")
     mp.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
                     help="free (default) or locked: every torsion DOF held at Omega t (see simulate --torsion)")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
@@ -300,7 +363,7 @@ def build_parser() -> argparse.ArgumentParser:
     mc.add_argument("--duration", type=_positive(float, "--duration"), default=None,
                     help="simulated time in s (default: the profile's maps.duration)")
     mc.add_argument("--no-wall-skip", action="store_true", help="skip the runs without the wall (no impact_severity)")
-    mc.add_argument("--out", default=None, help="result file (default results/<profile>/mechanisms/mechanisms_<damping>.json)")
+    mc.add_argument("--out", default=None, help="result file (default drillstring-out/<profile>/mechanisms_<damping>.json)")
     mc.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")
     mc.add_argument("--quiet", action="store_true", help="no progress lines")
     mc.set_defaults(func=_mechanisms)
@@ -310,6 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     warnings.formatwarning = one_line_warning
     args = build_parser().parse_args(argv)
+    if sys.stdout is None:  # started with standard output closed (``drillstring modal >&-``)
+        print("drillstring: error: cannot write the output: standard output is closed (redirect it to a file, "
+              "or to /dev/null to discard it)", file=sys.stderr)
+        return 4
     try:
         rc = args.func(args)
         sys.stdout.flush()  # a full disk shows here, not at exit as an ignored exception

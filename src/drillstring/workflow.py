@@ -239,10 +239,11 @@ def torque_budget(params, profile, out: Path, modes=None) -> None:
 
 
 def _candidate_runs(inputs, params) -> list[dict]:
-    """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``."""
-    import json
+    """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``
+    (and readable: :func:`drillstring.provenance.read_json` verifies its checksum)."""
+    from .provenance import read_json
 
-    runs = [json.loads(Path(f).read_text()) for f in inputs]
+    runs = [read_json(f) for f in inputs]
     for f, r in zip(inputs, runs):
         if r["metadata"]["parameter_hash"] != params.hash:
             raise ConfigError(f"--inputs: {f} was computed with other parameters "
@@ -276,6 +277,21 @@ def map_shard(params, profile, out: Path, damping: str = "rayleigh", shard: int 
     from .maps import run_shard
 
     run_shard(params, profile, damping, int(shard), out=out, modes=_store(modes))
+
+
+@step
+def gather(params, profile, out: Path, inputs=()) -> None:
+    """A map from its shards (``--inputs``), dynamic or probability map (rules map_gather, probability_gather).
+
+    A missing, foreign or damaged shard stops the step with one line naming it; ``out`` is written only
+    when every shard was read and verified."""
+    from .maps import ShardError
+    from .maps import gather as gather_shards
+
+    try:
+        gather_shards(inputs, out=out)
+    except ShardError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 @step
@@ -431,6 +447,9 @@ def main(argv=None) -> int:
         kwargs["candidate"] = args.candidate
     if args.inputs:
         kwargs["inputs"] = args.inputs
+    elif args.step == "gather":
+        print("drillstring.workflow: error: gather needs --inputs (the shard files)", file=sys.stderr)
+        return 2
     if args.mesh is not None or args.wob is not None:
         if args.step != "modes":
             print(f"drillstring.workflow: error: --mesh and --wob apply to the modes step, not {args.step}",
