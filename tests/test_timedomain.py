@@ -690,3 +690,13 @@ def test_model3_overdamped_modes_add_no_step_error(params):
         coarse, fine = (getattr(r, key) for r in regimes)
         change = np.abs(coarse / fine - 1.0)
         assert change[1] <= 1.25 * change[0] + 0.005, (key, change)
+
+
+def test_the_first_lateral_decay_rate_is_half_the_first_modal_damping(params):
+    """The settled window's rate xi_1 omega_1 of each member's law is half the first diagonal term 2 xi_1 omega_1 of
+    the law's modal damping (the other route to the same ratio); a member of random damping has none."""
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=10)
+    rate = model.first_lateral_decay_rate(["rayleigh", "polynomial", "custom", "rayleigh"])
+    for i, law in ((0, "rayleigh"), (1, "polynomial")):
+        assert rate[i] == pytest.approx(model.lateral_modal_damping(law)[0] / 2, rel=1e-12)
+    assert np.isnan(rate[2]) and rate[3] == rate[0] and rate[0] != rate[1]

@@ -13,7 +13,9 @@ from .config import ConfigError
 
 from .integrator import SimulationResult
 
-__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "whirl_extent", "radial_low_frequency_share", "ensemble_key", "rolling_whirl_frequency", "contact_share",
+__all__ = ["severity_index", "whirl_spectrum", "dominant_whirl", "whirl_extent", "radial_low_frequency_share",
+           "whirl_spectrum_windowed", "whirl_extent_windowed", "settled_start", "radial_low_frequency_share_settled",
+           "ensemble_key", "rolling_whirl_frequency", "contact_share",
            "severity_before_contact", "Regime", "identify", "ensemble_directions", "run_ensemble",
            "ensemble_settings"]
 
@@ -107,6 +109,11 @@ class Regime:
     whirl_extent_hz: np.ndarray | None = None  # largest |f| of the whirl spectrum reaching 1 % of its peak
     radial_low_frequency_share: np.ndarray | None = None  # share of r's variance below half the top speed
     mean_radial_over_clearance_observation: np.ndarray | None = None  # mean r / r_c
+    # the same read above the leakage floor of a Hann-windowed spectrum (whirl_extent_windowed) and after the
+    # start-up transient of the first lateral mode has decayed (radial_low_frequency_share_settled, from settled_start_s)
+    whirl_extent_windowed_hz: np.ndarray | None = None
+    radial_low_frequency_share_settled: np.ndarray | None = None
+    settled_start_s: np.ndarray | None = None
 
     def member(self, i: int) -> dict:
         first = float(self.first_contact_s[i])
@@ -134,7 +141,8 @@ def _none_if_nan(x) -> float | None:
     return None if np.isnan(x) else float(x)
 
 
-COMPARISON_FIELDS = ("whirl_extent_hz", "radial_low_frequency_share", "mean_radial_over_clearance_observation")
+COMPARISON_FIELDS = ("whirl_extent_hz", "radial_low_frequency_share", "mean_radial_over_clearance_observation",
+                     "whirl_extent_windowed_hz", "radial_low_frequency_share_settled", "settled_start_s")
 # The level of the whirl spectrum's extent, relative to its own largest peak: the spectrum has no window, so
 # leakage sets a floor not far below 1 % of the peak (a lower level would measure the floor).
 WHIRL_EXTENT_LEVEL = 0.01
@@ -168,15 +176,95 @@ def radial_low_frequency_share(v, w, dt: float, omega):
         return np.where(constant | ~(total > 0), np.nan, (power * low)[:, 1:].sum(axis=-1) / total)
 
 
+# The windowed extent: the level of the extent is the larger of WHIRL_EXTENT_LEVEL times the peak and
+# WHIRL_FLOOR_FACTOR times the spectrum's floor, its median amplitude over all bins (the level that leakage and
+# broadband content leave everywhere), so the extent never reads the floor.
+WHIRL_FLOOR_FACTOR = 10.0
+
+
+def whirl_spectrum_windowed(v, w, dt: float):
+    """Two-sided amplitude spectrum of ``z = v + j w`` (Eq. 5.3) through a Hann window, mean removed.
+
+    As :func:`whirl_spectrum`, scaled by the window's sum so that a line keeps its amplitude.  The window's
+    side lobes fall as the cube of the distance in bins (the rectangular window's as the distance), so a
+    line's leakage reaches 1 % of it within about three bins instead of about thirty.
+    """
+    z = np.asarray(v) + 1j * np.asarray(w)
+    z = z - z.mean(axis=-1, keepdims=True)
+    n = z.shape[-1]
+    window = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)  # periodic Hann
+    amp = np.abs(np.fft.fft(z * window, axis=-1)) / window.sum()
+    f = np.fft.fftfreq(n, dt)
+    order = np.argsort(f)
+    return f[order], amp[..., order]
+
+
+def whirl_extent_windowed(v, w, dt: float, level: float = WHIRL_EXTENT_LEVEL, floor_factor: float = WHIRL_FLOOR_FACTOR):
+    """Largest |f| (Hz) at which the Hann-windowed whirl spectrum (:func:`whirl_spectrum_windowed`) reaches the
+    larger of ``level`` times its peak and ``floor_factor`` times its median amplitude (the floor).
+
+    The bound "the spectrum lies within |theta_dot| < f" of Sec. 5.3.2 (Fig. 5.13) is read on it.  NaN where no
+    bin stands ``floor_factor`` above the floor (a flat spectrum has no extent).
+    """
+    f, amp = whirl_spectrum_windowed(v, w, dt)
+    amp = np.atleast_2d(amp)
+    peak = amp.max(axis=-1, keepdims=True)
+    threshold = np.maximum(level * peak, floor_factor * np.median(amp, axis=-1, keepdims=True))
+    reach = (amp >= threshold) & (peak > 0)
+    return np.where(reach.any(axis=-1), np.where(reach, np.abs(f), 0.0).max(axis=-1), np.nan)
+
+
+# The start-up transient of a string started from rest decays as exp(-xi_1 omega_1 t) in its slowest lateral mode;
+# after SETTLING_TIME_CONSTANTS time constants its amplitude is below exp(-3), 5 % of the start.
+SETTLING_TIME_CONSTANTS = 3.0
+
+
+def settled_start(steady_start: float, decay_rate, time_constants: float = SETTLING_TIME_CONSTANTS) -> np.ndarray:
+    """Start (s) of the settled window: the later of the steady window's start and ``time_constants`` times
+    ``1 / decay_rate`` after t = 0, with ``decay_rate = xi_1 omega_1`` (1/s) of the first lateral mode under
+    each member's damping law (NaN: unknown, no settled window)."""
+    rate = np.asarray(decay_rate, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(rate > 0, np.maximum(float(steady_start), time_constants / rate), np.nan)
+
+
+def radial_low_frequency_share_settled(t, v, w, omega, start):
+    """:func:`radial_low_frequency_share` of each member over the recorded samples from ``start[i]`` (s,
+    :func:`settled_start`) to the end; ``v``, ``w`` of shape (B, n) at the times ``t``, ``omega`` (rad/s).
+
+    NaN where the window holds fewer than :data:`MIN_STEADY_SAMPLES` samples or lasts less than two periods
+    of the cut-off (half the top speed): a share below a frequency the window cannot resolve says nothing.
+    """
+    t, v, w = np.asarray(t, float), np.atleast_2d(v), np.atleast_2d(w)
+    B = v.shape[0]
+    omega = np.broadcast_to(np.asarray(omega, float), (B,))
+    start = np.broadcast_to(np.asarray(start, float), (B,))
+    dt = float(t[1] - t[0])
+    out = np.full(B, np.nan)
+    for i in range(B):
+        if not np.isfinite(start[i]):
+            continue
+        window = t >= start[i] - 1e-12
+        cutoff_hz = 0.5 * omega[i] / (2 * np.pi)
+        if np.count_nonzero(window) >= MIN_STEADY_SAMPLES and np.count_nonzero(window) * dt >= 2.0 / cutoff_hz:
+            out[i] = radial_low_frequency_share(v[i, window], w[i, window], dt, omega[i])[0]
+    return out
+
+
 # Fewest recorded samples in the steady window from which a whirl frequency is read: with two, the
 # spectrum's only non-zero bin is the Nyquist frequency, a "backward whirl" of -1/(2 output_dt).
 MIN_STEADY_SAMPLES = 8
 
 
-def identify(result: SimulationResult, severity_threshold: float, outer_radius: float | None = None) -> Regime:
+def identify(result: SimulationResult, severity_threshold: float, outer_radius: float | None = None,
+             first_lateral_decay_rate=None) -> Regime:
     """Severity, whirl and contact of every member of a simulated batch, severe where ``S`` exceeds
     ``severity_threshold`` (the model's ``analysis.severity_threshold``: call it through
     :meth:`drillstring.timedomain.TimeDomainModel.regime`).
+
+    ``first_lateral_decay_rate`` (1/s, one value or one per member): ``xi_1 omega_1`` of the first lateral
+    mode under the member's damping law, which places the settled window (:func:`settled_start`); None: the
+    settled fields are NaN.
 
     The whirl is read at the observation node on the recorded signal of the steady
     window; contact and the radial maximum cover every node in that window.
@@ -200,6 +288,8 @@ def identify(result: SimulationResult, severity_threshold: float, outer_radius: 
     whirl = np.where(result.diverged, np.nan, _peak_frequency(*spectrum))
     gone = lambda x: np.where(result.diverged, np.nan, x)  # noqa: E731
     r_o = outer_radius if outer_radius is not None else np.nan
+    decay = np.full(result.rpm.size, np.nan) if first_lateral_decay_rate is None else first_lateral_decay_rate
+    start = np.broadcast_to(settled_start(result.steady_start, decay), (result.rpm.size,)).copy()
     rolling = rolling_whirl_frequency(result.omega, r_o, result.observation_clearance) / (2 * np.pi)
     return Regime(
         severity_index=S,
@@ -216,6 +306,10 @@ def identify(result: SimulationResult, severity_threshold: float, outer_radius: 
         whirl_extent_hz=gone(_extent(*spectrum)),
         radial_low_frequency_share=gone(radial_low_frequency_share(v0, w0, dt_out, result.omega)),
         mean_radial_over_clearance_observation=gone(np.hypot(v0, w0).mean(axis=-1) / result.observation_clearance),
+        whirl_extent_windowed_hz=gone(whirl_extent_windowed(v0, w0, dt_out)),
+        radial_low_frequency_share_settled=gone(radial_low_frequency_share_settled(
+            result.t, np.nan_to_num(result.v_obs), np.nan_to_num(result.w_obs), result.omega, start)),
+        settled_start_s=start,
         **_contact_diagnostics(result),
     )
 

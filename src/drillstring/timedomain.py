@@ -438,7 +438,16 @@ class TimeDomainModel:
         :class:`drillstring.integrator.SimulationResult`."""
         from .regimes import identify
 
-        return identify(result, self.params.analysis["severity_threshold"], self.R_o[self.obs_node])
+        return identify(result, self.params.analysis["severity_threshold"], self.R_o[self.obs_node],
+                        first_lateral_decay_rate=self.first_lateral_decay_rate(result.damping))
+
+    def first_lateral_decay_rate(self, damping) -> np.ndarray:
+        """``xi_1 omega_1`` (1/s) of the first lateral mode under each law of ``damping`` (a list of names, as a
+        :class:`~drillstring.integrator.SimulationResult` carries them): the decay rate of the slowest start-up
+        transient.  NaN for a member of random modal damping (``'custom'``)."""
+        rate = {nm: float(damping_model(self.params, nm, self.omega_1).ratio(self.omega_1)) * self.omega_1
+                for nm in dict.fromkeys(damping) if nm in MODELS}
+        return np.array([rate.get(nm, np.nan) for nm in damping])
 
     def lateral_perturbation(self, directions, amplitude: float) -> dict:
         """Initial lateral displacements along the first lateral mode, one member per direction.
