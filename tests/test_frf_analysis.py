@@ -55,6 +55,9 @@ def test_grid_resolution_and_close_pairs():
     assert r["modes_with_a_grid_point_within_half_bandwidth"] == 1  # 1.5 on the grid; 2.6 is 0.1 Hz off
     assert r["highest_sampled_peak_hz"] == 1.5 and r["its_distance_in_half_bandwidths"] == pytest.approx(0.0)
     assert r["single_mode_estimate_of_sampled_over_true_peak"] == pytest.approx(1.0)
+    # half-power bands [1.485, 1.515] and [2.574, 2.626] Hz: one grid point (1.5) and none
+    assert r["points_per_half_power_band_min"] == 0 and r["points_per_half_power_band_median"] == 0.5
+    assert r["modes_with_fewer_than_5_points_per_half_power_band"] == 2
     # spacing 1.1 Hz over the mean bandwidth 0.041 Hz: far apart; 1.5 Hz splits the pair to "above"
     np.testing.assert_allclose(modes.overlap, [1.1 / 0.041])
     assert fa.close_mode_pairs(modes) == {"below": {"close": 0, "pairs": 0}, "above": {"close": 0, "pairs": 1}}

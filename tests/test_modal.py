@@ -173,3 +173,43 @@ def test_y_and_z_families_have_identical_frequencies(modes_4n):
     y = modes_4n.families["y"].omega
     z = modes_4n.families["z"].omega
     np.testing.assert_allclose(y, z, rtol=1e-10)
+
+
+def _orthonormal(n_dof: int, n_modes: int, seed: int) -> np.ndarray:
+    return np.linalg.qr(np.random.default_rng(seed).standard_normal((n_dof, n_modes)))[0]
+
+
+def test_a_rotation_inside_a_near_degenerate_pair_keeps_the_subspace_mac_at_one():
+    """Ten modes, 3 and 4 (0-based 2, 3) of nearly equal frequency (5e-4 apart, inside the 1e-3 tolerance), rotated
+    by 45 degrees inside their span in the second set: the per-mode MAC of the pair is cos^2(45 deg) = 0.5, the
+    subspace MAC 1; a real divergence of mode 8 (its shape half replaced) shows in both."""
+    from drillstring.modal import mac_subspace_diagonal, near_degenerate_groups
+
+    a = _orthonormal(40, 10, 1)
+    b = a.copy()
+    c, s = np.cos(np.pi / 4), np.sin(np.pi / 4)
+    b[:, 2], b[:, 3] = c * a[:, 2] + s * a[:, 3], -s * a[:, 2] + c * a[:, 3]
+    b[:, 7] = (a[:, 7] + _orthonormal(40, 11, 2)[:, 10]) / np.sqrt(2)  # MAC about 0.5 against a's mode 8
+    f = np.array([1.0, 1.5, 2.0, 2.001, 2.6, 3.0, 3.3, 3.9, 4.4, 5.0])
+    assert [g.tolist() for g in near_degenerate_groups(f, f)][2] == [2, 3]
+    per_mode, subspace = mac_diagonal(a, b), mac_subspace_diagonal(a, b, f, f)
+    np.testing.assert_allclose(per_mode[2:4], 0.5, atol=1e-12)
+    np.testing.assert_allclose(subspace[[0, 1, 2, 3, 4, 5, 6, 8, 9]], 1.0, atol=1e-12)
+    assert subspace[7] == pytest.approx(per_mode[7], abs=1e-12) and subspace[7] < 0.9
+    # a pair farther apart than the tolerance (1e-2) is two modes again
+    f_apart = f.copy()
+    f_apart[3] = 2.02
+    np.testing.assert_allclose(mac_subspace_diagonal(a, b, f_apart, f_apart)[2:4], 0.5, atol=1e-12)
+
+
+def test_the_sustained_drop_skips_an_isolated_dip():
+    """MAC below 0.99 at mode 5 alone and from mode 12 on at three of every five modes: the first divergent mode is
+    5, the first sustained drop (3 of the 5 modes from it below) is 12."""
+    from drillstring.modal import first_sustained_drop
+
+    mac = np.ones(20)
+    mac[4] = 0.5
+    mac[[11, 13, 15, 16, 18]] = 0.9
+    assert first_sustained_drop(mac, 0.99, below=3, of=5) == 12
+    assert first_sustained_drop(mac, 0.99, below=1, of=5) == 5
+    assert first_sustained_drop(np.ones(20), 0.99, below=3, of=5) is None

@@ -367,3 +367,42 @@ def test_germ_sharing_modes_of_the_schema_are_those_of_the_code():
     schema = json.loads((config_dir() / "schema" / "profile.schema.json").read_text())
     enum = schema["properties"]["probability_maps"]["properties"]["germs"]["properties"]["value"]["enum"]
     assert tuple(enum) == GERM_SHARING
+
+
+def test_the_adaptive_frf_grid_puts_five_points_across_every_half_power_band():
+    """Modes at 0.1-2.95 Hz with xi from 1e-3 to 5e-3 (half-power widths 2 xi f from 0.2 to 29 mHz, far below the
+    0.1 Hz step of the even grid): every mode in the interval gets at least 5 points in [f (1 - xi), f (1 + xi)],
+    the even grid is kept, and a mode outside the interval adds nothing."""
+    from drillstring.frf_analysis import points_per_half_power_band
+
+    f_n = np.array([0.1, 0.37, 0.81, 1.3, 2.2, 2.95, 3.5])
+    xi = np.array([1e-3, 1.5e-3, 2e-3, 3e-3, 4e-3, 5e-3, 1e-3])
+    even = frf_frequency_grid(2 * np.pi * f_n, (0.05, 3.0), 30)
+    grid = frf_frequency_grid(2 * np.pi * f_n, (0.05, 3.0), 30, xi=xi)
+    assert np.all(np.isin(even, grid)) and np.all(np.diff(grid) > 0)
+    assert np.all(points_per_half_power_band(grid, f_n[:-1], xi[:-1]) >= 5)
+    assert np.all(points_per_half_power_band(even, f_n[:-1], xi[:-1]) == 1)  # the even grid: the mode alone
+    assert grid.size == even.size + 6 * 4  # four new points a mode inside, none for 3.5 Hz
+
+
+def test_the_adaptive_grid_recovers_the_single_dof_peak_and_its_half_power_width():
+    """A single mode under unbalance, X(r) = r^2 / |1 - r^2 + 2 j xi r|: the largest X on the grid approaches the
+    closed-form peak 1 / (2 xi sqrt(1 - xi^2)) to O(xi^2), and the width where the sampled X falls to peak / sqrt(2)
+    (linear interpolation on each flank) is 2 xi f_n within 10 %; on the even grid with the natural frequency
+    added the flanks are read 0.1 Hz apart, tens of widths off."""
+    f_n, xi = 0.4, 1e-3
+
+    def width_and_peak(grid):
+        r = grid / f_n
+        x = r**2 / np.abs(1 - r**2 + 2j * xi * r)
+        top = int(np.argmax(x))
+        half = x[top] / np.sqrt(2)
+        left = np.interp(half, x[: top + 1], grid[: top + 1])  # rising flank
+        right = np.interp(half, x[top:][::-1], grid[top:][::-1])  # falling flank
+        return right - left, x.max()
+
+    peak = 1 / (2 * xi * np.sqrt(1 - xi**2))
+    width, top = width_and_peak(frf_frequency_grid(np.array([2 * np.pi * f_n]), (0.05, 3.0), 30, xi=[xi]))
+    assert top == pytest.approx(peak, rel=2 * xi**2) and width == pytest.approx(2 * xi * f_n, rel=0.1)
+    width_even, _ = width_and_peak(frf_frequency_grid(np.array([2 * np.pi * f_n]), (0.05, 3.0), 30))
+    assert width_even > 10 * 2 * xi * f_n

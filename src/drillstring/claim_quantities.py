@@ -432,3 +432,73 @@ def pmap_severe_given_contact_minus_without(src, claim):
             return None
         return float(sev[con].mean() - sev[~con].mean())
     return _per_model(claim, diff)
+
+
+# ---------------------------------------------------------------- quantities read as the text's words say
+# The MAC with each near-degenerate group of modes as one subspace (drillstring.modal.mac_subspace_diagonal, stored
+# by the workflow as ``mac_subspace/<mesh>``), and the FRF bands read at the resonances.
+
+
+def _mode_index_or_past(mac, mode: int | None, claim) -> int | None:
+    """``mode`` (1-based) where one was found; else one past the last compared mode if the compared modes
+    reach beyond the interval the claim accepts (the mesh diverges later than the text says), else None."""
+    if mode is not None:
+        return mode
+    return int(mac.size) + 1 if mac.size > accepted_interval(claim["value"])[1] else None
+
+
+def _mac_subspace(src, claim):
+    mc = src.modal_convergence()
+    return None if mc is None else mc.get("mac_subspace", {}).get(claim["mesh"])
+
+
+def _mac_level(src) -> float:
+    return float(src.params.analysis["mac_converged"])
+
+
+@quantity
+def mac_subspace_first_divergent_mode(src, claim):
+    """First lateral mode (1-based) of ``claim['mesh']`` whose subspace MAC (near-degenerate pairs as one span)
+    falls below ``analysis.mac_converged``; past the compared modes as :func:`mac_first_divergent_mode`."""
+    mac = _mac_subspace(src, claim)
+    if mac is None:
+        return None
+    bad = np.flatnonzero(mac < _mac_level(src))
+    return _mode_index_or_past(mac, int(bad[0]) + 1 if bad.size else None, claim)
+
+
+@quantity
+def mac_subspace_sustained_drop_mode(src, claim):
+    """First lateral mode (1-based) of ``claim['mesh']`` from which the subspace MAC stays below
+    ``analysis.mac_converged``: at least ``drop_count`` of the ``drop_window`` modes from it on
+    (:func:`drillstring.modal.first_sustained_drop`); past the compared modes as :func:`mac_first_divergent_mode`."""
+    from .modal import first_sustained_drop
+
+    mac = _mac_subspace(src, claim)
+    if mac is None:
+        return None
+    mode = first_sustained_drop(mac, _mac_level(src), int(claim["drop_count"]), int(claim["drop_window"]))
+    return _mode_index_or_past(mac, mode, claim)
+
+
+@quantity
+def frf_band_width_at_resonances(src, claim):
+    """Relative width (max / min - 1) of a model's ``response`` band (``prop`` or ``nonprop``, default nonprop)
+    at dispersion ``delta`` at its natural frequencies in ``window`` (Hz, [low, high); default the whole
+    interval), reduced by ``reduce`` (mean or max): how much the random damping moves the resonant peaks, where
+    the damping sets the response.  The natural frequencies are those the bands' grid holds (the file's
+    ``natural_frequencies_hz``); None without them."""
+    def width(model):
+        frf = src.frf()
+        if frf is None or model not in frf["models"] or "natural_frequencies_hz" not in frf["meta"]:
+            return None
+        f, f_n = frf["frequency_hz"], np.asarray(frf["meta"]["natural_frequencies_hz"], float)
+        lo, hi = claim.get("window", [f.min(), f.max() + 1.0])
+        f_n = f_n[(f_n >= lo) & (f_n < hi)]
+        if not f_n.size:
+            return None
+        at = np.searchsorted(f, f_n).clip(0, f.size - 1)
+        at = np.where(np.abs(f[at] - f_n) <= np.abs(f[at - 1] - f_n), at, at - 1)  # the grid point of each mode
+        b_lo, b_hi = frf["bands"][f"{model}/{float(claim['delta']):g}/{claim.get('response', 'nonprop')}"]
+        return float(getattr(np, claim.get("reduce", "mean"))(b_hi[at] / b_lo[at] - 1.0))
+    return _per_model(claim, width)

@@ -21,9 +21,10 @@ import numpy as np
 from .damping import damping_model
 from .provenance import read_npz
 from .stochastic import FRF_KINDS as KINDS
+from .stochastic import HALF_POWER_POINTS
 
 __all__ = ["KINDS", "WINDOWS", "FrfBands", "read_frf_bands", "band_summary", "ModesInBand", "modes_in_band",
-           "grid_resolution", "peaks_and_dips", "gap_location", "close_mode_pairs", "frf_band_data"]
+           "grid_resolution", "points_per_half_power_band", "peaks_and_dips", "gap_location", "close_mode_pairs", "frf_band_data"]
 
 # Frequency windows (Hz) of the gap summary: the dissertation sees a gap near 2 Hz, and its third
 # law a sensitive end of the interval.
@@ -210,7 +211,9 @@ def grid_resolution(bands: FrfBands, modes: ModesInBand) -> dict[str, Any]:
     dict
         Number of in-band modes, the range of their half-power bandwidths (Hz), the grid step
         (Hz), how many modes have a grid point within half a bandwidth, the median distance from a
-        mode to the nearest grid point in half-bandwidths; and for the highest sampled peak its
+        mode to the nearest grid point in half-bandwidths, the fewest and the median number of grid points
+        inside a mode's half-power band ``[f_i (1 - xi_i), f_i (1 + xi_i)]`` and how many modes have fewer than
+        :data:`drillstring.stochastic.HALF_POWER_POINTS`; and for the highest sampled peak its
         frequency, its mode's frequency, their distance in half-bandwidths and the one-mode
         estimate of the share of the true resonant amplitude that the grid shows,
         ``1 / sqrt(1 + d^2)``.
@@ -222,6 +225,11 @@ def grid_resolution(bands: FrfBands, modes: ModesInBand) -> dict[str, Any]:
                   "half_power_bandwidth_hz_max": float(half_power.max()), "grid_step_hz": bands.step_hz,
                   "modes_with_a_grid_point_within_half_bandwidth": int(np.sum(miss <= 1.0)),
                   "median_distance_in_half_bandwidths": float(np.median(miss))}
+    per_band = points_per_half_power_band(f, f_band, modes.xi)
+    resolution.update({"points_per_half_power_band_min": int(per_band.min()),
+                       "points_per_half_power_band_median": float(np.median(per_band)),
+                       f"modes_with_fewer_than_{HALF_POWER_POINTS}_points_per_half_power_band":
+                           int(np.sum(per_band < HALF_POWER_POINTS))})
     top = int(np.argmax(det))
     k_top = int(np.argmin(np.abs(f_band - f[top])))
     offset = abs(f[top] - f_band[k_top]) / (0.5 * half_power[k_top])
@@ -229,6 +237,15 @@ def grid_resolution(bands: FrfBands, modes: ModesInBand) -> dict[str, Any]:
                        "its_distance_in_half_bandwidths": float(offset),
                        "single_mode_estimate_of_sampled_over_true_peak": float(1 / np.sqrt(1 + offset**2))})
     return resolution
+
+
+def points_per_half_power_band(frequency_hz, f_n, xi) -> np.ndarray:
+    """Grid points ``frequency_hz`` inside each mode's half-power band ``[f_n (1 - xi), f_n (1 + xi)]`` (edges
+    included, to a relative 1e-9 for the round-off of the grid's arithmetic)."""
+    f = np.sort(np.asarray(frequency_hz, float))
+    f_n, xi = np.asarray(f_n, float), np.asarray(xi, float)
+    lo, hi = f_n * (1 - xi) * (1 - 1e-9), f_n * (1 + xi) * (1 + 1e-9)
+    return np.searchsorted(f, hi, side="right") - np.searchsorted(f, lo, side="left")
 
 
 def peaks_and_dips(response: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -18,7 +18,8 @@ import scipy.linalg
 from .config import ConfigError
 from .fem import DOF_PER_NODE, PHI, THETA_Y, THETA_Z, V, W, DrillString, hermite_displacement
 
-__all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "lateral_shapes_at",
+__all__ = ["FamilyModes", "ModalResult", "modal_analysis", "mac", "mac_diagonal", "near_degenerate_groups",
+           "mac_subspace_diagonal", "first_sustained_drop", "DEGENERATE_TOLERANCE", "lateral_shapes_at",
            "modes_name", "save_modes", "load_modes", "ModeStore"]
 
 FAMILIES = ("y", "z", "torsion")
@@ -217,6 +218,47 @@ def mac_diagonal(phi_a: np.ndarray, phi_b: np.ndarray) -> np.ndarray:
     n = min(phi_a.shape[1], phi_b.shape[1])
     a, b = phi_a[:, :n], phi_b[:, :n]
     return np.sum(a * b, axis=0) ** 2 / (np.sum(a * a, axis=0) * np.sum(b * b, axis=0))
+
+
+# Modes whose natural frequencies lie within this relative distance of each other are one near-degenerate group:
+# a mesh may mix them arbitrarily (any rotation inside their span is as good a pair of modes), so the MAC
+# compares the spans.  The closest such pair of Fig. 5.4 (4.4975 / 4.4997 Hz) lies 4.9e-4 apart.
+DEGENERATE_TOLERANCE = 1.0e-3
+
+
+def near_degenerate_groups(freq_a, freq_b, tolerance: float = DEGENERATE_TOLERANCE) -> list[np.ndarray]:
+    """The first ``n = min(len)`` modes of two sets split into runs of consecutive indices: modes ``i`` and
+    ``i + 1`` share a run where their frequencies lie within ``tolerance`` (relative) in either set."""
+    n = min(len(freq_a), len(freq_b))
+    fa, fb = np.asarray(freq_a, float)[:n], np.asarray(freq_b, float)[:n]
+    close = lambda f: np.abs(np.diff(f)) <= tolerance * np.abs(f[:-1])  # noqa: E731
+    breaks = np.flatnonzero(~(close(fa) | close(fb))) + 1
+    return np.split(np.arange(n), breaks)
+
+
+def mac_subspace_diagonal(phi_a: np.ndarray, phi_b: np.ndarray, freq_a, freq_b,
+                          tolerance: float = DEGENERATE_TOLERANCE) -> np.ndarray:
+    """MAC of corresponding modes with each near-degenerate group (:func:`near_degenerate_groups`) taken as one
+    subspace: every mode of a group gets ``cos^2`` of the largest principal angle between the group's spans in
+    the two sets (``scipy.linalg.subspace_angles``).  For a group of one mode this is :func:`mac_diagonal`;
+    for a pair rotated inside its span it is 1 where the per-mode MAC falls towards 0.5."""
+    out = np.empty(min(phi_a.shape[1], phi_b.shape[1], len(freq_a), len(freq_b)))
+    for g in near_degenerate_groups(freq_a, freq_b, tolerance)[: out.size]:
+        g = g[g < out.size]
+        if g.size:
+            out[g] = np.cos(np.max(scipy.linalg.subspace_angles(phi_a[:, g], phi_b[:, g]))) ** 2
+    return out
+
+
+def first_sustained_drop(mac_values, level: float, below: int, of: int) -> int | None:
+    """First mode (1-based) whose MAC falls below ``level`` and after which it stays there: at least ``below``
+    of the ``of`` modes from it on (fewer at the end of the set: all that remain, at least ``below``) lie
+    below ``level``.  None where no mode does."""
+    low = np.asarray(mac_values, float) < level
+    for j in np.flatnonzero(low):
+        if np.count_nonzero(low[j:j + of]) >= below:
+            return int(j) + 1
+    return None
 
 
 def lateral_shapes_at(result: ModalResult, x: np.ndarray, n_modes: int, family: str = "y") -> np.ndarray:

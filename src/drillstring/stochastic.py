@@ -39,7 +39,7 @@ from .config import ConfigError
 from .damping import MODELS as DAMPING_MODELS
 
 __all__ = ["admissible_dispersion", "germ", "germs", "sample_rng", "random_modal_damping", "damping_ratio_from_diagonal",
-           "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
+           "frf_exact", "frf_bellos_inman", "frf_frequency_grid", "HALF_POWER_POINTS", "FRF_KINDS", "FrfEnvelopes", "frf_envelopes",
            "unbalance_frf_bands", "wilson_interval", "PURPOSE", "DAMPING_ID", "GERM_SHARING"]
 
 PURPOSE = {"dispersion": 1, "frf": 2, "probability_map": 3, "convergence": 4}
@@ -207,15 +207,29 @@ def frf_bellos_inman(omega_n: np.ndarray, C: np.ndarray, modal_force: np.ndarray
 FRF_KINDS = ("prop", "nonprop", "nonprop_bellos_inman")
 
 
-def frf_frequency_grid(omega_n: np.ndarray, f_range: tuple[float, float], n: int) -> np.ndarray:
-    """An even grid of ``n`` frequencies over ``f_range`` (Hz) plus every natural frequency inside it.
+#: Points of the adaptive FRF grid across each mode's half-power band ``[f_i (1 - xi_i), f_i (1 + xi_i)]``,
+#: its edges and its centre included (:func:`frf_frequency_grid`).
+HALF_POWER_POINTS = 5
 
-    The lightly damped peaks (half-power widths down to 0.4 mHz) would otherwise fall between
-    grid points.  ``omega_n`` in rad/s; returns sorted unique frequencies in Hz.
+
+def frf_frequency_grid(omega_n: np.ndarray, f_range: tuple[float, float], n: int, xi=None,
+                       points_per_band: int = HALF_POWER_POINTS) -> np.ndarray:
+    """An even grid of ``n`` frequencies over ``f_range`` (Hz) plus every natural frequency inside it and, with the
+    damping ratios ``xi`` of the modes, ``points_per_band`` points evenly across each one's half-power band.
+
+    The lightly damped peaks (half-power widths 2 xi f down to 0.4 mHz) would otherwise fall between the grid
+    points, or show as one point each: the band's shape, where the damping sets the response, needs points
+    across it.  ``omega_n`` in rad/s; returns sorted unique frequencies in Hz.
     """
     f0, f1 = f_range
     fn = np.asarray(omega_n) / (2 * np.pi)
-    return np.union1d(np.linspace(f0, f1, int(n)), fn[(fn >= f0) & (fn <= f1)])
+    inside = (fn >= f0) & (fn <= f1)
+    grid = np.union1d(np.linspace(f0, f1, int(n)), fn[inside])
+    if xi is None:
+        return grid
+    xi = np.broadcast_to(np.asarray(xi, float), fn.shape)[inside]
+    across = (fn[inside, None] * (1.0 + xi[:, None] * np.linspace(-1.0, 1.0, int(points_per_band))[None, :])).ravel()
+    return np.union1d(grid, across[(across >= f0) & (across <= f1)])
 
 
 @dataclass
@@ -235,12 +249,15 @@ class FrfEnvelopes:
         ``"<law>/<delta>"`` -> ``bellos_inman_max_relative_error`` (largest relative error of the
         Bellos-Inman response against the exact one, over samples and frequencies) and
         ``nonprop_vs_prop_max_band_gap`` (largest relative distance of the upper edges).
+    natural_frequency_hz : ndarray or None
+        The natural frequencies inside the interval, each a point of the grid (None: not given).
     """
 
     frequency_hz: np.ndarray
     deterministic: dict[str, np.ndarray]
     band: dict[tuple[str, float, str], tuple[np.ndarray, np.ndarray]]
     summary: dict[str, dict[str, float]]
+    natural_frequency_hz: np.ndarray | None = None
 
     def arrays(self) -> dict[str, np.ndarray]:
         """The arrays as ``frf_bands.npz`` stores them: ``frequency_hz``, ``<law>/deterministic`` and
@@ -323,17 +340,23 @@ def unbalance_frf_bands(model, laws, dispersions, samples: int, seed: int, frequ
     One plane (v, theta_z) of the reduced model, no torsion, no impact; excitation = the BHA
     unbalance at speed w, ``F(w) = w^2 int N_v^T rho A e exp(j alpha_0) dx``; response at the
     observation node.  ``model`` is a reduced :class:`drillstring.timedomain.TimeDomainModel`;
-    the frequencies are :func:`frf_frequency_grid` of its ``y`` modes, and the envelopes
-    :func:`frf_envelopes` of each law's modal damping.
+    the frequencies are :func:`frf_frequency_grid` of its ``y`` modes with the smallest damping ratio of the
+    laws at each mode (the narrowest half-power band, which lies inside the others: every law gets
+    :data:`HALF_POWER_POINTS` across each band), and the envelopes :func:`frf_envelopes` of each law's modal
+    damping.
     """
     from .fem import DOF_PER_NODE
 
     fam = model.families["y"]
-    freqs = frf_frequency_grid(fam.omega, frequency_range, frequencies)
+    damping = {name: model.lateral_modal_damping(name) for name in laws}
+    xi = np.min([c / (2 * fam.omega) for c in damping.values()], axis=0)
+    freqs = frf_frequency_grid(fam.omega, frequency_range, frequencies, xi=xi)
     f_y = model.unbalance_load()["y"][model.family_all["y"]]  # y-plane unbalance force per unit w^2
     obs_row = int(np.flatnonzero(model.family_all["y"] == DOF_PER_NODE * model.obs_node)[0])
-    return frf_envelopes(fam.omega, {name: model.lateral_modal_damping(name) for name in laws}, f_y @ fam.P,
-                         fam.P[obs_row], freqs, dispersions, samples, seed)
+    env = frf_envelopes(fam.omega, damping, f_y @ fam.P, fam.P[obs_row], freqs, dispersions, samples, seed)
+    f_n = fam.omega / (2 * np.pi)
+    env.natural_frequency_hz = f_n[(f_n >= frequency_range[0]) & (f_n <= frequency_range[1])]
+    return env
 
 
 Z95 = 1.959963984540054  # the normal quantile of a two-sided 95 % interval

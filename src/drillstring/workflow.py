@@ -21,7 +21,7 @@ import numpy as np
 from .config import ConfigError, OneLineParser, load_case_groups, load_cases, load_model, load_profile
 from .damping import MODELS, fit_report, reference_points
 from .fem import DrillString
-from .modal import lateral_shapes_at, mac_diagonal, modal_analysis
+from .modal import DEGENERATE_TOLERANCE, lateral_shapes_at, mac_diagonal, mac_subspace_diagonal, modal_analysis
 from .provenance import stamp, write_json, write_npz
 
 log = logging.getLogger("drillstring.workflow")
@@ -56,7 +56,8 @@ def modes(params, profile, out: Path, mesh: str = "", wob: float | None = None) 
 
 @step
 def modal_convergence(params, profile, out: Path, modes=None) -> None:
-    """Natural frequencies of every convergence mesh and the MAC against the reference (Sec. 5.1)."""
+    """Natural frequencies of every convergence mesh and the MAC against the reference (Sec. 5.1), per mode
+    (``mac/<mesh>``) and with each near-degenerate group as one subspace (``mac_subspace/<mesh>``)."""
     wob = profile["wob_reference"] * 1e3
     meshes = list(profile["mesh.convergence"])
     ref_name = profile["mesh.mac_reference"]
@@ -78,8 +79,11 @@ def modal_convergence(params, profile, out: Path, modes=None) -> None:
         arrays[f"dof/{name}"] = np.array(model.n_dof)
         shapes = lateral_shapes_at(res, x, n_mac)
         arrays[f"mac/{name}"] = mac_diagonal(shapes, ref_shapes)
+        arrays[f"mac_subspace/{name}"] = mac_subspace_diagonal(shapes, ref_shapes, res.lateral_hz[:n_mac],
+                                                               ref_res.lateral_hz[:n_mac])
     meta = stamp(params, profile, wob_N=wob, meshes=meshes, mac_reference=ref_name, mac_modes=n_mac,
-                 frequency_threshold_hz=params.analysis["frequency_threshold"])
+                 frequency_threshold_hz=params.analysis["frequency_threshold"],
+                 degenerate_tolerance=DEGENERATE_TOLERANCE)
     write_npz(out, metadata=meta, **arrays)
 
 
@@ -336,7 +340,8 @@ def frf_bands(params, profile, out: Path, modes=None) -> None:
                                 frequency_range=tuple(float(v) for v in st["frf_frequency_range"]["value"]),
                                 frequencies=int(profile["stochastic.frf_frequencies"]))
     meta = stamp(params, profile, wob_kN=wob, m=model.families["y"].omega.size, samples=N, dispersions=deltas,
-                 observation_node=model.obs_node, summary=bands.summary)
+                 observation_node=model.obs_node, summary=bands.summary,
+                 natural_frequencies_hz=[float(f) for f in bands.natural_frequency_hz])
     write_npz(out, metadata=meta, **bands.arrays())
 
 
