@@ -1,6 +1,7 @@
 """Regime identification (Sec. 5.3): severity index, whirl direction, contact.
 
-All indicators use the steady state, the last 20 % of a run (docs/model_notes.md §2).
+All indicators use the steady state, the last 20 % of a run (docs/model_notes.md §2), except the settled
+low-frequency share, which starts once the slowest lateral transient has decayed (:func:`settled_start`).
 """
 
 from __future__ import annotations
