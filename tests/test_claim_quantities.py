@@ -33,6 +33,8 @@ def test_the_subspace_mac_quantities_find_the_first_and_the_sustained_divergence
     assert first(src, MAC_CLAIM) is None and sustained(src, MAC_CLAIM) is None  # 201 inside [170, 230]: no verdict
     narrow = {**MAC_CLAIM, "value": {"text": 140, "rel": 0.15}}
     assert first(src, narrow) == 201 and sustained(src, narrow) == 201  # past 161: diverges later than the text
+    kind_only = {k: v for k, v in MAC_CLAIM.items() if k != "value"}  # a kind part ("diverges": exists)
+    assert first(src, kind_only) is None and first(_mac_source(params, mac), kind_only) == 142
     # a file without the subspace MAC: not computed
     old = SimpleNamespace(params=params, modal_convergence=lambda: {"meshes": ["4n"], "mac": {"4n": np.ones(200)}})
     assert first(old, MAC_CLAIM) is None

@@ -441,8 +441,9 @@ def pmap_severe_given_contact_minus_without(src, claim):
 
 def _mode_index_or_past(mac, mode: int | None, claim) -> int | None:
     """``mode`` (1-based) where one was found; else one past the last compared mode if the compared modes
-    reach beyond the interval the claim accepts (the mesh diverges later than the text says), else None."""
-    if mode is not None:
+    reach beyond the interval the claim's value part accepts (the mesh diverges later than the text says), else
+    None (also for a claim without a value part: no mode among the compared ones)."""
+    if mode is not None or "value" not in claim:
         return mode
     return int(mac.size) + 1 if mac.size > accepted_interval(claim["value"])[1] else None
 
