@@ -85,3 +85,13 @@ def test_the_ensemble_start_is_the_first_lateral_mode_at_the_amplitude_in_each_d
         assert np.count_nonzero(start[f][:, 1:]) == 0  # only the first mode
     with pytest.raises(ConfigError, match="perturbation amplitude"):
         model.lateral_perturbation(alpha, 0.0)
+
+
+def test_the_first_lateral_decay_rate_is_half_the_first_modal_damping(params):
+    """The settled window's rate xi_1 omega_1 of each member's law is half the first diagonal term 2 xi_1 omega_1 of
+    the law's modal damping (the other route to the same ratio); a member of random damping has none."""
+    model = TimeDomainModel(params, "n", WOB, kind="reduced", n_modes=10)
+    rate = model.first_lateral_decay_rate(["rayleigh", "polynomial", "custom", "rayleigh"])
+    for i, law in ((0, "rayleigh"), (1, "polynomial")):
+        assert rate[i] == pytest.approx(model.lateral_modal_damping(law)[0] / 2, rel=1e-12)
+    assert np.isnan(rate[2]) and rate[3] == rate[0] and rate[0] != rate[1]

@@ -562,7 +562,8 @@ class ResultFiles:
 
         def read(p):
             a, meta = read_npz(p)
-            return {"meshes": meta["meshes"], "mac": {m: a[f"mac/{m}"] for m in meta["meshes"]}}
+            return {"meshes": meta["meshes"], "mac": {m: a[f"mac/{m}"] for m in meta["meshes"]},
+                    "mac_subspace": {m: a[f"mac_subspace/{m}"] for m in meta["meshes"] if f"mac_subspace/{m}" in a}}
         return self._read("modal_convergence", read)
 
     def reduced(self):
