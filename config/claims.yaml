@@ -83,11 +83,12 @@ claims:
     discriminates: {value: true, reason: "a mesh that converged faster or slower than the text's would move the mode where the subspace MAC drops"}
     statement: >-
       Against mesh 5n, mesh 3n starts to diverge close to the 140th lateral mode. Diverge is read as
-      the first mode whose MAC falls below analysis.mac_converged (our definition; the text gives no
-      level).
+      the first mode whose MAC falls below the text's 0.99 (analysis.mac_converged, Sec. 5.1), with each
+      group of near-degenerate modes (frequencies within drillstring.modal.DEGENERATE_TOLERANCE) compared
+      as one subspace: a rotation of the two shapes inside their common span is no divergence.
     text: "close to mode 140"
     mesh: 3n
-    value: {quantity: mac_first_divergent_mode, text: 140, rel: 0.15, unit: mode}
+    value: {quantity: mac_subspace_first_divergent_mode, text: 140, rel: 0.15, unit: mode}
 
   mac_mesh_4n:
     figures: [fig_5_4_mac]
@@ -95,11 +96,12 @@ claims:
     provenance: dissertation
     discriminates: {value: true, reason: "as for mesh 3n"}
     statement: >-
-      Against mesh 5n, the first signs of divergence of mesh 4n are close to the 200th mode. A mesh
-      that never diverges among the compared modes counts as diverging just after the last of them.
+      Against mesh 5n, the first signs of divergence of mesh 4n are close to the 200th mode (read as for
+      mesh 3n: the subspace MAC at the text's 0.99). A mesh that never diverges among the compared modes
+      counts as diverging just after the last of them.
     text: "close to mode 200"
     mesh: 4n
-    value: {quantity: mac_first_divergent_mode, text: 200, rel: 0.15, unit: mode}
+    value: {quantity: mac_subspace_first_divergent_mode, text: 200, rel: 0.15, unit: mode}
 
   polynomial_interpolates:
     figures: [fig_4_1_damping_fits]
@@ -297,12 +299,14 @@ claims:
       radial amplitude and a secondary low frequency. Judged on the seeded ensembles of the case, one per
       law (medians): the amplitude is the largest radial displacement of the observation node over the
       clearance in the steady window, the low frequency the share of the radial displacement's variance
-      below half the top speed (drillstring.regimes.radial_low_frequency_share).
+      below half the top speed over the settled window, from three decay times 1 / (xi_1 omega_1) of the
+      slowest lateral mode on (drillstring.regimes.radial_low_frequency_share_settled; not computed where
+      the run is shorter).
     text: "converges for all; model 3 lowest amplitude, secondary low frequency"
     kind:
       - {part: every law converges to the top speed, quantity: ensemble_share, field: severe, is: false, above: 0.5}
       - {part: model 3 has the lowest radial amplitude, quantity: ensemble_median, field: max_radial_over_clearance_observation, lowest: polynomial}
-      - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share, highest: polynomial}
+      - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share_settled, highest: polynomial}
 
   models_c220_40:
     figures: [fig_5_12_damping_models_220kN_40rpm]
@@ -312,11 +316,11 @@ claims:
     at: c220_40
     statement: >-
       At 220 kN and 40 rpm the stick-slip is severe with every law, and model 3 shows low-frequency lateral
-      vibration (as for Fig. 5.11, on the ensembles of the case).
+      vibration (as for Fig. 5.11, on the ensembles of the case, over the settled window).
     text: "severe for all three; model 3 low-frequency vibration"
     kind:
       - {part: severe with every law, quantity: ensemble_share, field: severe, is: true, above: 0.5}
-      - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share, highest: polynomial}
+      - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share_settled, highest: polynomial}
 
   models_c220_60:
     figures: [fig_5_13_damping_models_220kN_60rpm]
@@ -329,13 +333,14 @@ claims:
       torsional speeds differ strongly; the whirl spectrum is narrowest with model 3 and widest with model 2;
       model 3 penetrates the wall slightly more. On the ensembles of the case (medians): alike is a spread
       of the mean radial displacement (largest minus smallest law, over their mean) below 10 %, differ
-      strongly a spread of S above 30 %; the spectrum's extent is the largest |f| reaching 1 % of its peak
-      (drillstring.regimes.whirl_extent); the penetration is the largest radial displacement over the clearance.
+      strongly a spread of S above 30 %; the spectrum's extent is read on the windowed spectrum above its
+      leakage floor (drillstring.regimes.whirl_extent_windowed, as for whirl_extent_model1); the penetration is
+      the largest radial displacement over the clearance.
     text: "radial alike, torsion very different; |theta_dot| 3 < 1 < 2; model 3 penetrates more"
     kind:
       - {part: radial responses alike, quantity: ensemble_relative_spread, field: mean_radial_over_clearance_observation, below: 0.1}
       - {part: torsional speeds differ strongly, quantity: ensemble_relative_spread, field: severity_index, above: 0.3}
-      - {part: whirl spectrum widens from model 3 to 1 to 2, quantity: ensemble_median, field: whirl_extent_hz, increasing: [polynomial, rayleigh, adapted]}
+      - {part: whirl spectrum widens from model 3 to 1 to 2, quantity: ensemble_median, field: whirl_extent_windowed_hz, increasing: [polynomial, rayleigh, adapted]}
       - {part: model 3 penetrates the wall most, quantity: ensemble_median, field: max_radial_over_clearance_observation, highest: polynomial}
 
   whirl_extent_model1:
@@ -419,10 +424,12 @@ claims:
     discriminates: {value: true, reason: "read at the resolved resonances, where damping sets the peak, a law that amplifies the dispersion there fails"}
     statement: >-
       With models 1 and 2 no dispersion changes the frequency response much: even at delta = 0.5 the mean
-      relative width of the non-proportional band (max / min - 1) stays below 25 %.
+      relative width of the non-proportional band (max / min - 1) at the natural frequencies stays below
+      25 %. Read at the resonances, where the damping sets the response, on the adaptive grid that puts at
+      least five points across every half-power band (drillstring.stochastic.frf_frequency_grid).
     text: "barely affected by delta"
     kind:
-      - {part: narrow band at delta 0.5, quantity: frf_band_measure, models: [rayleigh, adapted], delta: 0.5, measure: width_nonprop, reduce: mean, below: 0.25}
+      - {part: narrow band at the resonances at delta 0.5, quantity: frf_band_width_at_resonances, models: [rayleigh, adapted], delta: 0.5, response: nonprop, reduce: mean, below: 0.25}
 
   frf_gap_near_2hz:
     figures: [fig_5_19_frf_rayleigh]
@@ -935,6 +942,65 @@ changes:
       kind:
         - {part: impact-driven severe torsion likelier at low speed, quantity: pmap_mean_difference, model: rayleigh, field: p_severe_contact, first: {band: [40, 70]}, second: {band: [110, 140]}, above: 0}
         - {part: impact lowers P(severe) at high W_ob, quantity: pmap_severe_given_contact_minus_without, model: rayleigh, wob_band: [180, 220], below: 0}
+  - date: "2026-12-24"
+    claim: mac_mesh_3n
+    old: "first mode whose MAC falls below 0.99, mode by mode"
+    new: "first mode whose MAC falls below 0.99 with near-degenerate pairs compared as one subspace"
+    reason: >-
+      Meshes 3n and 4n both tripped on the near-degenerate pair 142/143 (4.4975 / 4.4997 Hz), whose shapes
+      rotate inside their common span from mesh to mesh; that is no divergence. The 0.99 level is the text's
+      (Sec. 5.1), not ours as the registry said.
+    old_rule:
+      value: {quantity: mac_first_divergent_mode, text: 140, rel: 0.15, unit: mode}
+  - date: "2026-12-24"
+    claim: mac_mesh_4n
+    old: "as for mesh 3n: mode by mode"
+    new: "as for mesh 3n: near-degenerate pairs as one subspace"
+    reason: As for mesh 3n.
+    old_rule:
+      value: {quantity: mac_first_divergent_mode, text: 200, rel: 0.15, unit: mode}
+  - date: "2026-12-24"
+    claim: models_c100_80
+    old: "model 3 has the largest low-frequency share of r's variance over the steady window (the last 20 %)"
+    new: "the same share over the settled window: from three decay times of the slowest lateral mode on"
+    reason: >-
+      Over the last 20 % of a 100 s run the start-up transient of the slowest lateral mode has not decayed,
+      and the laws' shares (0.88 / 0.86 / 0.84) were not separated from it.
+    old_rule:
+      kind:
+        - {part: every law converges to the top speed, quantity: ensemble_share, field: severe, is: false, above: 0.5}
+        - {part: model 3 has the lowest radial amplitude, quantity: ensemble_median, field: max_radial_over_clearance_observation, lowest: polynomial}
+        - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share, highest: polynomial}
+  - date: "2026-12-24"
+    claim: models_c220_40
+    old: "as models_c100_80: the share over the steady window"
+    new: "as models_c100_80: the share over the settled window"
+    reason: As for models_c100_80.
+    old_rule:
+      kind:
+        - {part: severe with every law, quantity: ensemble_share, field: severe, is: true, above: 0.5}
+        - {part: model 3 has the most low-frequency content, quantity: ensemble_median, field: radial_low_frequency_share, highest: polynomial}
+  - date: "2026-12-24"
+    claim: models_c220_60
+    old: "the whirl extents (1 % of the peak of the unwindowed spectrum) increase 3 < 1 < 2"
+    new: "the windowed extents above the leakage floor increase 3 < 1 < 2"
+    reason: As for whirl_extent_model1.
+    old_rule:
+      kind:
+        - {part: radial responses alike, quantity: ensemble_relative_spread, field: mean_radial_over_clearance_observation, below: 0.1}
+        - {part: torsional speeds differ strongly, quantity: ensemble_relative_spread, field: severity_index, above: 0.3}
+        - {part: whirl spectrum widens from model 3 to 1 to 2, quantity: ensemble_median, field: whirl_extent_hz, increasing: [polynomial, rayleigh, adapted]}
+        - {part: model 3 penetrates the wall most, quantity: ensemble_median, field: max_radial_over_clearance_observation, highest: polynomial}
+  - date: "2026-12-24"
+    claim: frf_models_1_2_insensitive
+    old: "mean relative width of the non-prop band over the whole 0.01 Hz grid below 25 %"
+    new: "mean relative width of the non-prop band at the natural frequencies, on a grid resolving every half-power band, below 25 %"
+    reason: >-
+      The 0.01 Hz grid missed every resonance below about 1 Hz (half-power widths under 1 mHz), so the mean
+      over the grid did not see the peaks, where the damping and its dispersion matter.
+    old_rule:
+      kind:
+        - {part: narrow band at delta 0.5, quantity: frf_band_measure, models: [rayleigh, adapted], delta: 0.5, measure: width_nonprop, reduce: mean, below: 0.25}
   - date: "2026-12-24"
     claim: frf_gap_near_2hz
     old: "a gap is visible above 10 % (a number typed in the claim)"

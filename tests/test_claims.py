@@ -238,7 +238,8 @@ def test_dispersion_bands_are_two_sided(params):
 
 def test_the_mac_index_is_computed_from_the_mac(params):
     def first(mac):
-        src = FakeFiles(params, modal_convergence={"meshes": ["3n"], "mac": {"3n": np.asarray(mac)}})
+        src = FakeFiles(params, modal_convergence={"meshes": ["3n"], "mac": {"3n": np.ones(200)},
+                                                   "mac_subspace": {"3n": np.asarray(mac)}})
         v = claims.evaluate(src, ids=["mac_mesh_3n"], params=params)["mac_mesh_3n"]
         return v.ours, v.verdict
     mac = np.ones(200)
@@ -248,9 +249,17 @@ def test_the_mac_index_is_computed_from_the_mac(params):
     mac[59] = 0.9
     assert first(mac) == (60, DIFFERS)
     assert first(np.ones(200)) == (201, DIFFERS)  # never diverges: past the last compared mode, beyond 161
-    src = FakeFiles(params, modal_convergence={"meshes": ["4n"], "mac": {"4n": np.ones(200)}})
+    src = FakeFiles(params, modal_convergence={"meshes": ["4n"], "mac": {"4n": np.ones(200)},
+                                               "mac_subspace": {"4n": np.ones(200)}})
     v = claims.evaluate(src, ids=["mac_mesh_4n"], params=params)["mac_mesh_4n"]
     assert v.verdict == NOT_COMPUTED  # "close to mode 200" accepts up to 230: 200 compared modes cannot tell
+    # the rule reads the subspace MAC: a dip of the per-mode MAC alone (a degenerate pair) is no divergence
+    per_mode = np.ones(200)
+    per_mode[141:143] = 0.83
+    src = FakeFiles(params, modal_convergence={"meshes": ["4n"], "mac": {"4n": per_mode}, "mac_subspace": {"4n": np.ones(200)}})
+    assert claims.evaluate(src, ids=["mac_mesh_4n"], params=params)["mac_mesh_4n"].verdict == NOT_COMPUTED
+    src = FakeFiles(params, modal_convergence={"meshes": ["4n"], "mac": {"4n": per_mode}})  # a file without it
+    assert claims.evaluate(src, ids=["mac_mesh_4n"], params=params)["mac_mesh_4n"].verdict == NOT_COMPUTED
 
 
 def test_bounds_named_after_parameters_follow_the_model(params):
@@ -384,9 +393,9 @@ def ensembles_of(case, per_law: dict, size=4):
     return {ensemble_key(case, law): [_member(**kw) for _ in range(size)] for law, kw in per_law.items()}
 
 
-C100 = {"rayleigh": dict(max_radial_over_clearance_observation=0.70, radial_low_frequency_share=0.10),
-        "adapted": dict(max_radial_over_clearance_observation=0.72, radial_low_frequency_share=0.12),
-        "polynomial": dict(max_radial_over_clearance_observation=0.60, radial_low_frequency_share=0.40)}
+C100 = {"rayleigh": dict(max_radial_over_clearance_observation=0.70, radial_low_frequency_share_settled=0.10),
+        "adapted": dict(max_radial_over_clearance_observation=0.72, radial_low_frequency_share_settled=0.12),
+        "polynomial": dict(max_radial_over_clearance_observation=0.60, radial_low_frequency_share_settled=0.40)}
 
 
 def verdict_of(src, params, cid):
@@ -408,6 +417,10 @@ def test_a_comparison_across_laws_agrees_only_when_the_named_law_is_strictly_fir
     # a law without its ensemble: not computed
     partial = ensembles_of("c100_80", {k: C100[k] for k in ("rayleigh", "adapted")})
     assert verdict_of(Comparison(params, partial), params, "models_c100_80").verdict == NOT_COMPUTED
+    # runs too short for the settled window (NaN share): not computed, whatever the steady window's share says
+    short = {law: dict(m, radial_low_frequency_share_settled=float("nan"), radial_low_frequency_share=0.5)
+             for law, m in C100.items()}
+    assert verdict_of(Comparison(params, ensembles_of("c100_80", short)), params, "models_c100_80").verdict == NOT_COMPUTED
 
 
 def test_the_c220_60_comparison_reads_spreads_and_the_order_of_the_extents(params):

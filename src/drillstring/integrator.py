@@ -31,6 +31,7 @@ import scipy.linalg
 from .config import ConfigError
 from .forces import bit_torque
 from .projected_forces import FullVectorForces, RestrictedForces
+from .regimes import MIN_STEADY_SAMPLES
 from .timedomain import (INITIAL_STATES, BatchOperator, DivergenceError, StabilityError, TimeDomainModel, lower_band,
                          rpm_to_rad_s)
 
@@ -97,6 +98,7 @@ class SimulationResult:
     torsion: str = "free"  # TORSION_MODES
     every: int = 1  # steps between recorded samples
     steady_fraction: float = 0.2  # the steady window: the last steady_fraction of the run
+    minimum_duration_s: float = float("nan")  # the shortest run whose steady window holds the regimes' samples
 
     @property
     def omega(self):
@@ -705,4 +707,5 @@ def _simulate(model: TimeDomainModel, rpm, damping="rayleigh", duration: float =
         node_x=model.string.mesh.nodes.copy(), initial_state=cfg.initial_state,
         metadata={"kernel": integ.forces_kind}, torsion=torsion, every=cfg.every,
         steady_fraction=cfg.steady_fraction,
+        minimum_duration_s=minimum_steps(cfg.every, cfg.steady_fraction, MIN_STEADY_SAMPLES) * cfg.dt,
     )

@@ -270,11 +270,9 @@ def identify(result: SimulationResult, severity_threshold: float, outer_radius: 
     dt_out = float(result.t[1] - result.t[0]) if result.t.size > 1 else result.dt
     n_steady = int(np.count_nonzero(steady))
     if n_steady < MIN_STEADY_SAMPLES:
-        from .integrator import minimum_steps
-
         duration = float(result.t[-1]) if result.t.size else 0.0
         fraction = 1.0 - float(result.steady_start) / duration if duration > 0 else float("nan")
-        need = minimum_steps(result.every, result.steady_fraction, MIN_STEADY_SAMPLES) * result.dt
+        need = result.minimum_duration_s  # the integrator's count (drillstring.integrator.minimum_steps)
         raise ConfigError(
             f"duration = {duration:g} s: its steady window (the last {fraction:.0%}) holds {n_steady} recorded "
             f"sample(s) at {dt_out:g} s; the whirl frequency needs >= {MIN_STEADY_SAMPLES}, so the duration "
