@@ -298,6 +298,7 @@ rule all:
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
+        f"{RES}/duration_study.json",
         f"{FIG}/identification.png",
 
 
@@ -312,6 +313,7 @@ include: "rules/simulations.smk"
 include: "rules/maps.smk"
 include: "rules/stochastic.smk"
 include: "rules/identification.smk"
+include: "rules/duration.smk"
 include: "rules/figures.smk"
 include: "rules/report.smk"
 include: "rules/mechanisms.smk"

@@ -1048,3 +1048,20 @@ root_causes:
     evidence:
       computation: drillstring.claim_quantities.damping_ratio_relative_gap (both laws fitted by drillstring.damping.fit_damping)
       shows: the sign and size of (xi_2 - xi_1) / xi_1 over each band of the claims
+  contact_drains_torsion:
+    finding: >-
+      A lasting wall contact ends the stick-slip: after the first impact the contact's friction and its
+      eccentric arm drain the torsion through the whirl as fast as the structural damping, the bit-rock
+      torque stops feeding it, and S falls run-time window after window; the regularised friction is not the
+      term (the contacts slide), and with mu = 0 the unbalance drains it in its place.
+    evidence:
+      computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact
+      shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off
+  stick_slip_drives_contact:
+    finding: >-
+      The contact and backward whirl of the model-1 map at low speed are driven by the stick-slip, not by a
+      lateral resonance: with the torsion locked and the string started on its linear orbit they vanish at
+      nearly every such point, and the linear orbit reaches the clearance at few of them.
+    evidence:
+      computation: drillstring.mechanisms.classify (rule mechanisms, figure mechanisms; the report's mechanisms section)
+      shows: the share of stick-slip-driven, resonance-driven and other points per speed band

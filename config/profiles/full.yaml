@@ -7,7 +7,7 @@ mesh:
   mac_modes: {value: 200, unit: "-", source: "Fig. 5.4: first 200 lateral modes"}
 wob_reference: {value: 220.0, unit: kN, source: "Sec. 5.1: convergence shown for W_ob = 220 kN"}
 time_histories:
-  reduced_duration: {value: 100.0, unit: s, source: "project default: the text gives no duration; 100 s lets the start-up transient settle (docs/model_notes.md §2), indices over the last 20 %"}
+  reduced_duration: {value: 100.0, unit: s, source: "identified by config/duration_study.yaml (candidates 30-100 s scored on the six identification claims; 60, 80 and 100 s tie, the declared tie-break, the longest, picks 100 s); indices over the last 20 %"}
   full_duration: {value: 100.0, unit: s, source: "project default: as the time histories (the text gives no duration)"}
   output_interval: {value: 0.01, unit: s, source: "project default: 100 samples/s resolve whirl up to 50 Hz"}
   ensemble_size: {value: 8, unit: "-", source: "project default: runs per single-point claim, each started from a lateral displacement of the first mode in a seeded random direction (a chaotic indicator is judged on their range, not on one run)"}
@@ -16,7 +16,7 @@ time_histories:
 maps:
   wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "the range and step of the authors' regime-map code (the text states no grid; docs/model_notes.md §2)"}
   rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "the range and step of the authors' regime-map code (the text states no grid; docs/model_notes.md §2)"}
-  duration: {value: 100.0, unit: s, source: "project default: as the time histories (the text gives no duration)"}
+  duration: {value: 100.0, unit: s, source: "as the time histories: identified by config/duration_study.yaml"}
   output_interval: {value: 0.01, unit: s, source: "project default: resolves whirl up to 50 Hz"}
   wob_per_shard: {value: 3, unit: "-", source: "project default: 7 shards per damping model, ~2-3 min each on one core"}
   damping_models: {value: [rayleigh, adapted, polynomial], unit: "-", source: "Figs. 5.14-5.16"}
@@ -27,7 +27,7 @@ stochastic:
 probability_maps:
   wob: {value: [20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180, 190, 200, 210, 220], unit: kN, source: "the grid of the authors' regime-map code (the text states no grid; docs/model_notes.md §2)"}
   rpm: {value: [40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100, 105, 110, 115, 120, 125, 130, 135, 140], unit: rpm, source: "the grid of the authors' regime-map code (the text states no grid; docs/model_notes.md §2)"}
-  duration: {value: 100.0, unit: s, source: "project default: as the time histories (the text gives no duration)"}
+  duration: {value: 100.0, unit: s, source: "as the time histories (config/duration_study.yaml identified 100 s on the reduced runs and the dynamic maps; the probability maps follow them, not scored themselves)"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
   samples: {value: 50, unit: "-", source: "the authors' regime-map code: 50 samples per point (the text gives no number)"}
   batch_size: {value: 105, unit: "-", source: "project default: members per batched call (fixed, so results do not depend on sharding)"}
@@ -37,7 +37,7 @@ probability_maps:
   convergence_points: {value: [[220, 40], [160, 100], [100, 80]], unit: "kN, rpm", source: "project default: a stick-slip, an impact and a quiet point for the convergence figure"}
 identification:
   candidates: {value: all, unit: "-", source: "every candidate of config/identification.yaml"}
-  duration: {value: 100.0, unit: s, source: "project default: as the time histories (the text gives no duration)"}
+  duration: {value: 100.0, unit: s, source: "as the time histories: identified by config/duration_study.yaml"}
   output_interval: {value: 0.01, unit: s, source: "project default"}
   map_wob: {value: [60, 140, 220], unit: kN, source: "project default: a coarse 3 x 4 Rayleigh map spanning the grid of Fig. 5.14"}
   map_rpm: {value: [40, 70, 100, 130], unit: rpm, source: "project default: a coarse 3 x 4 Rayleigh map spanning the grid of Fig. 5.14"}
