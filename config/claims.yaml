@@ -1052,7 +1052,7 @@ root_causes:
     finding: >-
       A lasting wall contact ends the stick-slip: after the first impact the contact's friction and its
       eccentric arm drain the torsion through the whirl as fast as the structural damping, the bit-rock
-      torque stops feeding it, and S falls run-time window after window; the regularised friction is not the
+      torque stops feeding it, and S falls window after window; the regularised friction is not the
       term (the contacts slide), and with mu = 0 the unbalance drains it in its place.
     evidence:
       computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact
