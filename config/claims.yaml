@@ -157,6 +157,7 @@ claims:
     section: Secs. 5.3.1-5.3.2
     provenance: dissertation
     discriminates: {value: true, reason: "backward whirl in permanent contact is not generic: most points of the map have neither"}
+    root_cause: contact_drains_torsion
     used_for: identification
     case: c160_105
     statement: >-
@@ -210,6 +211,7 @@ claims:
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "contact could sit off the resonances (stick-slip-driven) or everywhere, as the former start-up gave"}
+    root_cause: stick_slip_drives_contact
     used_for: identification
     damping: rayleigh
     statement: >-
@@ -327,6 +329,7 @@ claims:
     section: Sec. 5.3.2
     provenance: dissertation
     discriminates: {value: true, reason: "each part compares the laws, which can order either way"}
+    root_cause: contact_drains_torsion
     at: c220_60
     statement: >-
       At 220 kN and 60 rpm the radial responses of the three laws are alike in the steady state while the
@@ -407,6 +410,7 @@ claims:
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "the share of backward whirl can order either way across the laws"}
+    root_cause: stick_slip_drives_contact
     statement: >-
       Model 3 reduces the region of backward whirl significantly, above all at high speed: the share of
       backward-whirl points orders 3 < 1 < 2, model 3's is at most three quarters of model 1's, and at
@@ -436,6 +440,7 @@ claims:
     section: Sec. 5.4.2
     provenance: dissertation
     discriminates: {value: true, reason: "the gap could appear at another dispersion or frequency"}
+    root_cause: germ_dispersion_small
     statement: >-
       With model 1 a small gap between the proportional and the non-proportional bands appears only at
       delta = 0.5, near 2 Hz. A gap is visible where the non-prop edges lie farther from the prop ones than
@@ -452,6 +457,7 @@ claims:
     section: Sec. 5.4.2
     provenance: dissertation
     discriminates: {value: true, reason: "the widening could be absent, or as large for model 1"}
+    root_cause: germ_dispersion_small
     statement: >-
       With model 3 the end of the interval (2.6-3 Hz) is sensitive to the uncertainties, and there the
       off-diagonal terms visibly widen the band: at delta = 0.5 its non-prop band there is wider than model
@@ -483,6 +489,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "no point on a resonance need have a small non-zero P(severe)"}
+    root_cause: contact_drains_torsion
     statement: >-
       Near the lateral natural frequencies the random damping gives a small chance of severe torsion: some
       point on a resonance (the linear steady unbalance orbit of the model-1 map reaching the clearance)
@@ -513,6 +520,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "P(backward) can be higher off the resonances or at low speed, as our maps show"}
+    root_cause: stick_slip_drives_contact
     statement: >-
       On the model-1 probability map backward whirl appears near the resonances and becomes less likely
       towards the stick-slip zone: mean P(backward) is higher on the resonance points than off them, and
@@ -542,6 +550,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "each part compares two laws or bounds a probability"}
+    root_cause: stick_slip_drives_contact
     statement: >-
       Model 3 has little contact-induced severe torsion despite a high chance of backward whirl, and less
       backward whirl at high speed: against model 1, a lower mean P(severe and contact); some point with
@@ -633,6 +642,7 @@ claims:
     section: App. D
     provenance: dissertation
     discriminates: {value: true, reason: "the reduced stick-slip could differ in period or drift by whole cycles"}
+    root_cause: marginal_contact_220_40
     at: c220_40
     pair: reduced_complete
     statement: >-
@@ -653,6 +663,7 @@ claims:
     section: App. D
     provenance: dissertation
     discriminates: {value: true, reason: "as for the complete and simplified models at this point"}
+    root_cause: reduced_stick_slip_drift
     at: c220_60
     pair: reduced_complete
     statement: >-
@@ -749,6 +760,7 @@ claims:
     section: Sec. 5.3.3, Eq. 5.4
     provenance: dissertation
     discriminates: {value: true, reason: "a contact that slides instead of rolling whirls at another frequency"}
+    root_cause: contact_slides
     case: c160_105
     statement: >-
       Where the string rolls on the wall, the backward whirl frequency follows the geometric relation of
@@ -787,22 +799,24 @@ claims:
       - {part: no law severe, quantity: ensemble_share, field: severe, is: false, above: 0.5}
 
   map_impact_torsion_exists:
-    figures: [fig_5_14_map_rayleigh]
+    figures: [mechanisms]
     section: Sec. 5.3.3
     provenance: dissertation
-    discriminates: {value: true, reason: "in our 100 s maps no point had it (issue 38's table): it can fail"}
+    discriminates: {value: true, reason: "torsion the wall causes is not generic: stick-slip that touches the wall does not count"}
     statement: >-
-      Outside the severe zone some points of the model-1 map show torsional vibration caused by the impact:
-      some point has contact with S >= 0.4.
+      Some points of the model-1 map show torsional vibration, severe or not, caused by the lateral impact:
+      at some point the map's run has S >= 0.4 while the same point without the wall (drillstring.mechanisms)
+      stays below 0.4.
     text: "some points present torsional vibrations due to lateral impact"
     kind:
-      - {part: impact-induced torsion somewhere, quantity: map_band_share, model: rayleigh, flag: impact_torsion, torsion_level: 0.4, above: 0.0}
+      - {part: impact-induced torsion somewhere, quantity: impact_torsion_share, torsion_level: 0.4, above: 0.0}
 
   map_resonance_lines_slope:
     figures: [fig_5_14_map_rayleigh]
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "without the axial prestress of the W_ob the lateral frequencies, and the lines, would not move"}
+    root_cause: resonance_centroid_dilutes_slope
     statement: >-
       The resonance lines slope slightly with W_ob, as the static load shifts the lateral frequencies: the mean
       speed of the points whose linear orbit reaches the clearance moves by at least one speed step of the
@@ -829,6 +843,7 @@ claims:
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "the two laws' maps can order either way"}
+    root_cause: stick_slip_drives_contact
     statement: >-
       The lower damping of model 2 shows in both of its maps: against model 1, more impact-induced torsion
       (contact with S >= 0.4) on the severity map and more backward whirl on the whirl map.
@@ -1065,3 +1080,44 @@ root_causes:
     evidence:
       computation: drillstring.mechanisms.classify (rule mechanisms, figure mechanisms; the report's mechanisms section)
       shows: the share of stick-slip-driven, resonance-driven and other points per speed band
+  contact_slides:
+    finding: >-
+      The permanent contact at 160 kN and 105 rpm slides rather than rolls: the backward whirl runs below the
+      pure-rolling frequency of Eq. 5.4, and almost none of the touching node-steps lie in the friction law's
+      rolling zone.
+    evidence:
+      computation: drillstring.torque_budget.energy_balance (its friction statistics, drillstring energy --wob 160 --rpm 105) and the ensemble's whirl_frequency_hz over rolling_whirl_hz
+      shows: the share of rolling contact steps, and how far the whirl lies from the rolling frequency
+  marginal_contact_220_40:
+    finding: >-
+      At 220 kN and 40 rpm the string's largest excursion lies within a few per cent of the clearance, so a
+      few per cent of amplitude decide whether a run touches late in the run: the full-DOF models touch, the
+      reduced model does not.
+    evidence:
+      computation: the regime records' max_radial_over_clearance of the reduced and full-DOF runs (time_histories_reduced.npz, full/c220_40_*.npz)
+      shows: the largest r / r_c of each run against 1
+  reduced_stick_slip_drift:
+    finding: >-
+      The reduced model's stick-slip cycle is a little off the complete model's, so the two runs drift apart in
+      phase from the start (App. D's own small phase angle at 220 kN and 40 rpm); at 220 kN and 60 rpm that
+      drift parts the bit speeds before the first impact, not after it.
+    evidence:
+      computation: drillstring.claim_quantities.pair_measure (period_difference, phase_lag_late_cycles, parting_after_contact_s)
+      shows: the periods, the growing lag and the parting time against the first contact
+  resonance_centroid_dilutes_slope:
+    finding: >-
+      The lateral frequencies in the band of the map's speeds fall by several per cent to over a tenth from the
+      lightest to the heaviest W_ob, so each resonance line does slope; the row-mean speed of the points on a
+      resonance, the declared measure, mixes lines that enter and leave the grid and moves by less than a
+      speed step. The verdict follows the measure; a line-by-line measure is for the next round.
+    evidence:
+      computation: drillstring.modal (the lateral natural frequencies of modes/4n_20kN.npz and modes/4n_220kN.npz between 0.6 and 2.4 Hz) and drillstring.claim_quantities.map_resonance_shift
+      shows: the relative shift of each lateral frequency with W_ob, against the centroid's shift
+  germ_dispersion_small:
+    finding: >-
+      Even at delta = 0.5 the random modal damping ratios scatter by a few per cent of their mean (the
+      coefficient of variation of the germ for the model's number of modes), so the FRF bands stay narrow: no
+      gap or widening reaches the registry's "visible".
+    evidence:
+      computation: drillstring.stochastic.ratio_dispersion (dispersion.npz summary, predicted_cv against observed_cv) and the FRF bands' relative widths
+      shows: the scatter of the damping ratios that sets the width of every band

@@ -392,3 +392,18 @@ def test_the_site_shows_the_classes_and_the_tree():
     assert "<td>independent</td><td>2</td><td>1</td><td>0</td><td>1</td>" in html_
     assert "cause_a" in html_ and "x: differs" in html_ and "without a root cause yet: y" in html_
     assert _claims_section({}) == ""
+
+
+def test_impact_torsion_is_torsion_the_wall_causes(params):
+    """A point counts when the wall brings S from below 0.4 to 0.4 or more; stick-slip that touches (S high with
+    and without the wall) does not."""
+    def judge(points):
+        mech = {"points": points, "counts": {"points": 10}}
+        return verdict(FakeFiles(params, mechanisms=mech), "map_impact_torsion_exists", params)
+    stick_slip_touching = {"severity_index": 1.2, "no_wall_severity_index": 1.1}
+    caused = {"severity_index": 0.5, "no_wall_severity_index": 0.1}
+    v = judge([stick_slip_touching])
+    assert v.verdict == DIFFERS and v.ours == 0.0
+    v = judge([stick_slip_touching, caused])
+    assert v.verdict == AGREES and v.ours == pytest.approx(0.1)
+    assert verdict(FakeFiles(params), "map_impact_torsion_exists", params).verdict == NOT_COMPUTED

@@ -854,3 +854,18 @@ def frf_band_width_at_resonances(src, claim):
         b_lo, b_hi = frf["bands"][f"{model}/{float(claim['delta']):g}/{claim.get('response', 'nonprop')}"]
         return float(getattr(np, claim.get("reduce", "mean"))(b_hi[at] / b_lo[at] - 1.0))
     return _per_model(claim, width)
+
+
+@quantity
+def impact_torsion_share(src, claim):
+    """Share of the model-1 map's points at which the wall itself brings the torsion to ``torsion_level`` or
+    above: S of the map's run at least the level, S of the same point without the wall below it
+    (drillstring.mechanisms, the points with contact or backward whirl; the others have no contact to
+    cause it).  Torsion caused by the impact, not stick-slip that happens to touch."""
+    mech = src.mechanisms() if hasattr(src, "mechanisms") else None
+    if mech is None:
+        return None
+    level = float(claim["torsion_level"])
+    hits = [p for p in mech["points"] if p.get("no_wall_severity_index") is not None
+            and p["severity_index"] >= level > p["no_wall_severity_index"]]
+    return len(hits) / float(mech["counts"]["points"]) if mech["counts"]["points"] else None

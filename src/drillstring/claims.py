@@ -615,6 +615,12 @@ class ResultFiles:
         info = meta.get("cases", {}).get(key)
         return None if info is None else _signals(a, key, info, meta)
 
+    def mechanisms(self):
+        """The locked-torsion classification of the Rayleigh map (role ``mechanisms``, drillstring.mechanisms)."""
+        import json
+
+        return self._read("mechanisms", lambda p: json.loads(p.read_text()))
+
     def map_fields(self, damping: str):
         def read(p):
             import xarray as xr
@@ -686,6 +692,9 @@ class CandidateRun:
         return []
 
     def full_run(self, case, model):
+        return None
+
+    def mechanisms(self):
         return None
 
     def reduced_run(self, case, damping):
