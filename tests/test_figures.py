@@ -77,7 +77,13 @@ def test_an_input_is_checked_against_the_current_parameters_whatever_its_kind(cl
     stale = {"code_version": "abc1234", "created": "2026-01-01T00:00:00+00:00", "parameter_hash": "0123456789abcdef",
              "profile_hash": "another", "profile_document": "{}"}
     _gathered_map(tmp_path / "map_adapted.nc", **stale)
-    with pytest.warns(UserWarning, match="was made with parameter_hash 0123456789abcdef") as caught:
+    # another model's map: refused (the figure would be stamped with this model's hash and drawn from that one)
+    with pytest.raises(ConfigError, match="was made with parameter_hash 0123456789abcdef.*never drawn from a result "
+                                          "of another model"):
+        ctx.input("map")
+    _gathered_map(tmp_path / "map_adapted.nc", **{**stale, "parameter_hash": ctx.params.hash})
+    with pytest.warns(UserWarning) as caught:  # the same model, another profile: its reader compares the section
+        warnings.warn("placeholder")
         ctx.input("map")
     assert not [w for w in caught if "profile_hash" in str(w.message)]
     assert ctx.stamp()["inputs"]["map"]["code_version"] == "abc1234"

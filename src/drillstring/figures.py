@@ -149,7 +149,8 @@ class FigureContext:
 
     def input(self, role: str, default: str | None = None) -> Path:
         """The result file the figure reads as ``role``, with its provenance recorded and its parameters
-        checked (:func:`drillstring.results_io.check_parameter_hash`).
+        checked (:func:`drillstring.results_io.check_parameter_hash`): a file made with another model is
+        refused, since the figure is stamped with this one.
 
         With a job: exactly the path the rule declared for ``role`` (``default`` is ignored); a
         role the job does not declare is an error, so a notebook cannot read an undeclared
@@ -203,7 +204,7 @@ class FigureContext:
             )
         meta = result_stamp(path)
         self._inputs[role] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
-        check_parameter_hash(path, self.params, meta, advice=_RERUN, stacklevel=3)
+        check_parameter_hash(path, self.params, meta, advice=_RERUN, stacklevel=3, refuse=True)
         # A gathered map carries its profile document: its reader compares the one section that made it
         # (results_io.read_gathered), since the other sections of the profile may change freely.
         if "profile_document" not in meta and meta.get("profile_hash") not in (None, self.profile.hash):

@@ -57,18 +57,24 @@ def result_stamp(path: str | Path) -> dict:
 
 
 def check_parameter_hash(path: str | Path, params, stamp: dict | None = None,
-                         advice: str = "rerun the workflow step that makes it", stacklevel: int = 2) -> dict:
-    """Warn when the result file ``path`` was made with other parameters than ``params`` (its stamp's
-    ``parameter_hash`` is not ``params.hash``); a stamp without a parameter hash is not checked.
+                         advice: str = "rerun the workflow step that makes it", stacklevel: int = 2,
+                         refuse: bool = False) -> dict:
+    """Warn, or with ``refuse`` stop with a :class:`~drillstring.config.ConfigError`, when the result file
+    ``path`` was made with other parameters than ``params`` (its stamp's ``parameter_hash`` is not
+    ``params.hash``); a stamp without a parameter hash is not checked.
 
     ``stamp`` is the file's :func:`result_stamp` when it was read already; ``advice`` ends the
-    warning; ``stacklevel`` is that of :func:`warnings.warn`, counted from the caller.  Returns the stamp.
+    message; ``stacklevel`` is that of :func:`warnings.warn`, counted from the caller.  Returns the stamp.
     """
     stamp = result_stamp(path) if stamp is None else stamp
     made = stamp.get("parameter_hash")
     if made not in (None, params.hash):
-        warnings.warn(f"{path} was made with parameter_hash {made}, the current one is {params.hash}; {advice}",
-                      stacklevel=stacklevel + 1)
+        message = f"{path} was made with parameter_hash {made}, the current one is {params.hash}; {advice}"
+        if refuse:
+            from .config import ConfigError
+
+            raise ConfigError(f"{message} (a figure is never drawn from a result of another model)")
+        warnings.warn(message, stacklevel=stacklevel + 1)
     return stamp
 
 
