@@ -60,10 +60,12 @@ _PMAPS = r"fig_5_2[2-4]_probability_.*"
 _MC = r"fig_mc_convergence"
 _ID = r"identification"
 _TB = r"torque_budget"
-_NONLINEAR = "|".join([_TH, _MAPS, _PMAPS, _MC, _ID, _TB])
+_MECH = r"mechanisms"
+_NONLINEAR = "|".join([_TH, _MAPS, _PMAPS, _MC, _ID, _TB, _MECH])
 #: the figure patterns by name, as ``--explain`` shows them
 FIGURE_GROUPS = {"reduced runs": _REDUCED, "full runs": _FULL, "time histories": _TH, "maps": _MAPS,
                  "probability maps": _PMAPS, "Monte Carlo": _MC, "identification": _ID, "torque budget": _TB,
+                 "mechanisms": _MECH,
                  "nonlinear figures": _NONLINEAR}
 _P = r"(.*\.)?"  # any prefix of nested keys
 
@@ -224,6 +226,15 @@ POLICY: list[Rule] = [
     Rule(_TB, r"\w+_S", "severity", "severity index of a contact case over the budget's window", {"atol": S_ATOL}),
     Rule(_TB, r"\w+_(band_rms_Nm|mean_Nm|bit_speed_band_rms|linear_band_ratio|needed_scale)", "indicator",
          "torques and bit-speed fluctuations of a run with wall contact: chaotic indicators", {**_IND, "atol": 1e-6}),
+    # ------------------------------------------------------------ the locked-torsion classification of the map
+    Rule(_MECH, r"points|rpm|wob_kN", "exact", "the map's grid and the re-run points' coordinates"),
+    Rule(_MECH, r"flagged", "count", "map points with contact or backward whirl", {"total": "points", **_MAP_FLIPS}),
+    Rule(_MECH, r"mechanism(_from_orbit)?", "class", "the class of each re-run point: a point near a regime boundary "
+         "may change class"),
+    Rule(_MECH, r"shares_from_(rest|orbit)\.[^.]+\.\w+", "fraction",
+         "share of a band's flagged points in a class (one point of few changing class moves it much)", {"atol": 0.5}),
+    Rule(_MECH, r"impact_severity_mean\.[^.]+", "indicator", "mean S the wall adds in a band: a chaotic indicator",
+         {**_IND, "atol": S_ATOL}),
 ]
 
 
