@@ -107,5 +107,4 @@ ctx.save(fig, {
     "shares_from_rest": summary["bands"], "shares_from_orbit": summary["bands_from_orbit"],
     "impact_severity_mean": {band: (float(np.mean(v)) if v else None) for band, v in impact.items()},
     "rpm": [p["rpm"] for p in points], "wob_kN": [p["wob_kN"] for p in points],
-    "mechanism": [p["mechanism"] for p in points], "mechanism_from_orbit": [p["mechanism_from_orbit"] for p in points],
-})
+})  # each point's class is in the result file (mechanisms_rayleigh.json); the figure keeps the shares

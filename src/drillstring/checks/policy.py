@@ -229,8 +229,6 @@ POLICY: list[Rule] = [
     # ------------------------------------------------------------ the locked-torsion classification of the map
     Rule(_MECH, r"points|rpm|wob_kN", "exact", "the map's grid and the re-run points' coordinates"),
     Rule(_MECH, r"flagged", "count", "map points with contact or backward whirl", {"total": "points", **_MAP_FLIPS}),
-    Rule(_MECH, r"mechanism(_from_orbit)?", "class", "the class of each re-run point: a point near a regime boundary "
-         "may change class"),
     Rule(_MECH, r"shares_from_(rest|orbit)\.[^.]+\.\w+", "fraction",
          "share of a band's flagged points in a class (one point of few changing class moves it much)", {"atol": 0.5}),
     Rule(_MECH, r"impact_severity_mean\.[^.]+", "indicator", "mean S the wall adds in a band: a chaotic indicator",
