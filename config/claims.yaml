@@ -803,6 +803,7 @@ claims:
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "torsion the wall causes is not generic: stick-slip that touches the wall does not count"}
+    root_cause: contact_drains_torsion
     statement: >-
       Some points of the model-1 map show torsional vibration, severe or not, caused by the lateral impact:
       at some point the map's run has S >= 0.4 while the same point without the wall (drillstring.mechanisms)
@@ -1070,8 +1071,8 @@ root_causes:
       torque stops feeding it, and S falls window after window; the regularised friction is not the
       term (the contacts slide), and with mu = 0 the unbalance drains it in its place.
     evidence:
-      computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact
-      shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off
+      computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact; drillstring.mechanisms (impact_severity, S with the wall minus S without it, at every map point with contact)
+      shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off; the sign of what the wall does to S across the map
   stick_slip_drives_contact:
     finding: >-
       The contact and backward whirl of the model-1 map at low speed are driven by the stick-slip, not by a
