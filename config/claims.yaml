@@ -503,6 +503,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "impact can raise or lower P(severe) in either band"}
+    root_cause: contact_drains_torsion
     statement: >-
       On the model-1 probability map the impact causes severe torsion at low speed, more there than at high
       speed, and lowers the chance of it at high W_ob. What the contact does is read at the same point: at
