@@ -478,17 +478,11 @@ def damping_ratio_relative_gap(src, claim):
 
 
 def _mesh_frequencies(src, family: str, mesh: str):
-    from .provenance import read_npz
-
-    path = getattr(src, "files", {}).get("modal_convergence")
-    if path is None:
-        return None, None
-    if "modal_convergence/arrays" not in src._cache:
-        src._cache["modal_convergence/arrays"] = read_npz(path)
-    a, meta = src._cache["modal_convergence/arrays"]
-    key = f"{family}_hz/{mesh}"
-    ref = f"{family}_hz/{meta['meshes'][-1]}"
-    return (a[key], a[ref]) if key in a and ref in a else (None, None)
+    """The ``family`` natural frequencies of ``mesh`` and of the finest mesh of the convergence study."""
+    mc = src.modal_convergence()
+    hz = (mc or {}).get("hz", {})
+    key, ref = f"{family}/{mesh}", f"{family}/{mc['meshes'][-1]}" if mc else None
+    return (hz[key], hz[ref]) if key in hz and ref in hz else (None, None)
 
 
 @quantity
@@ -563,8 +557,9 @@ def _pair(src, claim):
 
 
 def _first_contact(run) -> float | None:
-    hit = np.flatnonzero(run.radial_ratio_max > 1.0)
-    return float(run.t[hit[0]]) if hit.size else None
+    from .regimes import first_contact_s
+
+    return first_contact_s(run.t, run.radial_ratio_max)
 
 
 def _common(a, b):
@@ -639,9 +634,7 @@ def pair_measure(src, claim):
     if a is None or b is None:
         return None
     how = claim["measure"]
-    from .config import load_cases
-
-    omega = 2 * np.pi * load_cases()[claim["at"]][1] / 60.0
+    omega = 2 * np.pi * float(claim["top_hz"])  # the case's top speed (drillstring.claims.judge)
     if how == "same_regime":
         fa, fb = _regime_flags(a, src.params), _regime_flags(b, src.params)
         pairs = [(fa[k], fb[k]) for k in claim["fields"]]
@@ -727,12 +720,9 @@ def dispersion_trend_correlation(src, claim):
     at ``delta`` and its deterministic ratio: whether the dispersion keeps xi(omega)'s trend (Fig. 5.18)."""
     from scipy.stats import spearmanr
 
-    from .provenance import read_npz
-
-    path = getattr(src, "files", {}).get("dispersion")
-    if path is None:
+    a = src.dispersion_arrays()
+    if a is None:
         return None
-    a, _ = read_npz(path)
     rho = [spearmanr(a[f"{law}/{claim['delta']:g}/xi_samples"].mean(axis=0), a[f"{law}/xi_det"]).statistic
            for law in DAMPING_MODELS if f"{law}/xi_det" in a]
     return float(min(rho)) if rho else None

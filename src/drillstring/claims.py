@@ -419,8 +419,14 @@ def evaluate(source, ids=None, path: str | Path | None = None, params=None) -> d
     reg = registry(path)
     quorum = float(reg.get("ensemble", {}).get("quorum", 0.5))
     params = params if params is not None else getattr(source, "params", None)
-    return {cid: judge(cid, c, source, params, quorum) for cid, c in reg["claims"].items()
+    top_hz = _top_speeds_hz(reg)
+    return {cid: judge(cid, c, source, params, quorum, top_hz) for cid, c in reg["claims"].items()
             if ids is None or cid in ids}
+
+
+def _top_speeds_hz(reg: Mapping) -> dict[str, float]:
+    """Case id -> top speed in Hz, from the registry's ``cases`` block (read with the registry, not again)."""
+    return {cid: float(case["rpm"]) / 60.0 for cid, case in reg.get("cases", {}).items()}
 
 
 def evaluate_old_rules(source, path: str | Path | None = None, params=None) -> dict[str, Verdict]:
@@ -430,6 +436,7 @@ def evaluate_old_rules(source, path: str | Path | None = None, params=None) -> d
     reg = registry(path)
     quorum = float(reg.get("ensemble", {}).get("quorum", 0.5))
     params = params if params is not None else getattr(source, "params", None)
+    top_hz = _top_speeds_hz(reg)
     out = {}
     for ch in changes_since(path):
         old = ch.get("old_rule")
@@ -438,15 +445,16 @@ def evaluate_old_rules(source, path: str | Path | None = None, params=None) -> d
         c = {k: v for k, v in reg["claims"][ch["claim"]].items() if k not in ("kind", "value", "sequence")}
         c.update(old)
         try:
-            out[ch["claim"]] = judge(ch["claim"], c, source, params, quorum)
+            out[ch["claim"]] = judge(ch["claim"], c, source, params, quorum, top_hz)
         except KeyError:  # the old rule reads a quantity that no longer exists
             out[ch["claim"]] = Verdict(ch["claim"], NOT_COMPUTED, None, "the old rule's quantity is gone", c["text"],
                                        list(c["figures"]), c["section"], "", c["provenance"], c.get("used_for"))
     return out
 
 
-def judge(cid: str, c: Mapping, source, params, quorum: float) -> Verdict:
-    """One claim ``c`` (a registry entry) judged on ``source``."""
+def judge(cid: str, c: Mapping, source, params, quorum: float, top_hz: Mapping[str, float]) -> Verdict:
+    """One claim ``c`` (a registry entry) judged on ``source``; ``top_hz`` gives each case's top speed in Hz, which
+    the parts of a case claim (``case``) and the quantities of a claim at a case (``at``) receive as ``top_hz``."""
     members = source.members(c["case"]) if "case" in c else None
     if members is not None:  # a diverged run has no regime to judge
         members = [m for m in members if not m.get("diverged")] or None
@@ -455,10 +463,11 @@ def judge(cid: str, c: Mapping, source, params, quorum: float) -> Verdict:
     for is_value, part in [(False, p) for p in c.get("kind", [])] + ([(True, c["value"])] if "value" in c else []):
         name = part.get("part", "value")
         if "case" in c:
-            part = {**part, "top_hz": load_cases()[c["case"]][1] / 60.0}
+            part = {**part, "top_hz": top_hz[c["case"]]}
             holds, got = (None, None) if not members else _judge_ensemble(part, members, params, quorum, is_value)
         else:
-            x = source.quantity(part["quantity"], {**c, **part})  # the part's keys select what it reads
+            at = {"top_hz": top_hz[c["at"]]} if c.get("at") in top_hz else {}
+            x = source.quantity(part["quantity"], {**c, **part, **at})  # the part's keys select what it reads
             holds, got = (None, None) if x is None else _judge_scalar(part, x, params)
         parts[name] = holds
         if is_value or "case" not in c:
@@ -552,24 +561,34 @@ class ResultFiles:
             self._cache[role] = reader(path) if path is not None else None
         return self._cache[role]
 
+    def _npz(self, role):
+        """(arrays, metadata) of the ``.npz`` file of ``role``, read once for every reader of it; None without it."""
+        from .provenance import read_npz
+
+        key = f"npz/{role}"
+        if key not in self._cache:
+            path = self.files.get(role)
+            self._cache[key] = read_npz(path) if path is not None else None
+        return self._cache[key]
+
     def linear_model(self):
         import json
 
         return self._read("linear_model", lambda p: json.loads(p.read_text()))
 
     def modal_convergence(self):
-        from .provenance import read_npz
-
-        def read(p):
-            a, meta = read_npz(p)
-            return {"meshes": meta["meshes"], "mac": {m: a[f"mac/{m}"] for m in meta["meshes"]},
-                    "mac_subspace": {m: a[f"mac_subspace/{m}"] for m in meta["meshes"] if f"mac_subspace/{m}" in a}}
+        """The meshes, the MAC (per mode and per subspace) and the natural frequencies (``hz``,
+        ``<family>/<mesh>``) of the convergence study."""
+        def read(_):
+            a, meta = self._npz("modal_convergence")
+            meshes = meta["meshes"]
+            return {"meshes": meshes, "mac": {m: a[f"mac/{m}"] for m in meshes},
+                    "mac_subspace": {m: a[f"mac_subspace/{m}"] for m in meshes if f"mac_subspace/{m}" in a},
+                    "hz": {k.replace("_hz/", "/"): a[k] for k in a if "_hz/" in k}}
         return self._read("modal_convergence", read)
 
     def reduced(self):
-        from .provenance import read_npz
-
-        return self._read("reduced", lambda p: read_npz(p)[1])
+        return self._read("reduced", lambda _: self._npz("reduced")[1])
 
     def members(self, case: str):
         meta = self.reduced()
@@ -578,39 +597,31 @@ class ResultFiles:
         return meta.get("ensemble", {}).get("members", {}).get(case)
 
     def dispersion(self):
-        from .provenance import read_npz
+        return self._read("dispersion", lambda _: self._npz("dispersion")[1]["summary"])
 
-        return self._read("dispersion", lambda p: read_npz(p)[1]["summary"])
+    def dispersion_arrays(self):
+        """The dispersion study's arrays (``<law>/xi_det``, ``<law>/<delta>/xi_samples``, ...); None without it."""
+        npz = self._npz("dispersion")
+        return None if npz is None else npz[0]
 
     def full_runs(self) -> list[dict]:
         """Metadata of every full-DOF run given (roles ``full/<case>_<model>``)."""
-        from .provenance import read_npz
-
-        return [self._read(role, lambda p: read_npz(p)[1]) for role in sorted(self.files) if role.startswith("full/")]
+        return [self._npz(role)[1] for role in sorted(self.files) if role.startswith("full/")]
 
     def full_run(self, case: str, model: str) -> RunSignals | None:
         """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
-        from .provenance import read_npz
-
-        path = self.files.get(f"full/{case}_{model}")
-        if path is None:
+        npz = self._npz(f"full/{case}_{model}")
+        if npz is None:
             return None
-        key = f"signals/full/{case}_{model}"  # not the role's key: full_runs caches the metadata there
-        if key not in self._cache:
-            a, meta = read_npz(path)
-            self._cache[key] = _signals(a, f"{case}/{model}", meta["regime"], meta)
-        return self._cache[key]
+        a, meta = npz
+        return _signals(a, f"{case}/{model}", meta["regime"], meta)
 
     def reduced_run(self, case: str, damping: str) -> RunSignals | None:
         """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
-        from .provenance import read_npz
-
-        path = self.files.get("reduced")
-        if path is None:
+        npz = self._npz("reduced")
+        if npz is None:
             return None
-        if "reduced/arrays" not in self._cache:
-            self._cache["reduced/arrays"] = read_npz(path)
-        a, meta = self._cache["reduced/arrays"]
+        a, meta = npz
         key = f"{case}/{damping}"
         info = meta.get("cases", {}).get(key)
         return None if info is None else _signals(a, key, info, meta)
@@ -647,10 +658,8 @@ class ResultFiles:
 
     def frf(self):
         """The FRF bands of every law (role ``frf_bands``): frequencies, laws and (min, max) per law, delta, kind."""
-        from .provenance import read_npz
-
-        def read(p):
-            a, meta = read_npz(p)
+        def read(_):
+            a, meta = self._npz("frf_bands")
             models = [m for m in DAMPING_MODELS if f"{m}/deterministic" in a]
             bands = {k[: -len("/min")]: (a[k], a[k[: -len("/min")] + "/max"]) for k in a if k.endswith("/min")}
             return {"frequency_hz": a["frequency_hz"], "models": models, "bands": bands, "meta": meta}
@@ -707,6 +716,9 @@ class CandidateRun:
         return None
 
     def dispersion(self):
+        return None
+
+    def dispersion_arrays(self):
         return None
 
     def quantity(self, name: str, claim: Mapping):

@@ -33,7 +33,7 @@ import numpy as np
 from .damping import MODELS, damping_model
 from .fem import DrillString
 from .provenance import read_npz
-from .regimes import rolling_whirl_frequency, severity_index
+from .regimes import first_contact_s, rolling_whirl_frequency, severity_index
 
 __all__ = ["DISSERTATION_DURATION_S", "stride", "spectrum_band", "steady_window", "shown_samples", "Signals", "Run",
            "read_full", "ReducedRuns", "read_reduced", "ObservationPoint", "observation_point", "first_contact_s",
@@ -232,12 +232,6 @@ def observation_point(ctx, wob_kN: float) -> ObservationPoint:
     string = DrillString(ctx.params, ctx.profile["mesh.simulation"], wob_kN * 1e3)
     node = string.observation_node()
     return ObservationPoint(string, node, float(string.clearance[node]))
-
-
-def first_contact_s(t: np.ndarray, radial_ratio_max: np.ndarray) -> float | None:
-    """First instant (s) at which any node has :math:`r > r_c`, or ``None`` within the run."""
-    touching = np.flatnonzero(radial_ratio_max > 1.0)
-    return float(t[touching[0]]) if touching.size else None
 
 
 # ------------------------------------------------------ two runs of one condition

@@ -18,7 +18,15 @@ if TYPE_CHECKING:  # annotations only: the integrator imports the model, which r
 
 __all__ = ["severity_index", "whirl_spectrum", "whirl_extent", "radial_low_frequency_share",
            "whirl_spectrum_windowed", "whirl_extent_windowed", "settled_start", "radial_low_frequency_share_settled",
-           "rolling_whirl_frequency", "contact_share", "severity_before_contact", "Regime", "identify"]
+           "rolling_whirl_frequency", "contact_share", "severity_before_contact", "first_contact_s", "Regime",
+           "identify"]
+
+
+def first_contact_s(t: np.ndarray, radial_ratio_max: np.ndarray) -> float | None:
+    """First instant (s) of the recorded ``t`` at which any node has :math:`r > r_c` (``radial_ratio_max``, the
+    largest r / r_c over the nodes at each instant), or ``None`` within the run."""
+    touching = np.flatnonzero(np.asarray(radial_ratio_max) > 1.0)
+    return float(t[touching[0]]) if touching.size else None
 
 
 def severity_index(bit_speed_max, bit_speed_min, omega):
