@@ -196,6 +196,7 @@ claims:
     section: Sec. 5.3.3
     provenance: dissertation
     discriminates: {value: true, reason: "the onset of stick-slip could be flat or rise with speed for another bit-rock law"}
+    root_cause: contact_drains_torsion
     used_for: identification
     damping: rayleigh
     statement: >-
@@ -374,6 +375,7 @@ claims:
     section: Sec. 5.3.2
     provenance: dissertation
     discriminates: {value: true, reason: "as for model 1; model 3's bound is the tightest"}
+    root_cause: torsional_sideband_sets_extent
     statement: At 220 kN and 60 rpm the whirl spectrum of model 3 lies within |theta_dot| < 2 (as for model 1, one-sided).
     text: "|theta_dot| < 2 (Hz)"
     value: {quantity: ensemble_median, at: c220_60, field: whirl_extent_windowed_hz, model: polynomial, text: 2.0, within: [0.0, 2.0], unit: Hz}
@@ -1072,8 +1074,8 @@ root_causes:
       torque stops feeding it, and S falls window after window; the regularised friction is not the
       term (the contacts slide), and with mu = 0 the unbalance drains it in its place.
     evidence:
-      computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact; drillstring.mechanisms (impact_severity, S with the wall minus S without it, at every map point with contact)
-      shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off; the sign of what the wall does to S across the map
+      computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact; drillstring.mechanisms (impact_severity, S with the wall minus S without it, at every map point with contact); drillstring.mechanisms.severe_zone_without_wall (the map's severe zone with the runs without the wall put back, notebook mechanisms)
+      shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off; the sign of what the wall does to S across the map; whether the severe zone's onset recedes with the speed once the contact's holes are filled
   stick_slip_drives_contact:
     finding: >-
       The contact and backward whirl of the model-1 map at low speed are driven by the stick-slip, not by a
@@ -1115,6 +1117,19 @@ root_causes:
     evidence:
       computation: drillstring.modal (the lateral natural frequencies of modes/4n_20kN.npz and modes/4n_220kN.npz between 0.6 and 2.4 Hz) and drillstring.claim_quantities.map_resonance_shift
       shows: the relative shift of each lateral frequency with W_ob, against the centroid's shift
+  torsional_sideband_sets_extent:
+    finding: >-
+      At 220 kN and 60 rpm every law whirls backward near the rolling frequency of Eq. 5.4 in permanent contact
+      while the bit speed oscillates near the fourth torsional mode; the contact couples the two, and the whirl
+      line f_w carries a torsional side line at f_w - f_t, beyond the rolling whirl. Its level over the peak
+      straddles the extent's 1 %: below it for model 1, above it for models 2 and 3, highest for model 3. So it
+      sets the extent of models 2 and 3 and not that of model 1. Model 3, whose over-damping of the high
+      lateral modes should narrow its spectrum, carries the strongest side line, because the line is forced by
+      the torsion, not a lateral mode's free response; at no level from 0.2 % to 20 % of the peak do the three
+      extents order as the text's model 3 < model 1 < model 2.
+    evidence:
+      computation: drillstring.history_analysis.whirl_extent_line (the outermost line, the bit speed's line and whether the first is a side line of the whirl at the second) and drillstring.regimes.whirl_extent_windowed at levels from 0.2 % to 20 %, on the stored runs of c220_60 (notebook damping_models, Fig. 5.13)
+      shows: which line sets each law's extent and its level, and the extents of the three laws at each level against the text's order
   germ_dispersion_small:
     finding: >-
       Even at delta = 0.5 the random modal damping ratios scatter by a few per cent of their mean (the

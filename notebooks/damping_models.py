@@ -39,7 +39,7 @@
 import numpy as np
 from IPython.display import Markdown, display
 
-from drillstring import figures, history_analysis
+from drillstring import figures, history_analysis, regimes
 from drillstring.damping import MODELS, damping_model
 from drillstring.plots import timehistory
 from drillstring.regimes import whirl_spectrum
@@ -206,6 +206,35 @@ of the peak; a lower threshold would measure that floor rather than the dynamics
         order = sorted(MODELS, key=lambda law: summary[law][measure])
         print(f"ordering by {measure} (narrowest first):", ", ".join(order),
               "| dissertation: polynomial, rayleigh, adapted")
+
+# %%
+if IMPACT_AND_SPECTRUM:
+    display(Markdown(r"""## What sets the extent
+
+The registry reads the extent on a Hann-windowed spectrum of the steady window, at 1 % of the
+peak (`drillstring.regimes.whirl_extent_windowed`). Below, for each law, the outermost line that
+clears that level, and whether it is a torsional side line of the dominant whirl: the bit speed
+oscillates at $f_t$, the contact couples that oscillation into the whirl, and a whirl line at
+$f_w$ modulated at $f_t$ carries side lines at $f_w \mp f_t$
+(`drillstring.history_analysis.whirl_extent_line`). Then the extent of each law at levels from
+0.2 % to 20 % of its peak, and whether any level orders the laws as the text does
+(model 3 < model 1 < model 2). Root cause `torsional_sideband_sets_extent` of the registry."""))
+    start = float(t[steady][0])
+    for law, run in runs.items():
+        line = history_analysis.whirl_extent_line(t, run.v, run.w, run.bit_speed, start)
+        if line is None:
+            print(f"{law:10s} no line clears the floor")
+            continue
+        print(f"{law:10s} outermost line {line['extent_line_hz']:+.2f} Hz at {100 * line['extent_line_level']:.2f} % "
+              f"of the peak; whirl {line['whirl_hz']:+.2f} Hz, bit-speed line {line['torsional_hz']:.2f} Hz, "
+              f"nearer side line {line['sideband_hz']:+.2f} Hz: "
+              f"{'a torsional side line' if line['torsional_sideband'] else 'not a side line'}")
+    for level in (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2):
+        extent = {law: float(regimes.whirl_extent_windowed(run.v[steady], run.w[steady], t[1] - t[0], level=level)[0])
+                  for law, run in runs.items()}
+        text_order = extent["polynomial"] < extent["rayleigh"] < extent["adapted"]
+        print(f"level {100 * level:4.1f} %: " + ", ".join(f"{law} {e:.2f} Hz" for law, e in extent.items())
+              + f"; the text's order: {'yes' if text_order else 'no'}")
 
 # %% [markdown]
 # ## The figure

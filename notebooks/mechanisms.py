@@ -36,8 +36,9 @@ import json
 
 import matplotlib.pyplot as plt
 import numpy as np
+import xarray as xr
 
-from drillstring import figures
+from drillstring import figures, mechanisms
 
 figures.style()
 ctx = figures.context("mechanisms")
@@ -71,6 +72,26 @@ impact = {band: [p["impact_severity"] for p in points if p["band"] == band and p
 for band, v in impact.items():
     if v:
         print(f"S with the wall minus S without it, {band} rpm: mean {np.mean(v):+.3f} (range {min(v):+.3f} to {max(v):+.3f})")
+
+# %% [markdown]
+# ## The severe zone without the wall
+#
+# The runs without the wall, put back into the map at the points they re-ran: the severe zone as it would be
+# without the contact, and whether its onset (the lightest severe W_ob at each speed) recedes as the speed
+# rises, the wedge of Sec. 5.3.3 that the claim `map_severe_zone` tests (`drillstring.mechanisms.severe_zone_without_wall`).
+# Root cause `contact_drains_torsion` of the registry.
+
+# %%
+with xr.open_dataset(the_map) as ds:
+    zone = mechanisms.severe_zone_without_wall(ds["wob"].values, ds["rpm"].values,
+                                               ds["severity_index"].sel(damping=data["damping"]).values, points,
+                                               threshold=ctx.params.analysis["severity_threshold"])
+for name in ("with_wall", "without_wall"):
+    z = zone[name]
+    onset = ", ".join(f"{r} rpm {w:g}" for r, w in z["onset_kN"].items() if w is not None)
+    print(f"{name.replace('_', ' ')}: {z['severe_points']} severe points; onset (kN) {onset}; "
+          f"recedes with the speed: {z['recedes']}")
+print(f"the wall takes {len(zone['taken_by_wall'])} points out of the severe zone and puts {len(zone['added_by_wall'])} in")
 
 # %%
 COLOURS = {"stick_slip_driven": "tab:red", "resonance_driven": "tab:blue", "other": "tab:grey"}

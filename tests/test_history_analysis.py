@@ -103,3 +103,47 @@ def test_damping_summary_against_the_rayleigh_run():
     assert s["adapted"]["steady_radial_max_mm"] == pytest.approx(10.0)
     assert s["adapted"]["max_radial_difference_to_rayleigh_mm"] == pytest.approx(8.0)
     assert s["adapted"]["max_bit_speed_difference_to_rayleigh_rad_s"] == pytest.approx(1.0)
+
+
+# ----------------------------------------------------------------- what sets a whirl spectrum's extent
+def _modulated_whirl(f_w=-1.3, f_t=2.3, beta=0.05, duration=20.0, dt=0.01, extra=None):
+    """A whirl line at f_w (Hz) whose phase the torsion modulates at f_t with index beta, and the bit speed."""
+    t = np.arange(0.0, duration, dt)
+    z = 1e-3 * np.exp(1j * (2 * np.pi * f_w * t + beta * np.sin(2 * np.pi * f_t * t)))
+    if extra is not None:  # an independent line (f, amplitude relative to the carrier)
+        z = z + 1e-3 * extra[1] * np.exp(2j * np.pi * extra[0] * t)
+    bit_speed = 6.28 + 0.3 * np.sin(2 * np.pi * f_t * t)
+    return t, z.real, z.imag, bit_speed
+
+
+def test_whirl_extent_line_finds_the_torsional_side_line_at_the_bessel_level():
+    from scipy.special import jv
+
+    # J1/J0 = 1.5 %: above the 1 % level, and the Hann neighbours of the side line (half of it) below; the second
+    # side lines (J2/J0 = 0.01 %) stay below too
+    beta = 0.03
+    t, v, w, bit = _modulated_whirl(beta=beta)
+    line = ha.whirl_extent_line(t, v, w, bit, start=0.0)
+    assert line["whirl_hz"] == pytest.approx(-1.3, abs=1e-9)
+    assert line["torsional_hz"] == pytest.approx(2.3, abs=1e-9)
+    # the outer side line f_w - f_t = -3.6 Hz sets the extent, not the inner one at +1.0 Hz
+    assert line["extent_line_hz"] == pytest.approx(-3.6, abs=1e-9)
+    assert line["torsional_sideband"] is True
+    # on bin-centred lines the Hann window keeps each line's amplitude: the level is J1(beta) / J0(beta)
+    assert line["extent_line_level"] == pytest.approx(jv(1, beta) / jv(0, beta), rel=1e-6)
+
+
+def test_whirl_extent_line_tells_an_independent_line_from_a_side_line():
+    # no modulation, an unrelated line at -3.0 Hz at 1.5 % of the carrier: it sets the extent, and is no side line
+    t, v, w, bit = _modulated_whirl(beta=0.0, extra=(-3.0, 0.015))
+    line = ha.whirl_extent_line(t, v, w, bit, start=0.0)
+    assert line["extent_line_hz"] == pytest.approx(-3.0, abs=1e-9)
+    assert line["extent_line_level"] == pytest.approx(0.015, rel=1e-6)
+    assert line["torsional_sideband"] is False
+    # a side line below the level does not set the extent: beta = 0.01 gives J1/J0 = 0.5 % < 1 %, and the outermost
+    # bin is the carrier's Hann neighbour (half the carrier) at -1.35 Hz
+    t, v, w, bit = _modulated_whirl(beta=0.01)
+    line = ha.whirl_extent_line(t, v, w, bit, start=0.0)
+    assert line["extent_line_hz"] == pytest.approx(-1.35, abs=1e-9)
+    assert line["extent_line_level"] == pytest.approx(0.5, rel=1e-3)
+    assert line["torsional_sideband"] is False

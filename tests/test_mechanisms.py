@@ -14,7 +14,8 @@ import pytest
 
 from drillstring import load_model
 from drillstring.config import ConfigError
-from drillstring.mechanisms import CLASSES, POINT_FIELDS, band_shares, classify, classify_point, free_runs_from_map
+from drillstring.mechanisms import (CLASSES, POINT_FIELDS, band_shares, classify, classify_point, free_runs_from_map,
+                                    severe_zone_without_wall)
 
 pytestmark = pytest.mark.usefixtures("one_blas_thread")
 
@@ -65,3 +66,32 @@ def test_band_shares_count_every_flagged_point(narrow):
 def test_a_missing_map_is_one_line(tmp_path):
     with pytest.raises(ConfigError, match="no such file"):
         free_runs_from_map(tmp_path / "none.nc", load_model())
+
+
+def test_severe_zone_without_wall_fills_the_holes_the_contact_makes():
+    # a wedge: severe where W_ob >= 100 + 2 * (rpm - 40) kN; the wall drains some of its points (contact, S 0.1)
+    wob = np.arange(20.0, 230.0, 10.0)
+    rpm = np.arange(40.0, 145.0, 5.0)
+    wedge = np.where(wob[:, None] >= 100 + 2 * (rpm[None, :] - 40), 1.2, 0.05)
+    with_wall = wedge.copy()
+    column_50 = [(w, 50.0) for w in wob if w >= 120.0]  # every severe point of 50 rpm touches: the column empties
+    flagged = column_50 + [(220.0, 70.0)]  # a hole inside the 70 rpm column (its onset, 160 kN, stays)
+    for w, r in flagged:
+        with_wall[np.isclose(wob, w), np.isclose(rpm, r)] = 0.1
+    points = [{"wob_kN": w, "rpm": r, "no_wall_severity_index": 1.2} for w, r in flagged]
+    out = severe_zone_without_wall(wob, rpm, with_wall, points, threshold=0.8)
+    # with the wall the 50 rpm column has no onset (above the grid) while 55 rpm has one: the onset falls
+    assert out["with_wall"]["recedes"] is False
+    assert out["with_wall"]["onset_kN"]["50"] is None
+    # without it the wedge is back: its onset 100, 110, 120 ... kN rises with the speed
+    assert out["without_wall"]["recedes"] is True
+    assert out["without_wall"]["onset_kN"]["50"] == 120.0
+    assert out["without_wall"]["severe_points"] == int((wedge > 0.8).sum())
+    assert sorted(map(tuple, out["taken_by_wall"])) == sorted(flagged)
+    assert out["added_by_wall"] == []
+
+
+def test_severe_zone_without_wall_refuses_a_point_off_the_grid():
+    with pytest.raises(ConfigError, match="not on the map's grid"):
+        severe_zone_without_wall([20.0, 30.0], [40.0, 45.0], np.zeros((2, 2)),
+                                 [{"wob_kN": 25.0, "rpm": 40.0, "no_wall_severity_index": 1.0}], threshold=0.8)

@@ -15,7 +15,9 @@ read and compute, as functions of the stored runs:
   :func:`zoom_window`) and the regime indicators of each (:func:`first_contact_s`,
   :func:`complete_vs_simplified_indicators`, :func:`reduction_indicators`,
   :func:`damping_summary`, :func:`bit_speed_settled_s`);
-* the damping laws at the lateral modes (:func:`lateral_damping_ratios`).
+* the damping laws at the lateral modes (:func:`lateral_damping_ratios`);
+* what sets the extent of a whirl spectrum: the outermost line and whether it is a torsional sideband of the
+  dominant whirl (:func:`whirl_extent_line`).
 
 :mod:`drillstring.plots.timehistory` draws.  Units: time in s, displacements in m (mm in figures
 and printed lines), speeds in rad/s, frequencies in Hz, weight on bit in kN, top speed in rpm.
@@ -33,12 +35,14 @@ import numpy as np
 from .damping import MODELS, damping_model
 from .fem import DrillString
 from .provenance import read_npz
-from .regimes import first_contact_s, rolling_whirl_frequency, severity_index
+from .regimes import (WHIRL_EXTENT_LEVEL, WHIRL_FLOOR_FACTOR, first_contact_s, rolling_whirl_frequency, severity_index,
+                      whirl_spectrum_windowed)
 
 __all__ = ["DISSERTATION_DURATION_S", "stride", "spectrum_band", "steady_window", "shown_samples", "Signals", "Run",
            "read_full", "ReducedRuns", "read_reduced", "ObservationPoint", "observation_point", "first_contact_s",
            "model_differences", "zoom_window", "common_span", "curve_data", "complete_vs_simplified_indicators",
-           "reduction_indicators", "lateral_damping_ratios", "damping_summary", "bit_speed_settled_s"]
+           "reduction_indicators", "lateral_damping_ratios", "damping_summary", "bit_speed_settled_s",
+           "whirl_extent_line"]
 
 DISSERTATION_DURATION_S = 100.0  # Sec. 5.3: every time history of the text runs 100 s
 
@@ -383,3 +387,46 @@ def bit_speed_settled_s(t: np.ndarray, bit_speed: np.ndarray, omega: float, tole
     if not outside.size:
         return 0.0
     return float(t[outside[-1] + 1]) if outside[-1] + 1 < t.size else None
+
+
+def whirl_extent_line(t, v, w, bit_speed, start: float, level: float = WHIRL_EXTENT_LEVEL,
+                      floor_factor: float = WHIRL_FLOOR_FACTOR) -> dict[str, Any] | None:
+    """What sets the extent of the whirl spectrum of one run over ``t >= start``: its outermost line.
+
+    The extent of :func:`drillstring.regimes.whirl_extent_windowed` is the largest |f| whose Hann-windowed whirl
+    amplitude reaches the larger of ``level`` x the peak and ``floor_factor`` x the median.  This returns that
+    outermost bin (``extent_hz``, signed ``extent_line_hz``, its amplitude over the peak ``extent_line_level``),
+    the dominant whirl line (``whirl_hz``), the largest line of the bit speed's own Hann spectrum
+    (``torsional_hz``, the mean removed) and whether the outermost line is a sideband of the whirl at that
+    torsional frequency: the nearer of ``whirl_hz -+ torsional_hz`` (``sideband_hz``) within 1.5 frequency bins
+    of ``extent_line_hz`` (``torsional_sideband``).  A torsional vibration of the bit modulates the whirl at the observation node
+    (the contact couples them), and a modulated line at f_w carries side lines at f_w -+ f_t whose level over
+    the carrier is J1(beta) / J0(beta) for a phase modulation of index beta.  None where no bin clears the floor.
+    """
+    t = np.asarray(t, float)
+    keep = t >= start - 1e-12
+    if keep.sum() < 16:
+        return None
+    dt = float(t[1] - t[0])
+    f, amp = whirl_spectrum_windowed(np.asarray(v)[keep], np.asarray(w)[keep], dt)
+    peak = float(amp.max())
+    threshold = max(level * peak, floor_factor * float(np.median(amp)))
+    reach = np.flatnonzero((amp >= threshold) & (peak > 0))
+    if not reach.size:
+        return None
+    outer = reach[np.argmax(np.abs(f[reach]))]
+    whirl = float(f[np.argmax(amp)])
+    b = np.asarray(bit_speed, float)[keep]
+    n = b.size
+    window = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)
+    fb = np.fft.rfftfreq(n, dt)
+    ab = np.abs(np.fft.rfft((b - b.mean()) * window))
+    ab[0] = 0.0
+    torsional = float(fb[np.argmax(ab)])
+    bin_hz = 1.0 / (n * dt)
+    sides = (whirl - torsional, whirl + torsional)
+    sideband = min(sides, key=lambda s: abs(f[outer] - s))
+    return {"extent_hz": float(abs(f[outer])), "extent_line_hz": float(f[outer]),
+            "extent_line_level": float(amp[outer] / peak), "whirl_hz": whirl, "torsional_hz": torsional,
+            "sideband_hz": float(sideband), "torsional_sideband": bool(abs(f[outer] - sideband) <= 1.5 * bin_hz),
+            "level": float(level), "bin_hz": float(bin_hz)}

@@ -20,6 +20,8 @@ to this run gives ``mechanism_from_orbit``.
 Each such point is also run without the wall (the borehole widened to :data:`NO_WALL_HOLE`, nothing else
 changed), so that ``impact_severity = S(wall) - S(no wall)``, the severity the impacts add or take, can
 be read beside the class.  Shares are given per speed band of :data:`drillstring.map_analysis.SPEED_BANDS`.
+:func:`severe_zone_without_wall` puts those runs back into the map: the severe zone as it would be without the
+wall, and whether its onset recedes with the speed (the text's wedge, Sec. 5.3.3) with and without it.
 """
 
 from __future__ import annotations
@@ -31,10 +33,12 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError, ModelParameters
+from .indicators import severe_onset, severe_zone_recedes
 from .map_analysis import SPEED_BANDS
 from .units import ImplausibleValueWarning
 
-__all__ = ["CLASSES", "NO_WALL_HOLE", "POINT_FIELDS", "classify", "classify_point", "free_runs_from_map", "band_shares"]
+__all__ = ["CLASSES", "NO_WALL_HOLE", "POINT_FIELDS", "classify", "classify_point", "free_runs_from_map", "band_shares",
+           "severe_zone_without_wall"]
 
 CLASSES = ("stick_slip_driven", "resonance_driven", "other")
 #: borehole diameter (m) of the runs "without the wall": beyond the reach of any orbit of the string
@@ -213,4 +217,42 @@ def band_shares(points: list[dict], bands=SPEED_BANDS, key: str = "mechanism") -
         out[name] = {"flagged": n, **{c: entry(sum(p[key] == c for p in mine)) for c in CLASSES},
                      "self_sustained": entry(sum(p["self_sustained"] for p in mine)),
                      "no_wall_severe": entry(sum(bool(p["no_wall_severe"]) for p in mine))}
+    return out
+
+
+def severe_zone_without_wall(wob, rpm, severity_index, points: list[dict], threshold: float) -> dict:
+    """The map's severe zone with the wall and as it is without it, from the runs of :func:`classify`.
+
+    ``severity_index`` (W_ob x rpm) is the map's S; at every classified point (contact or backward whirl) the S of
+    the run without the wall (``no_wall_severity_index``) replaces it; the other points never touch in their steady
+    window, and keep theirs.  For both fields: the onset of :func:`drillstring.indicators.severe_onset` (the lightest
+    W_ob with S > ``threshold`` at each speed), whether it recedes with the speed
+    (:func:`~drillstring.indicators.severe_zone_recedes`) and the count of severe points; and the points that the
+    wall takes out of the zone (severe without it, not with it) and puts into it.
+    """
+    wob, rpm = np.asarray(wob, float), np.asarray(rpm, float)
+    with_wall = np.asarray(severity_index, float)
+    if with_wall.shape != (wob.size, rpm.size):
+        raise ConfigError(f"severity_index: shape {with_wall.shape}; expected (W_ob, rpm) = ({wob.size}, {rpm.size})")
+    without = with_wall.copy()
+    for p in points:
+        i = np.flatnonzero(np.isclose(wob, p["wob_kN"]))
+        j = np.flatnonzero(np.isclose(rpm, p["rpm"]))
+        if not (i.size and j.size):
+            raise ConfigError(f"point (W_ob {p['wob_kN']} kN, {p['rpm']} rpm): not on the map's grid")
+        s = p.get("no_wall_severity_index")
+        without[i[0], j[0]] = np.nan if s is None else float(s)
+    out = {}
+    for name, field in (("with_wall", with_wall), ("without_wall", without)):
+        with np.errstate(invalid="ignore"):
+            severe = (field > threshold).astype(int)
+        onset = severe_onset(wob, rpm, severe)
+        out[name] = {"onset_kN": {f"{r:g}": w for r, w in onset.items()}, "recedes": severe_zone_recedes(onset),
+                     "severe_points": int(severe.sum())}
+    with np.errstate(invalid="ignore"):
+        taken = (without > threshold) & ~(with_wall > threshold)
+        added = (with_wall > threshold) & ~(without > threshold)
+    out["taken_by_wall"] = [[float(wob[i]), float(rpm[j])] for i, j in zip(*np.nonzero(taken))]
+    out["added_by_wall"] = [[float(wob[i]), float(rpm[j])] for i, j in zip(*np.nonzero(added))]
+    out["threshold"] = float(threshold)
     return out
