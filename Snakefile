@@ -95,8 +95,13 @@ MODEL_FILE = _rel(_model)
 MODEL_INPUTS = [ancient(_rel(f)) for f in _model_files]
 # The default model file: only its paper run refreshes the README's figures (docs/figures/).
 DEFAULT_MODEL = MODEL_FILE == "config/model.yaml"
-RES = f"results/{SIZE}"
-FIG = f"figures/{SIZE}"
+# Every result file's path comes from the one role -> path table (drillstring.results.PATHS): RUN.path(role)
+# names a file, RUN.pattern(entry) a rule's output with its wildcards.
+from drillstring.results import Layout as _Layout, REPORT_ROLES as _REPORT_ROLES  # noqa: E402
+
+RUN = _Layout(SIZE)
+RES = str(RUN.results)
+FIG = str(RUN.figures)
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
 JOB = dict(py=PY, size=SIZE, profile=PROFILE_FILE, model=shlex.quote(MODEL_FILE))
@@ -133,7 +138,7 @@ MEM_MB = {
     "site": 600,
     "modes": 600,
 }
-BENCH = f"logs/{SIZE}/benchmarks"
+BENCH = f"{RUN.logs}/benchmarks"
 
 import yaml  # noqa: E402
 
@@ -201,46 +206,43 @@ FIGURES = {
     "fig_3_5_friction": {},
     "fig_5_1_eccentricity": {},
     "fig_a_2_axial_force": {},
-    "fig_4_1_damping_fits": {"linear_model": f"{RES}/linear_model.json"},
-    "fig_5_10_damping_ratios": {"linear_model": f"{RES}/linear_model.json"},
-    "fig_5_2_natural_frequencies": {"modal_convergence": f"{RES}/modal_convergence.npz",
-                                    "linear_model": f"{RES}/linear_model.json"},
-    "fig_5_4_mac": {"modal_convergence": f"{RES}/modal_convergence.npz", **modes_roles(MODES["convergence"])},
-    "fig_5_8_bit_speed_cases": {"reduced": f"{RES}/time_histories_reduced.npz"},
-    "fig_5_9_whirl_cases": {"reduced": f"{RES}/time_histories_reduced.npz",
+    "fig_4_1_damping_fits": results_of("linear_model"),
+    "fig_5_10_damping_ratios": results_of("linear_model"),
+    "fig_5_2_natural_frequencies": results_of("modal_convergence", "linear_model"),
+    "fig_5_4_mac": {**results_of("modal_convergence"), **modes_roles(MODES["convergence"])},
+    "fig_5_8_bit_speed_cases": results_of("reduced"),
+    "fig_5_9_whirl_cases": {**results_of("reduced"),
                             **modes_roles(modes_files(SIM_MESH, [_CASES[c][0] for c in _CASE_GROUPS["whirl_spectra"]]))},
-    "fig_5_17_dispersion_error": {"dispersion": f"{RES}/dispersion.npz"},
-    "fig_5_18_dispersion_ratios": {"dispersion": f"{RES}/dispersion.npz"},
-    "fig_mc_convergence": {f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
-    "torque_budget": {"torque_budget": f"{RES}/torque_budget.json", "sensitivity": f"{RES}/sensitivity.json"},
-    "mechanisms": {"mechanisms": f"{RES}/mechanisms/mechanisms_rayleigh.json", "map_rayleigh": f"{RES}/maps/map_rayleigh.nc"},
+    "fig_5_17_dispersion_error": results_of("dispersion"),
+    "fig_5_18_dispersion_ratios": results_of("dispersion"),
+    "fig_mc_convergence": results_of(*(f"pmap_{d}" for d in P_GRID.damping)),
+    "torque_budget": results_of("torque_budget", "sensitivity"),
+    "mechanisms": results_of("mechanisms", "map_rayleigh"),
 }
 FAMILY_INPUTS = {
     # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map
     # and the modes of the lightest and heaviest W_ob of the grid
     # and the modes of the lightest and heaviest W_ob of the grid; every law's map (map_<law>) for the
     # claims that compare the laws
-    "map": lambda m: {"map": f"{RES}/maps/map_{m['damping']}.nc",
-                      **({"reference": f"{RES}/maps/map_{m['reference']}.nc"} if m.get("reference") else {}),
-                      **{f"map_{d}": f"{RES}/maps/map_{d}.nc" for d in MAP_GRID.damping},
+    "map": lambda m: {"map": RUN.path(f"map_{m['damping']}"),
+                      **({"reference": RUN.path(f"map_{m['reference']}")} if m.get("reference") else {}),
+                      **results_of(*(f"map_{d}" for d in MAP_GRID.damping)),
                       **modes_roles(modes_files(SIM_MESH, sorted({min(MAP_GRID.wob), max(MAP_GRID.wob)})))},
     # Figs. 5.19-5.21: one file holds the bands of every law
-    "frf_band": lambda m: {"frf_bands": f"{RES}/frf_bands.npz", **modes_roles(MODES["reference"])},
+    "frf_band": lambda m: {**results_of("frf_bands"), **modes_roles(MODES["reference"])},
     # Figs. 5.22-5.24: the member's map and, for 5.23 and 5.24, the Rayleigh one; every law's probability
     # map and dynamic map (its linear orbit marks the resonances) for the claims
-    "probability_map": lambda m: {"pmap": f"{RES}/probability/pmap_{m['damping']}.nc",
-                                  **({"reference": f"{RES}/probability/pmap_{m['reference']}.nc"}
-                                     if m.get("reference") else {}),
-                                  **{f"pmap_{d}": f"{RES}/probability/pmap_{d}.nc" for d in P_GRID.damping},
-                                  **{f"map_{d}": f"{RES}/maps/map_{d}.nc" for d in P_GRID.damping
-                                     if d in MAP_GRID.damping}},
+    "probability_map": lambda m: {"pmap": RUN.path(f"pmap_{m['damping']}"),
+                                  **({"reference": RUN.path(f"pmap_{m['reference']}")} if m.get("reference") else {}),
+                                  **results_of(*(f"pmap_{d}" for d in P_GRID.damping)),
+                                  **results_of(*(f"map_{d}" for d in P_GRID.damping if d in MAP_GRID.damping))},
     # Figs. 5.5-5.7: the two full runs of the member's case, not those of the other cases
-    "complete_vs_simplified": lambda m: {k: f"{RES}/full/{m['case']}_{k}.npz" for k in ("simplified", "complete")},
+    "complete_vs_simplified": lambda m: {k: RUN.path(f"full/{m['case']}_{k}") for k in ("simplified", "complete")},
     # Figs. D.1-D.3: the two full runs of the case and the reduced runs
-    "full_vs_reduced": lambda m: {**{k: f"{RES}/full/{m['case']}_{k}.npz" for k in ("complete", "simplified")},
-                                  "reduced": f"{RES}/time_histories_reduced.npz"},
+    "full_vs_reduced": lambda m: {**{k: RUN.path(f"full/{m['case']}_{k}") for k in ("complete", "simplified")},
+                                  **results_of("reduced")},
     # Figs. 5.11-5.13
-    "damping_models": lambda m: {"reduced": f"{RES}/time_histories_reduced.npz",
+    "damping_models": lambda m: {**results_of("reduced"),
                                  **modes_roles(modes_files(SIM_MESH, [_CASES[m["case"]][0]]))},
 }
 
@@ -253,15 +255,13 @@ for _name, _entry in NOTEBOOK_INDEX.items():
 TABLES = ["table_4_1", "table_5_1", "table_5_2"]
 NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
 
-# What the report reads (drillstring.report.ROLES): every result file of this size that a claim or a
+# What the report reads (drillstring.results.REPORT_ROLES): every result file of this size that a claim or a
 # section of the report reads, by role; the rule manuscript passes them all.
-from drillstring.report import ROLES as _REPORT_ROLES  # noqa: E402
-
 REPORT_INPUTS = {
     **{role: path for inputs in FIGURES.values() for role, path in inputs.items() if role in _REPORT_ROLES},
     **{f"full/{Path(path).stem}": path for inputs in FIGURES.values() for path in inputs.values()
        if path.startswith(f"{RES}/full/")},
-    **{role: f"{RES}/{role}.json" for role in ("identification", "lever_arm", "torque_budget", "sensitivity")},
+    **results_of("identification", "lever_arm", "torque_budget", "sensitivity"),
 }
 
 # One job per figure: executing its notebook writes the figure, its numbers and the executed

@@ -53,7 +53,7 @@ display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
 MODELS = ("simplified", "complete")
-runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}"))
         for model in MODELS}
 complete = runs["complete"]
 wob_kN, rpm, duration, omega = complete.wob_kN, complete.rpm, complete.duration, complete.omega  # omega in rad/s
@@ -129,7 +129,7 @@ fig = timehistory.comparison_figure(
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(**{f"full/{CASE}_{m}": ctx.input(m, f"full/{CASE}_{m}.npz") for m in runs})
+verdicts = ctx.claims(**{f"full/{CASE}_{m}": ctx.input(m, f"full/{CASE}_{m}") for m in runs})
 
 # %%
 ctx.save(fig, {

@@ -53,7 +53,7 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "reduced"))
 runs = {law: reduced.run(CASE, law) for law in MODELS}
 t, duration = runs["rayleigh"].t, runs["rayleigh"].duration
 wob_kN, rpm, omega = runs["rayleigh"].wob_kN, runs["rayleigh"].rpm, runs["rayleigh"].omega  # omega in rad/s
@@ -227,7 +227,7 @@ fig = timehistory.damping_figure(
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))
+verdicts = ctx.claims(reduced=ctx.input("reduced", "reduced"))
 
 # %%
 spectrum_data = {

@@ -41,7 +41,7 @@ from drillstring.damping import MODELS, fit_all, fit_damping, law, reference_poi
 
 figures.style()
 ctx = figures.context("fig_4_1_damping_fits")
-linear_model = json.loads(ctx.input("linear_model", "linear_model.json").read_text())
+linear_model = json.loads(ctx.input("linear_model", "linear_model").read_text())
 wstar, xi = reference_points(ctx.params)  # Table 4.1: w* and xi as a fraction
 fits = fit_all(ctx.params)
 print("Table 4.1 w*:", np.round(wstar, 2))
@@ -141,7 +141,7 @@ for w in (1.0, wstar[-1]):
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model"))
 
 # %%
 ctx.save(fig, {

@@ -33,7 +33,7 @@ from drillstring.damping import MODELS, damping_model, law, reference_points
 
 figures.style()
 ctx = figures.context("fig_5_10_damping_ratios")
-linear_model = json.loads(ctx.input("linear_model", "linear_model.json").read_text())
+linear_model = json.loads(ctx.input("linear_model", "linear_model").read_text())
 threshold_hz = ctx.params.analysis["frequency_threshold"]
 omega_1 = linear_model["omega_1_rad_s"]
 mode_hz = np.array(linear_model["lateral_hz_inside_threshold"])

@@ -36,7 +36,7 @@ from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, sample_rng
 
 figures.style()
 ctx = figures.context("fig_5_17_dispersion_error")
-arrays, meta = read_npz(ctx.input("dispersion", "dispersion.npz"))
+arrays, meta = read_npz(ctx.input("dispersion", "dispersion"))
 omega = arrays["omega"]
 m, N, deltas = int(meta["m"]), int(meta["samples"]), [float(d) for d in meta["dispersions"]]
 xi_det = {d: arrays[f"{d}/xi_det"] for d in MODELS}
@@ -193,7 +193,7 @@ fig.tight_layout()
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(dispersion=ctx.input("dispersion", "dispersion.npz"))
+verdicts = ctx.claims(dispersion=ctx.input("dispersion", "dispersion"))
 
 # %%
 ctx.save(fig, {

@@ -32,7 +32,7 @@ from drillstring.provenance import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_18_dispersion_ratios")
-arrays, meta = read_npz(ctx.input("dispersion", "dispersion.npz"))
+arrays, meta = read_npz(ctx.input("dispersion", "dispersion"))
 omega = arrays["omega"]
 f_n = omega / (2 * np.pi)
 m, N, deltas = int(meta["m"]), int(meta["samples"]), [float(d) for d in meta["dispersions"]]

@@ -30,7 +30,7 @@ from drillstring.provenance import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_2_natural_frequencies")
-arrays, meta = read_npz(ctx.input("modal_convergence", "modal_convergence.npz"))
+arrays, meta = read_npz(ctx.input("modal_convergence", "modal_convergence"))
 meshes = list(meta["meshes"])
 threshold_hz = meta["frequency_threshold_hz"]
 finest = max(meshes, key=mesh_multiplier)
@@ -119,7 +119,7 @@ fig
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model.json"))
+verdicts = ctx.claims(linear_model=ctx.input("linear_model", "linear_model"))
 
 # %%
 ctx.save(fig, {

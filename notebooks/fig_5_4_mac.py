@@ -36,7 +36,7 @@ from drillstring.provenance import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_4_mac")
-arrays, meta = read_npz(ctx.input("modal_convergence", "modal_convergence.npz"))
+arrays, meta = read_npz(ctx.input("modal_convergence", "modal_convergence"))
 reference = meta["mac_reference"]
 n_modes = int(meta["mac_modes"])
 threshold_hz = meta["frequency_threshold_hz"]
@@ -179,7 +179,7 @@ fig.tight_layout()
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(modal_convergence=ctx.input("modal_convergence", "modal_convergence.npz"))
+verdicts = ctx.claims(modal_convergence=ctx.input("modal_convergence", "modal_convergence"))
 
 # %%
 ctx.save(fig, {

@@ -39,7 +39,7 @@ from drillstring.regimes import severity_index
 
 figures.style()
 ctx = figures.context("fig_5_8_bit_speed_cases")
-reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "reduced"))
 meta = reduced.meta
 # case -> the dissertation's severity index (the registry's value of the case's claim)
 CASES = {case: claims.text_value(case) for case in ("c100_80", "c220_40", "c160_105")}

@@ -40,7 +40,7 @@ from drillstring.regimes import whirl_spectrum
 
 figures.style()
 ctx = figures.context("fig_5_9_whirl_cases")
-reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz"))
+reduced = history_analysis.read_reduced(ctx, ctx.input("reduced", "reduced"))
 meta = reduced.meta
 CASES = {"c100_80": "forward", "c160_105": "backward"}  # case -> whirl direction in the dissertation
 DAMPING = "rayleigh"
@@ -221,7 +221,7 @@ fig.tight_layout()
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(reduced=ctx.input("reduced", "time_histories_reduced.npz"))
+verdicts = ctx.claims(reduced=ctx.input("reduced", "reduced"))
 
 # %%
 k = history_analysis.stride(runs["c100_80"]["t"].size)

@@ -43,7 +43,7 @@ ctx = figures.context("fig_mc_convergence")
 laws = [d for d in MODELS if d in ctx.profile["probability_maps"]["damping_models"]]
 maps = {}
 for d in laws:
-    with xr.open_dataset(ctx.input(f"pmap_{d}", f"probability/pmap_{d}.nc"), engine="h5netcdf") as ds:
+    with xr.open_dataset(ctx.input(f"pmap_{d}", f"pmap_{d}"), engine="h5netcdf") as ds:
         maps[d] = ds.sel(damping=d).load()
 first = maps[laws[0]]
 wob, rpm = first["wob"].values, first["rpm"].values

@@ -63,7 +63,7 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2))
 
 # %%
-bands = frf_analysis.read_frf_bands(ctx, DAMPING, ctx.input("frf_bands", "frf_bands.npz"))
+bands = frf_analysis.read_frf_bands(ctx, DAMPING, ctx.input("frf_bands", "frf_bands"))
 f, det = bands.frequency_hz, bands.deterministic
 print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, W_ob = {bands.wob_kN:g} kN, m = {bands.modes} modes "
       f"(one plane), N = {bands.samples} samples per delta (the dissertation: 50), {f.size} frequencies "
@@ -164,7 +164,7 @@ fig = frf.draw_frf_bands(bands, modes, summary)
 # before the run: the text, our value and the verdict, as the report shows them.
 
 # %%
-verdicts = ctx.claims(frf_bands=ctx.input("frf_bands", "frf_bands.npz"))
+verdicts = ctx.claims(frf_bands=ctx.input("frf_bands", "frf_bands"))
 
 # %%
 ctx.save(fig, frf_analysis.frf_band_data(bands, modes, summary, resolution, where))

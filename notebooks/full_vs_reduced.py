@@ -53,9 +53,9 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}.npz"))
+runs = {model: history_analysis.read_full(ctx, CASE, model, ctx.input(model, f"full/{CASE}_{model}"))
         for model in ("complete", "simplified")}
-runs["reduced"] = history_analysis.read_reduced(ctx, ctx.input("reduced", "time_histories_reduced.npz")).run(CASE, "rayleigh")
+runs["reduced"] = history_analysis.read_reduced(ctx, ctx.input("reduced", "reduced")).run(CASE, "rayleigh")
 wob_kN, rpm, omega = runs["complete"].wob_kN, runs["complete"].rpm, runs["complete"].omega  # omega in rad/s
 for name, run in runs.items():
     size = (f", {run.meta['n_modes']} modes" if "n_modes" in run.meta else

@@ -46,7 +46,7 @@ CLAIMS = identification_claims()
 
 figures.style()
 ctx = figures.context("identification")
-study = json.loads(ctx.input("identification", "identification.json").read_text())
+study = json.loads(ctx.input("identification", "identification").read_text())
 runs = {r["candidate"]: r for r in study["runs"]}
 ranking = study["ranking"]
 duration = next(iter(runs.values()))["duration_s"]
@@ -167,7 +167,7 @@ print("claims the chosen candidate does not fully reproduce:", ", ".join(failed)
 # (`geometric_centre`), run with the stabilizers of the model file, show what the choice changes.
 
 # %%
-arms = json.loads(ctx.input("lever_arm", "lever_arm.json").read_text())
+arms = json.loads(ctx.input("lever_arm", "lever_arm").read_text())
 lever = {}
 for key in next(iter(arms["runs"].values()))["points"]:
     a, b = (arms["runs"][arm]["points"][key] for arm in ("mass_centre", "geometric_centre"))

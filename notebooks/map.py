@@ -33,15 +33,16 @@
 # workflow's shards and gather or `drillstring map --damping <damping>`), and, for a member
 # with a reference, `reference` (`maps/map_rayleigh.nc`).
 #
-# The reading and the statistics are functions of `drillstring.map_analysis` (the manuscript
-# takes its map numbers from the same functions), the drawing is `drillstring.plots.maps`;
+# The map is read by `drillstring.results.DynamicMap`, the statistics are functions of
+# `drillstring.map_analysis` (the manuscript takes its map numbers from the same functions),
+# the drawing is `drillstring.plots.maps`;
 # what the dissertation says about each map is the member's text in `notebooks/index.yaml`.
 
 # %%
 import numpy as np
 from IPython.display import display
 
-from drillstring import figures, map_analysis
+from drillstring import figures, map_analysis, results
 from drillstring.fem import DrillString
 from drillstring.results_io import percent
 from drillstring.plots import DAMPING_LABELS, maps
@@ -54,7 +55,7 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2), ctx.markdown("intro"))
 
 # %%
-the_map = map_analysis.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"maps/map_{DAMPING}.nc"))
+the_map = results.read_dynamic_map(ctx, DAMPING, ctx.input("map", f"map_{DAMPING}"))
 wob, rpm, duration = the_map.wob, the_map.rpm, the_map.duration
 print(f"profile {ctx.profile_name}: {the_map.grid_text} = {wob.size * rpm.size} points; {duration:g} s per point "
       f"(the text gives no duration; the paper profile runs 100 s), steady window {the_map.steady_fraction * duration:g} s, "
@@ -173,7 +174,7 @@ for law, d in lateral.damping_in_band.items():
 # %%
 reference = changes = None
 if REFERENCE is not None:
-    reference = map_analysis.read_dynamic_map(ctx, REFERENCE, ctx.input("reference", f"maps/map_{REFERENCE}.nc"))
+    reference = results.read_dynamic_map(ctx, REFERENCE, ctx.input("reference", f"map_{REFERENCE}"))
     changes = map_analysis.compare_maps(the_map.fields, reference.fields)
     print(f"{'':42s} {DAMPING:>11s} {REFERENCE:>11s}")
     for k in map_analysis.COMPARED_KEYS:
@@ -196,8 +197,8 @@ else:
 # frequencies were to remove contact, its linear orbit would reach the clearance at fewer points.
 
 # %%
-claim_files = {f"map_{d}": ctx.input(f"map_{d}", f"maps/map_{d}.nc") for d in ctx.roles("map_", "maps/map_{}.nc")}
-band_shares = map_analysis.map_band_shares(claim_files, ctx.params, [d.removeprefix("map_") for d in claim_files])
+claim_files = {f"map_{d}": ctx.input(f"map_{d}", f"map_{d}") for d in ctx.roles("map_")}
+band_shares = results.map_band_shares(claim_files, ctx.params, [d.removeprefix("map_") for d in claim_files])
 print(f"{'share of points':24s} " + " ".join(f"{a:g}-{b:g} rpm".rjust(12) for a, b in map_analysis.SPEED_BANDS))
 for flag, rows in band_shares.items():
     for law, vals in rows.items():
@@ -226,7 +227,7 @@ fig = maps.draw_dynamic_map(the_map)
 verdicts = ctx.claims(**claim_files)
 
 # %%
-ctx.save(fig, {**map_analysis.dynamic_map_data(the_map, lateral, reference, changes), "band_shares": band_shares})
+ctx.save(fig, {**the_map.figure_data(lateral, reference, changes), "band_shares": band_shares})
 
 # %% [markdown]
 # ## Comparison with the dissertation

@@ -41,8 +41,8 @@ from drillstring import figures
 
 figures.style()
 ctx = figures.context("mechanisms")
-data = json.loads(ctx.input("mechanisms", "mechanisms/mechanisms_rayleigh.json").read_text())
-the_map = ctx.input("map_rayleigh", "maps/map_rayleigh.nc")  # the map whose points were re-run (checked for its model)
+data = json.loads(ctx.input("mechanisms", "mechanisms").read_text())
+the_map = ctx.input("map_rayleigh", "map_rayleigh")  # the map whose points were re-run (checked for its model)
 points, classes = data["points"], data["classes"]
 print(f"{data['counts']['flagged']} of {data['counts']['points']} points with contact or backward whirl "
       f"({data['counts']['diverged']} diverged); runs of {data['duration_s']:g} s, {data['damping']} damping")
@@ -52,7 +52,7 @@ print(f"{data['counts']['flagged']} of {data['counts']['points']} points with co
 # without the wall: torsion caused by the impact, not stick-slip that happens to touch.
 
 # %%
-verdicts = ctx.claims(mechanisms=ctx.input("mechanisms", "mechanisms/mechanisms_rayleigh.json"), map_rayleigh=the_map)
+verdicts = ctx.claims(mechanisms=ctx.input("mechanisms", "mechanisms"), map_rayleigh=the_map)
 
 # %% [markdown]
 # ## Shares per speed band

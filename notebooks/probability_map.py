@@ -44,7 +44,8 @@
 # Input: `pmap`, the probability map of the member's law, `probability/pmap_<damping>.nc`
 # (`drillstring.maps.run_probability_shard` and the workflow's gather).
 #
-# The reading and the statistics are functions of `drillstring.probability_analysis` (the manuscript
+# The map is read by `drillstring.results.ProbabilityMap`, the statistics are functions of
+# `drillstring.probability_analysis` (the manuscript
 # takes its probability-map numbers from the same functions), the drawing is
 # `drillstring.plots.maps`; what the dissertation says about each law's map is the member's
 # text in `notebooks/index.yaml`.
@@ -52,7 +53,7 @@
 # %%
 from IPython.display import display
 
-from drillstring import figures, probability_analysis
+from drillstring import figures, probability_analysis, results
 from drillstring.map_analysis import SPEED_BANDS
 from drillstring.plots import DAMPING_LABELS, maps
 
@@ -63,7 +64,7 @@ print(ctx.describe())
 display(ctx.markdown("title", heading=2))
 
 # %%
-pmap = probability_analysis.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"probability/pmap_{DAMPING}.nc"))
+pmap = results.read_probability_map(ctx, DAMPING, ctx.input("pmap", f"pmap_{DAMPING}"))
 wob, rpm, N = pmap.wob, pmap.rpm, pmap.samples
 print(f"profile {ctx.profile_name}: {DAMPING_LABELS[DAMPING]}, delta = {pmap.dispersion:g}, {pmap.grid_text}, "
       f"N = {N} samples per point (the paper profile: 50, the number of the authors' code), {pmap.duration:g} s per run (the text gives no duration; the paper profile runs 100 s); "
@@ -140,18 +141,16 @@ for i in range(wob.size - 1, -1, -1):  # probability_analysis.probability_text_m
 REFERENCE = ctx.member.get("reference")
 BANDS = SPEED_BANDS  # rpm: the bands of the damping laws' claims
 LAWS = [d for d in (DAMPING, REFERENCE) if d]
-claim_files = {**{f"pmap_{d}": ctx.input(f"pmap_{d}", f"probability/pmap_{d}.nc")
-                  for d in ctx.roles("pmap_", "probability/pmap_{}.nc")},
-               **{f"map_{d}": ctx.input(f"map_{d}", f"maps/map_{d}.nc") for d in ctx.roles("map_", "maps/map_{}.nc")}}
+claim_files = {**{f"pmap_{d}": ctx.input(f"pmap_{d}", f"pmap_{d}") for d in ctx.roles("pmap_")},
+               **{f"map_{d}": ctx.input(f"map_{d}", f"map_{d}") for d in ctx.roles("map_")}}
 comparison = {}
 if REFERENCE is not None:
-    reference = probability_analysis.read_probability_map(ctx, REFERENCE, ctx.input("reference",
-                                                                           f"probability/pmap_{REFERENCE}.nc"))
+    reference = results.read_probability_map(ctx, REFERENCE, ctx.input("reference", f"pmap_{REFERENCE}"))
     for q in ("severe", "backward"):
         print(f"P({q}): " + "; ".join(f"{law} never {m.summary[q]['never']}, always {m.summary[q]['always']}, "
                                        f"mixed {m.summary[q]['mixed']}" for law, m in ((DAMPING, pmap),
                                                                                        (REFERENCE, reference))))
-    comparison = probability_analysis.probability_band_means(claim_files, ctx.params, LAWS, BANDS)
+    comparison = results.probability_band_means(claim_files, ctx.params, LAWS, BANDS)
     for field, rows in comparison.items():
         print(f"mean {field} per speed band: " + "; ".join(
             f"{law} " + ", ".join("n/a" if v is None else f"{v:.3f}" for v in rows[law]) for law in LAWS))

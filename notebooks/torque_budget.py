@@ -53,8 +53,8 @@ from drillstring import figures
 
 figures.style()
 ctx = figures.context("torque_budget")
-data = json.loads(ctx.input("torque_budget", "torque_budget.json").read_text())
-study = json.loads(ctx.input("sensitivity", "sensitivity.json").read_text())["table"]
+data = json.loads(ctx.input("torque_budget", "torque_budget").read_text())
+study = json.loads(ctx.input("sensitivity", "sensitivity").read_text())["table"]
 cases = data["cases"]
 TERMS = ("contact", "coulomb", "regularisation", "eccentric_arm", "unbalance", "bit")
 BANDS = ("first_torsional_mode", "driven", "step_scale")

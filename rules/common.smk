@@ -1,6 +1,6 @@
 # Helpers of the workflow, included first by the Snakefile (this file defines no jobs; Snakemake's
 # lint wants functions and rules in separate files).  _stop and _rel serve the Snakefile's
-# configuration, which comes after the include; the others read the Snakefile's globals (ROOT, RES,
+# configuration, which comes after the include; the others read the Snakefile's globals (ROOT, RUN, RES,
 # FIG, SIZE, NOTEBOOK_MODEL, NOTEBOOK_PROFILE, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called.
 
 import json
@@ -67,9 +67,14 @@ def figure_caption(wildcards):
     return f"**{entry['number']}** {entry['caption']} ({where})"
 
 
+def results_of(*roles):
+    """Role -> result file of this size (drillstring.results.PATHS) for each of ``roles``, in order."""
+    return {role: RUN.path(role) for role in roles}
+
+
 def modes_files(mesh, wobs_kN):
     """The modes files (rule modes) of ``mesh`` at each weight on bit (kN), each once, in order."""
-    return [f"{RES}/modes/{modes_name(mesh, w * 1e3)}.npz" for w in dict.fromkeys(float(w) for w in wobs_kN)]
+    return [RUN.path(f"modes/{modes_name(mesh, w * 1e3)}") for w in dict.fromkeys(float(w) for w in wobs_kN)]
 
 
 def modes_roles(files):

@@ -44,7 +44,7 @@ rule figure:
         RUN_NB
 
 
-IDENTIFICATION_INPUTS = {"identification": f"{RES}/identification.json", "lever_arm": f"{RES}/lever_arm.json"}
+IDENTIFICATION_INPUTS = results_of("identification", "lever_arm")
 
 
 rule identification_figure:

@@ -483,7 +483,7 @@ def test_a_json_result_carries_a_checksum_verified_on_read(tmp_path):
     """write_json stamps the data's SHA-256; an edited number or a truncated file is refused by read_json and
     by result_stamp (what every figure runs on its inputs), naming the file."""
     from drillstring.provenance import read_json, write_json
-    from drillstring.results_io import result_stamp
+    from drillstring.results import result_stamp
 
     path = write_json(tmp_path / "linear_model.json", {"omega_1_rad_s": 0.314, "xi": [0.4, float("nan")],
                                                       "damping": {"b1": 1e-3, 7: "seven"}}, {"parameter_hash": "h"})

@@ -73,7 +73,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from .config import ModelParameters, Profile, load_model, load_profile
 from .provenance import ROOT, atomic_path, save_figure, stamp, write_json
-from .results_io import check_parameter_hash, result_stamp
+from .results import Layout, ResultFiles, check_parameter_hash, filename, resolve, result_stamp, step_of
 
 __all__ = ["SINGLE", "DOUBLE", "TALL", "DPI", "JOB_VARIABLE", "JobError", "FigureContext", "context",
            "read_index", "family_members", "read_job", "style", "label_panels"]
@@ -90,14 +90,6 @@ _TRACED = ("code_version", "created", "parameter_hash", "profile_hash")
 # What a warning about a result made with other parameters or another profile advises.
 _RERUN = "the figure may not match the parameters (rerun the workflow step)"
 
-# Which workflow step writes each result file, for the error message of FigureContext.result.
-_PRODUCERS = {
-    "modal_convergence.npz": "modal_convergence",
-    "linear_model.json": "linear_model",
-    "time_histories_reduced.npz": "time_histories_reduced",
-    "dispersion.npz": "dispersion",
-    "frf_bands.npz": "frf_bands",
-}
 
 
 JOB_VARIABLE = "DRILLSTRING_JOB"
@@ -149,13 +141,15 @@ class FigureContext:
 
     def input(self, role: str, default: str | None = None) -> Path:
         """The result file the figure reads as ``role``, with its provenance recorded and its parameters
-        checked (:func:`drillstring.results_io.check_parameter_hash`): a file made with another model is
+        checked (:func:`drillstring.results.check_parameter_hash`): a file made with another model is
         refused, since the figure is stamped with this one.
 
         With a job: exactly the path the rule declared for ``role`` (``default`` is ignored); a
         role the job does not declare is an error, so a notebook cannot read an undeclared
-        file.  Without one: ``<results>/<default>``.  Says how to make a missing file.
+        file.  Without one: ``<results>/<default>``, ``default`` a path inside the results folder or a role of
+        the path table (``map_rayleigh``, :func:`drillstring.results.resolve`).  Says how to make a missing file.
         """
+        default = resolve(default) if default is not None else None
         if self.declared is not None:
             if role not in self.declared:
                 raise JobError(f"{self.name}: the job declares no input {role!r} (it declares "
@@ -177,9 +171,9 @@ class FigureContext:
         from .modal import load_modes, modal_analysis, modes_name
 
         name = modes_name(string.mesh.name, string.wob)
-        if self.declared is None and not (self.results / "modes" / f"{name}.npz").exists():
+        if self.declared is None and not (self.results / filename(f"modes/{name}")).exists():
             return modal_analysis(string)
-        return load_modes(self.input(f"modes/{name}", f"modes/{name}.npz"), string)
+        return load_modes(self.input(f"modes/{name}", filename(f"modes/{name}")), string)
 
     def result(self, filename: str) -> Path:
         """Path of the result file ``filename`` (relative to the results folder), provenance recorded.
@@ -196,7 +190,7 @@ class FigureContext:
 
     def _record(self, role: str, path: Path, filename: str) -> Path:
         if not path.exists():
-            step = _PRODUCERS.get(Path(filename).name, Path(filename).stem)
+            step = step_of(filename)  # the workflow step that writes it (drillstring.results.STEPS)
             rel = path.relative_to(ROOT) if path.is_absolute() and path.is_relative_to(ROOT) else path
             raise FileNotFoundError(
                 f"{path} does not exist; make it with\n"
@@ -206,7 +200,7 @@ class FigureContext:
         self._inputs[role] = {"path": str(path), **{k: meta.get(k) for k in _TRACED}}
         check_parameter_hash(path, self.params, meta, advice=_RERUN, stacklevel=3, refuse=True)
         # A gathered map carries its profile document: its reader compares the one section that made it
-        # (results_io.read_gathered), since the other sections of the profile may change freely.
+        # (drillstring.results.GridMap.load), since the other sections of the profile may change freely.
         if "profile_document" not in meta and meta.get("profile_hash") not in (None, self.profile.hash):
             warnings.warn(f"{path} was made with profile_hash {meta['profile_hash']}, the current one is "
                           f"{self.profile.hash}; {_RERUN}", stacklevel=3)
@@ -214,24 +208,32 @@ class FigureContext:
 
     def roles(self, prefix: str, default: str | None = None) -> list[str]:
         """The laws ``d`` whose role ``<prefix><d>`` this figure reads: those its job declares; without a job, the
-        laws whose default file ``default.format(d)`` exists under the results (every law without ``default``)."""
+        laws whose default file exists under the results: ``default.format(d)``, else the file of the role
+        ``<prefix><d>`` in the path table (every law when the role is none of the table's)."""
+        from .config import ConfigError
         from .damping import MODELS
 
         if self.declared is not None:
             return [d for d in MODELS if f"{prefix}{d}" in self.declared]
-        return [d for d in MODELS if default is None or (self.results / default.format(d)).exists()]
+
+        def exists(d):
+            try:
+                return (self.results / (default.format(d) if default is not None else filename(f"{prefix}{d}"))).exists()
+            except ConfigError:  # not a role of the table
+                return True
+        return [d for d in MODELS if exists(d)]
 
     def claims(self, **files) -> dict:
         """Judge and print the registry's claims that name this figure (:func:`drillstring.claims.evaluate`).
 
         ``files`` maps the claims' result roles (``reduced``, ``linear_model``, ``map_rayleigh``, ...;
-        see :class:`drillstring.claims.ResultFiles`) to the paths this notebook declared.  Returns
+        see :class:`drillstring.results.ResultFiles`) to the paths this notebook declared.  Returns
         claim id -> verdict, the same verdicts the report shows.
         """
         from . import claims
 
         ids = [c for c, d in claims.registry()["claims"].items() if self.name in d["figures"]]
-        verdicts = claims.evaluate(claims.ResultFiles(self.params, files), ids=ids, params=self.params)
+        verdicts = claims.evaluate(ResultFiles(self.params, files), ids=ids, params=self.params)
         claims.print_verdicts(verdicts)
         for claim, verdict in verdicts.items():
             self._values["claims"][claim] = verdict.row()["value"]
@@ -360,8 +362,9 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
                            f"{'family ' + repr(family) if family else 'the single figure ' + repr(name)}")
         size = str(job.get("size", "paper"))
         outputs = dict(job.get("outputs", {}))
-        figures_dir = Path(outputs["png"]).parent if "png" in outputs else ROOT / "figures" / size
-        ctx = FigureContext(name=figure, profile_name=size, results=ROOT / "results" / size,
+        run = Layout(size, ROOT)
+        figures_dir = Path(outputs["png"]).parent if "png" in outputs else run.figures
+        ctx = FigureContext(name=figure, profile_name=size, results=run.results,
                             figures=figures_dir, model_file=job.get("model") or None,
                             profile_file=job.get("profile") or None, family=family,
                             member=dict(job.get("member", {})), text=dict(job.get("text", {})),
@@ -379,8 +382,8 @@ def context(name: str | None = None, *, family: str | None = None, default: str 
                                f"(its figures: {sorted(members)})")
             member, text = dict(members[figure].get("member", {})), dict(members[figure].get("text", {}))
         ctx = FigureContext(name=figure, profile_name=profile,
-                            results=Path(os.environ.get("DRILLSTRING_RESULTS", ROOT / "results" / profile)),
-                            figures=Path(os.environ.get("DRILLSTRING_FIGURES", ROOT / "figures" / profile)),
+                            results=Path(os.environ.get("DRILLSTRING_RESULTS", Layout(profile, ROOT).results)),
+                            figures=Path(os.environ.get("DRILLSTRING_FIGURES", Layout(profile, ROOT).figures)),
                             model_file=os.environ.get("DRILLSTRING_MODEL") or None, profile_file=profile_file,
                             family=family, member=member, text=text)
     ctx.profile  # fail early on an unknown profile name, before any computing

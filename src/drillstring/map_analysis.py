@@ -4,7 +4,7 @@ The analysis behind the dynamic-map figures, as functions of the stored arrays; 
 ``notebooks/map.py`` calls them step by step and prints what they return, :mod:`drillstring.plots.maps`
 draws, and :mod:`drillstring.report` takes the manuscript's map numbers from the same functions.
 What a probability map adds (N runs with random damping per point) is in
-:mod:`drillstring.probability_analysis`, the reading of the result files in :mod:`drillstring.results_io`.
+:mod:`drillstring.probability_analysis`, the reading of the result files in :mod:`drillstring.results`.
 
 * :func:`whirl_bin_hz`, :func:`rolling_ratios`, :func:`rolling_hz`, :func:`synchronous_hz`: the
   spectral bin of the steady window and the reference whirl lines (Eq. 5.4);
@@ -14,32 +14,27 @@ What a probability map adds (N runs with random damping per point) is in
 * :func:`dynamic_text_map`: the map as characters;
 * :func:`compare_maps`: where the flags of two maps differ;
 * :func:`lateral_modes`: the lateral modes in the band of the map and the damping laws there;
-* :func:`map_band_shares`: the laws' shares of flagged points per speed band (:data:`SPEED_BANDS`).
+* :func:`corner_grid`: the grid and its stick-slip corner, which a dynamic and a probability map share.
 
-:func:`read_dynamic_map` loads the gathered file into a :class:`DynamicMap`, whose ``summary`` and
-``fields`` are these functions' results; :class:`GridMap` and :func:`corner_grid` are what a dynamic
-and a probability map share.  Frequencies in Hz, weights on bit in kN, top speeds in rpm.
+These are functions of arrays; no file is read here.  The gathered file is read into a
+:class:`drillstring.results.DynamicMap`, whose ``summary`` and ``fields`` are these functions' results, and
+the laws' shares per speed band (:data:`SPEED_BANDS`) are :func:`drillstring.results.map_band_shares`.
+Frequencies in Hz, weights on bit in kN, top speeds in rpm.
 """
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
-from functools import cached_property
-from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
-import xarray as xr
 
 from .damping import MODELS, damping_model
 from .indicators import fraction, map_statistics, stick_slip_corner, onset_trend, severe_onset
-from .results_io import listed, no_nan, read_gathered
 
 __all__ = ["FLAGS", "COMPARED_KEYS", "corner_grid", "synchronous_hz", "whirl_bin_hz", "rolling_ratios", "rolling_hz",
            "MapIndicators", "dynamic_map_indicators", "severe_onset", "onset_trend", "point_character",
-           "dynamic_text_map", "compare_maps", "LateralModes", "lateral_band_hz", "lateral_modes", "load_map", "GridMap",
-           "DynamicMap", "read_dynamic_map", "dynamic_map_data", "SPEED_BANDS", "map_band_shares"]
+           "dynamic_text_map", "compare_maps", "LateralModes", "lateral_band_hz", "lateral_modes", "SPEED_BANDS"]
 
 # The 0/1 flags of a dynamic map (-1 where the run diverged and the flag is unknown).
 FLAGS = ("severe", "backward_whirl", "contact", "diverged")
@@ -281,212 +276,3 @@ def lateral_modes(params, lateral: Mapping[float, np.ndarray], band_hz: tuple[fl
         damping_in_band[m] = {"xi_min_percent": 100 * float(xi[m].min()), "xi_max_percent": 100 * float(xi[m].max()),
                               "relative_to_rayleigh_min": float(rel.min()), "relative_to_rayleigh_max": float(rel.max())}
     return LateralModes(band_hz=band_hz, omega=lateral, in_band=in_band, shift=shift, damping_in_band=damping_in_band)
-
-
-# --- reading the gathered maps -------------------------------------------------------------------
-
-def load_map(ctx, damping: str, path: Path) -> xr.Dataset:
-    """The gathered dynamic map of one damping law, ``maps/map_<damping>.nc``, with its provenance.
-
-    Warns when the file was made with another ``maps`` section of the profile (other sections may
-    change freely; :func:`drillstring.results_io.read_gathered`), and prints where it comes from.
-    Its parameters were checked when ``ctx.input`` recorded it.
-
-    Parameters
-    ----------
-    ctx : drillstring.figures.FigureContext
-        The figure's context (results folder, parameters, profile).
-    damping : str
-        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
-    path : Path
-        The gathered map, as the figure's job declares it (``ctx.input(...)``).
-
-    Returns
-    -------
-    xarray.Dataset
-        2-D variables over ``(wob, rpm)`` (:data:`drillstring.maps.VARIABLES`), loaded into memory.
-    """
-    ds = read_gathered(ctx, damping, path, "maps",
-                       f"; rerun `drillstring map --damping {damping} --profile {ctx.profile_name}`")
-    print(f"{path.name}: code {ds.attrs.get('code_version')}, created {ds.attrs.get('created')}, "
-          f"parameters {ds.attrs.get('parameter_hash')}")
-    return ds
-
-
-@dataclass
-class GridMap:
-    """What a dynamic map and a probability map share: one damping law over the W_ob x Omega grid.
-
-    Attributes
-    ----------
-    damping : str
-        The lateral damping law.
-    dataset : xarray.Dataset
-        The gathered map, variables over ``(wob, rpm)`` (and ``sample`` for the per-run arrays).
-    threshold : float
-        Severity threshold on ``S`` (0.8).
-    profile_name : str
-        The workflow profile, for the figure title.
-    """
-
-    damping: str
-    dataset: xr.Dataset
-    threshold: float
-    profile_name: str
-
-    @property
-    def wob(self) -> np.ndarray:
-        """Weights on bit of the grid (kN)."""
-        return self.dataset["wob"].values
-
-    @property
-    def rpm(self) -> np.ndarray:
-        """Top speeds of the grid (rpm)."""
-        return self.dataset["rpm"].values
-
-    @property
-    def duration(self) -> float:
-        """Simulated time per run (s)."""
-        return float(self.dataset.attrs["duration_s"])
-
-    @property
-    def grid_text(self) -> str:
-        """The grid in words, ``"21 W_ob x 21 top speeds (20-220 kN, 40-140 rpm)"``."""
-        wob, rpm = self.wob, self.rpm
-        return (f"{wob.size} W_ob x {rpm.size} top speeds ({wob.min():g}-{wob.max():g} kN, "
-                f"{rpm.min():g}-{rpm.max():g} rpm)")
-
-
-@dataclass
-class DynamicMap(GridMap):
-    """One dynamic map (a lateral damping law over the W_ob x Omega grid) and what is read from it.
-
-    Besides the attributes of :class:`GridMap`:
-
-    Attributes
-    ----------
-    sections : list
-        The BHA sections of Table 5.1 (:class:`drillstring.config.Section`), whose rolling
-        whirl lines the map is compared with.
-    hole : float
-        Borehole diameter (m).
-    steady_fraction : float
-        Share of each run taken as its steady window (0.2).
-    """
-
-    sections: list
-    hole: float
-    steady_fraction: float
-
-    @property
-    def bin_hz(self) -> float:
-        """:func:`whirl_bin_hz` of the map's runs."""
-        output_dt = json.loads(self.dataset.attrs["profile_document"])["maps"]["output_interval"]["value"]
-        return whirl_bin_hz(self.duration, self.steady_fraction, output_dt)
-
-    @cached_property
-    def rolling_ratio(self) -> dict[str, float]:
-        """:func:`rolling_ratios` of the BHA sections."""
-        return rolling_ratios(self.sections, self.hole)
-
-    @cached_property
-    def indicators(self) -> MapIndicators:
-        """:func:`dynamic_map_indicators` of the stored arrays."""
-        ds = self.dataset
-        return dynamic_map_indicators(self.wob, self.rpm, ds["severity_index"].values, ds["whirl_frequency_hz"].values,
-                                      {k: ds[k].values for k in FLAGS}, self.rolling_ratio, self.bin_hz)
-
-    @property
-    def summary(self) -> dict[str, Any]:
-        """:attr:`MapIndicators.summary`."""
-        return self.indicators.summary
-
-    @property
-    def fields(self) -> dict[str, np.ndarray]:
-        """:attr:`MapIndicators.fields`."""
-        return self.indicators.fields
-
-    @cached_property
-    def severe_onset(self) -> dict[float, float | None]:
-        """:func:`severe_onset` of the map."""
-        return severe_onset(self.wob, self.rpm, self.fields["severe"])
-
-    @cached_property
-    def text_map(self) -> list[str]:
-        """:func:`dynamic_text_map` of the map."""
-        return dynamic_text_map(self.fields)
-
-
-def read_dynamic_map(ctx, damping: str, path: Path) -> DynamicMap:
-    """Load the dynamic map of ``damping`` (:func:`load_map`) with what is needed to read it.
-
-    Parameters
-    ----------
-    ctx : drillstring.figures.FigureContext
-        The figure's context.
-    damping : str
-        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
-    path : Path
-        ``maps/map_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
-
-    Returns
-    -------
-    DynamicMap
-    """
-    return DynamicMap(damping=damping, dataset=load_map(ctx, damping, path),
-                      sections=list(ctx.params.sections[1:]),  # Table 5.1: the first is the drill pipe
-                      hole=ctx.params.borehole_diameter, threshold=ctx.params.analysis["severity_threshold"],
-                      steady_fraction=ctx.params.analysis["steady_state_fraction"], profile_name=ctx.profile_name)
-
-
-def dynamic_map_data(the_map: DynamicMap, lateral: LateralModes, reference: DynamicMap | None = None,
-                     changes: dict[str, Any] | None = None) -> dict[str, Any]:
-    """The numbers behind a dynamic-map figure, for ``ctx.save``.
-
-    Parameters
-    ----------
-    the_map : DynamicMap
-    lateral : LateralModes
-        From :func:`lateral_modes`.
-    reference, changes : optional
-        The map compared with and :func:`compare_maps`'s result; stored under ``"reference"``.
-
-    Returns
-    -------
-    dict
-        Grid, stored variables (NaN as None), flags, :attr:`DynamicMap.summary`, onset, text map
-        and the lateral modes in the band.
-    """
-    ds, lat = the_map.dataset, lateral
-    data = {
-        "damping": the_map.damping, "wob_kN": the_map.wob, "rpm": the_map.rpm, "duration_s": the_map.duration,
-        "whirl_bin_hz": the_map.bin_hz, "severity_threshold": the_map.threshold, "rolling_ratio": the_map.rolling_ratio,
-        **{k: listed(ds[k].values) for k in ("severity_index", "whirl_frequency_hz", "max_radial_over_clearance")},
-        **{k: ds[k].values.astype(int).tolist() for k in FLAGS},
-        "summary": no_nan(the_map.summary), "severe_onset_wob_kN": {f"{r:g}": w for r, w in the_map.severe_onset.items()},
-        "text_map": the_map.text_map,
-        "lateral_band_hz": list(lat.band_hz), "lateral_mode_shift_median": float(np.median(lat.shift)),
-        "lateral_modes_in_band": {f"{w:g}": int(lat.in_band[w].sum()) for w in lat.omega},
-        "damping_in_band": lat.damping_in_band,
-    }
-    if reference is not None:
-        data["reference"] = {"damping": reference.damping, "summary": no_nan(reference.summary),
-                             "changes": no_nan(changes)}
-    return data
-
-
-# ---------------------------------------------------------------- the laws compared per speed band
-
-def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
-    """Per flag (severe, backward_whirl, contact, impact_torsion, and ``resonance``: the linear steady unbalance
-    orbit reaching the clearance) and law, the share of the dynamic map's points in each speed band, read with
-    the registry's quantity (:func:`drillstring.claim_quantities.map_band_share`); ``files`` maps ``map_<law>`` to paths."""
-    from . import claims
-
-    src = claims.ResultFiles(params, files)
-    q = claims.QUANTITIES["map_band_share"]
-    out = {}
-    for flag in ("severe", "backward_whirl", "contact", "impact_torsion", "resonance"):
-        out[flag] = {law: [q(src, {"flag": flag, "band": list(b), "model": law, "torsion_level": 0.4}) for b in bands]
-                     for law in laws}
-    return out

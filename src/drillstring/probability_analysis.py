@@ -13,31 +13,27 @@ from the same functions.  The grid, its stick-slip corner and the flags are thos
   or some runs show a phenomenon (never / always / mixed);
 * :func:`probability_map_statistics`: the classes, the stick-slip corner, per-run conditional
   shares, spread over the runs;
-* :func:`probability_text_map`;
-* :func:`probability_band_means`: the laws' mean probabilities per speed band.
+* :func:`probability_text_map`.
 
-:func:`read_probability_map` loads the gathered file into a :class:`ProbabilityMap`, whose
-``summary`` is these functions' result.  Weights on bit in kN, top speeds in rpm.
+These are functions of arrays; no file is read here.  The gathered file is read into a
+:class:`drillstring.results.ProbabilityMap`, whose ``summary`` is these functions' result, and the laws'
+mean probabilities per speed band are :func:`drillstring.results.probability_band_means`.  Weights on bit
+in kN, top speeds in rpm.
 """
 
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
-from functools import cached_property
-from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
 
 from .indicators import fraction, probability_class_masks
-from .map_analysis import FLAGS, SPEED_BANDS, GridMap, corner_grid
-from .results_io import listed, no_nan, read_gathered
+from .map_analysis import corner_grid
 from .stochastic import Z95, wilson_interval
 
 __all__ = ["wilson_half_width", "interval_checks", "wilson_limits", "probability_classes",
-           "probability_map_statistics", "probability_text_map", "ProbabilityMap", "read_probability_map",
-           "probability_band_means"]
+           "probability_map_statistics", "probability_text_map"]
 
 
 def wilson_half_width(low, high) -> np.ndarray:
@@ -158,132 +154,3 @@ def probability_text_map(p_severe, p_backward) -> list[str]:
     p_severe, p_backward = np.asarray(p_severe, dtype=float), np.asarray(p_backward, dtype=float)
     return [" ".join(f"{tenth(p_severe[i, j])}{tenth(p_backward[i, j])}" for j in range(p_severe.shape[1]))
             for i in range(p_severe.shape[0])]
-
-
-# --- reading the gathered probability maps ------------------------------------------------------
-
-@dataclass
-class ProbabilityMap(GridMap):
-    """One probability map: at every point of the W_ob x Omega grid, N runs with random lateral damping.
-
-    ``dataset`` is ``probability/pmap_<damping>.nc``: counts, shares, Wilson bounds and the
-    per-run arrays ``sample_*`` over ``(wob, rpm, sample)``; ``damping`` is the law the random
-    matrices are built on (Eq. 4.20).
-    """
-
-    @property
-    def samples(self) -> int:
-        """Runs per point, N."""
-        return int(self.dataset.attrs["samples"])
-
-    @property
-    def dispersion(self) -> float:
-        """Dispersion delta of the random damping."""
-        return float(self.dataset.attrs["dispersion"])
-
-    @property
-    def valid(self) -> np.ndarray:
-        """Runs per point that did not diverge."""
-        return self.dataset["valid_count"].values
-
-    @property
-    def diverged(self) -> np.ndarray:
-        """Runs per point that diverged."""
-        return self.dataset["diverged_count"].values
-
-    @property
-    def p_severe(self) -> np.ndarray:
-        """Share of the valid runs with ``S`` > 0.8 (NaN where no run is valid)."""
-        return self.dataset["p_severe"].values
-
-    @property
-    def p_backward(self) -> np.ndarray:
-        """Share of the valid runs with backward whirl (NaN where no run is valid)."""
-        return self.dataset["p_backward"].values
-
-    @property
-    def p_contact(self) -> np.ndarray:
-        """Share of the valid runs with wall contact (NaN where no run is valid)."""
-        valid = self.valid
-        return np.where(valid > 0, self.dataset["contact_count"].values / np.maximum(valid, 1), np.nan)
-
-    @cached_property
-    def half_width(self) -> dict[str, np.ndarray]:
-        """:func:`wilson_half_width` of the stored 95 % intervals of P(severe) and P(backward), keys
-        ``severe``, ``backward``."""
-        return {q: wilson_half_width(self.dataset[f"p_{q}_low"].values, self.dataset[f"p_{q}_high"].values)
-                for q in ("severe", "backward")}
-
-    def interval_checks(self) -> dict[str, dict[str, Any]]:
-        """:func:`interval_checks` of P(severe) and P(backward)."""
-        ds = self.dataset
-        return {q: interval_checks(ds[f"{q}_count"].values, self.valid, ds[f"p_{q}"].values,
-                                   ds[f"p_{q}_low"].values, ds[f"p_{q}_high"].values) for q in ("severe", "backward")}
-
-    @cached_property
-    def summary(self) -> dict[str, Any]:
-        """:func:`probability_map_statistics` of the map, with N, the run length and the dispersion."""
-        ds = self.dataset
-        runs = {k: ds[f"sample_{k}"].values for k in ("severity_index", "radial_rms", *FLAGS)}
-        stats = probability_map_statistics(self.wob, self.rpm, self.valid, self.p_severe, self.p_backward,
-                                           self.p_contact, runs, self.half_width)
-        points = stats.pop("points")
-        return {"points": points, "samples": self.samples, "duration_s": self.duration, "dispersion": self.dispersion,
-                **stats}
-
-    @cached_property
-    def text_map(self) -> list[str]:
-        """:func:`probability_text_map` of the map."""
-        return probability_text_map(self.p_severe, self.p_backward)
-
-    def figure_data(self) -> dict[str, Any]:
-        """The numbers behind the figure, for ``ctx.save`` (NaN as None)."""
-        half = self.half_width
-        return {
-            "damping": self.damping, "wob_kN": self.wob, "rpm": self.rpm, "samples": self.samples,
-            "dispersion": self.dispersion, "duration_s": self.duration,
-            "p_severe": listed(self.p_severe), "p_backward": listed(self.p_backward),
-            "p_contact": listed(self.p_contact),
-            "valid_count": self.valid.astype(int).tolist(), "diverged_count": self.diverged.astype(int).tolist(),
-            "wilson_half_width_severe": listed(half["severe"]), "wilson_half_width_backward": listed(half["backward"]),
-            "summary": no_nan(self.summary),
-            "text_map": self.text_map,
-        }
-
-
-def read_probability_map(ctx, damping: str, path: Path) -> ProbabilityMap:
-    """Load ``probability/pmap_<damping>.nc`` and print where it comes from.
-
-    Warns when the file was made with another ``probability_maps`` section of the profile
-    (:func:`drillstring.results_io.read_gathered`); its parameters were checked when ``ctx.input``
-    recorded it.
-
-    Parameters
-    ----------
-    ctx : drillstring.figures.FigureContext
-    damping : str
-        ``"rayleigh"``, ``"adapted"`` or ``"polynomial"``.
-    path : Path
-        ``probability/pmap_<damping>.nc``, as the figure's job declares it (``ctx.input(...)``).
-
-    Returns
-    -------
-    ProbabilityMap
-    """
-    pmap = read_gathered(ctx, damping, path, "probability_maps")
-    print(f"{path.name}: code {pmap.attrs.get('code_version')}, created {pmap.attrs.get('created')}")
-    return ProbabilityMap(damping=damping, dataset=pmap, threshold=ctx.params.analysis["severity_threshold"],
-                          profile_name=ctx.profile_name)
-
-
-# --- the laws compared per speed band ------------------------------------------------------------
-
-def probability_band_means(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
-    """Per probability (``p_severe``, ``p_backward``, ``p_severe_contact``) and law, its mean over the probability
-    map's points in each speed band (:func:`drillstring.claim_quantities.pmap_stat`); ``files`` maps ``pmap_<law>`` to paths."""
-    from . import claims
-
-    src = claims.ResultFiles(params, files)
-    q = claims.QUANTITIES["pmap_stat"]
-    return {field: {law: [q(src, {"field": field, "band": list(b), "model": law, "reduce": "mean"}) for b in bands]
-                    for law in laws} for field in ("p_severe", "p_backward", "p_severe_contact")}

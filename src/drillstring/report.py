@@ -1,7 +1,7 @@
 """Numbers for the manuscript: every claim of the registry with its verdict, and the numbers beside them.
 
 ``python -m drillstring.report --profile paper --inputs linear_model=results/paper/linear_model.json ...
---out manuscript/build/paper/numbers.json`` reads the result files it is given, by role (:data:`ROLES`),
+--out manuscript/build/paper/numbers.json`` reads the result files it is given, by role (:data:`ROLES`, the path table of :mod:`drillstring.results`),
 and writes one JSON document that the Typst manuscript reads; no number in the manuscript is typed by
 hand.  The workflow passes every file (rule ``manuscript``); ``--results DIR`` takes the files of one
 results folder instead, for a run by hand.  A role that is not given is a section the report leaves out
@@ -20,52 +20,12 @@ import numpy as np
 from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS
 from .provenance import read_npz, stamp, write_json
+from .results import REPORT_ROLES, ResultFiles, checked_roles, map_band_shares
+from .results import result_files as _result_files
 
-# Role -> path of a result file inside a results folder (results/<size>/); "full/<case>_<model>" for the
-# full-DOF runs.  The claims (drillstring.claims.ResultFiles) read the same roles.
-ROLES = {
-    "linear_model": "linear_model.json", "modal_convergence": "modal_convergence.npz",
-    "reduced": "time_histories_reduced.npz", "dispersion": "dispersion.npz", "frf_bands": "frf_bands.npz",
-    **{f"map_{d}": f"maps/map_{d}.nc" for d in MODELS},
-    **{f"pmap_{d}": f"probability/pmap_{d}.nc" for d in MODELS},
-    "identification": "identification.json", "lever_arm": "lever_arm.json",
-    "torque_budget": "torque_budget.json", "sensitivity": "sensitivity.json",
-    "mechanisms": "mechanisms/mechanisms_rayleigh.json",
-}
-
-
-def _maps_summary(path: Path) -> dict:
-    """The map's shares, by :func:`drillstring.indicators.map_statistics` (the figures' definition)."""
-    import xarray as xr
-
-    from .indicators import map_statistics
-    from .results_io import no_nan
-
-    with xr.open_dataset(path, engine="h5netcdf") as d:
-        flags = {k: d[k].values[0].astype(int) for k in ("severe", "backward_whirl", "contact", "diverged")}
-        stats = map_statistics(d.wob.values, d.rpm.values, **flags)
-    return no_nan(stats)  # valid JSON, as the figures write it
-
-
-def _pmaps_summary(path: Path) -> dict:
-    """The probability map's classes and intervals, by :mod:`drillstring.probability_analysis` (the figures' definitions)."""
-    import xarray as xr
-
-    from .probability_analysis import probability_classes, wilson_half_width
-
-    with xr.open_dataset(path, engine="h5netcdf") as d:
-        ps, pb = d.p_severe.values[0], d.p_backward.values[0]
-        lo, hi = d.p_severe_low.values[0], d.p_severe_high.values[0]
-        n = d.valid_count.values[0]
-    severe = probability_classes(ps, n > 0)
-    return {
-        "points": int(ps.size),
-        "samples": int(np.max(n)),
-        "always_severe_fraction": severe["always"] / ps.size,
-        "never_severe_fraction": severe["never"] / ps.size,
-        "mean_p_backward": float(np.nanmean(pb)),
-        "max_wilson_half_width": float(np.nanmax(wilson_half_width(lo, hi))),
-    }
+# The roles the report reads (drillstring.results.REPORT_ROLES; their paths: drillstring.results.PATHS), and
+# "full/<case>_<model>" for the full-DOF runs.  The claims (drillstring.results.ResultFiles) read the same roles.
+ROLES = REPORT_ROLES
 
 
 def _laws_by_speed_band(params, files) -> dict:
@@ -73,11 +33,11 @@ def _laws_by_speed_band(params, files) -> dict:
     :data:`drillstring.map_analysis.SPEED_BANDS`, each law's shares of severe, backward-whirl and contact
     points on its dynamic map, and the never / always / mixed counts of its probability maps."""
     from . import claims
-    from .map_analysis import SPEED_BANDS, map_band_shares
+    from .map_analysis import SPEED_BANDS
 
     laws = [d for d in MODELS if f"map_{d}" in files]
     shares = map_band_shares(files, params, laws) if laws else {}
-    src = claims.ResultFiles(params, files)
+    src = ResultFiles(params, files)
     stat = claims.QUANTITIES["pmap_stat"]
     classes = {d: {f"{q}_{c}": stat(src, {"model": d, "field": f"p_{q}", "reduce": c})
                    for q in ("severe", "backward") for c in ("never", "always", "mixed")}
@@ -88,22 +48,12 @@ def _laws_by_speed_band(params, files) -> dict:
 def result_files(folder: Path) -> dict[str, Path]:
     """Role -> path of the result files of one results folder that exist (:data:`ROLES`, and every
     full-DOF run in ``full/``): the report's inputs for a run by hand (``--results``)."""
-    folder = Path(folder)
-    roles = {role: folder / rel for role, rel in ROLES.items()}
-    roles.update({f"full/{p.stem}": p for p in sorted((folder / "full").glob("*.npz"))})
-    return {k: v for k, v in roles.items() if v.exists()}
+    return _result_files(folder, ROLES)
 
 
 def _checked_roles(files: Mapping[str, Path]) -> dict[str, Path]:
     """The report's inputs, each a known role naming a file that exists."""
-    unknown = sorted(r for r in files if r not in ROLES and not r.startswith("full/"))
-    if unknown:
-        raise ConfigError(f"report inputs: unknown role(s) {unknown}; the roles are {sorted(ROLES)} "
-                          "and full/<case>_<model>")
-    missing = sorted(f"{r}={p}" for r, p in files.items() if not Path(p).is_file())
-    if missing:
-        raise ConfigError(f"report inputs: no such file: {', '.join(missing)}")
-    return {r: Path(p) for r, p in files.items()}
+    return checked_roles(files, ROLES, "report inputs")
 
 
 def claim_table(params, files) -> dict:
@@ -118,7 +68,7 @@ def claim_table(params, files) -> dict:
     """
     from . import claims
 
-    source = claims.ResultFiles(params, files)
+    source = ResultFiles(params, files)
     verdicts = claims.evaluate(source, params=params)
     rows = [v.row() for v in verdicts.values()]
     independent = [r for r in rows if r["class"] == "independent"]
@@ -244,8 +194,9 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
         note("Bellos-Inman decoupling against the exact non-proportional FRF (the text gives no error)",
              f"max relative error {100 * worst:.2f} %", "Sec. 5.4.2")
 
-    out["maps"] = {d: _maps_summary(files[f"map_{d}"]) for d in MODELS if f"map_{d}" in files}
-    out["probability_maps"] = {d: _pmaps_summary(files[f"pmap_{d}"]) for d in MODELS if f"pmap_{d}" in files}
+    maps = ResultFiles(params, files)  # each map read once, through its kind (drillstring.results)
+    out["maps"] = {d: maps.dynamic_map(d).report_summary() for d in MODELS if f"map_{d}" in files}
+    out["probability_maps"] = {d: maps.probability_map(d).report_summary() for d in MODELS if f"pmap_{d}" in files}
     out["laws_by_speed_band"] = _laws_by_speed_band(params, files)
     out["metadata"] = stamp(params, profile)
     return out

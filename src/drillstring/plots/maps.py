@@ -1,7 +1,7 @@
 """Drawing of the dynamic maps and the probability maps over weight on bit x top speed (Figs. 5.14-5.16, 5.22-5.24).
 
 The family notebooks (``notebooks/map.py``, ``notebooks/probability_map.py``; one member per
-lateral damping law) read and analyse a map with :mod:`drillstring.map_analysis` (dynamic) or
+lateral damping law) read a map with :mod:`drillstring.results`, analyse it with :mod:`drillstring.map_analysis` (dynamic) or
 :mod:`drillstring.probability_analysis` and draw it
 here: :func:`draw_dynamic_map` (Sec. 5.3.3) and :func:`draw_probability_map` (Sec. 5.4.3).
 Frequencies are in Hz, weights on bit in kN, top speeds in rpm.
@@ -16,8 +16,8 @@ from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
 
 from .. import figures
-from ..map_analysis import DynamicMap, rolling_hz, synchronous_hz
-from ..probability_analysis import ProbabilityMap
+from ..map_analysis import rolling_hz, synchronous_hz
+from ..results import DynamicMap, ProbabilityMap
 from . import DAMPING_LABELS
 
 __all__ = ["draw_dynamic_map", "draw_probability_map"]
