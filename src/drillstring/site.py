@@ -25,6 +25,8 @@ from pathlib import Path
 
 import yaml
 
+from .results.layout import Layout
+
 __all__ = ["PAGES", "build", "readme_verdicts", "refresh_pages", "thumbnail", "verdicts_by_figure"]
 
 STYLE = """
@@ -107,8 +109,9 @@ def build(size: str, out: Path, root: Path | None = None) -> Path:
     root = Path(root) if root is not None else Path.cwd()
     index = yaml.safe_load((root / "notebooks" / "index.yaml").read_text())
     index.pop("readme", None)
-    rendered, figures = root / "rendered" / size, root / "figures" / size
-    numbers_path = root / "manuscript" / "build" / size / "numbers.json"
+    run = Layout(size, root)  # the run's folders (drillstring.results.Layout)
+    rendered, figures = run.rendered, run.figures
+    numbers_path = run.manuscript / "numbers.json"
     numbers = json.loads(numbers_path.read_text()) if numbers_path.exists() else {"rows": []}
     verdicts = verdicts_by_figure(numbers.get("rows", []), index)
     meta = numbers.get("metadata", {})
@@ -148,7 +151,7 @@ def build(size: str, out: Path, root: Path | None = None) -> Path:
                     f"<p class=\"cap\">{html.escape(entry['caption'])}</p>{rows}"
                     f"<p class=\"links\">{' '.join(links)}</p></div>")
             chapters.setdefault(entry.get("chapter", "Other"), []).append(card)
-        pdf = root / "manuscript" / "build" / size / "reproduction.pdf"
+        pdf = run.manuscript / "reproduction.pdf"
         report_link = ""
         if pdf.exists():
             shutil.copy2(pdf, tmp / "reproduction.pdf")

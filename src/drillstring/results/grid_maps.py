@@ -332,7 +332,8 @@ class ProbabilityMap(GridMap):
             "always_severe_fraction": severe["always"] / ps.size,
             "never_severe_fraction": severe["never"] / ps.size,
             "mean_p_backward": float(np.nanmean(pb)),
-            "max_wilson_half_width": float(np.nanmax(self.half_width["severe"])),
+            "max_wilson_half_width": float(np.nanmax(wilson_half_width(self.dataset["p_severe_low"].values,
+                                                                       self.dataset["p_severe_high"].values))),
         }
 
     def claim_fields(self) -> ProbabilityFields:

@@ -1,0 +1,228 @@
+"""The package that owns the result files (drillstring.results): the one role -> path table, the maps read and
+written by their kinds, the claims' source protocol, and that no other module spells a path of ``results/``.
+
+The references are the frozen code that still reads or writes the same files by itself: the gather step
+(:func:`drillstring.maps.gather`) for the write side and :class:`drillstring.claims.ResultFiles` for what the
+claims read; both are checked on small maps built here, with diverged points, NaN and per-run arrays.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from drillstring import claims, results
+from drillstring.config import ConfigError, load_model
+from drillstring.provenance import dataset_digest, read_dataset, write_dataset
+from drillstring.results import PATHS, Layout
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "src" / "drillstring"
+
+
+# ---------------------------------------------------------------- the table
+
+def test_a_role_names_one_file_and_an_entry_a_rule_output():
+    run = Layout("quick")
+    assert run.path("map_rayleigh") == "results/quick/maps/map_rayleigh.nc"
+    assert run.path("map_{damping}", damping="adapted") == "results/quick/maps/map_adapted.nc"
+    assert run.path("full/c220_40_complete") == "results/quick/full/c220_40_complete.npz"
+    assert run.path("modes/4n_172.5kN") == "results/quick/modes/4n_172.5kN.npz"
+    assert run.path("reduced") == "results/quick/time_histories_reduced.npz"
+    assert run.pattern("map_shard/{damping}/{shard}") == "results/quick/maps/{damping}/shard_{shard}.nc"
+    assert str(run.figures) == "figures/quick" and str(Layout("paper", Path("/r")).manuscript) == "/r/manuscript/build/paper"
+    assert results.resolve("pmap_polynomial") == "probability/pmap_polynomial.nc"
+    assert results.resolve("maps/map_rayleigh.nc") == "maps/map_rayleigh.nc"  # a path stays a path
+    assert results.step_of("time_histories_reduced.npz") == "time_histories_reduced"
+    assert results.step_of("maps/map_rayleigh.nc") == "map_rayleigh"
+
+
+def test_an_unknown_role_or_a_missing_wildcard_is_one_line():
+    with pytest.raises(ConfigError, match=r"^result role 'map': unknown; the roles are \[") as err:
+        Layout("quick").path("map")
+    assert "\n" not in str(err.value)
+    with pytest.raises(ConfigError, match=r"give its wildcard\(s\) \['damping'\]"):
+        Layout("quick").path("map_{damping}")
+    with pytest.raises(ConfigError, match="not an entry of the path table"):
+        Layout("quick").pattern("map_rayleigh")
+
+
+def test_result_files_finds_the_report_roles_of_a_folder(tmp_path):
+    for role in ("linear_model", "map_adapted", "full/c220_40_simplified"):
+        path = tmp_path / results.filename(role)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("{}")
+    assert results.result_files(tmp_path) == {
+        "linear_model": tmp_path / "linear_model.json", "map_adapted": tmp_path / "maps" / "map_adapted.nc",
+        "full/c220_40_simplified": tmp_path / "full" / "c220_40_simplified.npz"}
+    with pytest.raises(ConfigError, match=r"report inputs: unknown role\(s\) \['maps'\]"):
+        results.checked_roles({"maps": tmp_path})
+
+
+def _strings(path: Path):
+    """The string constants and f-strings of a module (a formatted value written ``X``), docstrings left out."""
+    tree = ast.parse(path.read_text())
+    docstrings = {id(node.body[0].value) for node in ast.walk(tree)
+                  if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                  and node.body and isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant)}
+    parts = {id(v) for node in ast.walk(tree) if isinstance(node, ast.JoinedStr) for v in node.values}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.JoinedStr):
+            yield node.lineno, "".join(v.value if isinstance(v, ast.Constant) else "X" for v in node.values)
+        elif (isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docstrings
+              and id(node) not in parts):
+            yield node.lineno, node.value
+
+
+# The writers and studies this package does not own yet: their files rerun the simulation rules when they change
+# (drillstring.provenance.code_files), so they still spell their own result paths.
+NOT_YET = {"workflow.py", "cli.py", "duration_study.py", "maps.py", "mechanisms.py", "identification.py",
+           "sensitivity.py", "claims.py", "claim_quantities.py"}
+# A file of the table, its wildcards matching anything: what a spelled result path ends with.
+TABLE = [re.compile(re.sub(r"\\\{\w+\\\}", ".+", re.escape(p)) + "$") for p in PATHS.values()]
+
+
+def _spelled(path: Path) -> list[str]:
+    """The strings of ``path`` that spell a result path: ``results/...`` or a file of the path table."""
+    return [f"{path.relative_to(ROOT)}:{line}: {s!r}" for line, s in _strings(path)
+            if "results/" in s or any(t.search(s) for t in TABLE)]
+
+
+def test_no_module_or_notebook_outside_the_package_spells_a_result_path():
+    files = [p for p in PACKAGE.rglob("*.py") if "results" not in p.relative_to(PACKAGE).parts[:1]
+             and p.name not in NOT_YET] + sorted((ROOT / "notebooks").glob("*.py"))
+    spelled = [hit for f in files for hit in _spelled(f)]
+    assert not spelled, spelled
+
+
+def test_a_spelled_result_path_is_found(tmp_path, monkeypatch):
+    (tmp_path / "m.py").write_text('"""Reads maps/map_rayleigh.nc."""\nA = f"maps/map_{d}.nc"\nB = "linear_model.json"\n'
+                                   'C = "results/quick"\nD = "map_rayleigh"\nE = f"{RES}/full/{c}_{m}.npz"\n')
+    monkeypatch.setattr(f"{__name__}.ROOT", tmp_path)
+    assert [h.split(": ", 1)[1] for h in _spelled(tmp_path / "m.py")] == [
+        "'maps/map_X.nc'", "'linear_model.json'", "'results/quick'", "'X/full/X_X.npz'"]
+
+
+# ---------------------------------------------------------------- the maps
+
+def _shard(shard: int, wob: float, rng) -> xr.Dataset:
+    """One shard of a dynamic map on a 1 x 3 grid, the second point diverged, with the attributes gather checks."""
+    shape = (1, 1, 3)
+    diverged = np.array([[[0, 1, 0]]], np.int8)
+    flag = lambda: np.where(diverged == 1, -1, rng.integers(0, 2, shape)).astype(np.int8)  # noqa: E731
+    data = {"severe": flag(), "backward_whirl": flag(), "contact": flag(), "diverged": diverged,
+            "severity_index": rng.random(shape),  # finite where diverged too: the readers must mask it
+            "whirl_frequency_hz": rng.normal(size=shape),
+            "max_radial_over_clearance": rng.random(shape), "linear_radial_over_clearance": rng.random(shape)}
+    return xr.Dataset({k: (("damping", "wob", "rpm"), v, {"description": k}) for k, v in data.items()},
+                      coords={"damping": ["rayleigh"], "wob": ("wob", [wob], {"units": "kN"}),
+                              "rpm": ("rpm", [40.0, 80.0, 120.0], {"units": "rpm"})},
+                      attrs={"parameter_hash": "h", "profile": "quick", "profile_hash": "p", "damping": "rayleigh",
+                             "n_shards": 2, "torsion": "free", "shard": shard, "wall_time_s": 1.0,
+                             "code_version": "abc", "duration_s": 3.0,
+                             "profile_document": json.dumps({"maps": {"output_interval": {"value": 0.01}}})})
+
+
+@pytest.fixture
+def gathered(tmp_path):
+    """A dynamic map written by the frozen gather step (drillstring.maps.gather) from two shards."""
+    from drillstring.maps import gather
+
+    rng = np.random.default_rng(3)
+    shards = [write_dataset(_shard(i, w, rng), tmp_path / f"shard_{i:03d}.nc") for i, w in enumerate((100.0, 220.0))]
+    return gather(shards, tmp_path / "map_rayleigh.nc") and tmp_path / "map_rayleigh.nc"
+
+
+def test_a_dynamic_map_writes_back_what_the_gather_step_wrote(gathered, tmp_path):
+    params = load_model()
+    the_map = results.DynamicMap.read(gathered, params)
+    assert the_map.damping == "rayleigh" and the_map.wob.tolist() == [100.0, 220.0]
+    copy = the_map.write(tmp_path / "copy.nc")
+    a, b = read_dataset(gathered), read_dataset(copy)
+    xr.testing.assert_identical(a, b)
+    assert dataset_digest(a) == dataset_digest(b) == a.attrs["content_sha256"] == b.attrs["content_sha256"]
+
+
+def _pmap(path: Path, rng) -> Path:
+    """A probability map of 2 x 2 points and 4 runs, one run diverged."""
+    shape, runs = (1, 2, 2), (1, 2, 2, 4)
+    gone = np.zeros(runs, np.int8)
+    gone[0, 1, 0, 2] = 1
+    sample = {f"sample_{k}": np.where(gone == 1, -1, rng.integers(0, 2, runs)).astype(np.int8)
+              for k in ("severe", "backward_whirl", "contact")}
+    valid = (1 - gone).sum(-1)
+    counts = {f"{q}_count": (sample[f"sample_{k}"] == 1).sum(-1) for q, k in (("severe", "severe"),
+                                                                             ("backward", "backward_whirl"),
+                                                                             ("contact", "contact"))}
+    data = {**{k: (("damping", "wob", "rpm", "sample"), v) for k, v in {**sample, "sample_diverged": gone}.items()},
+            **{k: (("damping", "wob", "rpm"), v) for k, v in counts.items()},
+            "valid_count": (("damping", "wob", "rpm"), valid),
+            "p_severe": (("damping", "wob", "rpm"), counts["severe_count"] / valid),
+            "p_backward": (("damping", "wob", "rpm"), counts["backward_count"] / valid),
+            "p_severe_low": (("damping", "wob", "rpm"), rng.random(shape) * 0.1),
+            "p_severe_high": (("damping", "wob", "rpm"), 0.9 + rng.random(shape) * 0.1)}
+    ds = xr.Dataset(data, coords={"damping": ["adapted"], "wob": [100.0, 220.0], "rpm": [40.0, 80.0]})
+    return write_dataset(ds, path)
+
+
+def test_the_claims_read_the_same_arrays_through_the_kinds(gathered, tmp_path):
+    """The package's source gives the claims the arrays the claims' own reader gives (NaN where a run diverged)."""
+    params = load_model()
+    files = {"map_rayleigh": gathered, "pmap_adapted": _pmap(tmp_path / "pmap_adapted.nc", np.random.default_rng(5))}
+    ours, theirs = results.ResultFiles(params, files), claims.ResultFiles(params, files)
+    for got, want in ((ours.map_fields("rayleigh"), theirs.map_fields("rayleigh")),
+                      (ours.pmap_fields("adapted"), theirs.pmap_fields("adapted"))):
+        assert type(got) is type(want)
+        for name in type(want).__dataclass_fields__ if hasattr(type(want), "__dataclass_fields__") else want._fields:
+            g, w = getattr(got, name), getattr(want, name)
+            assert (g is None) == (w is None), name
+            if w is not None:
+                np.testing.assert_array_equal(g, w, err_msg=name)
+                assert np.asarray(g).dtype == np.asarray(w).dtype, name
+    assert np.isnan(ours.map_fields("rayleigh").severity_index[:, 1]).all()  # the diverged points
+    assert ours.map_fields("polynomial") is None and ours.pmap_fields("rayleigh") is None
+
+
+def test_the_report_summaries_of_the_maps(gathered, tmp_path):
+    params = load_model()
+    the_map = results.DynamicMap.read(gathered, params)
+    from drillstring.indicators import map_statistics
+
+    ds = xr.open_dataset(gathered, engine="h5netcdf")
+    want = map_statistics(ds.wob.values, ds.rpm.values,
+                          **{k: ds[k].values[0].astype(int) for k in ("severe", "backward_whirl", "contact", "diverged")})
+    assert the_map.report_summary() == results.grid_maps.no_nan(want)
+    pmap = results.ProbabilityMap.read(_pmap(tmp_path / "p.nc", np.random.default_rng(1)), params)
+    summary = pmap.report_summary()
+    assert summary["points"] == 4 and summary["samples"] == 4
+
+
+# ---------------------------------------------------------------- the claims' sources
+
+def _source_calls() -> set[str]:
+    """Every attribute the claims' evaluator and quantities take from a source (``source.x``, ``src.x``)."""
+    names = set()
+    for module in ("claims.py", "claim_quantities.py"):
+        for node in ast.walk(ast.parse((PACKAGE / module).read_text())):
+            if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in ("source", "src"):
+                names.add(node.attr)
+    return names
+
+
+def test_the_protocol_names_everything_the_claims_read_from_a_source():
+    members = {n for n in vars(results.ClaimsSource) if not n.startswith("_")} | set(results.ClaimsSource.__annotations__)
+    assert _source_calls() == members, (sorted(_source_calls() - members), sorted(members - _source_calls()))
+
+
+def test_every_source_implements_the_protocol():
+    params = load_model()
+    for source in (results.ResultFiles(params, {}), claims.ResultFiles(params, {}),
+                   claims.CandidateRun(params, {"points": {}, "map_wob": [], "map_rpm": []})):
+        assert isinstance(source, results.ClaimsSource), type(source)
+    assert not isinstance(object(), results.ClaimsSource)
