@@ -7,21 +7,25 @@
 # Simulation rules write stamped result files under results/<size>/; the figure rule runs one
 # notebook per figure (notebooks/<figure>.py, or the family notebook notebooks/<family>.py that
 # draws several figures of one kind, one member each) and writes the figure and the numbers behind
-# it to figures/<size>/.  The Snakefile owns every path: FIGURES below declares, per figure and by
+# it to figures/<size>/.  The workflow owns every path: FIGURES (rules/setup.smk) declares, per figure and by
 # role, exactly the result files its notebook reads, and the rule hands them to the notebook in its
 # job (DRILLSTRING_JOB, drillstring.figures).  A rule reruns when its inputs change: the values of the
 # model file (its parameter hash, a param; the file itself is an ancient input), the library modules it
 # runs (drillstring.provenance.code_files follows the imports), its notebook, or the sizes, hashes and the
 # job passed as params.
 #
-# This file holds the configuration (size, model, grids), the MEM_MB table, what each figure reads
-# and the targets; the rules live in rules/*.smk by chapter:
+# This file holds the configuration (size, model, profile), the MEM_MB table, the local rules and the two
+# targets; the rest is included:
+#   rules/common.smk          helpers (_stop, _rel, the figure jobs, the result paths of drillstring.results)
+#   rules/setup.smk           the run's plan: grids, studies, cases, modes, what each figure and the report read
 #   rules/simulations.smk     modal analysis, linear model, time histories (Secs. 5.1-5.3.2)
 #   rules/maps.smk            dynamic maps, shards and gather (Sec. 5.3.3)
 #   rules/stochastic.smk      random damping: dispersion, FRF bands, probability maps (Sec. 5.4)
 #   rules/identification.smk  the identification of the open stabilizer values
-#   rules/figures.smk         the figure notebooks, the tables and the identification figure
+#   rules/duration.smk        the identification of the run duration
+#   rules/figures.smk         the figure notebooks (the identification figure among them) and the tables
 #   rules/report.smk          the reproduction report, the browsable site, the README thumbnails
+#   rules/mechanisms.smk      the locked-torsion classification of the Rayleigh map's contact
 #
 # `snakemake --lint`: every rule is linted clean except "Specify a conda environment or container
 # for each rule".  That one is deliberate: the software is the pinned virtual environment of
@@ -47,25 +51,21 @@ from drillstring.provenance import code_files  # noqa: E402
 # The helpers (_stop, _rel, the figure jobs): defined before the configuration below uses them.
 include: "rules/common.smk"
 
-# The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key
-# `profile` still works, with a warning: it reads like Snakemake's own --profile option.
-_CONFIG_KEYS = ("size", "model", "profile")  # profile: the deprecated spelling of size
+# The workflow size: --config size=<name> (a file config/profiles/<name>.yaml).  The former key `profile` is
+# refused with a hint: it reads like Snakemake's own --profile option, which is another thing.
+_CONFIG_KEYS = ("size", "model")
+if "profile" in config:
+    _stop(f"--config profile={config['profile']}: the key is size (profile reads like Snakemake's own --profile "
+          f"option); use --config size={config['profile']}")
 _unknown = sorted(set(config) - set(_CONFIG_KEYS))
 if _unknown:
     _stop(f"--config {' '.join(f'{k}={config[k]}' for k in _unknown)}: unknown key(s) {_unknown}; the workflow reads "
           f"size=<name of config/profiles/*.yaml> and model=<model file>")
-for _k in ("size", "model", "profile"):
+for _k in _CONFIG_KEYS:
     if _k in config and (config[_k] is None or str(config[_k]).strip() == ""):
         _stop(f"--config {_k}=: empty; give a value ({'a size of config/profiles/' if _k != 'model' else 'a model file'})")
 _key = "size"
-if "profile" in config:
-    if "size" in config:
-        _stop(f"--config profile={config['profile']} size={config['size']}: give only size (profile is its "
-              f"deprecated spelling)")
-    _key = "profile"
-    print(f"warning: --config profile={config['profile']} is deprecated (it is not Snakemake's --profile); "
-          f"use --config size=<name>", file=sys.stderr)
-SIZE = str(config.get("size", config.get("profile", "paper")))
+SIZE = str(config.get("size", "paper"))
 if not re.fullmatch(r"[a-z][a-z0-9_]*", SIZE):
     _stop(f"--config {_key}={SIZE!r}: must be the name of a file in config/profiles/ (lowercase letters, "
           f"digits, _), not a path; results land in results/<size>/")
@@ -140,144 +140,6 @@ MEM_MB = {
 }
 BENCH = f"{RUN.logs}/benchmarks"
 
-import yaml  # noqa: E402
-
-from drillstring.identification import candidates as _candidates  # noqa: E402
-from drillstring.damping import MODELS as DAMPING_MODELS  # noqa: E402  (the lateral laws' names)
-from drillstring.maps import grid as _map_grid, pgrid as _pgrid  # noqa: E402
-
-from drillstring.sensitivity import study as _sensitivity_study  # noqa: E402
-
-STUDY = "config/identification.yaml"
-SENSITIVITY = "config/sensitivity.yaml"
-try:  # what the profile selects of the grids and studies: a bad entry is one line, like the model's
-    MAP_GRID = _map_grid(PROFILE)
-    P_GRID = _pgrid(PROFILE)
-    # the identification study of this checkout (not of whichever checkout the package was installed from)
-    ID_CANDIDATES = list(_candidates(MODEL, PROFILE, path=ROOT / STUDY))
-    SENS_CANDIDATES = list(_sensitivity_study(ROOT / SENSITIVITY)["candidates"])
-except ConfigError as exc:
-    _stop(f"{PROFILE_FILE}: " + " | ".join(line.strip() for line in str(exc).splitlines()))
-# The claims registry: the cases, the claims and their rules (drillstring.claims).  The simulation
-# rules take only its drilling cases (and which of them the stabilizer study scores) as params, so a
-# change of a claim's rule reruns the verdicts (ranking, figures, report), not the simulations.
-CLAIMS_FILE = "config/claims.yaml"
-from drillstring.claims import cases as _claims_cases  # noqa: E402
-from drillstring.identification import identification_claims as _identification_claims  # noqa: E402
-
-from drillstring.config import load_case_groups as _case_groups  # noqa: E402
-
-CLAIMED_CASES = {"cases": {k: list(v) for k, v in _claims_cases(ROOT / CLAIMS_FILE).items()},
-                 "groups": _case_groups(ROOT / CLAIMS_FILE),
-                 "identification": _identification_claims(ROOT / CLAIMS_FILE)}
-
-# The modes of each (mesh, W_ob) are solved once, by the rule modes, and read by every job, figure
-# and the manuscript that builds that string (drillstring.modal.ModeStore checks each file against
-# the string it is read for). What each reader needs:
-from drillstring.workflow import CASE_GROUPS as _CASE_GROUPS, CASES as _CASES  # noqa: E402
-
-SIM_MESH = PROFILE["mesh.simulation"]
-WOB_REF = float(PROFILE["wob_reference"])
-_CONVERGENCE_MESHES = list(dict.fromkeys([*PROFILE["mesh.convergence"], PROFILE["mesh.mac_reference"]]))
-MODES = {
-    "convergence": [f for m in _CONVERGENCE_MESHES for f in modes_files(m, [WOB_REF])],
-    "reference": modes_files(SIM_MESH, [WOB_REF]),
-    "cases": modes_files(SIM_MESH, [wob for wob, _ in _CASES.values()]),
-    "case": lambda wc: modes_files(SIM_MESH, [_CASES[wc.case][0]]),
-    "map_shard": lambda wc: modes_files(SIM_MESH, MAP_GRID.shard_wobs(int(wc.shard))),
-    "probability_shard": lambda wc: modes_files(SIM_MESH, P_GRID.shard_wobs(int(wc.shard))),
-}
-
-# What each notebook shows (number, chapter, caption) and, for a family figure, its family,
-# member and prose: notebooks/index.yaml.
-NOTEBOOK_INDEX = yaml.safe_load((ROOT / "notebooks" / "index.yaml").read_text())
-# The README shows small copies of the paper run's key figures (docs/figures/, committed).
-README_FIGURES = (
-    [f"docs/figures/{name}.png" for name in NOTEBOOK_INDEX["readme"]] if SIZE == "paper" and DEFAULT_MODEL else []
-)
-
-
-# ---------------------------------------------------------------- what each figure reads
-# figure -> {role: result file}: exactly the files its notebook reads (ctx.input(role)).  A
-# single-figure notebook's inputs are listed here; a family figure's follow from its member
-# (notebooks/index.yaml) by FAMILY_INPUTS.
-FIGURES = {
-    "fig_3_4_bit_torque": {},
-    "fig_3_5_friction": {},
-    "fig_5_1_eccentricity": {},
-    "fig_a_2_axial_force": {},
-    "fig_4_1_damping_fits": results_of("linear_model"),
-    "fig_5_10_damping_ratios": results_of("linear_model"),
-    "fig_5_2_natural_frequencies": results_of("modal_convergence", "linear_model"),
-    "fig_5_4_mac": {**results_of("modal_convergence"), **modes_roles(MODES["convergence"])},
-    "fig_5_8_bit_speed_cases": results_of("reduced"),
-    "fig_5_9_whirl_cases": {**results_of("reduced"),
-                            **modes_roles(modes_files(SIM_MESH, [_CASES[c][0] for c in _CASE_GROUPS["whirl_spectra"]]))},
-    "fig_5_17_dispersion_error": results_of("dispersion"),
-    "fig_5_18_dispersion_ratios": results_of("dispersion"),
-    "fig_mc_convergence": results_of(*(f"pmap_{d}" for d in P_GRID.damping)),
-    "torque_budget": results_of("torque_budget", "sensitivity"),
-    "mechanisms": results_of("mechanisms", "map_rayleigh"),
-}
-FAMILY_INPUTS = {
-    # Figs. 5.14-5.16: the map of the member's law and, for 5.15 and 5.16, the Rayleigh map
-    # and the modes of the lightest and heaviest W_ob of the grid
-    # and the modes of the lightest and heaviest W_ob of the grid; every law's map (map_<law>) for the
-    # claims that compare the laws
-    "map": lambda m: {"map": RUN.path(f"map_{m['damping']}"),
-                      **({"reference": RUN.path(f"map_{m['reference']}")} if m.get("reference") else {}),
-                      **results_of(*(f"map_{d}" for d in MAP_GRID.damping)),
-                      **modes_roles(modes_files(SIM_MESH, sorted({min(MAP_GRID.wob), max(MAP_GRID.wob)})))},
-    # Figs. 5.19-5.21: one file holds the bands of every law
-    "frf_band": lambda m: {**results_of("frf_bands"), **modes_roles(MODES["reference"])},
-    # Figs. 5.22-5.24: the member's map and, for 5.23 and 5.24, the Rayleigh one; every law's probability
-    # map and dynamic map (its linear orbit marks the resonances) for the claims
-    "probability_map": lambda m: {"pmap": RUN.path(f"pmap_{m['damping']}"),
-                                  **({"reference": RUN.path(f"pmap_{m['reference']}")} if m.get("reference") else {}),
-                                  **results_of(*(f"pmap_{d}" for d in P_GRID.damping)),
-                                  **results_of(*(f"map_{d}" for d in P_GRID.damping if d in MAP_GRID.damping))},
-    # Figs. 5.5-5.7: the two full runs of the member's case, not those of the other cases
-    "complete_vs_simplified": lambda m: {k: RUN.path(f"full/{m['case']}_{k}") for k in ("simplified", "complete")},
-    # Figs. D.1-D.3: the two full runs of the case and the reduced runs
-    "full_vs_reduced": lambda m: {**{k: RUN.path(f"full/{m['case']}_{k}") for k in ("complete", "simplified")},
-                                  **results_of("reduced")},
-    # Figs. 5.11-5.13
-    "damping_models": lambda m: {**results_of("reduced"),
-                                 **modes_roles(modes_files(SIM_MESH, [_CASES[m["case"]][0]]))},
-}
-
-
-for _name, _entry in NOTEBOOK_INDEX.items():
-    if isinstance(_entry, dict) and _entry.get("family") and in_this_size(_entry):
-        FIGURES[_name] = FAMILY_INPUTS[_entry["family"]](_entry["member"])
-
-
-TABLES = ["table_4_1", "table_5_1", "table_5_2"]
-NOTEBOOKS = list(FIGURES) + ["tables", "identification"]
-
-# What the report reads (drillstring.results.REPORT_ROLES): every result file of this size that a claim or a
-# section of the report reads, by role; the rule manuscript passes them all.
-REPORT_INPUTS = {
-    **{role: path for inputs in FIGURES.values() for role, path in inputs.items() if role in _REPORT_ROLES},
-    **{f"full/{Path(path).stem}": path for inputs in FIGURES.values() for path in inputs.values()
-       if path.startswith(f"{RES}/full/")},
-    **results_of("identification", "lever_arm", "torque_budget", "sensitivity"),
-}
-
-# One job per figure: executing its notebook writes the figure, its numbers and the executed
-# notebook.  The rule passes the job in one environment variable (drillstring.figures.context):
-# DRILLSTRING_JOB='{"figure": ..., "member": ..., "inputs": {role: path}, "outputs": ...}',
-# paths relative to the working directory, where the notebook runs (--run-path .), except the
-# profile and model files (absolute).  A failed notebook leaves no temporary notebook behind.
-NB = dict(JOB, env="MPLBACKEND=Agg")
-RUN_NB = (
-    "DRILLSTRING_JOB={params.job} {params.nb[env]} {params.nb[py]} -m jupytext --to ipynb --execute --run-path . "
-    "--output {output.notebook}.tmp.ipynb {input.notebook} > {log} 2>&1 "
-    "&& mv {output.notebook}.tmp.ipynb {output.notebook} "
-    "|| {{ rm -f {output.notebook}.tmp.ipynb; exit 1; }}"
-)
-
-
 # target rules run nothing; gathers, the site and the thumbnails take seconds
 localrules:
     all,
@@ -289,6 +151,12 @@ localrules:
     readme_figures,
 
 
+# The plan of the run: grids, studies, cases, modes, what each figure and the report read.
+include: "rules/setup.smk"
+
+
+# The targets, here because the first rule of the main Snakefile is the default (an included file's is not):
+# all (every figure, table, rendered notebook, the report, the site and the duration study) and figures.
 rule all:
     input:
         f"manuscript/build/{SIZE}/reproduction.pdf",
@@ -299,16 +167,15 @@ rule all:
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
         f"{RES}/duration_study.json",
-        f"{FIG}/identification.png",
 
 
 rule figures:
     input:
-        f"{FIG}/identification.png",
         expand(f"{FIG}/{{fig}}.png", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
 
 
+# The rules, by chapter.
 include: "rules/simulations.smk"
 include: "rules/maps.smk"
 include: "rules/stochastic.smk"

@@ -1,5 +1,5 @@
-# The figure notebooks, the tables and the identification figure.  Included from the Snakefile,
-# which declares what each figure reads (FIGURES); its notebook (notebook_of), the job
+# The figure notebooks (the identification figure among them) and the tables.  Included from the
+# Snakefile; rules/setup.smk declares what each figure reads (FIGURES); its notebook (notebook_of), the job
 # (notebook_job) and the report caption (figure_caption) come from rules/common.smk.
 #
 # One rule draws every figure of the index: its notebook is the figure's own or its family's
@@ -40,45 +40,6 @@ rule figure:
         mem_mb=MEM_MB["figure"],
     log:
         f"logs/{SIZE}/{{fig}}.log",
-    shell:
-        RUN_NB
-
-
-IDENTIFICATION_INPUTS = results_of("identification", "lever_arm")
-
-
-rule identification_figure:
-    input:
-        notebook="notebooks/identification.py",
-        model=MODEL_INPUTS,
-        claims=CLAIMS_FILE,
-        data=list(IDENTIFICATION_INPUTS.values()),
-        code=notebook_code_files("notebooks/identification.py"),
-    output:
-        png=report(
-            f"{FIG}/identification.png",
-            caption="../report/figure.rst",
-            category=NOTEBOOK_INDEX["identification"]["chapter"],
-        ),
-        data=f"{FIG}/identification.json",
-        notebook=f"rendered/{SIZE}/identification.ipynb",
-    params:
-        nb=NB,
-        model_hash=MODEL.hash,
-        profile_hash=PROFILE.hash,
-        job=notebook_job(
-            "identification",
-            IDENTIFICATION_INPUTS,
-            {"png": f"{FIG}/identification.png", "data": f"{FIG}/identification.json"},
-        ),
-        caption=f"**{NOTEBOOK_INDEX['identification']['number']}** {NOTEBOOK_INDEX['identification']['caption']} "
-        "(notebook ``notebooks/identification.py``)",
-    benchmark:
-        f"{BENCH}/figure/identification.tsv"
-    resources:
-        mem_mb=MEM_MB["figure"],
-    log:
-        f"logs/{SIZE}/identification.log",
     shell:
         RUN_NB
 

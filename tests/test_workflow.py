@@ -275,18 +275,19 @@ def test_alternative_model_reaches_the_job_and_its_stamp(tmp_path):
     assert heavy["lateral_hz"][0] > default["lateral_hz"][0]
 
 
-def test_deprecated_profile_key_still_works_and_warns(repo):
+def test_the_former_profile_key_is_refused_with_the_key_to_use(repo):
     proc = _snakemake(repo, "--config", "profile=quick", "-n", "results/quick/linear_model.json")
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0 and "--config profile=quick is deprecated" in out and "use --config size=<name>" in out
+    errors = [line for line in proc.stderr.splitlines() if "error" in line.lower()]
+    assert proc.returncode == 2 and len(errors) == 1, proc.stderr
+    assert "--config profile=quick: the key is size" in errors[0] and "use --config size=quick" in errors[0]
 
 
 @pytest.mark.parametrize("config, expected", [
     (["size=/some/path.yaml"], "--config size='/some/path.yaml': must be the name of a file in config/profiles/"),
     (["size=Quick"], "--config size='Quick': must be the name of a file in config/profiles/"),
-    (["profile=../x"], "--config profile='../x': must be the name of a file in config/profiles/"),
+    (["size=../x"], "--config size='../x': must be the name of a file in config/profiles/"),
     (["size=nosuch"], "--config size='nosuch': unknown; available sizes are ['full', 'paper', 'quick']"),
-    (["profile=quick", "size=quick"], "--config profile=quick size=quick: give only size"),
+    (["profile=quick", "size=quick"], "--config profile=quick: the key is size"),
     (["model=config"], "parameter file"),
 ])
 def test_a_bad_run_configuration_is_one_line_with_status_2(repo, config, expected):
