@@ -137,6 +137,7 @@ MEM_MB = {
     "lever_arm_comparison": 800,
     "site": 600,
     "modes": 600,
+    "mechanisms": 800,
 }
 BENCH = f"{RUN.logs}/benchmarks"
 

@@ -538,6 +538,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "each part compares two laws, which can order either way"}
+    root_cause: germ_dispersion_small
     statement: >-
       Model 2 shows the effects of model 1 on a larger scale, with more contact-driven severe torsion at low
       speed: against model 1, a higher mean P(backward), more mixed points of P(severe), and a higher mean
@@ -889,6 +890,7 @@ claims:
     section: Sec. 5.4.3
     provenance: dissertation
     discriminates: {value: true, reason: "backward whirl could sit away from the severe zone, as for models 1 and 2 in the text"}
+    root_cause: contact_drains_torsion
     statement: >-
       Model 3's high-probability zone of severe torsion goes with backward whirl: mean P(backward) is higher on
       the points with P(severe) >= 0.5 than on the others.
@@ -1072,7 +1074,9 @@ root_causes:
       A lasting wall contact ends the stick-slip: after the first impact the contact's friction and its
       eccentric arm drain the torsion through the whirl as fast as the structural damping, the bit-rock
       torque stops feeding it, and S falls window after window; the regularised friction is not the
-      term (the contacts slide), and with mu = 0 the unbalance drains it in its place.
+      term (the contacts slide), and with mu = 0 the unbalance drains it in its place. On the maps the severe
+      points are therefore those the wall did not reach: severe torsion and backward whirl exclude each other
+      rather than go together, and the holes the contact cuts into the severe zone break its recession with speed.
     evidence:
       computation: drillstring.torque_budget.energy_balance (drillstring energy --wob 220 --rpm 60), windows before and after the first impact; drillstring.mechanisms (impact_severity, S with the wall minus S without it, at every map point with contact); drillstring.mechanisms.severe_zone_without_wall (the map's severe zone with the runs without the wall put back, notebook mechanisms)
       shows: the work of each torque on the torsion per window, closing on the discrete torsional energy to round-off; the sign of what the wall does to S across the map; whether the severe zone's onset recedes with the speed once the contact's holes are filled
@@ -1134,7 +1138,9 @@ root_causes:
     finding: >-
       Even at delta = 0.5 the random modal damping ratios scatter by a few per cent of their mean (the
       coefficient of variation of the germ for the model's number of modes), so the FRF bands stay narrow: no
-      gap or widening reaches the registry's "visible".
+      gap or widening reaches the registry's "visible". In the Monte Carlo maps the runs of one point differ in
+      S by a few thousandths at the median, so nearly every point is always or never severe whatever the law:
+      no law gains mixed points, and the severe points, set by the torsion that all laws share, are the same.
     evidence:
-      computation: drillstring.stochastic.ratio_dispersion (dispersion.npz summary, predicted_cv against observed_cv) and the FRF bands' relative widths
-      shows: the scatter of the damping ratios that sets the width of every band
+      computation: drillstring.stochastic.ratio_dispersion (dispersion.npz summary, predicted_cv against observed_cv), the FRF bands' relative widths, and the spread of sample_severity_index over the runs of each point of the probability maps with drillstring.probability_analysis.probability_classes
+      shows: the scatter of the damping ratios that sets the width of every band; how far the runs of one map point spread in S, and how many points are mixed, for each law

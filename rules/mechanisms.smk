@@ -14,7 +14,7 @@ rule mechanisms:
     benchmark:
         f"{BENCH}/mechanisms/rayleigh.tsv"
     resources:
-        mem_mb=800,
+        mem_mb=MEM_MB["mechanisms"],
         runtime=120,
     log:
         f"logs/{SIZE}/mechanisms/rayleigh.log",
