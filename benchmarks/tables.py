@@ -22,8 +22,8 @@ from drillstring.prose import fill_blocks, write_filled
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results"
-#: the measured run of README command 1 (machine B) and the rates measured on the same machine
-COMMAND_1 = "workflow_paper_zen3_timespan.json"
+#: the measured run of README command 1 (machine C, 2026-12-24) and the rates of one core (machine B)
+COMMAND_1 = "workflow_paper_zen5.json"
 RATES = "kernel_zen3.json"
 SIMULATIONS = ("map_shard", "probability_shard", "time_history_full")
 
@@ -50,7 +50,7 @@ def _work(name: str) -> dict:
 
 
 def profiles_table() -> str:
-    """The README's three profiles: what each runs and what command 1 cost on machine B (measured for
+    """The README's three profiles: what each runs and what command 1 cost in the run of ``COMMAND_1`` (measured for
     ``paper``; ``full`` projected from the same run's rate per Monte Carlo sample)."""
     run = _load(COMMAND_1)
     fam, info = run["families"], run["run"]
@@ -66,7 +66,8 @@ def profiles_table() -> str:
         f"| `quick` (CI) | {_work('quick')['maps']}; {_work('quick')['mc']}; {_work('quick')['full']} | minutes |",
         f"| `paper` (default) | {paper['maps']}; {paper['mc']}; {paper['full']} | command 1 took "
         f"{_hm(info['wall_s'])} on 2 cores of an {cpu} (machine {machine}, {info['date']}, code {info['code']}; "
-        f"{run['job_wall_s_total'] / 3600:.2f} core-hours) |",
+        f"{run['job_wall_s_total'] / 3600:.2f} core-hours"
+        + ("" if info.get("idle", True) else "; CI ran beside it, so an upper bound") + ") |",
         f"| `full` | {full['maps']}; {full['mc']}; {full['full']} | about {full_core / 3600:.1f} core-hours "
         f"({full_core / 7200:.1f} h on 2 cores) at that run's {per_sample:.2f} s per Monte Carlo run |",
     ]
@@ -101,7 +102,7 @@ def rates_table() -> str:
 
 
 def command_1_table() -> str:
-    """README command 1 on machine B: the run, then time and memory per rule family."""
+    """README command 1 in the run of ``COMMAND_1``: the run, then time and memory per rule family."""
     run = _load(COMMAND_1)
     info, fam = run["run"], run["families"]
     busy = info["proc_stat"]["busy_core_s"] / (info["proc_stat"]["busy_core_s"] + info["proc_stat"]["idle_core_s"])
@@ -110,7 +111,9 @@ def command_1_table() -> str:
         f"{info['what']}: machine {info['machine']}, {info['date']}, code {info['code']} "
         f"(`benchmarks/results/{COMMAND_1}`). {info['jobs']} jobs, exit status {info['exit_status']}, "
         f"{_hm(info['wall_s'])} ({info['wall_s']} s, of which {info['install_s']} s installation); the jobs' times add "
-        f"up to {run['job_wall_s_total']:.0f} s ({sims:.0f} s of simulations), the cores were busy {100 * busy:.1f} % "
+        f"up to {run['job_wall_s_total']:.0f} s ({sims:.0f} s of simulations)"
+        + (f", their CPU times to {run['job_cpu_s_total']:.0f} s" if "job_cpu_s_total" in run else "")
+        + f", the cores were busy {100 * busy:.1f} % "
         f"of the time, and Snakemake itself used {max(info['snakemake_process_cpu_s']['at_elapsed_s'].values())} s "
         "of CPU.",
         "",

@@ -76,7 +76,7 @@ def test_the_cost_tables_are_what_the_results_give(tmp_path, monkeypatch):
         (results / f.name).write_text(json.dumps(run) if f.name == tables.COMMAND_1 else f.read_text())
     monkeypatch.setattr(tables, "RESULTS", results)
     assert tables.stale_pages() == ["README.md", "docs/performance.md"]
-    assert "2 h 55 min" in tables.profiles_table()
+    assert tables._hm(run["run"]["wall_s"]) in tables.profiles_table()  # the longer run's time, in the table
 
 
 def test_calibrate_prints_the_three_profiles_with_their_cost_here():
