@@ -36,9 +36,9 @@ import json
 
 import matplotlib.pyplot as plt
 import numpy as np
-import xarray as xr
 
 from drillstring import figures, mechanisms
+from drillstring.results import read_dynamic_map
 
 figures.style()
 ctx = figures.context("mechanisms")
@@ -82,10 +82,10 @@ for band, v in impact.items():
 # Root cause `contact_drains_torsion` of the registry.
 
 # %%
-with xr.open_dataset(the_map) as ds:
-    zone = mechanisms.severe_zone_without_wall(ds["wob"].values, ds["rpm"].values,
-                                               ds["severity_index"].sel(damping=data["damping"]).values, points,
-                                               threshold=ctx.params.analysis["severity_threshold"])
+rayleigh_map = read_dynamic_map(ctx, data["damping"], the_map)
+zone = mechanisms.severe_zone_without_wall(rayleigh_map.wob, rayleigh_map.rpm,
+                                           rayleigh_map.dataset["severity_index"].values, points,
+                                           threshold=rayleigh_map.threshold)
 for name in ("with_wall", "without_wall"):
     z = zone[name]
     onset = ", ".join(f"{r} rpm {w:g}" for r, w in z["onset_kN"].items() if w is not None)

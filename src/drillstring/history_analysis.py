@@ -36,7 +36,7 @@ from .damping import MODELS, damping_model
 from .fem import DrillString
 from .provenance import read_npz
 from .regimes import (WHIRL_EXTENT_LEVEL, WHIRL_FLOOR_FACTOR, first_contact_s, rolling_whirl_frequency, severity_index,
-                      whirl_spectrum_windowed)
+                      whirl_extent_windowed, whirl_spectrum_windowed)
 
 __all__ = ["DISSERTATION_DURATION_S", "stride", "spectrum_band", "steady_window", "shown_samples", "Signals", "Run",
            "read_full", "ReducedRuns", "read_reduced", "ObservationPoint", "observation_point", "first_contact_s",
@@ -393,9 +393,9 @@ def whirl_extent_line(t, v, w, bit_speed, start: float, level: float = WHIRL_EXT
                       floor_factor: float = WHIRL_FLOOR_FACTOR) -> dict[str, Any] | None:
     """What sets the extent of the whirl spectrum of one run over ``t >= start``: its outermost line.
 
-    The extent of :func:`drillstring.regimes.whirl_extent_windowed` is the largest |f| whose Hann-windowed whirl
-    amplitude reaches the larger of ``level`` x the peak and ``floor_factor`` x the median.  This returns that
-    outermost bin (``extent_hz``, signed ``extent_line_hz``, its amplitude over the peak ``extent_line_level``),
+    The extent of :func:`drillstring.regimes.whirl_extent_windowed` (read with the same ``level`` and
+    ``floor_factor``) is the largest |f| whose Hann-windowed whirl amplitude reaches the larger of ``level`` x the
+    peak and ``floor_factor`` x the median.  This returns that outermost bin (``extent_hz``, signed ``extent_line_hz``, its amplitude over the peak ``extent_line_level``),
     the dominant whirl line (``whirl_hz``), the largest line of the bit speed's own Hann spectrum
     (``torsional_hz``, the mean removed) and whether the outermost line is a sideband of the whirl at that
     torsional frequency: the nearer of ``whirl_hz -+ torsional_hz`` (``sideband_hz``) within 1.5 frequency bins
@@ -408,13 +408,14 @@ def whirl_extent_line(t, v, w, bit_speed, start: float, level: float = WHIRL_EXT
     if keep.sum() < 16:
         return None
     dt = float(t[1] - t[0])
-    f, amp = whirl_spectrum_windowed(np.asarray(v)[keep], np.asarray(w)[keep], dt)
-    peak = float(amp.max())
-    threshold = max(level * peak, floor_factor * float(np.median(amp)))
-    reach = np.flatnonzero((amp >= threshold) & (peak > 0))
-    if not reach.size:
+    v, w = np.asarray(v)[keep], np.asarray(w)[keep]
+    extent = float(whirl_extent_windowed(v, w, dt, level=level, floor_factor=floor_factor)[0])
+    if not np.isfinite(extent):
         return None
-    outer = reach[np.argmax(np.abs(f[reach]))]
+    f, amp = whirl_spectrum_windowed(v, w, dt)
+    peak = float(amp.max())
+    at_extent = np.flatnonzero(np.isclose(np.abs(f), extent))  # the bins at -extent and +extent
+    outer = at_extent[np.argmax(amp[at_extent])]  # the one that reached the level
     whirl = float(f[np.argmax(amp)])
     b = np.asarray(bit_speed, float)[keep]
     n = b.size
