@@ -97,10 +97,9 @@ MODEL_INPUTS = [ancient(_rel(f)) for f in _model_files]
 DEFAULT_MODEL = MODEL_FILE == "config/model.yaml"
 # Every result file's path comes from the one role -> path table (drillstring.results.PATHS): RUN.path(role)
 # names a file, RUN.pattern(entry) a rule's output with its wildcards.
-from drillstring.results import Layout as _Layout, REPORT_ROLES as _REPORT_ROLES  # noqa: E402
+from drillstring.results import Layout as _Layout, REPORT_ROLES as _REPORT_ROLES, role_of_path as _role_of_path  # noqa: E402
 
 RUN = _Layout(SIZE)
-RES = str(RUN.results)
 FIG = str(RUN.figures)
 PY = sys.executable
 # What every job's shell command needs, passed as params (not read from the Snakefile's globals).
@@ -167,7 +166,7 @@ rule all:
         expand(f"{FIG}/{{fig}}.json", fig=FIGURES),
         expand(f"{FIG}/{{table}}.csv", table=TABLES),
         expand(f"rendered/{SIZE}/{{nb}}.ipynb", nb=NOTEBOOKS),
-        f"{RES}/duration_study.json",
+        RUN.path("duration_study"),
 
 
 rule figures:

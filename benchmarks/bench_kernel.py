@@ -71,7 +71,8 @@ from threadpoolctl import threadpool_limits
 
 from drillstring.config import load_model, load_profile
 from drillstring.fem import DOF_PER_NODE, V, W
-from drillstring.provenance import stamp, write_json
+from drillstring.provenance import stamp
+from drillstring.results.files import write_json
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, random_modal_damping, sample_rng
 from drillstring.integrator import CentralDifference, run_settings, simulate
 from drillstring.projected_forces import RestrictedForces

@@ -26,7 +26,8 @@ import numpy as np
 import scipy.integrate
 
 from drillstring.config import load_model
-from drillstring.provenance import stamp, write_json
+from drillstring.provenance import stamp
+from drillstring.results.files import write_json
 from drillstring.integrator import simulate
 from drillstring.timedomain import TimeDomainModel, rpm_to_rad_s
 

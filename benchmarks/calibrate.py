@@ -42,7 +42,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_kernel import _blas_info, monte_carlo_block, monte_carlo_shared_block, step_loop  # noqa: E402
 
 from drillstring.config import load_model, load_profile  # noqa: E402
-from drillstring.provenance import stamp, write_json  # noqa: E402
+from drillstring.provenance import stamp
+from drillstring.results.files import write_json  # noqa: E402
 from drillstring.timedomain import TimeDomainModel  # noqa: E402
 
 RESULTS = Path(__file__).with_name("results")

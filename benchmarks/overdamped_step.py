@@ -23,7 +23,8 @@ import numpy as np
 
 from drillstring.config import load_model
 from drillstring.damping import MODELS, damping_model
-from drillstring.provenance import stamp, write_json
+from drillstring.provenance import stamp
+from drillstring.results.files import write_json
 from drillstring.integrator import simulate
 from drillstring.timedomain import TimeDomainModel
 

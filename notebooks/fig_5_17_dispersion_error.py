@@ -31,7 +31,7 @@ from scipy import stats
 from drillstring import figures
 from drillstring.damping import MODELS
 from drillstring.plots import DAMPING_LABELS
-from drillstring.provenance import read_npz
+from drillstring.results.files import read_npz
 from drillstring.stochastic import DAMPING_ID, PURPOSE, germ, sample_rng
 
 figures.style()

@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt
 from drillstring import figures
 from drillstring.damping import MODELS
 from drillstring.plots import DAMPING_LABELS
-from drillstring.provenance import read_npz
+from drillstring.results.files import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_18_dispersion_ratios")

@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 
 from drillstring import figures
 from drillstring.fem import mesh_multiplier
-from drillstring.provenance import read_npz
+from drillstring.results.files import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_2_natural_frequencies")

@@ -32,7 +32,7 @@ import matplotlib.pyplot as plt
 from drillstring import figures
 from drillstring.fem import DrillString, mesh_multiplier
 from drillstring.modal import lateral_shapes_at, mac
-from drillstring.provenance import read_npz
+from drillstring.results.files import read_npz
 
 figures.style()
 ctx = figures.context("fig_5_4_mac")

@@ -30,7 +30,7 @@ import numpy as np
 from drillstring import figures
 from drillstring.damping import reference_points
 from drillstring.fem import DrillString, mesh_multiplier
-from drillstring.provenance import write_json
+from drillstring.results.files import write_json
 
 ctx = figures.context("tables")
 params = ctx.params

@@ -1,6 +1,6 @@
 # Helpers of the workflow, included first by the Snakefile (this file defines no jobs; Snakemake's
 # lint wants functions and rules in separate files).  _stop and _rel serve the Snakefile's
-# configuration, which comes after the include; the others read the Snakefile's globals (ROOT, RUN, RES,
+# configuration, which comes after the include; the others read the Snakefile's globals (ROOT, RUN,
 # FIG, SIZE, NOTEBOOK_MODEL, NOTEBOOK_PROFILE, NOTEBOOK_INDEX, MAP_GRID, P_GRID) when called.
 
 import json

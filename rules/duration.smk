@@ -14,7 +14,7 @@ rule duration_candidate:
         model=MODEL_INPUTS,
         code=code("drillstring.duration_study", "drillstring.identification"),
     output:
-        f"{RES}/duration/{{candidate}}.json",
+        RUN.pattern("duration/{candidate}"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,
@@ -43,9 +43,9 @@ rule duration_study:
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,
         code=code("drillstring.duration_study", "drillstring.identification"),
-        runs=expand(f"{RES}/duration/{{candidate}}.json", candidate=DURATION_CANDIDATES),
+        runs=[RUN.path("duration/{candidate}", candidate=c) for c in DURATION_CANDIDATES],
     output:
-        f"{RES}/duration_study.json",
+        RUN.path("duration_study"),
     params:
         job=JOB,
         model_hash=MODEL.hash,

@@ -9,7 +9,7 @@ rule identification_candidate:
         model=MODEL_INPUTS,
         code=code("drillstring.identification"),
     output:
-        f"{RES}/identification/{{candidate}}.json",
+        RUN.pattern("identification/{candidate}"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,
@@ -36,9 +36,9 @@ rule identification:
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
-        runs=expand(f"{RES}/identification/{{candidate}}.json", candidate=ID_CANDIDATES),
+        runs=[RUN.path("identification/{candidate}", candidate=c) for c in ID_CANDIDATES],
     output:
-        f"{RES}/identification.json",
+        RUN.path("identification"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -59,7 +59,7 @@ rule lever_arm_comparison:
         model=MODEL_INPUTS,
         code=code("drillstring.identification"),
     output:
-        f"{RES}/lever_arm.json",
+        RUN.path("lever_arm"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,
@@ -87,7 +87,7 @@ rule sensitivity_candidate:
         claims=CLAIMS_FILE,
         code=code("drillstring.sensitivity", "drillstring.identification", "drillstring.torque_budget"),
     output:
-        f"{RES}/sensitivity/{{candidate}}.json",
+        RUN.pattern("sensitivity/{candidate}"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,
@@ -114,9 +114,9 @@ rule sensitivity:
         model=MODEL_INPUTS,
         claims=CLAIMS_FILE,
         code=code("drillstring.sensitivity", "drillstring.identification"),
-        runs=expand(f"{RES}/sensitivity/{{candidate}}.json", candidate=SENS_CANDIDATES),
+        runs=[RUN.path("sensitivity/{candidate}", candidate=c) for c in SENS_CANDIDATES],
     output:
-        f"{RES}/sensitivity.json",
+        RUN.path("sensitivity"),
     params:
         job=JOB,
         model_hash=MODEL.hash,

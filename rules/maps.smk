@@ -7,7 +7,7 @@ rule map_shard:
         modes=MODES["map_shard"],
         code=code("drillstring.maps"),
     output:
-        ensure(f"{RES}/maps/{{damping}}/shard_{{shard}}.nc", non_empty=True),
+        ensure(RUN.pattern("map_shard/{damping}/{shard}"), non_empty=True),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -30,12 +30,13 @@ rule map_shard:
 
 rule map_gather:
     input:
-        shards=lambda wc: [f"{RES}/maps/{wc.damping}/shard_{i:03d}.nc" for i in range(MAP_GRID.n_shards)],
+        shards=lambda wc: [RUN.path("map_shard/{damping}/{shard}", damping=wc.damping, shard=f"{i:03d}")
+                           for i in range(MAP_GRID.n_shards)],
         code=code("drillstring.maps"),
     # update: Snakemake keeps the map until the job has read and verified every shard, and restores it
     # when the job fails (a damaged shard); the failure names the shard and how to rebuild it
     output:
-        update(f"{RES}/maps/map_{{damping}}.nc"),
+        update(RUN.pattern("map_{damping}")),
     params:
         job=JOB,
     wildcard_constraints:

@@ -3,10 +3,10 @@
 rule mechanisms:
     input:
         model=MODEL_INPUTS,
-        the_map=f"{RES}/maps/map_rayleigh.nc",
+        the_map=RUN.path("map_rayleigh"),
         code=code_files("drillstring.cli", "drillstring.mechanisms", toplevel_only=("drillstring.cli",)),
     output:
-        f"{RES}/mechanisms/mechanisms_rayleigh.json",
+        RUN.path("mechanisms"),
     params:
         job=JOB,
         model_hash=MODEL.hash,

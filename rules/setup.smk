@@ -125,8 +125,8 @@ NOTEBOOKS = list(FIGURES) + ["tables"]
 # section of the report reads, by role; the rule manuscript passes them all.
 REPORT_INPUTS = {
     **{role: path for inputs in FIGURES.values() for role, path in inputs.items() if role in _REPORT_ROLES},
-    **{f"full/{Path(path).stem}": path for inputs in FIGURES.values() for path in inputs.values()
-       if path.startswith(f"{RES}/full/")},
+    **{role: path for inputs in FIGURES.values() for path in inputs.values()
+       if (role := _role_of_path(path) or "").startswith("full/")},
     **results_of("identification", "lever_arm", "torque_budget", "sensitivity"),
 }
 

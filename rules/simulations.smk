@@ -1,6 +1,6 @@
 # Simulations of Secs. 5.1-5.3.2: the modal analysis of the meshes, the linear model, the
 # reduced-model time histories and the full-model runs (one job per case and model).
-# Included from the Snakefile, which defines RES, JOB, MODEL, PROFILE, MEM_MB, BENCH and code().
+# Included from the Snakefile, which defines RUN (the result paths), JOB, MODEL, PROFILE, MEM_MB, BENCH and code().
 
 # The modes of one (mesh, W_ob), solved once and read by every job, figure and the manuscript
 # that builds that string (MODES in the Snakefile says which files each reads).
@@ -9,7 +9,7 @@ rule modes:
         model=MODEL_INPUTS,
         code=code("drillstring.modal"),
     output:
-        f"{RES}/modes/{{mesh}}_{{wob}}kN.npz",
+        RUN.pattern("modes/{mesh}_{wob}kN"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -34,7 +34,7 @@ rule modal_convergence:
         modes=MODES["convergence"],
         code=code(),
     output:
-        f"{RES}/modal_convergence.npz",
+        RUN.path("modal_convergence"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -57,7 +57,7 @@ rule linear_model:
         modes=MODES["reference"],
         code=code(),
     output:
-        f"{RES}/linear_model.json",
+        RUN.path("linear_model"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -80,7 +80,7 @@ rule time_histories_reduced:
         modes=MODES["cases"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
-        f"{RES}/time_histories_reduced.npz",
+        RUN.path("reduced"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,
@@ -105,7 +105,7 @@ rule torque_budget:
         claims=CLAIMS_FILE,
         code=code("drillstring.torque_budget", "drillstring.claims"),
     output:
-        f"{RES}/torque_budget.json",
+        RUN.path("torque_budget"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -128,7 +128,7 @@ rule time_history_full:
         modes=MODES["case"],
         code=code("drillstring.regimes", "drillstring.timedomain"),
     output:
-        f"{RES}/full/{{case}}_{{model}}.npz",
+        RUN.pattern("full/{case}_{model}"),
     params:
         cases=CLAIMED_CASES,
         job=JOB,

@@ -8,7 +8,7 @@ rule dispersion:
         modes=MODES["reference"],
         code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
-        f"{RES}/dispersion.npz",
+        RUN.path("dispersion"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -30,7 +30,7 @@ rule frf_bands:
         modes=MODES["reference"],
         code=code("drillstring.stochastic", "drillstring.timedomain"),
     output:
-        f"{RES}/frf_bands.npz",
+        RUN.path("frf_bands"),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -53,7 +53,7 @@ rule probability_shard:
         modes=MODES["probability_shard"],
         code=code("drillstring.maps"),
     output:
-        ensure(f"{RES}/probability/{{damping}}/shard_{{shard}}.nc", non_empty=True),
+        ensure(RUN.pattern("pmap_shard/{damping}/{shard}"), non_empty=True),
     params:
         job=JOB,
         model_hash=MODEL.hash,
@@ -76,12 +76,13 @@ rule probability_shard:
 
 rule probability_gather:
     input:
-        shards=lambda wc: [f"{RES}/probability/{wc.damping}/shard_{i:03d}.nc" for i in range(P_GRID.n_shards)],
+        shards=lambda wc: [RUN.path("pmap_shard/{damping}/{shard}", damping=wc.damping, shard=f"{i:03d}")
+                           for i in range(P_GRID.n_shards)],
         code=code("drillstring.maps"),
     # update: Snakemake keeps the map until the job has read and verified every shard, and restores it
     # when the job fails (a damaged shard); the failure names the shard and how to rebuild it
     output:
-        update(f"{RES}/probability/pmap_{{damping}}.nc"),
+        update(RUN.pattern("pmap_{damping}")),
     params:
         job=JOB,
     wildcard_constraints:

@@ -299,7 +299,7 @@ def test_no_claim_number_is_typed_outside_the_registry():
 
 
 def test_report_claim_table_on_a_tiny_results_folder(tmp_path, params):
-    from drillstring.provenance import write_npz
+    from drillstring.results.files import write_npz
     from drillstring.report import claim_table, result_files
 
     (tmp_path / "linear_model.json").write_text(json.dumps({

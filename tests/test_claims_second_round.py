@@ -326,7 +326,7 @@ def test_contact_raises_severity_at_the_same_point(params):
 
 # ------------------------------------------------------------------ Sec. 5.1 and Eq. 5.4
 def test_mesh_convergence_is_read_against_the_finest_mesh(params, tmp_path):
-    from drillstring.provenance import write_npz
+    from drillstring.results.files import write_npz
 
     thr = float(params.analysis["frequency_threshold"])
     ref_t = np.linspace(0.15, 2 * thr, 20)

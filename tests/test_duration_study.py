@@ -124,7 +124,8 @@ def test_the_rank_command_writes_the_table_and_the_pick(tmp_path, params):
     import json
 
     from drillstring.duration_study import main
-    from drillstring.provenance import stamp, write_json
+    from drillstring.provenance import stamp
+    from drillstring.results.files import write_json
 
     inputs = []
     for cid, seconds in candidates().items():

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from drillstring.cli import main
-from drillstring.provenance import ResultFileError, read_dataset, read_npz, write_dataset, write_npz
+from drillstring.results.files import ResultFileError, read_dataset, read_npz, write_dataset, write_npz
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -482,7 +482,7 @@ def test_an_unknown_identification_candidate_stops_the_workflow_in_one_line(tmp_
 def test_a_json_result_carries_a_checksum_verified_on_read(tmp_path):
     """write_json stamps the data's SHA-256; an edited number or a truncated file is refused by read_json and
     by result_stamp (what every figure runs on its inputs), naming the file."""
-    from drillstring.provenance import read_json, write_json
+    from drillstring.results.files import read_json, write_json
     from drillstring.results import result_stamp
 
     path = write_json(tmp_path / "linear_model.json", {"omega_1_rad_s": 0.314, "xi": [0.4, float("nan")],

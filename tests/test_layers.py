@@ -21,7 +21,10 @@ LAYERS = [
     ("outputs", {"report", "manuscript", "site", "checks", "workflow", "cli", "__init__", "__main__",
                  "duration_study"}),
 ]
-IO = {"provenance", "prose"}  # stamps, atomic writes, code files; the prose's placeholders: used by every layer
+# stamps, atomic writes, code files; the prose's placeholders; the result files' table and their checked reading and
+# writing (results/layout.py, results/files.py: modules of the results package addressed by their own name, since
+# every layer writes or reads result files): used by every layer
+IO = {"provenance", "prose", "results.layout", "results.files"}
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
 # packages inside the library (plots/, checks/): each is one module of its layer, whatever its files
 SUBPACKAGES = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
@@ -36,6 +39,16 @@ def _type_checking_only(tree: ast.AST) -> set[int]:
     return guarded
 
 
+def _own_name(dotted: str) -> str:
+    """The layer-table name of a module: ``results.files`` when the table names the package's module itself,
+    else its top-level name (``plots.maps`` -> ``plots``, a package being one module)."""
+    return dotted if dotted in RANK or dotted in IO else dotted.split(".")[0]
+
+
+def _module_of(path: Path, package: Path) -> str:
+    return path.stem if path.parent == package else _own_name(f"{path.parent.name}.{path.stem}")
+
+
 def _imports(path: Path, module: str, run_time_only: bool = False):
     """The package modules ``path`` imports (relative imports, at any depth of the file: inside functions
     too); ``run_time_only`` leaves out the imports under ``if TYPE_CHECKING:``."""
@@ -43,9 +56,9 @@ def _imports(path: Path, module: str, run_time_only: bool = False):
     skip = _type_checking_only(tree) if run_time_only else set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.level and id(node) not in skip:
-            if module in SUBPACKAGES and node.level == 1:
-                continue  # a package (plots/, checks/) importing its own modules
-            target = (node.module or "").split(".")[0]
+            if module.split(".")[0] in SUBPACKAGES and node.level == 1:
+                continue  # a package (plots/, checks/, results/) importing its own modules
+            target = _own_name(node.module or "")
             yield from ([target] if target else [a.name for a in node.names])
 
 
@@ -58,7 +71,7 @@ def upward_imports(package: Path = PACKAGE, subpackages=SUBPACKAGES) -> list[str
     """Every import of a module of ``package`` from a layer above its own."""
     upward = []
     for path in [*package.glob("*.py"), *(p for sub in sorted(subpackages) for p in package.glob(f"{sub}/*.py"))]:
-        module = path.parent.name if path.parent != package else path.stem
+        module = _module_of(path, package)
         for target in _imports(path, module):
             if target in IO or target not in RANK or module in IO:
                 continue
@@ -91,7 +104,7 @@ def import_graph(package: Path = PACKAGE, subpackages=SUBPACKAGES) -> dict[str, 
     """Module -> the package modules it imports at run time (a package such as plots/ is one module)."""
     graph: dict[str, set[str]] = {}
     for path in [*package.glob("*.py"), *(p for sub in sorted(subpackages) for p in package.glob(f"{sub}/*.py"))]:
-        module = path.parent.name if path.parent != package else path.stem
+        module = _module_of(path, package)
         graph.setdefault(module, set()).update(t for t in _imports(path, module, run_time_only=True) if t != module)
     return graph
 
@@ -173,5 +186,17 @@ def test_a_circle_is_found_inside_a_layer_and_an_annotation_import_is_not_one(tm
 
 def test_the_io_layer_imports_only_the_model_layer():
     for name in IO:
-        for target in _imports(PACKAGE / f"{name}.py", name):
+        for target in _imports(PACKAGE / f"{name.replace('.', '/')}.py", name):
             assert target in IO or RANK.get(target, 0) == 0 or target == "__init__", (name, target)
+
+
+def test_the_result_files_modules_are_io_and_the_rest_of_their_package_is_not(tmp_path):
+    """A package written here: the model layer may read a result file through ``results.files`` (io), not a
+    gathered map through ``results.grid_maps`` (the results layer); the results package's own modules import
+    each other freely."""
+    (tmp_path / "results").mkdir()
+    (tmp_path / "results" / "__init__.py").write_text("")
+    (tmp_path / "results" / "files.py").write_text("from .layout import PATHS\nfrom ..config import ConfigError\n")
+    (tmp_path / "results" / "grid_maps.py").write_text("from .files import read_dataset\nfrom ..map_analysis import f\n")
+    (tmp_path / "fem.py").write_text("from .results.files import read_npz\n\ndef g():\n    from .results.grid_maps import DynamicMap\n")
+    assert upward_imports(tmp_path, {"results"}) == ["fem.py (model) imports results (results)"]

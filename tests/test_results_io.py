@@ -11,7 +11,7 @@ import xarray as xr
 
 from drillstring import results_io as rio
 from drillstring.results import GridMap, check_parameter_hash, result_stamp
-from drillstring.provenance import write_json, write_npz
+from drillstring.results.files import write_json, write_npz
 
 STAMP = {"code_version": "abc1234", "created": "2026-01-01T00:00:00+00:00", "parameter_hash": "made",
          "profile_hash": "p1"}

@@ -19,7 +19,7 @@ import xarray as xr
 
 from drillstring import claims, results
 from drillstring.config import ConfigError, load_model
-from drillstring.provenance import dataset_digest, read_dataset, write_dataset
+from drillstring.results.files import dataset_digest, read_dataset, write_dataset
 from drillstring.results import PATHS, Layout
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -80,10 +80,6 @@ def _strings(path: Path):
             yield node.lineno, node.value
 
 
-# The writers and studies this package does not own yet: their files rerun the simulation rules when they change
-# (drillstring.provenance.code_files), so they still spell their own result paths.
-NOT_YET = {"workflow.py", "cli.py", "duration_study.py", "maps.py", "mechanisms.py", "identification.py",
-           "sensitivity.py", "claims.py", "claim_quantities.py"}
 # A file of the table, its wildcards matching anything: what a spelled result path ends with.
 TABLE = [re.compile(re.sub(r"\\\{\w+\\\}", ".+", re.escape(p)) + "$") for p in PATHS.values()]
 
@@ -95,10 +91,41 @@ def _spelled(path: Path) -> list[str]:
 
 
 def test_no_module_or_notebook_outside_the_package_spells_a_result_path():
-    files = [p for p in PACKAGE.rglob("*.py") if "results" not in p.relative_to(PACKAGE).parts[:1]
-             and p.name not in NOT_YET] + sorted((ROOT / "notebooks").glob("*.py"))
+    files = [p for p in PACKAGE.rglob("*.py") if "results" not in p.relative_to(PACKAGE).parts[:1]] + sorted(
+        (ROOT / "notebooks").glob("*.py"))
     spelled = [hit for f in files for hit in _spelled(f)]
     assert not spelled, spelled
+
+
+def _rule_outputs(text: str) -> dict[str, list[str]]:
+    """Rule -> the roles of the result files its ``output:`` names (``RUN.pattern("...")``, ``RUN.path("...")``)."""
+    outputs = {}
+    for block in re.split(r"\n(?=rule \w+:)", text):
+        m = re.match(r"rule (\w+):", block)
+        out = re.search(r"\n    output:\n(.*?)(?=\n    \w+:|\Z)", block, re.S)
+        if m and out:
+            outputs[m.group(1)] = re.findall(r"RUN\.(?:pattern|path)\(\"([^\"]+)\"", out.group(1))
+    return outputs
+
+
+def test_every_role_is_the_output_of_the_rule_the_table_names():
+    """What a refused file's message names (drillstring.results.files.rebuilt_by) is the rule whose output the
+    file is, read from the rules themselves; and no rule spells a result path but through the table."""
+    text = "\n".join(p.read_text() for p in [ROOT / "Snakefile", *sorted((ROOT / "rules").glob("*.smk"))])
+    made = {results.role_of(role)[0]: rule for rule, roles in _rule_outputs(text).items() for role in roles}
+    assert made == results.RULES
+    assert "{RES}" not in text and not re.search(r"f\"results/", text)
+    assert results.rule_of_path("results/paper/maps/rayleigh/shard_003.nc") == "map_shard"
+    assert results.role_of_path("results/quick/full/c220_40_complete.npz") == "full/c220_40_complete"
+    assert results.rule_of_path("results/quick/identification/bha-k8.json") == "identification_candidate"
+    assert results.rule_of_path("figures/quick/fig_5_2.json") is None
+
+
+def test_a_rule_output_is_read_from_the_rules_text():
+    text = ('rule a:\n    input:\n        RUN.path("linear_model"),\n    output:\n        ensure(RUN.pattern('
+            '"map_shard/{damping}/{shard}"), non_empty=True),\n    log:\n        "x"\n\n\nrule b:\n    output:\n'
+            '        RUN.path("lever_arm"),\n')
+    assert _rule_outputs(text) == {"a": ["map_shard/{damping}/{shard}"], "b": ["lever_arm"]}
 
 
 def test_a_spelled_result_path_is_found(tmp_path, monkeypatch):
@@ -226,3 +253,53 @@ def test_every_source_implements_the_protocol():
                    claims.CandidateRun(params, {"points": {}, "map_wob": [], "map_rpm": []})):
         assert isinstance(source, results.ClaimsSource), type(source)
     assert not isinstance(object(), results.ClaimsSource)
+
+
+def test_a_source_deriving_from_the_protocol_answers_none_for_what_it_does_not_hold():
+    """The stabilizer study's run defines only the ensembles and the Rayleigh map; the protocol's bodies answer
+    the rest (None, no full runs), and a claim on a result it does not hold is "not computed"."""
+    params = load_model()
+    run = claims.CandidateRun(params, {"points": {}, "map_wob": [], "map_rpm": [], "ensembles": {}})
+    assert {n for n in vars(claims.CandidateRun) if not n.startswith("_")} == {"members", "map_fields"}
+    assert run.linear_model() is None and run.frf() is None and run.full_runs() == []
+    assert run.pmap_fields("rayleigh") is None and run.map_fields("adapted") is None
+    verdict = claims.evaluate(run, ids=["mac_mesh_4n"])["mac_mesh_4n"]
+    assert verdict.verdict == "not computed", verdict
+
+
+# ---------------------------------------------------------------- what the writers load
+
+READERS = {"src/drillstring/results/grid_maps.py", "src/drillstring/results/sources.py",
+           "src/drillstring/results/stamps.py"}
+
+
+def test_the_simulation_writers_depend_on_the_files_module_not_on_the_readers():
+    """The modules a simulation rule runs (drillstring.provenance.code_files, the rule's inputs) take the result
+    files' module and the table from this package and not its readers: editing a reader reruns figures, not
+    simulations.  A module importing a reader's name from the package (``from .results import ResultFiles``)
+    depends on it.  The same is checked at run time: importing the map writer loads no reader."""
+    import subprocess
+    import sys
+
+    from drillstring.provenance import code_files
+
+    simulation = set(code_files("drillstring.maps", "drillstring.workflow"))
+    assert {"src/drillstring/results/files.py", "src/drillstring/results/layout.py"} <= simulation
+    assert not simulation & READERS, sorted(simulation & READERS)
+    assert READERS <= set(code_files("drillstring.figures"))
+    loaded = subprocess.run([sys.executable, "-c", "import sys, drillstring.maps, drillstring.workflow; print("
+                             "sorted(m for m in sys.modules if m.startswith('drillstring.results')))"],
+                            capture_output=True, text=True, check=True).stdout
+    assert eval(loaded) == ["drillstring.results", "drillstring.results.files", "drillstring.results.layout"]
+
+
+def test_a_lazy_name_of_the_package_loads_its_module():
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", "import sys, drillstring.results as r; a = 'drillstring.results.sources'"
+                          " in sys.modules; r.ResultFiles; print(a, 'drillstring.results.sources' in sys.modules)"],
+                         capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "True"]
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        results.nothing  # noqa: B018

@@ -20,7 +20,7 @@ import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -542,7 +542,63 @@ def _signals(a, key: str, regime: dict, meta: dict) -> RunSignals:
                       a[f"{key}/radial_ratio_max"], dict(regime), dict(meta))
 
 
-class ResultFiles:
+@runtime_checkable
+class ClaimsSource(Protocol):
+    """The results a claim is judged on (:func:`evaluate`); every reader returns None (an empty list for
+    :meth:`full_runs`) for a result the source does not hold.
+
+    A source implements the methods it holds results for; one that derives from this class (:class:`ResultFiles`,
+    :class:`CandidateRun`) takes the protocol's bodies for the others: None, and the quantity of
+    :data:`QUANTITIES` for :meth:`quantity`."""
+
+    params: Any  # the model (drillstring.config.ModelParameters): bounds named after parameters
+
+    def members(self, case: str) -> list[dict] | None:
+        """The regime records of the seeded ensemble of drilling case ``case``."""
+
+    def quantity(self, name: str, claim: Mapping) -> Any:
+        """The named quantity (:data:`drillstring.claims.QUANTITIES`) for the part ``claim``."""
+        return QUANTITIES[name](self, claim)
+
+    def linear_model(self) -> dict | None:
+        """The linear model's summary (``linear_model.json``)."""
+
+    def modal_convergence(self) -> dict | None:
+        """Meshes, MAC and natural frequencies of the convergence study."""
+
+    def reduced(self) -> dict | None:
+        """The metadata of the reduced-model time histories."""
+
+    def reduced_run(self, case: str, damping: str):
+        """One reduced-model run (:class:`drillstring.claims.RunSignals`)."""
+
+    def full_runs(self) -> list[dict]:
+        """The metadata of every full-DOF run."""
+        return []
+
+    def full_run(self, case: str, model: str):
+        """One full-DOF run (:class:`drillstring.claims.RunSignals`)."""
+
+    def dispersion(self) -> dict | None:
+        """The dispersion study's summary."""
+
+    def dispersion_arrays(self) -> dict | None:
+        """The dispersion study's arrays."""
+
+    def frf(self) -> dict | None:
+        """The FRF bands of every law."""
+
+    def map_fields(self, damping: str):
+        """The dynamic map of ``damping`` (:class:`drillstring.claim_quantities.MapFields`)."""
+
+    def pmap_fields(self, damping: str):
+        """The probability map of ``damping`` (:class:`drillstring.claim_quantities.ProbabilityFields`)."""
+
+    def mechanisms(self) -> dict | None:
+        """The locked-torsion classification of the Rayleigh map."""
+
+
+class ResultFiles(ClaimsSource):
     """The results of one workflow size, read from the files named in ``files`` (role -> path).
 
     Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their
@@ -563,7 +619,7 @@ class ResultFiles:
 
     def _npz(self, role):
         """(arrays, metadata) of the ``.npz`` file of ``role``, read once for every reader of it; None without it."""
-        from .provenance import read_npz
+        from .results.files import read_npz
 
         key = f"npz/{role}"
         if key not in self._cache:
@@ -669,9 +725,9 @@ class ResultFiles:
         return QUANTITIES[name](self, claim)
 
 
-class CandidateRun:
+class CandidateRun(ClaimsSource):
     """One run of the stabilizer study (:func:`drillstring.identification.run_points`) as a claims source:
-    its ensembles at the claimed cases and its coarse Rayleigh map."""
+    its ensembles at the claimed cases and its coarse Rayleigh map; every other result is the protocol's None."""
 
     def __init__(self, params, run: Mapping):
         self.params, self.run = params, run
@@ -687,42 +743,6 @@ class CandidateRun:
         flag = lambda k: np.array([[-1 if p["diverged"] else int(p[k]) for p in row] for row in pts])  # noqa: E731
         lin = np.array([[p["linear_max_radial_over_clearance"] for p in row] for row in pts])
         return MapFields(wob, rpm, flag("severe"), flag("backward_whirl"), flag("contact"), lin)
-
-    def linear_model(self):
-        return None
-
-    def pmap_fields(self, damping: str):
-        return None
-
-    def frf(self):
-        return None
-
-    def full_runs(self):
-        return []
-
-    def full_run(self, case, model):
-        return None
-
-    def mechanisms(self):
-        return None
-
-    def reduced_run(self, case, damping):
-        return None
-
-    def reduced(self):
-        return None
-
-    def modal_convergence(self):
-        return None
-
-    def dispersion(self):
-        return None
-
-    def dispersion_arrays(self):
-        return None
-
-    def quantity(self, name: str, claim: Mapping):
-        return QUANTITIES[name](self, claim)
 
 
 def print_verdicts(verdicts: Mapping[str, Verdict]) -> None:

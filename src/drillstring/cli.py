@@ -187,7 +187,8 @@ def _mechanisms(args) -> int:
 
     from .config import load_profile
     from .mechanisms import classify, free_runs_from_map
-    from .provenance import stamp, write_json
+    from .provenance import stamp
+    from .results.files import write_json
 
     params = load_model(args.config)
     profile = load_profile(args.profile)
@@ -326,7 +327,7 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--profile", default="paper", help="workflow profile with the grid: quick, paper (default paper)")
     mp.add_argument("--out", default=None,
                     help="map file (default drillstring-out/<profile>/map_<damping>.nc, never the workflow's "
-                         "results/); its shards are computed in <out>.shards/, removed when the map is written")
+                         "result folders); its shards are computed in <out>.shards/, removed when the map is written")
     mp.add_argument("--torsion", choices=list(TORSION_MODES), default="free",
                     help="free (default) or locked: every torsion DOF held at Omega t (see simulate --torsion)")
     mp.add_argument("--config", default=None, help="model parameter file (default config/model.yaml)")

@@ -179,7 +179,8 @@ def summary(run: dict) -> dict:
 
 
 def main(argv=None) -> int:
-    from .provenance import atomic_path, stamp, write_json
+    from .provenance import atomic_path, stamp
+    from .results.files import write_json
 
     ap = OneLineParser(prog="drillstring.duration_study",
                        description="Identify the run duration (config/duration_study.yaml).")

@@ -72,7 +72,8 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from .config import ModelParameters, Profile, load_model, load_profile
-from .provenance import ROOT, atomic_path, save_figure, stamp, write_json
+from .provenance import ROOT, atomic_path, save_figure, stamp
+from .results.files import write_json
 from .results import Layout, ResultFiles, check_parameter_hash, filename, resolve, result_stamp, step_of
 
 __all__ = ["SINGLE", "DOUBLE", "TALL", "DPI", "JOB_VARIABLE", "JobError", "FigureContext", "context",

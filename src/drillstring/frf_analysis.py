@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from .damping import damping_model
-from .provenance import read_npz
+from .results.files import read_npz
 from .stochastic import FRF_KINDS as KINDS
 from .stochastic import HALF_POWER_POINTS
 

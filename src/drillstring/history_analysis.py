@@ -34,7 +34,7 @@ import numpy as np
 
 from .damping import MODELS, damping_model
 from .fem import DrillString
-from .provenance import read_npz
+from .results.files import read_npz
 from .regimes import (WHIRL_EXTENT_LEVEL, WHIRL_FLOOR_FACTOR, first_contact_s, rolling_whirl_frequency, severity_index,
                       whirl_extent_windowed, whirl_spectrum_windowed)
 

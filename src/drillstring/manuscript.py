@@ -15,7 +15,8 @@ import sys
 from pathlib import Path
 
 from .config import ConfigError, OneLineParser
-from .provenance import atomic_path, write_json
+from .provenance import atomic_path
+from .results.files import write_json
 from .report import add_input_arguments, collect_from_arguments
 
 SOURCE = Path("manuscript") / "main.typ"

@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError, ModelParameters, Profile
-from .provenance import CHECKSUM_ATTR, read_dataset, stamp, write_dataset
+from .provenance import stamp
+from .results.files import CHECKSUM_ATTR, read_dataset, write_dataset
 
 log = logging.getLogger("drillstring.maps")
 
@@ -211,8 +212,8 @@ IDENTITY_KEYS = ("parameter_hash", "profile", "profile_hash", "damping", "n_shar
 def gather(shard_files, out: Path | None = None):
     """Assemble shard files into one map; refuse missing or foreign shards with a clear error.
 
-    Every shard is read and its checksum verified (:func:`drillstring.provenance.read_dataset`) before
-    ``out`` is written: a damaged shard raises :class:`~drillstring.provenance.ResultFileError`, naming it
+    Every shard is read and its checksum verified (:func:`drillstring.results.files.read_dataset`) before
+    ``out`` is written: a damaged shard raises :class:`~drillstring.results.files.ResultFileError`, naming it
     and the rule that rebuilds it, and leaves ``out`` as it was."""
     import xarray as xr
 

@@ -142,7 +142,8 @@ def _identity(string: DrillString) -> dict:
 def save_modes(result: ModalResult, path: str | Path) -> Path:
     """Write every family's frequencies, mass-normalised shapes and DOF to ``path`` (``.npz``, atomic),
     stamped with the parameters, mesh, W_ob and stabilizers they belong to (:func:`load_modes` checks them)."""
-    from .provenance import stamp, write_npz
+    from .provenance import stamp
+    from .results.files import write_npz
 
     arrays = {}
     for f, fm in result.families.items():
@@ -157,7 +158,7 @@ def load_modes(path: str | Path, string: DrillString) -> ModalResult:
     Raises :class:`~drillstring.config.ConfigError` when the file was written for other parameters,
     another mesh, W_ob or stabilizer setting, so stale modes are never used silently.
     """
-    from .provenance import read_npz
+    from .results.files import read_npz
 
     arrays, meta = read_npz(path)
     need = _identity(string)

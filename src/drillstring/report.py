@@ -19,7 +19,8 @@ import numpy as np
 
 from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS
-from .provenance import read_npz, stamp, write_json
+from .provenance import stamp
+from .results.files import read_npz, write_json
 from .results import REPORT_ROLES, ResultFiles, checked_roles, map_band_shares
 from .results import result_files as _result_files
 

@@ -22,7 +22,8 @@ from .config import ConfigError, OneLineParser, load_case_groups, load_cases, lo
 from .damping import MODELS, fit_report, reference_points
 from .fem import DrillString
 from .modal import DEGENERATE_TOLERANCE, lateral_shapes_at, mac_diagonal, mac_subspace_diagonal, modal_analysis
-from .provenance import stamp, write_json, write_npz
+from .provenance import stamp
+from .results.files import write_json, write_npz
 
 log = logging.getLogger("drillstring.workflow")
 
@@ -244,8 +245,8 @@ def torque_budget(params, profile, out: Path, modes=None) -> None:
 
 def _candidate_runs(inputs, params) -> list[dict]:
     """The candidate result files of a study (``--inputs``), each refused unless computed with ``params``
-    (and readable: :func:`drillstring.provenance.read_json` verifies its checksum)."""
-    from .provenance import read_json
+    (and readable: :func:`drillstring.results.files.read_json` verifies its checksum)."""
+    from .results.files import read_json
 
     runs = [read_json(f) for f in inputs]
     for f, r in zip(inputs, runs):

@@ -1,8 +1,10 @@
 """The result files of a run, owned in one place (docs/architecture.md, "Repository layout").
 
-* :mod:`~drillstring.results.layout`: the role -> path table (:data:`PATHS`) and the folders of a run
-  (:class:`Layout`), which the Snakefile, the report, the figures and the site read; no other module spells a
-  path of ``results/``;
+* :mod:`~drillstring.results.layout`: the role -> path table (:data:`PATHS`), the rule that makes each
+  role's file (:data:`RULES`) and the folders of a run (:class:`Layout`), which the Snakefile, the report,
+  the figures and the site read; no other module spells a path of ``results/``;
+* :mod:`~drillstring.results.files`: how each kind of result file is written and read, its content
+  checksum and the refusal of a damaged one (:class:`ResultFileError`, naming the rule that rebuilds it);
 * :mod:`~drillstring.results.grid_maps`: one class per kind of gathered map (:class:`DynamicMap`,
   :class:`ProbabilityMap`) that reads and writes its file and carries what the figures, the report and the
   claims take from it;
@@ -10,18 +12,50 @@
 * :mod:`~drillstring.results.sources`: the :class:`ClaimsSource` protocol of the claims' sources and
   :class:`ResultFiles`, the source of one size's result files.
 
+``layout`` and ``files`` sit with the io layer: the simulation and study modules that write result files
+import them (``from drillstring.results.files import write_dataset``).  The rest reads the analyses above
+them, so this package's names are loaded on first use (PEP 562), and importing ``files`` loads no analysis.
 The analysis of the arrays is below this package, in :mod:`drillstring.map_analysis` and
 :mod:`drillstring.probability_analysis`.
 """
 
-from .grid_maps import (DynamicMap, GridMap, ProbabilityMap, map_band_shares, probability_band_means,
-                        read_dynamic_map, read_probability_map)
-from .layout import (PATHS, REPORT_ROLES, STEPS, Layout, checked_roles, filename, resolve, result_files, role_of,
-                     step_of)
-from .sources import ClaimsSource, ResultFiles
-from .stamps import check_parameter_hash, result_stamp
+from __future__ import annotations
 
-__all__ = ["PATHS", "REPORT_ROLES", "STEPS", "Layout", "checked_roles", "filename", "resolve", "result_files",
-           "role_of", "step_of",
-           "GridMap", "DynamicMap", "ProbabilityMap", "read_dynamic_map", "read_probability_map", "map_band_shares",
-           "probability_band_means", "ClaimsSource", "ResultFiles", "result_stamp", "check_parameter_hash"]
+import importlib
+from typing import TYPE_CHECKING
+
+# name -> the module of this package that defines it
+_HOME = {
+    **dict.fromkeys(("PATHS", "RULES", "REPORT_ROLES", "STEPS", "Layout", "checked_roles", "filename", "resolve",
+                     "result_files", "role_of", "role_of_path", "rule_of_path", "step_of"), "layout"),
+    **dict.fromkeys(("CHECKSUM_ATTR", "ResultFileError", "rebuilt_by", "write_json", "read_json", "json_digest",
+                     "write_npz", "read_npz", "write_dataset", "read_dataset", "dataset_digest"), "files"),
+    **dict.fromkeys(("GridMap", "DynamicMap", "ProbabilityMap", "read_dynamic_map", "read_probability_map",
+                     "map_band_shares", "probability_band_means"), "grid_maps"),
+    **dict.fromkeys(("ClaimsSource", "ResultFiles"), "sources"),
+    **dict.fromkeys(("result_stamp", "check_parameter_hash"), "stamps"),
+}
+__all__ = list(_HOME)
+
+
+def __getattr__(name: str):
+    if name not in _HOME:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_HOME[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_HOME))
+
+
+if TYPE_CHECKING:  # the names for type checkers and editors; at run time __getattr__ loads them
+    from .files import (CHECKSUM_ATTR, ResultFileError, dataset_digest, json_digest, read_dataset, read_json,
+                        read_npz, rebuilt_by, write_dataset, write_json, write_npz)
+    from .grid_maps import (DynamicMap, GridMap, ProbabilityMap, map_band_shares, probability_band_means,
+                            read_dynamic_map, read_probability_map)
+    from .layout import (PATHS, REPORT_ROLES, RULES, STEPS, Layout, checked_roles, filename, resolve, result_files,
+                         role_of, role_of_path, rule_of_path, step_of)
+    from .sources import ClaimsSource, ResultFiles
+    from .stamps import check_parameter_hash, result_stamp

@@ -32,7 +32,7 @@ from ..map_analysis import (FLAGS, SPEED_BANDS, MapIndicators, LateralModes, dyn
                             dynamic_text_map, rolling_ratios, severe_onset, whirl_bin_hz)
 from ..probability_analysis import (interval_checks, probability_classes, probability_map_statistics,
                                     probability_text_map, wilson_half_width)
-from ..provenance import read_dataset, write_dataset
+from .files import read_dataset, write_dataset
 from ..results_io import listed, no_nan
 
 __all__ = ["GridMap", "DynamicMap", "ProbabilityMap", "read_dynamic_map", "read_probability_map",
@@ -66,7 +66,7 @@ class GridMap:
     def load(cls, path: str | Path, damping: str | None = None, profile=None, profile_name: str | None = None,
              advice: str = "") -> xr.Dataset:
         """The law ``damping`` (default the file's only one) of the gathered map ``path``, loaded into memory
-        with its checksum verified (:func:`drillstring.provenance.read_dataset`).
+        with its checksum verified (:func:`drillstring.results.files.read_dataset`).
 
         Warns when the file was made with another :attr:`SECTION` of ``profile`` (a
         :class:`~drillstring.config.Profile`; the other sections may change freely), the warning naming

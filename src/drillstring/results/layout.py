@@ -22,7 +22,7 @@ from pathlib import Path
 from ..config import ConfigError
 from ..damping import MODELS
 
-__all__ = ["PATHS", "STEPS", "REPORT_ROLES", "SUFFIXES", "Layout", "role_of", "filename", "resolve", "step_of",
+__all__ = ["PATHS", "RULES", "STEPS", "rule_of_path", "role_of_path", "REPORT_ROLES", "SUFFIXES", "Layout", "role_of", "filename", "resolve", "step_of",
            "result_files", "checked_roles"]
 
 # Role -> path inside results/<size>/.  {damping} is a lateral damping law (drillstring.damping.MODELS);
@@ -56,6 +56,19 @@ PATHS = {
 # message about a missing one (drillstring.figures); another file is named by its stem.
 STEPS = {"modal_convergence": "modal_convergence", "linear_model": "linear_model", "reduced": "time_histories_reduced",
          "dispersion": "dispersion", "frf_bands": "frf_bands"}
+
+# Role -> the workflow rule (rules/*.smk) whose output it is: the rule a refused file names
+# (drillstring.results.files.rebuilt_by); tests/test_results_package.py checks it against the rules' outputs.
+RULES = {
+    "modes/{mesh}_{wob}kN": "modes", "modal_convergence": "modal_convergence", "linear_model": "linear_model",
+    "reduced": "time_histories_reduced", "torque_budget": "torque_budget", "full/{case}_{model}": "time_history_full",
+    "map_shard/{damping}/{shard}": "map_shard", "map_{damping}": "map_gather", "dispersion": "dispersion",
+    "frf_bands": "frf_bands", "pmap_shard/{damping}/{shard}": "probability_shard",
+    "pmap_{damping}": "probability_gather", "identification/{candidate}": "identification_candidate",
+    "identification": "identification", "lever_arm": "lever_arm_comparison",
+    "sensitivity/{candidate}": "sensitivity_candidate", "sensitivity": "sensitivity",
+    "duration/{candidate}": "duration_candidate", "duration_study": "duration_study", "mechanisms": "mechanisms",
+}
 
 # The roles the report reads (drillstring.report): every result a claim or a section of the report reads;
 # ``full/<case>_<model>`` for the full-DOF runs.
@@ -106,6 +119,24 @@ def resolve(default: str) -> str:
     """A file inside a results folder, given as a path (ending in one of :data:`SUFFIXES`) or as a role
     (:func:`filename`)."""
     return default if Path(default).suffix in SUFFIXES else filename(default)
+
+
+def role_of_path(path: str | Path) -> str | None:
+    """The role whose file ``path`` is, a path that ends in a role's file inside a results folder
+    (``results/paper/full/c220_40_complete.npz`` -> ``full/c220_40_complete``); ``None`` for a file of no role."""
+    text = Path(path).as_posix()
+    for key, pattern in PATHS.items():
+        m = re.search(r"(^|/)" + _regex(pattern).pattern, text)
+        if m:
+            return key.format(**{f: m.group(f) for f in _fields(key)})
+    return None
+
+
+def rule_of_path(path: str | Path) -> str | None:
+    """The workflow rule (:data:`RULES`) that makes the result file ``path`` (:func:`role_of_path`;
+    ``results/paper/maps/rayleigh/shard_003.nc`` -> ``map_shard``); ``None`` for a file of no role."""
+    role = role_of_path(path)
+    return None if role is None else RULES[role_of(role)[0]]
 
 
 def step_of(filename: str | Path) -> str:

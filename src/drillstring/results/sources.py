@@ -1,5 +1,5 @@
-"""What the claims read from a run: the :class:`ClaimsSource` protocol, and :class:`ResultFiles`, the source of
-one workflow size's result files.
+"""What the claims read from a run: the :class:`ClaimsSource` protocol (defined beside the claims, in
+:mod:`drillstring.claims`, and named here), and :class:`ResultFiles`, the source of one workflow size's result files.
 
 :func:`drillstring.claims.evaluate` judges every claim on a *source*; the quantities of
 :mod:`drillstring.claim_quantities` call its methods, each of which returns None for a result the source does
@@ -10,7 +10,7 @@ not hold (the claim is then "not computed").  Three sources implement :class:`Cl
   :class:`~drillstring.results.grid_maps.ProbabilityMap`); what the report, the manuscript and the notebooks judge;
 * :class:`drillstring.claims.ResultFiles`, which it extends (the claims' own reader of the same files);
 * :class:`drillstring.claims.CandidateRun`: one candidate of the stabilizer study, which holds only ensembles and a
-  coarse Rayleigh map and answers None for the rest.
+  coarse Rayleigh map; it derives from the protocol and takes its None for the rest.
 
 ``tests/test_results_package.py`` checks that every method the quantities call is a member of the protocol and
 that the three sources implement it.
@@ -18,64 +18,11 @@ that the three sources implement it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
-
 from .. import claims
+from ..claims import ClaimsSource
 from .grid_maps import DynamicMap, ProbabilityMap
 
 __all__ = ["ClaimsSource", "ResultFiles"]
-
-
-@runtime_checkable
-class ClaimsSource(Protocol):
-    """The results a claim is judged on (:func:`drillstring.claims.evaluate`); every reader returns None (an empty
-    list for :meth:`full_runs`) for a result the source does not hold."""
-
-    params: Any  # the model (drillstring.config.ModelParameters): bounds named after parameters
-
-    def members(self, case: str) -> list[dict] | None:
-        """The regime records of the seeded ensemble of drilling case ``case``."""
-
-    def quantity(self, name: str, claim: Mapping) -> Any:
-        """The named quantity (:data:`drillstring.claims.QUANTITIES`) for the part ``claim``."""
-
-    def linear_model(self) -> dict | None:
-        """The linear model's summary (``linear_model.json``)."""
-
-    def modal_convergence(self) -> dict | None:
-        """Meshes, MAC and natural frequencies of the convergence study."""
-
-    def reduced(self) -> dict | None:
-        """The metadata of the reduced-model time histories."""
-
-    def reduced_run(self, case: str, damping: str):
-        """One reduced-model run (:class:`drillstring.claims.RunSignals`)."""
-
-    def full_runs(self) -> list[dict]:
-        """The metadata of every full-DOF run."""
-
-    def full_run(self, case: str, model: str):
-        """One full-DOF run (:class:`drillstring.claims.RunSignals`)."""
-
-    def dispersion(self) -> dict | None:
-        """The dispersion study's summary."""
-
-    def dispersion_arrays(self) -> dict | None:
-        """The dispersion study's arrays."""
-
-    def frf(self) -> dict | None:
-        """The FRF bands of every law."""
-
-    def map_fields(self, damping: str):
-        """The dynamic map of ``damping`` (:class:`drillstring.claim_quantities.MapFields`)."""
-
-    def pmap_fields(self, damping: str):
-        """The probability map of ``damping`` (:class:`drillstring.claim_quantities.ProbabilityFields`)."""
-
-    def mechanisms(self) -> dict | None:
-        """The locked-torsion classification of the Rayleigh map."""
 
 
 class ResultFiles(claims.ResultFiles):

@@ -10,7 +10,7 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 
-from ..provenance import read_dataset, read_json, read_npz
+from .files import read_dataset, read_json, read_npz
 
 __all__ = ["result_stamp", "check_parameter_hash"]
 
