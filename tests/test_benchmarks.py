@@ -27,7 +27,7 @@ def _run(script: str, *args: str, out: Path) -> dict:
     doc = json.loads(out.read_text())
     parameter_file = doc["metadata"]["parameter_file"]
     assert not Path(parameter_file).is_absolute(), parameter_file
-    return doc  # provenance.write_json: the metadata beside the results, at the top level
+    return doc  # drillstring.results.files.write_json: the metadata beside the results, at the top level
 
 
 def _positive(x) -> bool:

@@ -54,10 +54,13 @@ def _imports(path: Path, module: str, run_time_only: bool = False):
     too); ``run_time_only`` leaves out the imports under ``if TYPE_CHECKING:``."""
     tree = ast.parse(path.read_text())
     skip = _type_checking_only(tree) if run_time_only else set()
+    package = module.split(".")[0] if module.split(".")[0] in SUBPACKAGES else None
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.level and id(node) not in skip:
-            if module.split(".")[0] in SUBPACKAGES and node.level == 1:
-                continue  # a package (plots/, checks/, results/) importing its own modules
+            if package and node.level == 1:  # a package's own module: itself, or one the table names (results.files)
+                names = [node.module] if node.module else [a.name for a in node.names]
+                yield from (_own_name(f"{package}.{n}") for n in names)
+                continue
             target = _own_name(node.module or "")
             yield from ([target] if target else [a.name for a in node.names])
 
@@ -200,3 +203,9 @@ def test_the_result_files_modules_are_io_and_the_rest_of_their_package_is_not(tm
     (tmp_path / "results" / "grid_maps.py").write_text("from .files import read_dataset\nfrom ..map_analysis import f\n")
     (tmp_path / "fem.py").write_text("from .results.files import read_npz\n\ndef g():\n    from .results.grid_maps import DynamicMap\n")
     assert upward_imports(tmp_path, {"results"}) == ["fem.py (model) imports results (results)"]
+    # inside the package: grid_maps -> files is an edge to the io module, and files reaching back to a reader
+    # closes a circle (and is an import of the results layer by the io layer)
+    graph = import_graph(tmp_path, {"results"})
+    assert graph["results"] >= {"results.files", "map_analysis"} and graph["results.files"] == {"results.layout", "config"}
+    (tmp_path / "results" / "files.py").write_text("from .layout import PATHS\n\ndef f():\n    from .grid_maps import g\n")
+    assert import_circles(import_graph(tmp_path, {"results"})) == [["results", "results.files", "results"]]

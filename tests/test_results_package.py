@@ -253,6 +253,16 @@ def test_every_source_implements_the_protocol():
                    claims.CandidateRun(params, {"points": {}, "map_wob": [], "map_rpm": []})):
         assert isinstance(source, results.ClaimsSource), type(source)
     assert not isinstance(object(), results.ClaimsSource)
+    # deriving from the protocol, a source that lost a reader would answer None ("not computed") silently: the
+    # result files' sources define every reader themselves
+    readers = {n for n in vars(claims.ClaimsSource) if not n.startswith("_") and callable(vars(claims.ClaimsSource)[n])}
+    for kind in (claims.ResultFiles, results.ResultFiles):
+        inherited = sorted(n for n in readers if getattr(kind, n) is getattr(claims.ClaimsSource, n))
+        assert inherited == [], (kind, inherited)
+
+
+def test_every_path_of_the_table_has_its_rule():
+    assert set(results.RULES) == set(results.PATHS)
 
 
 def test_a_source_deriving_from_the_protocol_answers_none_for_what_it_does_not_hold():
