@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from drillstring import report
+from drillstring import report, results
 from drillstring.config import ConfigError, load_profile
 
 PACKAGE = Path(report.__file__).resolve().parent
@@ -47,6 +47,21 @@ def test_a_section_appears_exactly_when_its_file_is_given(params, tmp_path):
     without = report.collect(params, load_profile("quick"), {})
     assert with_lm["linear_model"]["dof"] == 10 and "linear_model" not in without
     assert without["maps"] == {} and without["probability_maps"] == {}
+
+
+@pytest.mark.parametrize("role", ["linear_model", "identification", "lever_arm", "torque_budget", "sensitivity",
+                                  "mechanisms"])
+def test_a_json_result_changed_after_writing_is_refused_by_the_report(params, tmp_path, role):
+    """Every JSON result the report prints from is read with its checksum verified: a number edited in place
+    (the file still parses) stops the report in one line naming the file and its rule."""
+    from drillstring.results import ResultFileError, filename
+    from drillstring.results.files import write_json
+
+    path = write_json(tmp_path / "results" / "quick" / filename(role), {"value": 0.154509893249884})
+    path.write_text(path.read_text().replace("0.154509893249884", "0.164509893249884"))
+    with pytest.raises(ResultFileError, match=f"differs from its checksum.*rule {results.RULES[role]} rebuilds it") as err:
+        report.collect(params, load_profile("quick"), {role: path})
+    assert "\n" not in str(err.value)
 
 
 @pytest.mark.parametrize("module", ["report", "manuscript"])

@@ -20,7 +20,7 @@ import numpy as np
 from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS
 from .provenance import stamp
-from .results.files import read_npz, write_json
+from .results.files import read_json, read_npz, write_json
 from .results import REPORT_ROLES, ResultFiles, checked_roles, map_band_shares
 from .results import result_files as _result_files
 
@@ -108,7 +108,7 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
         out["notes"].append({"topic": topic, "ours": ours, "where": where})
 
     if "linear_model" in files:
-        lm = json.loads(files["linear_model"].read_text())
+        lm = read_json(files["linear_model"])
         out["linear_model"] = {k: lm[k] for k in ("dof", "omega_1_rad_s", "modes_below_threshold")}
         out["linear_model"]["torsional_hz"] = lm["torsional_hz"][:6]
         out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
@@ -121,7 +121,7 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
         out["ensemble"] = meta.get("ensemble", {}).get("settings")
 
     if "identification" in files:
-        study = json.loads(files["identification"].read_text())
+        study = read_json(files["identification"])
         top = study["ranking"]
         runs = {r["candidate"]: r for r in study["runs"]}
         best = next(r for r in top if r["candidate"] == study["best"])
@@ -141,7 +141,7 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
              "identification study")
 
     if "lever_arm" in files:
-        la = json.loads(files["lever_arm"].read_text())
+        la = read_json(files["lever_arm"])
         out["lever_arm"] = {arm: {"agrees": sc["agrees"], "in_kind": sc["in_kind"],
                                   **{c: v["ours"] for c, v in sc["claims"].items()}}
                             for arm, sc in la["scores"].items()}
@@ -150,7 +150,7 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
 
     if "torque_budget" in files:
         out["torque_budget"] = {}
-        for case, c in json.loads(files["torque_budget"].read_text())["cases"].items():
+        for case, c in read_json(files["torque_budget"])["cases"].items():
             lin = c["linear"]
             out["torque_budget"][case] = {
                 "wob_kN": c["wob_kN"], "rpm": c["rpm"], "window_s": c["window_s"], "touching_share": c["touching_share"],
@@ -170,10 +170,10 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
              **{f"S_{case}": [v["ensemble_min"], v["ensemble_max"]] for case, v in r["S_ensemble"].items()},
              **{f"contact_mode1_Nm_{case}": b["contact_band_rms_Nm"]["first_torsional_mode"]
                 for case, b in r["budgets"].items()}}
-            for r in json.loads(files["sensitivity"].read_text())["table"]]
+            for r in read_json(files["sensitivity"])["table"]]
 
     if "mechanisms" in files:
-        mech = json.loads(files["mechanisms"].read_text())
+        mech = read_json(files["mechanisms"])
         from .results_io import no_nan
 
         out["mechanisms"] = no_nan({"flagged": mech["counts"]["flagged"], "points": mech["counts"]["points"],

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from .. import claims
 from ..claims import ClaimsSource
+from .files import read_json
 from .grid_maps import DynamicMap, ProbabilityMap
 
 __all__ = ["ClaimsSource", "ResultFiles"]
@@ -27,8 +28,9 @@ __all__ = ["ClaimsSource", "ResultFiles"]
 
 class ResultFiles(claims.ResultFiles):
     """The results of one workflow size, read from the files named in ``files`` (role -> path), each file read
-    once; the maps through their kinds (:class:`DynamicMap`, :class:`ProbabilityMap`), the other files as
-    :class:`drillstring.claims.ResultFiles` reads them.  A role not given reads as missing ("not computed")."""
+    once and its checksum verified; the maps through their kinds (:class:`DynamicMap`, :class:`ProbabilityMap`),
+    the JSON files through :func:`read_json`, the ``.npz`` files as :class:`drillstring.claims.ResultFiles` reads
+    them (:func:`~drillstring.results.files.read_npz`).  A role not given reads as missing ("not computed")."""
 
     def dynamic_map(self, damping: str) -> DynamicMap | None:
         """The :class:`DynamicMap` of role ``map_<damping>``, read once; None without it."""
@@ -44,6 +46,14 @@ class ResultFiles(claims.ResultFiles):
             path = self.files.get(role)
             self._cache[key] = None if path is None else kind.read(path, self.params)
         return self._cache[key]
+
+    def linear_model(self):
+        """The linear model's summary (role ``linear_model``), its checksum verified (:func:`read_json`)."""
+        return self._read("linear_model", read_json)
+
+    def mechanisms(self):
+        """The locked-torsion classification of the Rayleigh map (role ``mechanisms``), its checksum verified."""
+        return self._read("mechanisms", read_json)
 
     def map_fields(self, damping: str):
         """The claims' arrays of the dynamic map of ``damping`` (:meth:`DynamicMap.claim_fields`)."""
