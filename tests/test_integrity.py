@@ -116,8 +116,9 @@ def test_closed_standard_output_is_one_line_with_status_4():
 def test_a_truncated_shard_is_named_with_the_rule_that_rebuilds_it(tmp_path):
     from drillstring.maps import gather
 
-    shard = write_dataset(_small_dataset(), tmp_path / "maps" / "rayleigh" / "shard_000.nc")
-    out = tmp_path / "maps" / "map_rayleigh.nc"
+    run = tmp_path / "results" / "quick"
+    shard = write_dataset(_small_dataset(), run / "maps" / "rayleigh" / "shard_000.nc")
+    out = run / "maps" / "map_rayleigh.nc"
     out.write_bytes(b"the good map of an earlier run")
     shard.write_bytes(shard.read_bytes()[: shard.stat().st_size // 2])
     with pytest.raises(ResultFileError) as err:
@@ -164,7 +165,7 @@ def test_a_content_change_behind_a_valid_netcdf_is_refused(tmp_path):
 
 @pytest.mark.parametrize("damage", ["truncated", "garbage", "pickled", "bare_npy"])
 def test_a_damaged_modes_file_is_one_line_naming_the_rule_modes(tmp_path, damage):
-    path = tmp_path / "modes" / "4n_220kN.npz"
+    path = tmp_path / "results" / "paper" / "modes" / "4n_220kN.npz"
     write_npz(path, metadata={"parameter_hash": "x"}, omega=np.arange(1000.0))
     if damage == "truncated":
         path.write_bytes(path.read_bytes()[:300])

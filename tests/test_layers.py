@@ -34,7 +34,7 @@ def _type_checking_only(tree: ast.AST) -> set[int]:
     """The ids of the import nodes under ``if TYPE_CHECKING:``: annotations, never imported at run time."""
     guarded = set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+        if isinstance(node, ast.If) and ast.unparse(node.test) in ("TYPE_CHECKING", "typing.TYPE_CHECKING"):
             guarded |= {id(n) for stmt in node.body for n in ast.walk(stmt)}
     return guarded
 

@@ -118,7 +118,11 @@ def test_every_role_is_the_output_of_the_rule_the_table_names():
     assert results.rule_of_path("results/paper/maps/rayleigh/shard_003.nc") == "map_shard"
     assert results.role_of_path("results/quick/full/c220_40_complete.npz") == "full/c220_40_complete"
     assert results.rule_of_path("results/quick/identification/bha-k8.json") == "identification_candidate"
-    assert results.rule_of_path("figures/quick/fig_5_2.json") is None
+    # a figure's numbers and the command line's map share a role's file name, not a results folder
+    assert results.rule_of_path("figures/quick/identification.json") is None
+    assert results.rule_of_path("figures/quick/torque_budget.json") is None
+    assert results.rule_of_path("drillstring-out/quick/maps/map_rayleigh.nc") is None
+    assert results.rule_of_path("/data/run/results/paper/torque_budget.json") == "torque_budget"
 
 
 def test_a_rule_output_is_read_from_the_rules_text():

@@ -34,8 +34,14 @@ ROOT = _PACKAGE_DIR.parents[1]
 
 def _type_checking_nodes(tree) -> set[int]:
     """The ids of the nodes under ``if TYPE_CHECKING:`` (imports for annotations, never run)."""
-    return {id(n) for node in ast.walk(tree) if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test)
+    return {id(n) for node in ast.walk(tree) if isinstance(node, ast.If) and _is_type_checking(node.test)
             for stmt in node.body for n in ast.walk(stmt)}
+
+
+def _is_type_checking(test) -> bool:
+    """``TYPE_CHECKING`` or ``typing.TYPE_CHECKING`` itself (not ``not TYPE_CHECKING``, whose body runs)."""
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
 
 
 def _imported(tree, package: str, toplevel_only: bool, run_time_only: bool = False) -> set[str]:

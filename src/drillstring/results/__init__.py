@@ -9,8 +9,8 @@
   :class:`ProbabilityMap`) that reads and writes its file and carries what the figures, the report and the
   claims take from it;
 * :mod:`~drillstring.results.stamps`: the provenance stamp of any result file and the check of its parameters;
-* :mod:`~drillstring.results.sources`: the :class:`ClaimsSource` protocol of the claims' sources and
-  :class:`ResultFiles`, the source of one size's result files.
+* :mod:`~drillstring.results.sources`: :class:`ResultFiles`, the claims' source of one size's result files;
+  :class:`ClaimsSource`, the protocol every source derives from, is :class:`drillstring.claims.ClaimsSource`.
 
 ``layout`` and ``files`` sit with the io layer: the simulation and study modules that write result files
 import them (``from drillstring.results.files import write_dataset``).  The rest reads the analyses above
@@ -32,22 +32,31 @@ _HOME = {
                      "write_npz", "read_npz", "write_dataset", "read_dataset", "dataset_digest"), "files"),
     **dict.fromkeys(("GridMap", "DynamicMap", "ProbabilityMap", "read_dynamic_map", "read_probability_map",
                      "map_band_shares", "probability_band_means"), "grid_maps"),
-    **dict.fromkeys(("ClaimsSource", "ResultFiles"), "sources"),
+    "ResultFiles": "sources",
     **dict.fromkeys(("result_stamp", "check_parameter_hash"), "stamps"),
 }
-__all__ = list(_HOME)
+# the protocol of the claims' sources, defined beside the claims (a layer below): loading it loads no reader
+_ELSEWHERE = {"ClaimsSource": "drillstring.claims"}
+_SUBMODULES = ("layout", "files", "grid_maps", "sources", "stamps")
+__all__ = [*_HOME, *_ELSEWHERE]
 
 
 def __getattr__(name: str):
-    if name not in _HOME:
+    """A name of :data:`__all__`, loaded from its module on first use, or a submodule (``results.grid_maps``)."""
+    if name in _SUBMODULES:
+        return importlib.import_module(f".{name}", __name__)
+    if name in _HOME:
+        value = getattr(importlib.import_module(f".{_HOME[name]}", __name__), name)
+    elif name in _ELSEWHERE:
+        value = getattr(importlib.import_module(_ELSEWHERE[name]), name)
+    else:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_HOME[name]}", __name__), name)
     globals()[name] = value
     return value
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_HOME))
+    return sorted(set(globals()) | set(__all__) | set(_SUBMODULES))
 
 
 if TYPE_CHECKING:  # the names for type checkers and editors; at run time __getattr__ loads them
@@ -57,5 +66,6 @@ if TYPE_CHECKING:  # the names for type checkers and editors; at run time __geta
                             read_dynamic_map, read_probability_map)
     from .layout import (PATHS, REPORT_ROLES, RULES, STEPS, Layout, checked_roles, filename, resolve, result_files,
                          role_of, role_of_path, rule_of_path, step_of)
-    from .sources import ClaimsSource, ResultFiles
+    from ..claims import ClaimsSource
+    from .sources import ResultFiles
     from .stamps import check_parameter_hash, result_stamp

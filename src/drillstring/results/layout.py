@@ -122,11 +122,12 @@ def resolve(default: str) -> str:
 
 
 def role_of_path(path: str | Path) -> str | None:
-    """The role whose file ``path`` is, a path that ends in a role's file inside a results folder
-    (``results/paper/full/c220_40_complete.npz`` -> ``full/c220_40_complete``); ``None`` for a file of no role."""
+    """The role whose file ``path`` is: a path ending in ``results/<size>/`` and a role's file
+    (``results/paper/full/c220_40_complete.npz`` -> ``full/c220_40_complete``); ``None`` for any other file, such
+    as a figure's numbers (``figures/quick/identification.json``) or the command line's output."""
     text = Path(path).as_posix()
     for key, pattern in PATHS.items():
-        m = re.search(r"(^|/)" + _regex(pattern).pattern, text)
+        m = re.search(r"(^|/)results/[^/]+/" + _regex(pattern).pattern, text)
         if m:
             return key.format(**{f: m.group(f) for f in _fields(key)})
     return None

@@ -12,8 +12,9 @@ not hold (the claim is then "not computed").  Three sources implement :class:`Cl
 * :class:`drillstring.claims.CandidateRun`: one candidate of the stabilizer study, which holds only ensembles and a
   coarse Rayleigh map; it derives from the protocol and takes its None for the rest.
 
-``tests/test_results_package.py`` checks that every method the quantities call is a member of the protocol and
-that the three sources implement it.
+``tests/test_results_package.py`` checks that every method the quantities call is a member of the protocol, and
+that the two result-file sources define every reader themselves (deriving from the protocol, a reader they lost
+would answer None silently).
 """
 
 from __future__ import annotations
