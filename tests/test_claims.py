@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from drillstring import claims, load_model
+from drillstring import claims, load_model, results
 from drillstring.claims import AGREES, DIFFERS, KIND_ONLY, NOT_COMPUTED, VOCABULARY
 from drillstring.config import ConfigError, config_dir
 
@@ -218,7 +218,7 @@ def test_contact_off_the_resonances_fails_the_resonance_lines(params):
     assert v.reason.endswith("no result for: most contact points on a resonance")  # no contact point to share
 
 
-class FakeFiles(claims.ResultFiles):
+class FakeFiles(results.ResultFiles):
     """ResultFiles with in-memory contents for the readers of the claims."""
 
     def __init__(self, params, **contents):

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from drillstring import claims, load_model
+from drillstring import claims, load_model, results
 from drillstring.claim_quantities import (EQ_4_23_G, EQ_4_25_PRINTED, MapFields, ProbabilityFields, parting_time,
                                           phase_lag_cycles, stick_slip_period)
 from drillstring.claims import AGREES, DIFFERS, KIND_ONLY, NOT_COMPUTED, RunSignals
@@ -25,7 +25,7 @@ def params():
     return load_model()
 
 
-class FakeFiles(claims.ResultFiles):
+class FakeFiles(results.ResultFiles):
     """ResultFiles with in-memory contents and runs."""
 
     def __init__(self, params, runs=None, **contents):
@@ -336,17 +336,17 @@ def test_mesh_convergence_is_read_against_the_finest_mesh(params, tmp_path):
               "mac/n": np.ones(200), "mac/2n": np.ones(200), "mac/5n": np.ones(200)}
     path = tmp_path / "mc.npz"
     write_npz(path, metadata={"meshes": ["n", "2n", "5n"]}, **arrays)
-    src = claims.ResultFiles(params, {"modal_convergence": path})
+    src = results.ResultFiles(params, {"modal_convergence": path})
     assert verdict(src, "torsional_converged_mesh_n", params).verdict == AGREES
     assert verdict(src, "lateral_converged_mesh_2n", params).verdict == AGREES
     arrays["lateral_hz/n"] = ref_l * 1.002  # mesh n converged already: the text's "only from 2n" fails
     write_npz(path, metadata={"meshes": ["n", "2n", "5n"]}, **arrays)
-    src = claims.ResultFiles(params, {"modal_convergence": path})
+    src = results.ResultFiles(params, {"modal_convergence": path})
     assert verdict(src, "lateral_converged_mesh_2n", params).parts["mesh n not converged"] is False
 
 
 def test_the_whirl_frequency_claims_read_the_case_and_eq_5_4(params):
-    class Members(claims.ResultFiles):
+    class Members(results.ResultFiles):
         def __init__(self, params, members):
             super().__init__(params, {})
             self._members = members

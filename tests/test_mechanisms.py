@@ -68,6 +68,22 @@ def test_a_missing_map_is_one_line(tmp_path):
         free_runs_from_map(tmp_path / "none.nc", load_model())
 
 
+def test_a_map_changed_after_writing_is_refused_by_its_checksum(tmp_path):
+    import xarray as xr
+
+    from drillstring.results import ResultFileError
+    from drillstring.results.files import write_dataset
+
+    path = tmp_path / "results" / "quick" / "maps" / "map_rayleigh.nc"
+    write_dataset(xr.Dataset({"severity_index": (("damping", "wob", "rpm"), [[[0.1, 0.2]]])},
+                             coords={"damping": ["rayleigh"], "wob": [100.0], "rpm": [40.0, 80.0]}), path)
+    ds = xr.open_dataset(path, engine="h5netcdf").load()
+    ds["severity_index"][0, 0, 1] = 0.9  # the stored checksum is kept: the content no longer matches it
+    path.write_bytes(bytes(ds.to_netcdf(engine="h5netcdf")))
+    with pytest.raises(ResultFileError, match="differs from its checksum.*rule map_gather rebuilds it"):
+        free_runs_from_map(path, load_model())
+
+
 def test_severe_zone_without_wall_fills_the_holes_the_contact_makes():
     # a wedge: severe where W_ob >= 100 + 2 * (rpm - 40) kN; the wall drains some of its points (contact, S 0.1)
     wob = np.arange(20.0, 230.0, 10.0)

@@ -1,9 +1,9 @@
 """The package that owns the result files (drillstring.results): the one role -> path table, the maps read and
 written by their kinds, the claims' source protocol, and that no other module spells a path of ``results/``.
 
-The references are the frozen code that still reads or writes the same files by itself: the gather step
-(:func:`drillstring.maps.gather`) for the write side and :class:`drillstring.claims.ResultFiles` for what the
-claims read; both are checked on small maps built here, with diverged points, NaN and per-run arrays.
+The references are independent readings and writings of the same files: the gather step
+(:func:`drillstring.maps.gather`) for the write side and a direct xarray read of the netCDF for what the claims
+read; both are checked on small maps built here, with diverged points, NaN and per-run arrays.
 """
 
 from __future__ import annotations
@@ -202,13 +202,33 @@ def _pmap(path: Path, rng) -> Path:
     return write_dataset(ds, path)
 
 
+def _direct_map_fields(path):
+    """The claims' arrays of a dynamic map read straight from the netCDF with xarray: the reference the kinds are
+    checked against (the claims' former reader of the file)."""
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        gone = d["diverged"].values[0] == 1
+        return claims.MapFields(d.wob.values, d.rpm.values, *(d[k].values[0].astype(int) for k in
+                                ("severe", "backward_whirl", "contact")), d["linear_radial_over_clearance"].values[0],
+                                np.where(gone, np.nan, d["severity_index"].values[0]),
+                                np.where(gone, np.nan, d["whirl_frequency_hz"].values[0]))
+
+
+def _direct_pmap_fields(path):
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        gone = d["sample_diverged"].values[0] == 1
+        flag = lambda k: np.where(gone, np.nan, d[k].values[0].astype(float))  # noqa: E731
+        return claims.ProbabilityFields(d.wob.values, d.rpm.values, d["p_severe"].values[0], d["p_backward"].values[0],
+                                        flag("sample_severe"), flag("sample_backward_whirl"), flag("sample_contact"))
+
+
 def test_the_claims_read_the_same_arrays_through_the_kinds(gathered, tmp_path):
-    """The package's source gives the claims the arrays the claims' own reader gives (NaN where a run diverged)."""
+    """The package's source gives the claims the arrays a direct read of the netCDF gives (NaN where a run
+    diverged)."""
     params = load_model()
     files = {"map_rayleigh": gathered, "pmap_adapted": _pmap(tmp_path / "pmap_adapted.nc", np.random.default_rng(5))}
-    ours, theirs = results.ResultFiles(params, files), claims.ResultFiles(params, files)
-    for got, want in ((ours.map_fields("rayleigh"), theirs.map_fields("rayleigh")),
-                      (ours.pmap_fields("adapted"), theirs.pmap_fields("adapted"))):
+    ours = results.ResultFiles(params, files)
+    for got, want in ((ours.map_fields("rayleigh"), _direct_map_fields(gathered)),
+                      (ours.pmap_fields("adapted"), _direct_pmap_fields(files["pmap_adapted"]))):
         assert type(got) is type(want)
         for name in type(want).__dataclass_fields__ if hasattr(type(want), "__dataclass_fields__") else want._fields:
             g, w = getattr(got, name), getattr(want, name)
@@ -253,16 +273,15 @@ def test_the_protocol_names_everything_the_claims_read_from_a_source():
 
 def test_every_source_implements_the_protocol():
     params = load_model()
-    for source in (results.ResultFiles(params, {}), claims.ResultFiles(params, {}),
-                   claims.CandidateRun(params, {"points": {}, "map_wob": [], "map_rpm": []})):
+    for source in (results.ResultFiles(params, {}), claims.CandidateRun(params, {"points": {}, "map_wob": [],
+                                                                                  "map_rpm": []})):
         assert isinstance(source, results.ClaimsSource), type(source)
     assert not isinstance(object(), results.ClaimsSource)
     # deriving from the protocol, a source that lost a reader would answer None ("not computed") silently: the
-    # result files' sources define every reader themselves
+    # result files' source defines every reader itself (the quantity is the protocol's, the same for every source)
     readers = {n for n in vars(claims.ClaimsSource) if not n.startswith("_") and callable(vars(claims.ClaimsSource)[n])}
-    for kind in (claims.ResultFiles, results.ResultFiles):
-        inherited = sorted(n for n in readers if getattr(kind, n) is getattr(claims.ClaimsSource, n))
-        assert inherited == [], (kind, inherited)
+    inherited = sorted(n for n in readers if getattr(results.ResultFiles, n) is getattr(claims.ClaimsSource, n))
+    assert inherited == ["quantity"], inherited
 
 
 def test_every_path_of_the_table_has_its_rule():

@@ -2,7 +2,7 @@
 
 A quantity is a function ``f(source, claim)`` registered by name in :data:`QUANTITIES`; a claim's
 part names it (``quantity:`` in ``config/claims.yaml``) and its keys select what it reads (a mesh,
-a damping model, a speed band, a dispersion).  The source (:class:`drillstring.claims.ResultFiles`
+a damping model, a speed band, a dispersion).  The source (:class:`drillstring.results.ResultFiles`
 or :class:`drillstring.claims.CandidateRun`) hands over the results: the linear model, the modal
 convergence, the ensembles, the dynamic maps (:class:`MapFields`), the Monte Carlo probability maps
 (:class:`ProbabilityFields`) and the FRF bands.  A quantity returns None where its results are not

@@ -4,8 +4,8 @@
 for it and the rule that makes a verdict of our value.  :func:`evaluate` judges every claim on one
 *source* of results and returns one :class:`Verdict` per claim.  Two sources exist:
 
-* :class:`ResultFiles`: the result files of a workflow size (what the report, the manuscript, the
-  site and the notebooks show);
+* :class:`drillstring.results.ResultFiles`: the result files of a workflow size (what the report, the
+  manuscript, the site and the notebooks show), read by the package that owns them;
 * :class:`CandidateRun`: one candidate of the stabilizer study (``drillstring.identification``),
   scored with the same claim definitions on its own runs.
 
@@ -26,10 +26,9 @@ import numpy as np
 
 from .claim_quantities import QUANTITIES, MapFields, ProbabilityFields, accepted_interval
 from .config import ConfigError, _read, config_dir, load_cases
-from .damping import MODELS as DAMPING_MODELS  # the three lateral laws, in the order of chapter 4
 
 __all__ = ["VOCABULARY", "AGREES", "KIND_ONLY", "DIFFERS", "NOT_COMPUTED", "Verdict", "registry", "cases",
-           "evaluate", "ResultFiles", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value",
+           "evaluate", "CandidateRun", "MapFields", "ProbabilityFields", "QUANTITIES", "text_value",
            "CLASSES", "claim_class", "changes_since", "evaluate_old_rules", "root_cause_tree"]
 
 AGREES, KIND_ONLY, DIFFERS, NOT_COMPUTED = "agrees", "agrees in kind, differs in value", "differs", "not computed"
@@ -537,11 +536,6 @@ class RunSignals:
     meta: dict
 
 
-def _signals(a, key: str, regime: dict, meta: dict) -> RunSignals:
-    return RunSignals(a[f"{key}/t"], np.hypot(a[f"{key}/v_obs"], a[f"{key}/w_obs"]), a[f"{key}/bit_speed"],
-                      a[f"{key}/radial_ratio_max"], dict(regime), dict(meta))
-
-
 @runtime_checkable
 class ClaimsSource(Protocol):
     """The results a claim is judged on (:func:`evaluate`); every reader returns None (an empty list for
@@ -596,133 +590,6 @@ class ClaimsSource(Protocol):
 
     def mechanisms(self) -> dict | None:
         """The locked-torsion classification of the Rayleigh map."""
-
-
-class ResultFiles(ClaimsSource):
-    """The results of one workflow size, read from the files named in ``files`` (role -> path).
-
-    Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their
-    ensembles), ``full/<case>_<model>`` (full-DOF runs), ``dispersion``, ``map_<damping>``, ``pmap_<damping>``
-    (probability maps), ``frf_bands``.  A role not given reads as missing ("not computed").
-    """
-
-    def __init__(self, params, files: Mapping[str, str | Path]):
-        self.params = params
-        self.files = {k: Path(v) for k, v in files.items()}
-        self._cache: dict[str, Any] = {}
-
-    def _read(self, role, reader):
-        if role not in self._cache:
-            path = self.files.get(role)
-            self._cache[role] = reader(path) if path is not None else None
-        return self._cache[role]
-
-    def _npz(self, role):
-        """(arrays, metadata) of the ``.npz`` file of ``role``, read once for every reader of it; None without it."""
-        from .results.files import read_npz
-
-        key = f"npz/{role}"
-        if key not in self._cache:
-            path = self.files.get(role)
-            self._cache[key] = read_npz(path) if path is not None else None
-        return self._cache[key]
-
-    def linear_model(self):
-        import json
-
-        return self._read("linear_model", lambda p: json.loads(p.read_text()))
-
-    def modal_convergence(self):
-        """The meshes, the MAC (per mode and per subspace) and the natural frequencies (``hz``,
-        ``<family>/<mesh>``) of the convergence study."""
-        def read(_):
-            a, meta = self._npz("modal_convergence")
-            meshes = meta["meshes"]
-            return {"meshes": meshes, "mac": {m: a[f"mac/{m}"] for m in meshes},
-                    "mac_subspace": {m: a[f"mac_subspace/{m}"] for m in meshes if f"mac_subspace/{m}" in a},
-                    "hz": {k.replace("_hz/", "/"): a[k] for k in a if "_hz/" in k}}
-        return self._read("modal_convergence", read)
-
-    def reduced(self):
-        return self._read("reduced", lambda _: self._npz("reduced")[1])
-
-    def members(self, case: str):
-        meta = self.reduced()
-        if meta is None:
-            return None
-        return meta.get("ensemble", {}).get("members", {}).get(case)
-
-    def dispersion(self):
-        return self._read("dispersion", lambda _: self._npz("dispersion")[1]["summary"])
-
-    def dispersion_arrays(self):
-        """The dispersion study's arrays (``<law>/xi_det``, ``<law>/<delta>/xi_samples``, ...); None without it."""
-        npz = self._npz("dispersion")
-        return None if npz is None else npz[0]
-
-    def full_runs(self) -> list[dict]:
-        """Metadata of every full-DOF run given (roles ``full/<case>_<model>``)."""
-        return [self._npz(role)[1] for role in sorted(self.files) if role.startswith("full/")]
-
-    def full_run(self, case: str, model: str) -> RunSignals | None:
-        """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
-        npz = self._npz(f"full/{case}_{model}")
-        if npz is None:
-            return None
-        a, meta = npz
-        return _signals(a, f"{case}/{model}", meta["regime"], meta)
-
-    def reduced_run(self, case: str, damping: str) -> RunSignals | None:
-        """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
-        npz = self._npz("reduced")
-        if npz is None:
-            return None
-        a, meta = npz
-        key = f"{case}/{damping}"
-        info = meta.get("cases", {}).get(key)
-        return None if info is None else _signals(a, key, info, meta)
-
-    def mechanisms(self):
-        """The locked-torsion classification of the Rayleigh map (role ``mechanisms``, drillstring.mechanisms)."""
-        import json
-
-        return self._read("mechanisms", lambda p: json.loads(p.read_text()))
-
-    def map_fields(self, damping: str):
-        def read(p):
-            import xarray as xr
-
-            with xr.open_dataset(p, engine="h5netcdf") as d:
-                lin = d["linear_radial_over_clearance"].values[0] if "linear_radial_over_clearance" in d else None
-                S = np.where(d["diverged"].values[0] == 1, np.nan, d["severity_index"].values[0])
-                f = np.where(d["diverged"].values[0] == 1, np.nan, d["whirl_frequency_hz"].values[0])
-                return MapFields(d.wob.values, d.rpm.values, *(d[k].values[0].astype(int) for k in
-                                 ("severe", "backward_whirl", "contact")), lin, S, f)
-        return self._read(f"map_{damping}", read)
-
-    def pmap_fields(self, damping: str):
-        """The Monte Carlo probability map of ``damping`` (role ``pmap_<damping>``)."""
-        def read(p):
-            import xarray as xr
-
-            with xr.open_dataset(p, engine="h5netcdf") as d:
-                gone = d["sample_diverged"].values[0] == 1
-                flag = lambda k: np.where(gone, np.nan, d[k].values[0].astype(float))  # noqa: E731
-                return ProbabilityFields(d.wob.values, d.rpm.values, d["p_severe"].values[0], d["p_backward"].values[0],
-                                         flag("sample_severe"), flag("sample_backward_whirl"), flag("sample_contact"))
-        return self._read(f"pmap_{damping}", read)
-
-    def frf(self):
-        """The FRF bands of every law (role ``frf_bands``): frequencies, laws and (min, max) per law, delta, kind."""
-        def read(_):
-            a, meta = self._npz("frf_bands")
-            models = [m for m in DAMPING_MODELS if f"{m}/deterministic" in a]
-            bands = {k[: -len("/min")]: (a[k], a[k[: -len("/min")] + "/max"]) for k in a if k.endswith("/min")}
-            return {"frequency_hz": a["frequency_hz"], "models": models, "bands": bands, "meta": meta}
-        return self._read("frf_bands", read)
-
-    def quantity(self, name: str, claim: Mapping):
-        return QUANTITIES[name](self, claim)
 
 
 class CandidateRun(ClaimsSource):

@@ -96,13 +96,13 @@ def _regimes(model, rpm, damping: str, duration: float, output_dt: float, torsio
 def free_runs_from_map(path: str | Path, params: ModelParameters, damping: str = "rayleigh") -> dict:
     """The free runs of a dynamic map file (``drillstring map``): ``rows``, ``{wob_kN: {rpm: (S, contact,
     backward, linear ratio, diverged, first contact)}}``, with its ``duration_s``, ``profile`` and grid (``wob``, ``rpm``);
-    refuses a missing file, a map of other parameters or a torsion-locked map."""
-    import xarray as xr
+    refuses a missing file, a damaged one (its checksum, :func:`drillstring.results.files.read_dataset`), a map of
+    other parameters or a torsion-locked map."""
+    from .results.files import read_dataset
 
     if not Path(path).is_file():
         raise ConfigError(f"map = {str(path)!r}: no such file; make it with drillstring map, or leave --map out")
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        ds = ds.load()
+    ds = read_dataset(path)
     if ds.attrs.get("parameter_hash") != params.hash:
         raise ConfigError(f"map = {str(path)!r}: made with parameters {ds.attrs.get('parameter_hash')!r}, not the "
                           f"model's {params.hash!r}; rerun the map or give the model file it was made with")

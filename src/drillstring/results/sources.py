@@ -1,37 +1,131 @@
-"""What the claims read from a run: the :class:`ClaimsSource` protocol (defined beside the claims, in
-:mod:`drillstring.claims`, and named here), and :class:`ResultFiles`, the source of one workflow size's result files.
+"""What the claims read from a run: :class:`ResultFiles`, the source of one workflow size's result files, and the
+:class:`ClaimsSource` protocol every source derives from (defined beside the claims, in :mod:`drillstring.claims`).
 
 :func:`drillstring.claims.evaluate` judges every claim on a *source*; the quantities of
 :mod:`drillstring.claim_quantities` call its methods, each of which returns None for a result the source does
-not hold (the claim is then "not computed").  Three sources implement :class:`ClaimsSource`:
+not hold (the claim is then "not computed").  Two sources implement :class:`ClaimsSource`:
 
 * :class:`ResultFiles` here: the result files of a workflow size, by role (:data:`~drillstring.results.layout.PATHS`),
-  each map read through its kind (:class:`~drillstring.results.grid_maps.DynamicMap`,
-  :class:`~drillstring.results.grid_maps.ProbabilityMap`); what the report, the manuscript and the notebooks judge;
-* :class:`drillstring.claims.ResultFiles`, which it extends (the claims' own reader of the same files);
+  each read once with its checksum verified, the maps through their kinds
+  (:class:`~drillstring.results.grid_maps.DynamicMap`, :class:`~drillstring.results.grid_maps.ProbabilityMap`);
+  what the report, the manuscript and the notebooks judge;
 * :class:`drillstring.claims.CandidateRun`: one candidate of the stabilizer study, which holds only ensembles and a
-  coarse Rayleigh map; it derives from the protocol and takes its None for the rest.
+  coarse Rayleigh map; it takes the protocol's None for the rest.
 
 ``tests/test_results_package.py`` checks that every method the quantities call is a member of the protocol, and
-that the two result-file sources define every reader themselves (deriving from the protocol, a reader they lost
-would answer None silently).
+that :class:`ResultFiles` defines every reader itself (deriving from the protocol, a reader it lost would answer
+None silently).
 """
 
 from __future__ import annotations
 
-from .. import claims
-from ..claims import ClaimsSource
-from .files import read_json
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..claims import ClaimsSource, RunSignals
+from ..damping import MODELS as DAMPING_MODELS
+from .files import read_json, read_npz
 from .grid_maps import DynamicMap, ProbabilityMap
 
 __all__ = ["ClaimsSource", "ResultFiles"]
 
 
-class ResultFiles(claims.ResultFiles):
+def _signals(a, key: str, regime: dict, meta: dict) -> RunSignals:
+    return RunSignals(a[f"{key}/t"], np.hypot(a[f"{key}/v_obs"], a[f"{key}/w_obs"]), a[f"{key}/bit_speed"],
+                      a[f"{key}/radial_ratio_max"], dict(regime), dict(meta))
+
+
+class ResultFiles(ClaimsSource):
     """The results of one workflow size, read from the files named in ``files`` (role -> path), each file read
-    once and its checksum verified; the maps through their kinds (:class:`DynamicMap`, :class:`ProbabilityMap`),
-    the JSON files through :func:`read_json`, the ``.npz`` files as :class:`drillstring.claims.ResultFiles` reads
-    them (:func:`~drillstring.results.files.read_npz`).  A role not given reads as missing ("not computed")."""
+    once and its checksum verified: the maps through their kinds (:class:`DynamicMap`, :class:`ProbabilityMap`),
+    the JSON files through :func:`read_json`, the ``.npz`` files through :func:`read_npz`.  A role not given
+    reads as missing ("not computed").
+
+    Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their ensembles),
+    ``full/<case>_<model>`` (full-DOF runs), ``dispersion``, ``map_<damping>``, ``pmap_<damping>`` (probability
+    maps), ``frf_bands``, ``mechanisms``.
+    """
+
+    def __init__(self, params, files: Mapping[str, str | Path]):
+        self.params = params
+        self.files = {k: Path(v) for k, v in files.items()}
+        self._cache: dict[str, Any] = {}
+
+    def _read(self, role, reader):
+        if role not in self._cache:
+            path = self.files.get(role)
+            self._cache[role] = reader(path) if path is not None else None
+        return self._cache[role]
+
+    def _npz(self, role):
+        """(arrays, metadata) of the ``.npz`` file of ``role``, read once for every reader of it; None without it."""
+        key = f"npz/{role}"
+        if key not in self._cache:
+            path = self.files.get(role)
+            self._cache[key] = read_npz(path) if path is not None else None
+        return self._cache[key]
+
+    def modal_convergence(self):
+        """The meshes, the MAC (per mode and per subspace) and the natural frequencies (``hz``,
+        ``<family>/<mesh>``) of the convergence study."""
+        def read(_):
+            a, meta = self._npz("modal_convergence")
+            meshes = meta["meshes"]
+            return {"meshes": meshes, "mac": {m: a[f"mac/{m}"] for m in meshes},
+                    "mac_subspace": {m: a[f"mac_subspace/{m}"] for m in meshes if f"mac_subspace/{m}" in a},
+                    "hz": {k.replace("_hz/", "/"): a[k] for k in a if "_hz/" in k}}
+        return self._read("modal_convergence", read)
+
+    def reduced(self):
+        return self._read("reduced", lambda _: self._npz("reduced")[1])
+
+    def members(self, case: str):
+        meta = self.reduced()
+        if meta is None:
+            return None
+        return meta.get("ensemble", {}).get("members", {}).get(case)
+
+    def dispersion(self):
+        return self._read("dispersion", lambda _: self._npz("dispersion")[1]["summary"])
+
+    def dispersion_arrays(self):
+        """The dispersion study's arrays (``<law>/xi_det``, ``<law>/<delta>/xi_samples``, ...); None without it."""
+        npz = self._npz("dispersion")
+        return None if npz is None else npz[0]
+
+    def full_runs(self) -> list[dict]:
+        """Metadata of every full-DOF run given (roles ``full/<case>_<model>``)."""
+        return [self._npz(role)[1] for role in sorted(self.files) if role.startswith("full/")]
+
+    def full_run(self, case: str, model: str) -> RunSignals | None:
+        """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
+        npz = self._npz(f"full/{case}_{model}")
+        if npz is None:
+            return None
+        a, meta = npz
+        return _signals(a, f"{case}/{model}", meta["regime"], meta)
+
+    def reduced_run(self, case: str, damping: str) -> RunSignals | None:
+        """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
+        npz = self._npz("reduced")
+        if npz is None:
+            return None
+        a, meta = npz
+        key = f"{case}/{damping}"
+        info = meta.get("cases", {}).get(key)
+        return None if info is None else _signals(a, key, info, meta)
+
+    def frf(self):
+        """The FRF bands of every law (role ``frf_bands``): frequencies, laws and (min, max) per law, delta, kind."""
+        def read(_):
+            a, meta = self._npz("frf_bands")
+            models = [m for m in DAMPING_MODELS if f"{m}/deterministic" in a]
+            bands = {k[: -len("/min")]: (a[k], a[k[: -len("/min")] + "/max"]) for k in a if k.endswith("/min")}
+            return {"frequency_hz": a["frequency_hz"], "models": models, "bands": bands, "meta": meta}
+        return self._read("frf_bands", read)
 
     def dynamic_map(self, damping: str) -> DynamicMap | None:
         """The :class:`DynamicMap` of role ``map_<damping>``, read once; None without it."""
