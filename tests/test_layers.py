@@ -22,9 +22,9 @@ LAYERS = [
                  "duration_study"}),
 ]
 # stamps, atomic writes, code files; the prose's placeholders; the result files' table and their checked reading and
-# writing (results/layout.py, results/files.py: modules of the results package addressed by their own name, since
+# writing (results/layout.py, results/files.py, results/records.py: modules of the results package addressed by their own name, since
 # every layer writes or reads result files): used by every layer
-IO = {"provenance", "prose", "results.layout", "results.files"}
+IO = {"provenance", "prose", "results.layout", "results.files", "results.records"}
 RANK = {m: i for i, (_, mods) in enumerate(LAYERS) for m in mods}
 # packages inside the library (plots/, checks/): each is one module of its layer, whatever its files
 SUBPACKAGES = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}

@@ -323,7 +323,8 @@ def test_the_simulation_writers_depend_on_the_files_module_not_on_the_readers():
     loaded = subprocess.run([sys.executable, "-c", "import sys, drillstring.maps, drillstring.workflow; print("
                              "sorted(m for m in sys.modules if m.startswith('drillstring.results')))"],
                             capture_output=True, text=True, check=True).stdout
-    assert eval(loaded) == ["drillstring.results", "drillstring.results.files", "drillstring.results.layout"]
+    assert eval(loaded) == ["drillstring.results", "drillstring.results.files", "drillstring.results.layout",
+                            "drillstring.results.records"]
 
 
 def test_a_lazy_name_of_the_package_loads_its_module():

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from .damping import damping_model
-from .results.files import read_npz
+from .results.records import FrfBandFile
 from .stochastic import FRF_KINDS as KINDS
 from .stochastic import HALF_POWER_POINTS
 
@@ -99,12 +99,12 @@ def read_frf_bands(ctx, damping: str, path: Path) -> FrfBands:
     -------
     FrfBands
     """
-    arrays, meta = read_npz(path)
+    file = FrfBandFile.read(path)
+    meta = file.meta
     deltas = [float(d) for d in meta["dispersions"]]
-    band = {(s, k): (arrays[f"{damping}/{s:g}/{k}/min"], arrays[f"{damping}/{s:g}/{k}/max"])
-            for s in deltas for k in KINDS}
-    return FrfBands(damping=damping, frequency_hz=arrays["frequency_hz"], dispersions=deltas,
-                    samples=int(meta["samples"]), modes=int(meta["m"]), deterministic=arrays[f"{damping}/deterministic"],
+    band = {(s, k): file.band(damping, s, k) for s in deltas for k in KINDS}
+    return FrfBands(damping=damping, frequency_hz=file.frequency_hz, dispersions=deltas,
+                    samples=int(meta["samples"]), modes=int(meta["m"]), deterministic=file.deterministic(damping),
                     band=band, meta=meta, profile_name=ctx.profile_name)
 
 

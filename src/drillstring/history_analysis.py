@@ -34,7 +34,7 @@ import numpy as np
 
 from .damping import MODELS, damping_model
 from .fem import DrillString
-from .results.files import read_npz
+from .results.records import TimeHistoryFile
 from .regimes import (WHIRL_EXTENT_LEVEL, WHIRL_FLOOR_FACTOR, first_contact_s, rolling_whirl_frequency, severity_index,
                       whirl_extent_windowed, whirl_spectrum_windowed)
 
@@ -143,10 +143,15 @@ class Run:
         return Signals(np.interp(t, self.t, self.radial), np.interp(t, self.t, self.bit_speed))
 
 
-def _run(arrays: Mapping[str, np.ndarray], key: str, regime: dict, meta: dict, wob_kN: float, rpm: float) -> Run:
-    return Run(t=arrays[f"{key}/t"], v=arrays[f"{key}/v_obs"], w=arrays[f"{key}/w_obs"],
-               bit_speed=arrays[f"{key}/bit_speed"], radial_ratio_max=arrays[f"{key}/radial_ratio_max"],
-               regime=regime, meta=meta, wob_kN=wob_kN, rpm=rpm)
+def _run(file: TimeHistoryFile, key: str) -> Run:
+    """Run ``key`` of a time-history file (:class:`drillstring.results.records.TimeHistoryFile`)."""
+    sig = file.signals(key)
+    if sig is None:
+        raise KeyError(f"run {key!r}: not in the time-history file (it holds {file.keys})")
+    wob_kN, rpm = file.condition(key)
+    return Run(t=sig["t"], v=sig["v_obs"], w=sig["w_obs"], bit_speed=sig["bit_speed"],
+               radial_ratio_max=sig["radial_ratio_max"], regime=file.record(key), meta=file.meta, wob_kN=wob_kN,
+               rpm=rpm)
 
 
 def read_full(ctx, case: str, model: str, path: Path) -> Run:
@@ -163,8 +168,7 @@ def read_full(ctx, case: str, model: str, path: Path) -> Run:
     path : Path
         The file, as the figure's job declares it (``ctx.input(...)``).
     """
-    arrays, meta = read_npz(path)
-    return _run(arrays, f"{case}/{model}", meta["regime"], meta, meta["wob_kN"], meta["rpm"])
+    return _run(TimeHistoryFile.read(path), f"{case}/{model}")
 
 
 @dataclass
@@ -175,20 +179,24 @@ class ReducedRuns:
     ``cases``, the regime indicators of every ``<case>/<damping>`` run.
     """
 
-    arrays: dict
-    meta: dict
+    file: TimeHistoryFile
+
+    @property
+    def arrays(self) -> dict:
+        return self.file.arrays
+
+    @property
+    def meta(self) -> dict:
+        return self.file.meta
 
     def run(self, case: str, damping: str) -> Run:
         """The run of drilling condition ``case`` with the lateral damping law ``damping``."""
-        key = f"{case}/{damping}"
-        info = self.meta["cases"][key]
-        return _run(self.arrays, key, info, self.meta, info["wob_kN"], info["rpm"])
+        return _run(self.file, f"{case}/{damping}")
 
 
 def read_reduced(ctx, path: Path) -> ReducedRuns:
     """All reduced-model runs of the workflow step ``time_histories_reduced``, from ``path`` (``ctx.input(...)``)."""
-    arrays, meta = read_npz(path)
-    return ReducedRuns(arrays, meta)
+    return ReducedRuns(TimeHistoryFile.read(path))
 
 
 @dataclass(frozen=True)

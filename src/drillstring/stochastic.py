@@ -258,16 +258,11 @@ class FrfEnvelopes:
     natural_frequency_hz: np.ndarray | None = None
 
     def arrays(self) -> dict[str, np.ndarray]:
-        """The arrays as ``frf_bands.npz`` stores them: ``frequency_hz``, ``<law>/deterministic`` and
-        ``<law>/<delta>/<kind>/min|max``."""
-        out = {"frequency_hz": self.frequency_hz}
-        for law, det in self.deterministic.items():
-            out[f"{law}/deterministic"] = det
-            for (name, delta, kind), (lo, hi) in self.band.items():
-                if name == law:
-                    out[f"{law}/{delta:g}/{kind}/min"] = lo
-                    out[f"{law}/{delta:g}/{kind}/max"] = hi
-        return out
+        """The arrays as ``frf_bands.npz`` stores them (:class:`drillstring.results.records.FrfBandFile`):
+        ``frequency_hz``, ``<law>/deterministic`` and ``<law>/<delta>/<kind>/min|max``."""
+        from .results.records import FrfBandFile
+
+        return FrfBandFile.from_bands(self.frequency_hz, self.deterministic, self.band, {}).arrays
 
 
 def frf_envelopes(omega_n: np.ndarray, modal_damping: dict[str, np.ndarray], unit_force: np.ndarray,

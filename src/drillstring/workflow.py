@@ -24,6 +24,7 @@ from .fem import DrillString
 from .modal import DEGENERATE_TOLERANCE, lateral_shapes_at, mac_diagonal, mac_subspace_diagonal, modal_analysis
 from .provenance import stamp
 from .results.files import write_json, write_npz
+from .results.records import FrfBandFile, TimeHistoryFile
 
 log = logging.getLogger("drillstring.workflow")
 
@@ -123,16 +124,12 @@ CASE_GROUPS = load_case_groups()
 
 
 def _signals(result, regime, member: int, prefix: str) -> dict:
-    return {
-        f"{prefix}/t": result.t,
-        f"{prefix}/bit_speed": result.bit_speed[member],
-        f"{prefix}/v_obs": result.v_obs[member],
-        f"{prefix}/w_obs": result.w_obs[member],
-        f"{prefix}/radial_ratio_max": result.radial_ratio_max[member],
-        # numeric arrays only (npz without pickles): a missing first contact is NaN
-        **{f"{prefix}/{k}": np.array(np.nan if v is None else v, dtype=float if v is None or isinstance(v, list) else None)
-           for k, v in regime.member(member).items()},
-    }
+    """The arrays of run ``prefix`` (``<case>/<damping>``) of member ``member`` of a batch, in the layout of a
+    time-history file (:meth:`drillstring.results.records.TimeHistoryFile.run_arrays`)."""
+    return TimeHistoryFile.run_arrays(prefix, {"t": result.t, "bit_speed": result.bit_speed[member],
+                                               "v_obs": result.v_obs[member], "w_obs": result.w_obs[member],
+                                               "radial_ratio_max": result.radial_ratio_max[member]},
+                                      regime.member(member))
 
 
 def _progress_logger(label):
@@ -184,7 +181,7 @@ def time_histories_reduced(params, profile, out: Path, modes=None) -> None:
     meta = stamp(params, profile, kind="reduced", n_modes=int(params.analysis["reduced_modes"]),
                  dt=params.analysis["time_step_reduced"], duration=duration, cases=cases_meta, stability_limit_s=stability,
                  ensemble={"settings": ensemble_settings(profile), "members": ensembles})
-    write_npz(out, metadata=meta, **arrays)
+    TimeHistoryFile(arrays, meta).write(out)
 
 
 @step
@@ -208,7 +205,7 @@ def time_history_full(params, profile, out: Path, case: str = "c220_40", model_k
     meta = stamp(params, profile, kind="full", model=model_kind, case=case, wob_kN=wob, rpm=rpm, dt=res.dt,
                  duration=duration, wall_time_s=wall, dof=model.string.n_dof, regime=reg.member(0),
                  stability_limit_s=model.stability_limit())
-    write_npz(out, metadata=meta, **arrays)
+    TimeHistoryFile(arrays, meta).write(out)
 
 
 def _torque_target(case: str, params) -> float:
@@ -359,7 +356,7 @@ def frf_bands(params, profile, out: Path, modes=None) -> None:
     meta = stamp(params, profile, wob_kN=wob, m=model.families["y"].omega.size, samples=N, dispersions=deltas,
                  observation_node=model.obs_node, summary=bands.summary,
                  natural_frequencies_hz=[float(f) for f in bands.natural_frequency_hz])
-    write_npz(out, metadata=meta, **bands.arrays())
+    FrfBandFile(bands.arrays(), meta).write(out)
 
 
 @step

@@ -5,6 +5,9 @@
   the figures and the site read; no other module spells a path of ``results/``;
 * :mod:`~drillstring.results.files`: how each kind of result file is written and read, its content
   checksum and the refusal of a damaged one (:class:`ResultFileError`, naming the rule that rebuilds it);
+* :mod:`~drillstring.results.records`: the layout of the array files, the time histories
+  (:class:`TimeHistoryFile`) and the FRF bands (:class:`FrfBandFile`), which the workflow writes and every reader
+  reads through;
 * :mod:`~drillstring.results.grid_maps`: one class per kind of gathered map (:class:`DynamicMap`,
   :class:`ProbabilityMap`) that reads and writes its file and carries what the figures, the report and the
   claims take from it;
@@ -12,7 +15,7 @@
 * :mod:`~drillstring.results.sources`: :class:`ResultFiles`, the claims' source of one size's result files;
   :class:`ClaimsSource`, the protocol every source derives from, is :class:`drillstring.claims.ClaimsSource`.
 
-``layout`` and ``files`` sit with the io layer: the simulation and study modules that write result files
+``layout``, ``files`` and ``records`` sit with the io layer: the simulation and study modules that write result files
 import them (``from drillstring.results.files import write_dataset``).  The rest reads the analyses above
 them, so this package's names are loaded on first use (PEP 562), and importing ``files`` loads no analysis.
 The analysis of the arrays is below this package, in :mod:`drillstring.map_analysis` and
@@ -30,6 +33,7 @@ _HOME = {
                      "result_files", "role_of", "role_of_path", "rule_of_path", "step_of"), "layout"),
     **dict.fromkeys(("CHECKSUM_ATTR", "ResultFileError", "rebuilt_by", "write_json", "read_json", "json_digest",
                      "write_npz", "read_npz", "write_dataset", "read_dataset", "dataset_digest"), "files"),
+    **dict.fromkeys(("SIGNALS", "TimeHistoryFile", "FrfBandFile"), "records"),
     **dict.fromkeys(("GridMap", "DynamicMap", "ProbabilityMap", "read_dynamic_map", "read_probability_map",
                      "map_band_shares", "probability_band_means"), "grid_maps"),
     "ResultFiles": "sources",
@@ -37,7 +41,7 @@ _HOME = {
 }
 # the protocol of the claims' sources, defined beside the claims (a layer below): loading it loads no reader
 _ELSEWHERE = {"ClaimsSource": "drillstring.claims"}
-_SUBMODULES = ("layout", "files", "grid_maps", "sources", "stamps")
+_SUBMODULES = ("layout", "files", "records", "grid_maps", "sources", "stamps")
 __all__ = [*_HOME, *_ELSEWHERE]
 
 
@@ -67,5 +71,6 @@ if TYPE_CHECKING:  # the names for type checkers and editors; at run time __geta
     from .layout import (PATHS, REPORT_ROLES, RULES, STEPS, Layout, checked_roles, filename, resolve, result_files,
                          role_of, role_of_path, rule_of_path, step_of)
     from ..claims import ClaimsSource
+    from .records import SIGNALS, FrfBandFile, TimeHistoryFile
     from .sources import ResultFiles
     from .stamps import check_parameter_hash, result_stamp

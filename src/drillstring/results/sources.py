@@ -28,20 +28,26 @@ import numpy as np
 from ..claims import ClaimsSource, RunSignals
 from ..damping import MODELS as DAMPING_MODELS
 from .files import read_json, read_npz
+from .records import FrfBandFile, TimeHistoryFile
 from .grid_maps import DynamicMap, ProbabilityMap
 
 __all__ = ["ClaimsSource", "ResultFiles"]
 
 
-def _signals(a, key: str, regime: dict, meta: dict) -> RunSignals:
-    return RunSignals(a[f"{key}/t"], np.hypot(a[f"{key}/v_obs"], a[f"{key}/w_obs"]), a[f"{key}/bit_speed"],
-                      a[f"{key}/radial_ratio_max"], dict(regime), dict(meta))
+def _signals(file: TimeHistoryFile, key: str) -> RunSignals | None:
+    """Run ``key`` of a time-history file as the claims read it: the radial displacement of the observation node."""
+    sig = file.signals(key)
+    if sig is None:
+        return None
+    return RunSignals(sig["t"], np.hypot(sig["v_obs"], sig["w_obs"]), sig["bit_speed"], sig["radial_ratio_max"],
+                      dict(file.record(key)), dict(file.meta))
 
 
 class ResultFiles(ClaimsSource):
     """The results of one workflow size, read from the files named in ``files`` (role -> path), each file read
     once and its checksum verified: the maps through their kinds (:class:`DynamicMap`, :class:`ProbabilityMap`),
-    the JSON files through :func:`read_json`, the ``.npz`` files through :func:`read_npz`.  A role not given
+    the JSON files through :func:`read_json`, the time histories and the FRF bands through their layouts
+    (:class:`TimeHistoryFile`, :class:`FrfBandFile`), the other ``.npz`` files through :func:`read_npz`.  A role not given
     reads as missing ("not computed").
 
     Roles: ``linear_model``, ``modal_convergence``, ``reduced`` (time histories with their ensembles),
@@ -80,7 +86,7 @@ class ResultFiles(ClaimsSource):
         return self._read("modal_convergence", read)
 
     def reduced(self):
-        return self._read("reduced", lambda _: self._npz("reduced")[1])
+        return self._read("reduced", lambda _: self._file("reduced", TimeHistoryFile).meta)
 
     def members(self, case: str):
         meta = self.reduced()
@@ -96,35 +102,34 @@ class ResultFiles(ClaimsSource):
         npz = self._npz("dispersion")
         return None if npz is None else npz[0]
 
+    def _file(self, role, kind):
+        """The array file of ``role`` read once as ``kind`` (:mod:`drillstring.results.records`); None without it."""
+        key = f"file/{role}"
+        if key not in self._cache:
+            path = self.files.get(role)
+            self._cache[key] = kind.read(path) if path is not None else None
+        return self._cache[key]
+
     def full_runs(self) -> list[dict]:
         """Metadata of every full-DOF run given (roles ``full/<case>_<model>``)."""
-        return [self._npz(role)[1] for role in sorted(self.files) if role.startswith("full/")]
+        return [self._file(role, TimeHistoryFile).meta for role in sorted(self.files) if role.startswith("full/")]
 
     def full_run(self, case: str, model: str) -> RunSignals | None:
         """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
-        npz = self._npz(f"full/{case}_{model}")
-        if npz is None:
-            return None
-        a, meta = npz
-        return _signals(a, f"{case}/{model}", meta["regime"], meta)
+        file = self._file(f"full/{case}_{model}", TimeHistoryFile)
+        return None if file is None else _signals(file, f"{case}/{model}")
 
     def reduced_run(self, case: str, damping: str) -> RunSignals | None:
         """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
-        npz = self._npz("reduced")
-        if npz is None:
-            return None
-        a, meta = npz
-        key = f"{case}/{damping}"
-        info = meta.get("cases", {}).get(key)
-        return None if info is None else _signals(a, key, info, meta)
+        file = self._file("reduced", TimeHistoryFile)
+        return None if file is None else _signals(file, f"{case}/{damping}")
 
     def frf(self):
         """The FRF bands of every law (role ``frf_bands``): frequencies, laws and (min, max) per law, delta, kind."""
         def read(_):
-            a, meta = self._npz("frf_bands")
-            models = [m for m in DAMPING_MODELS if f"{m}/deterministic" in a]
-            bands = {k[: -len("/min")]: (a[k], a[k[: -len("/min")] + "/max"]) for k in a if k.endswith("/min")}
-            return {"frequency_hz": a["frequency_hz"], "models": models, "bands": bands, "meta": meta}
+            file = self._file("frf_bands", FrfBandFile)
+            return {"frequency_hz": file.frequency_hz, "models": file.laws(DAMPING_MODELS), "bands": file.bands(),
+                    "meta": file.meta}
         return self._read("frf_bands", read)
 
     def dynamic_map(self, damping: str) -> DynamicMap | None:
