@@ -57,6 +57,7 @@ rule lever_arm_comparison:
     input:
         study=STUDY,
         model=MODEL_INPUTS,
+        claims=CLAIMS_FILE,
         code=code("drillstring.identification"),
     output:
         RUN.path("lever_arm"),

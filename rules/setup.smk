@@ -126,7 +126,7 @@ NOTEBOOKS = list(FIGURES) + ["tables"]
 REPORT_INPUTS = {
     **{role: path for inputs in FIGURES.values() for role, path in inputs.items() if role in _REPORT_ROLES},
     **{role: path for inputs in FIGURES.values() for path in inputs.values()
-       if (role := _role_of_path(path) or "").startswith("full/")},
+       for role in [_role_of_path(path) or ""] if role.startswith("full/")},
     **results_of("identification", "lever_arm", "torque_budget", "sensitivity"),
 }
 

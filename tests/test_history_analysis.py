@@ -131,6 +131,10 @@ def test_whirl_extent_line_finds_the_torsional_side_line_at_the_bessel_level():
     assert line["torsional_sideband"] is True
     # on bin-centred lines the Hann window keeps each line's amplitude: the level is J1(beta) / J0(beta)
     assert line["extent_line_level"] == pytest.approx(jv(1, beta) / jv(0, beta), rel=1e-6)
+    # the extent is the regimes' rule, read once: the same number as the regime record's extent
+    from drillstring.regimes import whirl_extent_windowed
+
+    assert line["extent_hz"] == float(whirl_extent_windowed(v, w, float(t[1] - t[0]))[0])
 
 
 def test_whirl_extent_line_tells_an_independent_line_from_a_side_line():

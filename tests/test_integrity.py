@@ -184,8 +184,8 @@ def test_a_damaged_modes_file_is_one_line_naming_the_rule_modes(tmp_path, damage
 
 
 def test_a_workflow_job_given_a_garbage_modes_file_stops_in_one_line(tmp_path):
-    bad = tmp_path / "modes" / "4n_220kN.npz"
-    bad.parent.mkdir()
+    bad = tmp_path / "results" / "quick" / "modes" / "4n_220kN.npz"
+    bad.parent.mkdir(parents=True)
     bad.write_bytes(b"PK\x03\x04 not really a zip archive")
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), OPENBLAS_NUM_THREADS="1")
     proc = subprocess.run([sys.executable, "-m", "drillstring.workflow", "linear_model", "--profile", "quick",
@@ -526,3 +526,13 @@ def test_a_comment_edit_of_the_model_reruns_nothing_and_a_value_edit_reruns_its_
     assert model.read_text() != text
     out = planned()
     assert "rule linear_model:" in out and "rule modes:" in out, out[-2000:]
+
+
+def test_a_refusal_crosses_a_process_boundary():
+    """A ResultFileError raised in a worker (a process pool of shards) pickles and unpickles to the same line."""
+    import pickle
+
+    err = ResultFileError("results/paper/maps/rayleigh/shard_003.nc", "differs from its checksum")
+    back = pickle.loads(pickle.dumps(err))
+    assert type(back) is ResultFileError and str(back) == str(err)
+    assert back.path == err.path and back.reason == err.reason

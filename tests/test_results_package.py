@@ -132,6 +132,34 @@ def test_a_rule_output_is_read_from_the_rules_text():
     assert _rule_outputs(text) == {"a": ["map_shard/{damping}/{shard}"], "b": ["lever_arm"]}
 
 
+def _scoring_steps() -> set[str]:
+    """The workflow's steps that judge against the claims registry: they call ``score``, ``rank`` or ``evaluate``
+    (drillstring.identification, drillstring.claims), whose rules and root causes come from config/claims.yaml."""
+    tree = ast.parse((PACKAGE / "workflow.py").read_text())
+    steps = set()
+    for f in tree.body:
+        if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "step" for d in f.decorator_list):
+            called = {n.func.id if isinstance(n.func, ast.Name) else getattr(n.func, "attr", None)
+                      for n in ast.walk(f) if isinstance(n, ast.Call)}
+            if called & {"score", "rank", "evaluate"}:
+                steps.add(f.name)
+    return steps
+
+
+def test_a_step_that_judges_claims_declares_the_registry():
+    """A rule whose step scores against the claims has config/claims.yaml among its inputs, so a rule or a root
+    cause edited in the registry reruns it (lever_arm_comparison wrote the registry's root causes into its
+    scores without declaring it, and the file of a run went stale on them)."""
+    text = "\n".join(p.read_text() for p in [ROOT / "Snakefile", *sorted((ROOT / "rules").glob("*.smk"))])
+    steps = _scoring_steps()
+    assert {"lever_arm_comparison", "identification"} <= steps
+    for step in steps:
+        block = next(b for b in re.split(r"\n(?=rule \w+:)", text)
+                     if re.search(rf"drillstring\.workflow {step} ", b))
+        inputs = re.search(r"\n    input:\n(.*?)(?=\n    \w+:)", block, re.S).group(1)
+        assert "claims=CLAIMS_FILE" in inputs, f"the rule running step {step} does not declare config/claims.yaml"
+
+
 def test_a_spelled_result_path_is_found(tmp_path, monkeypatch):
     (tmp_path / "m.py").write_text('"""Reads maps/map_rayleigh.nc."""\nA = f"maps/map_{d}.nc"\nB = "linear_model.json"\n'
                                    'C = "results/quick"\nD = "map_rayleigh"\nE = f"{RES}/full/{c}_{m}.npz"\n')

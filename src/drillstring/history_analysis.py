@@ -36,7 +36,7 @@ from .damping import MODELS, damping_model
 from .fem import DrillString
 from .results.records import TimeHistoryFile
 from .regimes import (WHIRL_EXTENT_LEVEL, WHIRL_FLOOR_FACTOR, first_contact_s, rolling_whirl_frequency, severity_index,
-                      whirl_extent_windowed, whirl_spectrum_windowed)
+                      whirl_extent_of_spectrum, whirl_spectrum_windowed)
 
 __all__ = ["DISSERTATION_DURATION_S", "stride", "spectrum_band", "steady_window", "shown_samples", "Signals", "Run",
            "read_full", "ReducedRuns", "read_reduced", "ObservationPoint", "observation_point", "first_contact_s",
@@ -401,15 +401,17 @@ def whirl_extent_line(t, v, w, bit_speed, start: float, level: float = WHIRL_EXT
                       floor_factor: float = WHIRL_FLOOR_FACTOR) -> dict[str, Any] | None:
     """What sets the extent of the whirl spectrum of one run over ``t >= start``: its outermost line.
 
-    The extent of :func:`drillstring.regimes.whirl_extent_windowed` (read with the same ``level`` and
-    ``floor_factor``) is the largest |f| whose Hann-windowed whirl amplitude reaches the larger of ``level`` x the
-    peak and ``floor_factor`` x the median.  This returns that outermost bin (``extent_hz``, signed ``extent_line_hz``, its amplitude over the peak ``extent_line_level``),
+    The extent is that of :func:`drillstring.regimes.whirl_extent_windowed` (its rule, read with the same
+    ``level`` and ``floor_factor`` on the one spectrum computed here): the largest |f| whose Hann-windowed whirl
+    amplitude reaches the larger of ``level`` x the peak and ``floor_factor`` x the median.  This returns that
+    outermost bin (``extent_hz``, signed ``extent_line_hz``, its amplitude over the peak ``extent_line_level``),
     the dominant whirl line (``whirl_hz``), the largest line of the bit speed's own Hann spectrum
     (``torsional_hz``, the mean removed) and whether the outermost line is a sideband of the whirl at that
     torsional frequency: the nearer of ``whirl_hz -+ torsional_hz`` (``sideband_hz``) within 1.5 frequency bins
-    of ``extent_line_hz`` (``torsional_sideband``).  A torsional vibration of the bit modulates the whirl at the observation node
-    (the contact couples them), and a modulated line at f_w carries side lines at f_w -+ f_t whose level over
-    the carrier is J1(beta) / J0(beta) for a phase modulation of index beta.  None where no bin clears the floor.
+    of ``extent_line_hz`` (``torsional_sideband``).  A torsional vibration of the bit modulates the whirl at the
+    observation node (the contact couples them), and a modulated line at f_w carries side lines at f_w -+ f_t
+    whose level over the carrier is J1(beta) / J0(beta) for a phase modulation of index beta.  None where no bin
+    clears the floor.
     """
     t = np.asarray(t, float)
     keep = t >= start - 1e-12
@@ -417,10 +419,10 @@ def whirl_extent_line(t, v, w, bit_speed, start: float, level: float = WHIRL_EXT
         return None
     dt = float(t[1] - t[0])
     v, w = np.asarray(v)[keep], np.asarray(w)[keep]
-    extent = float(whirl_extent_windowed(v, w, dt, level=level, floor_factor=floor_factor)[0])
+    f, amp = whirl_spectrum_windowed(v, w, dt)
+    extent = float(whirl_extent_of_spectrum(f, amp, level=level, floor_factor=floor_factor)[0])
     if not np.isfinite(extent):
         return None
-    f, amp = whirl_spectrum_windowed(v, w, dt)
     peak = float(amp.max())
     at_extent = np.flatnonzero(np.isclose(np.abs(f), extent))  # the bins at -extent and +extent
     outer = at_extent[np.argmax(amp[at_extent])]  # the one that reached the level

@@ -17,7 +17,8 @@ if TYPE_CHECKING:  # annotations only: the integrator imports the model, which r
     from .integrator import SimulationResult
 
 __all__ = ["severity_index", "whirl_spectrum", "whirl_extent", "radial_low_frequency_share",
-           "whirl_spectrum_windowed", "whirl_extent_windowed", "settled_start", "radial_low_frequency_share_settled",
+           "whirl_spectrum_windowed", "whirl_extent_windowed", "whirl_extent_of_spectrum",
+           "settled_start", "radial_low_frequency_share_settled",
            "rolling_whirl_frequency", "contact_share", "severity_before_contact", "first_contact_s", "Regime",
            "identify"]
 
@@ -211,6 +212,12 @@ def whirl_extent_windowed(v, w, dt: float, level: float = WHIRL_EXTENT_LEVEL, fl
     bin stands ``floor_factor`` above the floor (a flat spectrum has no extent).
     """
     f, amp = whirl_spectrum_windowed(v, w, dt)
+    return whirl_extent_of_spectrum(f, amp, level, floor_factor)
+
+
+def whirl_extent_of_spectrum(f, amp, level: float = WHIRL_EXTENT_LEVEL, floor_factor: float = WHIRL_FLOOR_FACTOR):
+    """The extent rule of :func:`whirl_extent_windowed` on a spectrum already computed: ``f`` (Hz, signed) and
+    ``amp`` of shape (n,) or (B, n); one extent (Hz) per member, NaN where no bin clears the floor."""
     amp = np.atleast_2d(amp)
     peak = amp.max(axis=-1, keepdims=True)
     threshold = np.maximum(level * peak, floor_factor * np.median(amp, axis=-1, keepdims=True))

@@ -112,6 +112,10 @@ class ResultFileError(ConfigError):
         self.path, self.reason = Path(path), reason
         super().__init__(f"{path}: not a readable result file ({reason}); {rebuilt_by(path)}")
 
+    def __reduce__(self):
+        # The message is rebuilt from the two arguments, so an error raised in a worker process crosses back.
+        return type(self), (self.path, self.reason)
+
 
 def rebuilt_by(path) -> str:
     """Advice that ends a :class:`ResultFileError`: the rule that makes ``path`` and how to rebuild it.
