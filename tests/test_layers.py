@@ -34,7 +34,11 @@ def _type_checking_only(tree: ast.AST) -> set[int]:
     """The ids of the import nodes under ``if TYPE_CHECKING:``: annotations, never imported at run time."""
     guarded = set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.If) and ast.unparse(node.test) in ("TYPE_CHECKING", "typing.TYPE_CHECKING"):
+        # TYPE_CHECKING as a name or as any module's attribute (typing.TYPE_CHECKING, t.TYPE_CHECKING): the forms
+        # provenance.code_files leaves out of a rule's code inputs too, so the two readings of a file agree
+        test = node.test if isinstance(node, ast.If) else None
+        if (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+                isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"):
             guarded |= {id(n) for stmt in node.body for n in ast.walk(stmt)}
     return guarded
 

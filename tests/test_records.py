@@ -92,3 +92,61 @@ def test_the_frf_file_of_the_typed_layout_reads_back(tmp_path):
     assert list(again.arrays) == list(arrays)
     for k in arrays:
         np.testing.assert_array_equal(again.arrays[k], arrays[k])
+
+
+def test_the_workflow_hands_each_signal_of_a_batch_member_to_its_key():
+    """workflow._signals: the batch's member ``m``, each signal under its own name (v and w not swapped), in the
+    layout's order, then the member's regime record."""
+    from types import SimpleNamespace
+
+    from drillstring import workflow
+
+    rng = np.random.default_rng(10)
+    result = SimpleNamespace(t=np.arange(4.0), **{n: rng.random((3, 4)) for n in SIGNALS[1:]})
+    regime = SimpleNamespace(member=lambda m: {"severity_index": 0.1 * m, "first_contact_s": None})
+    out = workflow._signals(result, regime, 2, "c220_40/rayleigh")
+    assert list(out) == ["c220_40/rayleigh/t", "c220_40/rayleigh/bit_speed", "c220_40/rayleigh/v_obs",
+                         "c220_40/rayleigh/w_obs", "c220_40/rayleigh/radial_ratio_max",
+                         "c220_40/rayleigh/severity_index", "c220_40/rayleigh/first_contact_s"]
+    np.testing.assert_array_equal(out["c220_40/rayleigh/t"], result.t)
+    for name in SIGNALS[1:]:
+        np.testing.assert_array_equal(out[f"c220_40/rayleigh/{name}"], getattr(result, name)[2])
+    assert float(out["c220_40/rayleigh/severity_index"]) == pytest.approx(0.2)
+
+
+def test_the_frf_envelopes_are_stored_in_the_typed_layout():
+    """stochastic.FrfEnvelopes.arrays, the writer of frf_bands.npz: per law its deterministic response, then its
+    bands by dispersion and kind, each edge under ``<law>/<delta>/<kind>/min|max``."""
+    from drillstring.stochastic import FrfEnvelopes
+
+    f = np.linspace(0.1, 2.0, 3)
+    det = {"rayleigh": f + 1, "adapted": f + 2}
+    band = {(law, d, k): (f * 0 + i, f * 0 + i + 0.5)
+            for i, (law, d, k) in enumerate((law, d, k) for law in ("rayleigh", "adapted") for d in (0.05, 0.2)
+                                            for k in ("prop", "nonprop"))}
+    env = FrfEnvelopes(frequency_hz=f, deterministic=det, band=band, summary={})
+    out = env.arrays()
+    assert list(out) == ["frequency_hz",
+                         "rayleigh/deterministic", "rayleigh/0.05/prop/min", "rayleigh/0.05/prop/max",
+                         "rayleigh/0.05/nonprop/min", "rayleigh/0.05/nonprop/max", "rayleigh/0.2/prop/min",
+                         "rayleigh/0.2/prop/max", "rayleigh/0.2/nonprop/min", "rayleigh/0.2/nonprop/max",
+                         "adapted/deterministic", "adapted/0.05/prop/min", "adapted/0.05/prop/max",
+                         "adapted/0.05/nonprop/min", "adapted/0.05/nonprop/max", "adapted/0.2/prop/min",
+                         "adapted/0.2/prop/max", "adapted/0.2/nonprop/min", "adapted/0.2/nonprop/max"]
+    np.testing.assert_array_equal(out["adapted/0.2/nonprop/max"], band[("adapted", 0.2, "nonprop")][1])
+    np.testing.assert_array_equal(out["rayleigh/deterministic"], det["rayleigh"])
+
+
+def test_a_full_run_file_without_its_run_is_refused(tmp_path):
+    """The role full/<case>_<model> names its one run: a file holding another run is refused in one line, not
+    read as a missing run (which would make its claims "not computed" without a word)."""
+    from drillstring.config import load_model
+
+    rng = np.random.default_rng(12)
+    arrays = TimeHistoryFile.run_arrays("c100_80/simplified", {n: rng.random(4) for n in SIGNALS}, {})
+    path = TimeHistoryFile(arrays, {"wob_kN": 100.0, "rpm": 80.0, "regime": {}}).write(
+        tmp_path / "results" / "quick" / "full" / "c220_40_simplified.npz")
+    src = results.ResultFiles(load_model(), {"full/c220_40_simplified": path})
+    with pytest.raises(results.ResultFileError, match=r"holds no run c220_40/simplified.*rule time_history_full"):
+        src.full_run("c220_40", "simplified")
+    assert src.full_run("c160_105", "complete") is None  # a run not given is not computed

@@ -20,7 +20,7 @@ import numpy as np
 from .config import ConfigError, OneLineParser, load_model, load_profile
 from .damping import MODELS
 from .provenance import stamp
-from .results.files import read_json, read_npz, write_json
+from .results.files import read_json, write_json
 from .results import REPORT_ROLES, ResultFiles, checked_roles, map_band_shares
 from .results import result_files as _result_files
 
@@ -29,7 +29,7 @@ from .results import result_files as _result_files
 ROLES = REPORT_ROLES
 
 
-def _laws_by_speed_band(params, files) -> dict:
+def _laws_by_speed_band(params, files, src: ResultFiles) -> dict:
     """The damping laws side by side (Sec. 5.3.3, 5.4.3): per speed band of
     :data:`drillstring.map_analysis.SPEED_BANDS`, each law's shares of severe, backward-whirl and contact
     points on its dynamic map, and the never / always / mixed counts of its probability maps."""
@@ -37,8 +37,7 @@ def _laws_by_speed_band(params, files) -> dict:
     from .map_analysis import SPEED_BANDS
 
     laws = [d for d in MODELS if f"map_{d}" in files]
-    shares = map_band_shares(files, params, laws) if laws else {}
-    src = ResultFiles(params, files)
+    shares = map_band_shares(src, params, laws) if laws else {}
     stat = claims.QUANTITIES["pmap_stat"]
     classes = {d: {f"{q}_{c}": stat(src, {"model": d, "field": f"p_{q}", "reduce": c})
                    for q in ("severe", "backward") for c in ("never", "always", "mixed")}
@@ -57,7 +56,7 @@ def _checked_roles(files: Mapping[str, Path]) -> dict[str, Path]:
     return checked_roles(files, ROLES, "report inputs")
 
 
-def claim_table(params, files) -> dict:
+def claim_table(params, files, source: ResultFiles | None = None) -> dict:
     """The verdict of every claim of the registry (:func:`drillstring.claims.evaluate`), as rows, with the
     counts the manuscript prints.
 
@@ -65,11 +64,12 @@ def claim_table(params, files) -> dict:
     discriminating claims of the text first, then the text's claims that cannot discriminate, those used to
     identify an open value, and the project's checks), how many agree in kind and value, agree in kind
     only, differ and were not computed.  ``rule_changes`` lists the claims whose rule changed since the paper
-    run of record, with the verdict of the old rule and of the new one on these results.
+    run of record, with the verdict of the old rule and of the new one on these results.  ``source``: the
+    :class:`~drillstring.results.ResultFiles` of ``files`` when the caller has one (each file is read once).
     """
     from . import claims
 
-    source = ResultFiles(params, files)
+    source = source if source is not None else ResultFiles(params, files)
     verdicts = claims.evaluate(source, params=params)
     rows = [v.row() for v in verdicts.values()]
     independent = [r for r in rows if r["class"] == "independent"]
@@ -102,20 +102,21 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
     numbers the report prints beside them, each present when its file is given.
     """
     files = _checked_roles(files)
-    out: dict = {"profile": profile.name, **claim_table(params, files), "notes": []}
+    src = ResultFiles(params, files)  # every file the claims judge, read once through its kind (drillstring.results)
+    out: dict = {"profile": profile.name, **claim_table(params, files, src), "notes": []}
 
     def note(topic, ours, where):
         out["notes"].append({"topic": topic, "ours": ours, "where": where})
 
     if "linear_model" in files:
-        lm = read_json(files["linear_model"])
+        lm = src.linear_model()
         out["linear_model"] = {k: lm[k] for k in ("dof", "omega_1_rad_s", "modes_below_threshold")}
         out["linear_model"]["torsional_hz"] = lm["torsional_hz"][:6]
         out["linear_model"]["lateral_hz"] = lm["lateral_hz"][:6]
         out["damping"] = lm["damping"]
 
     if "reduced" in files:
-        _, meta = read_npz(files["reduced"])
+        meta = src.reduced()
         out["time_histories"] = meta["cases"]
         out["time_histories_duration_s"] = meta["duration"]
         out["ensemble"] = meta.get("ensemble", {}).get("settings")
@@ -173,7 +174,7 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
             for r in read_json(files["sensitivity"])["table"]]
 
     if "mechanisms" in files:
-        mech = read_json(files["mechanisms"])
+        mech = src.mechanisms()
         from .results_io import no_nan
 
         out["mechanisms"] = no_nan({"flagged": mech["counts"]["flagged"], "points": mech["counts"]["points"],
@@ -185,20 +186,17 @@ def collect(params, profile, files: Mapping[str, Path]) -> dict:
                        for band, b in mech["bands_from_orbit"].items()), "drillstring.mechanisms")
 
     if "dispersion" in files:
-        _, meta = read_npz(files["dispersion"])
-        out["dispersion"] = meta["summary"]
+        out["dispersion"] = src.dispersion()
 
     if "frf_bands" in files:
-        _, meta = read_npz(files["frf_bands"])
-        out["frf"] = meta["summary"]
-        worst = max(v["bellos_inman_max_relative_error"] for v in meta["summary"].values())
+        out["frf"] = src.frf()["meta"]["summary"]
+        worst = max(v["bellos_inman_max_relative_error"] for v in out["frf"].values())
         note("Bellos-Inman decoupling against the exact non-proportional FRF (the text gives no error)",
              f"max relative error {100 * worst:.2f} %", "Sec. 5.4.2")
 
-    maps = ResultFiles(params, files)  # each map read once, through its kind (drillstring.results)
-    out["maps"] = {d: maps.dynamic_map(d).report_summary() for d in MODELS if f"map_{d}" in files}
-    out["probability_maps"] = {d: maps.probability_map(d).report_summary() for d in MODELS if f"pmap_{d}" in files}
-    out["laws_by_speed_band"] = _laws_by_speed_band(params, files)
+    out["maps"] = {d: src.dynamic_map(d).report_summary() for d in MODELS if f"map_{d}" in files}
+    out["probability_maps"] = {d: src.probability_map(d).report_summary() for d in MODELS if f"pmap_{d}" in files}
+    out["laws_by_speed_band"] = _laws_by_speed_band(params, files, src)
     out["metadata"] = stamp(params, profile)
     return out
 

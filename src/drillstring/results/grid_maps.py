@@ -393,11 +393,12 @@ def read_probability_map(ctx, damping: str, path: Path) -> ProbabilityMap:
 def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
     """Per flag (severe, backward_whirl, contact, impact_torsion, and ``resonance``: the linear steady unbalance
     orbit reaching the clearance) and law, the share of the dynamic map's points in each speed band, read with
-    the registry's quantity (:func:`drillstring.claim_quantities.map_band_share`); ``files`` maps ``map_<law>`` to paths."""
+    the registry's quantity (:func:`drillstring.claim_quantities.map_band_share`); ``files`` maps ``map_<law>`` to paths
+    (or is a :class:`~drillstring.results.ResultFiles` that has read them)."""
     from ..claims import QUANTITIES
     from .sources import ResultFiles
 
-    src = ResultFiles(params, files)
+    src = files if isinstance(files, ResultFiles) else ResultFiles(params, files)
     q = QUANTITIES["map_band_share"]
     return {flag: {law: [q(src, {"flag": flag, "band": list(b), "model": law, "torsion_level": 0.4}) for b in bands]
                    for law in laws}
@@ -406,11 +407,12 @@ def map_band_shares(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) 
 
 def probability_band_means(files: Mapping[str, Path], params, laws, bands=SPEED_BANDS) -> dict[str, dict[str, list]]:
     """Per probability (``p_severe``, ``p_backward``, ``p_severe_contact``) and law, its mean over the probability
-    map's points in each speed band (:func:`drillstring.claim_quantities.pmap_stat`); ``files`` maps ``pmap_<law>`` to paths."""
+    map's points in each speed band (:func:`drillstring.claim_quantities.pmap_stat`); ``files`` maps ``pmap_<law>`` to paths
+    (or is a :class:`~drillstring.results.ResultFiles` that has read them)."""
     from ..claims import QUANTITIES
     from .sources import ResultFiles
 
-    src = ResultFiles(params, files)
+    src = files if isinstance(files, ResultFiles) else ResultFiles(params, files)
     q = QUANTITIES["pmap_stat"]
     return {field: {law: [q(src, {"field": field, "band": list(b), "model": law, "reduce": "mean"}) for b in bands]
                     for law in laws} for field in ("p_severe", "p_backward", "p_severe_contact")}

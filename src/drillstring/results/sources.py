@@ -27,7 +27,7 @@ import numpy as np
 
 from ..claims import ClaimsSource, RunSignals
 from ..damping import MODELS as DAMPING_MODELS
-from .files import read_json, read_npz
+from .files import ResultFileError, read_json, read_npz
 from .records import FrfBandFile, TimeHistoryFile
 from .grid_maps import DynamicMap, ProbabilityMap
 
@@ -116,8 +116,14 @@ class ResultFiles(ClaimsSource):
 
     def full_run(self, case: str, model: str) -> RunSignals | None:
         """The full-DOF run ``full/<case>_<model>`` (model ``complete`` or ``simplified``) at the observation node."""
-        file = self._file(f"full/{case}_{model}", TimeHistoryFile)
-        return None if file is None else _signals(file, f"{case}/{model}")
+        role = f"full/{case}_{model}"
+        file = self._file(role, TimeHistoryFile)
+        if file is None:
+            return None
+        run = _signals(file, f"{case}/{model}")
+        if run is None:  # the role names its one run: a file without it is not that role's file
+            raise ResultFileError(self.files[role], f"holds no run {case}/{model}, only {file.keys}")
+        return run
 
     def reduced_run(self, case: str, damping: str) -> RunSignals | None:
         """The reduced-model run of ``case`` with the lateral law ``damping`` (the case's unperturbed run)."""
